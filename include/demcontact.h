@@ -1,0 +1,184 @@
+/*
+ * demcontact.h - C ABI of the demcontact contact-law core.
+ *
+ * One header, checked against the Rust side by `tests/header.rs` (bindgen).
+ *
+ * Conventions (see ARCHITECTURE.md and ../shared/physics.md):
+ *  - SI units throughout.
+ *  - Body i and body j; `normal` is the unit vector from j to i; the force
+ *    returned acts on i (apply its negative to j).
+ *  - Overlap delta = R_i + R_j - |x_i - x_j| > 0 in contact.
+ *  - Normal force is repulsive when positive.
+ *  - Per-contact state (dc_contact_state) is owned by the host: it is a plain
+ *    array of doubles that hosts keep in their own contact-history storage.
+ *    Zero-filled state is a fresh contact.
+ *  - Every fallible call returns a dc_status; when `err` is not NULL it also
+ *    receives a NUL-terminated message naming the parameter and its range.
+ *  - No call panics across the boundary and the library has no global mutable
+ *    state: a dc_law may be shared by any number of threads for evaluation.
+ */
+#ifndef DEMCONTACT_H
+#define DEMCONTACT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define DC_VERSION_MAJOR 0
+#define DC_VERSION_MINOR 1
+#define DC_VERSION_PATCH 0
+
+/* ---- status codes ------------------------------------------------------ */
+typedef int32_t dc_status;
+#define DC_OK 0
+#define DC_INVALID_ARGUMENT 1 /* a parameter is NaN, out of range, ...      */
+#define DC_NULL_POINTER 2     /* a required pointer argument was NULL        */
+#define DC_NO_SOLUTION 3      /* e.g. no damping achieves the requested e    */
+#define DC_UNSTABLE 4         /* time step too large for a stable integration */
+#define DC_INTERNAL 5         /* a bug: an internal panic was caught         */
+
+#define DC_ERROR_MESSAGE_CAPACITY 256
+typedef struct dc_error {
+  char message[DC_ERROR_MESSAGE_CAPACITY]; /* NUL-terminated, UTF-8 */
+} dc_error;
+
+/* ---- model selection --------------------------------------------------- */
+typedef int32_t dc_normal_model;
+#define DC_NORMAL_LINEAR 0 /* F = k d + q d'                     (Cundall & Strack) */
+#define DC_NORMAL_HERTZ 1  /* F = k d^(3/2) + q d',  k = 4/3 E* sqrt(R*)  (Hertz)     */
+#define DC_NORMAL_TSUJI 2  /* F = k d^(3/2) + alpha sqrt(m* k) d^(1/4) d'  (Tsuji 1992) */
+
+typedef int32_t dc_separation;
+#define DC_SEPARATION_OVERLAP 0 /* contact ends when the overlap returns to zero    */
+#define DC_SEPARATION_FORCE 1   /* contact ends when the normal force returns to 0  */
+
+typedef int32_t dc_damping_kind;
+#define DC_DAMPING_NONE 0        /* elastic: damping_value ignored, e = 1            */
+#define DC_DAMPING_NORMALISED 1  /* damping_value = a (linear), alpha (tsuji, m*
+                                    convention) or b = q t0 / m* (hertz)            */
+#define DC_DAMPING_RESTITUTION 2 /* damping_value = requested e in (0, 1]: damping
+                                    calibrated exactly for model and separation     */
+#define DC_DAMPING_COEFFICIENT 3 /* damping_value = q [N s/m] (linear, hertz only)  */
+
+typedef int32_t dc_tangential_model;
+#define DC_TANGENTIAL_NONE 0    /* frictionless                                     */
+#define DC_TANGENTIAL_LINEAR 1  /* k_t = tangential_stiffness [N/m]                 */
+#define DC_TANGENTIAL_MINDLIN 2 /* k_t = 8 G* sqrt(R* d) (Mindlin 1949)             */
+
+typedef struct dc_law_config {
+  dc_normal_model normal_model;
+  dc_separation separation;
+  dc_damping_kind damping_kind;
+  dc_tangential_model tangential_model;
+  double damping_value;
+  /* linear model: spring stiffness k [N/m] (> 0). Hertz/Tsuji: ignored
+     (k = 4/3 E* sqrt(R*) from the pair). */
+  double normal_stiffness;
+  /* hertz model with DC_DAMPING_RESTITUTION: the impact speed [m/s] at
+     which the requested e is met exactly (Hertz + constant dashpot gives a
+     speed-dependent e). Ignored otherwise. */
+  double reference_speed;
+  /* DC_TANGENTIAL_LINEAR: k_t [N/m]. Ignored otherwise. */
+  double tangential_stiffness;
+  /* tangential dashpot, as a ratio of critical damping: gamma_t = 2 ratio
+     sqrt(m* k_t); 0 = none. */
+  double tangential_damping_ratio;
+} dc_law_config;
+
+/* Physical constants of one contacting pair (host computes them from its
+   materials). For a sphere-wall contact use the sphere's own mass and radius. */
+typedef struct dc_pair {
+  double effective_mass;   /* m* = m_i m_j / (m_i + m_j)            [kg]  */
+  double effective_radius; /* R* = R_i R_j / (R_i + R_j)            [m]   */
+  double effective_young;  /* 1/E* = (1-nu_i^2)/E_i + (1-nu_j^2)/E_j [Pa] */
+  double effective_shear;  /* 1/G* = (2-nu_i)/G_i + (2-nu_j)/G_j    [Pa]  */
+  double friction;         /* Coulomb coefficient mu >= 0            [-]   */
+} dc_pair;
+
+/* Kinematics of one contact at the current step. */
+typedef struct dc_contact {
+  double overlap;              /* delta [m]                                  */
+  double normal[3];            /* unit vector from j to i                    */
+  double relative_velocity[3]; /* v_i - v_j at the contact point [m/s]       */
+  double dt;                   /* time step [s] (tangential history update)  */
+} dc_contact;
+
+/* Host-owned per-contact history: DC_CONTACT_STATE_DOUBLES doubles, zero =
+   fresh contact. Hosts may store it as a plain double array. */
+#define DC_CONTACT_STATE_DOUBLES 4
+typedef struct dc_contact_state {
+  double tangential_displacement[3]; /* spring elongation xi_t [m]           */
+  double reference_overlap;          /* delta_r: overlap at force release [m] */
+} dc_contact_state;
+
+/* Result flags */
+#define DC_FLAG_ENGAGED 1u  /* the contact carries force this step          */
+#define DC_FLAG_SLIDING 2u  /* the Coulomb limit is active                  */
+#define DC_FLAG_RELEASED 4u /* force-released: overlapping but force-free   */
+
+typedef struct dc_force {
+  double force[3];            /* total force on i: F_n n + F_t  [N]         */
+  double tangential_force[3]; /* F_t on i [N]                                */
+  double normal_force;        /* F_n (positive = repulsive) [N]             */
+  uint32_t flags;             /* DC_FLAG_*                                   */
+  uint32_t reserved;
+} dc_force;
+
+/* Opaque law handle: immutable after creation, shareable between threads. */
+typedef struct dc_law dc_law;
+
+/* ---- library ----------------------------------------------------------- */
+/* "MAJOR.MINOR.PATCH", static storage. */
+const char *dc_version(void);
+/* MAJOR*10000 + MINOR*100 + PATCH; compare with the DC_VERSION_* above. */
+uint32_t dc_version_number(void);
+/* Name of a status code ("DC_OK", ...), static storage. */
+const char *dc_status_name(dc_status status);
+/* A config with defaults: tsuji, force separation, restitution 1, no friction. */
+void dc_law_config_default(dc_law_config *config);
+
+/* ---- laws -------------------------------------------------------------- */
+dc_status dc_law_new(const dc_law_config *config, dc_law **law, dc_error *err);
+void dc_law_free(dc_law *law); /* NULL is accepted */
+/* The normalised damping the law uses (a, alpha or b, see dc_damping_kind). */
+dc_status dc_law_normalised_damping(const dc_law *law, double *damping, dc_error *err);
+/* Validates a pair against the law (positive, finite values it needs). */
+dc_status dc_pair_check(const dc_law *law, const dc_pair *pair, dc_error *err);
+/* Effective pair constants of two spheres (E, nu, radius, mass each; mu).
+   A wall is radius_j = INFINITY and mass_j = INFINITY. */
+dc_status dc_pair_from_spheres(double young_i, double poisson_i, double radius_i, double mass_i,
+                               double young_j, double poisson_j, double radius_j, double mass_j,
+                               double friction, dc_pair *pair, dc_error *err);
+
+/* One contact: reads pair and contact, updates state, writes force. */
+dc_status dc_law_evaluate(const dc_law *law, const dc_pair *pair, const dc_contact *contact,
+                          dc_contact_state *state, dc_force *force, dc_error *err);
+/* n contacts in one call. pairs has n entries, or 1 if pair_stride is 0.
+   Stops at the first invalid contact: *n_done tells how many were done. */
+dc_status dc_law_evaluate_batch(const dc_law *law, size_t n, const dc_pair *pairs,
+                                size_t pair_stride, const dc_contact *contacts,
+                                dc_contact_state *states, dc_force *forces,
+                                size_t *n_done, dc_error *err);
+
+/* Largest time step [s] for which the host's explicit integrator stays stable
+   for this law and pair, for impacts up to max_impact_speed [m/s] (Hertz
+   stiffness grows with overlap), with a safety margin left to the caller. */
+dc_status dc_law_stable_timestep(const dc_law *law, const dc_pair *pair, double max_impact_speed,
+                                 double *dt, dc_error *err);
+
+/* ---- calibration (normalised units) ------------------------------------ */
+/* Damping (a, alpha or b) that gives restitution e for model and separation. */
+dc_status dc_calibrate(dc_normal_model model, dc_separation separation, double restitution,
+                       double *damping, dc_error *err);
+/* Restitution e for a normalised damping, model and separation. */
+dc_status dc_restitution(dc_normal_model model, dc_separation separation, double damping,
+                         double *restitution, dc_error *err);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* DEMCONTACT_H */

@@ -1,0 +1,1 @@
+//! demcontact: DEM contact laws (work in progress; see issue 2).
