@@ -1,0 +1,287 @@
+//! Command-line arguments (clap derive). Parse errors name the flag and exit with code 2.
+
+use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+/// DEM contact laws done right: collide two particles, calibrate damping,
+/// measure integrator accuracy and stability, write the full report.
+#[derive(Debug, Parser)]
+#[command(name = "demcontact", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// One head-on collision of two spheres (or a sphere and a wall): restitution,
+    /// contact time, peak force, attraction.
+    Collide(CollideArgs),
+    /// The normalised damping (a or alpha) that gives a requested restitution.
+    Calibrate(CalibrateArgs),
+    /// Error of the fixed-step integrators in e, contact time and peak force against
+    /// dt and CPU time; the largest dt that meets a requested error.
+    Accuracy(AccuracyArgs),
+    /// Stiff and extreme cases: every case gives finite results or a clear error.
+    Stability(StabilityArgs),
+    /// Everything in one folder: report.md with tables and SVG plots.
+    Report(ReportArgs),
+}
+
+/// Normal contact model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// F = k δ + q δ' (Cundall & Strack; Zhang & Whiten eq. 1)
+    Linear,
+    /// F = k δ^{3/2} + q δ' (Hertz spring, constant dashpot)
+    Hertz,
+    /// F = k δ^{3/2} + α sqrt(m* k) δ^{1/4} δ' (Tsuji et al. 1992; Zhang & Whiten eq. 6)
+    Tsuji,
+}
+
+/// When a contact ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SeparationArg {
+    /// When the overlap returns to zero (most DEM codes)
+    Overlap,
+    /// When the normal force returns to zero (Zhang & Whiten 1996)
+    Force,
+}
+
+/// Integrator of the collision.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum IntegratorArg {
+    /// Adaptive high-order integration with event location (near machine precision)
+    Reference,
+    /// Velocity Verlet with a fixed step, as DEM hosts do
+    Verlet,
+}
+
+/// Text format of tables.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TableFormat {
+    /// Aligned plain text
+    Text,
+    /// Markdown table
+    Markdown,
+    /// JSON
+    Json,
+}
+
+/// Model, criterion and damping of a law.
+#[derive(Debug, Clone, Args)]
+#[command(group(ArgGroup::new("damping_spec").required(true).args(["damping", "restitution"])))]
+pub struct LawArgs {
+    /// Normal model
+    #[arg(long, value_enum)]
+    pub model: ModelArg,
+    /// Separation criterion
+    #[arg(long, value_enum)]
+    pub separation: SeparationArg,
+    /// Normalised damping: a = q/(2 sqrt(m* k)) (linear), α (tsuji, m* convention) or
+    /// b = q t0/m* (hertz); >= 0
+    #[arg(long, value_name = "A", value_parser = finite)]
+    pub damping: Option<f64>,
+    /// Requested coefficient of restitution e in (0, 1]; the damping is calibrated
+    /// exactly for the model and the separation criterion
+    #[arg(long, value_name = "E", value_parser = finite)]
+    pub restitution: Option<f64>,
+}
+
+/// Physical parameters of the colliding pair. With none of them the collision runs in
+/// normalised units (m* = k = v0 = 1).
+#[derive(Debug, Clone, Default, Args)]
+pub struct PhysicalArgs {
+    /// Young's modulus E [Pa] of both bodies (hertz, tsuji)
+    #[arg(long, value_name = "PA", value_parser = positive)]
+    pub young: Option<f64>,
+    /// Poisson's ratio ν of both bodies, in (-1, 0.5] (hertz, tsuji)
+    #[arg(long, value_name = "NU", value_parser = finite)]
+    pub poisson: Option<f64>,
+    /// Sphere radius R [m]
+    #[arg(long, value_name = "M", value_parser = positive)]
+    pub radius: Option<f64>,
+    /// Density ρ [kg/m³] (sphere mass = ρ 4/3 π R³)
+    #[arg(long, value_name = "KG_M3", value_parser = positive, conflicts_with = "mass")]
+    pub density: Option<f64>,
+    /// Sphere mass m [kg] (instead of --density)
+    #[arg(long, value_name = "KG", value_parser = positive)]
+    pub mass: Option<f64>,
+    /// Linear spring stiffness k [N/m] (linear)
+    #[arg(long, value_name = "N_M", value_parser = positive)]
+    pub stiffness: Option<f64>,
+    /// Impact speed v0 [m/s]: normal relative velocity before the contact
+    #[arg(long, value_name = "M_S", value_parser = positive)]
+    pub speed: Option<f64>,
+    /// A sphere against a rigid flat wall of the same material, instead of two equal spheres
+    #[arg(long)]
+    pub wall: bool,
+}
+
+impl PhysicalArgs {
+    /// True when any physical parameter was given.
+    pub fn any(&self) -> bool {
+        self.young.is_some()
+            || self.poisson.is_some()
+            || self.radius.is_some()
+            || self.density.is_some()
+            || self.mass.is_some()
+            || self.stiffness.is_some()
+            || self.speed.is_some()
+            || self.wall
+    }
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct CollideArgs {
+    #[command(flatten)]
+    pub law: LawArgs,
+    #[command(flatten)]
+    pub physical: PhysicalArgs,
+    /// Integrator (default: reference; `--dt` alone selects verlet)
+    #[arg(long, value_enum)]
+    pub integrator: Option<IntegratorArg>,
+    /// Time step of the verlet integrator, > 0 (seconds, or t0 in normalised units)
+    #[arg(long, value_name = "DT", value_parser = positive)]
+    pub dt: Option<f64>,
+    /// Write the force/overlap/velocity history as CSV to this file
+    #[arg(long, value_name = "FILE")]
+    pub history: Option<PathBuf>,
+    /// Print JSON instead of text
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct CalibrateArgs {
+    /// Normal model
+    #[arg(long, value_enum)]
+    pub model: ModelArg,
+    /// Separation criterion
+    #[arg(long, value_enum)]
+    pub separation: SeparationArg,
+    /// Requested coefficient of restitution e in (0, 1]
+    #[arg(long, value_name = "E", value_parser = finite)]
+    pub restitution: f64,
+    /// Print JSON instead of text
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct AccuracyArgs {
+    /// Normal model (default: all)
+    #[arg(long, value_enum)]
+    pub model: Option<ModelArg>,
+    /// Separation criterion (default: both)
+    #[arg(long, value_enum)]
+    pub separation: Option<SeparationArg>,
+    /// Requested coefficient of restitution e in (0, 1] (default 0.5)
+    #[arg(long, value_name = "E", value_parser = finite, default_value_t = 0.5)]
+    pub restitution: f64,
+    /// Also report the largest dt that meets this relative error in e, in (0, 1)
+    #[arg(long, value_name = "ERR", value_parser = finite)]
+    pub target_error: Option<f64>,
+    /// Output format
+    #[arg(long, value_enum, default_value_t = TableFormat::Text)]
+    pub format: TableFormat,
+    /// Same as --format json
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct StabilityArgs {
+    /// Output format
+    #[arg(long, value_enum, default_value_t = TableFormat::Text)]
+    pub format: TableFormat,
+    /// Same as --format json
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct ReportArgs {
+    /// Output folder (created if missing)
+    #[arg(long, value_name = "DIR", default_value = "report")]
+    pub out: PathBuf,
+    /// Coarser grids and fewer integrator runs (seconds instead of a minute); for tests
+    #[arg(long)]
+    pub quick: bool,
+    /// No progress bar
+    #[arg(long)]
+    pub no_progress: bool,
+}
+
+/// A finite real number (rejects NaN and ±inf with the argument's name).
+pub fn finite(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{s}' is not a number"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!(
+            "{s} is not finite: allowed range is a finite number"
+        ))
+    }
+}
+
+/// A finite number > 0.
+pub fn positive(s: &str) -> Result<f64, String> {
+    let v = finite(s)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{s} is out of range: allowed range (0, inf)"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn clap_definition_is_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn value_parsers() {
+        assert_eq!(finite("0.5"), Ok(0.5));
+        assert!(finite("NaN").is_err());
+        assert!(finite("inf").is_err());
+        assert!(finite("abc").is_err());
+        assert!(positive("0").is_err());
+        assert!(positive("-1").unwrap_err().contains("(0, inf)"));
+        assert_eq!(positive("1e-3"), Ok(1e-3));
+    }
+
+    #[test]
+    fn damping_and_restitution_exclude_each_other() {
+        let r = Cli::try_parse_from([
+            "demcontact",
+            "collide",
+            "--model",
+            "linear",
+            "--separation",
+            "force",
+            "--damping",
+            "0.1",
+            "--restitution",
+            "0.5",
+        ]);
+        assert!(r.is_err());
+        let r = Cli::try_parse_from([
+            "demcontact",
+            "collide",
+            "--model",
+            "linear",
+            "--separation",
+            "force",
+        ]);
+        assert!(r.is_err());
+    }
+}

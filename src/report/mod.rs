@@ -1,0 +1,3 @@
+//! `demcontact report`: tables and SVG plots in one folder.
+
+pub mod plot;
