@@ -1,1 +1,25 @@
-//! demcontact: DEM contact laws (work in progress; see issue 2).
+//! # demcontact
+//!
+//! DEM contact laws done right (Zhang & Whiten 1996): linear spring–dashpot,
+//! Hertz, Hertz with Tsuji damping; separation by overlap or by force; exact
+//! calibration of damping from a requested restitution; a tangential spring
+//! with Coulomb slider; a C ABI (`include/demcontact.h`) for DEM hosts.
+//!
+//! Sign conventions: overlap δ > 0 in contact, overlap rate δ' > 0 while
+//! approaching, normal force repulsive when positive, normal from j to i,
+//! force returned acts on i.
+
+pub mod calibration;
+pub mod error;
+pub mod ffi;
+pub mod law;
+pub mod normal;
+pub mod pair;
+pub mod tangential;
+
+pub use error::{Error, Result};
+pub use law::{
+    Contact, ContactForce, ContactLaw, ContactState, DampingSpec, Law, LawConfig, NormalModel, Separation,
+    TangentialModel,
+};
+pub use pair::{Body, Pair};

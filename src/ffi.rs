@@ -1,0 +1,485 @@
+//! C ABI (`include/demcontact.h`): opaque law handles, host-owned state,
+//! status codes with a message, panics caught at the boundary.
+//!
+//! Every function is `extern "C"`, validates its pointers, and runs its body
+//! inside `catch_unwind`, so no panic crosses into the host. There is no
+//! global mutable state: messages go to the caller's `dc_error`.
+
+#![allow(non_camel_case_types)]
+#![allow(clippy::missing_safety_doc)]
+
+use crate::error::Error;
+use crate::law::{
+    Contact, ContactForce, ContactState, DampingSpec, Law, LawConfig, NormalModel, Separation, TangentialModel,
+};
+use crate::pair::{Body, Pair};
+use std::ffi::c_char;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+pub type dc_status = i32;
+pub const DC_OK: dc_status = 0;
+pub const DC_INVALID_ARGUMENT: dc_status = 1;
+pub const DC_NULL_POINTER: dc_status = 2;
+pub const DC_NO_SOLUTION: dc_status = 3;
+pub const DC_UNSTABLE: dc_status = 4;
+pub const DC_INTERNAL: dc_status = 5;
+
+pub const DC_ERROR_MESSAGE_CAPACITY: usize = 256;
+
+/// `dc_error`: a message buffer owned by the caller.
+#[repr(C)]
+pub struct dc_error {
+    pub message: [c_char; DC_ERROR_MESSAGE_CAPACITY],
+}
+
+pub type dc_normal_model = i32;
+pub const DC_NORMAL_LINEAR: dc_normal_model = 0;
+pub const DC_NORMAL_HERTZ: dc_normal_model = 1;
+pub const DC_NORMAL_TSUJI: dc_normal_model = 2;
+
+pub type dc_separation = i32;
+pub const DC_SEPARATION_OVERLAP: dc_separation = 0;
+pub const DC_SEPARATION_FORCE: dc_separation = 1;
+
+pub type dc_damping_kind = i32;
+pub const DC_DAMPING_NONE: dc_damping_kind = 0;
+pub const DC_DAMPING_NORMALISED: dc_damping_kind = 1;
+pub const DC_DAMPING_RESTITUTION: dc_damping_kind = 2;
+pub const DC_DAMPING_COEFFICIENT: dc_damping_kind = 3;
+
+pub type dc_tangential_model = i32;
+pub const DC_TANGENTIAL_NONE: dc_tangential_model = 0;
+pub const DC_TANGENTIAL_LINEAR: dc_tangential_model = 1;
+pub const DC_TANGENTIAL_MINDLIN: dc_tangential_model = 2;
+
+pub const DC_CONTACT_STATE_DOUBLES: usize = 4;
+pub const DC_FLAG_ENGAGED: u32 = crate::law::FLAG_ENGAGED;
+pub const DC_FLAG_SLIDING: u32 = crate::law::FLAG_SLIDING;
+pub const DC_FLAG_RELEASED: u32 = crate::law::FLAG_RELEASED;
+
+/// `dc_law_config`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct dc_law_config {
+    pub normal_model: dc_normal_model,
+    pub separation: dc_separation,
+    pub damping_kind: dc_damping_kind,
+    pub tangential_model: dc_tangential_model,
+    pub damping_value: f64,
+    pub normal_stiffness: f64,
+    pub reference_speed: f64,
+    pub tangential_stiffness: f64,
+    pub tangential_damping_ratio: f64,
+}
+
+pub type dc_pair = Pair;
+pub type dc_contact = Contact;
+pub type dc_contact_state = ContactState;
+pub type dc_force = ContactForce;
+
+/// `dc_law`: the opaque handle.
+pub struct dc_law {
+    law: Law,
+}
+
+const _: () = assert!(std::mem::size_of::<ContactState>() == DC_CONTACT_STATE_DOUBLES * 8);
+
+fn normal_model(v: dc_normal_model) -> Result<NormalModel, Error> {
+    match v {
+        DC_NORMAL_LINEAR => Ok(NormalModel::Linear),
+        DC_NORMAL_HERTZ => Ok(NormalModel::Hertz),
+        DC_NORMAL_TSUJI => Ok(NormalModel::Tsuji),
+        _ => Err(Error::InvalidChoice {
+            parameter: "normal_model",
+            value: v as i64,
+            allowed: "DC_NORMAL_LINEAR (0), DC_NORMAL_HERTZ (1), DC_NORMAL_TSUJI (2)",
+        }),
+    }
+}
+
+fn separation(v: dc_separation) -> Result<Separation, Error> {
+    match v {
+        DC_SEPARATION_OVERLAP => Ok(Separation::Overlap),
+        DC_SEPARATION_FORCE => Ok(Separation::Force),
+        _ => Err(Error::InvalidChoice {
+            parameter: "separation",
+            value: v as i64,
+            allowed: "DC_SEPARATION_OVERLAP (0), DC_SEPARATION_FORCE (1)",
+        }),
+    }
+}
+
+impl dc_law_config {
+    /// The Rust configuration this C configuration describes.
+    pub fn to_config(&self) -> Result<LawConfig, Error> {
+        let damping = match self.damping_kind {
+            DC_DAMPING_NONE => DampingSpec::None,
+            DC_DAMPING_NORMALISED => DampingSpec::Normalised(self.damping_value),
+            DC_DAMPING_RESTITUTION => DampingSpec::Restitution(self.damping_value),
+            DC_DAMPING_COEFFICIENT => DampingSpec::Coefficient(self.damping_value),
+            v => {
+                return Err(Error::InvalidChoice {
+                    parameter: "damping_kind",
+                    value: v as i64,
+                    allowed: "DC_DAMPING_NONE (0), _NORMALISED (1), _RESTITUTION (2), _COEFFICIENT (3)",
+                })
+            }
+        };
+        let tangential = match self.tangential_model {
+            DC_TANGENTIAL_NONE => TangentialModel::None,
+            DC_TANGENTIAL_LINEAR => TangentialModel::Linear {
+                stiffness: self.tangential_stiffness,
+            },
+            DC_TANGENTIAL_MINDLIN => TangentialModel::Mindlin,
+            v => {
+                return Err(Error::InvalidChoice {
+                    parameter: "tangential_model",
+                    value: v as i64,
+                    allowed: "DC_TANGENTIAL_NONE (0), _LINEAR (1), _MINDLIN (2)",
+                })
+            }
+        };
+        Ok(LawConfig {
+            normal: normal_model(self.normal_model)?,
+            separation: separation(self.separation)?,
+            damping,
+            normal_stiffness: self.normal_stiffness,
+            reference_speed: self.reference_speed,
+            tangential,
+            tangential_damping_ratio: self.tangential_damping_ratio,
+        })
+    }
+}
+
+fn status_of(e: &Error) -> dc_status {
+    match e {
+        Error::InvalidParameter { .. } | Error::InvalidChoice { .. } => DC_INVALID_ARGUMENT,
+        Error::NullPointer { .. } => DC_NULL_POINTER,
+        Error::NoSolution(_) => DC_NO_SOLUTION,
+        Error::Unstable { .. } => DC_UNSTABLE,
+        Error::AtContact { error, .. } => status_of(error),
+    }
+}
+
+/// Writes `msg` (truncated on a char boundary) into `err` if it is not NULL.
+unsafe fn write_message(err: *mut dc_error, msg: &str) {
+    if err.is_null() {
+        return;
+    }
+    let buf = &mut (*err).message;
+    let mut n = msg.len().min(DC_ERROR_MESSAGE_CAPACITY - 1);
+    while !msg.is_char_boundary(n) {
+        n -= 1;
+    }
+    for (dst, &src) in buf.iter_mut().zip(msg.as_bytes()[..n].iter()) {
+        *dst = src as c_char;
+    }
+    buf[n] = 0;
+}
+
+/// Runs `body`, turning errors and panics into a status and a message.
+unsafe fn guard(err: *mut dc_error, body: impl FnOnce() -> Result<(), Error>) -> dc_status {
+    match catch_unwind(AssertUnwindSafe(body)) {
+        Ok(Ok(())) => {
+            write_message(err, "");
+            DC_OK
+        }
+        Ok(Err(e)) => {
+            write_message(err, &e.to_string());
+            status_of(&e)
+        }
+        Err(panic) => {
+            let what = panic
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| panic.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            write_message(err, &format!("internal error (please report): {what}"));
+            DC_INTERNAL
+        }
+    }
+}
+
+#[inline]
+fn non_null<'a, T>(p: *const T, parameter: &'static str) -> Result<&'a T, Error> {
+    // SAFETY: the caller passes a valid pointer or NULL, as documented.
+    unsafe { p.as_ref() }.ok_or(Error::NullPointer { parameter })
+}
+
+#[inline]
+fn non_null_mut<'a, T>(p: *mut T, parameter: &'static str) -> Result<&'a mut T, Error> {
+    // SAFETY: as above.
+    unsafe { p.as_mut() }.ok_or(Error::NullPointer { parameter })
+}
+
+static VERSION: &[u8] = concat!(env!("CARGO_PKG_VERSION"), "\0").as_bytes();
+
+#[no_mangle]
+pub extern "C" fn dc_version() -> *const c_char {
+    VERSION.as_ptr() as *const c_char
+}
+
+#[no_mangle]
+pub extern "C" fn dc_version_number() -> u32 {
+    let major: u32 = env!("CARGO_PKG_VERSION_MAJOR").parse().unwrap_or(0);
+    let minor: u32 = env!("CARGO_PKG_VERSION_MINOR").parse().unwrap_or(0);
+    let patch: u32 = env!("CARGO_PKG_VERSION_PATCH").parse().unwrap_or(0);
+    major * 10000 + minor * 100 + patch
+}
+
+#[no_mangle]
+pub extern "C" fn dc_status_name(status: dc_status) -> *const c_char {
+    let s: &'static [u8] = match status {
+        DC_OK => b"DC_OK\0",
+        DC_INVALID_ARGUMENT => b"DC_INVALID_ARGUMENT\0",
+        DC_NULL_POINTER => b"DC_NULL_POINTER\0",
+        DC_NO_SOLUTION => b"DC_NO_SOLUTION\0",
+        DC_UNSTABLE => b"DC_UNSTABLE\0",
+        DC_INTERNAL => b"DC_INTERNAL\0",
+        _ => b"DC_UNKNOWN_STATUS\0",
+    };
+    s.as_ptr() as *const c_char
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn dc_law_config_default(config: *mut dc_law_config) {
+    if let Some(c) = config.as_mut() {
+        *c = dc_law_config {
+            normal_model: DC_NORMAL_TSUJI,
+            separation: DC_SEPARATION_FORCE,
+            damping_kind: DC_DAMPING_RESTITUTION,
+            tangential_model: DC_TANGENTIAL_NONE,
+            damping_value: 1.0,
+            normal_stiffness: 0.0,
+            reference_speed: 0.0,
+            tangential_stiffness: 0.0,
+            tangential_damping_ratio: 0.0,
+        };
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn dc_law_new(
+    config: *const dc_law_config,
+    law: *mut *mut dc_law,
+    err: *mut dc_error,
+) -> dc_status {
+    guard(err, || {
+        let out = non_null_mut(law, "law")?;
+        *out = std::ptr::null_mut();
+        let cfg = non_null(config, "config")?.to_config()?;
+        let handle = Box::new(dc_law { law: Law::new(&cfg)? });
+        *out = Box::into_raw(handle);
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn dc_law_free(law: *mut dc_law) {
+    if !law.is_null() {
+        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(law))));
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn dc_law_normalised_damping(
+    law: *const dc_law,
+    damping: *mut f64,
+    err: *mut dc_error,
+) -> dc_status {
+    guard(err, || {
+        let law = &non_null(law, "law")?.law;
+        let out = non_null_mut(damping, "damping")?;
+        *out = law.normalised_damping().ok_or_else(|| {
+            Error::NoSolution(
+                "the law has a physical dashpot coefficient: its normalised damping depends on the pair".into(),
+            )
+        })?;
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn dc_pair_check(law: *const dc_law, pair: *const dc_pair, err: *mut dc_error) -> dc_status {
+    guard(err, || {
+        non_null(law, "law")?;
+        non_null(pair, "pair")?.check()
+    })
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn dc_pair_from_spheres(
+    young_i: f64,
+    poisson_i: f64,
+    radius_i: f64,
+    mass_i: f64,
+    young_j: f64,
+    poisson_j: f64,
+    radius_j: f64,
+    mass_j: f64,
+    friction: f64,
+    pair: *mut dc_pair,
+    err: *mut dc_error,
+) -> dc_status {
+    guard(err, || {
+        let out = non_null_mut(pair, "pair")?;
+        let i = Body {
+            young: young_i,
+            poisson: poisson_i,
+            radius: radius_i,
+            mass: mass_i,
+        };
+        let j = Body {
+            young: young_j,
+            poisson: poisson_j,
+            radius: radius_j,
+            mass: mass_j,
+        };
+        *out = Pair::from_bodies(&i, &j, friction)?;
+        Ok(())
+    })
+}
+
+/// Cold path of the per-contact call: turn an error into a status.
+#[cold]
+#[inline(never)]
+unsafe fn fail(err: *mut dc_error, e: Error) -> dc_status {
+    write_message(err, &e.to_string());
+    status_of(&e)
+}
+
+/// Per-contact entry point. Kept lean: pointer checks, one dispatch, no
+/// message formatting unless there is an error. The core never panics on
+/// this path (no indexing, no unwrap), so no `catch_unwind` is needed to keep
+/// panics out of the host.
+#[no_mangle]
+pub unsafe extern "C" fn dc_law_evaluate(
+    law: *const dc_law,
+    pair: *const dc_pair,
+    contact: *const dc_contact,
+    state: *mut dc_contact_state,
+    force: *mut dc_force,
+    err: *mut dc_error,
+) -> dc_status {
+    if law.is_null() || pair.is_null() || contact.is_null() || state.is_null() || force.is_null() {
+        let which = if law.is_null() {
+            "law"
+        } else if pair.is_null() {
+            "pair"
+        } else if contact.is_null() {
+            "contact"
+        } else if state.is_null() {
+            "state"
+        } else {
+            "force"
+        };
+        return fail(err, Error::NullPointer { parameter: which });
+    }
+    match (*law).law.evaluate(&*pair, &*contact, &mut *state) {
+        Ok(f) => {
+            *force = f;
+            DC_OK
+        }
+        Err(e) => {
+            *force = ContactForce::default();
+            fail(err, e)
+        }
+    }
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn dc_law_evaluate_batch(
+    law: *const dc_law,
+    n: usize,
+    pairs: *const dc_pair,
+    pair_stride: usize,
+    contacts: *const dc_contact,
+    states: *mut dc_contact_state,
+    forces: *mut dc_force,
+    n_done: *mut usize,
+    err: *mut dc_error,
+) -> dc_status {
+    guard(err, || {
+        if let Some(d) = n_done.as_mut() {
+            *d = 0;
+        }
+        let law = &non_null(law, "law")?.law;
+        if n == 0 {
+            return Ok(());
+        }
+        non_null(pairs, "pairs")?;
+        non_null(contacts, "contacts")?;
+        non_null_mut(states, "states")?;
+        non_null_mut(forces, "forces")?;
+        let pairs = std::slice::from_raw_parts(pairs, if pair_stride == 0 { 1 } else { n });
+        let contacts = std::slice::from_raw_parts(contacts, n);
+        let states = std::slice::from_raw_parts_mut(states, n);
+        let forces = std::slice::from_raw_parts_mut(forces, n);
+        match law.evaluate_batch(pairs, contacts, states, forces) {
+            Ok(()) => {
+                if let Some(d) = n_done.as_mut() {
+                    *d = n;
+                }
+                Ok(())
+            }
+            Err((i, e)) => {
+                if let Some(d) = n_done.as_mut() {
+                    *d = i;
+                }
+                Err(Error::AtContact {
+                    index: i,
+                    error: Box::new(e),
+                })
+            }
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn dc_law_stable_timestep(
+    law: *const dc_law,
+    pair: *const dc_pair,
+    max_impact_speed: f64,
+    dt: *mut f64,
+    err: *mut dc_error,
+) -> dc_status {
+    guard(err, || {
+        let law = &non_null(law, "law")?.law;
+        let pair = non_null(pair, "pair")?;
+        let out = non_null_mut(dt, "dt")?;
+        *out = law.stable_timestep(pair, max_impact_speed)?;
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn dc_calibrate(
+    model: dc_normal_model,
+    separation_: dc_separation,
+    restitution: f64,
+    damping: *mut f64,
+    err: *mut dc_error,
+) -> dc_status {
+    guard(err, || {
+        let out = non_null_mut(damping, "damping")?;
+        *out = crate::calibration::calibrate(normal_model(model)?, separation(separation_)?, restitution)?;
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn dc_restitution(
+    model: dc_normal_model,
+    separation_: dc_separation,
+    damping: f64,
+    restitution: *mut f64,
+    err: *mut dc_error,
+) -> dc_status {
+    guard(err, || {
+        let out = non_null_mut(restitution, "restitution")?;
+        *out = crate::calibration::restitution(normal_model(model)?, separation(separation_)?, damping)?;
+        Ok(())
+    })
+}

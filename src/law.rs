@@ -1,0 +1,543 @@
+//! Contact laws: a normal spring + damper, a separation criterion and a
+//! tangential part, composed at compile time ([`ContactLaw`]) and selected by
+//! name at run time ([`Law`]).
+//!
+//! # One contact step ([`ContactLaw::evaluate`])
+//! With overlap δ, unit normal n (j → i), relative velocity v = v_i − v_j:
+//! - δ ≤ 0: no contact; the state is reset.
+//! - overlap rate δ' = −v·n.
+//! - Loading overlap x = δ − δ_r, with the reference overlap δ_r from the
+//!   state (always 0 under the overlap criterion).
+//! - F_n = F_s(x) + F_d(x, δ').
+//! - Force criterion (Zhang & Whiten 1996, sec. 5): the contact is released
+//!   when F_n ≤ 0 or x ≤ 0. Released, no force acts; δ_r follows the overlap
+//!   down (δ_r = min(δ_r, δ)), i.e. the surfaces are taken to recover more
+//!   slowly than the particles separate. If the particles approach again,
+//!   the contact re-engages as soon as δ > δ_r with loading overlap δ − δ_r:
+//!   the spring force starts from zero (no jump; the linear dashpot's own
+//!   jump q δ' remains, as at any first touch), and the particles cannot
+//!   pass through each other since the full Hertz law acts on δ − δ_r. The
+//!   contact ends (state reset) only when δ ≤ 0.
+//! - Overlap criterion: F_n acts, attractive or not, while δ > 0.
+//! - Tangential: spring + Coulomb slider on the elongation history, limited
+//!   by μ max(F_n, 0); zero and reset while released.
+
+use crate::error::{non_negative, positive, Error, Result};
+use crate::normal::{
+    Damping, HertzSpring, LinearSpring, NoDamping, Spring, TsujiDamping, ViscousCoefficient, ViscousDamping,
+};
+use crate::pair::Pair;
+use crate::tangential::{CoulombSpring, Frictionless, Tangential, TangentialInput, TangentialStiffness};
+use nalgebra::Vector3;
+
+/// Normal force model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum NormalModel {
+    /// F = k δ + q δ' (Cundall & Strack 1979; paper eq. 1).
+    Linear,
+    /// F = k δ^{3/2} + q δ' (Hertz spring, constant dashpot).
+    Hertz,
+    /// F = k δ^{3/2} + α sqrt(m* k) δ^{1/4} δ' (Tsuji et al. 1992; paper eq. 6).
+    Tsuji,
+}
+
+/// When a contact ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Separation {
+    /// When the overlap returns to zero (most DEM codes).
+    Overlap,
+    /// When the normal force returns to zero (Zhang & Whiten 1996).
+    Force,
+}
+
+/// How the normal damping is specified.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DampingSpec {
+    /// Elastic, e = 1.
+    None,
+    /// a (linear), α (Tsuji, m* convention) or b = q t0/m* (Hertz).
+    Normalised(f64),
+    /// Requested restitution e in (0, 1], calibrated exactly for the model
+    /// and separation criterion.
+    Restitution(f64),
+    /// q [N s/m] (linear, Hertz).
+    Coefficient(f64),
+}
+
+/// Tangential model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TangentialModel {
+    None,
+    /// Constant k_t [N/m].
+    Linear {
+        stiffness: f64,
+    },
+    /// k_t = 8 G* sqrt(R* x).
+    Mindlin,
+}
+
+/// Everything that defines a law, independent of the pair.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LawConfig {
+    pub normal: NormalModel,
+    pub separation: Separation,
+    pub damping: DampingSpec,
+    /// Linear spring stiffness k [N/m] (linear model only).
+    pub normal_stiffness: f64,
+    /// Impact speed [m/s] at which a Hertz + dashpot law meets a requested e.
+    pub reference_speed: f64,
+    pub tangential: TangentialModel,
+    /// Tangential dashpot as a ratio of critical damping.
+    pub tangential_damping_ratio: f64,
+}
+
+impl Default for LawConfig {
+    /// Tsuji damping, force separation, elastic, frictionless.
+    fn default() -> Self {
+        LawConfig {
+            normal: NormalModel::Tsuji,
+            separation: Separation::Force,
+            damping: DampingSpec::None,
+            normal_stiffness: 0.0,
+            reference_speed: 0.0,
+            tangential: TangentialModel::None,
+            tangential_damping_ratio: 0.0,
+        }
+    }
+}
+
+impl LawConfig {
+    pub fn new(normal: NormalModel, separation: Separation, damping: DampingSpec) -> Self {
+        LawConfig {
+            normal,
+            separation,
+            damping,
+            ..Default::default()
+        }
+    }
+    pub fn with_stiffness(mut self, k: f64) -> Self {
+        self.normal_stiffness = k;
+        self
+    }
+    pub fn with_reference_speed(mut self, v: f64) -> Self {
+        self.reference_speed = v;
+        self
+    }
+    pub fn with_tangential(mut self, t: TangentialModel, damping_ratio: f64) -> Self {
+        self.tangential = t;
+        self.tangential_damping_ratio = damping_ratio;
+        self
+    }
+}
+
+/// Kinematics of one contact (layout of `dc_contact`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Contact {
+    /// δ [m]
+    pub overlap: f64,
+    /// Unit vector from j to i.
+    pub normal: Vector3<f64>,
+    /// v_i − v_j at the contact point [m/s].
+    pub relative_velocity: Vector3<f64>,
+    /// Time step [s].
+    pub dt: f64,
+}
+
+/// Host-owned per-contact history (layout of `dc_contact_state`); zero is a
+/// fresh contact.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactState {
+    /// Tangential spring elongation ξ_t [m].
+    pub tangential_displacement: Vector3<f64>,
+    /// δ_r: overlap at which the contact was force-released [m].
+    pub reference_overlap: f64,
+}
+
+/// The contact carries force this step.
+pub const FLAG_ENGAGED: u32 = 1;
+/// The Coulomb limit is active.
+pub const FLAG_SLIDING: u32 = 2;
+/// Overlapping but force-released (force criterion).
+pub const FLAG_RELEASED: u32 = 4;
+
+/// Result of one contact step (layout of `dc_force`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactForce {
+    /// Total force on i: F_n n + F_t [N].
+    pub force: Vector3<f64>,
+    /// Tangential force on i [N].
+    pub tangential_force: Vector3<f64>,
+    /// F_n, positive = repulsive [N].
+    pub normal_force: f64,
+    pub flags: u32,
+    pub reserved: u32,
+}
+
+impl ContactForce {
+    #[inline(always)]
+    fn released() -> Self {
+        ContactForce {
+            flags: FLAG_RELEASED,
+            ..Default::default()
+        }
+    }
+}
+
+/// A law composed at compile time: parts a scene does not use cost nothing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactLaw<S: Spring, D: Damping, T: Tangential> {
+    pub spring: S,
+    pub damping: D,
+    pub tangential: T,
+    pub separation: Separation,
+}
+
+impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
+    /// Normal force at loading overlap `x > 0` and rate `xdot` (no state).
+    #[inline(always)]
+    pub fn normal_force(&self, pair: &Pair, x: f64, xdot: f64) -> f64 {
+        let k = self.spring.constant(pair);
+        let c = self.damping.coefficient(pair, k);
+        S::force(k, x) + D::force(c, x, xdot)
+    }
+
+    /// One contact step; see the module docs. Never allocates.
+    #[inline]
+    pub fn evaluate(&self, pair: &Pair, contact: &Contact, state: &mut ContactState) -> Result<ContactForce> {
+        let delta = contact.overlap;
+        if !(delta > 0.0) {
+            if delta.is_nan() {
+                return Err(Error::invalid("overlap", delta, "finite"));
+            }
+            *state = ContactState::default();
+            return Ok(ContactForce::default());
+        }
+        let n = contact.normal;
+        if !((n.norm_squared() - 1.0).abs() < 1e-6) {
+            return Err(Error::invalid("normal", n.norm(), "unit length (|n| - 1 within 5e-7)"));
+        }
+        let v = contact.relative_velocity;
+        let vn = v.dot(&n);
+        let xdot = -vn;
+        let x = match self.separation {
+            Separation::Overlap => delta,
+            Separation::Force => {
+                let x = delta - state.reference_overlap;
+                if !(x > 0.0) {
+                    state.reference_overlap = delta;
+                    state.tangential_displacement = Vector3::zeros();
+                    return Ok(ContactForce::released());
+                }
+                x
+            }
+        };
+        let k = self.spring.constant(pair);
+        let c = self.damping.coefficient(pair, k);
+        let fnorm = S::force(k, x) + D::force(c, x, xdot);
+        if self.separation == Separation::Force && !(fnorm > 0.0) {
+            if fnorm.is_nan() {
+                return Err(diagnose(pair, contact));
+            }
+            state.reference_overlap = delta;
+            state.tangential_displacement = Vector3::zeros();
+            return Ok(ContactForce::released());
+        }
+        let mut out = ContactForce {
+            normal_force: fnorm,
+            flags: FLAG_ENGAGED,
+            ..Default::default()
+        };
+        let mut force = n * fnorm;
+        if T::ACTIVE {
+            let input = TangentialInput {
+                pair,
+                overlap: x,
+                normal_force: fnorm,
+                normal: n,
+                tangential_velocity: v - n * vn,
+                dt: contact.dt,
+            };
+            let t = self.tangential.force(&input, &mut state.tangential_displacement);
+            out.tangential_force = t.force;
+            if t.sliding {
+                out.flags |= FLAG_SLIDING;
+            }
+            force += t.force;
+        }
+        out.force = force;
+        if !(force.norm_squared().is_finite()) {
+            return Err(diagnose(pair, contact));
+        }
+        Ok(out)
+    }
+
+    /// Largest stable step of the host's explicit scheme; see [`Law::stable_timestep`].
+    pub fn stable_timestep(&self, pair: &Pair, max_impact_speed: f64) -> f64 {
+        let m = pair.effective_mass;
+        let k = self.spring.constant(pair);
+        let c = self.damping.coefficient(pair, k);
+        let x = S::elastic_max_overlap(k, m, max_impact_speed);
+        let normal = leapfrog_limit(S::stiffness(k, x) / m, D::viscosity(c, x) / m);
+        if T::ACTIVE {
+            // A solid sphere's tangential motion at the contact point has
+            // effective mass (2/7) m* (translation + rotation).
+            let mt = 2.0 / 7.0 * m;
+            let kt = self.tangential.stiffness(pair, x);
+            let gt = 2.0 * self.tangential.damping_ratio() * (m * kt).sqrt();
+            normal.min(leapfrog_limit(kt / mt, gt / mt))
+        } else {
+            normal
+        }
+    }
+}
+
+/// Stability limit of the leapfrog with the force taken from x_n and
+/// v_{n−1/2} (LIGGGHTS nve/sphere, YADE NewtonIntegrator) for
+/// x'' + g x' + w2 x = 0: the characteristic polynomial
+/// z² − (2 − h²w2 − h g) z + (1 − h g) has both roots in the unit disc iff
+/// h < 2 / (sqrt(w2 + g²/4) + g/2) (Jury criterion). For g = 0 this is the
+/// classical h < 2/ω.
+pub fn leapfrog_limit(w2: f64, g: f64) -> f64 {
+    2.0 / ((w2 + 0.25 * g * g).sqrt() + 0.5 * g)
+}
+
+#[cold]
+fn diagnose(pair: &Pair, contact: &Contact) -> Error {
+    if let Err(e) = pair.check() {
+        return e;
+    }
+    if !contact.overlap.is_finite() {
+        return Error::invalid("overlap", contact.overlap, "finite");
+    }
+    if !contact.relative_velocity.iter().all(|v| v.is_finite()) {
+        return Error::invalid(
+            "relative_velocity",
+            contact.relative_velocity.norm(),
+            "finite components",
+        );
+    }
+    if !(contact.dt.is_finite() && contact.dt >= 0.0) {
+        return Error::invalid("dt", contact.dt, "[0, inf)");
+    }
+    Error::NoSolution("the contact force is not finite for these inputs".into())
+}
+
+type Tang = CoulombSpring;
+
+/// A law selected at run time: one match per call (or per batch), then the
+/// monomorphised [`ContactLaw`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LawKind {
+    Linear(ContactLaw<LinearSpring, ViscousDamping, Frictionless>),
+    LinearFriction(ContactLaw<LinearSpring, ViscousDamping, Tang>),
+    LinearElastic(ContactLaw<LinearSpring, NoDamping, Frictionless>),
+    LinearElasticFriction(ContactLaw<LinearSpring, NoDamping, Tang>),
+    Hertz(ContactLaw<HertzSpring, ViscousDamping, Frictionless>),
+    HertzFriction(ContactLaw<HertzSpring, ViscousDamping, Tang>),
+    HertzElastic(ContactLaw<HertzSpring, NoDamping, Frictionless>),
+    HertzElasticFriction(ContactLaw<HertzSpring, NoDamping, Tang>),
+    Tsuji(ContactLaw<HertzSpring, TsujiDamping, Frictionless>),
+    TsujiFriction(ContactLaw<HertzSpring, TsujiDamping, Tang>),
+}
+
+/// Dispatches `$body` with `$l` bound to the concrete [`ContactLaw`].
+macro_rules! dispatch {
+    ($kind:expr, $l:ident => $body:expr) => {
+        match $kind {
+            LawKind::Linear($l) => $body,
+            LawKind::LinearFriction($l) => $body,
+            LawKind::LinearElastic($l) => $body,
+            LawKind::LinearElasticFriction($l) => $body,
+            LawKind::Hertz($l) => $body,
+            LawKind::HertzFriction($l) => $body,
+            LawKind::HertzElastic($l) => $body,
+            LawKind::HertzElasticFriction($l) => $body,
+            LawKind::Tsuji($l) => $body,
+            LawKind::TsujiFriction($l) => $body,
+        }
+    };
+}
+
+/// A validated, calibrated contact law. Immutable; share it between threads.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Law {
+    config: LawConfig,
+    /// Normalised damping a, α or b (None for a physical coefficient).
+    normalised_damping: Option<f64>,
+    kind: LawKind,
+}
+
+impl Law {
+    /// Validates `config`, calibrates the damping if a restitution is
+    /// requested, and composes the law.
+    pub fn new(config: &LawConfig) -> Result<Law> {
+        let c = *config;
+        non_negative("tangential_damping_ratio", c.tangential_damping_ratio)?;
+        let tangential = match c.tangential {
+            TangentialModel::None => None,
+            TangentialModel::Linear { stiffness } => Some(CoulombSpring {
+                stiffness: TangentialStiffness::Linear(positive("tangential_stiffness", stiffness)?),
+                damping_ratio: c.tangential_damping_ratio,
+            }),
+            TangentialModel::Mindlin => Some(CoulombSpring {
+                stiffness: TangentialStiffness::Mindlin,
+                damping_ratio: c.tangential_damping_ratio,
+            }),
+        };
+        let separation = c.separation;
+        // Normalised damping (None = physical coefficient or elastic).
+        let normalised = match c.damping {
+            DampingSpec::None => None,
+            DampingSpec::Normalised(d) => Some(non_negative("damping", d)?),
+            DampingSpec::Restitution(e) => Some(crate::calibration::calibrate(c.normal, separation, e)?),
+            DampingSpec::Coefficient(q) => {
+                if c.normal == NormalModel::Tsuji {
+                    return Err(Error::InvalidChoice {
+                        parameter: "damping_kind",
+                        value: 3,
+                        allowed: "none, normalised or restitution for the tsuji model (alpha is dimensionless)",
+                    });
+                }
+                non_negative("damping_coefficient", q)?;
+                None
+            }
+        };
+        let elastic = matches!(c.damping, DampingSpec::None);
+        macro_rules! compose {
+            ($spring:expr, $damping:expr, $plain:ident, $fric:ident) => {
+                match tangential {
+                    None => LawKind::$plain(ContactLaw {
+                        spring: $spring,
+                        damping: $damping,
+                        tangential: Frictionless,
+                        separation,
+                    }),
+                    Some(t) => LawKind::$fric(ContactLaw {
+                        spring: $spring,
+                        damping: $damping,
+                        tangential: t,
+                        separation,
+                    }),
+                }
+            };
+        }
+        let kind = match c.normal {
+            NormalModel::Linear => {
+                let spring = LinearSpring {
+                    stiffness: positive("normal_stiffness", c.normal_stiffness)?,
+                };
+                if elastic {
+                    compose!(spring, NoDamping, LinearElastic, LinearElasticFriction)
+                } else {
+                    let coefficient = match (c.damping, normalised) {
+                        (DampingSpec::Coefficient(q), _) => ViscousCoefficient::Physical(q),
+                        (_, Some(a)) => ViscousCoefficient::LinearNormalised(a),
+                        _ => unreachable!("damping is set"),
+                    };
+                    compose!(spring, ViscousDamping { coefficient }, Linear, LinearFriction)
+                }
+            }
+            NormalModel::Hertz => {
+                if elastic {
+                    compose!(HertzSpring, NoDamping, HertzElastic, HertzElasticFriction)
+                } else {
+                    let coefficient = match (c.damping, normalised) {
+                        (DampingSpec::Coefficient(q), _) => ViscousCoefficient::Physical(q),
+                        (_, Some(b)) => ViscousCoefficient::HertzNormalised {
+                            b,
+                            reference_speed: positive("reference_speed", c.reference_speed)?,
+                        },
+                        _ => unreachable!("damping is set"),
+                    };
+                    compose!(HertzSpring, ViscousDamping { coefficient }, Hertz, HertzFriction)
+                }
+            }
+            NormalModel::Tsuji => {
+                let alpha = normalised.unwrap_or(0.0);
+                compose!(HertzSpring, TsujiDamping { alpha }, Tsuji, TsujiFriction)
+            }
+        };
+        Ok(Law {
+            config: c,
+            normalised_damping: if elastic { Some(0.0) } else { normalised },
+            kind,
+        })
+    }
+
+    pub fn config(&self) -> &LawConfig {
+        &self.config
+    }
+    pub fn kind(&self) -> &LawKind {
+        &self.kind
+    }
+    pub fn normal_model(&self) -> NormalModel {
+        self.config.normal
+    }
+    pub fn separation(&self) -> Separation {
+        self.config.separation
+    }
+    /// The normalised damping (a, α or b); `None` when a physical dashpot
+    /// coefficient was given (its normalised value depends on the pair).
+    pub fn normalised_damping(&self) -> Option<f64> {
+        self.normalised_damping
+    }
+
+    /// Normal force at loading overlap `x` and rate `xdot`, no state.
+    #[inline]
+    pub fn normal_force(&self, pair: &Pair, x: f64, xdot: f64) -> f64 {
+        dispatch!(&self.kind, l => l.normal_force(pair, x, xdot))
+    }
+
+    /// One contact step (what hosts and the C ABI call).
+    #[inline]
+    pub fn evaluate(&self, pair: &Pair, contact: &Contact, state: &mut ContactState) -> Result<ContactForce> {
+        dispatch!(&self.kind, l => l.evaluate(pair, contact, state))
+    }
+
+    /// Evaluates `contacts[i]` with `pairs[i]` (or `pairs[0]` for all when
+    /// `pairs.len() == 1`). Returns how many were done before an error.
+    pub fn evaluate_batch(
+        &self,
+        pairs: &[Pair],
+        contacts: &[Contact],
+        states: &mut [ContactState],
+        forces: &mut [ContactForce],
+    ) -> std::result::Result<(), (usize, Error)> {
+        let n = contacts.len();
+        if states.len() != n || forces.len() != n || !(pairs.len() == n || pairs.len() == 1) {
+            return Err((
+                0,
+                Error::invalid(
+                    "n",
+                    n as f64,
+                    "equal lengths of pairs (or 1), contacts, states and forces",
+                ),
+            ));
+        }
+        let shared = pairs.len() == 1;
+        dispatch!(&self.kind, l => {
+            for i in 0..n {
+                let pair = if shared { &pairs[0] } else { &pairs[i] };
+                match l.evaluate(pair, &contacts[i], &mut states[i]) {
+                    Ok(f) => forces[i] = f,
+                    Err(e) => return Err((i, e)),
+                }
+            }
+            Ok(())
+        })
+    }
+
+    /// Largest time step [s] for which the hosts' explicit leapfrog stays
+    /// stable, for impacts up to `max_impact_speed`: the limit of
+    /// [`leapfrog_limit`] with the tangent stiffness and dashpot viscosity at
+    /// the largest (elastic) overlap, for the normal and the tangential
+    /// motion. No safety factor is applied.
+    pub fn stable_timestep(&self, pair: &Pair, max_impact_speed: f64) -> Result<f64> {
+        pair.check()?;
+        positive("max_impact_speed", max_impact_speed)?;
+        Ok(dispatch!(&self.kind, l => l.stable_timestep(pair, max_impact_speed)))
+    }
+}

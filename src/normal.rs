@@ -1,0 +1,221 @@
+//! Normal-force ingredients: a spring and a damper, each a small unit with one
+//! job (LAMMPS `gran_sub_mod_normal`/`_damping` style), composed into a
+//! [`crate::law::ContactLaw`].
+//!
+//! Notation (see `../shared/physics.md`): loading overlap `x ≥ 0`, its rate
+//! `xdot` (> 0 approaching), effective mass m*, normal force F_n repulsive
+//! when positive.
+
+use crate::pair::Pair;
+
+/// The elastic part F_s(x).
+pub trait Spring: Copy + Send + Sync + 'static {
+    /// Spring constant of the pair: N/m (linear) or N/m^{3/2} (Hertz).
+    fn constant(&self, pair: &Pair) -> f64;
+    /// Elastic force at overlap `x ≥ 0` for spring constant `k`.
+    fn force(k: f64, x: f64) -> f64;
+    /// Tangent stiffness dF_s/dx at overlap `x`.
+    fn stiffness(k: f64, x: f64) -> f64;
+    /// Largest overlap of an undamped impact at speed `v` with mass `m`
+    /// (energy balance ½ m v² = ∫ F_s dx).
+    fn elastic_max_overlap(k: f64, m: f64, v: f64) -> f64;
+}
+
+/// Linear spring F = k x (Cundall & Strack 1979; paper eq. 1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearSpring {
+    /// k [N/m]
+    pub stiffness: f64,
+}
+
+impl Spring for LinearSpring {
+    #[inline(always)]
+    fn constant(&self, _pair: &Pair) -> f64 {
+        self.stiffness
+    }
+    #[inline(always)]
+    fn force(k: f64, x: f64) -> f64 {
+        k * x
+    }
+    #[inline(always)]
+    fn stiffness(k: f64, _x: f64) -> f64 {
+        k
+    }
+    fn elastic_max_overlap(k: f64, m: f64, v: f64) -> f64 {
+        v * (m / k).sqrt()
+    }
+}
+
+/// Hertz spring F = k x^{3/2}, k = 4/3 E* sqrt(R*) (Hertz 1882; paper eq. 6).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HertzSpring;
+
+impl Spring for HertzSpring {
+    #[inline(always)]
+    fn constant(&self, pair: &Pair) -> f64 {
+        4.0 / 3.0 * pair.effective_young * pair.effective_radius.sqrt()
+    }
+    #[inline(always)]
+    fn force(k: f64, x: f64) -> f64 {
+        k * x * x.sqrt()
+    }
+    #[inline(always)]
+    fn stiffness(k: f64, x: f64) -> f64 {
+        1.5 * k * x.sqrt()
+    }
+    fn elastic_max_overlap(k: f64, m: f64, v: f64) -> f64 {
+        // ½ m v² = (2/5) k x^{5/2}
+        (1.25 * m * v * v / k).powf(0.4)
+    }
+}
+
+/// The dissipative part F_d(x, xdot) = c g(x) xdot with a pair coefficient c.
+pub trait Damping: Copy + Send + Sync + 'static {
+    /// Dashpot coefficient of the pair, given the spring constant `k`.
+    fn coefficient(&self, pair: &Pair, k: f64) -> f64;
+    /// Damping force for coefficient `c`.
+    fn force(c: f64, x: f64, xdot: f64) -> f64;
+    /// dF_d/dxdot at overlap `x` (the dashpot's effective viscosity).
+    fn viscosity(c: f64, x: f64) -> f64;
+}
+
+/// No damping: elastic contact, e = 1. Costs nothing.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct NoDamping;
+
+impl Damping for NoDamping {
+    #[inline(always)]
+    fn coefficient(&self, _pair: &Pair, _k: f64) -> f64 {
+        0.0
+    }
+    #[inline(always)]
+    fn force(_c: f64, _x: f64, _xdot: f64) -> f64 {
+        0.0
+    }
+    #[inline(always)]
+    fn viscosity(_c: f64, _x: f64) -> f64 {
+        0.0
+    }
+}
+
+/// How a constant-coefficient dashpot's q is set.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ViscousCoefficient {
+    /// q [N s/m] given directly.
+    Physical(f64),
+    /// Linear spring: a = q / (2 sqrt(m* k)) (paper eq. 2).
+    LinearNormalised(f64),
+    /// Hertz spring: b = q t0 / m* with t0 = δ0/v_ref, δ0 = (m* v_ref²/k)^{2/5}
+    /// (scales of paper eqs. 7–8), so q = b m*^{3/5} k^{2/5} v_ref^{1/5}.
+    HertzNormalised { b: f64, reference_speed: f64 },
+}
+
+/// Constant dashpot F_d = q xdot (Cundall & Strack 1979; paper eq. 1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ViscousDamping {
+    pub coefficient: ViscousCoefficient,
+}
+
+impl Damping for ViscousDamping {
+    #[inline(always)]
+    fn coefficient(&self, pair: &Pair, k: f64) -> f64 {
+        match self.coefficient {
+            ViscousCoefficient::Physical(q) => q,
+            ViscousCoefficient::LinearNormalised(a) => 2.0 * a * (pair.effective_mass * k).sqrt(),
+            ViscousCoefficient::HertzNormalised { b, reference_speed } => {
+                let m = pair.effective_mass;
+                b * (m.powi(3) * k.powi(2) * reference_speed).powf(0.2)
+            }
+        }
+    }
+    #[inline(always)]
+    fn force(c: f64, _x: f64, xdot: f64) -> f64 {
+        c * xdot
+    }
+    #[inline(always)]
+    fn viscosity(c: f64, _x: f64) -> f64 {
+        c
+    }
+}
+
+/// Tsuji et al. (1992) damping F_d = α sqrt(m* k) x^{1/4} xdot (paper eq. 6).
+/// α uses the effective mass m*; Tsuji's own α used the particle mass, so for
+/// two equal spheres α(m*) = √2 α(Tsuji).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TsujiDamping {
+    pub alpha: f64,
+}
+
+impl Damping for TsujiDamping {
+    #[inline(always)]
+    fn coefficient(&self, pair: &Pair, k: f64) -> f64 {
+        self.alpha * (pair.effective_mass * k).sqrt()
+    }
+    #[inline(always)]
+    fn force(c: f64, x: f64, xdot: f64) -> f64 {
+        c * x.sqrt().sqrt() * xdot
+    }
+    #[inline(always)]
+    fn viscosity(c: f64, x: f64) -> f64 {
+        c * x.sqrt().sqrt()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn pair() -> Pair {
+        Pair {
+            effective_mass: 2.0,
+            effective_radius: 0.01,
+            effective_young: 1e7,
+            effective_shear: 4e6,
+            friction: 0.3,
+        }
+    }
+
+    #[test]
+    fn hertz_constant_and_energy() {
+        let k = HertzSpring.constant(&pair());
+        assert_relative_eq!(k, 4.0 / 3.0 * 1e7 * 0.1, max_relative = 1e-15);
+        // ∫0^xm k x^{3/2} dx = ½ m v²
+        let xm = HertzSpring::elastic_max_overlap(k, 2.0, 0.5);
+        assert_relative_eq!(0.4 * k * xm.powf(2.5), 0.25, max_relative = 1e-13);
+    }
+
+    #[test]
+    fn linear_normalised_damping_is_paper_eq2() {
+        let d = ViscousDamping {
+            coefficient: ViscousCoefficient::LinearNormalised(0.3),
+        };
+        let q = d.coefficient(&pair(), 100.0);
+        assert_relative_eq!(q / (2.0 * (2.0f64 * 100.0).sqrt()), 0.3, max_relative = 1e-15);
+    }
+
+    #[test]
+    fn hertz_normalised_damping_matches_scales() {
+        let (m, k, v, b) = (2.0, 1234.0, 0.7, 0.4);
+        let d = ViscousDamping {
+            coefficient: ViscousCoefficient::HertzNormalised { b, reference_speed: v },
+        };
+        let q = d.coefficient(
+            &Pair {
+                effective_mass: m,
+                ..pair()
+            },
+            k,
+        );
+        let delta0 = (m * v * v / k).powf(0.4);
+        let t0 = delta0 / v;
+        assert_relative_eq!(q * t0 / m, b, max_relative = 1e-14);
+    }
+
+    #[test]
+    fn tsuji_force_starts_from_zero() {
+        let c = TsujiDamping { alpha: 1.0 }.coefficient(&pair(), 1e5);
+        assert_eq!(TsujiDamping::force(c, 0.0, 3.0), 0.0);
+        assert_relative_eq!(TsujiDamping::force(c, 16.0, 3.0), c * 2.0 * 3.0, max_relative = 1e-15);
+    }
+}

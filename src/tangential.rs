@@ -1,0 +1,208 @@
+//! Tangential ingredients: a spring with a Coulomb slider (Cundall & Strack
+//! 1979) with per-contact elongation history, or nothing.
+
+use crate::pair::Pair;
+use nalgebra::Vector3;
+
+/// What a tangential model returns for one step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TangentialResult {
+    pub force: Vector3<f64>,
+    pub sliding: bool,
+}
+
+/// Inputs of one tangential evaluation.
+#[derive(Debug, Clone, Copy)]
+pub struct TangentialInput<'a> {
+    pub pair: &'a Pair,
+    /// Loading overlap x > 0.
+    pub overlap: f64,
+    /// Current normal force F_n (may be < 0 under the overlap criterion).
+    pub normal_force: f64,
+    /// Unit normal from j to i.
+    pub normal: Vector3<f64>,
+    /// Tangential relative velocity at the contact point.
+    pub tangential_velocity: Vector3<f64>,
+    pub dt: f64,
+}
+
+/// The tangential part of a law.
+pub trait Tangential: Copy + Send + Sync + 'static {
+    /// True if the model has friction (and so uses the history).
+    const ACTIVE: bool;
+    /// Advances the elongation `xi` and returns the tangential force on i.
+    fn force(&self, input: &TangentialInput<'_>, xi: &mut Vector3<f64>) -> TangentialResult;
+    /// Spring stiffness k_t at overlap x (for the time-step limit).
+    fn stiffness(&self, pair: &Pair, overlap: f64) -> f64;
+    /// Dashpot ratio of critical damping.
+    fn damping_ratio(&self) -> f64;
+}
+
+/// Frictionless: no tangential force, no history work.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Frictionless;
+
+impl Tangential for Frictionless {
+    const ACTIVE: bool = false;
+    #[inline(always)]
+    fn force(&self, _input: &TangentialInput<'_>, _xi: &mut Vector3<f64>) -> TangentialResult {
+        TangentialResult {
+            force: Vector3::zeros(),
+            sliding: false,
+        }
+    }
+    fn stiffness(&self, _pair: &Pair, _overlap: f64) -> f64 {
+        0.0
+    }
+    fn damping_ratio(&self) -> f64 {
+        0.0
+    }
+}
+
+/// Tangential spring stiffness law.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TangentialStiffness {
+    /// Constant k_t [N/m].
+    Linear(f64),
+    /// Mindlin (1949) no-slip stiffness k_t = 8 G* sqrt(R* x).
+    Mindlin,
+}
+
+/// Spring + optional dashpot + Coulomb slider |F_t| ≤ μ max(F_n, 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CoulombSpring {
+    pub stiffness: TangentialStiffness,
+    /// γ_t = 2 ratio sqrt(m* k_t); 0 = undamped.
+    pub damping_ratio: f64,
+}
+
+impl Tangential for CoulombSpring {
+    const ACTIVE: bool = true;
+
+    #[inline]
+    fn force(&self, input: &TangentialInput<'_>, xi: &mut Vector3<f64>) -> TangentialResult {
+        let n = input.normal;
+        // Rotate the stored elongation into the current tangent plane,
+        // keeping its length (the contact frame turns with the particles).
+        let along = xi.dot(&n);
+        if along != 0.0 {
+            let length2 = xi.norm_squared();
+            *xi -= n * along;
+            let projected2 = xi.norm_squared();
+            if projected2 > 0.0 {
+                *xi *= (length2 / projected2).sqrt();
+            }
+        }
+        let vt = input.tangential_velocity;
+        *xi += vt * input.dt;
+        let kt = self.stiffness(input.pair, input.overlap);
+        let gamma = if self.damping_ratio > 0.0 {
+            2.0 * self.damping_ratio * (input.pair.effective_mass * kt).sqrt()
+        } else {
+            0.0
+        };
+        let mut force = -(*xi * kt) - vt * gamma;
+        let limit = input.pair.friction * input.normal_force.max(0.0);
+        let f2 = force.norm_squared();
+        let sliding = f2 > limit * limit;
+        if sliding {
+            // Slide: cap |F_t| at the Coulomb limit and keep the spring at the
+            // elongation that carries the capped force.
+            force *= if f2 > 0.0 { limit / f2.sqrt() } else { 0.0 };
+            *xi = if kt > 0.0 {
+                -(force + vt * gamma) / kt
+            } else {
+                Vector3::zeros()
+            };
+        }
+        TangentialResult { force, sliding }
+    }
+
+    #[inline(always)]
+    fn stiffness(&self, pair: &Pair, overlap: f64) -> f64 {
+        match self.stiffness {
+            TangentialStiffness::Linear(kt) => kt,
+            TangentialStiffness::Mindlin => 8.0 * pair.effective_shear * (pair.effective_radius * overlap).sqrt(),
+        }
+    }
+
+    fn damping_ratio(&self) -> f64 {
+        self.damping_ratio
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn pair() -> Pair {
+        Pair {
+            effective_mass: 1.0,
+            effective_radius: 1e-2,
+            effective_young: 1e7,
+            effective_shear: 3e6,
+            friction: 0.5,
+        }
+    }
+
+    fn input<'a>(pair: &'a Pair, fnorm: f64, vt: Vector3<f64>) -> TangentialInput<'a> {
+        TangentialInput {
+            pair,
+            overlap: 1e-4,
+            normal_force: fnorm,
+            normal: Vector3::z(),
+            tangential_velocity: vt,
+            dt: 1e-3,
+        }
+    }
+
+    #[test]
+    fn sticking_spring_then_coulomb_limit() {
+        let p = pair();
+        let law = CoulombSpring {
+            stiffness: TangentialStiffness::Linear(1000.0),
+            damping_ratio: 0.0,
+        };
+        let mut xi = Vector3::zeros();
+        let r = law.force(&input(&p, 10.0, Vector3::x()), &mut xi);
+        assert!(!r.sliding);
+        assert_relative_eq!(r.force.x, -1000.0 * 1e-3, max_relative = 1e-15);
+        // Large displacement: force capped at μ F_n, spring reset to match.
+        for _ in 0..100 {
+            law.force(&input(&p, 10.0, Vector3::x()), &mut xi);
+        }
+        let r = law.force(&input(&p, 10.0, Vector3::x()), &mut xi);
+        assert!(r.sliding);
+        assert_relative_eq!(r.force.norm(), 5.0, max_relative = 1e-14);
+        assert_relative_eq!(xi.x, 5.0 / 1000.0, max_relative = 1e-14);
+    }
+
+    #[test]
+    fn history_is_rotated_into_tangent_plane_keeping_length() {
+        let p = pair();
+        let law = CoulombSpring {
+            stiffness: TangentialStiffness::Mindlin,
+            damping_ratio: 0.0,
+        };
+        let mut xi = Vector3::new(1e-6, 0.0, 1e-6); // partly along the normal
+        let len = xi.norm();
+        let r = law.force(&input(&p, 1e6, Vector3::zeros()), &mut xi);
+        assert_eq!(xi.z, 0.0);
+        assert_relative_eq!(xi.norm(), len, max_relative = 1e-14);
+        let kt = 8.0 * 3e6 * (1e-2f64 * 1e-4).sqrt();
+        assert_relative_eq!(r.force.x, -kt * len, max_relative = 1e-14);
+    }
+
+    #[test]
+    fn no_tangential_force_without_compression() {
+        let p = pair();
+        let law = CoulombSpring {
+            stiffness: TangentialStiffness::Linear(1000.0),
+            damping_ratio: 0.2,
+        };
+        let mut xi = Vector3::new(1e-3, 0.0, 0.0);
+        let r = law.force(&input(&p, -1.0, Vector3::x()), &mut xi);
+        assert_eq!(r.force.norm(), 0.0);
+    }
+}
