@@ -1,0 +1,313 @@
+//! Per-contact behaviour of the composed laws: first-touch force (paper
+//! eq. 5), separation criteria, the re-approach rule, state handling, input
+//! errors, and dense 1D scenes (resting stack, squeezed sphere).
+
+use demcontact::law::{FLAG_ENGAGED, FLAG_RELEASED, FLAG_SLIDING};
+use demcontact::{Contact, ContactState, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
+use nalgebra::Vector3;
+
+fn pair() -> Pair {
+    Pair {
+        effective_mass: 1.0,
+        effective_radius: 1.0,
+        effective_young: 0.75, // k = 4/3 E* sqrt(R*) = 1
+        effective_shear: 0.3,
+        friction: 0.5,
+    }
+}
+
+/// Contact along z with overlap d and approach speed `rate` (δ' > 0).
+fn contact(d: f64, rate: f64) -> Contact {
+    Contact {
+        overlap: d,
+        normal: Vector3::z(),
+        relative_velocity: Vector3::new(0.0, 0.0, -rate),
+        dt: 1e-3,
+    }
+}
+
+fn law(model: NormalModel, sep: Separation, damping: DampingSpec) -> Law {
+    Law::new(&LawConfig::new(model, sep, damping).with_stiffness(1.0)).unwrap()
+}
+
+#[test]
+fn linear_dashpot_force_jumps_at_first_touch_eq5() {
+    // Normalised: φ(0) = 2a with ξ'(0) = 1 (m* = k = v0 = 1).
+    let a = 0.3;
+    let l = law(NormalModel::Linear, Separation::Overlap, DampingSpec::Normalised(a));
+    let f = l
+        .evaluate(&pair(), &contact(1e-300, 1.0), &mut ContactState::default())
+        .unwrap();
+    assert!((f.normal_force - 2.0 * a).abs() < 1e-15);
+    // Tsuji starts from zero.
+    let t = law(NormalModel::Tsuji, Separation::Overlap, DampingSpec::Normalised(1.0));
+    let f = t
+        .evaluate(&pair(), &contact(1e-300, 1.0), &mut ContactState::default())
+        .unwrap();
+    assert!(f.normal_force.abs() < 1e-70);
+}
+
+#[test]
+fn overlap_criterion_allows_attraction_force_criterion_releases() {
+    // Unloading fast at small overlap: k x + q x' < 0.
+    let over = law(NormalModel::Linear, Separation::Overlap, DampingSpec::Normalised(0.5));
+    let mut s = ContactState::default();
+    let f = over.evaluate(&pair(), &contact(0.01, -1.0), &mut s).unwrap();
+    assert!(f.normal_force < 0.0 && f.flags & FLAG_ENGAGED != 0);
+    assert!((f.force.z - f.normal_force).abs() < 1e-15);
+
+    let force = law(NormalModel::Linear, Separation::Force, DampingSpec::Normalised(0.5));
+    let mut s = ContactState::default();
+    let f = force.evaluate(&pair(), &contact(0.01, -1.0), &mut s).unwrap();
+    assert_eq!(f.normal_force, 0.0);
+    assert_eq!(f.force, Vector3::zeros());
+    assert_eq!(f.flags, FLAG_RELEASED);
+    assert_eq!(s.reference_overlap, 0.01);
+}
+
+#[test]
+fn re_approach_after_force_release_starts_from_zero_force() {
+    let l = law(NormalModel::Tsuji, Separation::Force, DampingSpec::Normalised(2.0));
+    let p = pair();
+    let mut s = ContactState::default();
+    // Released at δ = 0.2 while separating fast.
+    let f = l.evaluate(&p, &contact(0.2, -5.0), &mut s).unwrap();
+    assert_eq!(f.flags, FLAG_RELEASED);
+    // Reference overlap follows the overlap down while separating ...
+    l.evaluate(&p, &contact(0.15, -1.0), &mut s).unwrap();
+    assert_eq!(s.reference_overlap, 0.15);
+    // ... and does not follow it up: re-engaged with x = δ − δ_r.
+    let f = l.evaluate(&p, &contact(0.15 + 1e-6, 0.1), &mut s).unwrap();
+    assert_eq!(f.flags & FLAG_ENGAGED, FLAG_ENGAGED);
+    assert_eq!(s.reference_overlap, 0.15);
+    let x: f64 = (0.15 + 1e-6) - 0.15;
+    let expect = x.powf(1.5) + 2.0 * x.powf(0.25) * 0.1;
+    assert!(
+        (f.normal_force - expect).abs() < 1e-12 * expect,
+        "{} vs {expect}",
+        f.normal_force
+    );
+    assert!(f.normal_force < 1e-2, "no jump at re-engagement");
+    // δ ≤ 0 ends the contact and resets the state.
+    let f = l.evaluate(&p, &contact(-1e-9, -1.0), &mut s).unwrap();
+    assert_eq!(f.flags, 0);
+    assert_eq!(s, ContactState::default());
+}
+
+#[test]
+fn frictionless_law_leaves_history_alone_and_mindlin_slides() {
+    let p = pair();
+    let l = law(NormalModel::Tsuji, Separation::Force, DampingSpec::Restitution(0.5));
+    let mut s = ContactState::default();
+    let mut c = contact(0.1, 0.0);
+    c.relative_velocity = Vector3::new(3.0, 0.0, 0.0);
+    let f = l.evaluate(&p, &c, &mut s).unwrap();
+    assert_eq!(s.tangential_displacement, Vector3::zeros());
+    assert_eq!(f.tangential_force, Vector3::zeros());
+
+    let cfg = LawConfig::new(NormalModel::Tsuji, Separation::Force, DampingSpec::Restitution(0.5))
+        .with_tangential(TangentialModel::Mindlin, 0.0);
+    let m = Law::new(&cfg).unwrap();
+    let mut s = ContactState::default();
+    let mut sliding = false;
+    for _ in 0..2000 {
+        let f = m.evaluate(&p, &c, &mut s).unwrap();
+        assert!(f.tangential_force.norm() <= p.friction * f.normal_force * (1.0 + 1e-14));
+        assert!(f.tangential_force.x <= 0.0, "friction opposes sliding");
+        sliding |= f.flags & FLAG_SLIDING != 0;
+    }
+    assert!(sliding);
+}
+
+#[test]
+fn bad_inputs_are_named() {
+    let l = law(NormalModel::Tsuji, Separation::Force, DampingSpec::Restitution(0.5));
+    let p = pair();
+    let mut s = ContactState::default();
+    let err = l.evaluate(&p, &contact(f64::NAN, 1.0), &mut s).unwrap_err().to_string();
+    assert!(err.contains("overlap"), "{err}");
+    let mut c = contact(0.1, 1.0);
+    c.normal = Vector3::new(0.0, 0.0, 2.0);
+    assert!(l.evaluate(&p, &c, &mut s).unwrap_err().to_string().contains("normal"));
+    let mut c = contact(0.1, 1.0);
+    c.relative_velocity.z = f64::NAN;
+    let err = l.evaluate(&p, &c, &mut s).unwrap_err().to_string();
+    assert!(err.contains("relative_velocity"), "{err}");
+    let bad = Pair {
+        effective_mass: -1.0,
+        ..p
+    };
+    let err = l.evaluate(&bad, &contact(0.1, 1.0), &mut s).unwrap_err().to_string();
+    assert!(err.contains("effective_mass"), "{err}");
+
+    for (cfg, name) in [
+        (
+            LawConfig::new(NormalModel::Linear, Separation::Force, DampingSpec::Restitution(0.5)),
+            "normal_stiffness",
+        ),
+        (
+            LawConfig::new(NormalModel::Tsuji, Separation::Force, DampingSpec::Restitution(1.2)),
+            "restitution",
+        ),
+        (
+            LawConfig::new(NormalModel::Tsuji, Separation::Force, DampingSpec::Normalised(-1.0)),
+            "damping",
+        ),
+        (
+            LawConfig::new(NormalModel::Tsuji, Separation::Force, DampingSpec::Coefficient(1.0)),
+            "damping_kind",
+        ),
+        (
+            LawConfig::new(NormalModel::Tsuji, Separation::Force, DampingSpec::None)
+                .with_tangential(TangentialModel::Linear { stiffness: f64::NAN }, 0.0),
+            "tangential_stiffness",
+        ),
+    ] {
+        let err = Law::new(&cfg).unwrap_err().to_string();
+        assert!(err.contains(name), "{name}: {err}");
+    }
+}
+
+/// Bodies on the z axis (index 0 lowest), resting on a wall at z = 0,
+/// integrated with the hosts' leapfrog through Law::evaluate.
+struct Column {
+    z: Vec<f64>,
+    v: Vec<f64>,
+    radius: f64,
+    mass: f64,
+    states: Vec<ContactState>,
+}
+
+impl Column {
+    /// Contact forces on each body (+z up) and the overlaps.
+    fn forces(&mut self, law: &Law, pair_ww: &Pair, pair_pp: &Pair, dt: f64) -> (Vec<f64>, Vec<f64>) {
+        let n = self.z.len();
+        let mut f = vec![0.0; n];
+        let mut overlaps = vec![0.0; n];
+        // Wall contact (i = body 0, j = wall, normal +z).
+        let c = Contact {
+            overlap: self.radius - self.z[0],
+            normal: Vector3::z(),
+            relative_velocity: Vector3::new(0.0, 0.0, self.v[0]),
+            dt,
+        };
+        overlaps[0] = c.overlap;
+        f[0] += law.evaluate(pair_ww, &c, &mut self.states[0]).unwrap().force.z;
+        for k in 1..n {
+            // i = upper body k, j = lower body k−1, normal +z.
+            let c = Contact {
+                overlap: 2.0 * self.radius - (self.z[k] - self.z[k - 1]),
+                normal: Vector3::z(),
+                relative_velocity: Vector3::new(0.0, 0.0, self.v[k] - self.v[k - 1]),
+                dt,
+            };
+            overlaps[k] = c.overlap;
+            let fz = law.evaluate(pair_pp, &c, &mut self.states[k]).unwrap().force.z;
+            f[k] += fz;
+            f[k - 1] -= fz;
+        }
+        (f, overlaps)
+    }
+}
+
+#[test]
+fn resting_stack_settles_without_pass_through_force_criterion() {
+    // Three glass beads (r = 2 mm) dropped onto a wall with gravity:
+    // force separation, Tsuji, e = 0.3.
+    let (r, rho, e_mod, nu) = (0.002, 2500.0, 5e6, 0.45);
+    let bead = demcontact::Body::sphere(e_mod, nu, r, rho);
+    let pp = Pair::from_bodies(&bead, &bead, 0.0).unwrap();
+    let pw = Pair::from_bodies(&bead, &demcontact::Body::wall(e_mod, nu), 0.0).unwrap();
+    let law = Law::new(&LawConfig::new(
+        NormalModel::Tsuji,
+        Separation::Force,
+        DampingSpec::Restitution(0.3),
+    ))
+    .unwrap();
+    let g = 9.81;
+    let dt = 0.02 * law.stable_timestep(&pw, 1.0).unwrap();
+    let mut col = Column {
+        z: vec![r + 1e-4, 3.0 * r + 3e-4, 5.0 * r + 6e-4],
+        v: vec![0.0; 3],
+        radius: r,
+        mass: bead.mass,
+        states: vec![ContactState::default(); 3],
+    };
+    let steps = (0.6 / dt) as usize;
+    let mut max_overlap: f64 = 0.0;
+    let (mut f, _) = col.forces(&law, &pw, &pp, dt);
+    for step in 0..steps {
+        for k in 0..3 {
+            col.v[k] += dt * (f[k] / col.mass - g);
+            col.z[k] += dt * col.v[k];
+        }
+        let (nf, ov) = col.forces(&law, &pw, &pp, dt);
+        f = nf;
+        if step > steps / 10 {
+            max_overlap = ov.iter().cloned().fold(max_overlap, f64::max);
+        }
+        assert!(col.z.iter().chain(col.v.iter()).all(|x| x.is_finite()));
+        assert!(
+            col.z[0] > 0.0 && col.z[1] > col.z[0] && col.z[2] > col.z[1],
+            "pass-through at step {step}"
+        );
+    }
+    // At rest: the wall carries 3 weights, the contacts above 2 and 1.
+    let w = col.mass * g;
+    let (f_wall, f_mid, f_top) = (
+        f[0] + f[1] + f[2], // total contact force on the column = wall reaction
+        f[1] + f[2],
+        f[2],
+    );
+    for (got, want) in [(f_wall, 3.0 * w), (f_mid, 2.0 * w), (f_top, w)] {
+        assert!((got - want).abs() < 1e-6 * want, "{got} vs {want}");
+    }
+    assert!(col.v.iter().all(|v| v.abs() < 1e-6), "{:?}", col.v);
+    // Overlaps stay small against the radius (Hertz at 3 weights is ~1e-6 m).
+    assert!(max_overlap < 1e-3 * r * 100.0, "max overlap {max_overlap}");
+}
+
+#[test]
+fn squeezed_sphere_keeps_momentum_and_no_pass_through() {
+    // Two outer spheres hit a middle one from both sides at once.
+    let (r, m) = (0.01, 1e-2);
+    let bead = demcontact::Body {
+        young: 1e7,
+        poisson: 0.3,
+        radius: r,
+        mass: m,
+    };
+    let pp = Pair::from_bodies(&bead, &bead, 0.0).unwrap();
+    for sep in [Separation::Force, Separation::Overlap] {
+        let law = Law::new(&LawConfig::new(NormalModel::Tsuji, sep, DampingSpec::Restitution(0.5))).unwrap();
+        let dt = 0.01 * law.stable_timestep(&pp, 2.0).unwrap();
+        let mut z = [0.0, 2.0 * r + 1e-5, 4.0 * r + 2e-5];
+        let mut v = [1.0, 0.0, -1.0];
+        let mut s = [ContactState::default(); 2];
+        let p0: f64 = v.iter().sum::<f64>() * m;
+        for _ in 0..200_000 {
+            let mut f = [0.0; 3];
+            for k in 0..2 {
+                let c = Contact {
+                    overlap: 2.0 * r - (z[k + 1] - z[k]),
+                    normal: Vector3::z(),
+                    relative_velocity: Vector3::new(0.0, 0.0, v[k + 1] - v[k]),
+                    dt,
+                };
+                let fz = law.evaluate(&pp, &c, &mut s[k]).unwrap().force.z;
+                f[k + 1] += fz;
+                f[k] -= fz;
+                assert!(c.overlap < r, "pass-through");
+            }
+            for k in 0..3 {
+                v[k] += dt * f[k] / m;
+                z[k] += dt * v[k];
+            }
+        }
+        let p1: f64 = v.iter().sum::<f64>() * m;
+        assert!((p1 - p0).abs() < 1e-12, "momentum {p0} -> {p1}");
+        let ke: f64 = v.iter().map(|v| 0.5 * m * v * v).sum();
+        assert!(ke <= 0.5 * m * 2.0 * (1.0 + 1e-9), "energy must not grow: {ke}");
+        assert!(v[0] < 0.0 && v[2] > 0.0, "outer spheres rebound: {v:?}");
+    }
+}
