@@ -8,18 +8,45 @@ fn main() {
     header_check();
 }
 
-/// Generates Rust declarations from `include/demcontact.h`; `tests/header.rs`
-/// checks them against the Rust definitions in `src/ffi.rs`.
+/// Generates Rust declarations from `include/demcontact.h` for
+/// `tests/header.rs`: `header_bindings.rs` with bindgen's own types (layout
+/// and constants), and `header_functions.rs` with the structs left out so the
+/// declarations name the Rust definitions of `src/ffi.rs` (signatures).
 #[cfg(feature = "header-check")]
 fn header_check() {
     let out = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap());
-    bindgen::Builder::default()
-        .header("include/demcontact.h")
-        .allowlist_function("dc_.*")
-        .allowlist_type("dc_.*")
+    let base = || {
+        bindgen::Builder::default()
+            .header("include/demcontact.h")
+            .allowlist_type("dc_.*")
+            .layout_tests(false)
+    };
+    base()
         .allowlist_var("DC_.*")
         .generate()
         .expect("bindgen could not parse include/demcontact.h")
         .write_to_file(out.join("header_bindings.rs"))
+        .expect("could not write header bindings");
+    let mut functions = base().allowlist_function("dc_.*");
+    for t in [
+        "dc_status",
+        "dc_error",
+        "dc_normal_model",
+        "dc_separation",
+        "dc_damping_kind",
+        "dc_tangential_model",
+        "dc_law_config",
+        "dc_pair",
+        "dc_contact",
+        "dc_contact_state",
+        "dc_force",
+        "dc_law",
+    ] {
+        functions = functions.blocklist_type(t);
+    }
+    functions
+        .generate()
+        .expect("bindgen could not parse include/demcontact.h")
+        .write_to_file(out.join("header_functions.rs"))
         .expect("could not write header bindings");
 }

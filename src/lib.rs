@@ -9,6 +9,9 @@
 //! approaching, normal force repulsive when positive, normal from j to i,
 //! force returned acts on i.
 
+// `!(x > 0.0)` is used on purpose: it is true for NaN, which must be refused.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod calibration;
 pub mod error;
 pub mod ffi;

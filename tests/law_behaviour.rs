@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)] // index loops mirror the equations of motion per body
 //! Per-contact behaviour of the composed laws: first-touch force (paper
 //! eq. 5), separation criteria, the re-approach rule, state handling, input
 //! errors, and dense 1D scenes (resting stack, squeezed sphere).
