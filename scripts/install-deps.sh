@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs what the whole test suite needs on a fresh Debian bookworm machine:
+# the two DEM hosts with their development files, a C/C++ toolchain and
+# libclang (bindgen header check). Only missing packages are installed.
+set -euo pipefail
+
+packages=(
+  build-essential clang libclang-dev
+  liggghts libliggghts-dev libopenmpi-dev openmpi-bin
+  yade libboost-python1.74-dev libboost-serialization1.74-dev libeigen3-dev
+  python3-dev libpython3.11-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+echo "dependencies present"

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The whole test suite: formatting, lints, the core (with the header check),
+# then each host plugin against the real host. Called by .ci/run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash scripts/install-deps.sh
+
+echo "== format and lints"
+cargo fmt --all -- --check
+cargo clippy --all-targets --features header-check -- -D warnings
+
+echo "== core, C ABI, C/C++ examples, CLI"
+cargo test --release --features header-check
+
+for host in liggghts yade; do
+  if grep -q "^$host = " Cargo.toml && ls tests/${host}_*.rs >/dev/null 2>&1; then
+    echo "== $host plugin against the real $host"
+    cargo clippy --all-targets --features "$host" --target-dir "target/$host" -- -D warnings
+    cargo test --release --features "$host" --target-dir "target/$host" $(for t in tests/${host}_*.rs; do echo --test "$(basename "$t" .rs)"; done)
+  fi
+done
