@@ -3,7 +3,9 @@
 //! ABI batch call. `cargo bench --bench contact`; results in BENCHMARKS.md.
 
 use demcontact::ffi::{self, dc_contact, dc_contact_state, dc_error, dc_force, dc_law};
-use demcontact::{Contact, ContactForce, ContactState, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
+use demcontact::{
+    Contact, ContactForce, ContactState, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel,
+};
 use nalgebra::Vector3;
 use std::hint::black_box;
 use std::time::Instant;
@@ -52,12 +54,24 @@ fn main() {
     println!("|---|---|---|---|");
     let cases = [
         ("tsuji, force, frictionless", NormalModel::Tsuji, TangentialModel::None),
-        ("tsuji, force, Mindlin friction", NormalModel::Tsuji, TangentialModel::Mindlin),
+        (
+            "tsuji, force, Mindlin friction",
+            NormalModel::Tsuji,
+            TangentialModel::Mindlin,
+        ),
         ("hertz elastic, frictionless", NormalModel::Hertz, TangentialModel::None),
-        ("linear, force, frictionless", NormalModel::Linear, TangentialModel::None),
+        (
+            "linear, force, frictionless",
+            NormalModel::Linear,
+            TangentialModel::None,
+        ),
     ];
     for (name, model, tangential) in cases {
-        let damping = if model == NormalModel::Hertz { DampingSpec::None } else { DampingSpec::Restitution(0.5) };
+        let damping = if model == NormalModel::Hertz {
+            DampingSpec::None
+        } else {
+            DampingSpec::Restitution(0.5)
+        };
         let cfg = LawConfig::new(model, Separation::Force, damping)
             .with_stiffness(1e3)
             .with_tangential(tangential, 0.0);
@@ -74,7 +88,11 @@ fn main() {
             let c_cfg = ffi::dc_law_config {
                 normal_model: model as i32,
                 separation: ffi::DC_SEPARATION_FORCE,
-                damping_kind: if model == NormalModel::Hertz { ffi::DC_DAMPING_NONE } else { ffi::DC_DAMPING_RESTITUTION },
+                damping_kind: if model == NormalModel::Hertz {
+                    ffi::DC_DAMPING_NONE
+                } else {
+                    ffi::DC_DAMPING_RESTITUTION
+                },
                 tangential_model: if tangential == TangentialModel::None { 0 } else { 2 },
                 damping_value: 0.5,
                 normal_stiffness: 1e3,
@@ -96,7 +114,16 @@ fn main() {
         ) -> i32 = black_box(ffi::dc_law_evaluate);
         let c_single = time_ns(50, || {
             for i in 0..N {
-                unsafe { single(handle, &pair, &cs[i], &mut states[i], &mut forces[i], std::ptr::null_mut()) };
+                unsafe {
+                    single(
+                        handle,
+                        &pair,
+                        &cs[i],
+                        &mut states[i],
+                        &mut forces[i],
+                        std::ptr::null_mut(),
+                    )
+                };
             }
             black_box(&forces);
         });

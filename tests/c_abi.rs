@@ -16,7 +16,11 @@ fn root() -> PathBuf {
 fn lib_dir() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
     let dir = exe.parent().unwrap().parent().unwrap().to_path_buf();
-    assert!(dir.join("libdemcontact.so").exists(), "libdemcontact.so not found in {}", dir.display());
+    assert!(
+        dir.join("libdemcontact.so").exists(),
+        "libdemcontact.so not found in {}",
+        dir.display()
+    );
     dir
 }
 

@@ -2,7 +2,13 @@
 //! struct's layout and every constant (bindgen reads the header in build.rs;
 //! run with `--features header-check`).
 #![cfg(feature = "header-check")]
-#![allow(non_camel_case_types, non_upper_case_globals, dead_code, improper_ctypes, clippy::all)]
+#![allow(
+    non_camel_case_types,
+    non_upper_case_globals,
+    dead_code,
+    improper_ctypes,
+    clippy::all
+)]
 
 use demcontact::ffi;
 use std::mem::{align_of, offset_of, size_of};
@@ -84,38 +90,135 @@ fn structs_have_the_rust_layout() {
         tangential_stiffness,
         tangential_damping_ratio
     );
-    layout!(raw::dc_pair, ffi::dc_pair, effective_mass, effective_radius, effective_young, effective_shear, friction);
+    layout!(
+        raw::dc_pair,
+        ffi::dc_pair,
+        effective_mass,
+        effective_radius,
+        effective_young,
+        effective_shear,
+        friction
+    );
     layout!(raw::dc_contact, ffi::dc_contact, overlap, normal, relative_velocity, dt);
-    layout!(raw::dc_contact_state, ffi::dc_contact_state, tangential_displacement, reference_overlap);
-    layout!(raw::dc_force, ffi::dc_force, force, tangential_force, normal_force, flags, reserved);
+    layout!(
+        raw::dc_contact_state,
+        ffi::dc_contact_state,
+        tangential_displacement,
+        reference_overlap
+    );
+    layout!(
+        raw::dc_force,
+        ffi::dc_force,
+        force,
+        tangential_force,
+        normal_force,
+        flags,
+        reserved
+    );
 }
 
 #[test]
 fn constants_agree() {
     let pairs: &[(i64, i64, &str)] = &[
         (raw::DC_OK as i64, ffi::DC_OK as i64, "DC_OK"),
-        (raw::DC_INVALID_ARGUMENT as i64, ffi::DC_INVALID_ARGUMENT as i64, "DC_INVALID_ARGUMENT"),
-        (raw::DC_NULL_POINTER as i64, ffi::DC_NULL_POINTER as i64, "DC_NULL_POINTER"),
+        (
+            raw::DC_INVALID_ARGUMENT as i64,
+            ffi::DC_INVALID_ARGUMENT as i64,
+            "DC_INVALID_ARGUMENT",
+        ),
+        (
+            raw::DC_NULL_POINTER as i64,
+            ffi::DC_NULL_POINTER as i64,
+            "DC_NULL_POINTER",
+        ),
         (raw::DC_NO_SOLUTION as i64, ffi::DC_NO_SOLUTION as i64, "DC_NO_SOLUTION"),
         (raw::DC_UNSTABLE as i64, ffi::DC_UNSTABLE as i64, "DC_UNSTABLE"),
         (raw::DC_INTERNAL as i64, ffi::DC_INTERNAL as i64, "DC_INTERNAL"),
-        (raw::DC_ERROR_MESSAGE_CAPACITY as i64, ffi::DC_ERROR_MESSAGE_CAPACITY as i64, "capacity"),
-        (raw::DC_NORMAL_LINEAR as i64, ffi::DC_NORMAL_LINEAR as i64, "DC_NORMAL_LINEAR"),
-        (raw::DC_NORMAL_HERTZ as i64, ffi::DC_NORMAL_HERTZ as i64, "DC_NORMAL_HERTZ"),
-        (raw::DC_NORMAL_TSUJI as i64, ffi::DC_NORMAL_TSUJI as i64, "DC_NORMAL_TSUJI"),
-        (raw::DC_SEPARATION_OVERLAP as i64, ffi::DC_SEPARATION_OVERLAP as i64, "DC_SEPARATION_OVERLAP"),
-        (raw::DC_SEPARATION_FORCE as i64, ffi::DC_SEPARATION_FORCE as i64, "DC_SEPARATION_FORCE"),
-        (raw::DC_DAMPING_NONE as i64, ffi::DC_DAMPING_NONE as i64, "DC_DAMPING_NONE"),
-        (raw::DC_DAMPING_NORMALISED as i64, ffi::DC_DAMPING_NORMALISED as i64, "DC_DAMPING_NORMALISED"),
-        (raw::DC_DAMPING_RESTITUTION as i64, ffi::DC_DAMPING_RESTITUTION as i64, "DC_DAMPING_RESTITUTION"),
-        (raw::DC_DAMPING_COEFFICIENT as i64, ffi::DC_DAMPING_COEFFICIENT as i64, "DC_DAMPING_COEFFICIENT"),
-        (raw::DC_TANGENTIAL_NONE as i64, ffi::DC_TANGENTIAL_NONE as i64, "DC_TANGENTIAL_NONE"),
-        (raw::DC_TANGENTIAL_LINEAR as i64, ffi::DC_TANGENTIAL_LINEAR as i64, "DC_TANGENTIAL_LINEAR"),
-        (raw::DC_TANGENTIAL_MINDLIN as i64, ffi::DC_TANGENTIAL_MINDLIN as i64, "DC_TANGENTIAL_MINDLIN"),
-        (raw::DC_CONTACT_STATE_DOUBLES as i64, ffi::DC_CONTACT_STATE_DOUBLES as i64, "DC_CONTACT_STATE_DOUBLES"),
-        (raw::DC_FLAG_ENGAGED as i64, ffi::DC_FLAG_ENGAGED as i64, "DC_FLAG_ENGAGED"),
-        (raw::DC_FLAG_SLIDING as i64, ffi::DC_FLAG_SLIDING as i64, "DC_FLAG_SLIDING"),
-        (raw::DC_FLAG_RELEASED as i64, ffi::DC_FLAG_RELEASED as i64, "DC_FLAG_RELEASED"),
+        (
+            raw::DC_ERROR_MESSAGE_CAPACITY as i64,
+            ffi::DC_ERROR_MESSAGE_CAPACITY as i64,
+            "capacity",
+        ),
+        (
+            raw::DC_NORMAL_LINEAR as i64,
+            ffi::DC_NORMAL_LINEAR as i64,
+            "DC_NORMAL_LINEAR",
+        ),
+        (
+            raw::DC_NORMAL_HERTZ as i64,
+            ffi::DC_NORMAL_HERTZ as i64,
+            "DC_NORMAL_HERTZ",
+        ),
+        (
+            raw::DC_NORMAL_TSUJI as i64,
+            ffi::DC_NORMAL_TSUJI as i64,
+            "DC_NORMAL_TSUJI",
+        ),
+        (
+            raw::DC_SEPARATION_OVERLAP as i64,
+            ffi::DC_SEPARATION_OVERLAP as i64,
+            "DC_SEPARATION_OVERLAP",
+        ),
+        (
+            raw::DC_SEPARATION_FORCE as i64,
+            ffi::DC_SEPARATION_FORCE as i64,
+            "DC_SEPARATION_FORCE",
+        ),
+        (
+            raw::DC_DAMPING_NONE as i64,
+            ffi::DC_DAMPING_NONE as i64,
+            "DC_DAMPING_NONE",
+        ),
+        (
+            raw::DC_DAMPING_NORMALISED as i64,
+            ffi::DC_DAMPING_NORMALISED as i64,
+            "DC_DAMPING_NORMALISED",
+        ),
+        (
+            raw::DC_DAMPING_RESTITUTION as i64,
+            ffi::DC_DAMPING_RESTITUTION as i64,
+            "DC_DAMPING_RESTITUTION",
+        ),
+        (
+            raw::DC_DAMPING_COEFFICIENT as i64,
+            ffi::DC_DAMPING_COEFFICIENT as i64,
+            "DC_DAMPING_COEFFICIENT",
+        ),
+        (
+            raw::DC_TANGENTIAL_NONE as i64,
+            ffi::DC_TANGENTIAL_NONE as i64,
+            "DC_TANGENTIAL_NONE",
+        ),
+        (
+            raw::DC_TANGENTIAL_LINEAR as i64,
+            ffi::DC_TANGENTIAL_LINEAR as i64,
+            "DC_TANGENTIAL_LINEAR",
+        ),
+        (
+            raw::DC_TANGENTIAL_MINDLIN as i64,
+            ffi::DC_TANGENTIAL_MINDLIN as i64,
+            "DC_TANGENTIAL_MINDLIN",
+        ),
+        (
+            raw::DC_CONTACT_STATE_DOUBLES as i64,
+            ffi::DC_CONTACT_STATE_DOUBLES as i64,
+            "DC_CONTACT_STATE_DOUBLES",
+        ),
+        (
+            raw::DC_FLAG_ENGAGED as i64,
+            ffi::DC_FLAG_ENGAGED as i64,
+            "DC_FLAG_ENGAGED",
+        ),
+        (
+            raw::DC_FLAG_SLIDING as i64,
+            ffi::DC_FLAG_SLIDING as i64,
+            "DC_FLAG_SLIDING",
+        ),
+        (
+            raw::DC_FLAG_RELEASED as i64,
+            ffi::DC_FLAG_RELEASED as i64,
+            "DC_FLAG_RELEASED",
+        ),
     ];
     for (c, rust, name) in pairs {
         assert_eq!(c, rust, "{name}");
