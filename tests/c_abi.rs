@@ -12,10 +12,25 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// Directory holding libdemcontact.so (target/<profile>/).
+/// Directory holding libdemcontact.so (target/<profile>/). `cargo test`
+/// builds the library only as an rlib, so the cdylib is built here if it is
+/// missing, with the same profile and target directory.
 fn lib_dir() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
     let dir = exe.parent().unwrap().parent().unwrap().to_path_buf();
+    static BUILD: std::sync::Once = std::sync::Once::new();
+    BUILD.call_once(|| {
+        let profile = dir.file_name().unwrap().to_str().unwrap().to_string();
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let mut cmd = Command::new(cargo);
+        cmd.current_dir(root())
+            .args(["build", "--lib", "--target-dir"])
+            .arg(dir.parent().unwrap());
+        if profile == "release" {
+            cmd.arg("--release");
+        }
+        assert!(cmd.status().unwrap().success(), "cargo build --lib failed");
+    });
     assert!(
         dir.join("libdemcontact.so").exists(),
         "libdemcontact.so not found in {}",
