@@ -10,6 +10,7 @@
 //! force returned acts on i.
 
 pub mod calibration;
+pub mod collision;
 pub mod error;
 pub mod ffi;
 pub mod law;
