@@ -13,6 +13,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod calibration;
+pub mod collision;
 pub mod error;
 pub mod ffi;
 pub mod law;
