@@ -53,8 +53,12 @@ pub enum SeparationArg {
 pub enum IntegratorArg {
     /// Adaptive high-order integration with event location (near machine precision)
     Reference,
-    /// Velocity Verlet with a fixed step, as DEM hosts do
+    /// Velocity Verlet with a fixed step, as DEM hosts do (force once per step,
+    /// contact end checked once per step)
     Verlet,
+    /// Classical RK4 with a fixed step, contact end located inside the step
+    /// (the more accurate alternative a host cannot use)
+    Rk4,
 }
 
 /// Text format of tables.
@@ -80,11 +84,11 @@ pub struct LawArgs {
     pub separation: SeparationArg,
     /// Normalised damping: a = q/(2 sqrt(m* k)) (linear), α (tsuji, m* convention) or
     /// b = q t0/m* (hertz); >= 0
-    #[arg(long, value_name = "A", value_parser = finite)]
+    #[arg(long, value_name = "A", value_parser = finite, allow_hyphen_values = true)]
     pub damping: Option<f64>,
     /// Requested coefficient of restitution e in (0, 1]; the damping is calibrated
     /// exactly for the model and the separation criterion
-    #[arg(long, value_name = "E", value_parser = finite)]
+    #[arg(long, value_name = "E", value_parser = finite, allow_hyphen_values = true)]
     pub restitution: Option<f64>,
 }
 
@@ -93,25 +97,25 @@ pub struct LawArgs {
 #[derive(Debug, Clone, Default, Args)]
 pub struct PhysicalArgs {
     /// Young's modulus E [Pa] of both bodies (hertz, tsuji)
-    #[arg(long, value_name = "PA", value_parser = positive)]
+    #[arg(long, value_name = "PA", value_parser = positive, allow_hyphen_values = true)]
     pub young: Option<f64>,
     /// Poisson's ratio ν of both bodies, in (-1, 0.5] (hertz, tsuji)
-    #[arg(long, value_name = "NU", value_parser = finite)]
+    #[arg(long, value_name = "NU", value_parser = finite, allow_hyphen_values = true)]
     pub poisson: Option<f64>,
     /// Sphere radius R [m]
-    #[arg(long, value_name = "M", value_parser = positive)]
+    #[arg(long, value_name = "M", value_parser = positive, allow_hyphen_values = true)]
     pub radius: Option<f64>,
     /// Density ρ [kg/m³] (sphere mass = ρ 4/3 π R³)
-    #[arg(long, value_name = "KG_M3", value_parser = positive, conflicts_with = "mass")]
+    #[arg(long, value_name = "KG_M3", value_parser = positive, allow_hyphen_values = true, conflicts_with = "mass")]
     pub density: Option<f64>,
     /// Sphere mass m [kg] (instead of --density)
-    #[arg(long, value_name = "KG", value_parser = positive)]
+    #[arg(long, value_name = "KG", value_parser = positive, allow_hyphen_values = true)]
     pub mass: Option<f64>,
     /// Linear spring stiffness k [N/m] (linear)
-    #[arg(long, value_name = "N_M", value_parser = positive)]
+    #[arg(long, value_name = "N_M", value_parser = positive, allow_hyphen_values = true)]
     pub stiffness: Option<f64>,
     /// Impact speed v0 [m/s]: normal relative velocity before the contact
-    #[arg(long, value_name = "M_S", value_parser = positive)]
+    #[arg(long, value_name = "M_S", value_parser = positive, allow_hyphen_values = true)]
     pub speed: Option<f64>,
     /// A sphere against a rigid flat wall of the same material, instead of two equal spheres
     #[arg(long)]
@@ -141,8 +145,8 @@ pub struct CollideArgs {
     /// Integrator (default: reference; `--dt` alone selects verlet)
     #[arg(long, value_enum)]
     pub integrator: Option<IntegratorArg>,
-    /// Time step of the verlet integrator, > 0 (seconds, or t0 in normalised units)
-    #[arg(long, value_name = "DT", value_parser = positive)]
+    /// Time step of the verlet/rk4 integrator, > 0 (seconds, or t0 in normalised units)
+    #[arg(long, value_name = "DT", value_parser = positive, allow_hyphen_values = true)]
     pub dt: Option<f64>,
     /// Write the force/overlap/velocity history as CSV to this file
     #[arg(long, value_name = "FILE")]
@@ -161,7 +165,7 @@ pub struct CalibrateArgs {
     #[arg(long, value_enum)]
     pub separation: SeparationArg,
     /// Requested coefficient of restitution e in (0, 1]
-    #[arg(long, value_name = "E", value_parser = finite)]
+    #[arg(long, value_name = "E", value_parser = finite, allow_hyphen_values = true)]
     pub restitution: f64,
     /// Print JSON instead of text
     #[arg(long)]
@@ -177,10 +181,10 @@ pub struct AccuracyArgs {
     #[arg(long, value_enum)]
     pub separation: Option<SeparationArg>,
     /// Requested coefficient of restitution e in (0, 1] (default 0.5)
-    #[arg(long, value_name = "E", value_parser = finite, default_value_t = 0.5)]
+    #[arg(long, value_name = "E", value_parser = finite, allow_hyphen_values = true, default_value_t = 0.5)]
     pub restitution: f64,
     /// Also report the largest dt that meets this relative error in e, in (0, 1)
-    #[arg(long, value_name = "ERR", value_parser = finite)]
+    #[arg(long, value_name = "ERR", value_parser = finite, allow_hyphen_values = true)]
     pub target_error: Option<f64>,
     /// Output format
     #[arg(long, value_enum, default_value_t = TableFormat::Text)]
@@ -215,16 +219,11 @@ pub struct ReportArgs {
 
 /// A finite real number (rejects NaN and ±inf with the argument's name).
 pub fn finite(s: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("'{s}' is not a number"))?;
+    let v: f64 = s.trim().parse().map_err(|_| format!("'{s}' is not a number"))?;
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(format!(
-            "{s} is not finite: allowed range is a finite number"
-        ))
+        Err(format!("{s} is not finite: allowed range is a finite number"))
     }
 }
 
@@ -274,14 +273,7 @@ mod tests {
             "0.5",
         ]);
         assert!(r.is_err());
-        let r = Cli::try_parse_from([
-            "demcontact",
-            "collide",
-            "--model",
-            "linear",
-            "--separation",
-            "force",
-        ]);
+        let r = Cli::try_parse_from(["demcontact", "collide", "--model", "linear", "--separation", "force"]);
         assert!(r.is_err());
     }
 }

@@ -66,6 +66,7 @@ pub fn num(x: f64, digits: usize) -> Cell {
 }
 
 /// A number in scientific notation with `digits` significant digits.
+#[allow(dead_code)] // used by the accuracy/stability tables (wired next)
 pub fn sci(x: f64, digits: usize) -> Cell {
     Cell {
         text: if x.is_finite() {
@@ -112,12 +113,7 @@ impl Table {
     }
 
     pub fn push(&mut self, cells: Vec<Cell>) {
-        debug_assert_eq!(
-            cells.len(),
-            self.headers.len(),
-            "row width of table {}",
-            self.title
-        );
+        debug_assert_eq!(cells.len(), self.headers.len(), "row width of table {}", self.title);
         let (t, v): (Vec<_>, Vec<_>) = cells.into_iter().map(|c| (c.text, c.value)).unzip();
         self.rows.push(t);
         self.values.push(v);
@@ -136,11 +132,7 @@ impl Table {
         let esc = |c: &str| c.replace('|', "\\|");
         s += &format!(
             "| {} |\n",
-            self.headers
-                .iter()
-                .map(|h| esc(h))
-                .collect::<Vec<_>>()
-                .join(" | ")
+            self.headers.iter().map(|h| esc(h)).collect::<Vec<_>>().join(" | ")
         );
         let numeric: Vec<bool> = (0..self.headers.len())
             .map(|j| {
@@ -159,10 +151,7 @@ impl Table {
                 .join("|")
         );
         for r in &self.rows {
-            s += &format!(
-                "| {} |\n",
-                r.iter().map(|c| esc(c)).collect::<Vec<_>>().join(" | ")
-            );
+            s += &format!("| {} |\n", r.iter().map(|c| esc(c)).collect::<Vec<_>>().join(" | "));
         }
         if !self.notes.is_empty() {
             s += "\n";
@@ -174,6 +163,7 @@ impl Table {
     }
 
     /// Plain text with aligned columns.
+    #[allow(dead_code)] // used by the accuracy/stability commands (wired next)
     pub fn to_text(&self) -> String {
         let ncol = self.headers.len();
         let mut w: Vec<usize> = self.headers.iter().map(|h| h.chars().count()).collect();
@@ -211,6 +201,7 @@ impl Table {
     }
 
     /// JSON: `{"title", "columns", "rows": [{column: value}], "notes"}`.
+    #[allow(dead_code)] // used by the accuracy/stability commands (wired next)
     pub fn to_json(&self) -> Value {
         let rows: Vec<Value> = self
             .values

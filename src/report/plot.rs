@@ -5,6 +5,9 @@
 //! The SVG backend of `plotters` writes text as `<text>` elements, so no font
 //! files are needed to produce the plots.
 
+// A general helper: not every axis kind, pattern or legend place is used by the report.
+#![allow(dead_code)]
+
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -97,11 +100,7 @@ pub struct Plot {
 }
 
 impl Plot {
-    pub fn new(
-        title: impl Into<String>,
-        x_label: impl Into<String>,
-        y_label: impl Into<String>,
-    ) -> Self {
+    pub fn new(title: impl Into<String>, x_label: impl Into<String>, y_label: impl Into<String>) -> Self {
         Plot {
             title: title.into(),
             x_label: x_label.into(),
@@ -140,12 +139,31 @@ fn drawable(points: &[(f64, f64)], x: Axis, y: Axis) -> Vec<(f64, f64)> {
         .iter()
         .copied()
         .filter(|&(px, py)| {
-            px.is_finite()
-                && py.is_finite()
-                && (x == Axis::Linear || px > 0.0)
-                && (y == Axis::Linear || py > 0.0)
+            px.is_finite() && py.is_finite() && (x == Axis::Linear || px > 0.0) && (y == Axis::Linear || py > 0.0)
         })
         .collect()
+}
+
+/// Drops points closer than 1/3000 of the plot's extent to the last point kept
+/// (dense histories would otherwise make SVGs of megabytes); ends are kept.
+fn thin(points: Vec<(f64, f64)>, plot: &Plot, span: [(f64, f64); 2]) -> Vec<(f64, f64)> {
+    let map = |v: f64, axis: Axis, (lo, hi): (f64, f64)| match axis {
+        Axis::Linear => (v - lo) / (hi - lo),
+        Axis::Log => (v.ln() - lo.ln()) / (hi.ln() - lo.ln()),
+    };
+    let unit = |p: (f64, f64)| (map(p.0, plot.x_axis, span[0]), map(p.1, plot.y_axis, span[1]));
+    let tol = 1.0 / 3000.0;
+    let n = points.len();
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(n.min(4096));
+    let mut last = (f64::NAN, f64::NAN);
+    for (i, p) in points.into_iter().enumerate() {
+        let u = unit(p);
+        if i == 0 || i + 1 == n || (u.0 - last.0).abs() > tol || (u.1 - last.1).abs() > tol {
+            out.push(p);
+            last = u;
+        }
+    }
+    out
 }
 
 /// Range of the data on one axis, widened so that it is never empty.
@@ -201,7 +219,8 @@ fn log_label(v: f64) -> String {
 
 fn linear_label(v: f64) -> String {
     let a = v.abs();
-    if a == 0.0 {
+    // Ticks computed as sums of steps land a few ulp off zero.
+    if a < 1e-12 {
         "0".into()
     } else if !(1e-3..1e4).contains(&a) {
         format!("{v:.1e}")
@@ -231,7 +250,7 @@ type PlotResult = Result<(), Box<dyn std::error::Error>>;
 
 /// Draws `plot` on the given axes; one body for all four linear/log combinations.
 macro_rules! draw_on {
-    ($area:expr, $plot:expr, $xr:expr, $yr:expr, $xfmt:expr, $yfmt:expr, $zero:expr) => {{
+    ($area:expr, $plot:expr, $xr:expr, $yr:expr, $xfmt:expr, $yfmt:expr, $zero:expr, $span:expr) => {{
         let plot: &Plot = $plot;
         let mut chart = ChartBuilder::on($area)
             .caption(&plot.title, ("sans-serif", 22))
@@ -251,24 +270,17 @@ macro_rules! draw_on {
             .bold_line_style(RGBColor(200, 200, 200))
             .draw()?;
         if let Some((x0, x1)) = $zero {
-            chart.draw_series(LineSeries::new(
-                [(x0, 0.0), (x1, 0.0)],
-                BLACK.mix(0.6).stroke_width(1),
-            ))?;
+            chart.draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.mix(0.6).stroke_width(1)))?;
         }
         let mut labelled = false;
         for s in &plot.series {
-            let pts = drawable(&s.points, plot.x_axis, plot.y_axis);
+            let pts = thin(drawable(&s.points, plot.x_axis, plot.y_axis), plot, $span);
             let c = color(s.color);
             let style = c.stroke_width(2);
             let mut anno = match s.dash {
                 Dash::Solid => chart.draw_series(LineSeries::new(pts.clone(), style))?,
-                Dash::Dashed => {
-                    chart.draw_series(DashedLineSeries::new(pts.clone(), 8, 5, style))?
-                }
-                Dash::Dotted => {
-                    chart.draw_series(DashedLineSeries::new(pts.clone(), 2, 4, style))?
-                }
+                Dash::Dashed => chart.draw_series(DashedLineSeries::new(pts.clone(), 8, 5, style))?,
+                Dash::Dotted => chart.draw_series(DashedLineSeries::new(pts.clone(), 2, 4, style))?,
                 Dash::None => chart.draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?,
             };
             if !s.label.is_empty() {
@@ -328,13 +340,7 @@ impl LegendGlyph {
         };
         let seg = |i: usize| PathElement::new(vec![(segs[i].0, 0), (segs[i].1, 0)], style);
         let marker = if self.markers { 3 } else { 0 };
-        EmptyElement::at(at)
-            + seg(0)
-            + seg(1)
-            + seg(2)
-            + seg(3)
-            + seg(4)
-            + Circle::new((12, 0), marker, self.fill)
+        EmptyElement::at(at) + seg(0) + seg(1) + seg(2) + seg(3) + seg(4) + Circle::new((12, 0), marker, self.fill)
     }
 }
 
@@ -358,32 +364,28 @@ pub fn draw_plot(area: &DrawingArea<SVGBackend, Shift>, plot: &Plot) -> PlotResu
     };
     let lin = |v: &f64| linear_label(*v);
     let log = |v: &f64| log_label(*v);
+    let span = [(x0, x1), (y0, y1)];
     match (plot.x_axis, plot.y_axis) {
-        (Axis::Linear, Axis::Linear) => draw_on!(area, plot, x0..x1, y0..y1, lin, lin, zero),
-        (Axis::Log, Axis::Linear) => {
-            draw_on!(area, plot, (x0..x1).log_scale(), y0..y1, log, lin, zero)
+        (Axis::Linear, Axis::Linear) => draw_on!(area, plot, x0..x1, y0..y1, lin, lin, zero, span),
+        (Axis::Log, Axis::Linear) => draw_on!(area, plot, (x0..x1).log_scale(), y0..y1, log, lin, zero, span),
+        (Axis::Linear, Axis::Log) => draw_on!(area, plot, x0..x1, (y0..y1).log_scale(), lin, log, zero, span),
+        (Axis::Log, Axis::Log) => {
+            draw_on!(
+                area,
+                plot,
+                (x0..x1).log_scale(),
+                (y0..y1).log_scale(),
+                log,
+                log,
+                zero,
+                span
+            )
         }
-        (Axis::Linear, Axis::Log) => {
-            draw_on!(area, plot, x0..x1, (y0..y1).log_scale(), lin, log, zero)
-        }
-        (Axis::Log, Axis::Log) => draw_on!(
-            area,
-            plot,
-            (x0..x1).log_scale(),
-            (y0..y1).log_scale(),
-            log,
-            log,
-            zero
-        ),
     }
 }
 
 /// Renders plots side by side (`columns` per row) into one SVG document.
-pub fn render_svg_string(
-    plots: &[Plot],
-    columns: usize,
-    panel: (u32, u32),
-) -> Result<String, String> {
+pub fn render_svg_string(plots: &[Plot], columns: usize, panel: (u32, u32)) -> Result<String, String> {
     let columns = columns.max(1);
     let rows = plots.len().div_ceil(columns).max(1);
     let size = (panel.0 * columns as u32, panel.1 * rows as u32);
@@ -401,12 +403,7 @@ pub fn render_svg_string(
 }
 
 /// Renders plots (see [`render_svg_string`]) into the file `path`.
-pub fn render_svg(
-    path: &std::path::Path,
-    plots: &[Plot],
-    columns: usize,
-    panel: (u32, u32),
-) -> Result<(), String> {
+pub fn render_svg(path: &std::path::Path, plots: &[Plot], columns: usize, panel: (u32, u32)) -> Result<(), String> {
     let svg = render_svg_string(plots, columns, panel)?;
     std::fs::write(path, svg).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
@@ -421,17 +418,13 @@ mod tests {
         p.zero_line = true;
         p.series.push(Series::line(
             "a = 0.5",
-            (0..50)
-                .map(|i| (i as f64 * 0.1, (i as f64 * 0.1).sin()))
-                .collect(),
+            (0..50).map(|i| (i as f64 * 0.1, (i as f64 * 0.1).sin())).collect(),
             0,
         ));
         p.series.push(
             Series::line(
                 "dashed",
-                (0..50)
-                    .map(|i| (i as f64 * 0.1, (i as f64 * 0.1).cos()))
-                    .collect(),
+                (0..50).map(|i| (i as f64 * 0.1, (i as f64 * 0.1).cos())).collect(),
                 1,
             )
             .dashed(),
@@ -457,13 +450,7 @@ mod tests {
         p.series.push(
             Series::line(
                 "s",
-                vec![
-                    (0.0, 1.0),
-                    (1e-3, 1e-6),
-                    (f64::NAN, 1.0),
-                    (1.0, 1e-2),
-                    (10.0, -1.0),
-                ],
+                vec![(0.0, 1.0), (1e-3, 1e-6), (f64::NAN, 1.0), (1.0, 1e-2), (10.0, -1.0)],
                 2,
             )
             .with_markers(),
@@ -471,6 +458,18 @@ mod tests {
         let svg = render_svg_string(&[p.clone(), p], 2, (400, 300)).unwrap();
         assert!(svg.contains("1e-3"));
         assert!(!svg.contains("NaN"));
+    }
+
+    #[test]
+    fn thinning_keeps_ends_and_shape() {
+        let p = Plot::new("t", "x", "y");
+        let pts: Vec<(f64, f64)> = (0..100_000)
+            .map(|i| (i as f64 * 1e-5, (i as f64 * 1e-5).sin()))
+            .collect();
+        let t = thin(pts.clone(), &p, [(0.0, 1.0), (0.0, 1.0)]);
+        assert!(t.len() < 5000 && t.len() > 1000, "{}", t.len());
+        assert_eq!(t.first(), pts.first());
+        assert_eq!(t.last(), pts.last());
     }
 
     #[test]
@@ -482,6 +481,7 @@ mod tests {
         assert_eq!(linear_label(2.0), "2");
         assert_eq!(linear_label(-0.25), "-0.25");
         assert_eq!(linear_label(0.0), "0");
+        assert_eq!(linear_label(-2.2e-16), "0");
     }
 
     #[test]

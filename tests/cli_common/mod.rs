@@ -1,0 +1,68 @@
+//! Helpers shared by the CLI tests: run the built binary, parse its JSON.
+
+#![allow(dead_code)]
+
+use std::process::{Command, Output};
+
+/// Runs `demcontact` with `args`.
+pub fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_demcontact"))
+        .args(args)
+        .output()
+        .expect("the demcontact binary runs")
+}
+
+/// Runs `demcontact` with `args`, expects success and returns stdout.
+pub fn ok(args: &[&str]) -> String {
+    let out = run(args);
+    assert!(
+        out.status.success(),
+        "demcontact {args:?} failed ({:?}): {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).expect("utf-8 output")
+}
+
+/// Runs `demcontact` with `args` plus `--json` and parses stdout.
+pub fn json(args: &[&str]) -> serde_json::Value {
+    let mut a = args.to_vec();
+    a.push("--json");
+    let s = ok(&a);
+    serde_json::from_str(&s).unwrap_or_else(|e| panic!("demcontact {a:?}: not JSON ({e}): {s}"))
+}
+
+/// Runs `demcontact` with `args`, expects exit code 2 and returns stderr.
+pub fn usage_error(args: &[&str]) -> String {
+    let out = run(args);
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "demcontact {args:?} should exit with 2; stdout: {} stderr: {err}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    assert!(out.stdout.is_empty(), "no output on stdout for a usage error");
+    err
+}
+
+/// A number field of a JSON object.
+pub fn f(v: &serde_json::Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("key {key} is not a number in {v}"))
+}
+
+/// A fresh empty folder under the system temp dir.
+pub fn temp_dir(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("demcontact-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("temp dir");
+    d
+}
+
+/// Equal up to JSON transport: the binary prints the shortest round-trip form, but
+/// serde_json's default parser may land one ulp off; 2 ulp is allowed.
+pub fn same(a: f64, b: f64) -> bool {
+    a == b || (a - b).abs() <= 2.0 * f64::EPSILON * a.abs().max(b.abs())
+}
