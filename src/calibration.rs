@@ -125,11 +125,7 @@ pub fn calibrate(model: NormalModel, separation: Separation, e: f64) -> Result<f
 
 /// e(b) of the Hertz spring with a constant dashpot, from the reference solver.
 fn hertz_restitution(separation: Separation, b: f64) -> Result<f64> {
-    // Wired to the reference solver (src/collision) when it lands.
-    let _ = (separation, b);
-    Err(Error::NoSolution(
-        "hertz + dashpot calibration needs the reference collision solver (not built yet)".into(),
-    ))
+    crate::collision::hertz_dashpot_restitution(b, separation)
 }
 
 /// b(e) of the Hertz spring with a constant dashpot: bracketing and

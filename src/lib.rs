@@ -12,6 +12,7 @@
 // `!(x > 0.0)` is used on purpose: it is true for NaN, which must be refused.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod accuracy;
 pub mod calibration;
 pub mod collision;
 pub mod error;

@@ -107,13 +107,16 @@ struct Bounds {
 }
 
 /// The host scheme over any force closure `force(δ, δ'_{n−1/2}) → (F_n, engaged)`,
-/// called only when δ > 0; `reset()` semantics are the closure's (a fresh
-/// closure is a fresh contact). `energy(δ)` is the elastic energy per unit
-/// mass for the stick test. Returns the raw statistics.
-fn leapfrog<F, U>(step: &FixedStep, b: &Bounds, mut force: F, energy: U, history: bool) -> Result<Stats>
+/// called only when δ > 0 (a fresh closure is a fresh contact).
+/// `energy(δ)` is the elastic energy per unit mass and `sticks(δ, δ')` the
+/// sticking certificate, both for the overlap-criterion stick test (the
+/// continuous-time certificate [`Model::sticks`] applied to the discrete
+/// state: a host would see such a pair creep together for ever).
+fn leapfrog<F, U, S>(step: &FixedStep, b: &Bounds, mut force: F, energy: U, sticks: S, history: bool) -> Result<Stats>
 where
     F: FnMut(f64, f64) -> Result<(f64, bool)>,
     U: Fn(f64) -> f64,
+    S: Fn(f64, f64) -> bool,
 {
     let dt = step.dt;
     let v0 = b.impact_speed;
@@ -168,7 +171,7 @@ where
             if !(delta <= 10.0 * b.max_overlap) {
                 return Err(runaway("overlap/elastic maximum", delta / b.max_overlap));
             }
-            if b.stick && u < 0.0 && u * u + 2.0 * energy(delta) < (STICK_SPEED * v0).powi(2) {
+            if b.stick && u < 0.0 && (sticks(delta, u) || u * u + 2.0 * energy(delta) < (STICK_SPEED * v0).powi(2)) {
                 s.final_overlap = delta;
                 s.separated = false;
                 s.restitution = 0.0;
@@ -251,7 +254,8 @@ fn run(c: &Collision, step: &FixedStep, history: bool) -> Result<Outcome> {
         stable_dt: limit,
         stick: nrm.separation == Criterion::Overlap,
     };
-    let s = leapfrog(step, &bounds, force, energy, history)?;
+    let sticks = |delta: f64, rate: f64| model.sticks(delta / sc.overlap, rate / sc.speed);
+    let s = leapfrog(step, &bounds, force, energy, sticks, history)?;
     Ok(Outcome {
         integrator: "verlet",
         model: model_name(c.law.normal_model()),
@@ -538,7 +542,7 @@ pub fn solve_rk4(c: &Collision, dt: f64) -> Result<Outcome> {
             peak_t = t + dt;
         }
         prev = Some((x, u, f, t));
-        t += dt;
+        t = steps as f64 * dt;
         x = x1;
         u = u1;
         f = f1;

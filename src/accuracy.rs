@@ -1,0 +1,414 @@
+//! Accuracy of fixed-step collision integration: error in e, contact time
+//! and peak force against the time step and against CPU time, observed
+//! orders of convergence, and a dt advisor.
+//!
+//! Everything is computed in normalised units (m* = k = v0 = 1, see
+//! [`crate::collision`]): the host's error at a given dt/t0 depends only on
+//! the model, the criterion and the dimensionless damping, so one study
+//! covers every physical pair; [`advise_dt`] converts back to seconds.
+//!
+//! # Touch phase
+//! A host's first force evaluation happens at δ_1 ∈ (0, v0 dt]: the touch
+//! falls at a phase θ ∈ [0, 1) of a step, and the error depends on θ (and,
+//! through t_c/dt, on the phase of the end). Every error here is taken over
+//! `phases` touch phases θ_j = (j + 1/2)/P (initial gap g0 = θ_j v0 dt): the
+//! worst |error| (what a user must expect) and the phase mean. Since the end
+//! phase is θ + t_c/dt (mod 1), sampling the touch phase uniformly samples
+//! the end phase uniformly too, which makes the phase *mean* a smooth
+//! function of dt: observed orders are fitted to it.
+//!
+//! # Theoretical orders of the host scheme (error in e)
+//! - Damped (a, b or α > 0): **1**. The dashpot force is taken with the
+//!   half-step velocity v_{n−1/2} = v_n − (dt/2) v'_n, an O(dt) error on
+//!   every step (local O(dt²), global O(dt)). On top of that, phase-dependent
+//!   O(dt) terms from the force jump q v0 at touch (linear, Hertz dashpot,
+//!   paper eq. 5) and from the attractive force still acting at δ = 0 under
+//!   the overlap criterion (paper eq. 11); the Tsuji force starts as
+//!   α δ^{1/4} δ', whose missed impulse over the first partial step is
+//!   O(dt^{5/4}), and the force criterion ends at F = 0 (O(dt²)).
+//! - Elastic: the leapfrog is symplectic: it conserves a modified energy
+//!   H + dt² H₂ + ..., whose corrections involve derivatives of the force
+//!   and vanish in free flight, so the exit speed equals the entry speed up
+//!   to the errors made where the force is not smooth, at touch and at the
+//!   end. Linear spring: F' jumps from 0 to k, **2**. Hertz: F ~ δ^{3/2}
+//!   with F' continuous and F'' ~ δ^{−1/2}: **5/2** (the rectangle rule's
+//!   error on a t^{3/2} onset over a partial step is O(dt^{5/2})).
+//!
+//! Contact time (steps × dt): order 1 (quantisation) in every case. Peak
+//! force: 1 when damped (trajectory error; the sampled initial jump for a
+//! linear dashpot with a > 1/2), 2 when elastic (sampling a smooth maximum).
+//!
+//! # The RK4 alternative ([`crate::collision::fixed_step::solve_rk4`])
+//! Starts at the touch and locates the end by Hermite interpolation, so it
+//! has no phase dependence. Orders in e: linear 4 (the law is analytic on
+//! both sides of δ = 0); Hertz 5/2 (F ~ t^{3/2} at touch: a step's
+//! quadrature error of t^{3/2} is O(h^{5/2})); Tsuji with damping 5/4 (F ~
+//! α t^{1/4} at touch and near δ = 0), elastic Tsuji = Hertz.
+//!
+//! # dt advisor
+//! The error of a host is not monotone in dt (phase effects), so the advisor
+//! (1) fits the envelope E(dt) = C dt^p to the worst-phase errors on a
+//! geometric grid, (2) takes dt = (tol/C)^{1/p}, (3) verifies it with 4× as
+//! many phases and at 0.9 dt and 0.8 dt as well (the error oscillates with
+//! dt), shrinking dt by 0.8 until all three meet the tolerance.
+
+// Negated comparisons are deliberate: NaN must fail every check.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use crate::collision::fixed_step::{self, FixedStep};
+use crate::collision::{model_name, reference, Collision, Criterion};
+use crate::error::{positive, Error, Result};
+use crate::law::{NormalModel, Separation};
+use serde::Serialize;
+use std::time::Instant;
+
+/// Fixed-step integrator of a study.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Integrator {
+    /// The host scheme ([`fixed_step::solve`]).
+    Verlet,
+    /// RK4 with touch-aligned start and event interpolation ([`fixed_step::solve_rk4`]).
+    Rk4,
+}
+
+impl Integrator {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Integrator::Verlet => "verlet",
+            Integrator::Rk4 => "rk4",
+        }
+    }
+}
+
+/// Reference values (normalised) a study compares against.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Reference {
+    pub restitution: f64,
+    pub contact_time: f64,
+    pub peak_force: f64,
+}
+
+/// Errors at one time step (normalised units; worst over touch phases).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ErrorPoint {
+    /// dt / t0.
+    pub dt: f64,
+    /// dt / (reference contact time).
+    pub dt_over_contact_time: f64,
+    /// max over phases of |e − e_ref|.
+    pub error_restitution: f64,
+    /// mean over phases of |e − e_ref|.
+    pub mean_error_restitution: f64,
+    /// mean over phases of e − e_ref (signed; smooth in dt, used for orders).
+    pub mean_signed_error_restitution: f64,
+    /// max over phases of |t_c − t_c,ref| / t_c,ref.
+    pub error_contact_time: f64,
+    /// max over phases of |F_peak − F_peak,ref| / F_peak,ref.
+    pub error_peak_force: f64,
+    /// Force evaluations per collision (phase mean; RK4: 4 per step).
+    pub force_evaluations: f64,
+    /// CPU time per collision [s] (phase mean, measured with `Instant`).
+    pub cpu_seconds: f64,
+}
+
+/// Convergence study of one model, criterion, damping and integrator.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Convergence {
+    pub model: &'static str,
+    pub separation: Criterion,
+    /// Dimensionless damping (a, b or α).
+    pub damping: f64,
+    pub integrator: Integrator,
+    pub reference: Reference,
+    /// Touch phases per dt.
+    pub phases: usize,
+    pub points: Vec<ErrorPoint>,
+    /// Observed orders (least-squares slopes of log error vs log dt). For e:
+    /// damped, the phase mean of the signed error (the systematic O(dt) term
+    /// of the lagged dashpot velocity dominates it, while the phase-dependent
+    /// touch/end terms average out); elastic, the phase mean of |error| (the
+    /// leapfrog conserves a modified energy, the leading O(dt²) term is
+    /// phase-dependent with zero mean). Contact time and peak force: the
+    /// worst-phase error (the contact time's quantisation error oscillates
+    /// between 0 and dt with frac(t_c/dt), so its fitted order is noisy).
+    pub order_restitution: f64,
+    pub order_contact_time: f64,
+    pub order_peak_force: f64,
+    /// Theoretical order of the error in e (module docs).
+    pub expected_order_restitution: f64,
+}
+
+/// Theoretical order of the error in e (module docs).
+pub fn expected_order(model: NormalModel, damping: f64, integrator: Integrator) -> f64 {
+    match integrator {
+        Integrator::Verlet => {
+            if damping > 0.0 {
+                1.0
+            } else if model == NormalModel::Linear {
+                2.0
+            } else {
+                2.5
+            }
+        }
+        Integrator::Rk4 => match model {
+            NormalModel::Linear => 4.0,
+            NormalModel::Hertz => 2.5,
+            NormalModel::Tsuji => {
+                if damping > 0.0 {
+                    1.25
+                } else {
+                    2.5
+                }
+            }
+        },
+    }
+}
+
+/// Least-squares slope of log(error) against log(dt), over the points whose
+/// error is above `floor` (the reference's own accuracy). NaN with fewer than
+/// two such points.
+pub fn observed_order(dts: &[f64], errors: &[f64], floor: f64) -> f64 {
+    let pts: Vec<(f64, f64)> = dts
+        .iter()
+        .zip(errors)
+        .filter(|(d, e)| **e > floor && **d > 0.0)
+        .map(|(d, e)| (d.ln(), e.ln()))
+        .collect();
+    let n = pts.len() as f64;
+    if pts.len() < 2 {
+        return f64::NAN;
+    }
+    let mx = pts.iter().map(|p| p.0).sum::<f64>() / n;
+    let my = pts.iter().map(|p| p.1).sum::<f64>() / n;
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx) * (p.0 - mx)).sum();
+    sxy / sxx
+}
+
+/// Geometric grid of `n` time steps from `largest` down by `ratio` (normalised).
+pub fn dt_grid(largest: f64, ratio: f64, n: usize) -> Vec<f64> {
+    (0..n).map(|i| largest * ratio.powi(-(i as i32))).collect()
+}
+
+/// Floor below which errors are not used for orders (reference accuracy).
+const FLOOR: f64 = 1e-12;
+
+fn one(c: &Collision, integrator: Integrator, dt: f64, theta: f64) -> Result<crate::collision::Outcome> {
+    match integrator {
+        Integrator::Verlet => fixed_step::solve(
+            c,
+            &FixedStep {
+                dt,
+                initial_gap: theta * dt * c.impact_speed,
+            },
+        ),
+        Integrator::Rk4 => fixed_step::solve_rk4(c, dt),
+    }
+}
+
+/// Errors at one dt over `phases` touch phases (normalised collision `c`).
+fn errors_at(c: &Collision, r: &Reference, integrator: Integrator, dt: f64, phases: usize) -> Result<ErrorPoint> {
+    let phases = if integrator == Integrator::Rk4 {
+        1
+    } else {
+        phases.max(1)
+    };
+    let (mut we, mut me, mut wt, mut wp, mut evals) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let mut ms = 0.0f64;
+    let start = Instant::now();
+    for j in 0..phases {
+        let theta = (j as f64 + 0.5) / phases as f64;
+        let o = one(c, integrator, dt, theta)?;
+        let de = (o.restitution - r.restitution).abs();
+        we = we.max(de);
+        me += de / phases as f64;
+        ms += (o.restitution - r.restitution) / phases as f64;
+        if o.separated && r.contact_time.is_finite() {
+            wt = wt.max((o.contact_time - r.contact_time).abs() / r.contact_time);
+        }
+        wp = wp.max((o.peak_force - r.peak_force).abs() / r.peak_force);
+        evals += o.steps as f64 * if integrator == Integrator::Rk4 { 4.0 } else { 1.0 } / phases as f64;
+    }
+    let cpu = start.elapsed().as_secs_f64() / phases as f64;
+    Ok(ErrorPoint {
+        dt,
+        dt_over_contact_time: dt / r.contact_time,
+        error_restitution: we,
+        mean_error_restitution: me,
+        mean_signed_error_restitution: ms,
+        error_contact_time: wt,
+        error_peak_force: wp,
+        force_evaluations: evals,
+        cpu_seconds: cpu,
+    })
+}
+
+/// Convergence study: errors at each normalised dt in `dts` (each below the
+/// stability limit), `phases` touch phases per dt (Verlet; RK4 has none).
+pub fn convergence(
+    model: NormalModel,
+    separation: Separation,
+    damping: f64,
+    integrator: Integrator,
+    dts: &[f64],
+    phases: usize,
+) -> Result<Convergence> {
+    if dts.is_empty() {
+        return Err(Error::invalid("dts", 0.0, "at least one time step"));
+    }
+    for &dt in dts {
+        positive("dt", dt)?;
+    }
+    let c = Collision::normalised(model, separation, damping)?;
+    let refo = reference::solve(&c)?;
+    if !refo.separated {
+        return Err(Error::NoSolution(format!(
+            "{} with {separation:?} separation and damping {damping} sticks (e = 0): no convergence study",
+            model_name(model)
+        )));
+    }
+    let r = Reference {
+        restitution: refo.restitution,
+        contact_time: refo.contact_time,
+        peak_force: refo.peak_force,
+    };
+    let mut points = Vec::with_capacity(dts.len());
+    for &dt in dts {
+        points.push(errors_at(&c, &r, integrator, dt, phases)?);
+    }
+    let d: Vec<f64> = points.iter().map(|p| p.dt).collect();
+    let col = |f: fn(&ErrorPoint) -> f64| points.iter().map(f).collect::<Vec<f64>>();
+    Ok(Convergence {
+        model: model_name(model),
+        separation: separation.into(),
+        damping,
+        integrator,
+        reference: r,
+        phases: if integrator == Integrator::Rk4 { 1 } else { phases },
+        order_restitution: if damping > 0.0 {
+            observed_order(&d, &col(|p| p.mean_signed_error_restitution.abs()), FLOOR)
+        } else {
+            observed_order(&d, &col(|p| p.mean_error_restitution), FLOOR)
+        },
+        order_contact_time: observed_order(&d, &col(|p| p.error_contact_time), FLOOR),
+        order_peak_force: observed_order(&d, &col(|p| p.error_peak_force), FLOOR),
+        expected_order_restitution: expected_order(model, damping, integrator),
+        points,
+    })
+}
+
+/// The standard study for the report: every model × criterion × integrator
+/// with the damping calibrated for restitution `e` (exactly, per criterion),
+/// dt/t0 from 0.1 down by 2^{1/2} over `points` steps, `phases` phases.
+pub fn study(e: f64, points: usize, phases: usize) -> Result<Vec<Convergence>> {
+    let mut out = Vec::new();
+    for model in [NormalModel::Linear, NormalModel::Hertz, NormalModel::Tsuji] {
+        for sep in [Separation::Overlap, Separation::Force] {
+            let d = crate::calibration::calibrate(model, sep, e)?;
+            for integ in [Integrator::Verlet, Integrator::Rk4] {
+                let dts = dt_grid(0.1, 2f64.sqrt(), points);
+                out.push(convergence(model, sep, d, integ, &dts, phases)?);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The dt advisor's answer.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DtAdvice {
+    pub integrator: Integrator,
+    /// Requested bound on |e − e_exact|.
+    pub tolerance: f64,
+    /// Recommended time step [s] (physical collision) and dt/t0.
+    pub dt: f64,
+    pub dt_normalised: f64,
+    /// dt / contact time.
+    pub dt_over_contact_time: f64,
+    /// Worst |e − e_exact| over the verification phases at dt, 0.9 dt, 0.8 dt.
+    pub verified_error: f64,
+    /// Touch phases used in the verification.
+    pub verification_phases: usize,
+    /// Envelope fit E = C (dt/t0)^p used for the first guess.
+    pub fit_constant: f64,
+    pub fit_order: f64,
+    /// Stability limit of the host scheme [s].
+    pub stable_dt: f64,
+}
+
+/// Largest dt [s] for which `integrator` meets |e − e_exact| ≤ `tolerance`
+/// for collision `c`, whatever the touch phase (module docs). `phases`
+/// (≥ 4) is the number of touch phases per dt in the fit; the verification
+/// uses 4× as many.
+pub fn advise_dt(c: &Collision, integrator: Integrator, tolerance: f64, phases: usize) -> Result<DtAdvice> {
+    if !(tolerance >= 1e-10 && tolerance < 1.0) {
+        return Err(Error::invalid("tolerance", tolerance, "[1e-10, 1)"));
+    }
+    let phases = phases.max(4);
+    let nrm = c.normalise()?;
+    let t0 = nrm.scales.time;
+    let cn = Collision::normalised(nrm.model.normal_model(), nrm.separation.into(), nrm.model.damping())?;
+    let refo = reference::solve(&cn)?;
+    let r = Reference {
+        restitution: refo.restitution,
+        contact_time: refo.contact_time,
+        peak_force: refo.peak_force,
+    };
+    let stable = fixed_step::stable_timestep(&cn)?;
+    let tc = if refo.contact_time.is_finite() {
+        refo.contact_time
+    } else {
+        std::f64::consts::PI
+    };
+    // Fit grid: from min(0.05 t_c, 0.5 stable) down by 2 over 5 points.
+    let top = (0.05 * tc).min(0.5 * stable);
+    let grid = dt_grid(top, 2.0, 5);
+    let mut worst = Vec::with_capacity(grid.len());
+    for &dt in &grid {
+        worst.push(errors_at(&cn, &r, integrator, dt, phases)?.error_restitution);
+    }
+    let mut p = observed_order(&grid, &worst, FLOOR);
+    if !(p.is_finite() && p > 0.5) {
+        p = expected_order(nrm.model.normal_model(), nrm.model.damping(), integrator);
+    }
+    // C from the smallest dt with an error above the floor (closest to asymptotic).
+    let (dref, eref) = grid
+        .iter()
+        .zip(&worst)
+        .rev()
+        .find(|(_, e)| **e > FLOOR)
+        .map(|(d, e)| (*d, *e))
+        .unwrap_or((grid[grid.len() - 1], FLOOR));
+    let cfit = eref / dref.powf(p);
+    let mut dt = (tolerance / cfit).powf(1.0 / p).min(0.5 * stable).min(top * 4.0);
+    let vphases = 4 * phases;
+    for _ in 0..60 {
+        let mut e = 0.0f64;
+        for f in [1.0, 0.9, 0.8] {
+            e = e.max(errors_at(&cn, &r, integrator, f * dt, vphases)?.error_restitution);
+        }
+        if e <= tolerance {
+            return Ok(DtAdvice {
+                integrator,
+                tolerance,
+                dt: dt * t0,
+                dt_normalised: dt,
+                dt_over_contact_time: dt / tc,
+                verified_error: e,
+                verification_phases: vphases,
+                fit_constant: cfit,
+                fit_order: p,
+                stable_dt: stable * t0,
+            });
+        }
+        dt *= 0.8;
+        if dt < 1e-7 {
+            break;
+        }
+    }
+    Err(Error::NoSolution(format!(
+        "no time step above 1e-7 t0 meets |e error| <= {tolerance:e} with the {} integrator",
+        integrator.name()
+    )))
+}

@@ -1,0 +1,341 @@
+//! Fixed-step integrators: the host scheme is the plain leapfrog, converges
+//! to the reference at its theoretical order, detects unstable steps; the
+//! RK4 alternative converges at its (higher) order.
+
+use demcontact::accuracy::{convergence, dt_grid, Integrator};
+use demcontact::collision::fixed_step::{solve, solve_rk4, stable_timestep, FixedStep};
+use demcontact::collision::{reference, Collision};
+use demcontact::law::leapfrog_limit;
+use demcontact::{calibration, Error, NormalModel, Separation};
+
+/// The host recurrence written out by hand in normalised units
+/// (LIGGGHTS nve/sphere, YADE NewtonIntegrator):
+/// F_n = φ(δ_n, v_{n−1/2}) if δ_n > 0; v_{n+1/2} = v_{n−1/2} − h F_n; δ_{n+1} = δ_n + h v_{n+1/2}.
+/// Force criterion: released (no force) from the first F ≤ 0 until δ ≤ 0.
+fn by_hand(phi: impl Fn(f64, f64) -> f64, force_criterion: bool, h: f64, gap: f64) -> (f64, u64) {
+    let (mut d, mut v) = (-gap, 1.0f64);
+    let (mut touched, mut released, mut engaged) = (false, false, 0u64);
+    loop {
+        if d > 0.0 {
+            touched = true;
+            let mut f = if released { 0.0 } else { phi(d, v) };
+            if force_criterion && f <= 0.0 {
+                released = true;
+                f = 0.0;
+            }
+            if f != 0.0 || !force_criterion {
+                engaged += 1;
+            }
+            v -= h * f;
+        } else if touched {
+            return (-v, engaged);
+        }
+        d += h * v;
+    }
+}
+
+#[test]
+fn host_scheme_is_the_plain_leapfrog() {
+    for sep in [Separation::Overlap, Separation::Force] {
+        let fc = sep == Separation::Force;
+        for (model, damping) in [
+            (NormalModel::Linear, 0.3),
+            (NormalModel::Tsuji, 0.9),
+            (NormalModel::Hertz, 0.4),
+        ] {
+            let c = Collision::normalised(model, sep, damping).unwrap();
+            let phi = |d: f64, v: f64| match model {
+                NormalModel::Linear => d + 2.0 * damping * v,
+                NormalModel::Hertz => d * d.sqrt() + damping * v,
+                NormalModel::Tsuji => d * d.sqrt() + damping * d.sqrt().sqrt() * v,
+            };
+            for (h, gap) in [(0.01, 0.0), (0.01, 0.0037), (0.0731, 0.05)] {
+                let o = solve(
+                    &c,
+                    &FixedStep {
+                        dt: h,
+                        initial_gap: gap,
+                    },
+                )
+                .unwrap();
+                let (e, n) = by_hand(phi, fc, h, gap);
+                assert!(
+                    (o.restitution - e).abs() <= 4e-16,
+                    "{model:?} {sep:?} h={h}: {} vs {e}",
+                    o.restitution
+                );
+                assert_eq!(o.contact_time, n as f64 * h, "{model:?} {sep:?} h={h}");
+            }
+        }
+    }
+}
+
+#[test]
+fn physical_units_give_the_normalised_errors() {
+    // The host error depends only on dt/t0 (and the dimensionless damping):
+    // a steel-on-steel collision at dt = 0.01 t0 has the same e as the
+    // normalised one, to rounding.
+    use demcontact::{Body, DampingSpec, Law, LawConfig, Pair};
+    let s = Body::sphere(210e9, 0.3, 1e-3, 7800.0);
+    let pair = Pair::from_bodies(&s, &s, 0.0).unwrap();
+    let law = Law::new(&LawConfig::new(
+        NormalModel::Tsuji,
+        Separation::Force,
+        DampingSpec::Normalised(1.1),
+    ))
+    .unwrap();
+    let c = Collision::new(law, pair, 3.0).unwrap();
+    let t0 = c.normalise().unwrap().scales.time;
+    let o = solve(
+        &c,
+        &FixedStep {
+            dt: 0.01 * t0,
+            initial_gap: 0.0,
+        },
+    )
+    .unwrap();
+    let n = solve(
+        &Collision::normalised(NormalModel::Tsuji, Separation::Force, 1.1).unwrap(),
+        &FixedStep {
+            dt: 0.01,
+            initial_gap: 0.0,
+        },
+    )
+    .unwrap();
+    assert!(
+        (o.restitution - n.restitution).abs() < 1e-12,
+        "{} vs {}",
+        o.restitution,
+        n.restitution
+    );
+    assert_eq!(o.steps, n.steps);
+}
+
+/// Observed orders of the host scheme, per model, criterion, damped/elastic.
+/// Theory (src/accuracy.rs docs): damped 1 (dashpot on the half-step
+/// velocity, force jump at touch, attraction at δ = 0); elastic 2 (linear:
+/// F' jumps at touch) or 5/2 (Hertz: F'' ~ δ^{-1/2}). Bands: ±0.15 damped,
+/// ±0.35 elastic. The elastic error is entirely phase-dependent (zero phase
+/// mean; the fit uses the mean |error| over 16 touch phases), and the end
+/// phase frac(t_c/dt) is pseudo-random in dt, which leaves a few tenths of
+/// noise in the slope over 1.7 decades of dt.
+#[test]
+fn host_scheme_converges_at_its_theoretical_order() {
+    let dts = dt_grid(0.02, 2f64.sqrt(), 12);
+    for model in [NormalModel::Linear, NormalModel::Hertz, NormalModel::Tsuji] {
+        for sep in [Separation::Overlap, Separation::Force] {
+            let damped = calibration::calibrate(model, sep, 0.5).unwrap();
+            for d in [damped, 0.0] {
+                let c = convergence(model, sep, d, Integrator::Verlet, &dts, 16).unwrap();
+                let p = c.order_restitution;
+                eprintln!(
+                    "verlet {model:?} {sep:?} damping {d:.4}: order e {p:.3} (expected {}), t_c {:.2}, peak {:.2}; |e err| {:.2e} .. {:.2e}",
+                    c.expected_order_restitution,
+                    c.order_contact_time,
+                    c.order_peak_force,
+                    c.points[0].error_restitution,
+                    c.points.last().unwrap().error_restitution
+                );
+                if d > 0.0 {
+                    assert!((p - 1.0).abs() < 0.15, "{model:?} {sep:?} damped: order {p}");
+                    assert!(
+                        (c.order_peak_force - 1.0).abs() < 0.15,
+                        "{model:?} {sep:?}: peak order {}",
+                        c.order_peak_force
+                    );
+                } else {
+                    let expect = c.expected_order_restitution;
+                    assert!(
+                        (p - expect).abs() < 0.35,
+                        "{model:?} {sep:?} elastic: order {p}, expected {expect}"
+                    );
+                    assert!(
+                        (c.order_peak_force - 2.0).abs() < 0.2,
+                        "{model:?} {sep:?}: peak order {}",
+                        c.order_peak_force
+                    );
+                }
+                // Contact time = steps × dt: error below dt plus the trajectory error.
+                for pt in &c.points {
+                    assert!(
+                        pt.error_contact_time * c.reference.contact_time < 1.5 * pt.dt + 0.2 * pt.dt,
+                        "{model:?} {sep:?}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// RK4 (start at touch, Hermite event location): order 4 for the linear law
+/// (analytic on both sides of δ = 0), 5/4 for Tsuji with damping (α δ^{1/4}
+/// at touch), 5/2 for Hertz with the force criterion (δ^{3/2} at touch).
+/// The end of the contact falls at a pseudo-random phase of the last step;
+/// with the overlap criterion the force there is non-smooth (Tsuji α δ^{1/4}
+/// δ', Hertz δ^{3/2}), which adds phase noise: band 0.2 for Tsuji/overlap,
+/// and for Hertz/overlap, whose slope is erratic, an error bound instead.
+#[test]
+fn rk4_converges_at_its_theoretical_order() {
+    let cases = [
+        (NormalModel::Linear, Separation::Overlap, 4.0, 0.3),
+        (NormalModel::Linear, Separation::Force, 4.0, 0.3),
+        (NormalModel::Tsuji, Separation::Overlap, 1.25, 0.2),
+        (NormalModel::Tsuji, Separation::Force, 1.25, 0.1),
+        (NormalModel::Hertz, Separation::Force, 2.5, 0.15),
+    ];
+    for (model, sep, order, band) in cases {
+        let d = calibration::calibrate(model, sep, 0.5).unwrap();
+        let dts = dt_grid(0.1, 2f64.sqrt(), 9);
+        let c = convergence(model, sep, d, Integrator::Rk4, &dts, 1).unwrap();
+        eprintln!(
+            "rk4 {model:?} {sep:?}: order e {:.3} (expected {order}), t_c {:.2}, peak {:.2}",
+            c.order_restitution, c.order_contact_time, c.order_peak_force
+        );
+        assert!(
+            (c.order_restitution - order).abs() < band,
+            "{model:?} {sep:?}: {}",
+            c.order_restitution
+        );
+        assert!(
+            (c.order_contact_time - order).abs() < band + 0.1,
+            "{model:?} {sep:?}: {}",
+            c.order_contact_time
+        );
+    }
+    let d = calibration::calibrate(NormalModel::Hertz, Separation::Overlap, 0.5).unwrap();
+    let c = Collision::normalised(NormalModel::Hertz, Separation::Overlap, d).unwrap();
+    let r = reference::solve(&c).unwrap();
+    for dt in [0.02, 0.005, 0.00125] {
+        let o = solve_rk4(&c, dt).unwrap();
+        let err = (o.restitution - r.restitution).abs();
+        assert!(err < 0.02 * dt.powf(2.5), "hertz overlap rk4 dt={dt}: {err:e}");
+    }
+}
+
+#[test]
+fn stability_bound_is_the_jury_limit_of_the_scheme() {
+    // Spectral radius of the one-step matrix [[1 − h², h(1 − 2ah)], [−h, 1 − 2ah]]
+    // just below and above h* = 2(sqrt(1 + a²) − a) = leapfrog_limit(1, 2a).
+    let radius = |a: f64, h: f64| {
+        let tr = 2.0 - h * h - 2.0 * a * h;
+        let det = 1.0 - 2.0 * a * h;
+        let disc = tr * tr - 4.0 * det;
+        if disc < 0.0 {
+            det.abs().sqrt()
+        } else {
+            ((tr.abs() + disc.sqrt()) / 2.0).max(((tr.abs() - disc.sqrt()) / 2.0).abs())
+        }
+    };
+    for &a in &[0.0f64, 0.1, 0.5, 1.0, 3.0, 50.0] {
+        let hs = 2.0 * ((1.0 + a * a).sqrt() - a);
+        assert!((leapfrog_limit(1.0, 2.0 * a) - hs).abs() < 1e-12 * hs);
+        assert!(radius(a, 0.999 * hs) <= 1.0 + 1e-12, "a={a}");
+        assert!(radius(a, 1.001 * hs) > 1.0, "a={a}");
+    }
+}
+
+#[test]
+fn unstable_dt_is_reported_with_the_limit() {
+    for model in [NormalModel::Linear, NormalModel::Hertz, NormalModel::Tsuji] {
+        for &d in &[0.0, 0.5, 20.0] {
+            let c = Collision::normalised(model, Separation::Force, d).unwrap();
+            let lim = stable_timestep(&c).unwrap();
+            match solve(
+                &c,
+                &FixedStep {
+                    dt: 1.01 * lim,
+                    initial_gap: 0.0,
+                },
+            ) {
+                Err(Error::Unstable { dt, limit, .. }) => {
+                    assert_eq!(dt, 1.01 * lim);
+                    assert_eq!(limit, lim);
+                }
+                other => panic!("{model:?} d={d}: expected Unstable, got {other:?}"),
+            }
+            let msg = solve(
+                &c,
+                &FixedStep {
+                    dt: 2.0 * lim,
+                    initial_gap: 0.0,
+                },
+            )
+            .unwrap_err()
+            .to_string();
+            assert!(msg.contains("dt =") && msg.contains("must be below"), "{msg}");
+            // Just below the limit: a finite (inaccurate) answer, never NaN.
+            let o = solve(
+                &c,
+                &FixedStep {
+                    dt: 0.98 * lim,
+                    initial_gap: 0.3 * lim,
+                },
+            )
+            .unwrap();
+            assert!(
+                o.restitution.is_finite() && o.restitution >= 0.0 && o.contact_time.is_finite(),
+                "{model:?} {d}: {o:?}"
+            );
+            assert!(matches!(solve_rk4(&c, 3.0 * lim), Err(Error::Unstable { .. })));
+        }
+    }
+    // Invalid steps are named.
+    let c = Collision::normalised(NormalModel::Linear, Separation::Overlap, 0.1).unwrap();
+    for dt in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let msg = solve(&c, &FixedStep { dt, initial_gap: 0.0 }).unwrap_err().to_string();
+        assert!(msg.contains("dt"), "{msg}");
+    }
+    let msg = solve(
+        &c,
+        &FixedStep {
+            dt: 0.01,
+            initial_gap: -1.0,
+        },
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(msg.contains("initial_gap"), "{msg}");
+}
+
+#[test]
+fn overdamped_overlap_criterion_sticks_in_the_host_scheme_too() {
+    for (model, d) in [
+        (NormalModel::Linear, 2.0),
+        (NormalModel::Tsuji, 4.0),
+        (NormalModel::Hertz, 3.0),
+    ] {
+        let c = Collision::normalised(model, Separation::Overlap, d).unwrap();
+        let r = reference::solve(&c).unwrap();
+        assert!(!r.separated && r.restitution == 0.0);
+        let o = solve(
+            &c,
+            &FixedStep {
+                dt: 0.01,
+                initial_gap: 0.0,
+            },
+        )
+        .unwrap();
+        assert!(
+            !o.separated && o.restitution == 0.0 && o.contact_time.is_infinite(),
+            "{model:?}: {o:?}"
+        );
+        // The force criterion separates, and the host converges to the reference.
+        let c = Collision::normalised(model, Separation::Force, d).unwrap();
+        let r = reference::solve(&c).unwrap();
+        let o = solve(
+            &c,
+            &FixedStep {
+                dt: 0.001,
+                initial_gap: 0.0,
+            },
+        )
+        .unwrap();
+        assert!(r.separated && o.separated);
+        assert!(
+            (o.restitution - r.restitution).abs() < 0.02 * r.restitution,
+            "{model:?}: {} vs {}",
+            o.restitution,
+            r.restitution
+        );
+    }
+}
