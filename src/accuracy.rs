@@ -342,7 +342,7 @@ pub struct DtAdvice {
 /// (≥ 4) is the number of touch phases per dt in the fit; the verification
 /// uses 4× as many.
 pub fn advise_dt(c: &Collision, integrator: Integrator, tolerance: f64, phases: usize) -> Result<DtAdvice> {
-    if !(tolerance >= 1e-10 && tolerance < 1.0) {
+    if !(1e-10..1.0).contains(&tolerance) {
         return Err(Error::invalid("tolerance", tolerance, "[1e-10, 1)"));
     }
     let phases = phases.max(4);
