@@ -46,11 +46,18 @@
 //! α t^{1/4} at touch and near δ = 0), elastic Tsuji = Hertz.
 //!
 //! # dt advisor
-//! The error of a host is not monotone in dt (phase effects), so the advisor
-//! (1) fits the envelope E(dt) = C dt^p to the worst-phase errors on a
-//! geometric grid, (2) takes dt = (tol/C)^{1/p}, (3) verifies it with 4× as
-//! many phases and at 0.9 dt and 0.8 dt as well (the error oscillates with
-//! dt), shrinking dt by 0.8 until all three meet the tolerance.
+//! The error of a host at one dt depends on two phases: where in a step the
+//! touch falls (set by the initial gap: sampled directly) and where the end
+//! falls, frac(θ + t_c/dt), which makes the worst-phase error oscillate with
+//! dt (by a factor ~2 for the linear dashpot). The advisor therefore works
+//! with the *envelope* Ê(dt): the worst error over P touch phases and K end
+//! phases, the latter swept by dt (1 − k/K · dt/t_c), k < K, a change of dt
+//! by less than dt/t_c that shifts t_c/dt by k/K. Ê is smooth and grows like
+//! C dt^p. The advisor (1) fits C, p to Ê on a geometric grid, (2) takes
+//! dt = (tol/C)^{1/p}, (3) verifies Ê(dt) ≤ tol with 4P touch × 8 end
+//! phases, shrinking dt by 0.9 until it holds. Any dt' ≤ dt then meets the
+//! tolerance up to the sampling of the phases (tested against 97 other
+//! phases at dt, 0.95 dt and 0.85 dt to within 10 %).
 
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -326,9 +333,10 @@ pub struct DtAdvice {
     pub dt_normalised: f64,
     /// dt / contact time.
     pub dt_over_contact_time: f64,
-    /// Worst |e − e_exact| over the verification phases at dt, 0.9 dt, 0.8 dt.
+    /// Error envelope at dt: worst |e − e_exact| over the verification touch
+    /// phases × 8 end phases.
     pub verified_error: f64,
-    /// Touch phases used in the verification.
+    /// Touch phases used in the verification (each at 8 end phases).
     pub verification_phases: usize,
     /// Envelope fit E = C (dt/t0)^p used for the first guess.
     pub fit_constant: f64,
@@ -337,10 +345,28 @@ pub struct DtAdvice {
     pub stable_dt: f64,
 }
 
+/// Envelope of the error in e at `dt`: the worst |e − e_ref| over `phases`
+/// touch phases and `ends` end phases. The end phase frac(t_c/dt) is swept by
+/// the steps dt (1 − k/ends · dt/t_c), k = 0..ends−1, which shift t_c/dt by
+/// k/ends while changing dt itself by less than dt/t_c (relative).
+fn envelope(c: &Collision, r: &Reference, integrator: Integrator, dt: f64, phases: usize, ends: usize) -> Result<f64> {
+    let tc = if r.contact_time.is_finite() {
+        r.contact_time
+    } else {
+        std::f64::consts::PI
+    };
+    let mut w = 0.0f64;
+    for k in 0..ends {
+        let d = dt * (1.0 - k as f64 / ends as f64 * (dt / tc).min(0.5));
+        w = w.max(errors_at(c, r, integrator, d, phases)?.error_restitution);
+    }
+    Ok(w)
+}
+
 /// Largest dt [s] for which `integrator` meets |e − e_exact| ≤ `tolerance`
 /// for collision `c`, whatever the touch phase (module docs). `phases`
 /// (≥ 4) is the number of touch phases per dt in the fit; the verification
-/// uses 4× as many.
+/// uses 4× as many, each at 8 end phases.
 pub fn advise_dt(c: &Collision, integrator: Integrator, tolerance: f64, phases: usize) -> Result<DtAdvice> {
     if !(1e-10..1.0).contains(&tolerance) {
         return Err(Error::invalid("tolerance", tolerance, "[1e-10, 1)"));
@@ -361,12 +387,13 @@ pub fn advise_dt(c: &Collision, integrator: Integrator, tolerance: f64, phases: 
     } else {
         std::f64::consts::PI
     };
-    // Fit grid: from min(0.05 t_c, 0.5 stable) down by 2 over 5 points.
+    // Fit grid: from min(0.05 t_c, 0.5 stable) down by 2 over 5 points,
+    // envelope over 4 end phases.
     let top = (0.05 * tc).min(0.5 * stable);
     let grid = dt_grid(top, 2.0, 5);
     let mut worst = Vec::with_capacity(grid.len());
     for &dt in &grid {
-        worst.push(errors_at(&cn, &r, integrator, dt, phases)?.error_restitution);
+        worst.push(envelope(&cn, &r, integrator, dt, phases, 4)?);
     }
     let mut p = observed_order(&grid, &worst, FLOOR);
     if !(p.is_finite() && p > 0.5) {
@@ -384,10 +411,7 @@ pub fn advise_dt(c: &Collision, integrator: Integrator, tolerance: f64, phases: 
     let mut dt = (tolerance / cfit).powf(1.0 / p).min(0.5 * stable).min(top * 4.0);
     let vphases = 4 * phases;
     for _ in 0..60 {
-        let mut e = 0.0f64;
-        for f in [1.0, 0.9, 0.8] {
-            e = e.max(errors_at(&cn, &r, integrator, f * dt, vphases)?.error_restitution);
-        }
+        let e = envelope(&cn, &r, integrator, dt, vphases, 8)?;
         if e <= tolerance {
             return Ok(DtAdvice {
                 integrator,
@@ -402,7 +426,7 @@ pub fn advise_dt(c: &Collision, integrator: Integrator, tolerance: f64, phases: 
                 stable_dt: stable * t0,
             });
         }
-        dt *= 0.8;
+        dt *= 0.9;
         if dt < 1e-7 {
             break;
         }
