@@ -22,7 +22,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use crate::collision::fixed_step::{self, FixedStep};
-use crate::collision::{model_name, reference, Collision, Criterion, Model};
+use crate::collision::{reference, Collision, Criterion, Model};
 use crate::error::{Error, Result};
 use crate::law::{DampingSpec, Law, LawConfig, NormalModel, Separation};
 use crate::pair::{Body, Pair};
@@ -485,9 +485,4 @@ pub fn cases() -> Vec<Case> {
 /// Runs every case of [`cases`].
 pub fn table() -> Vec<Row> {
     cases().iter().map(run).collect()
-}
-
-/// Model name helper for callers building their own cases.
-pub fn model_label(m: NormalModel) -> &'static str {
-    model_name(m)
 }
