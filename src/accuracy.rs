@@ -115,7 +115,7 @@ pub struct ErrorPoint {
     pub error_peak_force: f64,
     /// Force evaluations per collision (phase mean; RK4: 4 per step).
     pub force_evaluations: f64,
-    /// CPU time per collision [s] (phase mean, measured with `Instant`).
+    /// CPU time per collision \[s\] (phase mean, measured with `Instant`).
     pub cpu_seconds: f64,
 }
 
@@ -328,7 +328,7 @@ pub struct DtAdvice {
     pub integrator: Integrator,
     /// Requested bound on |e − e_exact|.
     pub tolerance: f64,
-    /// Recommended time step [s] (physical collision) and dt/t0.
+    /// Recommended time step \[s\] (physical collision) and dt/t0.
     pub dt: f64,
     pub dt_normalised: f64,
     /// dt / contact time.
@@ -341,7 +341,7 @@ pub struct DtAdvice {
     /// Envelope fit E = C (dt/t0)^p used for the first guess.
     pub fit_constant: f64,
     pub fit_order: f64,
-    /// Stability limit of the host scheme [s].
+    /// Stability limit of the host scheme \[s\].
     pub stable_dt: f64,
 }
 
@@ -363,7 +363,7 @@ fn envelope(c: &Collision, r: &Reference, integrator: Integrator, dt: f64, phase
     Ok(w)
 }
 
-/// Largest dt [s] for which `integrator` meets |e − e_exact| ≤ `tolerance`
+/// Largest dt \[s\] for which `integrator` meets |e − e_exact| ≤ `tolerance`
 /// for collision `c`, whatever the touch phase (module docs). `phases`
 /// (≥ 4) is the number of touch phases per dt in the fit; the verification
 /// uses 4× as many, each at 8 end phases.

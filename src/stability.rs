@@ -51,7 +51,7 @@ pub struct Case {
     pub radius: f64,
     pub density: f64,
     pub mass_ratio: f64,
-    /// Linear spring stiffness k [N/m] (linear model only).
+    /// Linear spring stiffness k \[N/m\] (linear model only).
     pub stiffness: f64,
     pub impact_speed: f64,
     pub damping: DampingCase,
@@ -74,20 +74,20 @@ pub struct Solved {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Row {
     pub case: Case,
-    /// m* [kg], spring constant (N/m or N/m^{3/2}), t0 [s].
+    /// m* \[kg\], spring constant (N/m or N/m^{3/2}), t0 \[s\].
     pub effective_mass: f64,
     pub spring_constant: f64,
     pub time_scale: f64,
     /// Dimensionless damping at this impact speed (a, b or α).
     pub normalised_damping: f64,
-    /// Stability limit of the host scheme [s].
+    /// Stability limit of the host scheme \[s\].
     pub stable_dt: f64,
     pub reference: Option<Solved>,
     /// Expected e (requested or closed form), if known independently.
     pub expected_restitution: Option<f64>,
     /// |e_ref − e_expected|.
     pub reference_error: Option<f64>,
-    /// Host-scheme step [s] and result.
+    /// Host-scheme step \[s\] and result.
     pub verlet_dt: f64,
     pub verlet: Option<Solved>,
     /// |e_verlet − e_ref|.

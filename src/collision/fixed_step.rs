@@ -61,9 +61,9 @@ use nalgebra::Vector3;
 /// Parameters of the host-like fixed-step integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FixedStep {
-    /// Time step [s].
+    /// Time step \[s\].
     pub dt: f64,
-    /// Gap at the first step, g0 ≥ 0 [m]: the touch happens at t = g0/v0, at
+    /// Gap at the first step, g0 ≥ 0 \[m\]: the touch happens at t = g0/v0, at
     /// the phase frac(g0/(v0 dt)) of a step.
     pub initial_gap: f64,
 }
@@ -93,16 +93,16 @@ struct Stats {
 /// What [`leapfrog`] needs to know about the physics besides the force.
 #[derive(Debug, Clone, Copy)]
 struct Bounds {
-    /// m* [kg].
+    /// m* \[kg\].
     mass: f64,
-    /// v0 [m/s].
+    /// v0 \[m/s\].
     impact_speed: f64,
-    /// Runaway detection: an overlap above this is reported as unstable [m].
+    /// Runaway detection: an overlap above this is reported as unstable \[m\].
     max_overlap: f64,
-    /// Stability limit [s] quoted in errors.
+    /// Stability limit \[s\] quoted in errors.
     stable_dt: f64,
     /// Overlap criterion: stop as stuck when sqrt(δ'² + 2U(δ)) < 1e-12 v0
-    /// (U = `energy(δ)`, elastic energy per unit mass [m²/s²]).
+    /// (U = `energy(δ)`, elastic energy per unit mass \[m²/s²\]).
     stick: bool,
 }
 
@@ -203,7 +203,7 @@ pub fn solve_with_history(c: &Collision, step: &FixedStep) -> Result<Outcome> {
     run(c, step, true)
 }
 
-/// Largest stable dt [s] of the host scheme for this collision (module docs).
+/// Largest stable dt \[s\] of the host scheme for this collision (module docs).
 pub fn stable_timestep(c: &Collision) -> Result<f64> {
     c.law.stable_timestep(&c.pair, c.impact_speed)
 }

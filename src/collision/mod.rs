@@ -1,5 +1,5 @@
 //! Two-body head-on collisions: a reference solver accurate to near machine
-//! precision ([`reference`]) and the fixed-step scheme DEM hosts use
+//! precision ([`reference`](mod@reference)) and the fixed-step scheme DEM hosts use
 //! ([`fixed_step`]), both reporting an [`Outcome`].
 //!
 //! # Setting
@@ -43,7 +43,7 @@ pub use reference::hertz_dashpot_restitution;
 pub struct Collision {
     pub law: Law,
     pub pair: Pair,
-    /// Normal relative approach speed v0 > 0 at first touch [m/s].
+    /// Normal relative approach speed v0 > 0 at first touch \[m/s\].
     pub impact_speed: f64,
 }
 
@@ -182,28 +182,28 @@ impl From<Criterion> for Separation {
 /// Unit scales of a collision (SI).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Scales {
-    /// Time t0 [s].
+    /// Time t0 \[s\].
     pub time: f64,
-    /// Overlap δ0 = v0 t0 [m].
+    /// Overlap δ0 = v0 t0 \[m\].
     pub overlap: f64,
-    /// Force m* v0/t0 [N].
+    /// Force m* v0/t0 \[N\].
     pub force: f64,
-    /// Impulse m* v0 [N s].
+    /// Impulse m* v0 \[N s\].
     pub impulse: f64,
-    /// Speed v0 [m/s].
+    /// Speed v0 \[m/s\].
     pub speed: f64,
 }
 
 /// One point of a collision history (SI; t from first touch).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Sample {
-    /// Time since first touch [s].
+    /// Time since first touch \[s\].
     pub t: f64,
-    /// δ [m].
+    /// δ \[m\].
     pub overlap: f64,
-    /// δ' [m/s] (> 0 approaching).
+    /// δ' \[m/s\] (> 0 approaching).
     pub overlap_rate: f64,
-    /// F_n [N] (> 0 repulsive).
+    /// F_n \[N\] (> 0 repulsive).
     pub normal_force: f64,
 }
 
@@ -222,22 +222,22 @@ pub struct Outcome {
     /// false when the bodies stick (overlap criterion with overdamping): then
     /// `restitution` = 0 and `contact_time` = ∞ (JSON null).
     pub separated: bool,
-    /// Duration of the contact [s]. Fixed-step: number of steps with an
+    /// Duration of the contact \[s\]. Fixed-step: number of steps with an
     /// engaged contact times dt (what a host counts).
     pub contact_time: f64,
-    /// Largest repulsive normal force [N] (the initial force 2a for a linear
+    /// Largest repulsive normal force \[N\] (the initial force 2a for a linear
     /// dashpot with a > 1/2, paper eq. 5).
     pub peak_force: f64,
-    /// Time of the peak force [s].
+    /// Time of the peak force \[s\].
     pub peak_force_time: f64,
-    /// Impulse of the attractive normal force ∫ max(−F_n, 0) dt [N s]
+    /// Impulse of the attractive normal force ∫ max(−F_n, 0) dt \[N s\]
     /// (nonzero only under the overlap criterion with damping).
     pub attractive_impulse: f64,
-    /// Total time during which F_n < 0 [s].
+    /// Total time during which F_n < 0 \[s\].
     pub attractive_duration: f64,
-    /// Largest overlap [m].
+    /// Largest overlap \[m\].
     pub max_overlap: f64,
-    /// Overlap left when the contact ends [m] (> 0 under the force criterion).
+    /// Overlap left when the contact ends \[m\] (> 0 under the force criterion).
     pub final_overlap: f64,
     /// Steps: accepted adaptive steps (reference) or force evaluations (fixed step).
     pub steps: u64,
