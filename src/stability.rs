@@ -22,7 +22,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use crate::collision::fixed_step::{self, FixedStep};
-use crate::collision::{model_name, reference, Collision, Criterion, Model};
+use crate::collision::{reference, Collision, Criterion, Model};
 use crate::error::{Error, Result};
 use crate::law::{DampingSpec, Law, LawConfig, NormalModel, Separation};
 use crate::pair::{Body, Pair};
@@ -51,7 +51,7 @@ pub struct Case {
     pub radius: f64,
     pub density: f64,
     pub mass_ratio: f64,
-    /// Linear spring stiffness k [N/m] (linear model only).
+    /// Linear spring stiffness k \[N/m\] (linear model only).
     pub stiffness: f64,
     pub impact_speed: f64,
     pub damping: DampingCase,
@@ -74,20 +74,20 @@ pub struct Solved {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Row {
     pub case: Case,
-    /// m* [kg], spring constant (N/m or N/m^{3/2}), t0 [s].
+    /// m* \[kg\], spring constant (N/m or N/m^{3/2}), t0 \[s\].
     pub effective_mass: f64,
     pub spring_constant: f64,
     pub time_scale: f64,
     /// Dimensionless damping at this impact speed (a, b or α).
     pub normalised_damping: f64,
-    /// Stability limit of the host scheme [s].
+    /// Stability limit of the host scheme \[s\].
     pub stable_dt: f64,
     pub reference: Option<Solved>,
     /// Expected e (requested or closed form), if known independently.
     pub expected_restitution: Option<f64>,
     /// |e_ref − e_expected|.
     pub reference_error: Option<f64>,
-    /// Host-scheme step [s] and result.
+    /// Host-scheme step \[s\] and result.
     pub verlet_dt: f64,
     pub verlet: Option<Solved>,
     /// |e_verlet − e_ref|.
@@ -485,9 +485,4 @@ pub fn cases() -> Vec<Case> {
 /// Runs every case of [`cases`].
 pub fn table() -> Vec<Row> {
     cases().iter().map(run).collect()
-}
-
-/// Model name helper for callers building their own cases.
-pub fn model_label(m: NormalModel) -> &'static str {
-    model_name(m)
 }
