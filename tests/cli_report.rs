@@ -22,6 +22,8 @@ fn report_writes_markdown_and_figures() {
         "fig2_linear_force_time.svg",
         "fig3_tsuji_force_time.svg",
         "same_restitution_force_time.svg",
+        "work_precision.svg",
+        "error_vs_dt.svg",
     ] {
         assert!(
             links.contains(&expected),
@@ -46,10 +48,17 @@ fn report_writes_markdown_and_figures() {
         "Calibration",
         "| e | a overlap | a force |",
         "Round trip",
+        "Observed order of convergence",
+        "dt advisor",
+        "Stiff and extreme cases",
+        "0 failed",
     ] {
         assert!(md.contains(needle), "report.md lacks {needle:?}");
     }
-    assert!(!md.contains("NaN"), "report.md contains NaN");
+    // No table cell is NaN (a case label or an error message may say "NaN").
+    for line in md.lines().filter(|l| l.starts_with('|')) {
+        assert!(line.split('|').all(|c| c.trim() != "NaN"), "{line}");
+    }
 
     // Running again into the same folder overwrites it.
     cli_common::ok(&["report", "--quick", "--no-progress", "--out", out.to_str().unwrap()]);

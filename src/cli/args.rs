@@ -172,20 +172,49 @@ pub struct CalibrateArgs {
     pub json: bool,
 }
 
+/// Integrators of an accuracy study.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum IntegratorChoice {
+    /// The host scheme (velocity Verlet, force once per step)
+    Verlet,
+    /// Fixed-step RK4 with the contact end located inside the step
+    Rk4,
+    /// Both
+    Both,
+}
+
 #[derive(Debug, Clone, Args)]
 pub struct AccuracyArgs {
-    /// Normal model (default: all)
+    /// Normal model (default: all three)
     #[arg(long, value_enum)]
     pub model: Option<ModelArg>,
     /// Separation criterion (default: both)
     #[arg(long, value_enum)]
     pub separation: Option<SeparationArg>,
-    /// Requested coefficient of restitution e in (0, 1] (default 0.5)
+    /// Restitution e in (0, 1] the damping is calibrated for, per model and criterion
     #[arg(long, value_name = "E", value_parser = finite, allow_hyphen_values = true, default_value_t = 0.5)]
     pub restitution: f64,
-    /// Also report the largest dt that meets this relative error in e, in (0, 1)
+    /// Normalised damping (a, b or α) instead of --restitution, >= 0
+    #[arg(long, value_name = "A", value_parser = finite, allow_hyphen_values = true)]
+    pub damping: Option<f64>,
+    /// Integrators to study
+    #[arg(long, value_enum, default_value_t = IntegratorChoice::Both)]
+    pub integrator: IntegratorChoice,
+    /// Number of time steps, from --largest-dt down by a factor sqrt(2) each
+    #[arg(long, value_name = "N", default_value_t = 14, value_parser = clap::value_parser!(u32).range(1..=60))]
+    pub points: u32,
+    /// Largest normalised time step dt/t0 of the study, > 0
+    #[arg(long, value_name = "DT", value_parser = positive, allow_hyphen_values = true, default_value_t = 0.1)]
+    pub largest_dt: f64,
+    /// Touch phases per dt for the host scheme (the error depends on where in a step the touch falls)
+    #[arg(long, value_name = "P", default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub phases: u32,
+    /// dt advisor: the largest dt whose error in e stays below ERR, in [1e-10, 1)
+    /// (needs --model and --separation; with physical parameters dt is in seconds)
     #[arg(long, value_name = "ERR", value_parser = finite, allow_hyphen_values = true)]
     pub target_error: Option<f64>,
+    #[command(flatten)]
+    pub physical: PhysicalArgs,
     /// Output format
     #[arg(long, value_enum, default_value_t = TableFormat::Text)]
     pub format: TableFormat,

@@ -1,8 +1,10 @@
 //! The `demcontact` command line: argument definitions, commands, output.
 
+pub mod accuracy;
 pub mod args;
 pub mod calibrate;
 pub mod collide;
+pub mod stability;
 pub mod table;
 
 use args::{Cli, Command};
@@ -46,7 +48,8 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
     match &cli.command {
         Command::Collide(a) => collide::run(a),
         Command::Calibrate(a) => calibrate::run(a),
-        Command::Accuracy(_) | Command::Stability(_) => Err(CliError::runtime("not wired yet")),
+        Command::Accuracy(a) => accuracy::run(a),
+        Command::Stability(a) => stability::run(a),
         Command::Report(a) => crate::report::run(a),
     }
 }

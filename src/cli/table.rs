@@ -1,9 +1,11 @@
 //! A small table type printed as aligned text, Markdown or JSON.
 
-use serde_json::{Map, Value};
+use serde_json::Value;
 
-/// A table of strings with an optional title and notes; the JSON form keeps
-/// the typed values given to [`Table::push`].
+/// A table of strings with an optional title and notes; `values` keeps the
+/// typed cells given to [`Table::push`] (numbers are right-aligned in Markdown).
+
+
 #[derive(Clone, Debug, Default)]
 pub struct Table {
     pub title: String,
@@ -66,7 +68,6 @@ pub fn num(x: f64, digits: usize) -> Cell {
 }
 
 /// A number in scientific notation with `digits` significant digits.
-#[allow(dead_code)] // used by the accuracy/stability tables (wired next)
 pub fn sci(x: f64, digits: usize) -> Cell {
     Cell {
         text: if x.is_finite() {
@@ -163,7 +164,6 @@ impl Table {
     }
 
     /// Plain text with aligned columns.
-    #[allow(dead_code)] // used by the accuracy/stability commands (wired next)
     pub fn to_text(&self) -> String {
         let ncol = self.headers.len();
         let mut w: Vec<usize> = self.headers.iter().map(|h| h.chars().count()).collect();
@@ -199,28 +199,6 @@ impl Table {
         }
         s
     }
-
-    /// JSON: `{"title", "columns", "rows": [{column: value}], "notes"}`.
-    #[allow(dead_code)] // used by the accuracy/stability commands (wired next)
-    pub fn to_json(&self) -> Value {
-        let rows: Vec<Value> = self
-            .values
-            .iter()
-            .map(|r| {
-                let mut m = Map::new();
-                for (h, v) in self.headers.iter().zip(r) {
-                    m.insert(h.clone(), v.clone());
-                }
-                Value::Object(m)
-            })
-            .collect();
-        serde_json::json!({
-            "title": self.title,
-            "columns": self.headers,
-            "rows": rows,
-            "notes": self.notes,
-        })
-    }
 }
 
 #[cfg(test)]
@@ -248,11 +226,11 @@ mod tests {
     }
 
     #[test]
-    fn json_keeps_numbers_and_nulls_nan() {
-        let j = sample().to_json();
-        assert_eq!(j["rows"][0]["e"], serde_json::json!(0.123456));
-        assert!(j["rows"][1]["e"].is_null());
-        assert_eq!(j["rows"][0]["flag"], serde_json::json!(true));
+    fn typed_values_keep_numbers_and_null_nan() {
+        let t = sample();
+        assert_eq!(t.values[0][1], serde_json::json!(0.123456));
+        assert!(t.values[1][1].is_null());
+        assert_eq!(t.values[0][2], serde_json::json!(true));
     }
 
     #[test]

@@ -16,6 +16,7 @@ pub mod doc;
 pub mod plot;
 mod sections;
 mod sections_tail;
+mod stability_section;
 
 use crate::cli::args::ReportArgs;
 use crate::cli::CliError;
@@ -63,7 +64,6 @@ impl Progress {
 /// Grid sizes of the report; `quick` is for tests (seconds in debug builds).
 #[derive(Clone, Copy, Debug)]
 pub struct Resolution {
-    #[allow(dead_code)] // read by the accuracy section (wired next)
     pub quick: bool,
     /// Points per e(damping) curve.
     pub curve_points: usize,

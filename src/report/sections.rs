@@ -6,7 +6,7 @@ use super::plot::{Legend, Plot, Series};
 use super::{Progress, Resolution};
 use crate::cli::table::{num, Table};
 use demcontact::calibration;
-use demcontact::collision::{model_name, reference, Criterion, Model, Outcome};
+use demcontact::collision::{fixed_step, model_name, reference, Collision, Criterion, Model, Outcome};
 use demcontact::{NormalModel, Separation};
 
 type R = Result<(), String>;
@@ -22,6 +22,8 @@ const ALPHA_FIG3: [f64; 4] = [0.0, 0.5, 1.0, 1.5];
 /// Damping ranges of the e(damping) figure: the paper's 0–1.8 for the linear
 /// model; 0–4 for Tsuji so that α = √5 (overlap criterion sticks) is inside.
 const LINEAR_MAX: f64 = 1.8;
+/// Step of the host scheme for the force-time curve of a sticking contact.
+const STICK_DT: f64 = 1e-3;
 const TSUJI_MAX: f64 = 4.0;
 
 fn sep_name(s: Separation) -> &'static str {
@@ -242,9 +244,25 @@ fn force_curves(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         }
         let (mut rx, mut rv, mut rf) = (Vec::new(), Vec::new(), Vec::new());
         let mut jump_note = Vec::new();
+        let mut stuck = Vec::new();
         for (i, &d) in values.iter().enumerate() {
-            let o = solve(model, Separation::Overlap, d, res.history_samples)?;
+            let mut o = solve(model, Separation::Overlap, d, res.history_samples)?;
             p.tick();
+            if let Some(first) = o.history.as_deref().and_then(|h| h.first()) {
+                jump_note.push(format!("{sym} = {d}: φ(0) = {:.4}", first.normal_force));
+            }
+            if !o.separated {
+                // The reference solver stops once it has certified that the bodies stick
+                // (overdamped, overlap criterion); the host scheme at a fine step shows how
+                // they creep on, attraction included.
+                let c = lib(Collision::normalised(model, Separation::Overlap, d), "collision")?;
+                let step = fixed_step::FixedStep {
+                    dt: STICK_DT,
+                    initial_gap: 0.0,
+                };
+                o = lib(fixed_step::solve_with_history(&c, &step), "host scheme")?;
+                stuck.push(format!("{sym} = {d}"));
+            }
             let h = o.history.as_deref().unwrap_or(&[]);
             let keep = |f: &dyn Fn(&demcontact::collision::Sample) -> f64| -> Vec<(f64, f64)> {
                 h.iter().filter(|s| s.t <= t_max).map(|s| (s.t, f(s))).collect()
@@ -253,9 +271,6 @@ fn force_curves(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
             px.series.push(Series::line(name.clone(), keep(&|s| s.overlap), i));
             pv.series.push(Series::line(name.clone(), keep(&|s| s.overlap_rate), i));
             pf.series.push(Series::line(name, keep(&|s| s.normal_force), i));
-            if let Some(first) = h.first() {
-                jump_note.push(format!("{sym} = {d}: φ(0) = {:.4}", first.normal_force));
-            }
             // Where the force criterion releases the contact (F = 0).
             let f = solve(model, Separation::Force, d, 0)?;
             p.tick();
@@ -283,8 +298,18 @@ fn force_curves(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         )?;
         doc.para(&format!(
             "Initial force at touch: {} (paper eq. 5: φ(0) = 2a for the linear dashpot; zero for Tsuji). \
-             Under the overlap criterion the force turns attractive (φ < 0) before δ returns to 0.",
-            jump_note.join(", ")
+             Under the overlap criterion the force turns attractive (φ < 0) before δ returns to 0.{}",
+            jump_note.join(", "),
+            if stuck.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    " With {} the overlap never returns to 0 (overdamped: the bodies stick under the overlap \
+                     criterion); the reference solver stops once that is certain, so that curve is the host \
+                     scheme at dt = {STICK_DT} t0.",
+                    stuck.join(", ")
+                )
+            }
         ));
     }
 

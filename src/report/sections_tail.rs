@@ -2,12 +2,179 @@
 //! stiff/extreme table, from `demcontact::accuracy` and `demcontact::stability`.
 
 use super::doc::Doc;
+use super::plot::{Axis, Legend, Plot, Series};
 use super::{Progress, Resolution};
+use crate::cli::accuracy::{advice_table, convergence_table, criterion_name, orders_table};
+use demcontact::accuracy::{self, Convergence, Integrator};
+use demcontact::collision::{Collision, Criterion};
+use demcontact::{calibration, NormalModel, Separation};
 
-pub fn work_units(_res: &Resolution) -> u64 {
-    0
+type R = Result<(), String>;
+
+const MODELS: [NormalModel; 3] = [NormalModel::Linear, NormalModel::Hertz, NormalModel::Tsuji];
+const SEPARATIONS: [Separation; 2] = [Separation::Overlap, Separation::Force];
+const INTEGRATORS: [Integrator; 2] = [Integrator::Verlet, Integrator::Rk4];
+/// Restitution of the accuracy study (damping calibrated per model and criterion).
+const E_STUDY: f64 = 0.5;
+/// Tolerances of the dt advisor table.
+const TOLERANCES: [f64; 3] = [1e-2, 1e-3, 1e-4];
+
+struct Grid {
+    points: usize,
+    phases: usize,
 }
 
-pub fn write(_doc: &mut Doc, _res: &Resolution, _p: &Progress) -> Result<(), String> {
+fn grid(res: &Resolution) -> Grid {
+    if res.quick {
+        Grid { points: 6, phases: 2 }
+    } else {
+        Grid { points: 20, phases: 8 }
+    }
+}
+
+fn lib<T>(r: demcontact::Result<T>, what: &str) -> Result<T, String> {
+    r.map_err(|e| format!("{what}: {e}"))
+}
+
+pub fn work_units(_res: &Resolution) -> u64 {
+    let studies = (MODELS.len() * SEPARATIONS.len() * INTEGRATORS.len()) as u64;
+    let advice = (MODELS.len() * SEPARATIONS.len() * TOLERANCES.len()) as u64;
+    studies + advice + super::stability_section::work_units()
+}
+
+pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
+    accuracy_section(doc, res, p)?;
+    super::stability_section::write(doc, res, p)?;
+    Ok(())
+}
+
+fn integrator_label(i: Integrator) -> &'static str {
+    match i {
+        Integrator::Verlet => "Verlet (host)",
+        Integrator::Rk4 => "RK4",
+    }
+}
+
+fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
+    p.section("integrator accuracy (work-precision)");
+    let g = grid(res);
+    doc.heading(2, "4. Error of fixed-step integration against dt and CPU time");
+    doc.para(&format!(
+        "Each model and criterion with the damping calibrated for e = {E_STUDY}, integrated with the host scheme \
+         (velocity Verlet, the force evaluated once per step from the half-step velocity, the contact end checked \
+         once per step: what LIGGGHTS and YADE do) and with the RK4 alternative (touch-aligned start, contact end \
+         located inside the step), against the reference solution. dt/t0 runs from 0.1 down by √2 over {} steps; \
+         the host scheme is run at {} touch phases per dt and the worst error is shown (the error of a host \
+         depends on where in a step the first touch falls). CPU time is per collision, measured on this machine.",
+        g.points, g.phases
+    ));
+    let dts = accuracy::dt_grid(0.1, 2f64.sqrt(), g.points);
+    let mut studies: Vec<Convergence> = Vec::new();
+    for model in MODELS {
+        for sep in SEPARATIONS {
+            let d = lib(calibration::calibrate(model, sep, E_STUDY), "calibrate")?;
+            for integ in INTEGRATORS {
+                studies.push(lib(
+                    accuracy::convergence(model, sep, d, integ, &dts, g.phases),
+                    "accuracy study",
+                )?);
+                p.tick();
+            }
+        }
+    }
+
+    let panel = |model: NormalModel, x_cpu: bool| {
+        let name = demcontact::collision::model_name(model);
+        let mut pl = Plot::new(
+            format!("{name}: error in e"),
+            if x_cpu {
+                "CPU time per collision [s]"
+            } else {
+                "time step dt/t0"
+            },
+            "max |e - e_ref| over touch phases",
+        );
+        pl.x_axis = Axis::Log;
+        pl.y_axis = Axis::Log;
+        // The empty corner: errors fall with cost and rise with dt.
+        pl.legend = if x_cpu { Legend::LowerLeft } else { Legend::UpperLeft };
+        for c in studies.iter().filter(|c| c.model == name) {
+            let color = if c.separation == Criterion::Overlap { 0 } else { 1 };
+            let pts = c
+                .points
+                .iter()
+                .map(|q| (if x_cpu { q.cpu_seconds } else { q.dt }, q.error_restitution))
+                .collect();
+            let s = Series::line(
+                format!("{}, {}", integrator_label(c.integrator), criterion_name(c.separation)),
+                pts,
+                color,
+            )
+            .with_markers();
+            pl.series
+                .push(if c.integrator == Integrator::Rk4 { s.dashed() } else { s });
+        }
+        pl
+    };
+    let wp: Vec<Plot> = MODELS.iter().map(|&m| panel(m, true)).collect();
+    doc.figure(
+        "work_precision.svg",
+        "Work–precision: worst error in e against CPU time per collision, host scheme (solid) and RK4 (dashed), \
+         overlap (blue) and force (orange) criterion.",
+        &wp,
+        3,
+        (520, 420),
+    )?;
+    let ed: Vec<Plot> = MODELS.iter().map(|&m| panel(m, false)).collect();
+    doc.figure(
+        "error_vs_dt.svg",
+        "Error in e against the time step (same runs). The slopes are the observed orders of the next table.",
+        &ed,
+        3,
+        (520, 420),
+    )?;
+    let mut t = orders_table(&studies);
+    t.note(
+        "Expected orders (src/accuracy.rs): the host scheme is first order in e whenever there is damping (the \
+         dashpot sees the half-step velocity; force jump at touch for linear/Hertz dashpots, paper eq. 5) and \
+         second order when elastic; RK4 is limited by the non-smooth force at touch (δ^{3/2}: 5/2, Tsuji's \
+         δ^{1/4}: 5/4) and is 4th order only for the linear law.",
+    );
+    doc.table(&t);
+
+    // dt advisor.
+    p.section("dt advisor");
+    let mut rows = Vec::new();
+    for model in MODELS {
+        for sep in SEPARATIONS {
+            let c = lib(
+                Collision::normalised(
+                    model,
+                    sep,
+                    lib(calibration::calibrate(model, sep, E_STUDY), "calibrate")?,
+                ),
+                "collision",
+            )?;
+            for tol in TOLERANCES {
+                let a = lib(accuracy::advise_dt(&c, Integrator::Verlet, tol, g.phases), "dt advisor")?;
+                rows.push((
+                    format!(
+                        "{} {}, e = {E_STUDY}",
+                        demcontact::collision::model_name(model),
+                        criterion_name(sep.into())
+                    ),
+                    a,
+                ));
+                p.tick();
+            }
+        }
+    }
+    doc.table(&advice_table(&rows, false));
+
+    // Appendix material: the full tables.
+    doc.heading(3, "Error tables of every study");
+    for c in &studies {
+        doc.table(&convergence_table(c));
+    }
     Ok(())
 }

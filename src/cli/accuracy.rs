@@ -1,0 +1,233 @@
+//! `demcontact accuracy`: error of the fixed-step integrators against dt and CPU
+//! time (from `demcontact::accuracy`), and the dt advisor.
+
+use super::args::{AccuracyArgs, IntegratorChoice, ModelArg, SeparationArg, TableFormat};
+use super::table::{num, sci, Table};
+use super::CliError;
+use demcontact::accuracy::{self, Convergence, DtAdvice, Integrator};
+use demcontact::collision::Criterion;
+use demcontact::{calibration, NormalModel, Separation};
+use serde_json::json;
+
+/// Integrators selected by `--integrator`.
+pub fn integrators(choice: IntegratorChoice) -> Vec<Integrator> {
+    match choice {
+        IntegratorChoice::Verlet => vec![Integrator::Verlet],
+        IntegratorChoice::Rk4 => vec![Integrator::Rk4],
+        IntegratorChoice::Both => vec![Integrator::Verlet, Integrator::Rk4],
+    }
+}
+
+pub fn criterion_name(c: Criterion) -> &'static str {
+    match c {
+        Criterion::Overlap => "overlap",
+        Criterion::Force => "force",
+    }
+}
+
+/// One convergence study as a table: errors and cost against dt.
+pub fn convergence_table(c: &Convergence) -> Table {
+    let mut t = Table::new(
+        format!(
+            "{} {}, {} separation, damping {:.6} (e = {:.4}): error against dt",
+            c.integrator.name(),
+            c.model,
+            criterion_name(c.separation),
+            c.damping,
+            c.reference.restitution
+        ),
+        &[
+            "dt/t0",
+            "dt/tc",
+            "max |Δe|",
+            "mean |Δe|",
+            "max rel. err. tc",
+            "max rel. err. F_peak",
+            "force evals",
+            "CPU µs",
+        ],
+    );
+    for p in &c.points {
+        t.push(vec![
+            sci(p.dt, 3),
+            sci(p.dt_over_contact_time, 3),
+            sci(p.error_restitution, 3),
+            sci(p.mean_error_restitution, 3),
+            sci(p.error_contact_time, 3),
+            sci(p.error_peak_force, 3),
+            num(p.force_evaluations, 4),
+            num(p.cpu_seconds * 1e6, 3),
+        ]);
+    }
+    t.note(format!(
+        "Max and mean over {} touch phase(s) per dt. Observed orders: e {:.2} (expected {:.2}), contact time {:.2}, peak force {:.2}.",
+        c.phases, c.order_restitution, c.expected_order_restitution, c.order_contact_time, c.order_peak_force
+    ));
+    t
+}
+
+/// Observed against expected orders of every study.
+pub fn orders_table(studies: &[Convergence]) -> Table {
+    let mut t = Table::new(
+        "Observed order of convergence (slope of log error against log dt)",
+        &[
+            "model",
+            "separation",
+            "integrator",
+            "damping",
+            "e",
+            "order e",
+            "expected",
+            "order tc",
+            "order F_peak",
+        ],
+    );
+    for c in studies {
+        t.push(vec![
+            c.model.into(),
+            criterion_name(c.separation).into(),
+            c.integrator.name().into(),
+            num(c.damping, 5),
+            num(c.reference.restitution, 4),
+            num(c.order_restitution, 3),
+            num(c.expected_order_restitution, 3),
+            num(c.order_contact_time, 3),
+            num(c.order_peak_force, 3),
+        ]);
+    }
+    t
+}
+
+/// The dt advisor's answers as a table.
+pub fn advice_table(rows: &[(String, DtAdvice)], physical: bool) -> Table {
+    let mut t = Table::new(
+        "Largest dt meeting the requested error in e (dt advisor)",
+        &[
+            "case",
+            "integrator",
+            "tolerance |Δe|",
+            if physical { "dt [s]" } else { "dt/t0" },
+            "dt/tc",
+            "verified |Δe|",
+            if physical { "stable dt [s]" } else { "stable dt/t0" },
+        ],
+    );
+    for (case, a) in rows {
+        t.push(vec![
+            case.clone().into(),
+            a.integrator.name().into(),
+            sci(a.tolerance, 2),
+            sci(if physical { a.dt } else { a.dt_normalised }, 4),
+            sci(a.dt_over_contact_time, 3),
+            sci(a.verified_error, 3),
+            sci(a.stable_dt, 4),
+        ]);
+    }
+    t.note(
+        "The error of a host oscillates with dt and with the touch phase; the advisor fits the worst-phase \
+         envelope and verifies the answer at dt, 0.9 dt and 0.8 dt with 4× as many phases.",
+    );
+    t
+}
+
+fn models(m: Option<ModelArg>) -> Vec<NormalModel> {
+    match m {
+        Some(m) => vec![m.into()],
+        None => vec![NormalModel::Linear, NormalModel::Hertz, NormalModel::Tsuji],
+    }
+}
+
+fn separations(s: Option<SeparationArg>) -> Vec<Separation> {
+    match s {
+        Some(s) => vec![s.into()],
+        None => vec![Separation::Overlap, Separation::Force],
+    }
+}
+
+/// `demcontact accuracy`.
+pub fn run(args: &AccuracyArgs) -> Result<String, CliError> {
+    let format = if args.json { TableFormat::Json } else { args.format };
+    let e = args.restitution;
+    let dts = accuracy::dt_grid(args.largest_dt, 2f64.sqrt(), args.points as usize);
+    let mut studies = Vec::new();
+    for model in models(args.model) {
+        for sep in separations(args.separation) {
+            let damping = match args.damping {
+                Some(d) => d,
+                None => calibration::calibrate(model, sep, e)?,
+            };
+            for integ in integrators(args.integrator) {
+                studies.push(accuracy::convergence(
+                    model,
+                    sep,
+                    damping,
+                    integ,
+                    &dts,
+                    args.phases as usize,
+                )?);
+            }
+        }
+    }
+    let mut advice = Vec::new();
+    if let Some(tol) = args.target_error {
+        let (model, sep) = match (args.model, args.separation) {
+            (Some(m), Some(s)) => (m, s),
+            _ => {
+                return Err(CliError::usage(
+                    "--target-error needs --model and --separation (the advice is for one law)",
+                ))
+            }
+        };
+        let law = super::args::LawArgs {
+            model,
+            separation: sep,
+            damping: args.damping,
+            restitution: if args.damping.is_some() { None } else { Some(e) },
+        };
+        let (c, physical) = super::collide::collision(&law, &args.physical)?;
+        for integ in integrators(args.integrator) {
+            let a = accuracy::advise_dt(&c, integ, tol, args.phases as usize)?;
+            let case = format!(
+                "{} {}{}",
+                demcontact::collision::model_name(model.into()),
+                criterion_name(Separation::from(sep).into()),
+                if physical { " (SI)" } else { "" }
+            );
+            advice.push((case, a));
+        }
+        if physical {
+            return Ok(render(&[], &advice, true, format));
+        }
+    }
+    Ok(render(&studies, &advice, false, format))
+}
+
+fn render(studies: &[Convergence], advice: &[(String, DtAdvice)], physical: bool, format: TableFormat) -> String {
+    match format {
+        TableFormat::Json => {
+            let j = json!({
+                "studies": studies,
+                "advice": advice.iter().map(|(c, a)| json!({"case": c, "advice": a})).collect::<Vec<_>>(),
+            });
+            serde_json::to_string_pretty(&j).unwrap_or_default() + "\n"
+        }
+        TableFormat::Text | TableFormat::Markdown => {
+            let mut tables = Vec::new();
+            if !studies.is_empty() {
+                tables.push(orders_table(studies));
+                tables.extend(studies.iter().map(convergence_table));
+            }
+            if !advice.is_empty() {
+                tables.push(advice_table(advice, physical));
+            }
+            let render = |t: &Table| {
+                if format == TableFormat::Markdown {
+                    t.to_markdown()
+                } else {
+                    t.to_text()
+                }
+            };
+            tables.iter().map(render).collect::<Vec<_>>().join("\n")
+        }
+    }
+}
