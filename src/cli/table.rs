@@ -1,11 +1,9 @@
-//! A small table type printed as aligned text, Markdown or JSON.
+//! A small table type printed as aligned text or Markdown.
 
 use serde_json::Value;
 
 /// A table of strings with an optional title and notes; `values` keeps the
 /// typed cells given to [`Table::push`] (numbers are right-aligned in Markdown).
-
-
 #[derive(Clone, Debug, Default)]
 pub struct Table {
     pub title: String,
