@@ -10,7 +10,10 @@ use serde_json::json;
 fn opt(x: Option<f64>, cell: fn(f64, usize) -> Cell, digits: usize) -> Cell {
     match x {
         Some(v) if v.is_finite() => cell(v, digits),
-        _ => "–".into(),
+        _ => Cell {
+            text: "–".into(),
+            value: serde_json::Value::Null,
+        },
     }
 }
 
@@ -62,12 +65,12 @@ pub fn stability_table(rows: &[Row]) -> Table {
             if r.reference.is_some() {
                 r.unstable_detected.into()
             } else {
-                "–".into()
+                opt(None, sci, 1)
             },
-            (if r.ok {
-                format!("ok: {}", r.status)
-            } else {
-                format!("FAILED: {}", r.status)
+            (match (r.ok, r.status.as_str()) {
+                (true, "ok") => "ok".to_string(),
+                (true, s) => format!("ok, {s}"),
+                (false, s) => format!("FAILED: {s}"),
             })
             .into(),
         ]);

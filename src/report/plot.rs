@@ -80,6 +80,8 @@ pub enum Legend {
     LowerRight,
     LowerLeft,
     MiddleRight,
+    /// No legend in the plot (e.g. when a [`Plot::legend_panel`] shows it).
+    Hidden,
 }
 
 /// A 2D line plot.
@@ -97,9 +99,20 @@ pub struct Plot {
     /// Draw the line y = 0 (force curves: attraction is below it).
     pub zero_line: bool,
     pub legend: Legend,
+    /// Draw only the legend of `series` (no axes, no data): a shared legend panel.
+    pub legend_only: bool,
 }
 
 impl Plot {
+    /// A panel that shows only the legend of `series` (with `title` above it), for
+    /// figures whose panels share one legend.
+    pub fn legend_panel(title: impl Into<String>, series: Vec<Series>) -> Self {
+        let mut p = Plot::new(title, "", "");
+        p.series = series;
+        p.legend_only = true;
+        p
+    }
+
     pub fn new(title: impl Into<String>, x_label: impl Into<String>, y_label: impl Into<String>) -> Self {
         Plot {
             title: title.into(),
@@ -112,6 +125,7 @@ impl Plot {
             y_range: None,
             zero_line: false,
             legend: Legend::UpperRight,
+            legend_only: false,
         }
     }
 }
@@ -242,7 +256,7 @@ fn legend_position(l: Legend) -> SeriesLabelPosition {
         Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
         Legend::LowerRight => SeriesLabelPosition::LowerRight,
         Legend::LowerLeft => SeriesLabelPosition::LowerLeft,
-        Legend::MiddleRight => SeriesLabelPosition::MiddleRight,
+        Legend::MiddleRight | Legend::Hidden => SeriesLabelPosition::MiddleRight,
     }
 }
 
@@ -298,7 +312,7 @@ macro_rules! draw_on {
                 chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, c.filled())))?;
             }
         }
-        if labelled {
+        if labelled && plot.legend != Legend::Hidden {
             chart
                 .configure_series_labels()
                 .position(legend_position(plot.legend))
@@ -346,6 +360,24 @@ impl LegendGlyph {
 
 /// Draws one plot into a drawing area.
 pub fn draw_plot(area: &DrawingArea<SVGBackend, Shift>, plot: &Plot) -> PlotResult {
+    if plot.legend_only {
+        let (x, mut y) = (60, 70);
+        area.draw(&Text::new(plot.title.clone(), (x, y - 36), ("sans-serif", 20)))?;
+        for s in &plot.series {
+            let glyph = LegendGlyph {
+                dash: s.dash,
+                markers: s.markers,
+                style: color(s.color).stroke_width(2),
+                fill: color(s.color).filled(),
+            };
+            area.draw(&plotters::element::IntoDynElement::into_dyn(
+                glyph.at::<SVGBackend>((x, y)),
+            ))?;
+            area.draw(&Text::new(s.label.clone(), (x + 34, y - 9), ("sans-serif", 18)))?;
+            y += 32;
+        }
+        return Ok(());
+    }
     let pts: Vec<(f64, f64)> = plot
         .series
         .iter()

@@ -101,6 +101,7 @@ fn intro(doc: &mut Doc) {
          *force*: it ends when F returns to 0 (the paper's recommendation, sec. 5). The coefficient of \
          restitution is e = −δ'(end)/v0.",
     );
+    doc.summary_here();
 }
 
 /// Paper Fig. 6: contact time and restitution against damping, both criteria.
@@ -189,6 +190,21 @@ fn fig6(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
          the dots: {max_dev:.1e}. The closed forms for Tsuji are those of the linear model at a = α/√5 \
          (physics.md); the Tsuji dots, integrated from eq. 9 itself, check that mapping. {}",
         stuck_note.join(" ")
+    ));
+
+    let (eo, ef) = (
+        lib(
+            calibration::restitution(NormalModel::Linear, Separation::Overlap, 0.5),
+            "restitution",
+        )?,
+        lib(
+            calibration::restitution(NormalModel::Linear, Separation::Force, 0.5),
+            "restitution",
+        )?,
+    );
+    doc.finding(format!(
+        "The separation criterion changes e for the same damping (paper Fig. 6): the linear law with a = 0.5 gives \
+         e = {eo:.3} when the contact ends at δ = 0 and e = {ef:.3} when it ends at F = 0 (Figure 1, Table 1)."
     ));
 
     // The same in numbers.
@@ -352,6 +368,23 @@ fn force_curves(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         (760, 440),
     )?;
     doc.para(&notes.join("; "));
+
+    let lin = solve(NormalModel::Linear, Separation::Overlap, 0.7, 2)?;
+    let tsu = solve(NormalModel::Tsuji, Separation::Overlap, 1.0, 2)?;
+    let first = |o: &Outcome| {
+        o.history
+            .as_deref()
+            .and_then(|h| h.first())
+            .map_or(f64::NAN, |s| s.normal_force)
+    };
+    doc.finding(format!(
+        "The linear dashpot's force jumps to φ(0) = {:.3} at touch for a = 0.7 (paper eq. 5: 2a) and, when the \
+         contact lasts until δ = 0, pulls the particles together with an impulse of {:.3} m* v0 (paper eq. 11); \
+         Tsuji's force (α = 1) starts from φ(0) = {} (Figures 2–4).",
+        first(&lin),
+        lin.attractive_impulse,
+        crate::cli::table::fmt_sig(first(&tsu), 3)
+    ));
     Ok(())
 }
 
@@ -394,6 +427,10 @@ fn calibration_tables(doc: &mut Doc, p: &Progress) -> R {
          the reference collision solver run with each damping reproduces e to {worst_ref:.1e} (relative)."
     ));
     doc.table(&t);
+    doc.finding(format!(
+        "Calibration e → damping is exact for every model and criterion: round trips over e in [0.01, 0.99] agree \
+         to {worst_round:.0e}, and the reference solver run with the calibrated damping gives e to {worst_ref:.0e} (Table 2)."
+    ));
 
     // The hosts' β formula with a clamp on attraction.
     let mut t = Table::new(
@@ -419,6 +456,13 @@ fn calibration_tables(doc: &mut Doc, p: &Progress) -> R {
             "calibrate",
         )?;
         t.push(vec![num(e, 2), num(a_overlap, 6), num(e_clamp, 4), num(a_force, 6)]);
+        if e == 0.1 {
+            doc.finding(format!(
+                "A host that sets Tsuji-type damping from the β formula (exact only under the overlap criterion) and \
+                 clamps attraction, as LIGGGHTS, LAMMPS and YADE allow, gets e = {e_clamp:.3} when it asks for e = 0.1; \
+                 the force-criterion calibration needs α = {a_force:.4} instead of {a_overlap:.4} (Table 3)."
+            ));
+        }
     }
     t.note(
         "LIGGGHTS `model hertz` and YADE compute the damping from β = ln e / sqrt(ln²e + π²), \

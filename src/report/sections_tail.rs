@@ -22,13 +22,23 @@ const TOLERANCES: [f64; 3] = [1e-2, 1e-3, 1e-4];
 struct Grid {
     points: usize,
     phases: usize,
+    /// Repetitions of each study; the fastest CPU time per point is kept.
+    timing_repeats: usize,
 }
 
 fn grid(res: &Resolution) -> Grid {
     if res.quick {
-        Grid { points: 6, phases: 2 }
+        Grid {
+            points: 6,
+            phases: 2,
+            timing_repeats: 1,
+        }
     } else {
-        Grid { points: 20, phases: 8 }
+        Grid {
+            points: 24,
+            phases: 16,
+            timing_repeats: 5,
+        }
     }
 }
 
@@ -65,8 +75,9 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
          once per step: what LIGGGHTS and YADE do) and with the RK4 alternative (touch-aligned start, contact end \
          located inside the step), against the reference solution. dt/t0 runs from 0.1 down by √2 over {} steps; \
          the host scheme is run at {} touch phases per dt and the worst error is shown (the error of a host \
-         depends on where in a step the first touch falls). CPU time is per collision, measured on this machine.",
-        g.points, g.phases
+         depends on where in a step the first touch falls). CPU time is per collision, measured on this machine \
+         (the fastest of {} repetitions).",
+        g.points, g.phases, g.timing_repeats
     ));
     let dts = accuracy::dt_grid(0.1, 2f64.sqrt(), g.points);
     let mut studies: Vec<Convergence> = Vec::new();
@@ -74,36 +85,68 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         for sep in SEPARATIONS {
             let d = lib(calibration::calibrate(model, sep, E_STUDY), "calibrate")?;
             for integ in INTEGRATORS {
-                studies.push(lib(
-                    accuracy::convergence(model, sep, d, integ, &dts, g.phases),
-                    "accuracy study",
-                )?);
+                let run = || {
+                    lib(
+                        accuracy::convergence(model, sep, d, integ, &dts, g.phases),
+                        "accuracy study",
+                    )
+                };
+                let mut c = run()?;
+                // Timings of microsecond runs on a shared machine are noisy: keep the
+                // fastest of a few repetitions (the errors are deterministic).
+                for _ in 1..g.timing_repeats {
+                    let again = run()?;
+                    for (a, b) in c.points.iter_mut().zip(&again.points) {
+                        debug_assert_eq!(a.error_restitution, b.error_restitution);
+                        a.cpu_seconds = a.cpu_seconds.min(b.cpu_seconds);
+                    }
+                }
+                studies.push(c);
                 p.tick();
             }
         }
     }
 
-    let panel = |model: NormalModel, x_cpu: bool| {
+    // Panels: one model, x = CPU time or dt, y = one of the three errors.
+    #[derive(Clone, Copy, PartialEq)]
+    enum Quantity {
+        Restitution,
+        ContactTime,
+        PeakForce,
+    }
+    let panel = |model: NormalModel, x_cpu: bool, q: Quantity| {
         let name = demcontact::collision::model_name(model);
+        let (what, y_label) = match q {
+            Quantity::Restitution => ("error in e", "max |e - e_ref| over touch phases"),
+            Quantity::ContactTime => ("error in contact time", "max relative error of t_c"),
+            Quantity::PeakForce => ("error in peak force", "max relative error of F_peak"),
+        };
         let mut pl = Plot::new(
-            format!("{name}: error in e"),
+            format!("{name}: {what}"),
             if x_cpu {
                 "CPU time per collision [s]"
             } else {
                 "time step dt/t0"
             },
-            "max |e - e_ref| over touch phases",
+            y_label,
         );
         pl.x_axis = Axis::Log;
         pl.y_axis = Axis::Log;
         // The empty corner: errors fall with cost and rise with dt.
-        pl.legend = if x_cpu { Legend::LowerLeft } else { Legend::UpperLeft };
+        pl.legend = if x_cpu { Legend::UpperRight } else { Legend::LowerRight };
         for c in studies.iter().filter(|c| c.model == name) {
             let color = if c.separation == Criterion::Overlap { 0 } else { 1 };
             let pts = c
                 .points
                 .iter()
-                .map(|q| (if x_cpu { q.cpu_seconds } else { q.dt }, q.error_restitution))
+                .map(|p| {
+                    let y = match q {
+                        Quantity::Restitution => p.error_restitution,
+                        Quantity::ContactTime => p.error_contact_time,
+                        Quantity::PeakForce => p.error_peak_force,
+                    };
+                    (if x_cpu { p.cpu_seconds } else { p.dt }, y)
+                })
                 .collect();
             let s = Series::line(
                 format!("{}, {}", integrator_label(c.integrator), criterion_name(c.separation)),
@@ -116,19 +159,45 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         }
         pl
     };
-    let wp: Vec<Plot> = MODELS.iter().map(|&m| panel(m, true)).collect();
+    let mut wp: Vec<Plot> = MODELS.iter().map(|&m| panel(m, true, Quantity::Restitution)).collect();
+    let shared = wp[0]
+        .series
+        .iter()
+        .map(|s| Series {
+            points: Vec::new(),
+            ..s.clone()
+        })
+        .collect();
+    for pl in wp.iter_mut() {
+        pl.legend = Legend::Hidden;
+    }
+    wp.push(Plot::legend_panel("Integrator, separation", shared));
     doc.figure(
         "work_precision.svg",
         "Work–precision: worst error in e against CPU time per collision, host scheme (solid) and RK4 (dashed), \
-         overlap (blue) and force (orange) criterion.",
+         overlap (blue) and force (orange) criterion. Errors of zero (RK4 at the reference's precision) are not \
+         drawn on the log axes.",
         &wp,
-        3,
-        (520, 420),
+        2,
+        (560, 420),
     )?;
-    let ed: Vec<Plot> = MODELS.iter().map(|&m| panel(m, false)).collect();
+    let ed: Vec<Plot> = [Quantity::Restitution, Quantity::ContactTime, Quantity::PeakForce]
+        .into_iter()
+        .flat_map(|q| MODELS.iter().map(move |&m| (m, q)))
+        .map(|(m, q)| panel(m, false, q))
+        .enumerate()
+        // One legend (Hertz e panel, in its empty lower right corner) serves all nine panels.
+        .map(|(i, mut pl)| {
+            if i != 1 {
+                pl.legend = Legend::Hidden;
+            }
+            pl
+        })
+        .collect();
     doc.figure(
         "error_vs_dt.svg",
-        "Error in e against the time step (same runs). The slopes are the observed orders of the next table.",
+        "Errors against the time step (same runs): restitution (top), contact time (middle; the host counts whole \
+         steps), peak force (bottom). The slopes are the observed orders of the next table.",
         &ed,
         3,
         (520, 420),
@@ -170,6 +239,30 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         }
     }
     doc.table(&advice_table(&rows, false));
+    let tol = 1e-3;
+    let pick = |case: &str| {
+        rows.iter()
+            .find(|(c, a)| c.starts_with(case) && a.tolerance == tol)
+            .map_or(f64::NAN, |(_, a)| a.dt_over_contact_time)
+    };
+    let order = |model: &str, integ: Integrator| {
+        studies
+            .iter()
+            .find(|c| c.model == model && c.separation == Criterion::Force && c.integrator == integ)
+            .map_or(f64::NAN, |c| c.order_restitution)
+    };
+    doc.finding(format!(
+        "The host scheme (velocity Verlet) is first order in e for damped contacts (observed order {:.2} for Tsuji \
+         with the force criterion); the RK4 alternative reaches order {:.2} for the linear law but only {:.2} for \
+         Tsuji, limited by δ^{{1/4}} at touch. For |Δe| ≤ {tol:.0e} at any touch phase a host needs \
+         dt ≤ {:.1e} t_c (linear, force criterion) and dt ≤ {:.1e} t_c (Tsuji, force criterion), t_c the contact \
+         time (Table 5, Figures 5–6).",
+        order("tsuji", Integrator::Verlet),
+        order("linear", Integrator::Rk4),
+        order("tsuji", Integrator::Rk4),
+        pick("linear force"),
+        pick("tsuji force"),
+    ));
 
     // Appendix material: the full tables.
     doc.heading(3, "Error tables of every study");
