@@ -38,12 +38,13 @@
 //! force: 1 when damped (trajectory error; the sampled initial jump for a
 //! linear dashpot with a > 1/2), 2 when elastic (sampling a smooth maximum).
 //!
-//! # The RK4 alternative ([`crate::collision::fixed_step::solve_rk4`])
-//! Starts at the touch and locates the end by Hermite interpolation, so it
-//! has no phase dependence. Orders in e: linear 4 (the law is analytic on
-//! both sides of δ = 0); Hertz 5/2 (F ~ t^{3/2} at touch: a step's
-//! quadrature error of t^{3/2} is O(h^{5/2})); Tsuji with damping 5/4 (F ~
-//! α t^{1/4} at touch and near δ = 0), elastic Tsuji = Hertz.
+//! # The RK4 alternative ([`crate::collision::rk4`])
+//! Starts at the touch, integrates the non-smooth ends of Hertz/Tsuji in
+//! s = ξ^{1/4} (where the right-hand side is polynomial) and locates events
+//! by Hermite interpolation: order **4** in e, contact time and peak force for
+//! every model and criterion, with no phase dependence. (Without the change
+//! of variable RK4 would be limited to 5/2 for Hertz, F ~ t^{3/2} at touch,
+//! and 5/4 for Tsuji, F ~ α t^{1/4}.)
 //!
 //! # dt advisor
 //! The error of a host at one dt depends on two phases: where in a step the
@@ -158,17 +159,7 @@ pub fn expected_order(model: NormalModel, damping: f64, integrator: Integrator) 
                 2.5
             }
         }
-        Integrator::Rk4 => match model {
-            NormalModel::Linear => 4.0,
-            NormalModel::Hertz => 2.5,
-            NormalModel::Tsuji => {
-                if damping > 0.0 {
-                    1.25
-                } else {
-                    2.5
-                }
-            }
-        },
+        Integrator::Rk4 => 4.0,
     }
 }
 

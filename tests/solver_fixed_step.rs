@@ -2,7 +2,7 @@
 //! to the reference at its theoretical order, detects unstable steps; the
 //! RK4 alternative converges at its (higher) order.
 
-use demcontact::accuracy::{convergence, dt_grid, Integrator};
+use demcontact::accuracy::{convergence, dt_grid, observed_order, Integrator};
 use demcontact::collision::fixed_step::{solve, solve_rk4, stable_timestep, FixedStep};
 use demcontact::collision::{reference, Collision};
 use demcontact::law::leapfrog_limit;
@@ -167,48 +167,52 @@ fn host_scheme_converges_at_its_theoretical_order() {
     }
 }
 
-/// RK4 (start at touch, Hermite event location): order 4 for the linear law
-/// (analytic on both sides of δ = 0), 5/4 for Tsuji with damping (α δ^{1/4}
-/// at touch), 5/2 for Hertz with the force criterion (δ^{3/2} at touch).
-/// The end of the contact falls at a pseudo-random phase of the last step;
-/// with the overlap criterion the force there is non-smooth (Tsuji α δ^{1/4}
-/// δ', Hertz δ^{3/2}), which adds phase noise: band 0.2 for Tsuji/overlap,
-/// and for Hertz/overlap, whose slope is erratic, an error bound instead.
+/// RK4 (start at touch, ξ = s⁴ for the non-smooth Hertz/Tsuji ends, Hermite
+/// event location): order 4 in e, contact time and peak force for every
+/// model and criterion, damped and elastic. Band: ±0.25 for the linear law
+/// (one phase; the smallest errors approach the 1e-12 fit floor);
+/// (3.7, 4.6) for Hertz/Tsuji on dt/t0 ∈ [0.0011, 0.025]: three phases
+/// (s, τ, s) with different, partly cancelling error constants leave the
+/// contact-time slope slightly pre-asymptotic.
 #[test]
 fn rk4_converges_at_its_theoretical_order() {
-    let cases = [
-        (NormalModel::Linear, Separation::Overlap, 4.0, 0.3),
-        (NormalModel::Linear, Separation::Force, 4.0, 0.3),
-        (NormalModel::Tsuji, Separation::Overlap, 1.25, 0.2),
-        (NormalModel::Tsuji, Separation::Force, 1.25, 0.1),
-        (NormalModel::Hertz, Separation::Force, 2.5, 0.15),
-    ];
-    for (model, sep, order, band) in cases {
-        let d = calibration::calibrate(model, sep, 0.5).unwrap();
-        let dts = dt_grid(0.1, 2f64.sqrt(), 9);
-        let c = convergence(model, sep, d, Integrator::Rk4, &dts, 1).unwrap();
-        eprintln!(
-            "rk4 {model:?} {sep:?}: order e {:.3} (expected {order}), t_c {:.2}, peak {:.2}",
-            c.order_restitution, c.order_contact_time, c.order_peak_force
-        );
-        assert!(
-            (c.order_restitution - order).abs() < band,
-            "{model:?} {sep:?}: {}",
-            c.order_restitution
-        );
-        assert!(
-            (c.order_contact_time - order).abs() < band + 0.1,
-            "{model:?} {sep:?}: {}",
-            c.order_contact_time
-        );
-    }
-    let d = calibration::calibrate(NormalModel::Hertz, Separation::Overlap, 0.5).unwrap();
-    let c = Collision::normalised(NormalModel::Hertz, Separation::Overlap, d).unwrap();
-    let r = reference::solve(&c).unwrap();
-    for dt in [0.02, 0.005, 0.00125] {
-        let o = solve_rk4(&c, dt).unwrap();
-        let err = (o.restitution - r.restitution).abs();
-        assert!(err < 0.02 * dt.powf(2.5), "hertz overlap rk4 dt={dt}: {err:e}");
+    for model in [NormalModel::Linear, NormalModel::Hertz, NormalModel::Tsuji] {
+        // Hertz/Tsuji: from dt = 0.025 t0 (coarser steps are pre-asymptotic:
+        // fewer than 5 s-steps in the start phase).
+        let top = if model == NormalModel::Linear { 0.1 } else { 0.025 };
+        let dts = dt_grid(top, 2f64.sqrt(), 10);
+        for sep in [Separation::Overlap, Separation::Force] {
+            let damped = calibration::calibrate(model, sep, 0.5).unwrap();
+            for d in [damped, 0.0] {
+                let c = convergence(model, sep, d, Integrator::Rk4, &dts, 1).unwrap();
+                eprintln!(
+                    "rk4 {model:?} {sep:?} damping {d:.4}: order e {:.3}, t_c {:.2}, peak {:.2}; |e err| {:.2e} .. {:.2e}",
+                    c.order_restitution,
+                    c.order_contact_time,
+                    c.order_peak_force,
+                    c.points[0].error_restitution,
+                    c.points.last().unwrap().error_restitution
+                );
+                let (lo, hi) = if model == NormalModel::Linear {
+                    (3.75, 4.25)
+                } else {
+                    (3.7, 4.6)
+                };
+                for (what, p) in [("e", c.order_restitution), ("peak", c.order_peak_force)] {
+                    assert!(p > lo && p < hi, "{model:?} {sep:?} {d}: {what} order {p}");
+                }
+                // Contact time: the error terms of the three phases have opposite
+                // signs for Hertz/Tsuji (a near-zero crossing around dt = 0.018 t0
+                // for Tsuji/overlap), so the slope is fitted on the five smallest
+                // steps, where the local ratio has settled near 2^4 per halving.
+                let d5: Vec<f64> = c.points[5..].iter().map(|p| p.dt).collect();
+                let e5: Vec<f64> = c.points[5..].iter().map(|p| p.error_contact_time).collect();
+                let p = observed_order(&d5, &e5, 1e-13);
+                assert!(p > lo - 0.2 && p < hi, "{model:?} {sep:?} {d}: t_c order {p}");
+                // The smallest step gets e to ~1e-11.
+                assert!(c.points.last().unwrap().error_restitution < 5e-11, "{model:?} {sep:?}");
+            }
+        }
     }
 }
 

@@ -43,19 +43,17 @@
 //! the elastic largest overlap) is also reported as [`Error::Unstable`].
 //!
 //! # A more accurate alternative ([`solve_rk4`])
-//! Classical RK4 on (δ, δ') with the law's loading force, started exactly at
-//! the touch (so no phase-of-touch error), with the contact end (δ = 0 or
-//! F = 0), the start/end of attraction, the largest overlap and the peak force
-//! located inside a step by cubic Hermite interpolation of δ (from δ, δ') and
-//! of δ' (from δ', δ''). A host cannot do this (it has many contacts per step);
-//! it shows what a higher-order scheme would buy per force evaluation.
+//! Classical RK4 started exactly at the touch (no phase-of-touch error), with
+//! the non-smooth ends of Hertz/Tsuji regularised (ξ = s⁴) and events located
+//! by cubic Hermite interpolation: fourth order for every model and
+//! criterion. See [`super::rk4`].
 
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::{model_name, Collision, Criterion, Model, Outcome, Sample};
+use super::{model_name, Collision, Criterion, Outcome, Sample};
 use crate::error::{non_negative, positive, Error, Result};
-use crate::law::{Contact, ContactState, NormalModel, FLAG_ENGAGED};
+use crate::law::{Contact, ContactState, FLAG_ENGAGED};
 use nalgebra::Vector3;
 
 /// Parameters of the host-like fixed-step integration.
@@ -280,16 +278,7 @@ fn run(c: &Collision, step: &FixedStep, history: bool) -> Result<Outcome> {
 }
 
 // ---------------------------------------------------------------------------
-// RK4 with touch-aligned start and event interpolation.
-
-/// Cubic Hermite interpolation on [0, 1] of a function with values p0, p1
-/// and derivatives (per unit θ) m0, m1.
-#[inline]
-fn hermite(p0: f64, m0: f64, p1: f64, m1: f64, th: f64) -> f64 {
-    let t2 = th * th;
-    let t3 = t2 * th;
-    (2.0 * t3 - 3.0 * t2 + 1.0) * p0 + (t3 - 2.0 * t2 + th) * m0 + (-2.0 * t3 + 3.0 * t2) * p1 + (t3 - t2) * m1
-}
+// RK4 alternative (implemented in `rk4.rs`).
 
 /// Stability limit of classical RK4 for x'' + g x' + w2 x = 0: the largest h
 /// with |R(hλ)| ≤ 1 for both roots λ, R(z) = 1 + z + z²/2 + z³/6 + z⁴/24
@@ -337,247 +326,8 @@ pub fn rk4_limit(w2: f64, g: f64) -> f64 {
     lo
 }
 
-/// RK4 alternative (module docs): fixed step `dt`, start at the touch.
+/// RK4 alternative (module docs, [`super::rk4`]): fixed step `dt` [s],
+/// start at the touch, regularised ends for Hertz/Tsuji, Hermite events.
 pub fn solve_rk4(c: &Collision, dt: f64) -> Result<Outcome> {
-    positive("dt", dt)?;
-    let nrm = c.normalise()?;
-    let sc = nrm.scales;
-    let model = nrm.model;
-    let m = c.pair.effective_mass;
-    let v0 = c.impact_speed;
-    // Frozen-coefficient stability at the largest elastic overlap, as for the host scheme.
-    let (k, q) = c.spring_and_dashpot();
-    let xmax = model.elastic_max_overlap() * sc.overlap;
-    let (kt, visc) = match model {
-        Model::Linear { .. } => (k, q),
-        Model::Hertz { .. } => (1.5 * k * xmax.sqrt(), q),
-        Model::Tsuji { .. } => (1.5 * k * xmax.sqrt(), q * xmax.sqrt().sqrt()),
-    };
-    let limit = rk4_limit(kt / m, visc / m);
-    if !(dt < limit) {
-        return Err(Error::Unstable {
-            dt,
-            limit,
-            reason: "classical RK4 with the tangent stiffness and dashpot viscosity at the largest overlap".into(),
-        });
-    }
-    let linear = c.law.normal_model() == NormalModel::Linear;
-    let overlap = nrm.separation == Criterion::Overlap;
-    let (law, pair) = (&c.law, &c.pair);
-    let force = |x: f64, u: f64| -> f64 { law.normal_force(pair, if linear { x } else { x.max(0.0) }, u) };
-    let acc = |x: f64, u: f64| -> f64 { -force(x, u) / m };
-    let mut t = 0.0;
-    let (mut x, mut u) = (0.0f64, v0);
-    let mut f = force(x, u);
-    let mut peak = f;
-    let mut peak_t = 0.0;
-    let mut max_x = 0.0f64;
-    let mut attr_start: Option<(f64, f64)> = None;
-    let (mut attr_imp, mut attr_dur) = (0.0, 0.0);
-    let mut prev: Option<(f64, f64, f64, f64)> = None; // previous step's (x, u, f) and t for peak refinement
-    let mut steps: u64 = 0;
-    loop {
-        // One RK4 step.
-        let k1 = (u, acc(x, u));
-        let k2 = (u + 0.5 * dt * k1.1, acc(x + 0.5 * dt * k1.0, u + 0.5 * dt * k1.1));
-        let k3 = (u + 0.5 * dt * k2.1, acc(x + 0.5 * dt * k2.0, u + 0.5 * dt * k2.1));
-        let k4 = (u + dt * k3.1, acc(x + dt * k3.0, u + dt * k3.1));
-        let x1 = x + dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
-        let u1 = u + dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
-        steps += 1;
-        if !(u1.abs() <= 10.0 * v0 && x1 <= 10.0 * xmax) {
-            return Err(Error::Unstable {
-                dt,
-                limit,
-                reason: format!("runaway at run time: overlap {x1:e} m, rate {u1:e} m/s"),
-            });
-        }
-        let f1 = force(x1, u1);
-        let a0 = -f / m;
-        let a1 = -f1 / m;
-        // Interpolants on this step.
-        let xi = |th: f64| hermite(x, dt * u, x1, dt * u1, th);
-        let ui = |th: f64| hermite(u, dt * a0, u1, dt * a1, th);
-        let fi = |th: f64| force(xi(th), ui(th));
-        let root = |g: &dyn Fn(f64) -> f64| {
-            // g(0) > 0 ≥ g(1): bisection to full precision.
-            let (mut lo, mut hi) = (0.0f64, 1.0f64);
-            for _ in 0..64 {
-                let mid = 0.5 * (lo + hi);
-                if g(mid) > 0.0 {
-                    lo = mid
-                } else {
-                    hi = mid
-                }
-            }
-            0.5 * (lo + hi)
-        };
-        // Largest overlap: δ' changes sign.
-        if u > 0.0 && u1 <= 0.0 {
-            let th = root(&ui);
-            max_x = max_x.max(xi(th));
-        }
-        // Peak force: maximise the interpolated force over the previous and this step.
-        if let Some((xp, up, fp, tp)) = prev {
-            if f >= fp && f > f1 && f > 0.0 {
-                // Golden-section search on [tp, t + dt] through both steps' interpolants.
-                let _ = (xp, up);
-                let g = |tt: f64| -> f64 {
-                    if tt <= t {
-                        let th = (tt - tp) / dt;
-                        let ap = -fp / m;
-                        force(
-                            hermite(xp, dt * up, x, dt * u, th),
-                            hermite(up, dt * ap, u, dt * a0, th),
-                        )
-                    } else {
-                        fi((tt - t) / dt)
-                    }
-                };
-                let (mut a, mut b) = (tp, t + dt);
-                let r = 0.5 * (5f64.sqrt() - 1.0);
-                let (mut c1, mut c2) = (b - r * (b - a), a + r * (b - a));
-                let (mut g1, mut g2) = (g(c1), g(c2));
-                for _ in 0..80 {
-                    if g1 > g2 {
-                        b = c2;
-                        c2 = c1;
-                        g2 = g1;
-                        c1 = b - r * (b - a);
-                        g1 = g(c1);
-                    } else {
-                        a = c1;
-                        c1 = c2;
-                        g1 = g2;
-                        c2 = a + r * (b - a);
-                        g2 = g(c2);
-                    }
-                }
-                let tt = 0.5 * (a + b);
-                let gp = g(tt);
-                if gp > peak {
-                    peak = gp;
-                    peak_t = tt;
-                }
-            }
-        }
-        // Force sign changes: attraction (overlap criterion) or the end (force criterion).
-        if f > 0.0 && f1 <= 0.0 && (overlap || x1 > 0.0) {
-            let th = root(&fi);
-            if overlap {
-                attr_start = Some((t + th * dt, ui(th)));
-            } else {
-                let te = t + th * dt;
-                return Ok(rk4_outcome(
-                    c,
-                    &nrm,
-                    -ui(th) / v0,
-                    te,
-                    peak,
-                    peak_t,
-                    0.0,
-                    0.0,
-                    max_x,
-                    xi(th),
-                    steps,
-                ));
-            }
-        }
-        if f < 0.0 && f1 >= 0.0 {
-            if let Some((ts, us)) = attr_start.take() {
-                let th = root(&|th: f64| -fi(th));
-                attr_imp += m * (ui(th) - us);
-                attr_dur += t + th * dt - ts;
-            }
-        }
-        // Overlap returns to zero.
-        if x > 0.0 && x1 <= 0.0 {
-            let th = root(&xi);
-            let (te, ue) = (t + th * dt, ui(th));
-            if let Some((ts, us)) = attr_start.take() {
-                attr_imp += m * (ue - us);
-                attr_dur += te - ts;
-            }
-            return Ok(rk4_outcome(
-                c,
-                &nrm,
-                -ue / v0,
-                te,
-                peak,
-                peak_t,
-                attr_imp,
-                attr_dur,
-                max_x,
-                0.0,
-                steps,
-            ));
-        }
-        if overlap
-            && u1 < 0.0
-            && u1 * u1 + 2.0 * sc.speed * sc.speed * model.energy(x1 / sc.overlap) < (STICK_SPEED * v0).powi(2)
-        {
-            let mut o = rk4_outcome(
-                c,
-                &nrm,
-                0.0,
-                f64::INFINITY,
-                peak,
-                peak_t,
-                attr_imp,
-                attr_dur,
-                max_x,
-                x1,
-                steps,
-            );
-            o.separated = false;
-            return Ok(o);
-        }
-        if steps > MAX_STEPS {
-            return Err(Error::NoSolution(format!(
-                "RK4 collision (dt = {dt:e} s) neither separated nor stuck within {MAX_STEPS} steps"
-            )));
-        }
-        if f1 > peak {
-            peak = f1;
-            peak_t = t + dt;
-        }
-        prev = Some((x, u, f, t));
-        t = steps as f64 * dt;
-        x = x1;
-        u = u1;
-        f = f1;
-    }
-}
-
-#[allow(clippy::too_many_arguments)]
-fn rk4_outcome(
-    c: &Collision,
-    nrm: &super::Normalised,
-    e: f64,
-    tc: f64,
-    peak: f64,
-    peak_t: f64,
-    attr_imp: f64,
-    attr_dur: f64,
-    max_x: f64,
-    final_x: f64,
-    steps: u64,
-) -> Outcome {
-    Outcome {
-        integrator: "rk4",
-        model: model_name(c.law.normal_model()),
-        separation: nrm.separation,
-        damping: nrm.model.damping(),
-        restitution: e,
-        separated: true,
-        contact_time: tc,
-        peak_force: peak,
-        peak_force_time: peak_t,
-        attractive_impulse: attr_imp,
-        attractive_duration: attr_dur,
-        max_overlap: max_x,
-        final_overlap: final_x,
-        steps,
-        history: None,
-    }
+    super::rk4::solve(c, dt)
 }

@@ -29,6 +29,7 @@
 pub mod fixed_step;
 pub(crate) mod ode;
 pub mod reference;
+pub mod rk4;
 
 use crate::error::{positive, Error, Result};
 use crate::law::{DampingSpec, Law, LawConfig, LawKind, NormalModel, Separation};

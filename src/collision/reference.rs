@@ -126,27 +126,27 @@ impl Tracker {
 
 /// Normalised right-hand sides and force derivatives of a model.
 #[derive(Clone, Copy)]
-struct Rhs {
-    model: Model,
+pub(crate) struct Rhs {
+    pub(crate) model: Model,
 }
 
 impl Rhs {
     /// φ in the time phase (unclamped for the linear model, which may be
     /// evaluated at slightly negative ξ inside a step).
     #[inline]
-    fn phi_t(&self, y: &State) -> f64 {
+    pub(crate) fn phi_t(&self, y: &State) -> f64 {
         match self.model {
             Model::Linear { a } => y[0] + 2.0 * a * y[1],
             m => m.force(y[0], y[1]),
         }
     }
     #[inline]
-    fn f_t(&self, y: &State) -> State {
+    pub(crate) fn f_t(&self, y: &State) -> State {
         [y[1], -self.phi_t(y)]
     }
     /// dφ/dτ in the time phase.
     #[inline]
-    fn dphi_t(&self, y: &State) -> f64 {
+    pub(crate) fn dphi_t(&self, y: &State) -> f64 {
         let (x, v) = (y[0].max(0.0), y[1]);
         let phi = self.phi_t(y);
         match self.model {
@@ -160,7 +160,7 @@ impl Rhs {
     }
     /// φ at ξ = s⁴.
     #[inline]
-    fn phi_s(&self, s: f64, v: f64) -> f64 {
+    pub(crate) fn phi_s(&self, s: f64, v: f64) -> f64 {
         let s2 = s * s;
         let s6 = s2 * s2 * s2;
         match self.model {
@@ -170,13 +170,13 @@ impl Rhs {
         }
     }
     #[inline]
-    fn f_s(&self, s: f64, y: &State) -> State {
+    pub(crate) fn f_s(&self, s: f64, y: &State) -> State {
         let w = 4.0 * s * s * s / y[1];
         [w, -w * self.phi_s(s, y[1])]
     }
     /// A positive multiple of dφ/dτ at ξ = s⁴ (s³ dφ/dτ for Tsuji, smooth at s = 0).
     #[inline]
-    fn dphi_s(&self, s: f64, v: f64) -> f64 {
+    pub(crate) fn dphi_s(&self, s: f64, v: f64) -> f64 {
         let phi = self.phi_s(s, v);
         let s2 = s * s;
         match self.model {
