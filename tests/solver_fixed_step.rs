@@ -267,11 +267,29 @@ fn unstable_dt_is_reported_with_the_limit() {
             .unwrap_err()
             .to_string();
             assert!(msg.contains("dt =") && msg.contains("must be below"), "{msg}");
-            // Just below the limit: a finite (inaccurate) answer, never NaN.
-            let o = solve(
+            // Just below the limit: a finite (inaccurate) answer with e ≤ 1.1, or
+            // the run-time check's Unstable (energy grown 4×); never NaN or
+            // garbage. Half the limit: always an answer.
+            match solve(
                 &c,
                 &FixedStep {
                     dt: 0.98 * lim,
+                    initial_gap: 0.3 * lim,
+                },
+            ) {
+                Ok(o) => assert!(
+                    o.restitution.is_finite() && (0.0..=1.1).contains(&o.restitution) && o.contact_time.is_finite(),
+                    "{model:?} {d}: {o:?}"
+                ),
+                Err(Error::Unstable { reason, .. }) => {
+                    assert!(reason.contains("run time") || reason.contains("energy"), "{reason}")
+                }
+                Err(e) => panic!("{model:?} {d}: {e}"),
+            }
+            let o = solve(
+                &c,
+                &FixedStep {
+                    dt: 0.5 * lim,
                     initial_gap: 0.3 * lim,
                 },
             )

@@ -39,8 +39,10 @@
 //! largest (elastic) overlap, where both are largest: this is
 //! [`Law::stable_timestep`](crate::law::Law::stable_timestep) (the lead's
 //! `leapfrog_limit`), which [`solve`] checks before it starts
-//! ([`Error::Unstable`]). At run time a runaway (|δ'| > 10 v0 or δ > 10 times
-//! the elastic largest overlap) is also reported as [`Error::Unstable`].
+//! ([`Error::Unstable`]). At run time a runaway (|δ'| > 10 v0, δ > 10 times
+//! the elastic largest overlap, or the energy ½δ'² + U(δ) above 4 times the
+//! impact energy) and a restitution above [`MAX_RESTITUTION`] (energy created
+//! by a step too close to the limit) are also reported as [`Error::Unstable`].
 //!
 //! # A more accurate alternative ([`solve_rk4`])
 //! Classical RK4 started exactly at the touch (no phase-of-touch error), with
@@ -68,6 +70,10 @@ pub struct FixedStep {
 
 /// Steps after which a collision that neither separates nor sticks is an error.
 pub const MAX_STEPS: u64 = 50_000_000;
+/// Largest restitution accepted from the host scheme: a passive law has
+/// e ≤ 1, the leapfrog adds O(dt²); more than this is garbage from a step
+/// too close to the stability limit and is reported as `Error::Unstable`.
+pub const MAX_RESTITUTION: f64 = 1.1;
 /// Residual speed (relative to v0) below which a creeping overlap-criterion
 /// contact is reported as stuck.
 const STICK_SPEED: f64 = 1e-12;
@@ -132,7 +138,7 @@ where
     let runaway = |what: &str, value: f64| Error::Unstable {
         dt,
         limit: b.stable_dt,
-        reason: format!("runaway at run time: {what} = {value:e}"),
+        reason: format!("runaway at run time (dt too close to the stability limit): {what} = {value:e}"),
     };
     loop {
         if delta > 0.0 {
@@ -169,6 +175,13 @@ where
             if !(delta <= 10.0 * b.max_overlap) {
                 return Err(runaway("overlap/elastic maximum", delta / b.max_overlap));
             }
+            // A passive law cannot raise the energy ½u² + U(δ) above ½v0²; the
+            // leapfrog's own (bounded) energy error stays far below 4× for any
+            // dt that gives a usable answer.
+            let e2 = (u * u + 2.0 * energy(delta)) / (v0 * v0);
+            if !(e2 <= 4.0) {
+                return Err(runaway("energy/impact energy", e2));
+            }
             if b.stick && u < 0.0 && (sticks(delta, u) || u * u + 2.0 * energy(delta) < (STICK_SPEED * v0).powi(2)) {
                 s.final_overlap = delta;
                 s.separated = false;
@@ -179,6 +192,16 @@ where
             s.separated = true;
             s.restitution = -u / v0;
             s.final_overlap = 0.0;
+            if !(s.restitution <= MAX_RESTITUTION) {
+                return Err(Error::Unstable {
+                    dt,
+                    limit: b.stable_dt,
+                    reason: format!(
+                        "the scheme created energy: e = {} > {MAX_RESTITUTION} for a passive contact law",
+                        s.restitution
+                    ),
+                });
+            }
             return Ok(s);
         }
         delta += dt * u;
@@ -330,4 +353,39 @@ pub fn rk4_limit(w2: f64, g: f64) -> f64 {
 /// start at the touch, regularised ends for Hertz/Tsuji, Hermite events.
 pub fn solve_rk4(c: &Collision, dt: f64) -> Result<Outcome> {
     super::rk4::solve(c, dt)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The run-time checks: a linear spring k = m = 1 stepped at h = 2.5 > 2
+    /// (unstable) with a deliberately wrong claimed limit, so that only the
+    /// run-time checks can catch it: energy/restitution, not returned as e.
+    #[test]
+    fn runaway_is_caught_at_run_time() {
+        let step = FixedStep {
+            dt: 2.5,
+            initial_gap: 0.0,
+        };
+        let b = Bounds {
+            mass: 1.0,
+            impact_speed: 1.0,
+            max_overlap: 1.0,
+            stable_dt: 10.0,
+            stick: false,
+        };
+        // One step: δ1 = 2.5, δ'_{3/2} = 1 − 2.5² = −5.25, δ2 < 0: e = 5.25.
+        let r = leapfrog(&step, &b, |d, _| Ok((d, true)), |d| 0.5 * d * d, |_, _| false, false);
+        match r {
+            Err(Error::Unstable { dt, reason, .. }) => {
+                assert_eq!(dt, 2.5);
+                assert!(
+                    reason.contains("runaway") || reason.contains("created energy"),
+                    "{reason}"
+                );
+            }
+            other => panic!("expected Unstable, got {other:?}"),
+        }
+    }
 }

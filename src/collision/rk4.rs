@@ -116,6 +116,8 @@ struct Run {
     attr_duration: f64,
     steps: u64,
     xi_max_elastic: f64,
+    /// A-priori stability limit (dt/t0), quoted in runaway errors.
+    limit: f64,
 }
 
 /// What ended a phase.
@@ -198,7 +200,7 @@ impl Run {
             if !(v1.abs() <= 10.0 && xi1 <= 10.0 * self.xi_max_elastic) {
                 return Err(Error::Unstable {
                     dt: dt_label,
-                    limit: f64::NAN,
+                    limit: self.limit,
                     reason: format!("RK4 runaway at run time: overlap {xi1:e}, rate {v1:e} (normalised)"),
                 });
             }
@@ -304,9 +306,20 @@ impl Run {
 pub fn solve(c: &Collision, dt: f64) -> Result<Outcome> {
     positive("dt", dt)?;
     let n = c.normalise()?;
-    let mut o = solve_normalised(n.model, n.separation, dt / n.scales.time)?;
-    o.model = model_name(c.law.normal_model());
-    Ok(o.scaled(&n.scales))
+    let t0 = n.scales.time;
+    match solve_normalised(n.model, n.separation, dt / t0) {
+        Ok(mut o) => {
+            o.model = model_name(c.law.normal_model());
+            Ok(o.scaled(&n.scales))
+        }
+        // Quote dt and the limit in seconds.
+        Err(Error::Unstable { limit, reason, .. }) => Err(Error::Unstable {
+            dt,
+            limit: limit * t0,
+            reason: reason.replace(" (normalised units: dt/t0)", ""),
+        }),
+        Err(e) => Err(e),
+    }
 }
 
 /// RK4 alternative in normalised units with step h = dt/t0.
@@ -342,6 +355,7 @@ pub fn solve_normalised(model: Model, separation: Criterion, h: f64) -> Result<O
         attr_duration: 0.0,
         steps: 0,
         xi_max_elastic: xm,
+        limit,
     };
     let never = |_: f64, _: &State| 1.0;
     let no = |_: f64, _: &State| false;
