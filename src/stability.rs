@@ -12,6 +12,10 @@
 //!   dt = min(0.01 t_c, 0.01 t0, 0.5 dt_stable): |e − e_ref| ≤ 0.01 (the
 //!   O(dt) error bound of the scheme at that step, see [`crate::accuracy`];
 //!   a pair that barely separates, e_ref < 0.01, may stick in the host scheme);
+//! - independent cross-check of the reference by the fourth-order RK4
+//!   alternative ([`crate::collision::rk4`]) at dt/t0 ≤ 0.005:
+//!   |e_rk4 − e_ref| ≤ 1e-7 + 1e-5 e (its O(dt⁴) error is ~1e-10 there), and
+//!   the same sticking verdict;
 //! - the host scheme at 1.5 dt_stable must be refused with `Error::Unstable`;
 //! - every number finite (contact time ∞ only for a sticking pair).
 //!
@@ -92,6 +96,10 @@ pub struct Row {
     pub verlet: Option<Solved>,
     /// |e_verlet − e_ref|.
     pub verlet_error: Option<f64>,
+    /// Independent cross-check: the fourth-order RK4 alternative at
+    /// dt/t0 = min(0.005, 0.005 t_c/t0, limit/4); |e_rk4 − e_ref|.
+    pub rk4_dt: f64,
+    pub rk4_error: Option<f64>,
     /// Largest overlap / R* (Hertz theory needs ≪ 1; reported, not checked).
     pub overlap_over_radius: f64,
     /// The step 1.5 dt_stable was refused as unstable.
@@ -185,6 +193,17 @@ fn run_checked(case: &Case) -> Result<Row> {
         },
     )?;
     let v_err = (v.restitution - r.restitution).abs();
+    // Independent check of the reference (no closed form for Hertz + dashpot).
+    let tcn = if r.separated { r.contact_time / t0 } else { 1.0 };
+    let xm = n.model.elastic_max_overlap();
+    let (w2, g) = match n.model {
+        Model::Linear { a } => (1.0, 2.0 * a),
+        Model::Hertz { b } => (1.5 * xm.sqrt(), b),
+        Model::Tsuji { alpha } => (1.5 * xm.sqrt(), alpha * xm.sqrt().sqrt()),
+    };
+    let h4 = 0.005f64.min(0.005 * tcn).min(0.25 * fixed_step::rk4_limit(w2, g));
+    let k4 = crate::collision::rk4::solve_normalised(n.model, n.separation, h4)?;
+    let rk4_err = (k4.restitution - r.restitution).abs();
     let unstable = matches!(
         fixed_step::solve(
             &c,
@@ -216,6 +235,9 @@ fn run_checked(case: &Case) -> Result<Row> {
     }
     // (A pair that barely separates, e_ref < 0.01, may stick in the host
     // scheme, whose half-step dashpot damps more: covered by |Δe| ≤ 0.01.)
+    if !(rk4_err <= 1e-7 + 1e-5 * r.restitution) || k4.separated != r.separated {
+        problems.push(format!("RK4 cross-check off the reference by {rk4_err:e}"));
+    }
     if !(v_err <= 0.01) {
         problems.push(format!("host scheme e off the reference by {v_err:e}"));
     }
@@ -236,6 +258,8 @@ fn run_checked(case: &Case) -> Result<Row> {
         verlet_dt: dt,
         verlet: Some(vs),
         verlet_error: Some(v_err),
+        rk4_dt: h4 * t0,
+        rk4_error: Some(rk4_err),
         overlap_over_radius: r.max_overlap / c.pair.effective_radius,
         unstable_detected: unstable,
         status: if ok { "ok".into() } else { problems.join("; ") },
@@ -259,6 +283,8 @@ pub fn run(case: &Case) -> Row {
         verlet_dt: f64::NAN,
         verlet: None,
         verlet_error: None,
+        rk4_dt: f64::NAN,
+        rk4_error: None,
         overlap_over_radius: f64::NAN,
         unstable_detected: false,
         status,
