@@ -171,8 +171,7 @@ fn verlet_matches_library_call() {
 }
 
 /// `--dt` alone selects verlet; the rk4 alternative is far more accurate at the same dt
-/// for the smooth linear model (4th against 2nd order; for Tsuji the ξ^{1/4} term at
-/// touch spoils RK4's order, so no such claim is made there).
+/// (4th order against the host scheme's 1st order with damping, src/accuracy.rs).
 #[test]
 fn dt_selects_verlet_and_rk4_is_more_accurate() {
     let base = [

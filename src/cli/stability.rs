@@ -42,6 +42,7 @@ pub fn stability_table(rows: &[Row]) -> Table {
             "|Δe| vs expected",
             "host dt [s]",
             "|Δe| host",
+            "|Δe| RK4",
             "stable dt [s]",
             "δmax/R*",
             "1.5 dt_stable refused",
@@ -60,6 +61,7 @@ pub fn stability_table(rows: &[Row]) -> Table {
             opt_sci(r.reference_error, 2),
             opt_sci(Some(r.verlet_dt), 3),
             opt_sci(r.verlet_error, 2),
+            opt_sci(r.rk4_error, 2),
             opt_sci(Some(r.stable_dt), 3),
             opt_sci(Some(r.overlap_over_radius), 2),
             if r.reference.is_some() {
@@ -80,8 +82,8 @@ pub fn stability_table(rows: &[Row]) -> Table {
     t.note(format!(
         "{} cases: {} passed every check ({rejected} of them invalid on purpose and rejected with an error naming the \
          parameter), {failed} failed. Checks (src/stability.rs): reference e against the requested or closed-form e, \
-         the host scheme at dt = min(0.01 t_c, 0.01 t0, 0.5 dt_stable) within 0.01 of it, the host scheme at \
-         1.5 dt_stable refused as unstable, every number finite.",
+         the host scheme at dt = min(0.01 t_c, 0.01 t0, 0.5 dt_stable) within 0.01 of it, an independent RK4 \
+         cross-check of the reference, the host scheme at 1.5 dt_stable refused as unstable, every number finite.",
         rows.len(),
         rows.len() - failed,
     ));

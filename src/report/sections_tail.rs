@@ -204,10 +204,10 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
     )?;
     let mut t = orders_table(&studies);
     t.note(
-        "Expected orders (src/accuracy.rs): the host scheme is first order in e whenever there is damping (the \
-         dashpot sees the half-step velocity; force jump at touch for linear/Hertz dashpots, paper eq. 5) and \
-         second order when elastic; RK4 is limited by the non-smooth force at touch (δ^{3/2}: 5/2, Tsuji's \
-         δ^{1/4}: 5/4) and is 4th order only for the linear law.",
+        "Orders are least-squares slopes of log error against log dt (e: phase-mean error). The expected column \
+         is `accuracy::expected_order`, derived in src/accuracy.rs: the host scheme sees the dashpot with the \
+         half-step velocity and the force jump at touch (paper eq. 5), the RK4 alternative starts at the touch and \
+         locates the contact end inside the step.",
     );
     doc.table(&t);
 
@@ -245,19 +245,22 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
             .find(|(c, a)| c.starts_with(case) && a.tolerance == tol)
             .map_or(f64::NAN, |(_, a)| a.dt_over_contact_time)
     };
-    let order = |model: &str, integ: Integrator| {
+    let study = |model: &str, integ: Integrator| {
         studies
             .iter()
             .find(|c| c.model == model && c.separation == Criterion::Force && c.integrator == integ)
-            .map_or(f64::NAN, |c| c.order_restitution)
     };
+    let order = |model: &str, integ: Integrator| study(model, integ).map_or(f64::NAN, |c| c.order_restitution);
+    let expected =
+        |model: &str, integ: Integrator| study(model, integ).map_or(f64::NAN, |c| c.expected_order_restitution);
     doc.finding(format!(
-        "The host scheme (velocity Verlet) is first order in e for damped contacts (observed order {:.2} for Tsuji \
-         with the force criterion); the RK4 alternative reaches order {:.2} for the linear law but only {:.2} for \
-         Tsuji, limited by δ^{{1/4}} at touch. For |Δe| ≤ {tol:.0e} at any touch phase a host needs \
+        "With damping the host scheme (velocity Verlet) converges in e with observed order {:.2} (Tsuji, force \
+         criterion; theory {:.2}); the RK4 alternative reaches order {:.2} for the linear law and {:.2} for Tsuji, \
+         at a cost per step of four force evaluations. For |Δe| ≤ {tol:.0e} at any touch phase a host needs \
          dt ≤ {:.1e} t_c (linear, force criterion) and dt ≤ {:.1e} t_c (Tsuji, force criterion), t_c the contact \
          time (Table 5, Figures 5–6).",
         order("tsuji", Integrator::Verlet),
+        expected("tsuji", Integrator::Verlet),
         order("linear", Integrator::Rk4),
         order("tsuji", Integrator::Rk4),
         pick("linear force"),
