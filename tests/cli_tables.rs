@@ -1,7 +1,7 @@
 //! `demcontact accuracy` and `demcontact stability`: JSON consistent with the library.
 
 mod cli_common;
-use cli_common::{f, json, same};
+use cli_common::{close, f, json};
 use demcontact::accuracy::{self, Integrator};
 use demcontact::collision::Collision;
 use demcontact::{calibration, NormalModel, Separation};
@@ -33,15 +33,15 @@ fn accuracy_json_matches_library() {
     assert_eq!(s["separation"], "force");
     assert_eq!(s["integrator"], "verlet");
     let d = calibration::calibrate(NormalModel::Tsuji, Separation::Force, 0.5).unwrap();
-    assert!(same(f(s, "damping"), d));
+    assert!(close(f(s, "damping"), d));
     let dts = accuracy::dt_grid(0.1, 2f64.sqrt(), 6);
     let lib = accuracy::convergence(NormalModel::Tsuji, Separation::Force, d, Integrator::Verlet, &dts, 4).unwrap();
     let pts = s["points"].as_array().unwrap();
     assert_eq!(pts.len(), lib.points.len());
     for (p, q) in pts.iter().zip(&lib.points) {
-        assert!(same(f(p, "dt"), q.dt));
-        assert!(same(f(p, "error_restitution"), q.error_restitution));
-        assert!(same(f(p, "error_contact_time"), q.error_contact_time));
+        assert!(close(f(p, "dt"), q.dt));
+        assert!(close(f(p, "error_restitution"), q.error_restitution));
+        assert!(close(f(p, "error_contact_time"), q.error_contact_time));
         assert!(f(p, "cpu_seconds") > 0.0);
     }
     assert!((f(s, "order_restitution") - 1.0).abs() < 0.15, "{s}");
