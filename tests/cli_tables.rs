@@ -144,6 +144,8 @@ fn accuracy_errors() {
     assert!(err.contains("tolerance") && err.contains("[1e-10, 1)"), "{err}");
     let err = cli_common::usage_error(&["accuracy", "--points", "0"]);
     assert!(err.contains("--points"), "{err}");
+    let err = cli_common::usage_error(&["accuracy", "--speed", "1", "--points", "2"]);
+    assert!(err.contains("--target-error"), "{err}");
     let err = cli_common::usage_error(&["accuracy", "--restitution", "1.5"]);
     assert!(err.contains("restitution") && err.contains("(0, 1]"), "{err}");
 }

@@ -147,6 +147,12 @@ fn separations(s: Option<SeparationArg>) -> Vec<Separation> {
 /// `demcontact accuracy`.
 pub fn run(args: &AccuracyArgs) -> Result<String, CliError> {
     let format = if args.json { TableFormat::Json } else { args.format };
+    if args.physical.any() && args.target_error.is_none() {
+        return Err(CliError::usage(
+            "physical parameters (--young, --speed, ...) apply to the dt advisor only: add --target-error ERR \
+             (the error studies are in normalised units, valid for every pair)",
+        ));
+    }
     let e = args.restitution;
     let dts = accuracy::dt_grid(args.largest_dt, 2f64.sqrt(), args.points as usize);
     let mut studies = Vec::new();

@@ -17,7 +17,7 @@ pub enum Command {
     /// One head-on collision of two spheres (or a sphere and a wall): restitution,
     /// contact time, peak force, attraction.
     Collide(CollideArgs),
-    /// The normalised damping (a or alpha) that gives a requested restitution.
+    /// The normalised damping (a, b or alpha) that gives a requested restitution.
     Calibrate(CalibrateArgs),
     /// Error of the fixed-step integrators in e, contact time and peak force against
     /// dt and CPU time; the largest dt that meets a requested error.
