@@ -415,7 +415,11 @@ fn calibration_tables(doc: &mut Doc, p: &Progress) -> R {
                 let back = lib(calibration::restitution(model, sep, d), "restitution")?;
                 worst_round = worst_round.max((back - e).abs() / e);
                 let o = solve(model, sep, d, 0)?;
-                worst_ref = worst_ref.max((o.restitution - e).abs() / e);
+                // An independent check for the closed forms (linear, Tsuji); the Hertz
+                // dashpot's calibration is itself built on the reference solver.
+                if model != NormalModel::Hertz {
+                    worst_ref = worst_ref.max((o.restitution - e).abs() / e);
+                }
                 row.push(num(d, 8));
                 p.tick();
             }
@@ -423,13 +427,16 @@ fn calibration_tables(doc: &mut Doc, p: &Progress) -> R {
         t.push(row);
     }
     t.note(format!(
-        "Round trip e → damping → e: largest relative error {worst_round:.1e} (closed forms); \
-         the reference collision solver run with each damping reproduces e to {worst_ref:.1e} (relative)."
+        "Round trip e → damping → e (`calibration::calibrate`, then `calibration::restitution`): largest relative \
+         error {worst_round:.1e} over the table. Linear and Tsuji use closed forms, which the reference collision \
+         solver run with each damping reproduces to {worst_ref:.1e} (relative); the Hertz dashpot has no closed \
+         form and is calibrated on the reference solver itself."
     ));
     doc.table(&t);
     doc.finding(format!(
         "Calibration e → damping is exact for every model and criterion: round trips over e in [0.01, 0.99] agree \
-         to {worst_round:.0e}, and the reference solver run with the calibrated damping gives e to {worst_ref:.0e} (Table 2)."
+         to {worst_round:.0e}, and for the closed forms (linear, Tsuji) the reference solver run with the calibrated \
+         damping gives e to {worst_ref:.0e} (Table 2)."
     ));
 
     // The hosts' β formula with a clamp on attraction.
@@ -468,7 +475,9 @@ fn calibration_tables(doc: &mut Doc, p: &Progress) -> R {
         "LIGGGHTS `model hertz` and YADE compute the damping from β = ln e / sqrt(ln²e + π²), \
          which for Tsuji-type damping is α = √5 |β|: exact under the overlap criterion. With attraction \
          clamped (LIGGGHTS `limitForce`, LAMMPS `limit_damping`, YADE) no force acts after F = 0, which \
-         is the force criterion, so the bodies leave with the larger e of the third column.",
+         is the force criterion (the bodies then move apart at constant speed, and k δ^{3/2} + c δ^{1/4} δ' stays \
+         negative, so the clamp holds the force at zero until δ = 0): they leave with the larger e of the third \
+         column.",
     );
     doc.table(&t);
     Ok(())
