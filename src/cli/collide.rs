@@ -322,6 +322,19 @@ fn text(
             "normalised (m* = k = v0 = 1)".into()
         },
     );
+    if physical {
+        if let Ok(n) = c.normalise() {
+            line(
+                "scales",
+                format!(
+                    "t0 = {} s, δ0 = {} m, force {} N",
+                    fmt_sig(n.scales.time, 6),
+                    fmt_sig(n.scales.overlap, 6),
+                    fmt_sig(n.scales.force, 6)
+                ),
+            );
+        }
+    }
     line("restitution e", g(o.restitution));
     line(
         "separated",
