@@ -6,7 +6,7 @@ use super::plot::{Legend, Plot, Series};
 use super::{Progress, Resolution};
 use crate::cli::table::{num, Table};
 use demcontact::calibration;
-use demcontact::collision::{fixed_step, model_name, reference, Collision, Criterion, Model, Outcome};
+use demcontact::collision::{model_name, reference, Criterion, Model, Outcome};
 use demcontact::{NormalModel, Separation};
 
 type R = Result<(), String>;
@@ -22,8 +22,6 @@ const ALPHA_FIG3: [f64; 4] = [0.0, 0.5, 1.0, 1.5];
 /// Damping ranges of the e(damping) figure: the paper's 0–1.8 for the linear
 /// model; 0–4 for Tsuji so that α = √5 (overlap criterion sticks) is inside.
 const LINEAR_MAX: f64 = 1.8;
-/// Step of the host scheme for the force-time curve of a sticking contact.
-const STICK_DT: f64 = 1e-3;
 const TSUJI_MAX: f64 = 4.0;
 
 fn sep_name(s: Separation) -> &'static str {
@@ -268,15 +266,11 @@ fn force_curves(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
                 jump_note.push(format!("{sym} = {d}: φ(0) = {:.4}", first.normal_force));
             }
             if !o.separated {
-                // The reference solver stops once it has certified that the bodies stick
-                // (overdamped, overlap criterion); the host scheme at a fine step shows how
-                // they creep on, attraction included.
-                let c = lib(Collision::normalised(model, Separation::Overlap, d), "collision")?;
-                let step = fixed_step::FixedStep {
-                    dt: STICK_DT,
-                    initial_gap: 0.0,
-                };
-                o = lib(fixed_step::solve_with_history(&c, &step), "host scheme")?;
+                // Overdamped: under the overlap criterion the bodies never separate, and the
+                // solvers stop once that is certain (near the largest overlap). Up to the force
+                // release both criteria follow the same trajectory, so the force-criterion
+                // history carries the curve that far.
+                o = solve(model, Separation::Force, d, res.history_samples)?;
                 stuck.push(format!("{sym} = {d}"));
             }
             let h = o.history.as_deref().unwrap_or(&[]);
@@ -320,9 +314,9 @@ fn force_curves(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
                 String::new()
             } else {
                 format!(
-                    " With {} the overlap never returns to 0 (overdamped: the bodies stick under the overlap \
-                     criterion); the reference solver stops once that is certain, so that curve is the host \
-                     scheme at dt = {STICK_DT} t0.",
+                    " With {} the overlap never returns to 0 (overdamped: under the overlap criterion the bodies \
+                     stick, e = 0, and the solvers stop once that is certain); its curves are drawn up to the \
+                     force-criterion release, where both criteria still share one trajectory.",
                     stuck.join(", ")
                 )
             }
