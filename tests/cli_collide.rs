@@ -296,6 +296,54 @@ fn physical_linear() {
     assert!((f(&j, "contact_time") / (PI / w * t0) - 1.0).abs() < 1e-10);
     // q = 2 a sqrt(m* k)
     assert!((f(&j, "dashpot_coefficient") / (2.0 * a * (0.001f64 * 1e5).sqrt()) - 1.0).abs() < 1e-12);
+    // Mass from --radius and --density: m = ρ 4/3 π R³, m* = m/2.
+    let j = json(&[
+        "collide",
+        "--model",
+        "linear",
+        "--separation",
+        "force",
+        "--damping",
+        "0.1",
+        "--stiffness",
+        "1e5",
+        "--radius",
+        "0.01",
+        "--density",
+        "2000",
+        "--speed",
+        "1",
+    ]);
+    let m = 2000.0 * 4.0 / 3.0 * PI * 1e-6;
+    assert!((f(&j, "effective_mass") / (m / 2.0) - 1.0).abs() < 1e-12);
+}
+
+/// A Hertz spring with a constant dashpot: e depends on the impact speed, so a
+/// requested e is met at the given --speed (the law's reference speed), to 1e-10.
+#[test]
+fn physical_hertz_dashpot_meets_e_at_its_speed() {
+    for v in ["0.01", "3"] {
+        let j = json(&[
+            "collide",
+            "--model",
+            "hertz",
+            "--separation",
+            "force",
+            "--restitution",
+            "0.6",
+            "--young",
+            "2.1e11",
+            "--poisson",
+            "0.3",
+            "--radius",
+            "1e-3",
+            "--density",
+            "7800",
+            "--speed",
+            v,
+        ]);
+        assert!((f(&j, "restitution") - 0.6).abs() < 1e-10, "v0 = {v}: {j}");
+    }
 }
 
 /// calibrate → damping → collide gives back e (round trip through the CLI), and the
