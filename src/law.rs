@@ -235,8 +235,8 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
             }
         };
         let k = self.spring.constant(pair);
-        let c = self.damping.coefficient(pair, k);
-        let fnorm = S::force(k, x) + D::force(c, x, xdot);
+        let spring = self.spring.at(pair, x);
+        let fnorm = spring.force + self.damping.force_at(pair, k, &spring, xdot);
         if self.separation == Separation::Force && !(fnorm > 0.0) {
             if fnorm.is_nan() {
                 return Err(diagnose(pair, contact));
@@ -254,7 +254,7 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         if T::ACTIVE {
             let input = TangentialInput {
                 pair,
-                overlap: x,
+                contact_radius: spring.contact_radius,
                 normal_force: fnorm,
                 normal: n,
                 tangential_velocity: v - n * vn,
@@ -285,7 +285,7 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
             // A solid sphere's tangential motion at the contact point has
             // effective mass (2/7) m* (translation + rotation).
             let mt = 2.0 / 7.0 * m;
-            let kt = self.tangential.stiffness(pair, x);
+            let kt = self.tangential.stiffness(pair, (pair.effective_radius * x).sqrt());
             let gt = 2.0 * self.tangential.damping_ratio() * (m * kt).sqrt();
             normal.min(leapfrog_limit(kt / mt, gt / mt))
         } else {

@@ -8,8 +8,24 @@
 
 use crate::pair::Pair;
 
+/// A spring evaluated at one overlap: what the damper and the tangential
+/// part reuse, so that a contact takes as few square roots as possible.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpringAt {
+    /// Loading overlap x.
+    pub overlap: f64,
+    /// Elastic force F_s(x).
+    pub force: f64,
+    /// Secant stiffness κ = F_s/x (k for linear, k sqrt(x) for Hertz).
+    pub secant_stiffness: f64,
+    /// Hertz contact radius a = sqrt(R* x).
+    pub contact_radius: f64,
+}
+
 /// The elastic part F_s(x).
 pub trait Spring: Copy + Send + Sync + 'static {
+    /// The spring at overlap `x ≥ 0` (hot path).
+    fn at(&self, pair: &Pair, x: f64) -> SpringAt;
     /// Spring constant of the pair: N/m (linear) or N/m^{3/2} (Hertz).
     fn constant(&self, pair: &Pair) -> f64;
     /// Elastic force at overlap `x ≥ 0` for spring constant `k`.
@@ -29,6 +45,15 @@ pub struct LinearSpring {
 }
 
 impl Spring for LinearSpring {
+    #[inline(always)]
+    fn at(&self, pair: &Pair, x: f64) -> SpringAt {
+        SpringAt {
+            overlap: x,
+            force: self.stiffness * x,
+            secant_stiffness: self.stiffness,
+            contact_radius: (pair.effective_radius * x).sqrt(),
+        }
+    }
     #[inline(always)]
     fn constant(&self, _pair: &Pair) -> f64 {
         self.stiffness
@@ -51,6 +76,19 @@ impl Spring for LinearSpring {
 pub struct HertzSpring;
 
 impl Spring for HertzSpring {
+    /// With a = sqrt(R* x): κ = k sqrt(x) = 4/3 E* a and F = κ x — one
+    /// square root for the spring, shared with Tsuji and Mindlin.
+    #[inline(always)]
+    fn at(&self, pair: &Pair, x: f64) -> SpringAt {
+        let a = (pair.effective_radius * x).sqrt();
+        let secant = 4.0 / 3.0 * pair.effective_young * a;
+        SpringAt {
+            overlap: x,
+            force: secant * x,
+            secant_stiffness: secant,
+            contact_radius: a,
+        }
+    }
     #[inline(always)]
     fn constant(&self, pair: &Pair) -> f64 {
         4.0 / 3.0 * pair.effective_young * pair.effective_radius.sqrt()
@@ -77,6 +115,12 @@ pub trait Damping: Copy + Send + Sync + 'static {
     fn force(c: f64, x: f64, xdot: f64) -> f64;
     /// dF_d/dxdot at overlap `x` (the dashpot's effective viscosity).
     fn viscosity(c: f64, x: f64) -> f64;
+    /// Damping force on the hot path, from the spring already evaluated
+    /// (`k` is the spring constant; unused values are optimised away).
+    #[inline(always)]
+    fn force_at(&self, pair: &Pair, k: f64, spring: &SpringAt, xdot: f64) -> f64 {
+        Self::force(self.coefficient(pair, k), spring.overlap, xdot)
+    }
 }
 
 /// No damping: elastic contact, e = 1. Costs nothing.
@@ -159,6 +203,12 @@ impl Damping for TsujiDamping {
     fn viscosity(c: f64, x: f64) -> f64 {
         c * x.sqrt().sqrt()
     }
+    /// α sqrt(m* k) x^{1/4} = α sqrt(m* κ) with the spring's secant stiffness
+    /// κ = k sqrt(x): one square root.
+    #[inline(always)]
+    fn force_at(&self, pair: &Pair, _k: f64, spring: &SpringAt, xdot: f64) -> f64 {
+        self.alpha * (pair.effective_mass * spring.secant_stiffness).sqrt() * xdot
+    }
 }
 
 #[cfg(test)]
@@ -210,6 +260,32 @@ mod tests {
         let delta0 = (m * v * v / k).powf(0.4);
         let t0 = delta0 / v;
         assert_relative_eq!(q * t0 / m, b, max_relative = 1e-14);
+    }
+
+    #[test]
+    fn hot_path_forms_equal_the_textbook_forms() {
+        let p = pair();
+        let k = HertzSpring.constant(&p);
+        for &x in &[1e-9, 1e-5, 3e-3, 0.2] {
+            let at = HertzSpring.at(&p, x);
+            assert_relative_eq!(at.force, HertzSpring::force(k, x), max_relative = 1e-15);
+            assert_relative_eq!(at.contact_radius, (p.effective_radius * x).sqrt(), max_relative = 1e-15);
+            let t = TsujiDamping { alpha: 0.7 };
+            let c = t.coefficient(&p, k);
+            assert_relative_eq!(
+                t.force_at(&p, k, &at, 0.3),
+                TsujiDamping::force(c, x, 0.3),
+                max_relative = 1e-14
+            );
+            let l = LinearSpring { stiffness: 50.0 };
+            let v = ViscousDamping {
+                coefficient: ViscousCoefficient::LinearNormalised(0.2),
+            };
+            let lat = l.at(&p, x);
+            assert_eq!(lat.force, 50.0 * x);
+            let c = v.coefficient(&p, 50.0);
+            assert_eq!(v.force_at(&p, 50.0, &lat, 0.3), ViscousDamping::force(c, x, 0.3));
+        }
     }
 
     #[test]

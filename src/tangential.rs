@@ -15,8 +15,8 @@ pub struct TangentialResult {
 #[derive(Debug, Clone, Copy)]
 pub struct TangentialInput<'a> {
     pub pair: &'a Pair,
-    /// Loading overlap x > 0.
-    pub overlap: f64,
+    /// Hertz contact radius a = sqrt(R* x) at the loading overlap x > 0.
+    pub contact_radius: f64,
     /// Current normal force F_n (may be < 0 under the overlap criterion).
     pub normal_force: f64,
     /// Unit normal from j to i.
@@ -32,8 +32,8 @@ pub trait Tangential: Copy + Send + Sync + 'static {
     const ACTIVE: bool;
     /// Advances the elongation `xi` and returns the tangential force on i.
     fn force(&self, input: &TangentialInput<'_>, xi: &mut Vector3<f64>) -> TangentialResult;
-    /// Spring stiffness k_t at overlap x (for the time-step limit).
-    fn stiffness(&self, pair: &Pair, overlap: f64) -> f64;
+    /// Spring stiffness k_t at contact radius a = sqrt(R* x).
+    fn stiffness(&self, pair: &Pair, contact_radius: f64) -> f64;
     /// Dashpot ratio of critical damping.
     fn damping_ratio(&self) -> f64;
 }
@@ -51,7 +51,7 @@ impl Tangential for Frictionless {
             sliding: false,
         }
     }
-    fn stiffness(&self, _pair: &Pair, _overlap: f64) -> f64 {
+    fn stiffness(&self, _pair: &Pair, _contact_radius: f64) -> f64 {
         0.0
     }
     fn damping_ratio(&self) -> f64 {
@@ -95,7 +95,7 @@ impl Tangential for CoulombSpring {
         }
         let vt = input.tangential_velocity;
         *xi += vt * input.dt;
-        let kt = self.stiffness(input.pair, input.overlap);
+        let kt = self.stiffness(input.pair, input.contact_radius);
         let gamma = if self.damping_ratio > 0.0 {
             2.0 * self.damping_ratio * (input.pair.effective_mass * kt).sqrt()
         } else {
@@ -119,10 +119,10 @@ impl Tangential for CoulombSpring {
     }
 
     #[inline(always)]
-    fn stiffness(&self, pair: &Pair, overlap: f64) -> f64 {
+    fn stiffness(&self, pair: &Pair, contact_radius: f64) -> f64 {
         match self.stiffness {
             TangentialStiffness::Linear(kt) => kt,
-            TangentialStiffness::Mindlin => 8.0 * pair.effective_shear * (pair.effective_radius * overlap).sqrt(),
+            TangentialStiffness::Mindlin => 8.0 * pair.effective_shear * contact_radius,
         }
     }
 
@@ -149,7 +149,7 @@ mod tests {
     fn input<'a>(pair: &'a Pair, fnorm: f64, vt: Vector3<f64>) -> TangentialInput<'a> {
         TangentialInput {
             pair,
-            overlap: 1e-4,
+            contact_radius: (pair.effective_radius * 1e-4).sqrt(),
             normal_force: fnorm,
             normal: Vector3::z(),
             tangential_velocity: vt,
