@@ -1,8 +1,14 @@
 //! Build script: host shims are compiled only when their cargo feature is on,
 //! so the core never needs LIGGGHTS or YADE.
 
+#[cfg(feature = "liggghts")]
+#[path = "liggghts-plugin/build_shim.rs"]
+mod liggghts_shim;
+
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
+    #[cfg(feature = "liggghts")]
+    liggghts_shim::build();
     println!("cargo:rerun-if-changed=include/demcontact.h");
     #[cfg(feature = "header-check")]
     header_check();

@@ -1,0 +1,191 @@
+//! Build of the LIGGGHTS shim (cargo feature `liggghts`), included by the root
+//! `build.rs`.
+//!
+//! - Debian's `libliggghts-dev` (3.8.0) lacks the generated `style_*_model.h`
+//!   lists and ships a placeholder `fix_insert_stream_predefined.h` that does
+//!   not compile. The shim is therefore compiled against a generated include
+//!   directory: links to every installed LIGGGHTS header, the five style
+//!   lists generated from the installed model headers (so the model ids match
+//!   the library, which was built from the same headers), and a compilable
+//!   declaration of `FixInsertStreamPredefined` (that fix is not part of
+//!   LIGGGHTS-PUBLIC; the library's loops find no instance of it).
+//! - The C++ is compiled with `cc` into a static archive that is linked,
+//!   whole, only into the cdylib `libdemcontact.so` and into the
+//!   `demcontact-liggghts` launcher, together with libliggghts and MPI. The
+//!   rlib, the `demcontact` CLI and the test binaries do not need LIGGGHTS.
+
+use std::env;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const LIGGGHTS_INCLUDE: &str = "/usr/include/liggghts";
+
+const SOURCES: &[&str] = &[
+    "liggghts-plugin/registration.cpp",
+    "liggghts-plugin/settings_access.cpp",
+    "liggghts-plugin/launcher.cpp",
+];
+
+const HEADERS: &[&str] = &[
+    "liggghts-plugin/normal_model_demcontact.h",
+    "liggghts-plugin/demcontact_liggghts.h",
+    "liggghts-plugin/fix_insert_stream_predefined.h",
+];
+
+/// Model kinds of LIGGGHTS's granular model system: file prefix and macro.
+const MODEL_KINDS: &[(&str, &str)] = &[
+    ("surface", "SURFACE_MODEL"),
+    ("normal", "NORMAL_MODEL"),
+    ("tangential", "TANGENTIAL_MODEL"),
+    ("cohesion", "COHESION_MODEL"),
+    ("rolling", "ROLLING_MODEL"),
+];
+
+pub fn build() {
+    for f in SOURCES.iter().chain(HEADERS) {
+        println!("cargo:rerun-if-changed={f}");
+    }
+    println!("cargo:rerun-if-changed=liggghts-plugin/build_shim.rs");
+    println!("cargo:rerun-if-env-changed=DEMCONTACT_LIGGGHTS_INCLUDE");
+    println!("cargo:rerun-if-env-changed=DEMCONTACT_MPI_INCLUDE");
+
+    let liggghts_include =
+        PathBuf::from(env::var("DEMCONTACT_LIGGGHTS_INCLUDE").unwrap_or_else(|_| LIGGGHTS_INCLUDE.into()));
+    if !liggghts_include.join("pair_gran_base.h").exists() {
+        panic!(
+            "feature `liggghts`: LIGGGHTS headers not found in {} (install libliggghts-dev, or set \
+             DEMCONTACT_LIGGGHTS_INCLUDE)",
+            liggghts_include.display()
+        );
+    }
+    let out = PathBuf::from(env::var("OUT_DIR").unwrap());
+    let include = out.join("liggghts-include");
+    make_include_dir(&liggghts_include, &include);
+
+    let (mpi_include, mpi_libdir) = mpi_paths();
+    let mut build = cc::Build::new();
+    build
+        .cpp(true)
+        .cargo_metadata(false)
+        .std("c++11")
+        .define("OMPI_SKIP_MPICXX", None)
+        .include(&include)
+        .include("include")
+        .include("liggghts-plugin")
+        .flag("-fvisibility=hidden")
+        .flag("-fvisibility-inlines-hidden")
+        // LIGGGHTS headers are not warning-clean; our own code is compiled
+        // with the same flags.
+        .flag_if_supported("-Wno-unused-parameter")
+        .flag_if_supported("-Wno-deprecated-copy")
+        .flag_if_supported("-Wno-class-memaccess")
+        .flag_if_supported("-Wno-sign-compare")
+        .flag_if_supported("-Wno-unused-variable")
+        .flag_if_supported("-Wno-unused-but-set-variable")
+        .flag_if_supported("-Wno-misleading-indentation")
+        .flag_if_supported("-Wno-reorder")
+        .flag_if_supported("-Wno-overloaded-virtual")
+        .flag_if_supported("-Wno-return-type")
+        .flag_if_supported("-Wno-extra");
+    for dir in &mpi_include {
+        build.include(dir);
+    }
+    for f in SOURCES {
+        build.file(f);
+    }
+    build.compile("demcontact_liggghts_shim");
+    let archive = out.join("libdemcontact_liggghts_shim.a");
+
+    // Link flags: the whole archive (the static constructor that registers
+    // the model must be kept), then LIGGGHTS, MPI and the C++ runtime.
+    let mut args: Vec<String> = vec![
+        "-Wl,--whole-archive".into(),
+        archive.display().to_string(),
+        "-Wl,--no-whole-archive".into(),
+        "-Wl,--no-as-needed".into(),
+        "-lliggghts".into(),
+    ];
+    for dir in &mpi_libdir {
+        args.push(format!("-L{}", dir.display()));
+        args.push(format!("-Wl,-rpath,{}", dir.display()));
+    }
+    args.push("-lmpi".into());
+    args.push("-Wl,--as-needed".into());
+    args.push("-lstdc++".into());
+    for a in &args {
+        println!("cargo:rustc-cdylib-link-arg={a}");
+        println!("cargo:rustc-link-arg-bin=demcontact-liggghts={a}");
+    }
+}
+
+/// A directory with links to all LIGGGHTS headers plus the generated ones.
+fn make_include_dir(liggghts: &Path, dir: &Path) {
+    let _ = fs::remove_dir_all(dir);
+    fs::create_dir_all(dir).expect("cannot create the LIGGGHTS include directory");
+    let mut headers: Vec<PathBuf> = fs::read_dir(liggghts)
+        .expect("cannot read the LIGGGHTS include directory")
+        .map(|e| e.expect("cannot read the LIGGGHTS include directory").path())
+        .collect();
+    headers.sort();
+    for h in &headers {
+        let name = h.file_name().unwrap();
+        if name == "fix_insert_stream_predefined.h" {
+            continue;
+        }
+        std::os::unix::fs::symlink(h, dir.join(name)).expect("cannot link a LIGGGHTS header");
+    }
+    fs::copy(
+        "liggghts-plugin/fix_insert_stream_predefined.h",
+        dir.join("fix_insert_stream_predefined.h"),
+    )
+    .expect("cannot copy fix_insert_stream_predefined.h");
+    for (kind, mac) in MODEL_KINDS {
+        let prefix = format!("{kind}_model_");
+        let mut list = String::from("/* generated by liggghts-plugin/build_shim.rs */\n");
+        for h in &headers {
+            let name = h.file_name().unwrap().to_string_lossy().into_owned();
+            if !(name.starts_with(&prefix) && name.ends_with(".h")) {
+                continue;
+            }
+            let text = fs::read_to_string(h).unwrap_or_default();
+            // Model headers start with `#ifdef NORMAL_MODEL NORMAL_MODEL(...)`;
+            // base headers (`#ifndef NORMAL_MODEL`) are not models.
+            if text.lines().any(|l| l.trim() == format!("#ifdef {mac}")) {
+                list.push_str(&format!("#include \"{name}\"\n"));
+            }
+        }
+        fs::write(dir.join(format!("style_{kind}_model.h")), list).expect("cannot write a style header");
+    }
+}
+
+/// OpenMPI include and library directories: `mpicxx --showme`, else the
+/// Debian default locations.
+fn mpi_paths() -> (Vec<PathBuf>, Vec<PathBuf>) {
+    if let Ok(dir) = env::var("DEMCONTACT_MPI_INCLUDE") {
+        return (vec![PathBuf::from(dir)], vec![]);
+    }
+    let showme = |what: &str, flag: &str| -> Vec<PathBuf> {
+        Command::new("mpicxx")
+            .arg(format!("--showme:{what}"))
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| {
+                String::from_utf8_lossy(&o.stdout)
+                    .split_whitespace()
+                    .filter_map(|t| t.strip_prefix(flag).map(PathBuf::from))
+                    .collect()
+            })
+            .unwrap_or_default()
+    };
+    let mut inc = showme("compile", "-I");
+    let mut lib = showme("link", "-L");
+    if inc.is_empty() {
+        inc.push("/usr/lib/x86_64-linux-gnu/openmpi/include".into());
+    }
+    if lib.is_empty() {
+        lib.push("/usr/lib/x86_64-linux-gnu/openmpi/lib".into());
+    }
+    (inc, lib)
+}

@@ -1,0 +1,51 @@
+/*
+ * demcontact_liggghts.h - register the demcontact law in LIGGGHTS 3.8.
+ *
+ * For programs that embed LIGGGHTS as a library (libliggghts) and link
+ * libdemcontact.so (built with `cargo build --features liggghts`):
+ *
+ *     #include "demcontact_liggghts.h"
+ *     MPI_Init(&argc, &argv);
+ *     demcontact_liggghts_register();        // before the first pair_style
+ *     LAMMPS_NS::LAMMPS *lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
+ *     lmp->input->one("pair_style gran model demcontact tangential history");
+ *
+ * Registration adds the normal model "demcontact" to LIGGGHTS's process-wide
+ * granular factories (pair_style gran and fix wall/gran); it is idempotent
+ * and needs no LAMMPS instance. Loading libdemcontact.so already registers
+ * (static constructor), so calling it is only required to make the program
+ * depend on the library explicitly (e.g. under --as-needed linking).
+ */
+#ifndef DEMCONTACT_LIGGGHTS_H
+#define DEMCONTACT_LIGGGHTS_H
+
+#if defined(__GNUC__)
+#define DEMCONTACT_LIGGGHTS_API __attribute__((visibility("default")))
+#else
+#define DEMCONTACT_LIGGGHTS_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Returns 0 on success (also when already registered), non-zero when the
+   LIGGGHTS factories refused an entry. */
+DEMCONTACT_LIGGGHTS_API int demcontact_liggghts_register(void);
+
+/* The `demcontact-liggghts` launcher: same command line as `liggghts`
+   (MPI_Init, register, LAMMPS(argc, argv), input->file(), MPI_Finalize). */
+DEMCONTACT_LIGGGHTS_API int demcontact_liggghts_main(int argc, char **argv);
+
+#ifdef __cplusplus
+} /* extern "C" */
+
+namespace demcontact {
+namespace liggghts {
+/* C++ spelling of demcontact_liggghts_register(); throws nothing. */
+inline bool register_styles() { return demcontact_liggghts_register() == 0; }
+}  // namespace liggghts
+}  // namespace demcontact
+#endif
+
+#endif

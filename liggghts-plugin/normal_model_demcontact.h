@@ -1,0 +1,534 @@
+/*
+ * normal_model_demcontact.h - the demcontact contact law as a LIGGGHTS 3.8
+ * granular model ("pair_style gran model demcontact tangential history",
+ * "fix wall/gran model demcontact tangential history ...").
+ *
+ * This shim only moves data. For every contact it
+ *   - takes LIGGGHTS's own contact kinematics (SurfaceModel<SURFACE_DEFAULT>:
+ *     overlap, unit normal from j to i, relative velocity at the contact
+ *     point including rotation),
+ *   - forms the pair constants m*, R* (per contact) and E*, G*, mu (per type
+ *     pair, through the core's dc_pair_from_spheres from LIGGGHTS's material
+ *     fixes youngsModulus, poissonsRatio, coefficientFriction),
+ *   - calls the Rust core (dc_law_evaluate) with the per-contact state kept in
+ *     LIGGGHTS's contact history, and
+ *   - applies the returned force and the torque of its tangential part.
+ * All contact physics (normal force, damping calibrated from
+ * coefficientRestitution, separation criterion, Mindlin tangential spring
+ * with Coulomb slider) is computed by the core; see docs/liggghts.md.
+ *
+ * Why a full ContactModel specialisation instead of NormalModel<> plus
+ * LIGGGHTS's TangentialModel<TANGENTIAL_HISTORY>: the core computes normal
+ * and tangential force together (the Coulomb limit and the force-based
+ * release of the tangential spring depend on the normal force state), so the
+ * LIGGGHTS tangential model must not add a second tangential force. The
+ * registered style is GranStyle<DEMCONTACT, TANGENTIAL_HISTORY, ...>, so
+ * `tangential history` keeps its LIGGGHTS meaning (a history-based tangential
+ * spring with a Coulomb limit, history in the contact history); it is
+ * evaluated by the core with the Mindlin stiffness k_t = 8 G* sqrt(R* delta).
+ * `tangential off` (or no tangential keyword) gives frictionless contacts.
+ */
+#ifndef DEMCONTACT_LIGGGHTS_NORMAL_MODEL_DEMCONTACT_H
+#define DEMCONTACT_LIGGGHTS_NORMAL_MODEL_DEMCONTACT_H
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "atom.h"
+#include "comm.h"
+#include "contact_models.h"
+#include "error.h"
+#include "force.h"
+#include "global_properties.h"
+#include "neighbor.h"
+#include "settings.h"
+#include "surface_model_default.h"
+#include "update.h"
+
+#include "demcontact.h"
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+/* Identifier of the demcontact normal model in LIGGGHTS's model tables.
+   Built-in normal models use 0..12 (NORMAL_OFF = 9); ids are 6-bit fields of
+   the style hash code (Utils::generate_gran_hashcode). */
+static const int DEMCONTACT = 42;
+
+}  // namespace ContactModels
+}  // namespace LIGGGHTS
+
+namespace demcontact_liggghts {
+
+/* Registers an enumerated keyword (e.g. "law tsuji|linear|hertz") in a
+   LIGGGHTS Settings object. LIGGGHTS 3.8's Settings only offers on/off,
+   yes/no and double settings publicly; this helper (settings_access.cpp)
+   inserts LIGGGHTS's own EnumSetting<int>, so parsing, the "unknown option"
+   error message and keyword order behave exactly as for built-in options. */
+void register_enum_setting(Settings &settings, const char *name,
+                           const std::vector<std::pair<std::string, int> > &options,
+                           const char *default_option, int &target);
+
+/* Default of `max_impact_speed` [m/s]: the largest normal impact speed the
+   time-step check at init assumes (docs/liggghts.md). */
+static const double DEFAULT_MAX_IMPACT_SPEED = 10.0;
+
+/* Layout of the per-contact history this model registers. */
+static const int HISTORY_STATE = 0;       // dc_contact_state, 4 doubles
+static const int HISTORY_LAST_STEP = DC_CONTACT_STATE_DOUBLES;  // step of the last update
+static const int HISTORY_DOUBLES = DC_CONTACT_STATE_DOUBLES + 1;
+
+}  // namespace demcontact_liggghts
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+template <>
+class NormalModel<DEMCONTACT> : public NormalModelBase {
+ public:
+  NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
+      : NormalModelBase(lmp, hsetup, c),
+        cmb_(c),
+        law_kind_(DC_NORMAL_TSUJI),
+        separation_(DC_SEPARATION_FORCE),
+        stiffness_(0.0),
+        reference_speed_(0.0),
+        max_impact_speed_(demcontact_liggghts::DEFAULT_MAX_IMPACT_SPEED),
+        tangential_damping_ratio_(0.0),
+        friction_(true),
+        history_offset_(-1),
+        ntypes_(0),
+        youngs_(NULL),
+        poisson_(NULL),
+        restitution_(NULL),
+        friction_coeff_(NULL) {}
+
+  ~NormalModel() { free_laws(); }
+
+  /* Set by the ContactModel from the style's tangential id. */
+  void set_friction(bool on) { friction_ = on; }
+
+  void registerSettings(Settings &settings) {
+    std::vector<std::pair<std::string, int> > laws;
+    laws.push_back(std::make_pair(std::string("tsuji"), int(DC_NORMAL_TSUJI)));
+    laws.push_back(std::make_pair(std::string("hertz"), int(DC_NORMAL_HERTZ)));
+    laws.push_back(std::make_pair(std::string("linear"), int(DC_NORMAL_LINEAR)));
+    demcontact_liggghts::register_enum_setting(settings, "law", laws, "tsuji", law_kind_);
+    std::vector<std::pair<std::string, int> > seps;
+    seps.push_back(std::make_pair(std::string("force"), int(DC_SEPARATION_FORCE)));
+    seps.push_back(std::make_pair(std::string("overlap"), int(DC_SEPARATION_OVERLAP)));
+    demcontact_liggghts::register_enum_setting(settings, "separation", seps, "force",
+                                               separation_);
+    settings.registerDoubleSetting("stiffness", stiffness_, 0.0);
+    settings.registerDoubleSetting("reference_speed", reference_speed_, 0.0);
+    settings.registerDoubleSetting("max_impact_speed", max_impact_speed_,
+                                   demcontact_liggghts::DEFAULT_MAX_IMPACT_SPEED);
+    settings.registerDoubleSetting("tangential_damping_ratio", tangential_damping_ratio_, 0.0);
+  }
+
+  void postSettings(IContactHistorySetup *hsetup, ContactModelBase *cmb) {
+    // Per-contact state: dc_contact_state (tangential displacement, sign
+    // flips when i and j swap: newton flag "1"; reference overlap: "0") and
+    // the step of its last update (to recognise a contact that ended while
+    // the pair stayed in the neighbour list, see surfacesIntersect).
+    static const char *names[demcontact_liggghts::HISTORY_DOUBLES] = {
+        "demcontact_xi_t_x", "demcontact_xi_t_y", "demcontact_xi_t_z",
+        "demcontact_reference_overlap", "demcontact_last_step"};
+    static const char *newton[demcontact_liggghts::HISTORY_DOUBLES] = {"1", "1", "1", "0", "0"};
+    history_offset_ = hsetup->add_history_value(names[0], newton[0]);
+    for (int k = 1; k < demcontact_liggghts::HISTORY_DOUBLES; ++k) {
+      const int off = hsetup->add_history_value(names[k], newton[k]);
+      if (off != history_offset_ + k)
+        error->all(FLERR, "model demcontact: contact history values are not contiguous");
+    }
+    cmb->add_history_offset("demcontact_state", history_offset_);
+    check_settings();
+  }
+
+  void connectToProperties(PropertyRegistry &registry) {
+    const char *caller = cmb_->is_wall() ? "fix wall/gran model demcontact"
+                                         : "pair_style gran model demcontact";
+    registry.registerProperty("youngsModulus", &MODEL_PARAMS::createYoungsModulus);
+    registry.registerProperty("poissonsRatio", &MODEL_PARAMS::createPoissonsRatio);
+    // No LIGGGHTS sanity check on e (it demands e > 0.05): the core checks
+    // e in (0, 1] and names the type pair below.
+    registry.registerProperty("coefficientRestitution", &MODEL_PARAMS::createCoeffRest, false);
+    registry.registerProperty("coefficientFriction", &MODEL_PARAMS::createCoeffFrict);
+    registry.connect("youngsModulus", youngs_, caller);
+    registry.connect("poissonsRatio", poisson_, caller);
+    registry.connect("coefficientRestitution", restitution_, caller);
+    if (friction_) registry.connect("coefficientFriction", friction_coeff_, caller);
+    build_laws(registry.max_type());
+    check_timestep();
+  }
+
+  double stressStrainExponent() { return law_kind_ == DC_NORMAL_LINEAR ? 1.0 : 1.5; }
+
+  inline void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces,
+                                ForceData &j_forces) {
+    if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
+    const TypePair &tp = pairs_[sidata.itype * (ntypes_ + 1) + sidata.jtype];
+
+    dc_pair pair;
+    pair.effective_mass = sidata.meff;
+    pair.effective_radius =
+        sidata.is_wall ? sidata.radi : sidata.radi * sidata.radj / (sidata.radi + sidata.radj);
+    pair.effective_young = tp.young;
+    pair.effective_shear = tp.shear;
+    pair.friction = tp.friction;
+
+    dc_contact contact;
+    contact.overlap = sidata.deltan;
+    contact.normal[0] = sidata.en[0];
+    contact.normal[1] = sidata.en[1];
+    contact.normal[2] = sidata.en[2];
+    // v_i - v_j at the contact point: normal part plus LIGGGHTS's tangential
+    // relative velocity (which includes the rotation of both bodies).
+    contact.relative_velocity[0] = sidata.vn * sidata.en[0] + sidata.vtr1;
+    contact.relative_velocity[1] = sidata.vn * sidata.en[1] + sidata.vtr2;
+    contact.relative_velocity[2] = sidata.vn * sidata.en[2] + sidata.vtr3;
+    contact.dt = update->dt;
+
+    // LIGGGHTS keeps the history of a pair that stopped overlapping until the
+    // next neighbour-list build and calls no model for it meanwhile; a step
+    // gap therefore means the previous contact ended: start a fresh one.
+    double *const hist = &sidata.contact_history[history_offset_];
+    const double now = static_cast<double>(update->ntimestep);
+    const double last = hist[demcontact_liggghts::HISTORY_LAST_STEP];
+    dc_contact_state state;
+    if (last == now || last == now - 1.0)
+      std::memcpy(&state, hist, sizeof(state));
+    else
+      std::memset(&state, 0, sizeof(state));
+
+    dc_force out;
+    const dc_status status = dc_law_evaluate(tp.law, &pair, &contact, &state, &out, NULL);
+    if (status != DC_OK) report_contact_error(sidata, pair, contact);
+
+    if (sidata.computeflag && sidata.shearupdate) {
+      std::memcpy(hist, &state, sizeof(state));
+      hist[demcontact_liggghts::HISTORY_LAST_STEP] = now;
+    }
+
+    sidata.Fn = out.normal_force;
+    const double *ft = out.tangential_force;
+    // torque of the tangential force about each centre: the contact point
+    // lies at -cri*n from i and +crj*n from j.
+    const double tor1 = sidata.en[1] * ft[2] - sidata.en[2] * ft[1];
+    const double tor2 = sidata.en[2] * ft[0] - sidata.en[0] * ft[2];
+    const double tor3 = sidata.en[0] * ft[1] - sidata.en[1] * ft[0];
+    if (sidata.is_wall) {
+      const double a = sidata.area_ratio;
+      i_forces.delta_F[0] += a * out.force[0];
+      i_forces.delta_F[1] += a * out.force[1];
+      i_forces.delta_F[2] += a * out.force[2];
+      i_forces.delta_torque[0] -= a * sidata.cri * tor1;
+      i_forces.delta_torque[1] -= a * sidata.cri * tor2;
+      i_forces.delta_torque[2] -= a * sidata.cri * tor3;
+    } else {
+      i_forces.delta_F[0] += out.force[0];
+      i_forces.delta_F[1] += out.force[1];
+      i_forces.delta_F[2] += out.force[2];
+      j_forces.delta_F[0] -= out.force[0];
+      j_forces.delta_F[1] -= out.force[1];
+      j_forces.delta_F[2] -= out.force[2];
+      i_forces.delta_torque[0] -= sidata.cri * tor1;
+      i_forces.delta_torque[1] -= sidata.cri * tor2;
+      i_forces.delta_torque[2] -= sidata.cri * tor3;
+      j_forces.delta_torque[0] -= sidata.crj * tor1;
+      j_forces.delta_torque[1] -= sidata.crj * tor2;
+      j_forces.delta_torque[2] -= sidata.crj * tor3;
+    }
+  }
+
+  void surfacesClose(SurfacesCloseData &scdata, ForceData &, ForceData &) {
+    // Only reached with neigh_modify contact_distance_factor > 1: the
+    // surfaces are apart, so the contact has ended.
+    if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
+    if (scdata.contact_history && scdata.computeflag && scdata.shearupdate)
+      std::memset(&scdata.contact_history[history_offset_], 0,
+                  sizeof(double) * demcontact_liggghts::HISTORY_DOUBLES);
+  }
+
+  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+  void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+
+ private:
+  struct TypePair {
+    dc_law *law;
+    double young;     // E* [Pa]
+    double shear;     // G* [Pa]
+    double friction;  // mu
+  };
+
+  const char *who() const {
+    return cmb_->is_wall() ? "fix wall/gran model demcontact" : "pair_style gran model demcontact";
+  }
+
+  void check_settings() {
+    char buf[512];
+    if (!(max_impact_speed_ > 0.0) || !std::isfinite(max_impact_speed_)) {
+      snprintf(buf, sizeof(buf), "%s: max_impact_speed = %g m/s must be finite and > 0", who(),
+               max_impact_speed_);
+      error->all(FLERR, buf);
+    }
+    if (law_kind_ == DC_NORMAL_LINEAR && !(stiffness_ > 0.0)) {
+      snprintf(buf, sizeof(buf),
+               "%s: law linear needs 'stiffness <k>' with the spring stiffness k > 0 [N/m]", who());
+      error->all(FLERR, buf);
+    }
+    if (law_kind_ != DC_NORMAL_LINEAR && stiffness_ != 0.0) {
+      snprintf(buf, sizeof(buf),
+               "%s: 'stiffness' applies to law linear only (hertz and tsuji take k = 4/3 E* "
+               "sqrt(R*) from the material fixes)",
+               who());
+      error->all(FLERR, buf);
+    }
+    if (law_kind_ == DC_NORMAL_HERTZ && !(reference_speed_ > 0.0)) {
+      snprintf(buf, sizeof(buf),
+               "%s: law hertz needs 'reference_speed <v>' > 0 [m/s], the impact speed at which "
+               "coefficientRestitution is met (Hertz with a constant dashpot gives a "
+               "speed-dependent e)",
+               who());
+      error->all(FLERR, buf);
+    }
+    if (law_kind_ != DC_NORMAL_HERTZ && reference_speed_ != 0.0) {
+      snprintf(buf, sizeof(buf), "%s: 'reference_speed' applies to law hertz only", who());
+      error->all(FLERR, buf);
+    }
+    if (!(tangential_damping_ratio_ >= 0.0) || !std::isfinite(tangential_damping_ratio_)) {
+      snprintf(buf, sizeof(buf), "%s: tangential_damping_ratio = %g must be finite and >= 0",
+               who(), tangential_damping_ratio_);
+      error->all(FLERR, buf);
+    }
+  }
+
+  void free_laws() {
+    for (size_t k = 0; k < pairs_.size(); ++k) dc_law_free(pairs_[k].law);
+    pairs_.clear();
+  }
+
+  void build_laws(int ntypes) {
+    free_laws();
+    ntypes_ = ntypes;
+    TypePair empty = {NULL, 0.0, 0.0, 0.0};
+    pairs_.assign((ntypes + 1) * (ntypes + 1), empty);
+    char buf[1024];
+    for (int i = 1; i <= ntypes; ++i) {
+      for (int j = 1; j <= ntypes; ++j) {
+        TypePair &tp = pairs_[i * (ntypes + 1) + j];
+        const double mu = friction_ ? friction_coeff_[i][j] : 0.0;
+        dc_error err;
+        // E*, G* and mu from the core (unit radius and mass: only the
+        // material constants of the result are used).
+        dc_pair p;
+        if (dc_pair_from_spheres(youngs_[i], poisson_[i], 1.0, 1.0, youngs_[j], poisson_[j], 1.0,
+                                 1.0, mu, &p, &err) != DC_OK) {
+          snprintf(buf, sizeof(buf),
+                   "%s: material of atom types %d and %d (youngsModulus, poissonsRatio, "
+                   "coefficientFriction): %s",
+                   who(), i, j, err.message);
+          error->all(FLERR, buf);
+        }
+        tp.young = p.effective_young;
+        tp.shear = p.effective_shear;
+        tp.friction = p.friction;
+
+        dc_law_config cfg;
+        dc_law_config_default(&cfg);
+        cfg.normal_model = law_kind_;
+        cfg.separation = separation_;
+        cfg.damping_kind = DC_DAMPING_RESTITUTION;
+        cfg.damping_value = restitution_[i][j];
+        cfg.tangential_model = friction_ ? DC_TANGENTIAL_MINDLIN : DC_TANGENTIAL_NONE;
+        cfg.normal_stiffness = stiffness_;
+        cfg.reference_speed = reference_speed_;
+        cfg.tangential_damping_ratio = tangential_damping_ratio_;
+        const dc_status st = dc_law_new(&cfg, &tp.law, &err);
+        if (st != DC_OK) {
+          tp.law = NULL;
+          snprintf(buf, sizeof(buf),
+                   "%s: coefficientRestitution %d %d = %g: %s (%s)", who(), i, j,
+                   restitution_[i][j], err.message, dc_status_name(st));
+          error->all(FLERR, buf);
+        }
+      }
+    }
+  }
+
+  /* The time step must be stable for the stiffest contact a run can see:
+     the smallest particles of each type (smallest radius and mass, over all
+     ranks) hitting at max_impact_speed. Types without atoms at init are not
+     checked. */
+  void check_timestep() {
+    const int nt = ntypes_;
+    std::vector<double> rmin(nt + 1, INFINITY), mmin(nt + 1, INFINITY);
+    const int nlocal = atom->nlocal;
+    const int *type = atom->type;
+    for (int k = 0; k < nlocal; ++k) {
+      const int t = type[k];
+      if (atom->radius && atom->radius[k] < rmin[t]) rmin[t] = atom->radius[k];
+      const double m = atom->rmass ? atom->rmass[k] : atom->mass[t];
+      if (m < mmin[t]) mmin[t] = m;
+    }
+    std::vector<double> rall(nt + 1), mall(nt + 1);
+    MPI_Allreduce(&rmin[0], &rall[0], nt + 1, MPI_DOUBLE, MPI_MIN, world);
+    MPI_Allreduce(&mmin[0], &mall[0], nt + 1, MPI_DOUBLE, MPI_MIN, world);
+    const double dt = update->dt;
+    char buf[1024];
+    for (int i = 1; i <= nt; ++i) {
+      if (!std::isfinite(rall[i]) || !std::isfinite(mall[i])) continue;
+      for (int j = 1; j <= nt; ++j) {
+        const bool wall = cmb_->is_wall();
+        if (!wall && (!std::isfinite(rall[j]) || !std::isfinite(mall[j]))) continue;
+        const TypePair &tp = pairs_[i * (nt + 1) + j];
+        dc_pair p;
+        p.effective_mass = wall ? mall[i] : mall[i] * mall[j] / (mall[i] + mall[j]);
+        p.effective_radius = wall ? rall[i] : rall[i] * rall[j] / (rall[i] + rall[j]);
+        p.effective_young = tp.young;
+        p.effective_shear = tp.shear;
+        p.friction = tp.friction;
+        double dt_max = 0.0;
+        dc_error err;
+        const dc_status st = dc_law_stable_timestep(tp.law, &p, max_impact_speed_, &dt_max, &err);
+        if (st != DC_OK) {
+          snprintf(buf, sizeof(buf), "%s: stable time step for atom types %d and %d: %s", who(),
+                   i, j, err.message);
+          error->all(FLERR, buf);
+        }
+        if (!(dt <= dt_max)) {
+          snprintf(buf, sizeof(buf),
+                   "%s: timestep %g s is too large for a stable integration of contacts between "
+                   "atom types %d and %d%s (smallest radius %g m, mass %g kg, impacts up to "
+                   "max_impact_speed = %g m/s): the limit is %g s",
+                   who(), dt, i, j, wall ? " (wall)" : "", rall[i], mall[i], max_impact_speed_,
+                   dt_max);
+          error->all(FLERR, buf);
+        }
+      }
+    }
+  }
+
+  void report_contact_error(const SurfacesIntersectData &sidata, const dc_pair &pair,
+                            const dc_contact &contact) {
+    const TypePair &tp = pairs_[sidata.itype * (ntypes_ + 1) + sidata.jtype];
+    dc_contact_state scratch;
+    std::memset(&scratch, 0, sizeof(scratch));
+    dc_force out;
+    dc_error err;
+    err.message[0] = '\0';
+    const dc_status st = dc_law_evaluate(tp.law, &pair, &contact, &scratch, &out, &err);
+    char buf[1024];
+    snprintf(buf, sizeof(buf),
+             "%s: contact of atom %d (type %d) with %s %d at step " BIGINT_FORMAT
+             ": %s (%s); overlap %g m, m* %g kg, R* %g m",
+             who(), atom->tag[sidata.i], sidata.itype, sidata.is_wall ? "wall type" : "atom",
+             sidata.is_wall ? sidata.jtype : atom->tag[sidata.j], update->ntimestep,
+             err.message, dc_status_name(st), contact.overlap, pair.effective_mass,
+             pair.effective_radius);
+    error->one(FLERR, buf);
+  }
+
+  ContactModelBase *cmb_;
+  int law_kind_;
+  int separation_;
+  double stiffness_;
+  double reference_speed_;
+  double max_impact_speed_;
+  double tangential_damping_ratio_;
+  bool friction_;
+  int history_offset_;
+  int ntypes_;
+  double *youngs_;
+  double *poisson_;
+  double **restitution_;
+  double **friction_coeff_;
+  std::vector<TypePair> pairs_;
+};
+
+/* The contact model of `model demcontact [tangential history|off]`:
+   LIGGGHTS's default surface model for the kinematics, the core for the
+   force. Cohesion and rolling-friction models are not combined with it
+   (registration.cpp rejects such decks with a message). */
+template <int TANGENTIAL>
+class ContactModel<GranStyle<DEMCONTACT, TANGENTIAL, COHESION_OFF, ROLLING_OFF, SURFACE_DEFAULT> >
+    : public ContactModelBase {
+  typedef GranStyle<DEMCONTACT, TANGENTIAL, COHESION_OFF, ROLLING_OFF, SURFACE_DEFAULT> Style;
+  SurfaceModel<SURFACE_DEFAULT> surfaceModel;
+  NormalModel<DEMCONTACT> normalModel;
+
+ public:
+  static const int64_t STYLE_HASHCODE = Style::HASHCODE;
+
+  ContactModel(LAMMPS *lmp, IContactHistorySetup *hsetup, bool is_wall, const int64_t)
+      : ContactModelBase(lmp, is_wall),
+        surfaceModel(lmp, hsetup, this),
+        normalModel(lmp, hsetup, this) {
+    normalModel.set_friction(TANGENTIAL == TANGENTIAL_HISTORY);
+  }
+
+  int64_t hashcode() { return STYLE_HASHCODE; }
+
+  inline void registerSettings(Settings &settings) {
+    surfaceModel.registerSettings(settings);
+    normalModel.registerSettings(settings);
+  }
+  inline void postSettings(IContactHistorySetup *hsetup) {
+    surfaceModel.postSettings(hsetup, this);
+    normalModel.postSettings(hsetup, this);
+  }
+  inline void connectToProperties(PropertyRegistry &registry) {
+    surfaceModel.connectToProperties(registry);
+    normalModel.connectToProperties(registry);
+  }
+  inline void beginPass(SurfacesIntersectData &sidata, ForceData &fi, ForceData &fj) {
+    surfaceModel.beginPass(sidata, fi, fj);
+    normalModel.beginPass(sidata, fi, fj);
+  }
+  inline void endPass(SurfacesIntersectData &sidata, ForceData &fi, ForceData &fj) {
+    normalModel.endPass(sidata, fi, fj);
+    surfaceModel.endPass(sidata, fi, fj);
+  }
+  inline double stressStrainExponent() { return normalModel.stressStrainExponent(); }
+  void tally_pp(double val, int i, int j, int index) { surfaceModel.tally_pp(val, i, j, index); }
+  void tally_pw(double val, int i, int j, int index) { surfaceModel.tally_pw(val, i, j, index); }
+  inline bool checkSurfaceIntersect(SurfacesIntersectData &sidata) {
+    return surfaceModel.checkSurfaceIntersect(sidata);
+  }
+  inline void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &fi, ForceData &fj) {
+    surfaceModel.surfacesIntersect(sidata, fi, fj);
+    normalModel.surfacesIntersect(sidata, fi, fj);
+  }
+  inline void endSurfacesIntersect(SurfacesIntersectData &sidata, class TriMesh *mesh,
+                                   ForceData &fi, ForceData &) {
+    surfaceModel.endSurfacesIntersect(sidata, mesh, fi.delta_F);
+  }
+  inline void surfacesClose(SurfacesCloseData &scdata, ForceData &fi, ForceData &fj) {
+    surfaceModel.surfacesClose(scdata, fi, fj);
+    normalModel.surfacesClose(scdata, fi, fj);
+  }
+  bool contact_match(const std::string mtype, const std::string model) {
+    if (mtype.compare("surface") == 0)
+      return Style::SURFACE == Factory::instance().getSurfaceModelId(model);
+    if (mtype.compare("normal") == 0)
+      return Style::MODEL == Factory::instance().getNormalModelId(model);
+    if (mtype.compare("cohesion") == 0)
+      return Style::COHESION == Factory::instance().getCohesionModelId(model);
+    if (mtype.compare("tangential") == 0)
+      return Style::TANGENTIAL == Factory::instance().getTangentialModelId(model);
+    if (mtype.compare("rolling_friction") == 0)
+      return Style::ROLLING == Factory::instance().getRollingModelId(model);
+    return false;
+  }
+};
+
+}  // namespace ContactModels
+}  // namespace LIGGGHTS
+
+#endif

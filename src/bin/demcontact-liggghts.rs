@@ -1,0 +1,42 @@
+//! `demcontact-liggghts`: LIGGGHTS 3.8 with the demcontact contact model
+//! registered. Takes exactly the command line of `liggghts` (also under
+//! `mpirun`); the body is LIGGGHTS's own `main` in
+//! `liggghts-plugin/launcher.cpp`.
+
+use std::ffi::CString;
+use std::os::raw::{c_char, c_int};
+use std::os::unix::ffi::OsStringExt;
+
+extern "C" {
+    fn demcontact_liggghts_main(argc: c_int, argv: *mut *mut c_char) -> c_int;
+}
+
+fn main() {
+    // The C++ shim calls the core through the C ABI: referencing the `dc_*`
+    // functions here keeps their definitions (from the rlib) in the
+    // executable for it.
+    use demcontact::ffi;
+    std::hint::black_box([
+        ffi::dc_law_new as *const (),
+        ffi::dc_law_free as *const (),
+        ffi::dc_law_evaluate as *const (),
+        ffi::dc_law_config_default as *const (),
+        ffi::dc_pair_from_spheres as *const (),
+        ffi::dc_law_stable_timestep as *const (),
+        ffi::dc_status_name as *const (),
+    ]);
+    // Arguments as the C runtime would pass them (NUL-free by construction
+    // on Unix); the strings live until exit.
+    let args: Vec<*mut c_char> = std::env::args_os()
+        .map(|a| {
+            CString::new(a.into_vec())
+                .expect("command-line argument with an interior NUL byte")
+                .into_raw()
+        })
+        .collect();
+    let argc = args.len() as c_int;
+    let mut argv = args;
+    argv.push(std::ptr::null_mut());
+    let rc = unsafe { demcontact_liggghts_main(argc, argv.as_mut_ptr()) };
+    std::process::exit(rc);
+}
