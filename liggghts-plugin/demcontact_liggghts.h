@@ -19,23 +19,13 @@
 #ifndef DEMCONTACT_LIGGGHTS_H
 #define DEMCONTACT_LIGGGHTS_H
 
-#if defined(__GNUC__)
-#define DEMCONTACT_LIGGGHTS_API __attribute__((visibility("default")))
-#else
-#define DEMCONTACT_LIGGGHTS_API
-#endif
-
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 /* Returns 0 on success (also when already registered), non-zero when the
    LIGGGHTS factories refused an entry. */
-DEMCONTACT_LIGGGHTS_API int demcontact_liggghts_register(void);
-
-/* The `demcontact-liggghts` launcher: same command line as `liggghts`
-   (MPI_Init, register, LAMMPS(argc, argv), input->file(), MPI_Finalize). */
-DEMCONTACT_LIGGGHTS_API int demcontact_liggghts_main(int argc, char **argv);
+int demcontact_liggghts_register(void);
 
 #ifdef __cplusplus
 } /* extern "C" */

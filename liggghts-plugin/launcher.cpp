@@ -11,7 +11,8 @@
 #include "lammps.h"
 #include "signal_handling.h"
 
-#include "demcontact_liggghts.h"
+extern "C" int demcontact_liggghts_register_impl(void);
+extern "C" int demcontact_liggghts_main(int argc, char **argv);
 
 extern "C" int demcontact_liggghts_main(int argc, char **argv) {
   struct sigaction int_action, usr1_action;
@@ -24,7 +25,7 @@ extern "C" int demcontact_liggghts_main(int argc, char **argv) {
   sigaction(SIGUSR1, &usr1_action, NULL);
 
   MPI_Init(&argc, &argv);
-  if (demcontact_liggghts_register() != 0) {
+  if (demcontact_liggghts_register_impl() != 0) {
     fprintf(stderr, "demcontact-liggghts: registering model demcontact failed\n");
     MPI_Abort(MPI_COMM_WORLD, 1);
   }

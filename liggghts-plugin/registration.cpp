@@ -17,6 +17,10 @@
 using namespace LIGGGHTS;
 using namespace LIGGGHTS::ContactModels;
 
+/* The registration; exported from libdemcontact.so as
+   demcontact_liggghts_register() by liggghts-plugin/export.rs. */
+extern "C" int demcontact_liggghts_register_impl(void);
+
 namespace {
 
 template <int TANGENTIAL>
@@ -115,11 +119,11 @@ int register_once() {
    libliggghts, so processes that are not LIGGGHTS (OpenMPI's orted started
    by a singleton MPI_Init, mpirun itself) load it without unresolved
    symbols; registering there is harmless. */
-__attribute__((constructor)) void demcontact_liggghts_load() { demcontact_liggghts_register(); }
+__attribute__((constructor)) void demcontact_liggghts_load() { demcontact_liggghts_register_impl(); }
 
 }  // namespace
 
-extern "C" int demcontact_liggghts_register(void) {
+extern "C" int demcontact_liggghts_register_impl(void) {
   static const int status = register_once();
   return status;
 }

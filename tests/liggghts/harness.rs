@@ -1,0 +1,171 @@
+//! Shared helpers of the LIGGGHTS integration tests: running the real
+//! LIGGGHTS (launcher, stock binary with the plugin preloaded, mpirun),
+//! reading the decks' RESULT lines and per-step force files.
+#![allow(dead_code)]
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::Once;
+
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+pub fn deck(name: &str) -> PathBuf {
+    root().join("tests/liggghts").join(name)
+}
+
+/// The `demcontact-liggghts` launcher cargo built for this test.
+pub fn launcher() -> PathBuf {
+    PathBuf::from(env!("CARGO_BIN_EXE_demcontact-liggghts"))
+}
+
+/// The stock LIGGGHTS binary (Debian package `liggghts`).
+pub const STOCK_LIGGGHTS: &str = "/usr/bin/liggghts";
+
+/// target/<profile>/libdemcontact.so with the LIGGGHTS shim. `cargo test`
+/// builds the library only as an rlib, so the cdylib is built here (same
+/// profile, target directory and feature) when the tests start.
+pub fn cdylib() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let dir = exe.parent().unwrap().parent().unwrap().to_path_buf();
+    static BUILD: Once = Once::new();
+    BUILD.call_once(|| {
+        let profile = dir.file_name().unwrap().to_str().unwrap().to_string();
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let mut cmd = Command::new(cargo);
+        cmd.current_dir(root())
+            .args(["build", "--lib", "--features", "liggghts", "--target-dir"])
+            .arg(dir.parent().unwrap());
+        if profile == "release" {
+            cmd.arg("--release");
+        }
+        assert!(
+            cmd.status().unwrap().success(),
+            "cargo build --lib --features liggghts failed"
+        );
+    });
+    let lib = dir.join("libdemcontact.so");
+    assert!(lib.exists(), "{} not found", lib.display());
+    lib
+}
+
+/// A fresh scratch directory for one test.
+pub fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("demcontact-liggghts-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// How LIGGGHTS is started.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Host {
+    /// `demcontact-liggghts -in deck ...`
+    Launcher,
+    /// `LD_PRELOAD=libdemcontact.so liggghts -in deck ...`
+    Preload,
+    /// `mpirun -np N demcontact-liggghts -in deck ...`
+    MpiLauncher(u32),
+    /// `mpirun -np N -x LD_PRELOAD=libdemcontact.so liggghts -in deck ...`
+    MpiPreload(u32),
+}
+
+/// Runs `deck` in `dir` with `-var` pairs; returns the process output.
+pub fn run(host: Host, dir: &Path, deck: &Path, vars: &[(&str, String)]) -> Output {
+    let mut cmd = match host {
+        Host::Launcher => Command::new(launcher()),
+        Host::Preload => {
+            let mut c = Command::new(STOCK_LIGGGHTS);
+            c.env("LD_PRELOAD", cdylib());
+            c
+        }
+        Host::MpiLauncher(n) | Host::MpiPreload(n) => {
+            let mut c = Command::new("mpirun");
+            c.args(["-np", &n.to_string(), "--oversubscribe"])
+                // CI containers run as root; OpenMPI refuses that by default.
+                .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+                .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+                .env("OMPI_MCA_btl_vader_single_copy_mechanism", "none")
+                .env("OMPI_MCA_rmaps_base_oversubscribe", "1");
+            if let Host::MpiPreload(_) = host {
+                c.arg("-x").arg(format!("LD_PRELOAD={}", cdylib().display()));
+                c.arg(STOCK_LIGGGHTS);
+            } else {
+                c.arg(launcher());
+            }
+            c
+        }
+    };
+    cmd.current_dir(dir)
+        .arg("-in")
+        .arg(deck)
+        .args(["-echo", "none", "-log", "none"]);
+    for (k, v) in vars {
+        cmd.arg("-var").arg(k).arg(v);
+    }
+    cmd.output().unwrap_or_else(|e| panic!("cannot start {host:?}: {e}"))
+}
+
+pub fn text(out: &Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    )
+}
+
+/// Runs a deck that must succeed; returns its RESULT values.
+pub fn run_ok(host: Host, dir: &Path, deck: &Path, vars: &[(&str, String)]) -> HashMap<String, f64> {
+    let out = run(host, dir, deck, vars);
+    let t = text(&out);
+    assert!(
+        out.status.success() && !t.contains("ERROR"),
+        "{host:?} failed ({:?}):\n{t}",
+        out.status
+    );
+    result(&t)
+}
+
+/// The `RESULT key value key value ...` line of a deck (rank 0 prints it once).
+pub fn result(text: &str) -> HashMap<String, f64> {
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("RESULT "))
+        .unwrap_or_else(|| panic!("no RESULT line in:\n{text}"));
+    let words: Vec<&str> = line.split_whitespace().skip(1).collect();
+    words
+        .chunks(2)
+        .map(|kv| {
+            let v: f64 = kv[1].parse().unwrap_or_else(|_| panic!("bad value in {line}"));
+            (kv[0].to_string(), v)
+        })
+        .collect()
+}
+
+/// Rows of a `fix print` file (whitespace-separated numbers).
+pub fn table(path: &Path) -> Vec<Vec<f64>> {
+    std::fs::read_to_string(path)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
+        .map(|l| l.split_whitespace().map(|w| w.parse().unwrap()).collect())
+        .collect()
+}
+
+/// `-var` pairs from (&str, value) with values printed exactly: whole
+/// numbers as integers (LIGGGHTS wants integers for counts), others in
+/// Rust's shortest round-trip form `{:e}`, which LIGGGHTS parses with atof.
+pub fn vars(list: &[(&'static str, f64)]) -> Vec<(&'static str, String)> {
+    list.iter()
+        .map(|(k, v)| {
+            let s = if v.fract() == 0.0 && v.abs() < 1e15 {
+                format!("{}", *v as i64)
+            } else {
+                format!("{v:e}")
+            };
+            (*k, s)
+        })
+        .collect()
+}
