@@ -314,3 +314,81 @@ fn restitution_is_the_same_with_the_stock_binary_and_two_mpi_ranks() {
         );
     }
 }
+
+/// Runs the sphere–wall deck (fix wall/gran with model demcontact).
+fn hit_wall(c: &Case, gap: f64, dt: f64, tag: &str) -> Measured {
+    let dir = scratch(tag);
+    let pair0 = Pair::from_bodies(
+        &Body::sphere(YOUNG, POISSON, c.r1, c.rho1),
+        &Body::wall(YOUNG, POISSON),
+        FRICTION,
+    )
+    .unwrap();
+    let mut v = vars(&[
+        ("r", c.r1),
+        ("rho", c.rho1),
+        ("young", YOUNG),
+        ("poisson", POISSON),
+        ("e", c.e),
+        ("mu", FRICTION),
+        ("v", c.v),
+        ("gap", gap),
+        ("dt", dt),
+        ("steps", steps(&pair0, c.law, c.v, gap, dt) as f64),
+    ]);
+    // pair style and wall: the same model; the wall's model options follow
+    // its primitive definition
+    let args = c.model_args();
+    let (head, opts) = args.split_at(args.find(" law ").unwrap());
+    v.push(("model", args.clone()));
+    v.push(("wallmodel", head.to_string()));
+    v.push(("wallopts", opts.trim().to_string()));
+    v.push(("out", "wall".into()));
+    let r = run_ok(Host::Launcher, &dir, &deck("sphere_wall.in"), &v);
+    let pair = Pair {
+        effective_mass: r["m1"],
+        ..pair0
+    };
+    // the wall is at x = 0, the sphere at x > 0: repulsion is along +x
+    let forces = table(&dir.join("wall.forces")).iter().map(|row| row[1]).collect();
+    let _ = std::fs::remove_dir_all(&dir);
+    Measured {
+        e: r["w1"] / -r["u1"],
+        pair,
+        v0: -r["u1"],
+        forces,
+    }
+}
+
+#[test]
+fn sphere_wall_restitution_equals_the_core_fixed_step_prediction() {
+    let mut report = Vec::new();
+    for (i, c) in cases()
+        .iter()
+        .filter(|c| c.r1 == c.r2 && c.law != NormalModel::Hertz)
+        .enumerate()
+    {
+        let pair = Pair::from_bodies(
+            &Body::sphere(YOUNG, POISSON, c.r1, c.rho1),
+            &Body::wall(YOUNG, POISSON),
+            FRICTION,
+        )
+        .unwrap();
+        let dt = contact_time(&pair, c.law, c.v) / 400.0;
+        let gap = 13.9 * c.v * dt;
+        let m = hit_wall(c, gap, dt, &format!("w{i}"));
+        let (e_fs, _) = fixed_step(&c.law(), &m.pair, m.v0, gap, dt);
+        let rel = (m.e - e_fs).abs() / e_fs;
+        report.push(format!(
+            "{c:?}: liggghts {:.12} fixed-step {:.12} rel {rel:.1e}",
+            m.e, e_fs
+        ));
+        assert!(rel < 1e-9, "{}", report.last().unwrap());
+        let lmin = m.forces.iter().cloned().fold(f64::INFINITY, f64::min);
+        match c.separation {
+            Separation::Force => assert!(lmin >= 0.0, "{c:?}: attractive wall force {lmin} N"),
+            Separation::Overlap => assert!(lmin < 0.0, "{c:?}: no attraction under the overlap criterion?"),
+        }
+    }
+    eprintln!("{}", report.join("\n"));
+}

@@ -1,0 +1,211 @@
+//! Bad input in a deck stops LIGGGHTS through error->all / error->one with a
+//! message naming the parameter: exit status 1, no signal, no crash.
+#![cfg(feature = "liggghts")]
+
+#[path = "liggghts/harness.rs"]
+mod harness;
+
+use harness::{run, scratch, text, Host};
+
+/// Two spheres about to touch; `{model}`, `{e}`, `{dt}`, `{materials}` and
+/// `{wall}` are replaced per case.
+const DECK: &str = "\
+atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+region box block -0.05 0.05 -0.05 0.05 -0.05 0.05 units box
+create_box 1 box
+neighbor 0.002 bin
+neigh_modify delay 0
+{materials}
+pair_style gran model {model}
+pair_coeff * *
+timestep {dt}
+{wall}
+create_atoms 1 single -0.00502 0 0 units box
+create_atoms 1 single 0.00502 0 0 units box
+set group all diameter 0.01 density 2500
+set atom 1 vx 1.0
+set atom 2 vx -1.0
+fix integr all nve/sphere
+run 200
+";
+
+const MATERIALS: [&str; 4] = [
+    "fix m1 all property/global youngsModulus peratomtype 5.e6",
+    "fix m2 all property/global poissonsRatio peratomtype 0.45",
+    "fix m3 all property/global coefficientRestitution peratomtypepair 1 {e}",
+    "fix m4 all property/global coefficientFriction peratomtypepair 1 0.5",
+];
+
+struct Deck {
+    model: &'static str,
+    e: &'static str,
+    dt: &'static str,
+    skip_material: Option<usize>,
+    wall: &'static str,
+}
+
+const OK: Deck = Deck {
+    model: "demcontact tangential history",
+    e: "0.5",
+    dt: "1e-6",
+    skip_material: None,
+    wall: "",
+};
+
+fn render(d: &Deck) -> String {
+    let materials: Vec<String> = MATERIALS
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| Some(*i) != d.skip_material)
+        .map(|(_, m)| m.replace("{e}", d.e))
+        .collect();
+    DECK.replace("{materials}", &materials.join("\n"))
+        .replace("{model}", d.model)
+        .replace("{dt}", d.dt)
+        .replace("{wall}", d.wall)
+}
+
+/// Runs the deck with the launcher; returns (exit code, output).
+fn outcome(d: &Deck, tag: &str) -> (Option<i32>, String) {
+    let dir = scratch(tag);
+    let path = dir.join("deck.in");
+    std::fs::write(&path, render(d)).unwrap();
+    let out = run(Host::Launcher, &dir, &path, &[]);
+    let _ = std::fs::remove_dir_all(&dir);
+    (out.status.code(), text(&out))
+}
+
+/// The deck must stop with exit status 1 and an ERROR line containing all
+/// of `words`.
+fn fails_naming(d: &Deck, tag: &str, words: &[&str]) {
+    let (code, t) = outcome(d, tag);
+    assert_eq!(
+        code,
+        Some(1),
+        "{tag}: expected exit status 1 (error->all), got {code:?}:\n{t}"
+    );
+    let line = t
+        .lines()
+        .find(|l| l.starts_with("ERROR"))
+        .unwrap_or_else(|| panic!("{tag}: no ERROR line:\n{t}"));
+    for w in words {
+        assert!(line.contains(w), "{tag}: '{w}' missing in: {line}");
+    }
+}
+
+#[test]
+fn the_valid_deck_runs() {
+    let (code, t) = outcome(&OK, "ok");
+    assert_eq!(code, Some(0), "{t}");
+    assert!(!t.contains("ERROR"), "{t}");
+}
+
+#[test]
+fn missing_material_fixes_are_named() {
+    for (i, name) in [
+        (0, "youngsModulus"),
+        (1, "poissonsRatio"),
+        (2, "coefficientRestitution"),
+        (3, "coefficientFriction"),
+    ] {
+        let d = Deck {
+            skip_material: Some(i),
+            ..OK
+        };
+        fails_naming(&d, &format!("missing-{name}"), &[name]);
+    }
+}
+
+#[test]
+fn restitution_outside_zero_one_is_refused() {
+    for e in ["0", "-0.2", "1.5"] {
+        let d = Deck { e, ..OK };
+        fails_naming(&d, &format!("e{e}"), &["coefficientRestitution", "(0, 1]"]);
+    }
+    // e = 1 (elastic) is allowed
+    let (code, t) = outcome(&Deck { e: "1", ..OK }, "e1");
+    assert_eq!(code, Some(0), "{t}");
+}
+
+#[test]
+fn unknown_keywords_and_options_are_named() {
+    let cases: [(&str, &[&str]); 6] = [
+        ("demcontact tangential history lw tsuji", &["lw"]),
+        ("demcontact tangential history law tsuij", &["law", "tsuij"]),
+        (
+            "demcontact tangential history separation never",
+            &["separation", "never"],
+        ),
+        ("demcontact tangential history law linear", &["law linear", "stiffness"]),
+        (
+            "demcontact tangential history law hertz",
+            &["law hertz", "reference_speed"],
+        ),
+        (
+            "demcontact tangential history max_impact_speed 0",
+            &["max_impact_speed"],
+        ),
+    ];
+    for (i, (model, words)) in cases.iter().enumerate() {
+        fails_naming(&Deck { model, ..OK }, &format!("kw{i}"), words);
+    }
+}
+
+#[test]
+fn unsupported_model_combinations_are_refused() {
+    for (i, model) in [
+        "demcontact tangential no_history",
+        "demcontact tangential history cohesion sjkr",
+        "demcontact tangential history rolling_friction cdt",
+    ]
+    .iter()
+    .enumerate()
+    {
+        fails_naming(
+            &Deck { model, ..OK },
+            &format!("combo{i}"),
+            &["model demcontact", "unsupported"],
+        );
+    }
+}
+
+#[test]
+fn a_timestep_too_large_for_a_stable_integration_is_refused() {
+    // R = 5 mm, E = 5e6: the leapfrog limit at 10 m/s is about 2e-4 s.
+    fails_naming(
+        &Deck { dt: "5e-4", ..OK },
+        "dt",
+        &["timestep", "max_impact_speed", "limit"],
+    );
+    // The limit depends on the largest impact speed the user declares
+    // (Hertz stiffness grows with the overlap): 3e-4 s is refused for the
+    // default 10 m/s (limit 2.5e-4 s) and accepted for 0.1 m/s (6.4e-4 s).
+    fails_naming(&Deck { dt: "3e-4", ..OK }, "dt-default", &["timestep"]);
+    let d = Deck {
+        dt: "3e-4",
+        model: "demcontact tangential history max_impact_speed 0.1",
+        ..OK
+    };
+    let (code, t) = outcome(&d, "dt-slow");
+    assert_eq!(code, Some(0), "{t}");
+}
+
+#[test]
+fn wall_errors_are_named_too() {
+    let d = Deck {
+        wall: "fix w all wall/gran model demcontact tangential history primitive type 1 zplane -0.02 law bogus",
+        ..OK
+    };
+    fails_naming(&d, "wall-law", &["law", "bogus"]);
+    let d = Deck {
+        wall: "fix w all wall/gran model demcontact tangential history primitive type 1 zplane -0.02 \
+               max_impact_speed 1e15",
+        ..OK
+    };
+    fails_naming(&d, "wall-dt", &["fix wall/gran model demcontact", "timestep"]);
+}
