@@ -172,7 +172,13 @@ fn collide(host: Host, c: &Case, gap: f64, dt: f64, tag: &str) -> Measured {
     ]);
     v.push(("model", c.model_args()));
     v.push(("out", "pair".into()));
-    let r = run_ok(host, &dir, &deck("two_spheres.in"), &v);
+    let (r, out) = run_ok(host, &dir, &deck("two_spheres.in"), &v);
+    if px == 2 {
+        // LIGGGHTS's end-of-run statistics: one sphere on each rank
+        let nlocal = out.lines().find(|l| l.starts_with("Nlocal:")).unwrap_or("");
+        let w: Vec<&str> = nlocal.split_whitespace().collect();
+        assert_eq!(w.get(1..7), Some(&["1", "ave", "1", "max", "1", "min"][..]), "{nlocal}");
+    }
     let (m1, m2) = (r["m1"], r["m2"]);
     let v0 = r["u1"] - r["u2"];
     // the masses LIGGGHTS computed from diameter and density
@@ -285,7 +291,7 @@ fn two_sphere_restitution_equals_the_core_fixed_step_prediction() {
 }
 
 #[test]
-fn restitution_is_the_same_with_the_stock_binary_and_two_mpi_ranks() {
+fn restitution_is_the_same_for_all_ways_of_loading_and_two_mpi_ranks() {
     let c = Case {
         law: NormalModel::Tsuji,
         separation: Separation::Force,
@@ -302,6 +308,7 @@ fn restitution_is_the_same_with_the_stock_binary_and_two_mpi_ranks() {
     let one = collide(Host::Launcher, &c, gap, dt, "one");
     let mut got: HashMap<&str, f64> = HashMap::new();
     got.insert("preload", collide(Host::Preload, &c, gap, dt, "pre").e);
+    got.insert("embedded", collide(Host::Embedded, &c, gap, dt, "emb").e);
     got.insert("mpi2-launcher", collide(Host::MpiLauncher(2), &c, gap, dt, "mpi2").e);
     got.insert("mpi2-preload", collide(Host::MpiPreload(2), &c, gap, dt, "mpi2p").e);
     for (k, e) in got {
@@ -344,7 +351,7 @@ fn hit_wall(c: &Case, gap: f64, dt: f64, tag: &str) -> Measured {
     v.push(("wallmodel", head.to_string()));
     v.push(("wallopts", opts.trim().to_string()));
     v.push(("out", "wall".into()));
-    let r = run_ok(Host::Launcher, &dir, &deck("sphere_wall.in"), &v);
+    let (r, _) = run_ok(Host::Launcher, &dir, &deck("sphere_wall.in"), &v);
     let pair = Pair {
         effective_mass: r["m1"],
         ..pair0

@@ -70,12 +70,66 @@ pub enum Host {
     MpiLauncher(u32),
     /// `mpirun -np N -x LD_PRELOAD=libdemcontact.so liggghts -in deck ...`
     MpiPreload(u32),
+    /// tests/liggghts/embed.cpp: a program linking libliggghts and
+    /// libdemcontact.so that calls demcontact_liggghts_register().
+    Embedded,
+}
+
+/// Compiles tests/liggghts/embed.cpp once (c++, the LIGGGHTS and OpenMPI
+/// headers, -ldemcontact -lliggghts -lmpi) and returns the executable.
+pub fn embed_program() -> PathBuf {
+    static BUILD: Once = Once::new();
+    let lib = cdylib();
+    let libdir = lib.parent().unwrap().to_path_buf();
+    let exe = libdir.join("demcontact-liggghts-embed-test");
+    BUILD.call_once(|| {
+        let mpi_flags = |what: &str| -> Vec<String> {
+            let o = Command::new("mpicxx").arg(format!("--showme:{what}")).output();
+            match o {
+                Ok(o) if o.status.success() => String::from_utf8_lossy(&o.stdout)
+                    .split_whitespace()
+                    .filter(|w| w.starts_with("-I") || w.starts_with("-L"))
+                    .map(String::from)
+                    .collect(),
+                _ => vec![],
+            }
+        };
+        let status = Command::new("c++")
+            .args(["-std=c++11", "-O1", "-Wall", "-Werror", "-DOMPI_SKIP_MPICXX"])
+            .arg(format!("-I{}", root().join("liggghts-plugin").display()))
+            .arg("-I/usr/include/liggghts")
+            .args(mpi_flags("compile"))
+            .arg(root().join("tests/liggghts/embed.cpp"))
+            .arg("-o")
+            .arg(&exe)
+            // --as-needed: only the explicit registration call keeps
+            // libdemcontact.so a dependency of the program
+            .arg("-Wl,--as-needed")
+            .arg(format!("-L{}", libdir.display()))
+            .arg(format!("-Wl,-rpath,{}", libdir.display()))
+            .args(["-ldemcontact", "-lliggghts"])
+            .args(mpi_flags("link"))
+            .arg("-lmpi")
+            .status()
+            .expect("c++ not found");
+        assert!(status.success(), "compiling tests/liggghts/embed.cpp failed");
+    });
+    exe
 }
 
 /// Runs `deck` in `dir` with `-var` pairs; returns the process output.
 pub fn run(host: Host, dir: &Path, deck: &Path, vars: &[(&str, String)]) -> Output {
+    if host == Host::Embedded {
+        let mut cmd = Command::new(embed_program());
+        cmd.current_dir(dir).arg(deck).args(["-echo", "none", "-log", "none"]);
+        for (k, v) in vars {
+            cmd.arg("-var").arg(k).arg(v);
+        }
+        return cmd.output().unwrap_or_else(|e| panic!("cannot start {host:?}: {e}"));
+    }
     let mut cmd = match host {
         Host::Launcher => Command::new(launcher()),
+        Host::Embedded => unreachable!(),
         Host::Preload => {
             let mut c = Command::new(STOCK_LIGGGHTS);
             c.env("LD_PRELOAD", cdylib());
@@ -116,8 +170,8 @@ pub fn text(out: &Output) -> String {
     )
 }
 
-/// Runs a deck that must succeed; returns its RESULT values.
-pub fn run_ok(host: Host, dir: &Path, deck: &Path, vars: &[(&str, String)]) -> HashMap<String, f64> {
+/// Runs a deck that must succeed; returns its RESULT values and output.
+pub fn run_ok(host: Host, dir: &Path, deck: &Path, vars: &[(&str, String)]) -> (HashMap<String, f64>, String) {
     let out = run(host, dir, deck, vars);
     let t = text(&out);
     assert!(
@@ -125,7 +179,7 @@ pub fn run_ok(host: Host, dir: &Path, deck: &Path, vars: &[(&str, String)]) -> H
         "{host:?} failed ({:?}):\n{t}",
         out.status
     );
-    result(&t)
+    (result(&t), t)
 }
 
 /// The `RESULT key value key value ...` line of a deck (rank 0 prints it once).
