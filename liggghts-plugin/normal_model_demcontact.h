@@ -84,6 +84,10 @@ static const int HISTORY_STATE = 0;       // dc_contact_state, 4 doubles
 static const int HISTORY_LAST_STEP = DC_CONTACT_STATE_DOUBLES;  // step of the last update
 static const int HISTORY_DOUBLES = DC_CONTACT_STATE_DOUBLES + 1;
 
+// The state is evaluated in place in the history (an array of doubles).
+static_assert(sizeof(dc_contact_state) == DC_CONTACT_STATE_DOUBLES * sizeof(double),
+              "dc_contact_state must be a plain array of DC_CONTACT_STATE_DOUBLES doubles");
+
 }  // namespace demcontact_liggghts
 
 namespace LIGGGHTS {
@@ -201,20 +205,25 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     double *const hist = &sidata.contact_history[history_offset_];
     const double now = static_cast<double>(update->ntimestep);
     const double last = hist[demcontact_liggghts::HISTORY_LAST_STEP];
-    dc_contact_state state;
-    if (last == now || last == now - 1.0)
-      std::memcpy(&state, hist, sizeof(state));
-    else
-      std::memset(&state, 0, sizeof(state));
-
+    const bool fresh = !(last == now || last == now - 1.0);
     dc_force out;
-    const dc_status status = dc_law_evaluate(tp.law, &pair, &contact, &state, &out, NULL);
-    if (status != DC_OK) report_contact_error(sidata, pair, contact);
-
+    dc_status status;
     if (sidata.computeflag && sidata.shearupdate) {
-      std::memcpy(hist, &state, sizeof(state));
+      // the core updates the state in place, in the contact history
+      if (fresh) std::memset(hist, 0, sizeof(dc_contact_state));
       hist[demcontact_liggghts::HISTORY_LAST_STEP] = now;
+      status = dc_law_evaluate(tp.law, &pair, &contact, reinterpret_cast<dc_contact_state *>(hist),
+                               &out, NULL);
+    } else {
+      // force only (setup, compute pair/gran/local): the state is not advanced
+      dc_contact_state state;
+      if (fresh)
+        std::memset(&state, 0, sizeof(state));
+      else
+        std::memcpy(&state, hist, sizeof(state));
+      status = dc_law_evaluate(tp.law, &pair, &contact, &state, &out, NULL);
     }
+    if (status != DC_OK) report_contact_error(sidata, pair, contact);
 
     sidata.Fn = out.normal_force;
     const double *ft = out.tangential_force;
@@ -415,8 +424,9 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     }
   }
 
-  void report_contact_error(const SurfacesIntersectData &sidata, const dc_pair &pair,
-                            const dc_contact &contact) {
+  __attribute__((noinline, cold)) void report_contact_error(const SurfacesIntersectData &sidata,
+                                                            const dc_pair &pair,
+                                                            const dc_contact &contact) {
     const TypePair &tp = pairs_[sidata.itype * (ntypes_ + 1) + sidata.jtype];
     dc_contact_state scratch;
     std::memset(&scratch, 0, sizeof(scratch));
