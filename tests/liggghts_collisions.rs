@@ -17,6 +17,8 @@
 #[path = "liggghts/harness.rs"]
 mod harness;
 
+use demcontact::collision::fixed_step::{self, FixedStep};
+use demcontact::collision::{reference, Collision};
 use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
 use harness::{deck, run_ok, scratch, table, vars, Host};
 use std::collections::HashMap;
@@ -86,34 +88,32 @@ impl Case {
     }
 }
 
-/// Core prediction of the host scheme (see `demcontact::collision::fixed_step`):
-/// δ_0 = −gap, δ'_{−1/2} = v0; each step F_n = F(δ_n, δ'_{n−1/2}) when
-/// δ_n > 0, δ'_{n+1/2} = δ'_{n−1/2} − dt F_n/m*, δ_{n+1} = δ_n + dt δ'_{n+1/2};
-/// the collision ends at the first δ_n ≤ 0 after the touch, e = −δ'/v0.
-/// Returns (e, smallest normal force seen).
-fn fixed_step(law: &Law, pair: &Pair, v0: f64, gap: f64, dt: f64) -> (f64, f64) {
-    use demcontact::{Contact, ContactState};
-    use nalgebra::Vector3;
-    let n = Vector3::new(1.0, 0.0, 0.0);
-    let mut state = ContactState::default();
-    let (mut delta, mut u, mut touched, mut fmin) = (-gap, v0, false, f64::INFINITY);
-    loop {
-        if delta > 0.0 {
-            touched = true;
-            let c = Contact {
-                overlap: delta,
-                normal: n,
-                relative_velocity: n * (-u),
-                dt,
-            };
-            let f = law.evaluate(pair, &c, &mut state).unwrap().normal_force;
-            fmin = fmin.min(f);
-            u -= dt * f / pair.effective_mass;
-        } else if touched {
-            return (-u / v0, fmin);
-        }
-        delta += dt * u;
-    }
+/// The core's fixed-step (host-identical) prediction: restitution and
+/// whether it has an attractive normal force.
+fn fixed_step(law: &Law, pair: &Pair, v0: f64, gap: f64, dt: f64) -> (f64, bool) {
+    let c = Collision::new(*law, *pair, v0).unwrap();
+    let o = fixed_step::solve(&c, &FixedStep { dt, initial_gap: gap }).unwrap();
+    assert!(o.separated);
+    (o.restitution, o.attractive_duration > 0.0)
+}
+
+/// The core's reference restitution and its fixed-step discretisation error
+/// at this dt: the worst |e_fixed-step − e_reference| over 16 touch phases
+/// and the phase of this run (the error depends on where in a step the touch
+/// falls).
+fn reference_and_error(law: &Law, pair: &Pair, v0: f64, gap: f64, dt: f64) -> (f64, f64) {
+    let c = Collision::new(*law, *pair, v0).unwrap();
+    let e_ref = reference::solve(&c).unwrap().restitution;
+    let mut gaps: Vec<f64> = (0..16).map(|j| (j as f64 + 0.5) / 16.0 * v0 * dt).collect();
+    gaps.push(gap);
+    let err = gaps
+        .iter()
+        .map(|&g| {
+            let o = fixed_step::solve(&c, &FixedStep { dt, initial_gap: g }).unwrap();
+            (o.restitution - e_ref).abs()
+        })
+        .fold(0.0, f64::max);
+    (e_ref, err)
 }
 
 /// Elastic contact time (linear: π sqrt(m*/k); Hertz: 3.21807 t0) [s].
@@ -234,7 +234,6 @@ fn cases() -> Vec<Case> {
                 r2: 0.007,
                 rho1: 7800.0,
                 rho2: 2500.0,
-                ..base
             });
         }
     }
@@ -271,19 +270,23 @@ fn two_sphere_restitution_equals_the_core_fixed_step_prediction() {
         let gap = 37.3 * c.v * dt;
         let m = collide(Host::Launcher, c, gap, dt, &format!("pp{i}"));
         let law = c.law();
-        let (e_fs, fmin) = fixed_step(&law, &m.pair, m.v0, gap, dt);
+        let (e_fs, attracts) = fixed_step(&law, &m.pair, m.v0, gap, dt);
+        let (e_ref, err) = reference_and_error(&law, &m.pair, m.v0, gap, dt);
         let rel = (m.e - e_fs).abs() / e_fs;
         report.push(format!(
-            "{c:?}: liggghts {:.12} fixed-step {:.12} rel {rel:.1e}",
-            m.e, e_fs
+            "{c:?}: liggghts {:.12} fixed-step {:.12} (rel {rel:.1e}) reference {:.12} (error bound {err:.1e})",
+            m.e, e_fs, e_ref
         ));
         assert!(rel < 1e-9, "{}", report.last().unwrap());
+        assert!((m.e - e_ref).abs() <= err, "{}", report.last().unwrap());
+        // t_c/400 resolves e to better than 2e-3 for every case here
+        assert!(err < 2e-3, "{}", report.last().unwrap());
         let lmin = m.forces.iter().cloned().fold(f64::INFINITY, f64::min);
         match c.separation {
             Separation::Force => assert!(lmin >= 0.0, "{c:?}: attractive force {lmin} N in LIGGGHTS"),
             Separation::Overlap => {
                 assert!(lmin < 0.0, "{c:?}: no attraction under the overlap criterion?");
-                assert!(fmin < 0.0);
+                assert!(attracts, "{c:?}: the core predicts no attraction");
             }
         }
     }
@@ -384,17 +387,23 @@ fn sphere_wall_restitution_equals_the_core_fixed_step_prediction() {
         let dt = contact_time(&pair, c.law, c.v) / 400.0;
         let gap = 13.9 * c.v * dt;
         let m = hit_wall(c, gap, dt, &format!("w{i}"));
-        let (e_fs, _) = fixed_step(&c.law(), &m.pair, m.v0, gap, dt);
+        let (e_fs, attracts) = fixed_step(&c.law(), &m.pair, m.v0, gap, dt);
+        let (e_ref, err) = reference_and_error(&c.law(), &m.pair, m.v0, gap, dt);
         let rel = (m.e - e_fs).abs() / e_fs;
         report.push(format!(
-            "{c:?}: liggghts {:.12} fixed-step {:.12} rel {rel:.1e}",
-            m.e, e_fs
+            "{c:?}: liggghts {:.12} fixed-step {:.12} (rel {rel:.1e}) reference {:.12} (error bound {err:.1e})",
+            m.e, e_fs, e_ref
         ));
         assert!(rel < 1e-9, "{}", report.last().unwrap());
+        assert!((m.e - e_ref).abs() <= err, "{}", report.last().unwrap());
+        assert!(err < 2e-3, "{}", report.last().unwrap());
         let lmin = m.forces.iter().cloned().fold(f64::INFINITY, f64::min);
         match c.separation {
             Separation::Force => assert!(lmin >= 0.0, "{c:?}: attractive wall force {lmin} N"),
-            Separation::Overlap => assert!(lmin < 0.0, "{c:?}: no attraction under the overlap criterion?"),
+            Separation::Overlap => {
+                assert!(lmin < 0.0, "{c:?}: no attraction under the overlap criterion?");
+                assert!(attracts, "{c:?}: the core predicts no attraction");
+            }
         }
     }
     eprintln!("{}", report.join("\n"));
