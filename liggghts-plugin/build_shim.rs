@@ -75,6 +75,10 @@ pub fn build() {
         .include("liggghts-plugin")
         .flag("-fvisibility=hidden")
         .flag("-fvisibility-inlines-hidden")
+        // Fields of LIGGGHTS's SurfacesIntersectData are written one by one just
+        // before the model runs; vector loads of two of them stall on store
+        // forwarding (measured: the largest single cost in the shim).
+        .flag_if_supported("-fno-tree-slp-vectorize")
         // LIGGGHTS headers are not warning-clean; our own code is compiled
         // with the same flags.
         .flag_if_supported("-Wno-unused-parameter")
