@@ -408,3 +408,59 @@ fn sphere_wall_restitution_equals_the_core_fixed_step_prediction() {
     }
     eprintln!("{}", report.join("\n"));
 }
+
+/// An oblique collision with spin (tangential spring and Coulomb slider
+/// active) while the pair drifts across the boundary between two MPI ranks:
+/// sphere 1 starts on rank 0 and migrates to rank 1 in the middle of the
+/// contact, its contact history travelling with it. Velocities and spins
+/// after the collision equal the one-rank run to rounding.
+#[test]
+fn oblique_collision_migrating_between_ranks_matches_one_rank() {
+    let run_with = |host: Host, px: f64, tag: &str| {
+        let dir = scratch(tag);
+        let mut v = vars(&[
+            ("px", px),
+            ("r1", 0.005),
+            ("r2", 0.005),
+            ("rho1", 2500.0),
+            ("rho2", 2500.0),
+            ("young", YOUNG),
+            ("poisson", POISSON),
+            ("e", 0.5),
+            ("mu", FRICTION),
+            ("v", 1.0),
+            ("gap", 1e-4),
+            ("dt", 1e-6),
+            ("steps", 3000.0),
+            // the centre of mass moves 6 mm during the 0.6 ms contact:
+            // sphere 1 (centre at -5.05 mm) crosses x = 0 mid-contact
+            ("drift", 10.0),
+            ("dy", 0.004),
+            ("spin", 50.0),
+        ]);
+        v.push(("model", "demcontact tangential history".to_string()));
+        v.push(("out", "oblique".into()));
+        let (r, out) = run_ok(host, &dir, &deck("two_spheres.in"), &v);
+        let _ = std::fs::remove_dir_all(&dir);
+        (r, out)
+    };
+    let (one, _) = run_with(Host::Launcher, 1.0, "obl1");
+    // the collision is oblique and frictional: spins change
+    assert!((one["wz1"] - 50.0).abs() > 1.0 && one["wz2"].abs() > 1.0, "{one:?}");
+    for host in [Host::MpiLauncher(2), Host::MpiPreload(2)] {
+        let (two, out) = run_with(host, 2.0, &format!("obl{host:?}").replace(['(', ')'], ""));
+        // at the end both spheres are on one rank (they started on two)
+        let nlocal = out.lines().find(|l| l.starts_with("Nlocal:")).unwrap_or("");
+        let w: Vec<&str> = nlocal.split_whitespace().collect();
+        assert_eq!(w.get(1..7), Some(&["1", "ave", "2", "max", "0", "min"][..]), "{nlocal}");
+        for k in ["w1", "w2", "vy1", "vy2", "wz1", "wz2"] {
+            let scale = if k.starts_with('w') && k.len() == 3 { 50.0 } else { 1.0 };
+            assert!(
+                (two[k] - one[k]).abs() <= 1e-12 * scale,
+                "{host:?} {k}: {} vs one rank {}",
+                two[k],
+                one[k]
+            );
+        }
+    }
+}
