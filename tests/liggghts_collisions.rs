@@ -464,3 +464,67 @@ fn oblique_collision_migrating_between_ranks_matches_one_rank() {
         }
     }
 }
+
+/// Cross-check against LIGGGHTS's own implementation: under the overlap
+/// criterion, LIGGGHTS's `model hertz` (damping γ_n = 2 sqrt(5/6) |β|
+/// sqrt(S_n m*), β = ln e / sqrt(ln² e + π²)) is the Tsuji law with
+/// α = sqrt(5) |β| (physics notes), and the β formula is exact for it. So
+/// `model demcontact law tsuji separation overlap`, whose α the core
+/// calibrates numerically, must give the same restitution. The two differ
+/// only by the calibration's accuracy (about 1e-12 in α) and the rounding of
+/// different but equivalent formulas; 1e-9 leaves room for both (observed:
+/// equal in all 15 digits LIGGGHTS prints).
+#[test]
+fn tsuji_overlap_equals_liggghts_builtin_hertz() {
+    for (i, e) in [0.1, 0.5, 0.9].into_iter().enumerate() {
+        let c = Case {
+            law: NormalModel::Tsuji,
+            separation: Separation::Overlap,
+            e,
+            v: 1.0,
+            r1: 0.005,
+            r2: 0.005,
+            rho1: 2500.0,
+            rho2: 2500.0,
+            v_ref: 1.0,
+        };
+        let dt = dt_for(&c);
+        let gap = 11.1 * c.v * dt;
+        let ours = collide(Host::Launcher, &c, gap, dt, &format!("x{i}")).e;
+        let builtin = {
+            // the same deck with LIGGGHTS's model hertz (no tangential
+            // motion in a head-on collision)
+            let dir = scratch(&format!("h{i}"));
+            let pair = Pair::from_bodies(
+                &Body::sphere(YOUNG, POISSON, c.r1, c.rho1),
+                &Body::sphere(YOUNG, POISSON, c.r2, c.rho2),
+                FRICTION,
+            )
+            .unwrap();
+            let mut v = vars(&[
+                ("px", 1.0),
+                ("r1", c.r1),
+                ("r2", c.r2),
+                ("rho1", c.rho1),
+                ("rho2", c.rho2),
+                ("young", YOUNG),
+                ("poisson", POISSON),
+                ("e", e),
+                ("mu", FRICTION),
+                ("v", c.v),
+                ("gap", gap),
+                ("dt", dt),
+                ("steps", steps(&pair, c.law, c.v, gap, dt) as f64),
+            ]);
+            v.push(("model", "hertz tangential history".into()));
+            v.push(("out", "hertz".into()));
+            let (r, _) = run_ok(Host::Launcher, &dir, &deck("two_spheres.in"), &v);
+            let _ = std::fs::remove_dir_all(&dir);
+            (r["w2"] - r["w1"]) / (r["u1"] - r["u2"])
+        };
+        assert!(
+            (ours - builtin).abs() < 1e-9,
+            "e = {e}: demcontact tsuji/overlap {ours:.15}, LIGGGHTS hertz {builtin:.15}"
+        );
+    }
+}
