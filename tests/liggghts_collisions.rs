@@ -264,7 +264,7 @@ fn dt_for(c: &Case) -> f64 {
 #[test]
 fn two_sphere_restitution_equals_the_core_fixed_step_prediction() {
     let mut report = Vec::new();
-    for (i, c) in cases().iter().enumerate().filter(|(_, c)| c.law != NormalModel::Hertz) {
+    for (i, c) in cases().iter().enumerate() {
         let dt = dt_for(c);
         // a gap that is not a whole number of steps: arbitrary touch phase
         let gap = 37.3 * c.v * dt;
@@ -373,11 +373,7 @@ fn hit_wall(c: &Case, gap: f64, dt: f64, tag: &str) -> Measured {
 #[test]
 fn sphere_wall_restitution_equals_the_core_fixed_step_prediction() {
     let mut report = Vec::new();
-    for (i, c) in cases()
-        .iter()
-        .filter(|c| c.r1 == c.r2 && c.law != NormalModel::Hertz)
-        .enumerate()
-    {
+    for (i, c) in cases().iter().filter(|c| c.r1 == c.r2).enumerate() {
         let pair = Pair::from_bodies(
             &Body::sphere(YOUNG, POISSON, c.r1, c.rho1),
             &Body::wall(YOUNG, POISSON),

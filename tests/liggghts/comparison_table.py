@@ -32,8 +32,7 @@ MODELS = [
     ("LIGGGHTS `hertz`", "hertz tangential history"),
     ("LIGGGHTS `hertz limitForce on`", "hertz tangential history limitForce on"),
     ("demcontact `law tsuji separation force` (default)", "demcontact tangential history"),
-    # ("demcontact `law hertz separation force`", "demcontact tangential history law hertz reference_speed 1"),
-    # (add when the core's Hertz + dashpot calibration is in main)
+    ("demcontact `law hertz separation force`", "demcontact tangential history law hertz reference_speed 1"),
     ("demcontact `law tsuji separation overlap`", "demcontact tangential history separation overlap"),
 ]
 
