@@ -1,11 +1,17 @@
 //! Build script: host shims are compiled only when their cargo feature is on,
 //! so the core never needs LIGGGHTS or YADE.
 
+#[cfg(feature = "yade")]
+#[path = "yade-plugin/build_shim.rs"]
+mod yade_shim;
+
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=include/demcontact.h");
     #[cfg(feature = "header-check")]
     header_check();
+    #[cfg(feature = "yade")]
+    yade_shim::build();
 }
 
 /// Generates Rust declarations from `include/demcontact.h`; `tests/header.rs`

@@ -1,0 +1,905 @@
+// plugin.cpp - the demcontact contact law as YADE classes:
+//
+//   Ip2_FrictMat_FrictMat_DemContactPhys   (IPhysFunctor: builds the law once,
+//                                           pair constants per interaction)
+//   DemContactPhys                         (FrictPhys + dc_pair + dc_contact_state)
+//   Law2_ScGeom_DemContactPhys_DemContact  (LawFunctor: one dc_law_evaluate per
+//                                           contact, forces to YADE)
+//
+// The shim only moves data between YADE's objects and the C ABI of the Rust
+// core (include/demcontact.h, through cpp/demcontact.hpp). All physics -
+// effective constants, calibration of the damping to the requested e,
+// separation criterion, tangential history - is computed by the core.
+//
+// YADE's declarations are our own (yade_abi.hpp): Debian ships no headers.
+#include "yade_abi.hpp"
+
+#include "demcontact.hpp"
+
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/archive/xml_iarchive.hpp>
+#include <boost/archive/xml_oarchive.hpp>
+#include <boost/python/make_constructor.hpp>
+#include <boost/python/raw_function.hpp>
+#include <boost/scoped_ptr.hpp>
+#include <boost/serialization/base_object.hpp>
+#include <boost/serialization/export.hpp>
+#include <boost/serialization/nvp.hpp>
+#include <boost/serialization/string.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+namespace py = boost::python;
+
+// ---------------------------------------------------------------------------
+// boost::serialization of the YADE bases we derive from. YADE instantiates the
+// same templates in its own libraries; ours mirror its attribute lists
+// (YADE_CLASS_BASE_DOC_ATTRS order, as shown by `FrictPhys().dict()` etc.).
+namespace boost {
+namespace serialization {
+template <class Archive>
+void serialize(Archive& ar, yade::Vector3r& v, const unsigned int) {
+  ar& boost::serialization::make_nvp("x", v[0]);
+  ar& boost::serialization::make_nvp("y", v[1]);
+  ar& boost::serialization::make_nvp("z", v[2]);
+}
+}  // namespace serialization
+}  // namespace boost
+
+namespace yade {
+// Serializable and the functor bases have no serialized attributes except
+// Functor::label; the IPhys chain has kn, normalForce, ks, shearForce,
+// tangensOfFrictionAngle.
+template <class Archive>
+void serialize_base(Archive&, Serializable&) {}
+}  // namespace yade
+
+namespace boost {
+namespace serialization {
+template <class Archive>
+void serialize(Archive&, yade::Serializable&, const unsigned int) {}
+template <class Archive>
+void serialize(Archive& ar, yade::Functor& f, const unsigned int) {
+  ar& boost::serialization::make_nvp("Serializable", boost::serialization::base_object<yade::Serializable>(f));
+  ar& boost::serialization::make_nvp("label", f.label);
+}
+template <class Archive>
+void serialize(Archive& ar, yade::LawFunctor& f, const unsigned int) {
+  ar& boost::serialization::make_nvp("Functor", boost::serialization::base_object<yade::Functor>(f));
+}
+template <class Archive>
+void serialize(Archive& ar, yade::IPhysFunctor& f, const unsigned int) {
+  ar& boost::serialization::make_nvp("Functor", boost::serialization::base_object<yade::Functor>(f));
+}
+template <class Archive>
+void serialize(Archive& ar, yade::IPhys& p, const unsigned int) {
+  ar& boost::serialization::make_nvp("Serializable", boost::serialization::base_object<yade::Serializable>(p));
+}
+template <class Archive>
+void serialize(Archive& ar, yade::NormPhys& p, const unsigned int) {
+  ar& boost::serialization::make_nvp("IPhys", boost::serialization::base_object<yade::IPhys>(p));
+  ar& boost::serialization::make_nvp("kn", p.kn);
+  ar& boost::serialization::make_nvp("normalForce", p.normalForce);
+}
+template <class Archive>
+void serialize(Archive& ar, yade::NormShearPhys& p, const unsigned int) {
+  ar& boost::serialization::make_nvp("NormPhys", boost::serialization::base_object<yade::NormPhys>(p));
+  ar& boost::serialization::make_nvp("ks", p.ks);
+  ar& boost::serialization::make_nvp("shearForce", p.shearForce);
+}
+template <class Archive>
+void serialize(Archive& ar, yade::FrictPhys& p, const unsigned int) {
+  ar& boost::serialization::make_nvp("NormShearPhys", boost::serialization::base_object<yade::NormShearPhys>(p));
+  ar& boost::serialization::make_nvp("tangensOfFrictionAngle", p.tangensOfFrictionAngle);
+}
+}  // namespace serialization
+}  // namespace boost
+
+namespace demcontact_yade {
+
+using yade::Real;
+using yade::Vector3r;
+namespace abi = yade::abi;
+
+const char* const kLawName = "Law2_ScGeom_DemContactPhys_DemContact";
+const char* const kIp2Name = "Ip2_FrictMat_FrictMat_DemContactPhys";
+const char* const kPhysName = "DemContactPhys";
+
+// ---- laws shared between the Ip2 and loaded interactions --------------------
+// A law is immutable and thread-safe; the calibration (dc_law_new) runs once
+// per distinct configuration. Loaded DemContactPhys objects find their law
+// here again by configuration. Only touched outside the contact loop (Ip2
+// attribute changes, postLoad), under the mutex.
+demcontact::Config to_config(const dc_law_config& c) {
+  demcontact::Config k;
+  k.normal(static_cast<demcontact::NormalModel>(c.normal_model));
+  k.separation(static_cast<demcontact::Separation>(c.separation));
+  switch (c.damping_kind) {
+    case DC_DAMPING_NONE: k.elastic(); break;
+    case DC_DAMPING_NORMALISED: k.normalised_damping(c.damping_value); break;
+    case DC_DAMPING_COEFFICIENT: k.damping_coefficient(c.damping_value); break;
+    default: k.restitution(c.damping_value); break;
+  }
+  k.normal_stiffness(c.normal_stiffness);
+  k.reference_speed(c.reference_speed);
+  switch (c.tangential_model) {
+    case DC_TANGENTIAL_LINEAR: k.linear_tangential(c.tangential_stiffness, c.tangential_damping_ratio); break;
+    case DC_TANGENTIAL_MINDLIN: k.mindlin(c.tangential_damping_ratio); break;
+    default: k.frictionless(); break;
+  }
+  return k;
+}
+
+const dc_law* law_for(const dc_law_config& config) {
+  static std::mutex mutex;
+  static std::vector<std::pair<dc_law_config, demcontact::Law>> laws;
+  std::lock_guard<std::mutex> lock(mutex);
+  for (const auto& l : laws) {
+    if (std::memcmp(&l.first, &config, sizeof config) == 0) return l.second.raw();
+  }
+  laws.emplace_back(config, demcontact::Law(to_config(config)));  // throws demcontact::Error
+  return laws.back().second.raw();
+}
+
+// ---- errors found inside the (OpenMP) interaction loop ----------------------
+// They cannot be thrown there (an exception leaving an OpenMP region
+// terminates YADE): they are counted, the first one is printed, the last kept.
+struct ErrorLog {
+  std::atomic<long> count{0};
+  std::mutex mutex;
+  std::string last;
+  void record(const std::string& where, const std::string& what) {
+    long n = count.fetch_add(1);
+    std::lock_guard<std::mutex> lock(mutex);
+    last = where + ": " + what;
+    if (n == 0) std::fprintf(stderr, "demcontact: %s (further errors are counted in nErrors)\n", last.c_str());
+  }
+};
+ErrorLog& errors() {
+  static ErrorLog log;
+  return log;
+}
+
+void self_check_or_throw();  // below
+
+// ---- raw constructor: keyword attributes like YADE's own classes -----------
+template <class T>
+boost::shared_ptr<T> construct(py::tuple& args, py::dict& kw) {
+  self_check_or_throw();
+  boost::shared_ptr<T> instance(new T);
+  instance->pyHandleCustomCtorArgs(args, kw);
+  if (py::len(args) > 0) {
+    throw std::invalid_argument(std::string(instance->getClassName()) +
+                                ": only keyword arguments are accepted (attribute=value)");
+  }
+  py::list items = kw.items();
+  for (long i = 0; i < py::len(items); ++i) {
+    py::tuple kv = py::extract<py::tuple>(items[i]);
+    instance->pySetAttr(py::extract<std::string>(kv[0]), kv[1]);
+  }
+  instance->callPostLoad();
+  return instance;
+}
+
+// Calls make_constructor(f)(self, *args, **kw): __init__ with keywords.
+template <class F>
+struct RawConstructor {
+  explicit RawConstructor(F f) : ctor(py::make_constructor(f)) {}
+  PyObject* operator()(PyObject* args, PyObject* kw) {
+    py::object a{py::handle<>(py::borrowed(args))};
+    py::dict k = kw ? py::dict(py::handle<>(py::borrowed(kw))) : py::dict();
+    return py::incref(ctor(py::object(a[0]), py::tuple(a.slice(1, py::len(a))), k).ptr());
+  }
+  py::object ctor;
+};
+template <class F>
+py::object raw_constructor(F f) {
+  return py::detail::make_raw_function(py::objects::py_function(
+      RawConstructor<F>(f), boost::mpl::vector2<void, py::object>(), 1, std::numeric_limits<unsigned>::max()));
+}
+
+template <class T>
+Real positive_or_throw(const char* cls, const char* name, const py::object& value) {
+  Real v = py::extract<Real>(value);
+  if (!(v > 0) || !std::isfinite(v)) {
+    std::ostringstream s;
+    s << cls << "." << name << " = " << v << ": must be finite and > 0";
+    throw std::invalid_argument(s.str());
+  }
+  return v;
+}
+
+}  // namespace demcontact_yade
+
+namespace yade {
+using namespace demcontact_yade;
+
+// ===========================================================================
+// DemContactPhys: FrictPhys (so kn/ks/normalForce/shearForce and YADE's
+// utilities that read FrictPhys keep working) + the core's per-pair data.
+class DemContactPhys : public FrictPhys {
+ public:
+  dc_pair pair;              // effective constants (computed by the core)
+  dc_contact_state state;    // the core's per-contact history (4 doubles)
+  dc_law_config config;      // the law of this interaction (to find it after O.load)
+  const dc_law* law;         // shared, immutable, owned by law_for()
+  Real fn;                   // signed normal force of the last step (repulsive > 0)
+  unsigned int flags;        // DC_FLAG_* of the last step
+
+  DemContactPhys() : FrictPhys(), law(nullptr), fn(0), flags(0) {
+    std::memset(&pair, 0, sizeof pair);
+    std::memset(&state, 0, sizeof state);
+    dc_law_config_default(&config);
+    kn = ks = 0;
+    createIndex();
+  }
+  ~DemContactPhys() override {}
+
+  // REGISTER_CLASS_INDEX(DemContactPhys, FrictPhys)
+  static int& index_static() {
+    static int index = -1;
+    return index;
+  }
+  int& modifyClassIndex() override { return index_static(); }
+  const int& getClassIndex() const override { return index_static(); }
+  const int& getBaseClassIndex(int depth) const override {
+    static boost::scoped_ptr<FrictPhys> base(new FrictPhys);
+    if (depth == 1) return base->getClassIndex();
+    return base->getBaseClassIndex(depth - 1);
+  }
+  std::string getClassName() const override { return kPhysName; }
+  std::string getBaseClassName(unsigned int i = 0) const override { return i == 0 ? "FrictPhys" : ""; }
+  int getBaseClassNumber() const override { return 1; }
+
+  void pySetAttr(const std::string& key, const py::object& v) override;
+  py::dict pyDict() const override;
+  void callPostLoad() override {
+    // After O.load: find the (identical) law again; an invalid stored
+    // configuration is an error of the archive.
+    law = law_for(config);
+  }
+  void pyRegisterClass(py::object scope) override;
+
+  template <class Archive>
+  void serialize(Archive& ar, const unsigned int) {
+    ar& boost::serialization::make_nvp("FrictPhys", boost::serialization::base_object<FrictPhys>(*this));
+    ar& boost::serialization::make_nvp("effectiveMass", pair.effective_mass);
+    ar& boost::serialization::make_nvp("effectiveRadius", pair.effective_radius);
+    ar& boost::serialization::make_nvp("effectiveYoung", pair.effective_young);
+    ar& boost::serialization::make_nvp("effectiveShear", pair.effective_shear);
+    ar& boost::serialization::make_nvp("friction", pair.friction);
+    ar& boost::serialization::make_nvp("tangentialDisplacementX", state.tangential_displacement[0]);
+    ar& boost::serialization::make_nvp("tangentialDisplacementY", state.tangential_displacement[1]);
+    ar& boost::serialization::make_nvp("tangentialDisplacementZ", state.tangential_displacement[2]);
+    ar& boost::serialization::make_nvp("referenceOverlap", state.reference_overlap);
+    ar& boost::serialization::make_nvp("normalModel", config.normal_model);
+    ar& boost::serialization::make_nvp("separation", config.separation);
+    ar& boost::serialization::make_nvp("dampingKind", config.damping_kind);
+    ar& boost::serialization::make_nvp("tangentialModel", config.tangential_model);
+    ar& boost::serialization::make_nvp("dampingValue", config.damping_value);
+    ar& boost::serialization::make_nvp("normalStiffness", config.normal_stiffness);
+    ar& boost::serialization::make_nvp("referenceSpeed", config.reference_speed);
+    ar& boost::serialization::make_nvp("tangentialStiffness", config.tangential_stiffness);
+    ar& boost::serialization::make_nvp("tangentialDampingRatio", config.tangential_damping_ratio);
+    ar& boost::serialization::make_nvp("fn", fn);
+    ar& boost::serialization::make_nvp("flags", flags);
+    if (Archive::is_loading::value) callPostLoad();
+  }
+};
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Winvalid-offsetof"
+static_assert(offsetof(DemContactPhys, pair) == sizeof(FrictPhys), "DemContactPhys extends FrictPhys at 0x68");
+#pragma GCC diagnostic pop
+
+// ===========================================================================
+class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
+ public:
+  struct Params {
+    std::string law_name = "tsuji";
+    std::string separation_name = "force";
+    std::string tangential_name = "mindlin";
+    Real en = 1.0;
+    Real kn = 0.0;
+    Real ks = 0.0;
+    Real tangentialDamping = 0.0;
+    Real referenceSpeed = 0.0;
+  } prm;
+  dc_law_config config;
+  const dc_law* law = nullptr;
+
+  Ip2_FrictMat_FrictMat_DemContactPhys() { dc_law_config_default(&config); }
+  ~Ip2_FrictMat_FrictMat_DemContactPhys() override {}
+
+  std::string getClassName() const override { return kIp2Name; }
+  std::string getBaseClassName(unsigned int i = 0) const override { return i == 0 ? "IPhysFunctor" : ""; }
+  int getBaseClassNumber() const override { return 1; }
+  std::string get2DFunctorType1() const override { return "FrictMat"; }
+  std::string get2DFunctorType2() const override { return "FrictMat"; }
+
+  // Translates the names to a dc_law_config and builds (calibrates) the law;
+  // throws std::invalid_argument (Python ValueError) naming the parameter.
+  void callPostLoad() override {
+    dc_law_config c;
+    dc_law_config_default(&c);
+    if (prm.law_name == "linear") c.normal_model = DC_NORMAL_LINEAR;
+    else if (prm.law_name == "hertz") c.normal_model = DC_NORMAL_HERTZ;
+    else if (prm.law_name == "tsuji") c.normal_model = DC_NORMAL_TSUJI;
+    else throw std::invalid_argument(std::string(kIp2Name) + ".law = '" + prm.law_name +
+                                     "': unknown law name (allowed: 'linear', 'hertz', 'tsuji')");
+    if (prm.separation_name == "overlap") c.separation = DC_SEPARATION_OVERLAP;
+    else if (prm.separation_name == "force") c.separation = DC_SEPARATION_FORCE;
+    else throw std::invalid_argument(std::string(kIp2Name) + ".separation = '" + prm.separation_name +
+                                     "': unknown separation criterion (allowed: 'overlap', 'force')");
+    if (prm.tangential_name == "none") c.tangential_model = DC_TANGENTIAL_NONE;
+    else if (prm.tangential_name == "linear") c.tangential_model = DC_TANGENTIAL_LINEAR;
+    else if (prm.tangential_name == "mindlin") c.tangential_model = DC_TANGENTIAL_MINDLIN;
+    else throw std::invalid_argument(std::string(kIp2Name) + ".tangential = '" + prm.tangential_name +
+                                     "': unknown tangential model (allowed: 'none', 'linear', 'mindlin')");
+    if (!(prm.en > 0.0 && prm.en <= 1.0)) {
+      std::ostringstream s;
+      s << kIp2Name << ".en = " << prm.en << ": the coefficient of restitution must lie in (0, 1]";
+      throw std::invalid_argument(s.str());
+    }
+    c.damping_kind = DC_DAMPING_RESTITUTION;
+    c.damping_value = prm.en;
+    c.normal_stiffness = prm.kn;
+    c.reference_speed = prm.referenceSpeed;
+    c.tangential_stiffness = prm.ks;
+    c.tangential_damping_ratio = prm.tangentialDamping;
+    try {
+      law = law_for(c);
+    } catch (const demcontact::Error& e) {
+      throw std::invalid_argument(std::string(kIp2Name) + ": " + e.what());
+    }
+    config = c;
+  }
+
+  void go(const boost::shared_ptr<Material>& m1, const boost::shared_ptr<Material>& m2,
+          const boost::shared_ptr<Interaction>& I) override;
+
+  void pySetAttr(const std::string& key, const py::object& v) override;
+  py::dict pyDict() const override;
+  void pyRegisterClass(py::object scope) override;
+
+  template <class Archive>
+  void serialize(Archive& ar, const unsigned int) {
+    ar& boost::serialization::make_nvp("IPhysFunctor", boost::serialization::base_object<IPhysFunctor>(*this));
+    ar& boost::serialization::make_nvp("law", prm.law_name);
+    ar& boost::serialization::make_nvp("separation", prm.separation_name);
+    ar& boost::serialization::make_nvp("tangential", prm.tangential_name);
+    ar& boost::serialization::make_nvp("en", prm.en);
+    ar& boost::serialization::make_nvp("kn", prm.kn);
+    ar& boost::serialization::make_nvp("ks", prm.ks);
+    ar& boost::serialization::make_nvp("tangentialDamping", prm.tangentialDamping);
+    ar& boost::serialization::make_nvp("referenceSpeed", prm.referenceSpeed);
+    if (Archive::is_loading::value) callPostLoad();
+  }
+};
+
+// ===========================================================================
+class Law2_ScGeom_DemContactPhys_DemContact : public LawFunctor {
+ public:
+  Law2_ScGeom_DemContactPhys_DemContact() {}
+  ~Law2_ScGeom_DemContactPhys_DemContact() override {}
+
+  std::string getClassName() const override { return kLawName; }
+  std::string getBaseClassName(unsigned int i = 0) const override { return i == 0 ? "LawFunctor" : ""; }
+  int getBaseClassNumber() const override { return 1; }
+  std::string get2DFunctorType1() const override { return "ScGeom"; }
+  std::string get2DFunctorType2() const override { return kPhysName; }
+
+  bool go(boost::shared_ptr<IGeom>& ig, boost::shared_ptr<IPhys>& ip, Interaction* I) override;
+
+  void pySetAttr(const std::string& key, const py::object& v) override { LawFunctor::pySetAttr(key, v); }
+  py::dict pyDict() const override { return LawFunctor::pyDict(); }
+  void callPostLoad() override {}
+  void pyRegisterClass(py::object scope) override;
+
+  template <class Archive>
+  void serialize(Archive& ar, const unsigned int) {
+    ar& boost::serialization::make_nvp("LawFunctor", boost::serialization::base_object<LawFunctor>(*this));
+  }
+};
+
+// ---- Ip2::go ------------------------------------------------------------------
+namespace {
+// Radius and mass of one body for the pair constants: a Sphere has its own,
+// anything else (wall, facet, box) is treated as a flat, immovable body
+// (radius = mass = infinity; dc_pair_from_spheres' convention for a wall).
+void body_radius_mass(const Body* b, Real& radius, Real& mass) {
+  const Shape* shape = abi::at<boost::shared_ptr<Shape>>(b, abi::body_shape).get();
+  const State* st = abi::at<boost::shared_ptr<State>>(b, abi::body_state).get();
+  if (shape && dynamic_cast<const Sphere*>(shape)) {
+    radius = abi::at<Real>(shape, abi::sphere_radius);
+    mass = abi::at<Real>(st, abi::state_mass);
+  } else {
+    radius = std::numeric_limits<Real>::infinity();
+    mass = std::numeric_limits<Real>::infinity();
+  }
+}
+}  // namespace
+
+void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>& m1,
+                                             const boost::shared_ptr<Material>& m2,
+                                             const boost::shared_ptr<Interaction>& I) {
+  boost::shared_ptr<IPhys>& phys = abi::at<boost::shared_ptr<IPhys>>(I.get(), abi::interaction_phys);
+  if (phys) return;
+  const int id1 = abi::at<int>(I.get(), abi::interaction_id1);
+  const int id2 = abi::at<int>(I.get(), abi::interaction_id2);
+  const FrictMat* f1 = static_cast<const FrictMat*>(m1.get());
+  const FrictMat* f2 = static_cast<const FrictMat*>(m2.get());
+  boost::shared_ptr<DemContactPhys> p(new DemContactPhys);
+  // YADE's ScGeom normal points from body 1 to body 2; the core's from j to
+  // i: i = body 2, j = body 1.
+  Real r1, ms1, r2, ms2;
+  body_radius_mass(Body::byId(id1, scene).get(), r1, ms1);
+  body_radius_mass(Body::byId(id2, scene).get(), r2, ms2);
+  // Friction as in YADE's Ip2_FrictMat_FrictMat_FrictPhys: tan(min angle).
+  const Real mu = std::tan(std::min(f1->frictionAngle, f2->frictionAngle));
+  dc_error err;
+  dc_status s = dc_pair_from_spheres(f2->young, f2->poisson, r2, ms2, f1->young, f1->poisson, r1, ms1, mu, &p->pair, &err);
+  if (s == DC_OK && law) s = dc_pair_check(law, &p->pair, &err);
+  if (s != DC_OK || !law) {
+    std::ostringstream where;
+    where << kIp2Name << " (bodies " << id1 << ", " << id2 << "; materials " << f1->id << ", " << f2->id << ")";
+    errors().record(where.str(), law ? err.message : "no law configured");
+    p->law = nullptr;
+  } else {
+    p->law = law;
+  }
+  p->config = config;
+  p->tangensOfFrictionAngle = mu;
+  phys = p;
+}
+
+// ---- Law2::go -------------------------------------------------------------------
+bool Law2_ScGeom_DemContactPhys_DemContact::go(boost::shared_ptr<IGeom>& ig, boost::shared_ptr<IPhys>& ip,
+                                              Interaction* I) {
+  const ScGeom* geom = static_cast<const ScGeom*>(ig.get());
+  DemContactPhys* phys = static_cast<DemContactPhys*>(ip.get());
+  const Real delta = geom->penetrationDepth;
+  // Contact over when the surfaces no longer overlap: YADE erases the
+  // interaction (a new one, with a fresh state, is made on the next touch).
+  if (!(delta > 0)) return false;
+  if (!phys->law) return true;  // error recorded by the Ip2
+  const int id1 = abi::at<int>(I, abi::interaction_id1);
+  const int id2 = abi::at<int>(I, abi::interaction_id2);
+  if (abi::at<bool>(scene, abi::scene_is_periodic)) {
+    errors().record(kLawName, "periodic cells are not supported (no force applied)");
+    return true;
+  }
+  const Body* b1 = Body::byId(id1, scene).get();
+  const Body* b2 = Body::byId(id2, scene).get();
+  const State* s1 = abi::at<boost::shared_ptr<State>>(b1, abi::body_state).get();
+  const State* s2 = abi::at<boost::shared_ptr<State>>(b2, abi::body_state).get();
+  const Real dt = abi::at<Real>(scene, abi::scene_dt);
+  // v_2 - v_1 at the contact point = v_i - v_j.
+  const Vector3r v = geom->getIncidentVel(s1, s2, dt, true);
+  dc_contact c;
+  c.overlap = delta;
+  for (int k = 0; k < 3; ++k) {
+    c.normal[k] = geom->normal[k];
+    c.relative_velocity[k] = v[k];
+  }
+  c.dt = dt;
+  dc_force f;
+  dc_error err;
+  dc_status s = dc_law_evaluate(phys->law, &phys->pair, &c, &phys->state, &f, &err);
+  if (s != DC_OK) {
+    std::ostringstream where;
+    where << kLawName << " (bodies " << id1 << ", " << id2 << ")";
+    errors().record(where.str(), err.message);
+    return true;
+  }
+  phys->fn = f.normal_force;
+  phys->flags = f.flags;
+  const Vector3r F(f.force[0], f.force[1], f.force[2]);  // on i = body 2
+  const Vector3r Ft(f.tangential_force[0], f.tangential_force[1], f.tangential_force[2]);
+  phys->shearForce = Ft;
+  phys->normalForce = F - Ft;
+  if (f.flags & DC_FLAG_ENGAGED) {
+    ForceContainer& forces = abi::at<ForceContainer>(scene, abi::scene_forces);
+    const Vector3r& cp = geom->contactPoint;
+    const Vector3r& x1 = abi::at<Vector3r>(s1, abi::state_pos);
+    const Vector3r& x2 = abi::at<Vector3r>(s2, abi::state_pos);
+    forces.addForce(id2, F);
+    forces.addForce(id1, -F);
+    forces.addTorque(id2, (cp - x2).cross(F));
+    forces.addTorque(id1, (cp - x1).cross(-F));
+  }
+  return true;
+}
+
+// ---- Python attributes --------------------------------------------------------
+namespace {
+py::object vec(const double* d) { return py::object(Vector3r(d[0], d[1], d[2])); }
+void set_vec(double* d, const py::object& o) {
+  Vector3r v = py::extract<Vector3r>(o);
+  for (int k = 0; k < 3; ++k) d[k] = v[k];
+}
+}  // namespace
+
+void DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
+  if (key == "effectiveMass") pair.effective_mass = py::extract<Real>(v);
+  else if (key == "effectiveRadius") pair.effective_radius = py::extract<Real>(v);
+  else if (key == "effectiveYoung") pair.effective_young = py::extract<Real>(v);
+  else if (key == "effectiveShear") pair.effective_shear = py::extract<Real>(v);
+  else if (key == "friction") pair.friction = py::extract<Real>(v);
+  else if (key == "tangentialDisplacement") set_vec(state.tangential_displacement, v);
+  else if (key == "referenceOverlap") state.reference_overlap = py::extract<Real>(v);
+  else if (key == "fn") fn = py::extract<Real>(v);
+  else FrictPhys::pySetAttr(key, v);
+}
+
+py::dict DemContactPhys::pyDict() const {
+  py::dict d = FrictPhys::pyDict();
+  d["effectiveMass"] = pair.effective_mass;
+  d["effectiveRadius"] = pair.effective_radius;
+  d["effectiveYoung"] = pair.effective_young;
+  d["effectiveShear"] = pair.effective_shear;
+  d["friction"] = pair.friction;
+  d["tangentialDisplacement"] = vec(state.tangential_displacement);
+  d["referenceOverlap"] = state.reference_overlap;
+  d["fn"] = fn;
+  d["flags"] = flags;
+  return d;
+}
+
+void Ip2_FrictMat_FrictMat_DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
+  const char* c = kIp2Name;
+  if (key == "law") prm.law_name = py::extract<std::string>(v);
+  else if (key == "separation") prm.separation_name = py::extract<std::string>(v);
+  else if (key == "tangential") prm.tangential_name = py::extract<std::string>(v);
+  else if (key == "en") prm.en = py::extract<Real>(v);
+  else if (key == "kn") prm.kn = positive_or_throw<Real>(c, "kn", v);
+  else if (key == "ks") prm.ks = positive_or_throw<Real>(c, "ks", v);
+  else if (key == "tangentialDamping") {
+    Real x = py::extract<Real>(v);
+    if (!(x >= 0) || !std::isfinite(x)) throw std::invalid_argument(std::string(c) + ".tangentialDamping must be finite and >= 0");
+    prm.tangentialDamping = x;
+  } else if (key == "referenceSpeed") prm.referenceSpeed = positive_or_throw<Real>(c, "referenceSpeed", v);
+  else IPhysFunctor::pySetAttr(key, v);
+}
+
+py::dict Ip2_FrictMat_FrictMat_DemContactPhys::pyDict() const {
+  py::dict d = IPhysFunctor::pyDict();
+  d["law"] = prm.law_name;
+  d["separation"] = prm.separation_name;
+  d["tangential"] = prm.tangential_name;
+  d["en"] = prm.en;
+  d["kn"] = prm.kn;
+  d["ks"] = prm.ks;
+  d["tangentialDamping"] = prm.tangentialDamping;
+  d["referenceSpeed"] = prm.referenceSpeed;
+  return d;
+}
+
+namespace {
+// A read/write Python property going through pySetAttr (validation) and
+// callPostLoad (the law is rebuilt and checked after every change).
+template <class T>
+void add_attr(py::class_<T, boost::shared_ptr<T>, py::bases<IPhysFunctor>, boost::noncopyable>& cls,
+              const char* name, const char* doc) {
+  std::string key = name;
+  cls.add_property(
+      name, py::make_function([key](T& self) { return self.pyDict()[key]; },
+                              py::default_call_policies(), boost::mpl::vector2<py::object, T&>()),
+      py::make_function(
+          [key](T& self, py::object v) {
+            const typename T::Params backup = self.prm;  // restored on error
+            try {
+              self.pySetAttr(key, v);
+              self.callPostLoad();
+            } catch (...) {
+              self.prm = backup;
+              throw;
+            }
+          },
+          py::default_call_policies(), boost::mpl::vector3<void, T&, py::object>()),
+      doc);
+}
+}  // namespace
+
+}  // namespace yade
+
+// ---- Python classes -------------------------------------------------------------
+namespace yade {
+
+void DemContactPhys::pyRegisterClass(py::object scope) {
+  checkPyClassRegistersItself(kPhysName);
+  py::scope here(scope);
+  py::docstring_options opts(true, true, false);
+  py::class_<DemContactPhys, boost::shared_ptr<DemContactPhys>, py::bases<FrictPhys>, boost::noncopyable> cls(
+      kPhysName,
+      "Interaction physics of the demcontact law (created by :yref:`Ip2_FrictMat_FrictMat_DemContactPhys`). "
+      "Holds the pair constants and the per-contact history computed and updated by the demcontact core. "
+      "normalForce/shearForce (inherited from FrictPhys) are the forces on body 2 of the last step; "
+      "kn and ks are not used (0).",
+      py::no_init);
+  cls.def("__init__", raw_constructor(construct<DemContactPhys>));
+  const char* attrs[][2] = {
+      {"effectiveMass", "effective mass m* = m1 m2/(m1+m2) [kg] (sphere-wall: the sphere's mass)"},
+      {"effectiveRadius", "effective radius R* = R1 R2/(R1+R2) [m] (sphere-wall: the sphere's radius)"},
+      {"effectiveYoung", "effective modulus, 1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2 [Pa]"},
+      {"effectiveShear", "effective shear modulus, 1/G* = (2-nu1)/G1 + (2-nu2)/G2 [Pa]"},
+      {"friction", "Coulomb coefficient tan(min(frictionAngle1, frictionAngle2)) [-]"},
+      {"tangentialDisplacement", "tangential spring elongation of the core's history [m]"},
+      {"referenceOverlap", "overlap at force release (force separation; 0 otherwise) [m]"},
+      {"fn", "signed normal force of the last step, repulsive > 0 [N]"},
+  };
+  for (auto& a : attrs) {
+    std::string key = a[0];
+    cls.add_property(a[0],
+                     py::make_function([key](DemContactPhys& s) { return s.pyDict()[key]; },
+                                       py::default_call_policies(),
+                                       boost::mpl::vector2<py::object, DemContactPhys&>()),
+                     py::make_function([key](DemContactPhys& s, py::object v) { s.pySetAttr(key, v); },
+                                       py::default_call_policies(),
+                                       boost::mpl::vector3<void, DemContactPhys&, py::object>()),
+                     a[1]);
+  }
+  cls.add_property("flags", py::make_function([](DemContactPhys& s) { return s.flags; },
+                                              py::default_call_policies(),
+                                              boost::mpl::vector2<unsigned int, DemContactPhys&>()),
+                   "DC_FLAG_* of the last step: 1 engaged, 2 sliding, 4 force-released (read-only)");
+}
+
+void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
+  checkPyClassRegistersItself(kIp2Name);
+  py::scope here(scope);
+  py::docstring_options opts(true, true, false);
+  using T = Ip2_FrictMat_FrictMat_DemContactPhys;
+  py::class_<T, boost::shared_ptr<T>, py::bases<IPhysFunctor>, boost::noncopyable> cls(
+      kIp2Name,
+      "Creates :yref:`DemContactPhys` for two FrictMat bodies (spheres, or a sphere and a wall/facet/box, "
+      "the latter taken as flat and immovable). The normal law, the separation criterion and the "
+      "requested coefficient of restitution select one demcontact law; its damping is calibrated by "
+      "the core (exactly, for the chosen separation criterion) when an attribute is set. "
+      "Pair constants come from young, poisson, frictionAngle of both materials and the bodies' radii "
+      "and masses. Bad values raise ValueError naming the attribute.",
+      py::no_init);
+  cls.def("__init__", raw_constructor(construct<T>));
+  add_attr(cls, "law", "normal law: 'linear' (spring-dashpot, needs kn), 'hertz' (Hertz + constant dashpot, "
+                       "needs referenceSpeed), 'tsuji' (Hertz with Tsuji damping; e independent of speed)");
+  add_attr(cls, "separation", "contact end: 'force' (when the normal force returns to zero; never attractive, "
+                              "Zhang & Whiten 1996) or 'overlap' (when the overlap returns to zero)");
+  add_attr(cls, "en", "requested normal coefficient of restitution, in (0, 1]");
+  add_attr(cls, "kn", "normal stiffness of law='linear' [N/m] (> 0)");
+  add_attr(cls, "tangential", "tangential model: 'mindlin' (k_t = 8 G* sqrt(R* delta)), 'linear' (k_t = ks) "
+                              "or 'none' (frictionless)");
+  add_attr(cls, "ks", "tangential stiffness of tangential='linear' [N/m] (> 0)");
+  add_attr(cls, "tangentialDamping", "tangential dashpot as a ratio of critical damping (>= 0)");
+  add_attr(cls, "referenceSpeed", "law='hertz': impact speed at which en is met exactly [m/s] (> 0)");
+  cls.add_property("normalisedDamping",
+                   py::make_function(
+                       [](T& s) {
+                         double d = 0;
+                         dc_error err;
+                         if (!s.law) return std::numeric_limits<double>::quiet_NaN();
+                         demcontact::check(dc_law_normalised_damping(s.law, &d, &err), err);
+                         return d;
+                       },
+                       py::default_call_policies(), boost::mpl::vector2<double, T&>()),
+                   "damping the core calibrated for en: a (linear), alpha (tsuji, m* convention), b (hertz)");
+}
+
+py::dict self_check_report();
+
+void Law2_ScGeom_DemContactPhys_DemContact::pyRegisterClass(py::object scope) {
+  checkPyClassRegistersItself(kLawName);
+  py::scope here(scope);
+  py::docstring_options opts(true, true, false);
+  using T = Law2_ScGeom_DemContactPhys_DemContact;
+  py::class_<T, boost::shared_ptr<T>, py::bases<LawFunctor>, boost::noncopyable> cls(
+      kLawName,
+      "The demcontact contact law (Rust core, C ABI) on ScGeom + DemContactPhys: normal force of the "
+      "chosen law with its separation criterion, Mindlin/linear tangential spring with Coulomb slider. "
+      "The interaction is erased when the overlap is <= 0. Errors found inside the (parallel) "
+      "interaction loop cannot raise there: they are printed once and counted in nErrors/lastError. "
+      "Periodic cells are not supported.",
+      py::no_init);
+  cls.def("__init__", raw_constructor(construct<T>));
+  cls.add_static_property("nErrors", py::make_function([]() { return errors().count.load(); },
+                                                       py::default_call_policies(), boost::mpl::vector1<long>()));
+  cls.add_static_property("lastError", py::make_function(
+                                           []() {
+                                             std::lock_guard<std::mutex> lock(errors().mutex);
+                                             return errors().last;
+                                           },
+                                           py::default_call_policies(), boost::mpl::vector1<std::string>()));
+  py::def("demcontactSelfCheck", &self_check_report,
+          "Runs the ABI self-check of the demcontact YADE plugin; returns a dict of probes (name -> 'ok' or "
+          "the mismatch). Constructing any demcontact class raises RuntimeError if a probe fails.");
+  py::def("demcontactVersion", +[]() { return std::string(dc_version()); }, "version of the demcontact core");
+}
+
+// ---- registration with YADE's class factory -----------------------------------
+namespace {
+template <class T>
+Factorable* create() {
+  return new T;
+}
+template <class T>
+boost::shared_ptr<Factorable> create_shared() {
+  return boost::shared_ptr<T>(new T);
+}
+template <class T>
+void* create_pure() {
+  return new T;
+}
+template <class T>
+void register_one(ClassFactory& f, const char* name) {
+  f.registerFactorable(name, &create<T>, &create_shared<T>, &create_pure<T>);
+}
+
+__attribute__((constructor)) void register_demcontact_classes() {
+  ClassFactory& f = Singleton<ClassFactory>::instance();
+  register_one<DemContactPhys>(f, kPhysName);
+  register_one<Ip2_FrictMat_FrictMat_DemContactPhys>(f, kIp2Name);
+  register_one<Law2_ScGeom_DemContactPhys_DemContact>(f, kLawName);
+  static const char* info[] = {__FILE__, kPhysName, kIp2Name, kLawName, nullptr};
+  f.registerPluginClasses(info);
+}
+}  // namespace
+
+// ---- ABI self-check ----------------------------------------------------------------
+// Values set from Python through YADE's own attribute code, read back in C++
+// through our declarations. Any mismatch means this binary is not the one the
+// shim was built for.
+namespace {
+struct Probe {
+  py::dict report;
+  bool ok = true;
+  void expect(const char* name, bool cond, const std::string& detail = "") {
+    report[name] = cond ? std::string("ok") : ("MISMATCH " + detail);
+    ok = ok && cond;
+  }
+};
+bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same(const Vector3r& a, const Vector3r& b) { return same(a[0], b[0]) && same(a[1], b[1]) && same(a[2], b[2]); }
+}  // namespace
+
+py::dict self_check_report() {
+  Probe p;
+  py::object config = py::import("yade.config");
+  std::string version = py::extract<std::string>(config.attr("version"));
+  p.expect("version", version == "2023.02a", "YADE " + version + ", shim built for 2023.02a");
+  int bits = py::extract<int>(config.attr("highPrecisionBits"));
+  p.expect("Real", bits == 64 && sizeof(Real) == 8,
+           "Real has " + std::to_string(bits) + " bits, shim built for double (yade-double)");
+  py::list features(config.attr("features"));
+  p.expect("OPENMP", features.count("OPENMP") == 1, "YADE built without OpenMP: ForceContainer layout differs");
+  if (!p.ok) return p.report;
+
+  py::object w = py::import("yade.wrapper");
+  // Material chain (ElastMat/FrictMat layout)
+  py::object m = w.attr("FrictMat")();
+  m.attr("young") = 1.25e7;
+  m.attr("poisson") = 0.3125;
+  m.attr("frictionAngle") = 0.4375;
+  m.attr("density") = 2750.5;
+  FrictMat* mp = dynamic_cast<FrictMat*>(static_cast<Material*>(py::extract<Material*>(m)));
+  p.expect("FrictMat", mp && mp->young == 1.25e7 && mp->poisson == 0.3125 && mp->frictionAngle == 0.4375 &&
+                           mp->density == 2750.5,
+           "young/poisson/frictionAngle/density not where declared");
+  // State
+  py::object s = w.attr("State")();
+  s.attr("pos") = Vector3r(1.5, -2.25, 3.125);
+  s.attr("vel") = Vector3r(0.5, 0.75, -1.25);
+  s.attr("angVel") = Vector3r(-3.5, 4.25, 5.0);
+  s.attr("mass") = 7.75;
+  State* sp = py::extract<State*>(s);
+  p.expect("State", same(abi::at<Vector3r>(sp, abi::state_pos), Vector3r(1.5, -2.25, 3.125)) &&
+                        same(abi::at<Vector3r>(sp, abi::state_vel), Vector3r(0.5, 0.75, -1.25)) &&
+                        same(abi::at<Vector3r>(sp, abi::state_angvel), Vector3r(-3.5, 4.25, 5.0)) &&
+                        abi::at<Real>(sp, abi::state_mass) == 7.75,
+           "pos/vel/angVel/mass not at 0x58/0x90/0xb0/0xa8");
+  // Sphere
+  py::object sh = w.attr("Sphere")();
+  sh.attr("radius") = 0.0625;
+  Shape* shp = py::extract<Shape*>(sh);
+  p.expect("Sphere", dynamic_cast<Sphere*>(shp) && abi::at<Real>(shp, abi::sphere_radius) == 0.0625,
+           "Sphere::radius not at 0x60");
+  // Body
+  py::object b = w.attr("Body")();
+  b.attr("state") = s;
+  b.attr("shape") = sh;
+  b.attr("material") = m;
+  Body* bp = py::extract<Body*>(b);
+  int pyid = py::extract<int>(b.attr("id"));
+  p.expect("Body", abi::at<boost::shared_ptr<State>>(bp, abi::body_state).get() == sp &&
+                       abi::at<boost::shared_ptr<Shape>>(bp, abi::body_shape).get() == shp &&
+                       abi::at<boost::shared_ptr<Material>>(bp, abi::body_material).get() == mp &&
+                       abi::at<int>(bp, abi::body_id) == pyid,
+           "id/material/state/shape not at 0x18/0x28/0x38/0x48");
+  // Physics: FrictPhys members written from Python, read here (pins our
+  // FrictPhys declaration that DemContactPhys extends)
+  boost::shared_ptr<DemContactPhys> dp(new DemContactPhys);
+  py::object ph(boost::static_pointer_cast<IPhys>(dp));
+  ph.attr("kn") = 11.5;
+  ph.attr("ks") = 12.5;
+  ph.attr("normalForce") = Vector3r(1, 2, 3);
+  ph.attr("shearForce") = Vector3r(4, 5, 6);
+  ph.attr("tangensOfFrictionAngle") = 0.625;
+  ph.attr("effectiveMass") = 0.03125;
+  std::string cls = py::extract<std::string>(ph.attr("__class__").attr("__name__"));
+  p.expect("DemContactPhys", cls == kPhysName && dp->kn == 11.5 && dp->ks == 12.5 &&
+                                 same(dp->normalForce, Vector3r(1, 2, 3)) && same(dp->shearForce, Vector3r(4, 5, 6)) &&
+                                 dp->tangensOfFrictionAngle == 0.625 && dp->pair.effective_mass == 0.03125,
+           "FrictPhys members not at 0x20/0x40/0x28/0x48/0x60 (or Python class " + cls + ")");
+  // Interaction geom/phys/ids, ScGeom as constructed by YADE
+  py::object it = w.attr("Interaction")();
+  py::object g = w.attr("ScGeom")();
+  it.attr("geom") = g;
+  it.attr("phys") = ph;
+  Interaction* ip = py::extract<Interaction*>(it);
+  IGeom* gp = py::extract<IGeom*>(g);
+  ScGeom* sg = dynamic_cast<ScGeom*>(gp);
+  int i1 = py::extract<int>(it.attr("id1")), i2 = py::extract<int>(it.attr("id2"));
+  p.expect("Interaction", abi::at<boost::shared_ptr<IGeom>>(ip, abi::interaction_geom).get() == gp &&
+                              abi::at<boost::shared_ptr<IPhys>>(ip, abi::interaction_phys).get() == dp.get() &&
+                              abi::at<int>(ip, abi::interaction_id1) == i1 && abi::at<int>(ip, abi::interaction_id2) == i2,
+           "id1/id2/geom/phys not at 0x58/0x5c/0x70/0x80");
+  p.expect("ScGeom", sg && same(sg->normal, py::extract<Vector3r>(g.attr("normal"))) &&
+                         same(sg->contactPoint, py::extract<Vector3r>(g.attr("contactPoint"))) &&
+                         same(sg->penetrationDepth, py::extract<double>(g.attr("penetrationDepth"))) &&
+                         same(sg->refR1, py::extract<double>(g.attr("refR1"))) &&
+                         same(sg->refR2, py::extract<double>(g.attr("refR2"))) &&
+                         same(sg->shearInc, py::extract<Vector3r>(g.attr("shearInc"))),
+           "normal/contactPoint/refR1/refR2/penetrationDepth/shearInc differ from Python's");
+  // Scene (dt, iter, periodic) of the current scene, read-only
+  py::object O = w.attr("Omega")();
+  Scene* scp = py::extract<Scene*>(O.attr("_sceneObj"));
+  double dt = py::extract<double>(O.attr("dt"));
+  long iter = py::extract<long>(O.attr("iter"));
+  bool periodic = py::extract<bool>(O.attr("periodic"));
+  p.expect("Scene", same(abi::at<Real>(scp, abi::scene_dt), dt) && abi::at<long>(scp, abi::scene_iter) == iter &&
+                        abi::at<bool>(scp, abi::scene_is_periodic) == periodic,
+           "dt/iter/isPeriodic not at 0x1b8/0x1c0/0x1f0");
+  p.report["ok"] = p.ok;
+  return p.report;
+}
+
+}  // namespace yade
+
+namespace demcontact_yade {
+void self_check_or_throw() {
+  static int state = 0;  // 0 unknown, 1 ok; called with the GIL held
+  static std::string failure;
+  if (state == 1) return;
+  if (failure.empty()) {
+    py::dict r = yade::self_check_report();
+    bool ok = r.has_key("ok") && py::extract<bool>(r["ok"]);
+    if (ok) {
+      state = 1;
+      return;
+    }
+    std::string why;
+    py::list items = r.items();
+    for (long i = 0; i < py::len(items); ++i) {
+      std::string k = py::extract<std::string>(items[i][0]);
+      py::object v = items[i][1];
+      if (py::extract<std::string>(v).check()) {
+        std::string s = py::extract<std::string>(v);
+        if (s != "ok") why += " " + k + ": " + s + ";";
+      }
+    }
+    failure = "demcontact YADE plugin refuses to run: this YADE binary does not match the declarations the "
+              "shim was built for (YADE 2023.02a, yade-double, Debian bookworm x86_64):" + why;
+  }
+  throw std::runtime_error(failure);
+}
+}  // namespace demcontact_yade
+
+BOOST_CLASS_EXPORT_GUID(yade::DemContactPhys, "yade::DemContactPhys")
+BOOST_CLASS_EXPORT_GUID(yade::Ip2_FrictMat_FrictMat_DemContactPhys, "yade::Ip2_FrictMat_FrictMat_DemContactPhys")
+BOOST_CLASS_EXPORT_GUID(yade::Law2_ScGeom_DemContactPhys_DemContact, "yade::Law2_ScGeom_DemContactPhys_DemContact")
