@@ -8,8 +8,9 @@
 //! library, and starts YADE with `YADE_PREFIX` set to it.
 //!
 //! Environment:
-//! - `DEMCONTACT_YADE_LIB`: the library to load (default: `libdemcontact.so`
-//!   next to this executable, where cargo puts the cdylib);
+//! - `DEMCONTACT_YADE_LIB`: the library to load (default: the newer of
+//!   `libdemcontact.so` next to this executable, where `cargo build` puts
+//!   the cdylib, and `deps/libdemcontact.so`, where `cargo test` leaves it);
 //! - `DEMCONTACT_YADE_PREFIX`: the prefix folder (default:
 //!   `demcontact-yade-prefix` next to the library);
 //! - `DEMCONTACT_YADE_BIN`: the YADE executable (default `/usr/bin/yade-double`).
@@ -49,12 +50,22 @@ fn ensure_symlink(target: &Path, link: &Path) {
     }
 }
 
+/// The most recently modified existing file of `candidates` (the first if none exists).
+fn newest(candidates: &[PathBuf]) -> PathBuf {
+    candidates
+        .iter()
+        .filter_map(|p| std::fs::metadata(p).and_then(|m| m.modified()).ok().map(|t| (t, p)))
+        .max_by_key(|(t, _)| *t)
+        .map(|(_, p)| p.clone())
+        .unwrap_or_else(|| candidates[0].clone())
+}
+
 fn main() {
     let exe = std::env::current_exe().unwrap_or_else(|e| fail(format!("cannot locate myself: {e}")));
     let exe_dir = exe.parent().map(Path::to_path_buf).unwrap_or_default();
     let lib = std::env::var_os("DEMCONTACT_YADE_LIB")
         .map(PathBuf::from)
-        .unwrap_or_else(|| exe_dir.join("libdemcontact.so"));
+        .unwrap_or_else(|| newest(&[exe_dir.join("libdemcontact.so"), exe_dir.join("deps/libdemcontact.so")]));
     let lib = lib.canonicalize().unwrap_or_else(|e| {
         fail(format!(
             "plugin library {} not found ({e}); build it with `cargo build --features yade`",

@@ -482,8 +482,16 @@ bool Law2_ScGeom_DemContactPhys_DemContact::go(boost::shared_ptr<IGeom>& ig, boo
   const State* s1 = abi::at<boost::shared_ptr<State>>(b1, abi::body_state).get();
   const State* s2 = abi::at<boost::shared_ptr<State>>(b2, abi::body_state).get();
   const Real dt = abi::at<Real>(scene, abi::scene_dt);
-  // v_2 - v_1 at the contact point = v_i - v_j.
-  const Vector3r v = geom->getIncidentVel(s1, s2, dt, true);
+  // v_i - v_j = v_2 - v_1 of the material points at the contact point,
+  // lever arms to YADE's contact point. (Not ScGeom::getIncidentVel: with
+  // avoidGranularRatcheting it scales the translational part by
+  // (R1+R2)/(R1+R2-delta), which would change the normal rate and hence the
+  // normal damping; measured in the head-on tests.)
+  const Vector3r& cp = geom->contactPoint;
+  const Vector3r& x1 = abi::at<Vector3r>(s1, abi::state_pos);
+  const Vector3r& x2 = abi::at<Vector3r>(s2, abi::state_pos);
+  const Vector3r v = (abi::at<Vector3r>(s2, abi::state_vel) + abi::at<Vector3r>(s2, abi::state_angvel).cross(cp - x2)) -
+                     (abi::at<Vector3r>(s1, abi::state_vel) + abi::at<Vector3r>(s1, abi::state_angvel).cross(cp - x1));
   dc_contact c;
   c.overlap = delta;
   for (int k = 0; k < 3; ++k) {
@@ -508,9 +516,6 @@ bool Law2_ScGeom_DemContactPhys_DemContact::go(boost::shared_ptr<IGeom>& ig, boo
   phys->normalForce = F - Ft;
   if (f.flags & DC_FLAG_ENGAGED) {
     ForceContainer& forces = abi::at<ForceContainer>(scene, abi::scene_forces);
-    const Vector3r& cp = geom->contactPoint;
-    const Vector3r& x1 = abi::at<Vector3r>(s1, abi::state_pos);
-    const Vector3r& x2 = abi::at<Vector3r>(s2, abi::state_pos);
     forces.addForce(id2, F);
     forces.addForce(id1, -F);
     forces.addTorque(id2, (cp - x2).cross(F));

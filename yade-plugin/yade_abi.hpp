@@ -279,10 +279,6 @@ class ScGeom : public GenericSpheresContact {
  public:
   ~ScGeom() override;
   DCY_INDEXABLE_DECL
-  // Relative velocity of body 2 with respect to body 1 at the contact point
-  // (exported, T). With avoidGranularRatcheting the lever arms are
-  // refR1 n and -refR2 n.
-  Vector3r getIncidentVel(const State* rbp1, const State* rbp2, Real dt, bool avoidGranularRatcheting) const;
   char pad_[0xa0 - 0x60];
   Real penetrationDepth;  // R1 + R2 - distance
   Vector3r shearInc;
