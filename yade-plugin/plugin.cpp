@@ -23,7 +23,7 @@
 #include <boost/python/make_constructor.hpp>
 #include <boost/python/raw_function.hpp>
 #include <boost/scoped_ptr.hpp>
-#include <boost/serialization/base_object.hpp>
+#include <boost/serialization/void_cast.hpp>
 #include <boost/serialization/export.hpp>
 #include <boost/serialization/nvp.hpp>
 #include <boost/serialization/string.hpp>
@@ -31,6 +31,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <mutex>
@@ -40,68 +41,23 @@
 namespace py = boost::python;
 
 // ---------------------------------------------------------------------------
-// boost::serialization of the YADE bases we derive from. YADE instantiates the
-// same templates in its own libraries; ours mirror its attribute lists
-// (YADE_CLASS_BASE_DOC_ATTRS order, as shown by `FrictPhys().dict()` etc.).
-namespace boost {
-namespace serialization {
+// boost::serialization: our classes write their base classes' attributes as
+// plain fields instead of `base_object<YADE base>`. The cdylib's version
+// script (rustc: only the C ABI is exported) keeps our template
+// instantiations local, so a `base_object<FrictPhys>` would use a private
+// copy of boost's serializer singletons for FrictPhys, disagreeing with
+// YADE's own (tracking level, class ids) and breaking O.load. Only the
+// derived-to-base pointer casts are registered (void_cast_register); boost
+// compares type infos by type, so they chain with YADE's.
+namespace demcontact_yade {
 template <class Archive>
-void serialize(Archive& ar, yade::Vector3r& v, const unsigned int) {
-  ar& boost::serialization::make_nvp("x", v[0]);
-  ar& boost::serialization::make_nvp("y", v[1]);
-  ar& boost::serialization::make_nvp("z", v[2]);
+void serialize_vector(Archive& ar, const char* name, yade::Vector3r& v) {
+  const std::string n = name;
+  ar& boost::serialization::make_nvp((n + "X").c_str(), v[0]);
+  ar& boost::serialization::make_nvp((n + "Y").c_str(), v[1]);
+  ar& boost::serialization::make_nvp((n + "Z").c_str(), v[2]);
 }
-}  // namespace serialization
-}  // namespace boost
-
-namespace yade {
-// Serializable and the functor bases have no serialized attributes except
-// Functor::label; the IPhys chain has kn, normalForce, ks, shearForce,
-// tangensOfFrictionAngle.
-template <class Archive>
-void serialize_base(Archive&, Serializable&) {}
-}  // namespace yade
-
-namespace boost {
-namespace serialization {
-template <class Archive>
-void serialize(Archive&, yade::Serializable&, const unsigned int) {}
-template <class Archive>
-void serialize(Archive& ar, yade::Functor& f, const unsigned int) {
-  ar& boost::serialization::make_nvp("Serializable", boost::serialization::base_object<yade::Serializable>(f));
-  ar& boost::serialization::make_nvp("label", f.label);
-}
-template <class Archive>
-void serialize(Archive& ar, yade::LawFunctor& f, const unsigned int) {
-  ar& boost::serialization::make_nvp("Functor", boost::serialization::base_object<yade::Functor>(f));
-}
-template <class Archive>
-void serialize(Archive& ar, yade::IPhysFunctor& f, const unsigned int) {
-  ar& boost::serialization::make_nvp("Functor", boost::serialization::base_object<yade::Functor>(f));
-}
-template <class Archive>
-void serialize(Archive& ar, yade::IPhys& p, const unsigned int) {
-  ar& boost::serialization::make_nvp("Serializable", boost::serialization::base_object<yade::Serializable>(p));
-}
-template <class Archive>
-void serialize(Archive& ar, yade::NormPhys& p, const unsigned int) {
-  ar& boost::serialization::make_nvp("IPhys", boost::serialization::base_object<yade::IPhys>(p));
-  ar& boost::serialization::make_nvp("kn", p.kn);
-  ar& boost::serialization::make_nvp("normalForce", p.normalForce);
-}
-template <class Archive>
-void serialize(Archive& ar, yade::NormShearPhys& p, const unsigned int) {
-  ar& boost::serialization::make_nvp("NormPhys", boost::serialization::base_object<yade::NormPhys>(p));
-  ar& boost::serialization::make_nvp("ks", p.ks);
-  ar& boost::serialization::make_nvp("shearForce", p.shearForce);
-}
-template <class Archive>
-void serialize(Archive& ar, yade::FrictPhys& p, const unsigned int) {
-  ar& boost::serialization::make_nvp("NormShearPhys", boost::serialization::base_object<yade::NormShearPhys>(p));
-  ar& boost::serialization::make_nvp("tangensOfFrictionAngle", p.tangensOfFrictionAngle);
-}
-}  // namespace serialization
-}  // namespace boost
+}  // namespace demcontact_yade
 
 namespace demcontact_yade {
 
@@ -170,6 +126,12 @@ ErrorLog& errors() {
 
 void self_check_or_throw();  // below
 
+// Checks every FrictMat already in O.materials with the core's own pair
+// validation (young, poisson, friction) and density > 0; throws ValueError
+// naming the material and the parameter. Materials added later are checked
+// when their first interaction is made (errors counted, see ErrorLog).
+void check_materials();
+
 // ---- raw constructor: keyword attributes like YADE's own classes -----------
 template <class T>
 boost::shared_ptr<T> construct(py::tuple& args, py::dict& kw) {
@@ -186,6 +148,7 @@ boost::shared_ptr<T> construct(py::tuple& args, py::dict& kw) {
     instance->pySetAttr(py::extract<std::string>(kv[0]), kv[1]);
   }
   instance->callPostLoad();
+  if (instance->getClassName() == kIp2Name) check_materials();
   return instance;
 }
 
@@ -270,7 +233,12 @@ class DemContactPhys : public FrictPhys {
 
   template <class Archive>
   void serialize(Archive& ar, const unsigned int) {
-    ar& boost::serialization::make_nvp("FrictPhys", boost::serialization::base_object<FrictPhys>(*this));
+    boost::serialization::void_cast_register<DemContactPhys, IPhys>();
+    ar& boost::serialization::make_nvp("kn", kn);
+    serialize_vector(ar, "normalForce", normalForce);
+    ar& boost::serialization::make_nvp("ks", ks);
+    serialize_vector(ar, "shearForce", shearForce);
+    ar& boost::serialization::make_nvp("tangensOfFrictionAngle", tangensOfFrictionAngle);
     ar& boost::serialization::make_nvp("effectiveMass", pair.effective_mass);
     ar& boost::serialization::make_nvp("effectiveRadius", pair.effective_radius);
     ar& boost::serialization::make_nvp("effectiveYoung", pair.effective_young);
@@ -372,7 +340,8 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
 
   template <class Archive>
   void serialize(Archive& ar, const unsigned int) {
-    ar& boost::serialization::make_nvp("IPhysFunctor", boost::serialization::base_object<IPhysFunctor>(*this));
+    boost::serialization::void_cast_register<Ip2_FrictMat_FrictMat_DemContactPhys, IPhysFunctor>();
+    ar& boost::serialization::make_nvp("label", label);
     ar& boost::serialization::make_nvp("law", prm.law_name);
     ar& boost::serialization::make_nvp("separation", prm.separation_name);
     ar& boost::serialization::make_nvp("tangential", prm.tangential_name);
@@ -406,7 +375,8 @@ class Law2_ScGeom_DemContactPhys_DemContact : public LawFunctor {
 
   template <class Archive>
   void serialize(Archive& ar, const unsigned int) {
-    ar& boost::serialization::make_nvp("LawFunctor", boost::serialization::base_object<LawFunctor>(*this));
+    boost::serialization::void_cast_register<Law2_ScGeom_DemContactPhys_DemContact, LawFunctor>();
+    ar& boost::serialization::make_nvp("label", label);
   }
 };
 
@@ -764,8 +734,16 @@ namespace {
 struct Probe {
   py::dict report;
   bool ok = true;
+  // DEMCONTACT_YADE_SELFCHECK_FAULT=<probe>: report that probe as failed
+  // (only to test the refusal path, tests/yade_errors.rs).
+  const char* fault = std::getenv("DEMCONTACT_YADE_SELFCHECK_FAULT");
   void expect(const char* name, bool cond, const std::string& detail = "") {
-    report[name] = cond ? std::string("ok") : ("MISMATCH " + detail);
+    std::string why = "MISMATCH " + detail;
+    if (fault && std::strcmp(fault, name) == 0) {
+      cond = false;
+      why = "MISMATCH (forced by DEMCONTACT_YADE_SELFCHECK_FAULT) " + detail;
+    }
+    report[name] = cond ? std::string("ok") : why;
     ok = ok && cond;
   }
 };
@@ -877,6 +855,38 @@ py::dict self_check_report() {
 }  // namespace yade
 
 namespace demcontact_yade {
+void check_materials() {
+  py::object O = py::import("yade.wrapper").attr("Omega")();
+  py::object mats = O.attr("materials");
+  const long n = py::len(mats);
+  for (long k = 0; k < n; ++k) {
+    py::object m = mats[k];
+    yade::Material* mp = py::extract<yade::Material*>(m);
+    const yade::FrictMat* fm = dynamic_cast<const yade::FrictMat*>(mp);
+    if (!fm) continue;
+    std::ostringstream where;
+    where << "O.materials[" << k << "] (" << mp->getClassName() << (mp->label.empty() ? "" : " '" + mp->label + "'")
+          << ")";
+    if (!(mp->density > 0) || !std::isfinite(mp->density)) {
+      std::ostringstream s;
+      s << where.str() << ": density = " << mp->density << " must be finite and > 0";
+      throw std::invalid_argument(s.str());
+    }
+    dc_pair pair;
+    dc_error err;
+    // A unit sphere against a wall of the same material: validates young,
+    // poisson and the friction coefficient tan(frictionAngle) in the core.
+    if (dc_pair_from_spheres(fm->young, fm->poisson, 1.0, 1.0, fm->young, fm->poisson,
+                             std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                             std::tan(fm->frictionAngle), &pair, &err) != DC_OK) {
+      std::ostringstream s;
+      s << where.str() << " (young = " << fm->young << ", poisson = " << fm->poisson
+        << ", frictionAngle = " << fm->frictionAngle << "): " << err.message;
+      throw std::invalid_argument(s.str());
+    }
+  }
+}
+
 void self_check_or_throw() {
   static int state = 0;  // 0 unknown, 1 ok; called with the GIL held
   static std::string failure;

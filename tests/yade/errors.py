@@ -1,0 +1,61 @@
+# Bad parameters must raise a Python exception naming the parameter, and
+# never crash YADE (run by tests/yade_errors.rs):
+#   demcontact-yade -n -x tests/yade/errors.py results.json
+import json, math, sys
+from yade import *
+from yade import utils
+
+IP2 = Ip2_FrictMat_FrictMat_DemContactPhys
+out = {}
+
+def attempt(name, fn):
+    try:
+        fn()
+        out[name] = {'raised': None}
+    except Exception as e:
+        out[name] = {'raised': type(e).__name__, 'message': str(e)}
+
+attempt('law', lambda: IP2(law='foo'))
+attempt('separation', lambda: IP2(separation='sometimes'))
+attempt('tangential', lambda: IP2(tangential='sticky'))
+attempt('en_zero', lambda: IP2(en=0.0))
+attempt('en_above_one', lambda: IP2(en=1.5))
+attempt('en_negative', lambda: IP2(en=-0.2))
+attempt('en_nan', lambda: IP2(en=float('nan')))
+attempt('kn_negative', lambda: IP2(law='linear', kn=-1.0, en=0.5))
+attempt('kn_missing', lambda: IP2(law='linear', en=0.5))
+attempt('ks_nan', lambda: IP2(tangential='linear', ks=float('nan')))
+attempt('positional', lambda: IP2('tsuji'))
+attempt('unknown_attribute', lambda: IP2(colour='red'))
+attempt('valid', lambda: IP2(law='tsuji', separation='force', en=0.5))
+# setting an attribute later validates too, and leaves the old value on error
+ip = IP2(en=0.5)
+attempt('set_en', lambda: setattr(ip, 'en', 2.0))
+out['en_after_failed_set'] = ip.en
+attempt('set_law', lambda: setattr(ip, 'law', 'hooke'))
+out['law_after_failed_set'] = ip.law
+# materials already in the scene are checked when the Ip2 is made
+for name, mat in [('young_negative', dict(young=-5e6)), ('young_nan', dict(young=float('nan'))),
+                  ('poisson_too_large', dict(poisson=0.7)), ('density_negative', dict(density=-1.0)),
+                  ('friction_negative', dict(frictionAngle=-0.3))]:
+    O.reset()
+    kw = dict(young=5e6, poisson=0.45, frictionAngle=0.46, density=2500)
+    kw.update(mat)
+    O.materials.append(FrictMat(**kw))
+    attempt('material_' + name, lambda: IP2(en=0.5))
+# a material added after the engines: the error is found inside the loop,
+# where it cannot raise; it is counted and no force is applied
+O.reset()
+O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+             InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [IP2(en=0.5)], [Law2_ScGeom_DemContactPhys_DemContact()]),
+             NewtonIntegrator(gravity=(0, 0, 0), damping=0)]
+m = O.materials.append(FrictMat(young=-5e6, poisson=0.45, frictionAngle=0.46, density=2500))
+a = O.bodies.append(utils.sphere((0, 0, 0), 5e-3, material=m))
+b = O.bodies.append(utils.sphere((9.9e-3, 0, 0), 5e-3, material=m))
+O.dt = 1e-6
+O.run(10, True)
+out['in_loop'] = {'nErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors,
+                  'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
+                  'force': list(O.forces.f(b))}
+json.dump(out, open(sys.argv[1], 'w'), indent=1)
+print('errors.py done')

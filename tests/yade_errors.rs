@@ -1,0 +1,127 @@
+//! Bad input in real YADE: every bad parameter raises a Python exception
+//! naming it (YADE keeps running), errors found inside the interaction loop
+//! are counted instead of crashing, and the ABI self-check refuses to run
+//! (RuntimeError saying why) when a probe does not match.
+#![cfg(feature = "yade")]
+
+#[path = "yade/common.rs"]
+mod common;
+
+use serde_json::Value;
+
+fn load(path: &std::path::Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+#[test]
+fn yade_bad_parameters_raise_naming_the_parameter() {
+    let dir = common::scratch("errors");
+    let out = dir.join("results.json");
+    common::run_yade(&dir, 1, "errors.py", &[out.to_str().unwrap()]);
+    let r = load(&out);
+    // (case, exception type, words the message must contain)
+    let expect: &[(&str, &str, &[&str])] = &[
+        ("law", "ValueError", &[".law", "foo", "'linear', 'hertz', 'tsuji'"]),
+        ("separation", "ValueError", &[".separation", "sometimes"]),
+        ("tangential", "ValueError", &[".tangential", "sticky"]),
+        ("en_zero", "ValueError", &[".en = 0", "(0, 1]"]),
+        ("en_above_one", "ValueError", &[".en = 1.5", "(0, 1]"]),
+        ("en_negative", "ValueError", &[".en = -0.2"]),
+        ("en_nan", "ValueError", &[".en = nan"]),
+        ("kn_negative", "ValueError", &[".kn = -1"]),
+        ("kn_missing", "ValueError", &["normal_stiffness"]),
+        ("ks_nan", "ValueError", &[".ks = nan"]),
+        ("positional", "ValueError", &["keyword"]),
+        ("unknown_attribute", "AttributeError", &["colour"]),
+        ("set_en", "ValueError", &[".en = 2"]),
+        ("set_law", "ValueError", &[".law", "hooke"]),
+        ("material_young_negative", "ValueError", &["O.materials[0]", "young"]),
+        ("material_young_nan", "ValueError", &["O.materials[0]", "young"]),
+        (
+            "material_poisson_too_large",
+            "ValueError",
+            &["O.materials[0]", "poisson"],
+        ),
+        (
+            "material_density_negative",
+            "ValueError",
+            &["O.materials[0]", "density"],
+        ),
+        (
+            "material_friction_negative",
+            "ValueError",
+            &["O.materials[0]", "friction"],
+        ),
+    ];
+    for (case, kind, words) in expect {
+        let c = &r[*case];
+        assert_eq!(c["raised"], *kind, "{case}: {c}");
+        let msg = c["message"].as_str().unwrap();
+        for w in *words {
+            assert!(msg.contains(w), "{case}: message {msg:?} lacks {w:?}");
+        }
+    }
+    assert!(r["valid"]["raised"].is_null(), "a valid Ip2 raised: {}", r["valid"]);
+    assert_eq!(r["en_after_failed_set"], 0.5, "a failed set changed en");
+    assert_eq!(r["law_after_failed_set"], "tsuji", "a failed set changed law");
+    let l = &r["in_loop"];
+    assert!(l["nErrors"].as_i64().unwrap() >= 1, "{l}");
+    assert!(l["lastError"].as_str().unwrap().contains("young"), "{l}");
+    assert_eq!(
+        l["force"],
+        serde_json::json!([0.0, 0.0, 0.0]),
+        "force applied despite the error: {l}"
+    );
+}
+
+#[test]
+fn yade_self_check_passes_on_this_yade() {
+    let dir = common::scratch("selfcheck");
+    let out = dir.join("results.json");
+    common::run_yade(&dir, 1, "selfcheck.py", &[out.to_str().unwrap()]);
+    let r = load(&out);
+    assert_eq!(r["constructed"], true, "{r}");
+    let report = r["report"].as_object().unwrap();
+    for probe in [
+        "version",
+        "Real",
+        "OPENMP",
+        "FrictMat",
+        "State",
+        "Sphere",
+        "Body",
+        "DemContactPhys",
+        "Interaction",
+        "ScGeom",
+        "Scene",
+    ] {
+        assert_eq!(report[probe], "ok", "probe {probe}: {}", report[probe]);
+    }
+    assert_eq!(report["ok"], true);
+    assert_eq!(r["version"], env!("CARGO_PKG_VERSION"));
+}
+
+#[test]
+fn yade_self_check_refuses_with_a_python_exception() {
+    // Fault injection into one probe (the only way to present a mismatching
+    // YADE here): the classes must refuse with RuntimeError naming the probe,
+    // and YADE must go on (the script catches it and finishes normally).
+    for probe in ["version", "State", "Interaction"] {
+        let dir = common::scratch(&format!("selfcheck-fault-{probe}"));
+        let out = dir.join("results.json");
+        let status = std::process::Command::new(env!("CARGO_BIN_EXE_demcontact-yade"))
+            .current_dir(&dir)
+            .env("DEMCONTACT_YADE_SELFCHECK_FAULT", probe)
+            .args(["-n", "-x"])
+            .arg(common::script("selfcheck.py"))
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(status.status.success(), "{}", String::from_utf8_lossy(&status.stderr));
+        let r = load(&out);
+        assert_eq!(r["constructed"], false, "{probe}: {r}");
+        assert_eq!(r["raised"], "RuntimeError", "{probe}: {r}");
+        let msg = r["message"].as_str().unwrap();
+        assert!(msg.contains("refuses to run") && msg.contains(probe), "{probe}: {msg}");
+    }
+}

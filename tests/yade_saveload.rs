@@ -1,0 +1,37 @@
+//! O.save / O.load with the demcontact classes in real YADE: the Ip2's
+//! attributes and an interaction's DemContactPhys (pair constants, contact
+//! history) survive XML and gzipped binary archives, and a collision
+//! continued after loading ends exactly (bitwise) as the uninterrupted one.
+#![cfg(feature = "yade")]
+
+#[path = "yade/common.rs"]
+mod common;
+
+#[test]
+fn yade_save_load_keeps_law_and_contact_state() {
+    let dir = common::scratch("saveload");
+    let out = dir.join("results.json");
+    common::run_yade(&dir, 1, "saveload.py", &[out.to_str().unwrap()]);
+    let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out).unwrap()).unwrap();
+    assert_eq!(r["nErrors"], 0);
+    let before = &r["before"];
+    // mid-contact, engaged, with a tangential history: the state is not trivial
+    assert_eq!(before["flags"], 1, "{before}");
+    assert!(before["fn"].as_f64().unwrap() > 0.0);
+    assert!(
+        before["tangentialDisplacement"][1].as_f64().unwrap().abs() > 1e-7,
+        "{before}"
+    );
+    for f in ["scene.xml", "scene.yade.gz"] {
+        let l = &r[f];
+        assert_eq!(l["ip2_class"], "Ip2_FrictMat_FrictMat_DemContactPhys", "{f}");
+        assert_eq!(l["law_class"], "Law2_ScGeom_DemContactPhys_DemContact", "{f}");
+        assert_eq!(l["phys_class"], "DemContactPhys", "{f}");
+        assert_eq!(l["ip2"], r["ip2"], "{f}: Ip2 attributes");
+        assert_eq!(&l["phys"], before, "{f}: DemContactPhys after loading");
+        assert_eq!(
+            l["end"], r["reference"],
+            "{f}: continued collision differs from the uninterrupted one"
+        );
+    }
+}
