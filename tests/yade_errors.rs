@@ -109,7 +109,7 @@ fn yade_self_check_refuses_with_a_python_exception() {
     for probe in ["version", "State", "Interaction"] {
         let dir = common::scratch(&format!("selfcheck-fault-{probe}"));
         let out = dir.join("results.json");
-        let status = std::process::Command::new(env!("CARGO_BIN_EXE_demcontact-yade"))
+        let status = common::yade_command()
             .current_dir(&dir)
             .env("DEMCONTACT_YADE_SELFCHECK_FAULT", probe)
             .args(["-n", "-x"])

@@ -6,6 +6,44 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+/// The plugin library the tests load: `cargo test` builds the crate only as
+/// an rlib, so the cdylib (with the shim: `--features yade`) is built here
+/// once, with the same profile and target directory, and copied aside so
+/// that another test building the library without the feature cannot
+/// replace it under us.
+pub fn plugin_library() -> PathBuf {
+    static BUILD: std::sync::Once = std::sync::Once::new();
+    let exe = PathBuf::from(env!("CARGO_BIN_EXE_demcontact-yade"));
+    let profile_dir = exe.parent().unwrap().to_path_buf();
+    let copy = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("yade-plugin")
+        .join("libdemcontact.so");
+    BUILD.call_once(|| {
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let mut cmd = Command::new(cargo);
+        cmd.current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args(["build", "--lib", "--features", "yade", "--target-dir"])
+            .arg(profile_dir.parent().unwrap());
+        if profile_dir.file_name().unwrap() == "release" {
+            cmd.arg("--release");
+        }
+        assert!(
+            cmd.status().unwrap().success(),
+            "cargo build --lib --features yade failed"
+        );
+        std::fs::create_dir_all(copy.parent().unwrap()).unwrap();
+        std::fs::copy(profile_dir.join("libdemcontact.so"), &copy).unwrap();
+    });
+    copy
+}
+
+/// `demcontact-yade` with the freshly built plugin.
+pub fn yade_command() -> Command {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_demcontact-yade"));
+    cmd.env("DEMCONTACT_YADE_LIB", plugin_library());
+    cmd
+}
+
 pub fn script(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/yade").join(name)
 }
@@ -21,7 +59,7 @@ pub fn scratch(name: &str) -> PathBuf {
 /// Runs `demcontact-yade -n -j threads -x script args...` in `dir`; panics
 /// with YADE's output if it fails. Returns (stdout, stderr).
 pub fn run_yade(dir: &Path, threads: usize, script_name: &str, args: &[&str]) -> (String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_demcontact-yade"))
+    let out = yade_command()
         .current_dir(dir)
         .arg("-n")
         .arg("-j")
