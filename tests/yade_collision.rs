@@ -1,11 +1,14 @@
 //! Head-on collisions in real YADE (Debian's yade-double) with the demcontact
 //! law, against the core's own prediction:
 //!
-//! - YADE's restitution equals the fixed-step prediction (the same leapfrog,
-//!   the same dt and initial gap) to 1e-9 relative, and so does the number of
-//!   steps in contact;
-//! - YADE's restitution equals the requested e within the discretisation
-//!   error of that dt (estimated from the same scheme at dt/2);
+//! - YADE's restitution equals the core's fixed-step prediction
+//!   (`collision::fixed_step::solve`, the host scheme, at the same dt and
+//!   initial gap) to 1e-9 relative, and so do the peak force and the number
+//!   of steps with force;
+//! - YADE's restitution equals the core's reference value
+//!   (`collision::reference::solve`, = the requested e: exact calibration)
+//!   within the discretisation error of that dt, measured over the touch
+//!   phase, and that error shrinks with dt;
 //! - with separation='force' no attractive force ever acts;
 //! - pair constants built by the shim equal the core's;
 //! - the same cases with -j 1 and -j 2 give identical results.
@@ -16,8 +19,9 @@
 #[path = "yade/common.rs"]
 mod common;
 
-use demcontact::{Body, Contact, ContactState, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
-use nalgebra::Vector3;
+use demcontact::collision::fixed_step::{self, FixedStep};
+use demcontact::collision::{reference, Collision, Outcome};
+use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
 use serde_json::{json, Value};
 
 const YOUNG: f64 = 5e6;
@@ -45,7 +49,7 @@ fn f(c: &Value, k: &str) -> f64 {
 }
 
 /// The law and pair of one case, built by the core alone.
-fn law_and_pair(c: &Value) -> (Law, Pair, f64, f64) {
+fn law_and_pair(c: &Value) -> (Law, Pair) {
     let mut cfg = LawConfig::new(
         model(c["law"].as_str().unwrap()),
         separation(c["separation"].as_str().unwrap()),
@@ -58,82 +62,27 @@ fn law_and_pair(c: &Value) -> (Law, Pair, f64, f64) {
     let r2 = f(c, "r2");
     let rho2 = c["density2"].as_f64().unwrap_or(2500.0);
     let b2 = Body::sphere(YOUNG, POISSON, r2, rho2);
-    let (b1, m1) = if c["kind"] == "spheres" {
-        let b = Body::sphere(YOUNG, POISSON, f(c, "r1"), c["density1"].as_f64().unwrap_or(2500.0));
-        (b, b.mass)
+    let b1 = if c["kind"] == "spheres" {
+        Body::sphere(YOUNG, POISSON, f(c, "r1"), c["density1"].as_f64().unwrap_or(2500.0))
     } else {
-        (Body::wall(YOUNG, POISSON), f64::INFINITY)
+        Body::wall(YOUNG, POISSON)
     };
     // i = body 2, j = body 1 (YADE's normal points from 1 to 2)
     let pair = Pair::from_bodies(&b2, &b1, FRICTION_ANGLE.tan()).unwrap();
-    (law, pair, m1, b2.mass)
+    (law, pair)
 }
 
-struct Prediction {
-    e: f64,
-    /// Steps with a non-zero force.
-    force_steps: usize,
+/// The core's collision of one case.
+fn collision(c: &Value) -> Collision {
+    let (law, pair) = law_and_pair(c);
+    Collision::new(law, pair, f(c, "speed")).unwrap()
 }
 
-/// Fixed-step prediction of one case: YADE's scheme, written out. Step n:
-/// overlap from x_n, relative velocity v_{n-1/2}; the interaction becomes
-/// real when the overlap is >= 0 and is erased when it is <= 0 again; then
-/// v_{n+1/2} = v_{n-1/2} + F/m dt, x_{n+1} = x_n + v_{n+1/2} dt.
-fn predict(c: &Value, dt: f64) -> Prediction {
-    let (law, pair, m1, m2) = law_and_pair(c);
-    let speed = f(c, "speed");
-    let gap = f(c, "gap");
-    let r2 = f(c, "r2");
-    let spheres = c["kind"] == "spheres";
-    let r1 = if spheres { f(c, "r1") } else { 0.0 };
-    let (mut x1, mut x2, mut v1, mut v2) = if spheres {
-        (0.0, r1 + r2 + gap, 0.5 * speed, -0.5 * speed)
-    } else {
-        (0.0, r2 + gap, 0.0, -speed)
-    };
-    let v_before = v2 - v1;
-    let mut real = false;
-    let mut touched = false;
-    let mut force_steps = 0;
-    let mut state = ContactState::default();
-    for _ in 0..10_000_000 {
-        let delta = r1 + r2 - (x2 - x1);
-        let mut force = 0.0;
-        if !real && delta >= 0.0 {
-            real = true;
-            touched = true;
-            state = ContactState::default();
-        }
-        if real {
-            if delta <= 0.0 {
-                real = false;
-            } else {
-                let contact = Contact {
-                    overlap: delta,
-                    normal: Vector3::new(1.0, 0.0, 0.0),
-                    relative_velocity: Vector3::new(v2 - v1, 0.0, 0.0),
-                    dt,
-                };
-                force = law.evaluate(&pair, &contact, &mut state).unwrap().force.x;
-                if force != 0.0 {
-                    force_steps += 1;
-                }
-            }
-        }
-        if !real && touched && v2 - v1 > 0.0 {
-            break;
-        }
-        if m1.is_finite() {
-            v1 -= force / m1 * dt;
-        }
-        v2 += force / m2 * dt;
-        x1 += v1 * dt;
-        x2 += v2 * dt;
-    }
-    Prediction {
-        e: -(v2 - v1) / v_before,
-        force_steps,
-    }
+/// The core's fixed-step prediction (`collision::fixed_step::solve`: the
+/// host scheme, force from x_n and v_{n-1/2}, see its module docs) at this
+/// dt and initial gap.
+fn predict(c: &Value, dt: f64, gap: f64) -> Outcome {
+    fixed_step::solve(&collision(c), &FixedStep { dt, initial_gap: gap }).unwrap()
 }
 
 fn cases() -> Vec<Value> {
@@ -195,7 +144,7 @@ fn yade_restitution_matches_core_prediction_and_request() {
         assert_eq!(r["nErrors"].as_i64(), Some(0), "law errors in {c}");
 
         // pair constants: the shim's (from YADE's bodies) against the core's
-        let (_, pair, _, _) = law_and_pair(c);
+        let (_, pair) = law_and_pair(c);
         let p = &r["pair"];
         for (name, want) in [
             ("effectiveMass", pair.effective_mass),
@@ -212,19 +161,25 @@ fn yade_restitution_matches_core_prediction_and_request() {
         }
 
         // 1. the same scheme at the same dt and gap: 1e-9 relative
-        let pred = predict(c, dt);
-        let rel = (e_yade - pred.e).abs() / pred.e;
+        let gap = f(c, "gap");
+        let pred = predict(c, dt, gap);
+        let rel = (e_yade - pred.restitution).abs() / pred.restitution;
         if rel > 1e-9 {
             failures.push(format!(
                 "e: YADE {e_yade} vs fixed-step {} (rel {rel:e}) in {c}",
-                pred.e
+                pred.restitution
             ));
         }
-        let steps = r["force_steps"].as_u64().unwrap() as usize;
-        if steps != pred.force_steps {
+        let steps = r["force_steps"].as_u64().unwrap();
+        let engaged = (pred.contact_time / dt).round() as u64;
+        if steps != engaged {
+            failures.push(format!("steps with force: YADE {steps} vs fixed-step {engaged} in {c}"));
+        }
+        let peak = f(r, "max_force");
+        if (peak - pred.peak_force).abs() > 1e-9 * pred.peak_force {
             failures.push(format!(
-                "steps with force: YADE {steps} vs fixed-step {} in {c}",
-                pred.force_steps
+                "peak force: YADE {peak} vs fixed-step {} in {c}",
+                pred.peak_force
             ));
         }
 
@@ -237,21 +192,22 @@ fn yade_restitution_matches_core_prediction_and_request() {
         // must lie in the band of its dt, and the band must shrink at least
         // 2x when dt is divided by 4 (first-order scheme: about 4x), i.e.
         // e -> en as dt -> 0 (the calibration is exact).
+        let exact = reference::solve(&collision(c)).unwrap().restitution;
         let en = f(c, "en");
+        assert!(
+            (exact - en).abs() < 1e-9,
+            "reference e {exact} != requested {en}: calibration not exact"
+        );
         let band = |step: f64| {
             (0..8)
-                .map(|k| {
-                    let mut shifted = c.clone();
-                    shifted["gap"] = json!(f(c, "gap") + k as f64 / 8.0 * f(c, "speed") * step);
-                    (predict(&shifted, step).e - en).abs()
-                })
+                .map(|k| (predict(c, step, gap + k as f64 / 8.0 * f(c, "speed") * step).restitution - exact).abs())
                 .fold(0.0, f64::max)
         };
         let (band_dt, band_quarter) = (band(dt), band(dt / 4.0));
-        if (e_yade - en).abs() > band_dt * (1.0 + 1e-9) {
+        if (e_yade - exact).abs() > band_dt * (1.0 + 1e-9) {
             failures.push(format!(
-                "e: YADE {e_yade} vs requested {en}: error {:e} outside the dt band {band_dt:e} in {c}",
-                (e_yade - en).abs()
+                "e: YADE {e_yade} vs reference {exact}: error {:e} outside the dt band {band_dt:e} in {c}",
+                (e_yade - exact).abs()
             ));
         }
         if band_quarter > 0.5 * band_dt {
@@ -264,7 +220,7 @@ fn yade_restitution_matches_core_prediction_and_request() {
             c["law"],
             c["separation"],
             c["speed"],
-            (e_yade - en).abs()
+            (e_yade - exact).abs()
         );
 
         // 3. force separation: never attractive
