@@ -6,7 +6,8 @@
 #   demcontact-yade -n -x yade-plugin/restitution_table.py docs/yade.md
 #
 # Two equal glass-like spheres, R = 5 mm, E = 5 MPa, nu = 0.45, rho = 2500,
-# impact speed 1 m/s, dt = 1 us (about 1300 steps per contact), no gravity,
+# impact speed 1 m/s, dt = 1 us and 0.25 us (about 1300 and 5200 steps per
+# Hertz contact), no gravity,
 # NewtonIntegrator damping 0. The table goes between the markers
 # <!-- restitution-table --> ... <!-- /restitution-table --> of the file.
 import json, os, sys, tempfile
@@ -22,12 +23,14 @@ columns = [('ViscElMat (en)', dict(model='viscel')),
            ('demcontact tsuji, force', dict(model='demcontact', law='tsuji', separation='force')),
            ('demcontact tsuji, overlap', dict(model='demcontact', law='tsuji', separation='overlap')),
            ('demcontact linear, force', dict(model='demcontact', law='linear', separation='force', kn=2e4))]
+steps = [1e-6, 2.5e-7]   # the second shows what is discretisation and what is the model
 cases = []
-for e in requested:
-    for _, c in columns:
-        d = dict(kind='spheres', r1=5e-3, r2=5e-3, speed=1.0, gap=1e-5, dt=1e-6, en=e, tangential='mindlin')
-        d.update(c)
-        cases.append(d)
+for dt in steps:
+    for e in requested:
+        for _, c in columns:
+            d = dict(kind='spheres', r1=5e-3, r2=5e-3, speed=1.0, gap=1e-5, dt=dt, en=e, tangential='mindlin')
+            d.update(c)
+            cases.append(d)
 tmp = tempfile.mkdtemp(prefix='demcontact-table-')
 cin, cout = os.path.join(tmp, 'cases.json'), os.path.join(tmp, 'results.json')
 json.dump(cases, open(cin, 'w'))
@@ -42,16 +45,19 @@ def cell(r):
     attr = -r['min_force'] / peak if peak > 0 else 0.0
     return '%.4f%s' % (r['e'], ' (attr. %.0f%%)' % (100 * attr) if attr > 1e-3 else '')
 
-lines = ['| requested e | ' + ' | '.join(n for n, _ in columns) + ' |',
-         '|---|' + '---|' * len(columns)]
+lines = []
 k = 0
-for e in requested:
-    row = []
-    for _ in columns:
-        row.append(cell(res[k]))
-        k += 1
-    lines.append('| %.1f | ' % e + ' | '.join(row) + ' |')
-lines.append('')
+for dt in steps:
+    lines += ['dt = %g s (about %d steps per contact):' % (dt, round(1.3e-3 / dt)), '',
+              '| requested e | ' + ' | '.join(n for n, _ in columns) + ' |',
+              '|---|' + '---|' * len(columns)]
+    for e in requested:
+        row = []
+        for _ in columns:
+            row.append(cell(res[k]))
+            k += 1
+        lines.append('| %.1f | ' % e + ' | '.join(row) + ' |')
+    lines.append('')
 lines.append('Achieved e = -(relative normal velocity after)/(before); "attr." is the largest attractive '
              'normal force as a fraction of the peak repulsive one (force on body 2 along the normal, '
              'from `O.forces`). Written by `yade-plugin/restitution_table.py`.')
