@@ -39,37 +39,41 @@
 //! largest (elastic) overlap, where both are largest: this is
 //! [`Law::stable_timestep`](crate::law::Law::stable_timestep) (the lead's
 //! `leapfrog_limit`), which [`solve`] checks before it starts
-//! ([`Error::Unstable`]). At run time a runaway (|δ'| > 10 v0 or δ > 10 times
-//! the elastic largest overlap) is also reported as [`Error::Unstable`].
+//! ([`Error::Unstable`]). At run time a runaway (|δ'| > 10 v0, δ > 10 times
+//! the elastic largest overlap, or the energy ½δ'² + U(δ) above 4 times the
+//! impact energy) and a restitution above [`MAX_RESTITUTION`] (energy created
+//! by a step too close to the limit) are also reported as [`Error::Unstable`].
 //!
 //! # A more accurate alternative ([`solve_rk4`])
-//! Classical RK4 on (δ, δ') with the law's loading force, started exactly at
-//! the touch (so no phase-of-touch error), with the contact end (δ = 0 or
-//! F = 0), the start/end of attraction, the largest overlap and the peak force
-//! located inside a step by cubic Hermite interpolation of δ (from δ, δ') and
-//! of δ' (from δ', δ''). A host cannot do this (it has many contacts per step);
-//! it shows what a higher-order scheme would buy per force evaluation.
+//! Classical RK4 started exactly at the touch (no phase-of-touch error), with
+//! the non-smooth ends of Hertz/Tsuji regularised (ξ = s⁴) and events located
+//! by cubic Hermite interpolation: fourth order for every model and
+//! criterion. See [`super::rk4`].
 
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::{model_name, Collision, Criterion, Model, Outcome, Sample};
+use super::{model_name, Collision, Criterion, Outcome, Sample};
 use crate::error::{non_negative, positive, Error, Result};
-use crate::law::{Contact, ContactState, NormalModel, FLAG_ENGAGED};
+use crate::law::{Contact, ContactState, FLAG_ENGAGED};
 use nalgebra::Vector3;
 
 /// Parameters of the host-like fixed-step integration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FixedStep {
-    /// Time step [s].
+    /// Time step \[s\].
     pub dt: f64,
-    /// Gap at the first step, g0 ≥ 0 [m]: the touch happens at t = g0/v0, at
+    /// Gap at the first step, g0 ≥ 0 \[m\]: the touch happens at t = g0/v0, at
     /// the phase frac(g0/(v0 dt)) of a step.
     pub initial_gap: f64,
 }
 
 /// Steps after which a collision that neither separates nor sticks is an error.
 pub const MAX_STEPS: u64 = 50_000_000;
+/// Largest restitution accepted from the host scheme: a passive law has
+/// e ≤ 1, the leapfrog adds O(dt²); more than this is garbage from a step
+/// too close to the stability limit and is reported as `Error::Unstable`.
+pub const MAX_RESTITUTION: f64 = 1.1;
 /// Residual speed (relative to v0) below which a creeping overlap-criterion
 /// contact is reported as stuck.
 const STICK_SPEED: f64 = 1e-12;
@@ -93,27 +97,30 @@ struct Stats {
 /// What [`leapfrog`] needs to know about the physics besides the force.
 #[derive(Debug, Clone, Copy)]
 struct Bounds {
-    /// m* [kg].
+    /// m* \[kg\].
     mass: f64,
-    /// v0 [m/s].
+    /// v0 \[m/s\].
     impact_speed: f64,
-    /// Runaway detection: an overlap above this is reported as unstable [m].
+    /// Runaway detection: an overlap above this is reported as unstable \[m\].
     max_overlap: f64,
-    /// Stability limit [s] quoted in errors.
+    /// Stability limit \[s\] quoted in errors.
     stable_dt: f64,
     /// Overlap criterion: stop as stuck when sqrt(δ'² + 2U(δ)) < 1e-12 v0
-    /// (U = `energy(δ)`, elastic energy per unit mass [m²/s²]).
+    /// (U = `energy(δ)`, elastic energy per unit mass \[m²/s²\]).
     stick: bool,
 }
 
 /// The host scheme over any force closure `force(δ, δ'_{n−1/2}) → (F_n, engaged)`,
-/// called only when δ > 0; `reset()` semantics are the closure's (a fresh
-/// closure is a fresh contact). `energy(δ)` is the elastic energy per unit
-/// mass for the stick test. Returns the raw statistics.
-fn leapfrog<F, U>(step: &FixedStep, b: &Bounds, mut force: F, energy: U, history: bool) -> Result<Stats>
+/// called only when δ > 0 (a fresh closure is a fresh contact).
+/// `energy(δ)` is the elastic energy per unit mass and `sticks(δ, δ')` the
+/// sticking certificate, both for the overlap-criterion stick test (the
+/// continuous-time certificate [`Model::sticks`] applied to the discrete
+/// state: a host would see such a pair creep together for ever).
+fn leapfrog<F, U, S>(step: &FixedStep, b: &Bounds, mut force: F, energy: U, sticks: S, history: bool) -> Result<Stats>
 where
     F: FnMut(f64, f64) -> Result<(f64, bool)>,
     U: Fn(f64) -> f64,
+    S: Fn(f64, f64) -> bool,
 {
     let dt = step.dt;
     let v0 = b.impact_speed;
@@ -131,7 +138,7 @@ where
     let runaway = |what: &str, value: f64| Error::Unstable {
         dt,
         limit: b.stable_dt,
-        reason: format!("runaway at run time: {what} = {value:e}"),
+        reason: format!("runaway at run time (dt too close to the stability limit): {what} = {value:e}"),
     };
     loop {
         if delta > 0.0 {
@@ -168,7 +175,14 @@ where
             if !(delta <= 10.0 * b.max_overlap) {
                 return Err(runaway("overlap/elastic maximum", delta / b.max_overlap));
             }
-            if b.stick && u < 0.0 && u * u + 2.0 * energy(delta) < (STICK_SPEED * v0).powi(2) {
+            // A passive law cannot raise the energy ½u² + U(δ) above ½v0²; the
+            // leapfrog's own (bounded) energy error stays far below 4× for any
+            // dt that gives a usable answer.
+            let e2 = (u * u + 2.0 * energy(delta)) / (v0 * v0);
+            if !(e2 <= 4.0) {
+                return Err(runaway("energy/impact energy", e2));
+            }
+            if b.stick && u < 0.0 && (sticks(delta, u) || u * u + 2.0 * energy(delta) < (STICK_SPEED * v0).powi(2)) {
                 s.final_overlap = delta;
                 s.separated = false;
                 s.restitution = 0.0;
@@ -178,6 +192,16 @@ where
             s.separated = true;
             s.restitution = -u / v0;
             s.final_overlap = 0.0;
+            if !(s.restitution <= MAX_RESTITUTION) {
+                return Err(Error::Unstable {
+                    dt,
+                    limit: b.stable_dt,
+                    reason: format!(
+                        "the scheme created energy: e = {} > {MAX_RESTITUTION} for a passive contact law",
+                        s.restitution
+                    ),
+                });
+            }
             return Ok(s);
         }
         delta += dt * u;
@@ -200,7 +224,7 @@ pub fn solve_with_history(c: &Collision, step: &FixedStep) -> Result<Outcome> {
     run(c, step, true)
 }
 
-/// Largest stable dt [s] of the host scheme for this collision (module docs).
+/// Largest stable dt \[s\] of the host scheme for this collision (module docs).
 pub fn stable_timestep(c: &Collision) -> Result<f64> {
     c.law.stable_timestep(&c.pair, c.impact_speed)
 }
@@ -251,7 +275,8 @@ fn run(c: &Collision, step: &FixedStep, history: bool) -> Result<Outcome> {
         stable_dt: limit,
         stick: nrm.separation == Criterion::Overlap,
     };
-    let s = leapfrog(step, &bounds, force, energy, history)?;
+    let sticks = |delta: f64, rate: f64| model.sticks(delta / sc.overlap, rate / sc.speed);
+    let s = leapfrog(step, &bounds, force, energy, sticks, history)?;
     Ok(Outcome {
         integrator: "verlet",
         model: model_name(c.law.normal_model()),
@@ -276,16 +301,7 @@ fn run(c: &Collision, step: &FixedStep, history: bool) -> Result<Outcome> {
 }
 
 // ---------------------------------------------------------------------------
-// RK4 with touch-aligned start and event interpolation.
-
-/// Cubic Hermite interpolation on [0, 1] of a function with values p0, p1
-/// and derivatives (per unit θ) m0, m1.
-#[inline]
-fn hermite(p0: f64, m0: f64, p1: f64, m1: f64, th: f64) -> f64 {
-    let t2 = th * th;
-    let t3 = t2 * th;
-    (2.0 * t3 - 3.0 * t2 + 1.0) * p0 + (t3 - 2.0 * t2 + th) * m0 + (-2.0 * t3 + 3.0 * t2) * p1 + (t3 - t2) * m1
-}
+// RK4 alternative (implemented in `rk4.rs`).
 
 /// Stability limit of classical RK4 for x'' + g x' + w2 x = 0: the largest h
 /// with |R(hλ)| ≤ 1 for both roots λ, R(z) = 1 + z + z²/2 + z³/6 + z⁴/24
@@ -333,247 +349,43 @@ pub fn rk4_limit(w2: f64, g: f64) -> f64 {
     lo
 }
 
-/// RK4 alternative (module docs): fixed step `dt`, start at the touch.
+/// RK4 alternative (module docs, [`super::rk4`]): fixed step `dt` [s],
+/// start at the touch, regularised ends for Hertz/Tsuji, Hermite events.
 pub fn solve_rk4(c: &Collision, dt: f64) -> Result<Outcome> {
-    positive("dt", dt)?;
-    let nrm = c.normalise()?;
-    let sc = nrm.scales;
-    let model = nrm.model;
-    let m = c.pair.effective_mass;
-    let v0 = c.impact_speed;
-    // Frozen-coefficient stability at the largest elastic overlap, as for the host scheme.
-    let (k, q) = c.spring_and_dashpot();
-    let xmax = model.elastic_max_overlap() * sc.overlap;
-    let (kt, visc) = match model {
-        Model::Linear { .. } => (k, q),
-        Model::Hertz { .. } => (1.5 * k * xmax.sqrt(), q),
-        Model::Tsuji { .. } => (1.5 * k * xmax.sqrt(), q * xmax.sqrt().sqrt()),
-    };
-    let limit = rk4_limit(kt / m, visc / m);
-    if !(dt < limit) {
-        return Err(Error::Unstable {
-            dt,
-            limit,
-            reason: "classical RK4 with the tangent stiffness and dashpot viscosity at the largest overlap".into(),
-        });
-    }
-    let linear = c.law.normal_model() == NormalModel::Linear;
-    let overlap = nrm.separation == Criterion::Overlap;
-    let (law, pair) = (&c.law, &c.pair);
-    let force = |x: f64, u: f64| -> f64 { law.normal_force(pair, if linear { x } else { x.max(0.0) }, u) };
-    let acc = |x: f64, u: f64| -> f64 { -force(x, u) / m };
-    let mut t = 0.0;
-    let (mut x, mut u) = (0.0f64, v0);
-    let mut f = force(x, u);
-    let mut peak = f;
-    let mut peak_t = 0.0;
-    let mut max_x = 0.0f64;
-    let mut attr_start: Option<(f64, f64)> = None;
-    let (mut attr_imp, mut attr_dur) = (0.0, 0.0);
-    let mut prev: Option<(f64, f64, f64, f64)> = None; // previous step's (x, u, f) and t for peak refinement
-    let mut steps: u64 = 0;
-    loop {
-        // One RK4 step.
-        let k1 = (u, acc(x, u));
-        let k2 = (u + 0.5 * dt * k1.1, acc(x + 0.5 * dt * k1.0, u + 0.5 * dt * k1.1));
-        let k3 = (u + 0.5 * dt * k2.1, acc(x + 0.5 * dt * k2.0, u + 0.5 * dt * k2.1));
-        let k4 = (u + dt * k3.1, acc(x + dt * k3.0, u + dt * k3.1));
-        let x1 = x + dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
-        let u1 = u + dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
-        steps += 1;
-        if !(u1.abs() <= 10.0 * v0 && x1 <= 10.0 * xmax) {
-            return Err(Error::Unstable {
-                dt,
-                limit,
-                reason: format!("runaway at run time: overlap {x1:e} m, rate {u1:e} m/s"),
-            });
-        }
-        let f1 = force(x1, u1);
-        let a0 = -f / m;
-        let a1 = -f1 / m;
-        // Interpolants on this step.
-        let xi = |th: f64| hermite(x, dt * u, x1, dt * u1, th);
-        let ui = |th: f64| hermite(u, dt * a0, u1, dt * a1, th);
-        let fi = |th: f64| force(xi(th), ui(th));
-        let root = |g: &dyn Fn(f64) -> f64| {
-            // g(0) > 0 ≥ g(1): bisection to full precision.
-            let (mut lo, mut hi) = (0.0f64, 1.0f64);
-            for _ in 0..64 {
-                let mid = 0.5 * (lo + hi);
-                if g(mid) > 0.0 {
-                    lo = mid
-                } else {
-                    hi = mid
-                }
-            }
-            0.5 * (lo + hi)
-        };
-        // Largest overlap: δ' changes sign.
-        if u > 0.0 && u1 <= 0.0 {
-            let th = root(&ui);
-            max_x = max_x.max(xi(th));
-        }
-        // Peak force: maximise the interpolated force over the previous and this step.
-        if let Some((xp, up, fp, tp)) = prev {
-            if f >= fp && f > f1 && f > 0.0 {
-                // Golden-section search on [tp, t + dt] through both steps' interpolants.
-                let _ = (xp, up);
-                let g = |tt: f64| -> f64 {
-                    if tt <= t {
-                        let th = (tt - tp) / dt;
-                        let ap = -fp / m;
-                        force(
-                            hermite(xp, dt * up, x, dt * u, th),
-                            hermite(up, dt * ap, u, dt * a0, th),
-                        )
-                    } else {
-                        fi((tt - t) / dt)
-                    }
-                };
-                let (mut a, mut b) = (tp, t + dt);
-                let r = 0.5 * (5f64.sqrt() - 1.0);
-                let (mut c1, mut c2) = (b - r * (b - a), a + r * (b - a));
-                let (mut g1, mut g2) = (g(c1), g(c2));
-                for _ in 0..80 {
-                    if g1 > g2 {
-                        b = c2;
-                        c2 = c1;
-                        g2 = g1;
-                        c1 = b - r * (b - a);
-                        g1 = g(c1);
-                    } else {
-                        a = c1;
-                        c1 = c2;
-                        g1 = g2;
-                        c2 = a + r * (b - a);
-                        g2 = g(c2);
-                    }
-                }
-                let tt = 0.5 * (a + b);
-                let gp = g(tt);
-                if gp > peak {
-                    peak = gp;
-                    peak_t = tt;
-                }
-            }
-        }
-        // Force sign changes: attraction (overlap criterion) or the end (force criterion).
-        if f > 0.0 && f1 <= 0.0 && (overlap || x1 > 0.0) {
-            let th = root(&fi);
-            if overlap {
-                attr_start = Some((t + th * dt, ui(th)));
-            } else {
-                let te = t + th * dt;
-                return Ok(rk4_outcome(
-                    c,
-                    &nrm,
-                    -ui(th) / v0,
-                    te,
-                    peak,
-                    peak_t,
-                    0.0,
-                    0.0,
-                    max_x,
-                    xi(th),
-                    steps,
-                ));
-            }
-        }
-        if f < 0.0 && f1 >= 0.0 {
-            if let Some((ts, us)) = attr_start.take() {
-                let th = root(&|th: f64| -fi(th));
-                attr_imp += m * (ui(th) - us);
-                attr_dur += t + th * dt - ts;
-            }
-        }
-        // Overlap returns to zero.
-        if x > 0.0 && x1 <= 0.0 {
-            let th = root(&xi);
-            let (te, ue) = (t + th * dt, ui(th));
-            if let Some((ts, us)) = attr_start.take() {
-                attr_imp += m * (ue - us);
-                attr_dur += te - ts;
-            }
-            return Ok(rk4_outcome(
-                c,
-                &nrm,
-                -ue / v0,
-                te,
-                peak,
-                peak_t,
-                attr_imp,
-                attr_dur,
-                max_x,
-                0.0,
-                steps,
-            ));
-        }
-        if overlap
-            && u1 < 0.0
-            && u1 * u1 + 2.0 * sc.speed * sc.speed * model.energy(x1 / sc.overlap) < (STICK_SPEED * v0).powi(2)
-        {
-            let mut o = rk4_outcome(
-                c,
-                &nrm,
-                0.0,
-                f64::INFINITY,
-                peak,
-                peak_t,
-                attr_imp,
-                attr_dur,
-                max_x,
-                x1,
-                steps,
-            );
-            o.separated = false;
-            return Ok(o);
-        }
-        if steps > MAX_STEPS {
-            return Err(Error::NoSolution(format!(
-                "RK4 collision (dt = {dt:e} s) neither separated nor stuck within {MAX_STEPS} steps"
-            )));
-        }
-        if f1 > peak {
-            peak = f1;
-            peak_t = t + dt;
-        }
-        prev = Some((x, u, f, t));
-        t += dt;
-        x = x1;
-        u = u1;
-        f = f1;
-    }
+    super::rk4::solve(c, dt)
 }
 
-#[allow(clippy::too_many_arguments)]
-fn rk4_outcome(
-    c: &Collision,
-    nrm: &super::Normalised,
-    e: f64,
-    tc: f64,
-    peak: f64,
-    peak_t: f64,
-    attr_imp: f64,
-    attr_dur: f64,
-    max_x: f64,
-    final_x: f64,
-    steps: u64,
-) -> Outcome {
-    Outcome {
-        integrator: "rk4",
-        model: model_name(c.law.normal_model()),
-        separation: nrm.separation,
-        damping: nrm.model.damping(),
-        restitution: e,
-        separated: true,
-        contact_time: tc,
-        peak_force: peak,
-        peak_force_time: peak_t,
-        attractive_impulse: attr_imp,
-        attractive_duration: attr_dur,
-        max_overlap: max_x,
-        final_overlap: final_x,
-        steps,
-        history: None,
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The run-time checks: a linear spring k = m = 1 stepped at h = 2.5 > 2
+    /// (unstable) with a deliberately wrong claimed limit, so that only the
+    /// run-time checks can catch it: energy/restitution, not returned as e.
+    #[test]
+    fn runaway_is_caught_at_run_time() {
+        let step = FixedStep {
+            dt: 2.5,
+            initial_gap: 0.0,
+        };
+        let b = Bounds {
+            mass: 1.0,
+            impact_speed: 1.0,
+            max_overlap: 1.0,
+            stable_dt: 10.0,
+            stick: false,
+        };
+        // One step: δ1 = 2.5, δ'_{3/2} = 1 − 2.5² = −5.25, δ2 < 0: e = 5.25.
+        let r = leapfrog(&step, &b, |d, _| Ok((d, true)), |d| 0.5 * d * d, |_, _| false, false);
+        match r {
+            Err(Error::Unstable { dt, reason, .. }) => {
+                assert_eq!(dt, 2.5);
+                assert!(
+                    reason.contains("runaway") || reason.contains("created energy"),
+                    "{reason}"
+                );
+            }
+            other => panic!("expected Unstable, got {other:?}"),
+        }
     }
 }

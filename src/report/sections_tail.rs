@@ -1,0 +1,276 @@
+//! Report sections 4 and 5: integrator accuracy (work–precision) and the
+//! stiff/extreme table, from `demcontact::accuracy` and `demcontact::stability`.
+
+use super::doc::Doc;
+use super::plot::{Axis, Legend, Plot, Series};
+use super::{Progress, Resolution};
+use crate::cli::accuracy::{advice_table, convergence_table, criterion_name, orders_table};
+use demcontact::accuracy::{self, Convergence, Integrator};
+use demcontact::collision::{Collision, Criterion};
+use demcontact::{calibration, NormalModel, Separation};
+
+type R = Result<(), String>;
+
+const MODELS: [NormalModel; 3] = [NormalModel::Linear, NormalModel::Hertz, NormalModel::Tsuji];
+const SEPARATIONS: [Separation; 2] = [Separation::Overlap, Separation::Force];
+const INTEGRATORS: [Integrator; 2] = [Integrator::Verlet, Integrator::Rk4];
+/// Restitution of the accuracy study (damping calibrated per model and criterion).
+const E_STUDY: f64 = 0.5;
+/// Tolerances of the dt advisor table.
+const TOLERANCES: [f64; 3] = [1e-2, 1e-3, 1e-4];
+
+struct Grid {
+    points: usize,
+    phases: usize,
+    /// Repetitions of each study; the fastest CPU time per point is kept.
+    timing_repeats: usize,
+}
+
+fn grid(res: &Resolution) -> Grid {
+    if res.quick {
+        Grid {
+            points: 6,
+            phases: 2,
+            timing_repeats: 1,
+        }
+    } else {
+        Grid {
+            points: 24,
+            phases: 16,
+            timing_repeats: 5,
+        }
+    }
+}
+
+fn lib<T>(r: demcontact::Result<T>, what: &str) -> Result<T, String> {
+    r.map_err(|e| format!("{what}: {e}"))
+}
+
+pub fn work_units(_res: &Resolution) -> u64 {
+    let studies = (MODELS.len() * SEPARATIONS.len() * INTEGRATORS.len()) as u64;
+    let advice = (MODELS.len() * SEPARATIONS.len() * TOLERANCES.len()) as u64;
+    studies + advice + super::stability_section::work_units()
+}
+
+pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
+    accuracy_section(doc, res, p)?;
+    super::stability_section::write(doc, res, p)?;
+    Ok(())
+}
+
+fn integrator_label(i: Integrator) -> &'static str {
+    match i {
+        Integrator::Verlet => "Verlet (host)",
+        Integrator::Rk4 => "RK4",
+    }
+}
+
+fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
+    p.section("integrator accuracy (work-precision)");
+    let g = grid(res);
+    doc.heading(2, "4. Error of fixed-step integration against dt and CPU time");
+    doc.para(&format!(
+        "Each model and criterion with the damping calibrated for e = {E_STUDY}, integrated with the host scheme \
+         (velocity Verlet, the force evaluated once per step from the half-step velocity, the contact end checked \
+         once per step: what LIGGGHTS and YADE do) and with the RK4 alternative (touch-aligned start, contact end \
+         located inside the step), against the reference solution. dt/t0 runs from 0.1 down by √2 over {} steps; \
+         the host scheme is run at {} touch phases per dt and the worst error is shown (the error of a host \
+         depends on where in a step the first touch falls). CPU time is per collision, measured on this machine \
+         (the fastest of {} repetitions).",
+        g.points, g.phases, g.timing_repeats
+    ));
+    let dts = accuracy::dt_grid(0.1, 2f64.sqrt(), g.points);
+    let mut studies: Vec<Convergence> = Vec::new();
+    for model in MODELS {
+        for sep in SEPARATIONS {
+            let d = lib(calibration::calibrate(model, sep, E_STUDY), "calibrate")?;
+            for integ in INTEGRATORS {
+                let run = || {
+                    lib(
+                        accuracy::convergence(model, sep, d, integ, &dts, g.phases),
+                        "accuracy study",
+                    )
+                };
+                let mut c = run()?;
+                // Timings of microsecond runs on a shared machine are noisy: keep the
+                // fastest of a few repetitions (the errors are deterministic).
+                for _ in 1..g.timing_repeats {
+                    let again = run()?;
+                    for (a, b) in c.points.iter_mut().zip(&again.points) {
+                        debug_assert_eq!(a.error_restitution, b.error_restitution);
+                        a.cpu_seconds = a.cpu_seconds.min(b.cpu_seconds);
+                    }
+                }
+                studies.push(c);
+                p.tick();
+            }
+        }
+    }
+
+    // Panels: one model, x = CPU time or dt, y = one of the three errors.
+    #[derive(Clone, Copy, PartialEq)]
+    enum Quantity {
+        Restitution,
+        ContactTime,
+        PeakForce,
+    }
+    let panel = |model: NormalModel, x_cpu: bool, q: Quantity| {
+        let name = demcontact::collision::model_name(model);
+        let (what, y_label) = match q {
+            Quantity::Restitution => ("error in e", "max |e - e_ref| over touch phases"),
+            Quantity::ContactTime => ("error in contact time", "max relative error of t_c"),
+            Quantity::PeakForce => ("error in peak force", "max relative error of F_peak"),
+        };
+        let mut pl = Plot::new(
+            format!("{name}: {what}"),
+            if x_cpu {
+                "CPU time per collision [s]"
+            } else {
+                "time step dt/t0"
+            },
+            y_label,
+        );
+        pl.x_axis = Axis::Log;
+        pl.y_axis = Axis::Log;
+        // The empty corner: errors fall with cost and rise with dt.
+        pl.legend = if x_cpu { Legend::UpperRight } else { Legend::LowerRight };
+        for c in studies.iter().filter(|c| c.model == name) {
+            let color = if c.separation == Criterion::Overlap { 0 } else { 1 };
+            let pts = c
+                .points
+                .iter()
+                .map(|p| {
+                    let y = match q {
+                        Quantity::Restitution => p.error_restitution,
+                        Quantity::ContactTime => p.error_contact_time,
+                        Quantity::PeakForce => p.error_peak_force,
+                    };
+                    (if x_cpu { p.cpu_seconds } else { p.dt }, y)
+                })
+                .collect();
+            let s = Series::line(
+                format!("{}, {}", integrator_label(c.integrator), criterion_name(c.separation)),
+                pts,
+                color,
+            )
+            .with_markers();
+            pl.series
+                .push(if c.integrator == Integrator::Rk4 { s.dashed() } else { s });
+        }
+        pl
+    };
+    let mut wp: Vec<Plot> = MODELS.iter().map(|&m| panel(m, true, Quantity::Restitution)).collect();
+    let shared = wp[0]
+        .series
+        .iter()
+        .map(|s| Series {
+            points: Vec::new(),
+            ..s.clone()
+        })
+        .collect();
+    for pl in wp.iter_mut() {
+        pl.legend = Legend::Hidden;
+    }
+    wp.push(Plot::legend_panel("Integrator, separation", shared));
+    doc.figure(
+        "work_precision.svg",
+        "Work–precision: worst error in e against CPU time per collision, host scheme (solid) and RK4 (dashed), \
+         overlap (blue) and force (orange) criterion. Errors of zero (RK4 at the reference's precision) are not \
+         drawn on the log axes.",
+        &wp,
+        2,
+        (560, 420),
+    )?;
+    let ed: Vec<Plot> = [Quantity::Restitution, Quantity::ContactTime, Quantity::PeakForce]
+        .into_iter()
+        .flat_map(|q| MODELS.iter().map(move |&m| (m, q)))
+        .map(|(m, q)| panel(m, false, q))
+        .enumerate()
+        // One legend (Hertz e panel, in its empty lower right corner) serves all nine panels.
+        .map(|(i, mut pl)| {
+            if i != 1 {
+                pl.legend = Legend::Hidden;
+            }
+            pl
+        })
+        .collect();
+    doc.figure(
+        "error_vs_dt.svg",
+        "Errors against the time step (same runs): restitution (top), contact time (middle; the host counts whole \
+         steps), peak force (bottom). The slopes are the observed orders of the next table.",
+        &ed,
+        3,
+        (520, 420),
+    )?;
+    let mut t = orders_table(&studies);
+    t.note(
+        "Orders are least-squares slopes of log error against log dt (e: phase-mean error). The expected column \
+         is `accuracy::expected_order`, derived in src/accuracy.rs: the host scheme sees the dashpot with the \
+         half-step velocity and the force jump at touch (paper eq. 5), the RK4 alternative starts at the touch and \
+         locates the contact end inside the step.",
+    );
+    doc.table(&t);
+
+    // dt advisor.
+    p.section("dt advisor");
+    let mut rows = Vec::new();
+    for model in MODELS {
+        for sep in SEPARATIONS {
+            let c = lib(
+                Collision::normalised(
+                    model,
+                    sep,
+                    lib(calibration::calibrate(model, sep, E_STUDY), "calibrate")?,
+                ),
+                "collision",
+            )?;
+            for tol in TOLERANCES {
+                let a = lib(accuracy::advise_dt(&c, Integrator::Verlet, tol, g.phases), "dt advisor")?;
+                rows.push((
+                    format!(
+                        "{} {}, e = {E_STUDY}",
+                        demcontact::collision::model_name(model),
+                        criterion_name(sep.into())
+                    ),
+                    a,
+                ));
+                p.tick();
+            }
+        }
+    }
+    doc.table(&advice_table(&rows, false));
+    let tol = 1e-3;
+    let pick = |case: &str| {
+        rows.iter()
+            .find(|(c, a)| c.starts_with(case) && a.tolerance == tol)
+            .map_or(f64::NAN, |(_, a)| a.dt_over_contact_time)
+    };
+    let study = |model: &str, integ: Integrator| {
+        studies
+            .iter()
+            .find(|c| c.model == model && c.separation == Criterion::Force && c.integrator == integ)
+    };
+    let order = |model: &str, integ: Integrator| study(model, integ).map_or(f64::NAN, |c| c.order_restitution);
+    let expected =
+        |model: &str, integ: Integrator| study(model, integ).map_or(f64::NAN, |c| c.expected_order_restitution);
+    doc.finding(format!(
+        "With damping the host scheme (velocity Verlet) converges in e with observed order {:.2} (Tsuji, force \
+         criterion; theory {:.2}); the RK4 alternative reaches order {:.2} for the linear law and {:.2} for Tsuji, \
+         at a cost per step of four force evaluations. For |Δe| ≤ {tol:.0e} at any touch phase a host needs \
+         dt ≤ {:.1e} t_c (linear, force criterion) and dt ≤ {:.1e} t_c (Tsuji, force criterion), t_c the contact \
+         time (Table 5, Figures 5–6).",
+        order("tsuji", Integrator::Verlet),
+        expected("tsuji", Integrator::Verlet),
+        order("linear", Integrator::Rk4),
+        order("tsuji", Integrator::Rk4),
+        pick("linear force"),
+        pick("tsuji force"),
+    ));
+
+    // Appendix material: the full tables.
+    doc.heading(3, "Error tables of every study");
+    for c in &studies {
+        doc.table(&convergence_table(c));
+    }
+    Ok(())
+}
