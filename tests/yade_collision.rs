@@ -58,6 +58,9 @@ fn law_and_pair(c: &Value) -> (Law, Pair) {
     if let Some(k) = c["kn"].as_f64() {
         cfg = cfg.with_stiffness(k);
     }
+    if let Some(v) = c["referenceSpeed"].as_f64() {
+        cfg = cfg.with_reference_speed(v);
+    }
     let law = Law::new(&cfg).unwrap();
     let r2 = f(c, "r2");
     let rho2 = c["density2"].as_f64().unwrap_or(2500.0);
@@ -89,7 +92,7 @@ fn cases() -> Vec<Value> {
     let mut v = Vec::new();
     // R = 5 mm glass-like beads, E = 5 MPa: contact times ~1 ms; dt = 1 us
     // gives 700..2500 steps per contact.
-    for law in ["linear", "tsuji"] {
+    for law in ["linear", "hertz", "tsuji"] {
         for sep in ["overlap", "force"] {
             for (k, en) in [0.2, 0.5, 0.9].into_iter().enumerate() {
                 for (l, speed) in [0.3, 1.5].into_iter().enumerate() {
@@ -103,6 +106,11 @@ fn cases() -> Vec<Value> {
                     if law == "linear" {
                         c["kn"] = json!(2e4);
                     }
+                    if law == "hertz" {
+                        // Hertz + constant dashpot: e depends on the speed;
+                        // the core calibrates it at the impact speed
+                        c["referenceSpeed"] = json!(speed);
+                    }
                     v.push(c);
                 }
             }
@@ -113,6 +121,7 @@ fn cases() -> Vec<Value> {
         ("wall", "linear", "overlap", 0.6),
         ("facet", "tsuji", "overlap", 0.5),
         ("facet", "linear", "force", 0.4),
+        ("wall", "hertz", "force", 0.5),
     ] {
         let mut c = json!({
             "kind": kind, "law": law, "separation": sep, "en": en, "speed": 0.8,
@@ -120,6 +129,9 @@ fn cases() -> Vec<Value> {
         });
         if law == "linear" {
             c["kn"] = json!(2e4);
+        }
+        if law == "hertz" {
+            c["referenceSpeed"] = json!(0.8);
         }
         v.push(c);
     }

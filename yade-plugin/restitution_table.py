@@ -22,6 +22,7 @@ columns = [('ViscElMat (en)', dict(model='viscel')),
            ('MindlinPhys (en)', dict(model='mindlin')),
            ('demcontact tsuji, force', dict(model='demcontact', law='tsuji', separation='force')),
            ('demcontact tsuji, overlap', dict(model='demcontact', law='tsuji', separation='overlap')),
+           ('demcontact hertz, force', dict(model='demcontact', law='hertz', separation='force', referenceSpeed=1.0)),
            ('demcontact linear, force', dict(model='demcontact', law='linear', separation='force', kn=2e4))]
 steps = [1e-6, 2.5e-7]   # the second shows what is discretisation and what is the model
 cases = []
