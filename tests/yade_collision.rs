@@ -65,10 +65,14 @@ fn law_and_pair(c: &Value) -> (Law, Pair) {
     let r2 = f(c, "r2");
     let rho2 = c["density2"].as_f64().unwrap_or(2500.0);
     let b2 = Body::sphere(YOUNG, POISSON, r2, rho2);
-    let b1 = if c["kind"] == "spheres" {
-        Body::sphere(YOUNG, POISSON, f(c, "r1"), c["density1"].as_f64().unwrap_or(2500.0))
-    } else {
-        Body::wall(YOUNG, POISSON)
+    let b1 = match c["kind"].as_str().unwrap() {
+        "spheres" => Body::sphere(YOUNG, POISSON, f(c, "r1"), c["density1"].as_f64().unwrap_or(2500.0)),
+        // a sphere YADE does not move: its own radius, infinite mass
+        "fixedsphere" => Body {
+            mass: f64::INFINITY,
+            ..Body::sphere(YOUNG, POISSON, f(c, "r1"), 2500.0)
+        },
+        _ => Body::wall(YOUNG, POISSON),
     };
     // i = body 2, j = body 1 (YADE's normal points from 1 to 2)
     let pair = Pair::from_bodies(&b2, &b1, FRICTION_ANGLE.tan()).unwrap();
@@ -91,7 +95,10 @@ fn predict(c: &Value, dt: f64, gap: f64) -> Outcome {
 fn cases() -> Vec<Value> {
     let mut v = Vec::new();
     // R = 5 mm glass-like beads, E = 5 MPa: contact times ~1 ms; dt = 1 us
-    // gives 700..2500 steps per contact.
+    // gives 700..2500 steps per contact. The gaps put the touch inside a step
+    // (gap/(v dt) = 66.7, 13.3, 25.9 steps): a touch exactly at a step
+    // boundary is ill-conditioned (rounding of x decides whether the first
+    // contact step is n or n+1, which moves e by the first-step error).
     for law in ["linear", "hertz", "tsuji"] {
         for sep in ["overlap", "force"] {
             for (k, en) in [0.2, 0.5, 0.9].into_iter().enumerate() {
@@ -122,10 +129,12 @@ fn cases() -> Vec<Value> {
         ("facet", "tsuji", "overlap", 0.5),
         ("facet", "linear", "force", 0.4),
         ("wall", "hertz", "force", 0.5),
+        ("fixedsphere", "tsuji", "force", 0.5),
+        ("fixedsphere", "linear", "overlap", 0.3),
     ] {
         let mut c = json!({
             "kind": kind, "law": law, "separation": sep, "en": en, "speed": 0.8,
-            "r1": 5e-3, "r2": 4e-3, "density2": 2500.0, "gap": 2e-5, "dt": 1e-6, "tangential": "mindlin",
+            "r1": 5e-3, "r2": 4e-3, "density2": 2500.0, "gap": 2.07e-5, "dt": 1e-6, "tangential": "mindlin",
         });
         if law == "linear" {
             c["kn"] = json!(2e4);

@@ -382,19 +382,16 @@ class Law2_ScGeom_DemContactPhys_DemContact : public LawFunctor {
 
 // ---- Ip2::go ------------------------------------------------------------------
 namespace {
-// Radius and mass of one body for the pair constants: a Sphere has its own,
-// anything else (wall, facet, box) is treated as a flat, immovable body
-// (radius = mass = infinity; dc_pair_from_spheres' convention for a wall).
+// Radius and mass of one body for the pair constants: a Sphere has its own
+// radius, anything else (wall, facet, box) is flat (radius = infinity, the
+// core's convention for a wall). A body YADE does not move (all DOFs
+// blocked: Body::isDynamic() false, e.g. fixed=True) has infinite mass.
 void body_radius_mass(const Body* b, Real& radius, Real& mass) {
   const Shape* shape = abi::at<boost::shared_ptr<Shape>>(b, abi::body_shape).get();
   const State* st = abi::at<boost::shared_ptr<State>>(b, abi::body_state).get();
-  if (shape && dynamic_cast<const Sphere*>(shape)) {
-    radius = abi::at<Real>(shape, abi::sphere_radius);
-    mass = abi::at<Real>(st, abi::state_mass);
-  } else {
-    radius = std::numeric_limits<Real>::infinity();
-    mass = std::numeric_limits<Real>::infinity();
-  }
+  radius = (shape && dynamic_cast<const Sphere*>(shape)) ? abi::at<Real>(shape, abi::sphere_radius)
+                                                         : std::numeric_limits<Real>::infinity();
+  mass = b->isDynamic() ? abi::at<Real>(st, abi::state_mass) : std::numeric_limits<Real>::infinity();
 }
 }  // namespace
 
@@ -415,6 +412,12 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>&
   body_radius_mass(Body::byId(id2, scene).get(), r2, ms2);
   // Friction as in YADE's Ip2_FrictMat_FrictMat_FrictPhys: tan(min angle).
   const Real mu = std::tan(std::min(f1->frictionAngle, f2->frictionAngle));
+  if (std::isinf(ms1) && std::isinf(ms2)) {  // two bodies YADE does not move: no force needed
+    p->law = nullptr;
+    p->config = config;
+    phys = p;
+    return;
+  }
   dc_error err;
   dc_status s = dc_pair_from_spheres(f2->young, f2->poisson, r2, ms2, f1->young, f1->poisson, r1, ms1, mu, &p->pair, &err);
   if (s == DC_OK && law) s = dc_pair_check(law, &p->pair, &err);

@@ -353,6 +353,8 @@ class Body : public Serializable {
   void callPostLoad() override;
   void pyRegisterClass(boost::python::object scope) override;
   virtual void userForcedDisplacementRedrawHook();
+  // exported (W): state->blockedDOFs != DOF_ALL (objdump: cmpl $0x3f,0x130(state))
+  bool isDynamic() const;
   // exported (T)
   static const boost::shared_ptr<Body>& byId(int id, Scene* scene);
 };

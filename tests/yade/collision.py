@@ -4,7 +4,7 @@
 #   demcontact-yade -n -x tests/yade/collision.py cases.json results.json
 #
 # cases.json: a list of dicts, one collision each:
-#   kind      'spheres' | 'wall' | 'facet'
+#   kind      'spheres' | 'fixedsphere' | 'wall' | 'facet'
 #   model     'demcontact' | 'viscel' | 'mindlin'   (default 'demcontact')
 #   law, separation, en, kn, referenceSpeed         (demcontact Ip2 attributes)
 #   young, poisson, density1, density2, r1, r2      (material, radii [m])
@@ -38,6 +38,10 @@ for c in cases:
         b = O.bodies.append(utils.sphere((r1 + r2 + gap, 0, 0), r2, material=m2))
         O.bodies[a].state.vel = (0.5 * speed, 0, 0)
         O.bodies[b].state.vel = (-0.5 * speed, 0, 0)
+    elif kind == 'fixedsphere':  # body 1 is a sphere YADE does not move (fixed=True)
+        a = O.bodies.append(utils.sphere((0, 0, 0), r1, material=m1, fixed=True))
+        b = O.bodies.append(utils.sphere((r1 + r2 + gap, 0, 0), r2, material=m2))
+        O.bodies[b].state.vel = (-speed, 0, 0)
     elif kind == 'wall':
         a = O.bodies.append(utils.wall((0, 0, 0), axis=0, material=m1))
         b = O.bodies.append(utils.sphere((r2 + gap, 0, 0), r2, material=m2))
