@@ -48,12 +48,19 @@ fn f(c: &Value, k: &str) -> f64 {
     c[k].as_f64().unwrap_or_else(|| panic!("case has no {k}: {c}"))
 }
 
+/// The requested e of a case's pair: the mean of the two bodies' en, where
+/// a DemContactMat has its own (`matEn1`/`matEn2`) and a FrictMat the Ip2's.
+fn pair_en(c: &Value) -> f64 {
+    let en = f(c, "en");
+    0.5 * (c["matEn1"].as_f64().unwrap_or(en) + c["matEn2"].as_f64().unwrap_or(en))
+}
+
 /// The law and pair of one case, built by the core alone.
 fn law_and_pair(c: &Value) -> (Law, Pair) {
     let mut cfg = LawConfig::new(
         model(c["law"].as_str().unwrap()),
         separation(c["separation"].as_str().unwrap()),
-        DampingSpec::Restitution(f(c, "en")),
+        DampingSpec::Restitution(pair_en(c)),
     );
     if let Some(k) = c["kn"].as_f64() {
         cfg = cfg.with_stiffness(k);
@@ -144,6 +151,17 @@ fn cases() -> Vec<Value> {
         }
         v.push(c);
     }
+    // per-material restitution: DemContactMat en 0.3 and 0.7 -> pair e 0.5;
+    // a wall of plain FrictMat (the Ip2's en 0.9) and a DemContactMat sphere
+    // of en 0.5 -> 0.7
+    v.push(json!({
+        "kind": "spheres", "law": "tsuji", "separation": "force", "en": 0.9, "matEn1": 0.3, "matEn2": 0.7,
+        "speed": 1.5, "r1": 5e-3, "r2": 5e-3, "gap": 2e-5, "dt": 1e-6, "tangential": "mindlin",
+    }));
+    v.push(json!({
+        "kind": "wall", "law": "tsuji", "separation": "force", "en": 0.9, "matEn2": 0.5,
+        "speed": 0.8, "r1": 5e-3, "r2": 4e-3, "gap": 2.07e-5, "dt": 1e-6, "tangential": "mindlin",
+    }));
     v
 }
 
@@ -214,7 +232,7 @@ fn yade_restitution_matches_core_prediction_and_request() {
         // 2x when dt is divided by 4 (first-order scheme: about 4x), i.e.
         // e -> en as dt -> 0 (the calibration is exact).
         let exact = reference::solve(&collision(c)).unwrap().restitution;
-        let en = f(c, "en");
+        let en = pair_en(c);
         assert!(
             (exact - en).abs() < 1e-9,
             "reference e {exact} != requested {en}: calibration not exact"

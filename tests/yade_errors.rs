@@ -32,6 +32,7 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         ("kn_missing", "ValueError", &["normal_stiffness"]),
         ("ks_nan", "ValueError", &[".ks = nan"]),
         ("positional", "ValueError", &["keyword"]),
+        ("material_en", "ValueError", &["DemContactMat.en = 1.5", "(0, 1]"]),
         ("unknown_attribute", "AttributeError", &["colour"]),
         ("set_en", "ValueError", &[".en = 2"]),
         ("set_law", "ValueError", &[".law", "hooke"]),

@@ -17,6 +17,8 @@ fn yade_save_load_keeps_law_and_contact_state() {
     let before = &r["before"];
     // mid-contact, engaged, with a tangential history: the state is not trivial
     assert_eq!(before["flags"], 1, "{before}");
+    assert_eq!(r["material"]["cls"], "DemContactMat");
+    assert_eq!(r["material"]["en"], 0.4);
     assert!(before["fn"].as_f64().unwrap() > 0.0);
     assert!(
         before["tangentialDisplacement"][1].as_f64().unwrap().abs() > 1e-7,
@@ -28,6 +30,7 @@ fn yade_save_load_keeps_law_and_contact_state() {
         assert_eq!(l["law_class"], "Law2_ScGeom_DemContactPhys_DemContact", "{f}");
         assert_eq!(l["phys_class"], "DemContactPhys", "{f}");
         assert_eq!(l["ip2"], r["ip2"], "{f}: Ip2 attributes");
+        assert_eq!(l["material"], r["material"], "{f}: DemContactMat attributes");
         assert_eq!(&l["phys"], before, "{f}: DemContactPhys after loading");
         assert_eq!(
             l["end"], r["reference"],

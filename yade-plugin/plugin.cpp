@@ -68,6 +68,7 @@ namespace abi = yade::abi;
 const char* const kLawName = "Law2_ScGeom_DemContactPhys_DemContact";
 const char* const kIp2Name = "Ip2_FrictMat_FrictMat_DemContactPhys";
 const char* const kPhysName = "DemContactPhys";
+const char* const kMatName = "DemContactMat";
 
 // ---- laws shared between the Ip2 and loaded interactions --------------------
 // A law is immutable and thread-safe; the calibration (dc_law_new) runs once
@@ -269,6 +270,66 @@ static_assert(offsetof(DemContactPhys, pair) == sizeof(FrictPhys), "DemContactPh
 #pragma GCC diagnostic pop
 
 // ===========================================================================
+// DemContactMat: a FrictMat with its own requested restitution. A pair's e
+// is the mean of the two bodies' en (a plain FrictMat counts with the Ip2's
+// en).
+class DemContactMat : public FrictMat {
+ public:
+  Real en;
+  DemContactMat() : FrictMat(), en(1.0) { createIndex(); }
+  ~DemContactMat() override {}
+
+  // REGISTER_CLASS_INDEX(DemContactMat, FrictMat)
+  static int& index_static() {
+    static int index = -1;
+    return index;
+  }
+  int& modifyClassIndex() override { return index_static(); }
+  const int& getClassIndex() const override { return index_static(); }
+  const int& getBaseClassIndex(int depth) const override {
+    static boost::scoped_ptr<FrictMat> base(new FrictMat);
+    if (depth == 1) return base->getClassIndex();
+    return base->getBaseClassIndex(depth - 1);
+  }
+  std::string getClassName() const override { return kMatName; }
+  std::string getBaseClassName(unsigned int i = 0) const override { return i == 0 ? "FrictMat" : ""; }
+  int getBaseClassNumber() const override { return 1; }
+
+  void pySetAttr(const std::string& key, const py::object& v) override {
+    if (key == "en") {
+      Real e = py::extract<Real>(v);
+      if (!(e > 0.0 && e <= 1.0)) {
+        std::ostringstream s;
+        s << kMatName << ".en = " << e << ": the coefficient of restitution must lie in (0, 1]";
+        throw std::invalid_argument(s.str());
+      }
+      en = e;
+    } else {
+      FrictMat::pySetAttr(key, v);
+    }
+  }
+  py::dict pyDict() const override {
+    py::dict d = FrictMat::pyDict();
+    d["en"] = en;
+    return d;
+  }
+  void callPostLoad() override { FrictMat::callPostLoad(); }
+  void pyRegisterClass(py::object scope) override;
+
+  template <class Archive>
+  void serialize(Archive& ar, const unsigned int) {
+    boost::serialization::void_cast_register<DemContactMat, Material>();
+    ar& boost::serialization::make_nvp("id", id);
+    ar& boost::serialization::make_nvp("label", label);
+    ar& boost::serialization::make_nvp("density", density);
+    ar& boost::serialization::make_nvp("young", young);
+    ar& boost::serialization::make_nvp("poisson", poisson);
+    ar& boost::serialization::make_nvp("frictionAngle", frictionAngle);
+    ar& boost::serialization::make_nvp("en", en);
+  }
+};
+
+// ===========================================================================
 class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
  public:
   struct Params {
@@ -418,18 +479,36 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>&
     phys = p;
     return;
   }
+  // per-material restitution: the mean of the bodies' en (DemContactMat) or
+  // the Ip2's en (plain FrictMat); one law per distinct e (built once, under
+  // law_for's lock: only when an interaction is created)
+  const dc_law* pair_law = law;
+  dc_law_config pair_config = config;
+  const DemContactMat* d1 = dynamic_cast<const DemContactMat*>(f1);
+  const DemContactMat* d2 = dynamic_cast<const DemContactMat*>(f2);
+  if (law && (d1 || d2)) {
+    pair_config.damping_value = 0.5 * ((d1 ? d1->en : prm.en) + (d2 ? d2->en : prm.en));
+    try {
+      pair_law = law_for(pair_config);
+    } catch (const std::exception& e) {
+      std::ostringstream where;
+      where << kIp2Name << " (materials " << f1->id << ", " << f2->id << ")";
+      errors().record(where.str(), e.what());
+      pair_law = nullptr;
+    }
+  }
   dc_error err;
   dc_status s = dc_pair_from_spheres(f2->young, f2->poisson, r2, ms2, f1->young, f1->poisson, r1, ms1, mu, &p->pair, &err);
-  if (s == DC_OK && law) s = dc_pair_check(law, &p->pair, &err);
-  if (s != DC_OK || !law) {
+  if (s == DC_OK && pair_law) s = dc_pair_check(pair_law, &p->pair, &err);
+  if (s != DC_OK || !pair_law) {
     std::ostringstream where;
     where << kIp2Name << " (bodies " << id1 << ", " << id2 << "; materials " << f1->id << ", " << f2->id << ")";
-    errors().record(where.str(), law ? err.message : "no law configured");
+    if (s != DC_OK || !law) errors().record(where.str(), s != DC_OK ? err.message : "no law configured");
     p->law = nullptr;
   } else {
-    p->law = law;
+    p->law = pair_law;
   }
-  p->config = config;
+  p->config = pair_config;
   p->tangensOfFrictionAngle = mu;
   phys = p;
 }
@@ -631,6 +710,26 @@ void DemContactPhys::pyRegisterClass(py::object scope) {
                    "DC_FLAG_* of the last step: 1 engaged, 2 sliding, 4 force-released (read-only)");
 }
 
+void DemContactMat::pyRegisterClass(py::object scope) {
+  checkPyClassRegistersItself(kMatName);
+  py::scope here(scope);
+  py::docstring_options opts(true, true, false);
+  py::class_<DemContactMat, boost::shared_ptr<DemContactMat>, py::bases<FrictMat>, boost::noncopyable> cls(
+      kMatName,
+      "A FrictMat with its own requested normal coefficient of restitution `en` for the demcontact law: "
+      "the e of a pair is the mean of the two bodies' en (a plain FrictMat counts with the en of "
+      ":yref:`Ip2_FrictMat_FrictMat_DemContactPhys`).",
+      py::no_init);
+  cls.def("__init__", raw_constructor(construct<DemContactMat>));
+  cls.add_property("en",
+                   py::make_function([](DemContactMat& m) { return m.en; }, py::default_call_policies(),
+                                     boost::mpl::vector2<Real, DemContactMat&>()),
+                   py::make_function([](DemContactMat& m, py::object v) { m.pySetAttr("en", v); },
+                                     py::default_call_policies(),
+                                     boost::mpl::vector3<void, DemContactMat&, py::object>()),
+                   "requested normal coefficient of restitution of this material, in (0, 1]");
+}
+
 void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
   checkPyClassRegistersItself(kIp2Name);
   py::scope here(scope);
@@ -722,9 +821,10 @@ void register_one(ClassFactory& f, const char* name) {
 __attribute__((constructor)) void register_demcontact_classes() {
   ClassFactory& f = Singleton<ClassFactory>::instance();
   register_one<DemContactPhys>(f, kPhysName);
+  register_one<DemContactMat>(f, kMatName);
   register_one<Ip2_FrictMat_FrictMat_DemContactPhys>(f, kIp2Name);
   register_one<Law2_ScGeom_DemContactPhys_DemContact>(f, kLawName);
-  static const char* info[] = {__FILE__, kPhysName, kIp2Name, kLawName, nullptr};
+  static const char* info[] = {__FILE__, kPhysName, kMatName, kIp2Name, kLawName, nullptr};
   f.registerPluginClasses(info);
 }
 }  // namespace
@@ -919,5 +1019,6 @@ void self_check_or_throw() {
 }  // namespace demcontact_yade
 
 BOOST_CLASS_EXPORT_GUID(yade::DemContactPhys, "yade::DemContactPhys")
+BOOST_CLASS_EXPORT_GUID(yade::DemContactMat, "yade::DemContactMat")
 BOOST_CLASS_EXPORT_GUID(yade::Ip2_FrictMat_FrictMat_DemContactPhys, "yade::Ip2_FrictMat_FrictMat_DemContactPhys")
 BOOST_CLASS_EXPORT_GUID(yade::Law2_ScGeom_DemContactPhys_DemContact, "yade::Law2_ScGeom_DemContactPhys_DemContact")

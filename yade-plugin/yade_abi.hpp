@@ -316,6 +316,7 @@ class ElastMat : public Material {
 
 class FrictMat : public ElastMat {
  public:
+  FrictMat();  // exported (W)
   ~FrictMat() override;
   DCY_INDEXABLE_DECL
   Real frictionAngle;  // [rad]
@@ -428,6 +429,7 @@ static_assert(offsetof(Material, density) == 0x48, "Material::density");
 static_assert(offsetof(ElastMat, young) == 0x50, "ElastMat::young");
 static_assert(offsetof(ElastMat, poisson) == 0x58, "ElastMat::poisson");
 static_assert(offsetof(FrictMat, frictionAngle) == 0x60, "FrictMat::frictionAngle");
+static_assert(sizeof(FrictMat) == 0x68, "FrictMat size (operator new(0x68) in CreateFrictMat)");
 #pragma GCC diagnostic pop
 
 }  // namespace yade

@@ -29,8 +29,10 @@ for c in cases:
         mk = lambda rho: ViscElMat(young=E, poisson=nu, frictionAngle=fa, density=rho, en=c['en'], et=1.0)
     else:
         mk = lambda rho: FrictMat(young=E, poisson=nu, frictionAngle=fa, density=rho)
-    m1 = O.materials.append(mk(rho1))
-    m2 = O.materials.append(mk(rho2))
+    # per-material restitution (DemContactMat): 'matEn1' / 'matEn2'
+    mk_en = lambda rho, en: DemContactMat(young=E, poisson=nu, frictionAngle=fa, density=rho, en=en)
+    m1 = O.materials.append(mk_en(rho1, c['matEn1']) if 'matEn1' in c else mk(rho1))
+    m2 = O.materials.append(mk_en(rho2, c['matEn2']) if 'matEn2' in c else mk(rho2))
     speed, gap = c['speed'], c['gap']
     if kind == 'spheres':
         # body 1 moves +x, body 2 -x; the relative speed is `speed`

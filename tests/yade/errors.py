@@ -28,6 +28,7 @@ attempt('ks_nan', lambda: IP2(tangential='linear', ks=float('nan')))
 attempt('positional', lambda: IP2('tsuji'))
 attempt('unknown_attribute', lambda: IP2(colour='red'))
 attempt('valid', lambda: IP2(law='tsuji', separation='force', en=0.5))
+attempt('material_en', lambda: DemContactMat(en=1.5))
 # setting an attribute later validates too, and leaves the old value on error
 ip = IP2(en=0.5)
 attempt('set_en', lambda: setattr(ip, 'en', 2.0))

@@ -10,7 +10,7 @@ from yade import utils
 
 def build():
     O.reset()
-    O.materials.append(FrictMat(young=5e6, poisson=0.45, frictionAngle=0.46, density=2500))
+    O.materials.append(DemContactMat(young=5e6, poisson=0.45, frictionAngle=0.46, density=2500, en=0.4, label='beads'))
     a = O.bodies.append(utils.sphere((0, 0, 0), 5e-3))
     b = O.bodies.append(utils.sphere((9.02e-3, 0, 0), 4e-3))
     O.bodies[a].state.vel = (0.5, 0.05, 0)   # oblique: the tangential history is not zero
@@ -19,7 +19,7 @@ def build():
         ForceResetter(),
         InsertionSortCollider([Bo1_Sphere_Aabb()]),
         InteractionLoop([Ig2_Sphere_Sphere_ScGeom()],
-                        [Ip2_FrictMat_FrictMat_DemContactPhys(law='tsuji', separation='force', en=0.4,
+                        [Ip2_FrictMat_FrictMat_DemContactPhys(law='tsuji', separation='force', en=0.9,
                                                               tangential='mindlin', tangentialDamping=0.1)],
                         [Law2_ScGeom_DemContactPhys_DemContact(label='dclaw')]),
         NewtonIntegrator(gravity=(0, 0, 0), damping=0.0),
@@ -42,6 +42,7 @@ before = phys_state()
 ip2 = O.engines[2].physDispatcher.functors[0].dict()
 out['before'] = before
 out['ip2'] = ip2
+out['material'] = dict(O.materials[0].dict(), cls=O.materials[0].__class__.__name__)
 O.save('scene.xml')
 O.save('scene.yade.gz')
 out['reference'] = finish()
@@ -50,7 +51,8 @@ for f in ['scene.xml', 'scene.yade.gz']:
     r = {'phys': phys_state(), 'ip2': O.engines[2].physDispatcher.functors[0].dict(),
          'ip2_class': O.engines[2].physDispatcher.functors[0].__class__.__name__,
          'law_class': O.engines[2].lawDispatcher.functors[0].__class__.__name__,
-         'phys_class': O.interactions[0, 1].phys.__class__.__name__}
+         'phys_class': O.interactions[0, 1].phys.__class__.__name__,
+         'material': dict(O.materials[0].dict(), cls=O.materials[0].__class__.__name__)}
     r['end'] = finish()
     out[f] = r
 out['nErrors'] = Law2_ScGeom_DemContactPhys_DemContact.nErrors
