@@ -10,7 +10,8 @@
 //! Environment:
 //! - `DEMCONTACT_YADE_LIB`: the library to load (default: the newer of
 //!   `libdemcontact.so` next to this executable, where `cargo build` puts
-//!   the cdylib, and `deps/libdemcontact.so`, where `cargo test` leaves it);
+//!   the cdylib, and `deps/libdemcontact.so`, among those built with the
+//!   YADE shim; a library without it is refused with a message);
 //! - `DEMCONTACT_YADE_PREFIX`: the prefix folder (default:
 //!   `demcontact-yade-prefix` next to the library);
 //! - `DEMCONTACT_YADE_BIN`: the YADE executable (default `/usr/bin/yade-double`).
@@ -50,28 +51,48 @@ fn ensure_symlink(target: &Path, link: &Path) {
     }
 }
 
-/// The most recently modified existing file of `candidates` (the first if none exists).
-fn newest(candidates: &[PathBuf]) -> PathBuf {
-    candidates
+const MARKER: &[u8] = b"Law2_ScGeom_DemContactPhys_DemContact";
+
+/// Whether `lib` carries the YADE shim: a libdemcontact.so built without
+/// `--features yade` (e.g. by a plain `cargo build --lib` in the same target
+/// directory) has no YADE classes, and YADE would boot without them.
+fn has_shim(lib: &Path) -> bool {
+    std::fs::read(lib)
+        .map(|bytes| bytes.windows(MARKER.len()).any(|w| w == MARKER))
+        .unwrap_or(false)
+}
+
+/// The most recently modified of `candidates` that carries the YADE shim.
+fn newest_with_shim(candidates: &[PathBuf]) -> Option<PathBuf> {
+    let mut found: Vec<(std::time::SystemTime, &PathBuf)> = candidates
         .iter()
         .filter_map(|p| std::fs::metadata(p).and_then(|m| m.modified()).ok().map(|t| (t, p)))
-        .max_by_key(|(t, _)| *t)
-        .map(|(_, p)| p.clone())
-        .unwrap_or_else(|| candidates[0].clone())
+        .collect();
+    found.sort_by(|a, b| b.0.cmp(&a.0));
+    found.into_iter().map(|(_, p)| p).find(|p| has_shim(p)).cloned()
 }
 
 fn main() {
     let exe = std::env::current_exe().unwrap_or_else(|e| fail(format!("cannot locate myself: {e}")));
     let exe_dir = exe.parent().map(Path::to_path_buf).unwrap_or_default();
-    let lib = std::env::var_os("DEMCONTACT_YADE_LIB")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| newest(&[exe_dir.join("libdemcontact.so"), exe_dir.join("deps/libdemcontact.so")]));
+    let candidates = [exe_dir.join("libdemcontact.so"), exe_dir.join("deps/libdemcontact.so")];
+    let lib = match std::env::var_os("DEMCONTACT_YADE_LIB") {
+        Some(l) => PathBuf::from(l),
+        None => newest_with_shim(&candidates).unwrap_or_else(|| candidates[0].clone()),
+    };
     let lib = lib.canonicalize().unwrap_or_else(|e| {
         fail(format!(
-            "plugin library {} not found ({e}); build it with `cargo build --features yade`",
+            "plugin library {} not found ({e}); build it with `cargo build --release --features yade`",
             lib.display()
         ))
     });
+    if !has_shim(&lib) {
+        fail(format!(
+            "{} was built without the YADE shim; rebuild it with `cargo build --release --features yade` \
+             (or point DEMCONTACT_YADE_LIB at such a build)",
+            lib.display()
+        ));
+    }
     let prefix = std::env::var_os("DEMCONTACT_YADE_PREFIX")
         .map(PathBuf::from)
         .unwrap_or_else(|| lib.parent().unwrap_or(Path::new(".")).join("demcontact-yade-prefix"));
