@@ -68,7 +68,7 @@ fn newest_with_shim(candidates: &[PathBuf]) -> Option<PathBuf> {
         .iter()
         .filter_map(|p| std::fs::metadata(p).and_then(|m| m.modified()).ok().map(|t| (t, p)))
         .collect();
-    found.sort_by(|a, b| b.0.cmp(&a.0));
+    found.sort_by_key(|(t, _)| std::cmp::Reverse(*t));
     found.into_iter().map(|(_, p)| p).find(|p| has_shim(p)).cloned()
 }
 
