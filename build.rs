@@ -5,6 +5,10 @@
 #[path = "liggghts-plugin/build_shim.rs"]
 mod liggghts_shim;
 
+#[cfg(feature = "yade")]
+#[path = "yade-plugin/build_shim.rs"]
+mod yade_shim;
+
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     #[cfg(feature = "liggghts")]
@@ -12,6 +16,8 @@ fn main() {
     println!("cargo:rerun-if-changed=include/demcontact.h");
     #[cfg(feature = "header-check")]
     header_check();
+    #[cfg(feature = "yade")]
+    yade_shim::build();
 }
 
 /// Generates Rust declarations from `include/demcontact.h` for
