@@ -83,11 +83,15 @@ impl Tangential for CoulombSpring {
     fn force(&self, input: &TangentialInput<'_>, xi: &mut Vector3<f64>) -> TangentialResult {
         let n = input.normal;
         // Rotate the stored elongation into the current tangent plane,
-        // keeping its length (the contact frame turns with the particles).
+        // keeping its length (the contact frame turns with the particles):
+        // project, then rescale by 1/sqrt(1 − ε), ε = (ξ·n)²/|ξ|². For
+        // ε ≤ 1e-10 (a frame rotation below 1e-5 rad in one step, the usual
+        // case) the rescale changes the length by less than 5e-11 and its
+        // division and square root are skipped.
         let along = xi.dot(&n);
-        if along != 0.0 {
-            let length2 = xi.norm_squared();
-            *xi -= n * along;
+        let length2 = xi.norm_squared();
+        *xi -= n * along;
+        if along * along > 1e-10 * length2 {
             let projected2 = xi.norm_squared();
             if projected2 > 0.0 {
                 *xi *= (length2 / projected2).sqrt();
@@ -192,6 +196,28 @@ mod tests {
         assert_relative_eq!(xi.norm(), len, max_relative = 1e-14);
         let kt = 8.0 * 3e6 * (1e-2f64 * 1e-4).sqrt();
         assert_relative_eq!(r.force.x, -kt * len, max_relative = 1e-14);
+    }
+
+    #[test]
+    fn small_frame_rotations_keep_the_length_too() {
+        let p = pair();
+        let law = CoulombSpring {
+            stiffness: TangentialStiffness::Linear(1000.0),
+            damping_ratio: 0.0,
+        };
+        // ε = (ξ·n)²/|ξ|² below, at and above the rescale threshold 1e-10.
+        for tilt in [1e-7, 1e-5 * (1.0 + 1e-9), 1e-3] {
+            let mut xi = Vector3::new(1e-4, 0.0, tilt * 1e-4);
+            let len = xi.norm();
+            law.force(&input(&p, 1e6, Vector3::zeros()), &mut xi);
+            assert_eq!(xi.z, 0.0);
+            // skipped rescale: relative length loss ε/2 ≤ 5e-11
+            assert!(
+                (xi.norm() - len).abs() <= 5.1e-11 * len,
+                "tilt {tilt}: {} vs {len}",
+                xi.norm()
+            );
+        }
     }
 
     #[test]
