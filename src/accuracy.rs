@@ -46,6 +46,17 @@
 //! of variable RK4 would be limited to 5/2 for Hertz, F ~ t^{3/2} at touch,
 //! and 5/4 for Tsuji, F ~ α t^{1/4}.)
 //!
+//! # CPU time
+//! A single collision of the host scheme takes microseconds, the scale of the
+//! clock's resolution and of scheduling noise on a shared machine, so one
+//! timing is not a measurement. [`convergence`] times each point (all its touch
+//! phases together) at least [`TIMING_MIN_REPEATS`] times and until the timed
+//! runs add up to [`TIMING_MIN_TOTAL`] (at most [`TIMING_MAX_REPEATS`] runs),
+//! and reports the fastest run per collision (`cpu_seconds`, with
+//! `timing_repeats`). The minimum estimates the undisturbed cost; noise only
+//! ever adds time. The errors come from the first run (the runs are
+//! deterministic). The dt advisor needs no timings and does not repeat.
+//!
 //! # dt advisor
 //! The error of a host at one dt depends on two phases: where in a step the
 //! touch falls (set by the initial gap: sampled directly) and where the end
@@ -116,9 +127,27 @@ pub struct ErrorPoint {
     pub error_peak_force: f64,
     /// Force evaluations per collision (phase mean; RK4: 4 per step).
     pub force_evaluations: f64,
-    /// CPU time per collision \[s\] (phase mean, measured with `Instant`).
+    /// CPU time per collision \[s\]: the fastest of `timing_repeats` timed
+    /// runs over all touch phases, divided by the number of phases (wall
+    /// clock, `Instant`; see [`TIMING_MIN_TOTAL`]).
     pub cpu_seconds: f64,
+    /// Timed runs behind `cpu_seconds` (≥ [`TIMING_MIN_REPEATS`] in a
+    /// [`convergence`] study).
+    pub timing_repeats: u32,
 }
+
+/// CPU timings: every point is timed at least this many times and the fastest
+/// run is kept (the minimum is the least disturbed by other processes,
+/// interrupts and frequency changes; the errors are deterministic and come
+/// from the first run).
+pub const TIMING_MIN_REPEATS: u32 = 3;
+/// ... and is repeated until the timed runs add up to at least this time
+/// \[s\] (microsecond runs are otherwise at the clock's resolution and
+/// scheduling noise), at most [`TIMING_MAX_REPEATS`] times. So a point costs
+/// at most about max(3 runs, 2 ms) of timing.
+pub const TIMING_MIN_TOTAL: f64 = 2e-3;
+/// Upper bound on the timed runs of one point.
+pub const TIMING_MAX_REPEATS: u32 = 1000;
 
 /// Convergence study of one model, criterion, damping and integrator.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -205,8 +234,16 @@ fn one(c: &Collision, integrator: Integrator, dt: f64, theta: f64) -> Result<cra
     }
 }
 
-/// Errors at one dt over `phases` touch phases (normalised collision `c`).
-fn errors_at(c: &Collision, r: &Reference, integrator: Integrator, dt: f64, phases: usize) -> Result<ErrorPoint> {
+/// Errors at one dt over `phases` touch phases (normalised collision `c`);
+/// `timed`: repeat for the CPU time (module constants), else one run is timed.
+fn errors_at(
+    c: &Collision,
+    r: &Reference,
+    integrator: Integrator,
+    dt: f64,
+    phases: usize,
+    timed: bool,
+) -> Result<ErrorPoint> {
     let phases = if integrator == Integrator::Rk4 {
         1
     } else {
@@ -214,10 +251,10 @@ fn errors_at(c: &Collision, r: &Reference, integrator: Integrator, dt: f64, phas
     };
     let (mut we, mut me, mut wt, mut wp, mut evals) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
     let mut ms = 0.0f64;
+    let theta = |j: usize| (j as f64 + 0.5) / phases as f64;
     let start = Instant::now();
     for j in 0..phases {
-        let theta = (j as f64 + 0.5) / phases as f64;
-        let o = one(c, integrator, dt, theta)?;
+        let o = one(c, integrator, dt, theta(j))?;
         let de = (o.restitution - r.restitution).abs();
         we = we.max(de);
         me += de / phases as f64;
@@ -228,7 +265,20 @@ fn errors_at(c: &Collision, r: &Reference, integrator: Integrator, dt: f64, phas
         wp = wp.max((o.peak_force - r.peak_force).abs() / r.peak_force);
         evals += o.steps as f64 * if integrator == Integrator::Rk4 { 4.0 } else { 1.0 } / phases as f64;
     }
-    let cpu = start.elapsed().as_secs_f64() / phases as f64;
+    // Timing (module constants): the first run plus repeats, fastest kept.
+    let first = start.elapsed().as_secs_f64();
+    let (mut best, mut total, mut repeats) = (first, first, 1u32);
+    while timed && (repeats < TIMING_MIN_REPEATS || (total < TIMING_MIN_TOTAL && repeats < TIMING_MAX_REPEATS)) {
+        let t = Instant::now();
+        for j in 0..phases {
+            std::hint::black_box(one(c, integrator, std::hint::black_box(dt), theta(j))?);
+        }
+        let e = t.elapsed().as_secs_f64();
+        best = best.min(e);
+        total += e;
+        repeats += 1;
+    }
+    let cpu = best / phases as f64;
     Ok(ErrorPoint {
         dt,
         dt_over_contact_time: dt / r.contact_time,
@@ -239,6 +289,7 @@ fn errors_at(c: &Collision, r: &Reference, integrator: Integrator, dt: f64, phas
         error_peak_force: wp,
         force_evaluations: evals,
         cpu_seconds: cpu,
+        timing_repeats: repeats,
     })
 }
 
@@ -273,7 +324,7 @@ pub fn convergence(
     };
     let mut points = Vec::with_capacity(dts.len());
     for &dt in dts {
-        points.push(errors_at(&c, &r, integrator, dt, phases)?);
+        points.push(errors_at(&c, &r, integrator, dt, phases, true)?);
     }
     let d: Vec<f64> = points.iter().map(|p| p.dt).collect();
     let col = |f: fn(&ErrorPoint) -> f64| points.iter().map(f).collect::<Vec<f64>>();
@@ -349,7 +400,8 @@ fn envelope(c: &Collision, r: &Reference, integrator: Integrator, dt: f64, phase
     let mut w = 0.0f64;
     for k in 0..ends {
         let d = dt * (1.0 - k as f64 / ends as f64 * (dt / tc).min(0.5));
-        w = w.max(errors_at(c, r, integrator, d, phases)?.error_restitution);
+        // Errors only: no repeated timing.
+        w = w.max(errors_at(c, r, integrator, d, phases, false)?.error_restitution);
     }
     Ok(w)
 }

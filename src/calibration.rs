@@ -19,7 +19,11 @@
 //! reference solver).
 //!
 //! Hertz spring with a constant dashpot, ξ'' + b ξ' + ξ^{3/2} = 0: no closed
-//! form; e(b) comes from the reference collision solver.
+//! form; e(b) comes from the reference collision solver. Under the overlap
+//! criterion it sticks (e = 0) for b ≥ b* ≈ 1.12799 (1.1279881357: bisection
+//! to 1e-9 on the reference solver's separated/stuck outcome, the latter from
+//! its rigorous sticking certificate; e(b) falls continuously to 0 at b*,
+//! e(b* − 1e-3) ≈ 2.1e-4; test `hertz_dashpot_overlap_criterion_sticks_from_b_star`).
 
 use crate::error::{non_negative, restitution as check_e, Error, Result};
 use crate::law::{NormalModel, Separation};

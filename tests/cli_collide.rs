@@ -438,3 +438,41 @@ fn text_output_and_history_csv() {
     }
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// Overdamped linear contact (a = 1.5) under the overlap criterion sticks: the
+/// JSON carries null for the infinite contact time and attractive duration (top
+/// level and normalised block), and the attractive impulse is the whole rebound
+/// momentum left at the force zero, e_f = exp(−2a arccosh(a)/W) (physics.md);
+/// the host scheme (dt = 0.005 t0) reports the same, to its first-order error
+/// (measured 1.8e-3 relative at this dt, 3.6e-3 at 0.01: solver_fixed_step).
+#[test]
+fn sticking_contact_reports_null_durations_and_the_whole_attraction() {
+    let a = 1.5f64;
+    let e_f = (-2.0 * a * a.acosh() / (a * a - 1.0).sqrt()).exp();
+    for (dt, tol) in [(None, 1e-12), (Some("0.005"), 2e-3)] {
+        let mut args = vec![
+            "collide",
+            "--model",
+            "linear",
+            "--separation",
+            "overlap",
+            "--damping",
+            "1.5",
+        ];
+        if let Some(dt) = dt {
+            args.extend(["--dt", dt]);
+        }
+        let j = json(&args);
+        assert_eq!(j["separated"], false, "{j}");
+        for key in ["contact_time", "attractive_duration"] {
+            assert!(j[key].is_null() && j["normalised"][key].is_null(), "{key}: {j}");
+        }
+        assert!(
+            (f(&j, "attractive_impulse") - e_f).abs() < tol * e_f,
+            "dt {dt:?}: {} vs e_f = {e_f}",
+            f(&j, "attractive_impulse")
+        );
+        assert_eq!(f(&j, "final_overlap"), 0.0);
+        assert_eq!(f(&j, "restitution"), 0.0);
+    }
+}

@@ -2,7 +2,9 @@
 //! runs for every model/criterion and serialises, Hertz calibration through
 //! the reference solver round-trips.
 
-use demcontact::accuracy::{advise_dt, convergence, dt_grid, study, Integrator};
+use demcontact::accuracy::{
+    advise_dt, convergence, dt_grid, study, Integrator, TIMING_MAX_REPEATS, TIMING_MIN_REPEATS, TIMING_MIN_TOTAL,
+};
 use demcontact::collision::fixed_step::{solve, FixedStep};
 use demcontact::collision::{reference, Collision};
 use demcontact::{calibration, Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
@@ -104,10 +106,32 @@ fn study_covers_every_model_and_criterion_and_serialises() {
         let e: Vec<f64> = c.points.iter().map(|p| p.error_restitution.max(1e-15)).collect();
         assert!(e[2] < e[0], "{} {:?} {:?}: {e:?}", c.model, c.separation, c.integrator);
     }
+    // Timing is repeated inside the library (accuracy module docs): at least
+    // TIMING_MIN_REPEATS runs; more only while the runs so far added up to
+    // less than TIMING_MIN_TOTAL, so (repeats − 1) fastest runs fit in it.
+    for c in &s {
+        for p in &c.points {
+            let phases = c.phases as f64;
+            assert!(
+                (TIMING_MIN_REPEATS..=TIMING_MAX_REPEATS).contains(&p.timing_repeats),
+                "{}",
+                p.timing_repeats
+            );
+            if p.timing_repeats > TIMING_MIN_REPEATS {
+                assert!(
+                    (p.timing_repeats - 1) as f64 * p.cpu_seconds * phases < TIMING_MIN_TOTAL,
+                    "{} repeats of {:e} s",
+                    p.timing_repeats,
+                    p.cpu_seconds * phases
+                );
+            }
+        }
+    }
     let json = serde_json::to_string(&s).unwrap();
     for key in [
         "\"error_restitution\"",
         "\"cpu_seconds\"",
+        "\"timing_repeats\"",
         "\"order_restitution\"",
         "\"integrator\":\"rk4\"",
     ] {

@@ -361,3 +361,96 @@ fn overdamped_overlap_criterion_sticks_in_the_host_scheme_too() {
         );
     }
 }
+
+/// A sticking host contact reports the attraction it would see if it kept
+/// stepping for ever: the recurrence continued by hand (to a residual speed
+/// below 1e-9 v0) gives Σ max(−F_n, 0) dt plus the momentum still left, which
+/// must equal the reported impulse; the discrete force has one sign change and
+/// stays attractive. Against the reference (all rebound momentum left at the
+/// force zero) the impulse converges at first order, like e.
+#[test]
+fn sticking_host_contact_reports_the_whole_attraction() {
+    for (model, d) in [
+        (NormalModel::Linear, 1.5),
+        (NormalModel::Tsuji, 4.0),
+        (NormalModel::Hertz, 3.0),
+    ] {
+        let phi = |x: f64, v: f64| match model {
+            NormalModel::Linear => x + 2.0 * d * v,
+            NormalModel::Hertz => x * x.sqrt() + d * v,
+            NormalModel::Tsuji => x * x.sqrt() + d * x.sqrt().sqrt() * v,
+        };
+        let c = Collision::normalised(model, Separation::Overlap, d).unwrap();
+        let r = reference::solve(&c).unwrap();
+        assert!(!r.separated && r.attractive_duration.is_infinite());
+        let mut errs = Vec::new();
+        for h in [0.01, 0.005] {
+            let o = solve(
+                &c,
+                &FixedStep {
+                    dt: h,
+                    initial_gap: 0.0,
+                },
+            )
+            .unwrap();
+            assert!(!o.separated && o.attractive_duration.is_infinite() && o.final_overlap == 0.0);
+            // By hand, from the touch (gap 0: δ_0 = 0 gets no force, δ_1 = h).
+            let (mut x, mut v) = (0.0f64, 1.0f64);
+            let (mut imp, mut flips, mut prev_neg, mut n) = (0.0f64, 0, false, 0u64);
+            loop {
+                if x > 0.0 {
+                    let f = phi(x, v);
+                    if f < 0.0 {
+                        imp -= f * h;
+                    }
+                    if (f < 0.0) != prev_neg {
+                        flips += 1;
+                        prev_neg = f < 0.0;
+                    }
+                    v -= h * f;
+                }
+                x += h * v;
+                n += 1;
+                assert!(x > 0.0 || n == 1, "{model:?}: overlap reached 0");
+                if (v.abs() < 1e-9 && n > 100) || n > 20_000_000 {
+                    break;
+                }
+            }
+            assert!(v.abs() < 1e-9, "{model:?} h={h}: residual {v}");
+            assert_eq!(flips, 1, "{model:?} h={h}: the discrete force turns attractive once");
+            assert!(
+                (imp + v.abs() - o.attractive_impulse).abs() < 1e-12 + 1e-12 * imp,
+                "{model:?} h={h}: continued {imp} + {} vs {}",
+                v.abs(),
+                o.attractive_impulse
+            );
+            errs.push((o.attractive_impulse - r.attractive_impulse).abs());
+        }
+        eprintln!(
+            "sticking {model:?} {d}: reference impulse {:.10}, host error {:.3e} (dt 0.01), {:.3e} (0.005)",
+            r.attractive_impulse, errs[0], errs[1]
+        );
+        assert!(errs[0] < 0.05 * r.attractive_impulse, "{model:?}: {errs:?}");
+        // RK4: same outcome, converging at its higher order.
+        let rk: Vec<f64> = [0.02, 0.01]
+            .iter()
+            .map(|&h| {
+                let o = solve_rk4(&c, h).unwrap();
+                assert!(!o.separated && o.attractive_duration.is_infinite() && o.final_overlap == 0.0);
+                (o.attractive_impulse - r.attractive_impulse).abs()
+            })
+            .collect();
+        eprintln!(
+            "sticking {model:?} {d}: rk4 impulse error {:.3e} (dt 0.02), {:.3e} (0.01)",
+            rk[0], rk[1]
+        );
+        // Fourth order: a factor ~16 per halving (>= 8 allowed: pre-asymptotic
+        // Hertz/Tsuji phases, see rk4_converges_at_its_theoretical_order).
+        assert!(rk[1] < 1e-7 && rk[0] / rk[1] > 8.0, "{model:?}: {rk:?}");
+        let ratio = errs[0] / errs[1];
+        assert!(
+            ratio > 1.6 && ratio < 2.5,
+            "{model:?}: first order expected, ratio {ratio}"
+        );
+    }
+}

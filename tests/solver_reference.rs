@@ -148,6 +148,183 @@ fn linear_overlap_criterion_sticks_when_overdamped() {
             "a={a}: {o:?}"
         );
         assert!(rel(o.peak_force, 2.0 * a) < 1e-15);
+        // The force turns attractive at τ_f and stays so; the attraction removes
+        // all the momentum left there: ∫_{τ_f}^∞ −φ = ξ'(∞) − ξ'(τ_f) = e_f, over an
+        // infinite time; the overlap tends to 0.
+        let lin = Linear { a };
+        let tf = if a == 1.0 { 2.0 } else { lin.tau_f() };
+        let ef = -lin.state(tf).1;
+        assert!(
+            rel(o.attractive_impulse, ef) < 1e-12,
+            "a={a}: attractive impulse {} vs e_f = {ef}",
+            o.attractive_impulse
+        );
+        assert!(
+            o.attractive_duration.is_infinite() && o.final_overlap == 0.0,
+            "a={a}: {o:?}"
+        );
+        // JSON: infinite durations are null, like the contact time.
+        let j = serde_json::to_value(&o).unwrap();
+        assert!(j["contact_time"].is_null() && j["attractive_duration"].is_null(), "{j}");
+        assert!(j["attractive_impulse"].as_f64().unwrap() > 0.0);
+    }
+}
+
+/// a = 1.5 against the closed form ξ = e^{−aτ} sinh(Wτ)/W (physics.md): the
+/// force φ = ξ + 2aξ' is a solution of the same overdamped equation, so it has
+/// one zero (τ_f) and is negative after it; ∫_{τ_f}^T −φ dτ = ξ'(T) − ξ'(τ_f)
+/// tends to the reported impulse. The history runs past the force zero, along
+/// the closed form, until ξ ≤ 1e-3 ξ_max.
+#[test]
+fn sticking_linear_contact_attraction_matches_closed_form_and_history() {
+    let a = 1.5;
+    let lin = Linear { a };
+    let tf = lin.tau_f();
+    let ef = -lin.state(tf).1;
+    // Closed-form attraction by quadrature of −φ on [τ_f, T] (Simpson, n = 20000).
+    let phi = |t: f64| {
+        let (x, v) = lin.state(t);
+        x + 2.0 * a * v
+    };
+    let (t_end, n) = (80.0, 20_000);
+    let hq = (t_end - tf) / n as f64;
+    let mut q = -phi(tf) - phi(t_end);
+    for k in 1..n {
+        let t = tf + k as f64 * hq;
+        assert!(phi(t) < 0.0, "φ({t}) = {} must stay attractive", phi(t));
+        q += if k % 2 == 1 { -4.0 * phi(t) } else { -2.0 * phi(t) };
+    }
+    q *= hq / 3.0;
+    let rest = -lin.state(t_end).1; // momentum still to be removed after T
+    assert!(rest > 0.0 && rest < 1e-12, "{rest}");
+    let o = solve_with_history(
+        &Collision::normalised(NormalModel::Linear, Separation::Overlap, a).unwrap(),
+        400,
+    )
+    .unwrap();
+    assert!(
+        (o.attractive_impulse - q).abs() < 1e-12,
+        "impulse {} vs quadrature {q}",
+        o.attractive_impulse
+    );
+    assert!(rel(o.attractive_impulse, ef) < 1e-12);
+    eprintln!(
+        "sticking linear a = 1.5: impulse {:.15}, e_f {ef:.15}, quadrature {q:.15}; history {} points to t = {:.2}",
+        o.attractive_impulse,
+        o.history.as_ref().map_or(0, |h| h.len()),
+        o.history.as_ref().and_then(|h| h.last()).map_or(0.0, |p| p.t)
+    );
+    // The force-criterion restitution is the same number (same trajectory to τ_f).
+    let f = solve_normalised(Model::Linear { a }, Criterion::Force, 0).unwrap();
+    assert!(rel(o.attractive_impulse, f.restitution) < 1e-12);
+    let h = o.history.unwrap();
+    let last = h.last().unwrap();
+    assert!(
+        last.overlap <= 1e-3 * o.max_overlap * (1.0 + 1e-9) && last.overlap > 0.0,
+        "history ends at ξ = {} (max {})",
+        last.overlap,
+        o.max_overlap
+    );
+    assert!(last.t > tf && last.t < 20.0 && last.normal_force < 0.0);
+    // Strong damping: the tail is cut at τ = 20 (the creep to 1e-3 ξ_max would take
+    // ~2a ln(1e3) t0 in ~a² steps).
+    let big = solve_with_history(
+        &Collision::normalised(NormalModel::Linear, Separation::Overlap, 1000.0).unwrap(),
+        100,
+    )
+    .unwrap();
+    let last_big = *big.history.as_ref().unwrap().last().unwrap();
+    assert!(
+        last_big.t >= 20.0 && last_big.t < 21.0 && last_big.overlap > 1e-3 * big.max_overlap,
+        "{last_big:?}"
+    );
+    // e_f = exp(−2a arccosh(a)/W) (physics.md; the state formula cancels badly at a = 1000).
+    let (ab, wb) = (1000.0f64, (1000.0f64 * 1000.0 - 1.0).sqrt());
+    let ef_big = (-2.0 * ab * ab.acosh() / wb).exp();
+    assert!(
+        rel(big.attractive_impulse, ef_big) < 1e-12,
+        "a = 1000: {} vs {ef_big}",
+        big.attractive_impulse
+    );
+    for p in &h {
+        let (x, v) = lin.state(p.t);
+        assert!(
+            (p.overlap - x).abs() < 1e-13 && (p.overlap_rate - v).abs() < 1e-13,
+            "t = {}: ({}, {}) vs ({x}, {v})",
+            p.t,
+            p.overlap,
+            p.overlap_rate
+        );
+    }
+}
+
+/// Hertz + dashpot (b = 3) and Tsuji (α = 4) stick under the overlap
+/// criterion; an independent continued integration (classical RK4, h = 1e-3,
+/// to τ = 2000, written here) of ∫ max(−φ, 0) dτ plus the momentum still left
+/// at the end equals the reported impulse, which also equals the
+/// force-criterion restitution (the trajectories agree up to the force zero).
+#[test]
+fn sticking_hertz_and_tsuji_attraction_matches_continued_integration() {
+    for model in [Model::Hertz { b: 3.0 }, Model::Tsuji { alpha: 4.0 }] {
+        let o = solve_normalised(model, Criterion::Overlap, 0).unwrap();
+        assert!(!o.separated && o.attractive_duration.is_infinite() && o.final_overlap == 0.0);
+        let f = solve_normalised(model, Criterion::Force, 0).unwrap();
+        assert!(
+            rel(o.attractive_impulse, f.restitution) < 1e-12,
+            "{model:?}: {} vs e_force {}",
+            o.attractive_impulse,
+            f.restitution
+        );
+        // Continued integration: classical RK4 in τ on a graded mesh
+        // h = clamp(τ/100, 1e-9, 1e-3) (the forces are not smooth at the touch:
+        // ξ^{1/4}, ξ^{3/2}, a dashpot jump; grading keeps the start error far
+        // below the 1e-6 tolerance).
+        let rhs = |y: [f64; 2]| [y[1], -model.force(y[0], y[1])];
+        let (mut y, mut t) = ([0.0f64, 1.0f64], 0.0f64);
+        let (mut imp, mut t_neg, mut phi_prev) = (0.0f64, 0.0f64, model.force(0.0, 1.0));
+        let mut sign_changes = 0;
+        while t < 2000.0 {
+            let h = (0.01 * t).clamp(1e-9, 1e-3);
+            let k1 = rhs(y);
+            let k2 = rhs([y[0] + 0.5 * h * k1[0], y[1] + 0.5 * h * k1[1]]);
+            let k3 = rhs([y[0] + 0.5 * h * k2[0], y[1] + 0.5 * h * k2[1]]);
+            let k4 = rhs([y[0] + h * k3[0], y[1] + h * k3[1]]);
+            let y1 = [
+                y[0] + h / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]),
+                y[1] + h / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]),
+            ];
+            // v' = −φ: on a step with φ < 0 the attractive impulse is the rise of
+            // ξ'; on the step where φ crosses 0, the negative part of the
+            // linearly interpolated φ.
+            let phi = model.force(y1[0], y1[1]);
+            if phi < 0.0 && phi_prev < 0.0 {
+                imp += y1[1] - y[1];
+                t_neg += h;
+            } else if phi < 0.0 {
+                imp += h * phi * phi / (2.0 * (phi_prev - phi));
+                t_neg += h * phi / (phi - phi_prev);
+            }
+            if (phi < 0.0) != (phi_prev < 0.0) {
+                sign_changes += 1;
+            }
+            phi_prev = phi;
+            y = y1;
+            t += h;
+            assert!(y[0] > 0.0, "{model:?}: the overlap must not reach 0");
+        }
+        assert_eq!(sign_changes, 1, "{model:?}: one force zero, attractive after it");
+        let rest = -y[1];
+        assert!(rest > 0.0 && rest < 1e-6, "{model:?}: {rest}");
+        assert!(
+            (imp + rest - o.attractive_impulse).abs() < 1e-6,
+            "{model:?}: continued {imp} + rest {rest} vs {}",
+            o.attractive_impulse
+        );
+        assert!(t_neg > 1900.0);
+        eprintln!(
+            "sticking {model:?}: impulse {:.15} (e_force {:.15}); continued RK4 {imp:.15} + rest {rest:.3e}",
+            o.attractive_impulse, f.restitution
+        );
     }
 }
 
@@ -310,4 +487,34 @@ fn physical_units_scale_consistently() {
     let m = pair.effective_mass;
     let approx = 2.87 * (m * m / (pair.effective_radius * pair.effective_young.powi(2) * 2.5)).powf(0.2);
     assert!(rel(o.contact_time, approx) < 2e-3, "{} vs {approx}", o.contact_time);
+}
+
+/// Hertz + constant dashpot under the overlap criterion sticks for
+/// b ≥ b* ≈ 1.12799 (calibration module docs): found by bisection on the
+/// reference solver's outcome (separated or stuck, the latter from the
+/// rigorous certificate); e(b) falls continuously to 0 as b → b*.
+#[test]
+fn hertz_dashpot_overlap_criterion_sticks_from_b_star() {
+    let stuck = |b: f64| {
+        !solve_normalised(Model::Hertz { b }, Criterion::Overlap, 0)
+            .unwrap()
+            .separated
+    };
+    let (mut lo, mut hi) = (1.0, 1.3);
+    assert!(!stuck(lo) && stuck(hi));
+    while hi - lo > 1e-9 {
+        let mid = 0.5 * (lo + hi);
+        if stuck(mid) {
+            hi = mid
+        } else {
+            lo = mid
+        }
+    }
+    let e_lo = solve_normalised(Model::Hertz { b: lo }, Criterion::Overlap, 0).unwrap();
+    eprintln!(
+        "hertz + dashpot, overlap criterion: b* in [{lo:.10}, {hi:.10}]; e({lo:.10}) = {:.3e}; e(b* - 1e-3) = {:.3e}",
+        e_lo.restitution,
+        hertz_dashpot_restitution(lo - 1e-3, Separation::Overlap).unwrap()
+    );
+    assert!((lo - 1.12799).abs() < 1e-5, "b* = {lo}");
 }

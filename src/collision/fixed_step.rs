@@ -21,6 +21,20 @@
 //! law reported an engaged contact, times dt (what a host user counts).
 //! Times are measured from the exact touch time g0/v0.
 //!
+//! # Sticking (overlap criterion, overdamped)
+//! A host would step such a pair for ever while δ creeps to 0. The scheme
+//! stops at the first step with an attractive force (F_n < 0, i.e. past the
+//! force zero) at which the continuous-time certificate
+//! [`Model::sticks`](super::Model::sticks) holds for the discrete state, or once sqrt(δ'² + 2U) < 1e-12 v0,
+//! and reports what the host would see in the end: e = 0, contact time and
+//! attractive duration ∞, final overlap 0 (the limit), and the attractive
+//! impulse so far plus the momentum still left, m*|δ'_{n+1/2}| (the sum of
+//! all later attractive impulses, since δ' → 0). That remainder is exact
+//! when the later discrete forces stay attractive, as they do for the
+//! continuous flow (reference solver, "Sticking") and, for the linear law, when
+//! both eigenvalues of the step are positive (dt < t0/(2a)); the tests
+//! continue the recurrence by hand to check it.
+//!
 //! # Stability of the host scheme
 //! For ξ'' + 2a ξ' + ξ = 0 (normalised, h = dt/t0) one step maps
 //! (ξ_n, ξ'_{n−1/2}) with the matrix [[1 − h², h(1 − 2ah)], [−h, 1 − 2ah]]:
@@ -89,6 +103,8 @@ struct Stats {
     peak_t: f64,
     attr_impulse: f64,
     attr_steps: u64,
+    /// Stuck: the force stays attractive for ever (infinite attractive duration).
+    attr_forever: bool,
     max_overlap: f64,
     final_overlap: f64,
     history: Option<Vec<Sample>>,
@@ -105,7 +121,8 @@ struct Bounds {
     max_overlap: f64,
     /// Stability limit \[s\] quoted in errors.
     stable_dt: f64,
-    /// Overlap criterion: stop as stuck when sqrt(δ'² + 2U(δ)) < 1e-12 v0
+    /// Overlap criterion: stop as stuck when the force is attractive and the
+    /// sticking certificate holds, or when sqrt(δ'² + 2U(δ)) < 1e-12 v0
     /// (U = `energy(δ)`, elastic energy per unit mass \[m²/s²\]).
     stick: bool,
 }
@@ -182,8 +199,17 @@ where
             if !(e2 <= 4.0) {
                 return Err(runaway("energy/impact energy", e2));
             }
-            if b.stick && u < 0.0 && (sticks(delta, u) || u * u + 2.0 * energy(delta) < (STICK_SPEED * v0).powi(2)) {
-                s.final_overlap = delta;
+            // Stuck: the certificate once the force has turned attractive (the
+            // continuous flow then stays attractive for ever, see the reference
+            // solver), or the energy floor. The attraction then removes all the
+            // momentum left, m*|δ'_{n+1/2}|, over an infinite time.
+            if b.stick
+                && u < 0.0
+                && ((f < 0.0 && sticks(delta, u)) || u * u + 2.0 * energy(delta) < (STICK_SPEED * v0).powi(2))
+            {
+                s.attr_impulse += -u * b.mass;
+                s.attr_forever = true;
+                s.final_overlap = 0.0;
                 s.separated = false;
                 s.restitution = 0.0;
                 return Ok(s);
@@ -292,7 +318,11 @@ fn run(c: &Collision, step: &FixedStep, history: bool) -> Result<Outcome> {
         peak_force: s.peak,
         peak_force_time: s.peak_t,
         attractive_impulse: s.attr_impulse,
-        attractive_duration: s.attr_steps as f64 * dt,
+        attractive_duration: if s.attr_forever {
+            f64::INFINITY
+        } else {
+            s.attr_steps as f64 * dt
+        },
         max_overlap: s.max_overlap,
         final_overlap: s.final_overlap,
         steps: s.evaluations,
@@ -349,7 +379,7 @@ pub fn rk4_limit(w2: f64, g: f64) -> f64 {
     lo
 }
 
-/// RK4 alternative (module docs, [`super::rk4`]): fixed step `dt` [s],
+/// RK4 alternative (module docs, [`super::rk4`]): fixed step `dt` \[s\],
 /// start at the touch, regularised ends for Hertz/Tsuji, Hermite events.
 pub fn solve_rk4(c: &Collision, dt: f64) -> Result<Outcome> {
     super::rk4::solve(c, dt)

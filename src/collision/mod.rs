@@ -221,10 +221,13 @@ pub struct Outcome {
     /// e = −δ'(end)/v0; 0 when the bodies stick.
     pub restitution: f64,
     /// false when the bodies stick (overlap criterion with overdamping): then
-    /// `restitution` = 0 and `contact_time` = ∞ (JSON null).
+    /// `restitution` = 0, `contact_time` = `attractive_duration` = ∞ (serialised
+    /// as null), `final_overlap` = 0 (the limit: the overlap creeps to 0) and
+    /// `attractive_impulse` = m* |δ'| at the force zero (see `attractive_impulse`).
     pub separated: bool,
     /// Duration of the contact \[s\]. Fixed-step: number of steps with an
-    /// engaged contact times dt (what a host counts).
+    /// engaged contact times dt (what a host counts). ∞ (null) when stuck.
+    #[serde(serialize_with = "finite_or_null")]
     pub contact_time: f64,
     /// Largest repulsive normal force \[N\] (the initial force 2a for a linear
     /// dashpot with a > 1/2, paper eq. 5).
@@ -232,18 +235,34 @@ pub struct Outcome {
     /// Time of the peak force \[s\].
     pub peak_force_time: f64,
     /// Impulse of the attractive normal force ∫ max(−F_n, 0) dt \[N s\]
-    /// (nonzero only under the overlap criterion with damping).
+    /// (nonzero only under the overlap criterion with damping). When the
+    /// bodies stick it is the whole rebound momentum left at the force zero,
+    /// m* |δ'(t_f)| = m* v0 e_force (e_force: the force-criterion restitution
+    /// at the same damping), removed over an infinite time
+    /// ([`reference`](mod@reference), "Sticking").
     pub attractive_impulse: f64,
-    /// Total time during which F_n < 0 \[s\].
+    /// Total time during which F_n < 0 \[s\]; ∞ (null) when the bodies stick.
+    #[serde(serialize_with = "finite_or_null")]
     pub attractive_duration: f64,
     /// Largest overlap \[m\].
     pub max_overlap: f64,
-    /// Overlap left when the contact ends \[m\] (> 0 under the force criterion).
+    /// Overlap left when the contact ends \[m\] (> 0 under the force
+    /// criterion; 0, the limit, when the bodies stick).
     pub final_overlap: f64,
     /// Steps: accepted adaptive steps (reference) or force evaluations (fixed step).
     pub steps: u64,
     /// Force/overlap/rate history, if requested.
     pub history: Option<Vec<Sample>>,
+}
+
+/// Serialises a duration that may be infinite (a sticking contact) as null,
+/// whatever the serialiser does with non-finite floats.
+fn finite_or_null<S: serde::Serializer>(x: &f64, s: S) -> std::result::Result<S::Ok, S::Error> {
+    if x.is_finite() {
+        s.serialize_f64(*x)
+    } else {
+        s.serialize_none()
+    }
 }
 
 impl Outcome {

@@ -23,14 +23,32 @@
 //!
 //! # Sticking
 //! Under the overlap criterion an overdamped contact never reaches ξ = 0
-//! (linear a ≥ 1, Tsuji α ≥ √5, Hertz with a large b): the bodies creep
-//! together towards ξ = 0, a stiff problem for any explicit method. The
-//! solver stops as soon as the state lies in an invariant region from which
-//! ξ = 0 cannot be reached ([`Model::sticks`], a rigorous certificate), with
-//! e = 0, `separated = false` and an infinite contact time. As a fallback the
+//! (linear a ≥ 1, Tsuji α ≥ √5, Hertz with b ≥ b* ≈ 1.12799): the bodies
+//! creep together towards ξ = 0, a stiff problem for any explicit method.
+//!
+//! Attraction in a sticking contact. On the way out (ξ' < 0) the set
+//! {ξ' < 0, φ < 0} is never left while ξ > 0: at φ = 0, dφ/dτ is 1·ξ'
+//! (linear), (3/2) ξ^{1/2} ξ' (Hertz), −(5/4) ξ^{7/4}/α (Tsuji), all < 0, and
+//! ξ' cannot reach 0 with φ < 0 (there φ = spring > 0). So once the force
+//! has fallen through 0 (at τ_f, the force-criterion release) it stays
+//! attractive for ever, and since ξ' → 0 the attractive impulse is exactly
+//! ∫_{τ_f}^∞ −φ dτ = ξ'(∞) − ξ'(τ_f) = |ξ'(τ_f)|: all the rebound momentum
+//! left at the force zero (m* v0 e_force in SI, e_force the force-criterion
+//! restitution at the same damping) is removed by attraction, over an
+//! infinite attractive duration (ξ only tends to 0). For the linear model with
+//! a > 1 this is the closed form ξ = e^{−aτ} sinh(Wτ)/W (tests).
+//!
+//! The solver therefore integrates past the force zero, and stops as soon as
+//! the force is attractive and the state lies in an invariant region from
+//! which ξ = 0 cannot be reached ([`Model::sticks`], a rigorous
+//! certificate): e = 0, `separated = false`, contact time and attractive
+//! duration ∞, attractive impulse |ξ'(τ_f)|, final overlap 0 (the limit).
+//! With a history it continues further, until ξ ≤ 1e-3 of the largest
+//! overlap or τ = 20 (whichever first), so that the creeping tail can be drawn. As a fallback the
 //! energy E = ξ'²/2 + U(ξ) never increases
-//! (dE/dτ = −(dashpot) ξ'² ≤ 0), and the final speed is at most sqrt(2E); so
-//! once sqrt(2E) < 1.5e-15 the solver also stops with e = 0 (error < 1.5e-15). Under the force
+//! (dE/dτ = −(dashpot) ξ'² ≤ 0), and every later speed is at most sqrt(2E); so
+//! once sqrt(2E) < 1.5e-15 the solver also stops with e = 0 (error < 1.5e-15,
+//! also in the attractive impulse). Under the force
 //! criterion F always returns to 0 (at the extremum of ξ' on the way back),
 //! so every force-criterion contact separates.
 
@@ -49,6 +67,12 @@ const STICK_ENERGY: f64 = 1e-30;
 const SWITCH: f64 = 0.5;
 /// Normalised time after which integration gives up (never reached in practice).
 const T_END: f64 = 1e15;
+/// A sticking contact's history runs until ξ ≤ this fraction of the largest
+/// overlap, or until τ = [`HISTORY_TAIL_TIME`], whichever comes first.
+const HISTORY_TAIL: f64 = 1e-3;
+/// Normalised time that ends a sticking contact's history (bounds the cost of
+/// the stiff creeping tail: ~a² steps to reach ξ ≤ 1e-3 ξ_max for large a).
+const HISTORY_TAIL_TIME: f64 = 20.0;
 
 /// Reference solution of a collision (SI).
 pub fn solve(c: &Collision) -> Result<Outcome> {
@@ -214,13 +238,25 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
     };
     tr.see(0.0, 0.0, 1.0);
     let overlap = separation == Criterion::Overlap;
-    let stuck_t = |y: &State| {
-        overlap && y[1] < 0.0 && (model.sticks(y[0], y[1]) || 0.5 * y[1] * y[1] + model.energy(y[0]) < STICK_ENERGY)
+    let want = tr.record.is_some();
+    // Stuck: certificate once the force is attractive (and, with a history,
+    // once ξ ≤ `tail` or τ ≥ HISTORY_TAIL_TIME), or the energy fallback.
+    let stuck = |t: f64, xi: f64, v: f64, attracting: bool, tail: f64| {
+        overlap
+            && v < 0.0
+            && ((attracting && (xi <= tail || t >= HISTORY_TAIL_TIME) && model.sticks(xi, v))
+                || 0.5 * v * v + model.energy(xi) < STICK_ENERGY)
+    };
+    let tail = |tr: &Tracker| {
+        if want {
+            HISTORY_TAIL * tr.max_x
+        } else {
+            f64::INFINITY
+        }
     };
 
     let mut rec_t: Vec<(f64, State)> = Vec::new();
     let mut rec_s: Vec<(f64, State)> = Vec::new();
-    let want = tr.record.is_some();
     macro_rules! flush {
         ($phase:expr, $buf:ident) => {
             if let Some(r) = tr.record.as_mut() {
@@ -295,6 +331,13 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
     let finish = |tr: &mut Tracker, t: f64, xi: f64, v: f64, separated: bool| -> Outcome {
         if separated {
             tr.attraction_ends(t, v);
+        } else {
+            // Stuck (module docs): the force stays attractive from its zero on and
+            // removes all the momentum left there, over an infinite time. Without
+            // an attraction start (energy fallback) the rest is below 1.5e-15.
+            let v_start = tr.attraction.take().map_or(v, |(_, v0)| v0);
+            tr.attr_impulse += -v_start;
+            tr.attr_duration = f64::INFINITY;
         }
         Outcome {
             integrator: "reference",
@@ -309,12 +352,14 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
             attractive_impulse: tr.attr_impulse,
             attractive_duration: tr.attr_duration,
             max_overlap: tr.max_x,
+            // Stuck: the overlap tends to 0 (module docs).
             final_overlap: if separated { xi.max(0.0) } else { 0.0 },
             steps: tr.steps,
             history: None,
         }
     };
     let (t_exit, y_exit) = loop {
+        let (attracting, tl) = (tr.attraction.is_some(), tail(&tr));
         let r = integrate(
             &gbs,
             &f,
@@ -324,7 +369,7 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
             h,
             &g,
             5,
-            &|_, y| stuck_t(y),
+            &|t, y: &State| stuck(t, y[0], y[1], attracting, tl),
             want.then_some(&mut rec_t),
         )?;
         tr.steps += r.steps as u64;
@@ -379,10 +424,6 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
         1 => rhs.dphi_s(s, y[1]),
         _ => -rhs.phi_s(s, y[1]),
     };
-    let stuck_s = |s: f64, y: &State| {
-        let s2 = s * s;
-        overlap && (model.sticks(s2 * s2, y[1]) || 0.5 * y[1] * y[1] + 0.4 * s2 * s2 * s2 * s2 * s2 < STICK_ENERGY)
-    };
     let mut s = s_exit;
     let mut ys: State = [t_exit, y_exit[1]];
     let mut h = -0.1 * s_exit;
@@ -390,6 +431,11 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
         rec_s.push((s, ys));
     }
     loop {
+        let (attracting, tl) = (tr.attraction.is_some(), tail(&tr));
+        let stuck_s = |s: f64, y: &State| {
+            let s2 = s * s;
+            stuck(y[0], s2 * s2, y[1], attracting, tl)
+        };
         let r = integrate(&gbs, &f, s, ys, 0.0, h, &g, 3, &stuck_s, want.then_some(&mut rec_s))?;
         tr.steps += r.steps as u64;
         s = r.t;

@@ -158,7 +158,12 @@ impl Run {
     }
     fn stuck(&self, xi: f64, v: f64) -> bool {
         let m = self.rhs.model;
-        self.overlap && v < 0.0 && (m.sticks(xi, v) || v * v + 2.0 * m.energy(xi) < STICK_SPEED * STICK_SPEED)
+        // The certificate only once the force is attractive (it then stays so:
+        // see the reference solver), so that the attraction is accounted for.
+        self.overlap
+            && v < 0.0
+            && ((self.attraction.is_some() && m.sticks(xi, v))
+                || v * v + 2.0 * m.energy(xi) < STICK_SPEED * STICK_SPEED)
     }
 
     /// Runs one phase with fixed step `h` (sign = direction) from (x, y).
@@ -302,7 +307,7 @@ impl Run {
     }
 }
 
-/// RK4 alternative for collision `c` with time step `dt` [s] (module docs).
+/// RK4 alternative for collision `c` with time step `dt` \[s\] (module docs).
 pub fn solve(c: &Collision, dt: f64) -> Result<Outcome> {
     positive("dt", dt)?;
     let n = c.normalise()?;
@@ -406,6 +411,11 @@ fn finish(run: &Run, model: Model, separation: Criterion, end: End) -> Result<Ou
             imp += v - v0;
             dur += t - t0;
         }
+    } else {
+        // Stuck: attraction from the force zero on removes all the momentum left
+        // there, over an infinite time (reference solver, module docs).
+        imp += -run.attraction.map_or(v, |(_, v0)| v0);
+        dur = f64::INFINITY;
     }
     Ok(Outcome {
         integrator: "rk4",

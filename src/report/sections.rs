@@ -260,18 +260,18 @@ fn force_curves(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         let mut jump_note = Vec::new();
         let mut stuck = Vec::new();
         for (i, &d) in values.iter().enumerate() {
-            let mut o = solve(model, Separation::Overlap, d, res.history_samples)?;
+            let o = solve(model, Separation::Overlap, d, res.history_samples)?;
             p.tick();
             if let Some(first) = o.history.as_deref().and_then(|h| h.first()) {
                 jump_note.push(format!("{sym} = {d}: φ(0) = {:.4}", first.normal_force));
             }
             if !o.separated {
-                // Overdamped: under the overlap criterion the bodies never separate, and the
-                // solvers stop once that is certain (near the largest overlap). Up to the force
-                // release both criteria follow the same trajectory, so the force-criterion
-                // history carries the curve that far.
-                o = solve(model, Separation::Force, d, res.history_samples)?;
-                stuck.push(format!("{sym} = {d}"));
+                // Overdamped: the bodies never separate; the reference history runs on
+                // past the force zero until δ ≤ 1e-3 of its largest value.
+                stuck.push(format!(
+                    "{sym} = {d} (attractive impulse {:.4} m* v0)",
+                    o.attractive_impulse
+                ));
             }
             let h = o.history.as_deref().unwrap_or(&[]);
             let keep = |f: &dyn Fn(&demcontact::collision::Sample) -> f64| -> Vec<(f64, f64)> {
@@ -298,7 +298,7 @@ fn force_curves(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         doc.figure(
             &format!("fig{}_{}_force_time.svg", figure, model_name(model)),
             &format!(
-                "Paper Fig. {}: {label}, overlap criterion (lines run until δ = 0); black dots mark where \
+                "Paper Fig. {}: {label}, overlap criterion (lines run until δ = 0, or to the plot's end when the bodies stick); black dots mark where \
                  the force criterion ends the contact. (a) overlap, (b) overlap rate, (c) normal force.",
                 figure
             ),
@@ -315,8 +315,9 @@ fn force_curves(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
             } else {
                 format!(
                     " With {} the overlap never returns to 0 (overdamped: under the overlap criterion the bodies \
-                     stick, e = 0, and the solvers stop once that is certain); its curves are drawn up to the \
-                     force-criterion release, where both criteria still share one trajectory.",
+                     stick, e = 0): after the force zero the force stays attractive while the overlap creeps \
+                     towards 0, and the attraction removes all the rebound momentum left at the force zero \
+                     (an infinite attractive duration).",
                     stuck.join(", ")
                 )
             }

@@ -22,23 +22,13 @@ const TOLERANCES: [f64; 3] = [1e-2, 1e-3, 1e-4];
 struct Grid {
     points: usize,
     phases: usize,
-    /// Repetitions of each study; the fastest CPU time per point is kept.
-    timing_repeats: usize,
 }
 
 fn grid(res: &Resolution) -> Grid {
     if res.quick {
-        Grid {
-            points: 6,
-            phases: 2,
-            timing_repeats: 1,
-        }
+        Grid { points: 6, phases: 2 }
     } else {
-        Grid {
-            points: 24,
-            phases: 16,
-            timing_repeats: 5,
-        }
+        Grid { points: 24, phases: 16 }
     }
 }
 
@@ -76,8 +66,11 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
          located inside the step), against the reference solution. dt/t0 runs from 0.1 down by √2 over {} steps; \
          the host scheme is run at {} touch phases per dt and the worst error is shown (the error of a host \
          depends on where in a step the first touch falls). CPU time is per collision, measured on this machine \
-         (the fastest of {} repetitions).",
-        g.points, g.phases, g.timing_repeats
+         (the fastest of at least {} timed runs, repeated until they add up to {} ms; accuracy module docs).",
+        g.points,
+        g.phases,
+        accuracy::TIMING_MIN_REPEATS,
+        accuracy::TIMING_MIN_TOTAL * 1e3
     ));
     let dts = accuracy::dt_grid(0.1, 2f64.sqrt(), g.points);
     let mut studies: Vec<Convergence> = Vec::new();
@@ -85,22 +78,11 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         for sep in SEPARATIONS {
             let d = lib(calibration::calibrate(model, sep, E_STUDY), "calibrate")?;
             for integ in INTEGRATORS {
-                let run = || {
-                    lib(
-                        accuracy::convergence(model, sep, d, integ, &dts, g.phases),
-                        "accuracy study",
-                    )
-                };
-                let mut c = run()?;
-                // Timings of microsecond runs on a shared machine are noisy: keep the
-                // fastest of a few repetitions (the errors are deterministic).
-                for _ in 1..g.timing_repeats {
-                    let again = run()?;
-                    for (a, b) in c.points.iter_mut().zip(&again.points) {
-                        debug_assert_eq!(a.error_restitution, b.error_restitution);
-                        a.cpu_seconds = a.cpu_seconds.min(b.cpu_seconds);
-                    }
-                }
+                // The library times every point repeatedly (fastest run kept).
+                let c = lib(
+                    accuracy::convergence(model, sep, d, integ, &dts, g.phases),
+                    "accuracy study",
+                )?;
                 studies.push(c);
                 p.tick();
             }
