@@ -140,11 +140,12 @@ pub struct ErrorPoint {
 /// run is kept (the minimum is the least disturbed by other processes,
 /// interrupts and frequency changes; the errors are deterministic and come
 /// from the first run).
-pub const TIMING_MIN_REPEATS: u32 = 3;
+pub const TIMING_MIN_REPEATS: u32 = 2;
 /// ... and is repeated until the timed runs add up to at least this time
 /// \[s\] (microsecond runs are otherwise at the clock's resolution and
-/// scheduling noise), at most [`TIMING_MAX_REPEATS`] times. So a point costs
-/// at most about max(3 runs, 2 ms) of timing.
+/// scheduling noise), at most [`TIMING_MAX_REPEATS`] times. So timing costs a
+/// point about max(2 runs, 2 ms): runs of milliseconds, whose relative noise
+/// is small, are timed only twice (this keeps the test suite fast).
 pub const TIMING_MIN_TOTAL: f64 = 2e-3;
 /// Upper bound on the timed runs of one point.
 pub const TIMING_MAX_REPEATS: u32 = 1000;
