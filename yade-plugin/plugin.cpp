@@ -183,6 +183,24 @@ Real positive_or_throw(const char* cls, const char* name, const py::object& valu
 
 }  // namespace demcontact_yade
 
+// What YADE's REGISTER_CLASS_INDEX and class-name macros expand to (YADE ships
+// no headers): the class index shared with the base's counter, and the names.
+#define DEMCONTACT_YADE_CLASS_INDEX(Base, name)                                             \
+  static int& index_static() {                                                              \
+    static int index = -1;                                                                  \
+    return index;                                                                           \
+  }                                                                                         \
+  int& modifyClassIndex() override { return index_static(); }                               \
+  const int& getClassIndex() const override { return index_static(); }                      \
+  const int& getBaseClassIndex(int depth) const override {                                  \
+    static boost::scoped_ptr<Base> base(new Base);                                          \
+    if (depth == 1) return base->getClassIndex();                                           \
+    return base->getBaseClassIndex(depth - 1);                                              \
+  }                                                                                         \
+  std::string getClassName() const override { return name; }                                \
+  std::string getBaseClassName(unsigned int i = 0) const override { return i == 0 ? #Base : ""; } \
+  int getBaseClassNumber() const override { return 1; }
+
 namespace yade {
 using namespace demcontact_yade;
 
@@ -207,21 +225,7 @@ class DemContactPhys : public FrictPhys {
   }
   ~DemContactPhys() override {}
 
-  // REGISTER_CLASS_INDEX(DemContactPhys, FrictPhys)
-  static int& index_static() {
-    static int index = -1;
-    return index;
-  }
-  int& modifyClassIndex() override { return index_static(); }
-  const int& getClassIndex() const override { return index_static(); }
-  const int& getBaseClassIndex(int depth) const override {
-    static boost::scoped_ptr<FrictPhys> base(new FrictPhys);
-    if (depth == 1) return base->getClassIndex();
-    return base->getBaseClassIndex(depth - 1);
-  }
-  std::string getClassName() const override { return kPhysName; }
-  std::string getBaseClassName(unsigned int i = 0) const override { return i == 0 ? "FrictPhys" : ""; }
-  int getBaseClassNumber() const override { return 1; }
+  DEMCONTACT_YADE_CLASS_INDEX(FrictPhys, kPhysName)
 
   void pySetAttr(const std::string& key, const py::object& v) override;
   py::dict pyDict() const override;
@@ -279,21 +283,7 @@ class DemContactMat : public FrictMat {
   DemContactMat() : FrictMat(), en(1.0) { createIndex(); }
   ~DemContactMat() override {}
 
-  // REGISTER_CLASS_INDEX(DemContactMat, FrictMat)
-  static int& index_static() {
-    static int index = -1;
-    return index;
-  }
-  int& modifyClassIndex() override { return index_static(); }
-  const int& getClassIndex() const override { return index_static(); }
-  const int& getBaseClassIndex(int depth) const override {
-    static boost::scoped_ptr<FrictMat> base(new FrictMat);
-    if (depth == 1) return base->getClassIndex();
-    return base->getBaseClassIndex(depth - 1);
-  }
-  std::string getClassName() const override { return kMatName; }
-  std::string getBaseClassName(unsigned int i = 0) const override { return i == 0 ? "FrictMat" : ""; }
-  int getBaseClassNumber() const override { return 1; }
+  DEMCONTACT_YADE_CLASS_INDEX(FrictMat, kMatName)
 
   void pySetAttr(const std::string& key, const py::object& v) override {
     if (key == "en") {
