@@ -376,15 +376,53 @@ pub unsafe extern "C" fn dc_law_evaluate(
         };
         return fail(err, Error::NullPointer { parameter: which });
     }
-    match (*law).law.evaluate(&*pair, &*contact, &mut *state) {
-        Ok(f) => {
-            *force = f;
-            DC_OK
-        }
-        Err(e) => {
-            *force = ContactForce::default();
-            fail(err, e)
-        }
+    // Hosts fill `pair` and `contact` one double at a time just before the
+    // call; reading them back with wider (vector) loads would stall on store
+    // forwarding, so each double is read by itself.
+    let pair = read_pair(pair);
+    let contact = read_contact(contact);
+    let law = &(*law).law;
+    if law.step(&pair, &contact, &mut *state, &mut *force) {
+        DC_OK
+    } else {
+        *force = ContactForce::default();
+        fail(err, crate::law::explain(&pair, &contact))
+    }
+}
+
+/// `N` doubles from `p`, each with its own 8-byte load.
+#[inline(always)]
+unsafe fn read_doubles<const N: usize>(p: *const f64) -> [f64; N] {
+    let mut a = [0.0; N];
+    for (k, x) in a.iter_mut().enumerate() {
+        *x = p.add(k).read_volatile();
+    }
+    a
+}
+
+const _: () = assert!(std::mem::size_of::<Pair>() == 5 * 8 && std::mem::align_of::<Pair>() == 8);
+const _: () = assert!(std::mem::size_of::<Contact>() == 8 * 8 && std::mem::align_of::<Contact>() == 8);
+
+#[inline(always)]
+unsafe fn read_pair(p: *const dc_pair) -> Pair {
+    let [effective_mass, effective_radius, effective_young, effective_shear, friction] = read_doubles(p.cast());
+    Pair {
+        effective_mass,
+        effective_radius,
+        effective_young,
+        effective_shear,
+        friction,
+    }
+}
+
+#[inline(always)]
+unsafe fn read_contact(c: *const dc_contact) -> Contact {
+    let [overlap, nx, ny, nz, vx, vy, vz, dt] = read_doubles(c.cast());
+    Contact {
+        overlap,
+        normal: nalgebra::Vector3::new(nx, ny, nz),
+        relative_velocity: nalgebra::Vector3::new(vx, vy, vz),
+        dt,
     }
 }
 

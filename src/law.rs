@@ -207,17 +207,33 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
     /// One contact step; see the module docs. Never allocates.
     #[inline]
     pub fn evaluate(&self, pair: &Pair, contact: &Contact, state: &mut ContactState) -> Result<ContactForce> {
+        let mut out = ContactForce::default();
+        if self.step(pair, contact, state, &mut out) {
+            Ok(out)
+        } else {
+            Err(explain(pair, contact))
+        }
+    }
+
+    /// The hot path of [`Self::evaluate`]: writes every field of `out` and
+    /// returns `true`, or returns `false` (for inputs that [`explain`] turns
+    /// into an error) leaving `out` unspecified. The force goes straight to
+    /// `out` and a failure is one flag, so a host's call returns nothing
+    /// through the stack.
+    #[inline(always)]
+    pub fn step(&self, pair: &Pair, contact: &Contact, state: &mut ContactState, out: &mut ContactForce) -> bool {
         let delta = contact.overlap;
         if !(delta > 0.0) {
             if delta.is_nan() {
-                return Err(Error::invalid("overlap", delta, "finite"));
+                return false;
             }
             *state = ContactState::default();
-            return Ok(ContactForce::default());
+            *out = ContactForce::default();
+            return true;
         }
         let n = contact.normal;
-        if !((n.norm_squared() - 1.0).abs() < 1e-6) {
-            return Err(Error::invalid("normal", n.norm(), "unit length (|n| - 1 within 5e-7)"));
+        if !unit_length(&n) {
+            return false;
         }
         let v = contact.relative_velocity;
         let vn = v.dot(&n);
@@ -229,7 +245,8 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
                 if !(x > 0.0) {
                     state.reference_overlap = delta;
                     state.tangential_displacement = Vector3::zeros();
-                    return Ok(ContactForce::released());
+                    *out = ContactForce::released();
+                    return true;
                 }
                 x
             }
@@ -239,18 +256,16 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         let fnorm = spring.force + self.damping.force_at(pair, k, &spring, xdot);
         if self.separation == Separation::Force && !(fnorm > 0.0) {
             if fnorm.is_nan() {
-                return Err(diagnose(pair, contact));
+                return false;
             }
             state.reference_overlap = delta;
             state.tangential_displacement = Vector3::zeros();
-            return Ok(ContactForce::released());
+            *out = ContactForce::released();
+            return true;
         }
-        let mut out = ContactForce {
-            normal_force: fnorm,
-            flags: FLAG_ENGAGED,
-            ..Default::default()
-        };
         let mut force = n * fnorm;
+        let mut flags = FLAG_ENGAGED;
+        let mut tangential_force = Vector3::zeros();
         if T::ACTIVE {
             let input = TangentialInput {
                 pair,
@@ -261,17 +276,20 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
                 dt: contact.dt,
             };
             let t = self.tangential.force(&input, &mut state.tangential_displacement);
-            out.tangential_force = t.force;
+            tangential_force = t.force;
             if t.sliding {
-                out.flags |= FLAG_SLIDING;
+                flags |= FLAG_SLIDING;
             }
             force += t.force;
         }
-        out.force = force;
-        if !(force.norm_squared().is_finite()) {
-            return Err(diagnose(pair, contact));
-        }
-        Ok(out)
+        *out = ContactForce {
+            force,
+            tangential_force,
+            normal_force: fnorm,
+            flags,
+            reserved: 0,
+        };
+        force.norm_squared().is_finite()
     }
 
     /// Largest stable step of the host's explicit scheme; see [`Law::stable_timestep`].
@@ -304,7 +322,26 @@ pub fn leapfrog_limit(w2: f64, g: f64) -> f64 {
     2.0 / ((w2 + 0.25 * g * g).sqrt() + 0.5 * g)
 }
 
+/// |n| = 1 within 5e-7 (squared length within 1e-6).
+#[inline(always)]
+fn unit_length(n: &Vector3<f64>) -> bool {
+    (n.norm_squared() - 1.0).abs() < 1e-6
+}
+
+/// The error for inputs on which [`ContactLaw::step`] failed, checked in the
+/// order the step meets them.
 #[cold]
+#[inline(never)]
+pub fn explain(pair: &Pair, contact: &Contact) -> Error {
+    if contact.overlap.is_nan() {
+        return Error::invalid("overlap", contact.overlap, "finite");
+    }
+    if !unit_length(&contact.normal) {
+        return Error::invalid("normal", contact.normal.norm(), "unit length (|n| - 1 within 5e-7)");
+    }
+    diagnose(pair, contact)
+}
+
 fn diagnose(pair: &Pair, contact: &Contact) -> Error {
     if let Err(e) = pair.check() {
         return e;
@@ -497,6 +534,13 @@ impl Law {
         dispatch!(&self.kind, l => l.evaluate(pair, contact, state))
     }
 
+    /// [`ContactLaw::step`] for the law selected at run time; on `false`,
+    /// [`explain`] gives the error.
+    #[inline]
+    pub fn step(&self, pair: &Pair, contact: &Contact, state: &mut ContactState, out: &mut ContactForce) -> bool {
+        dispatch!(&self.kind, l => l.step(pair, contact, state, out))
+    }
+
     /// Evaluates `contacts[i]` with `pairs[i]` (or `pairs[0]` for all when
     /// `pairs.len() == 1`). Returns how many were done before an error.
     pub fn evaluate_batch(
@@ -521,9 +565,9 @@ impl Law {
         dispatch!(&self.kind, l => {
             for i in 0..n {
                 let pair = if shared { &pairs[0] } else { &pairs[i] };
-                match l.evaluate(pair, &contacts[i], &mut states[i]) {
-                    Ok(f) => forces[i] = f,
-                    Err(e) => return Err((i, e)),
+                if !l.step(pair, &contacts[i], &mut states[i], &mut forces[i]) {
+                    forces[i] = ContactForce::default();
+                    return Err((i, explain(pair, &contacts[i])));
                 }
             }
             Ok(())

@@ -79,7 +79,7 @@ pub struct CoulombSpring {
 impl Tangential for CoulombSpring {
     const ACTIVE: bool = true;
 
-    #[inline]
+    #[inline(always)]
     fn force(&self, input: &TangentialInput<'_>, xi: &mut Vector3<f64>) -> TangentialResult {
         let n = input.normal;
         // Rotate the stored elongation into the current tangent plane,
