@@ -10,9 +10,12 @@
 
 use crate::error::Error;
 use crate::law::{
-    Contact, ContactForce, ContactState, DampingSpec, Law, LawConfig, NormalModel, Separation, TangentialModel,
+    Contact, ContactForce, ContactLaw, ContactState, DampingSpec, Law, LawConfig, NormalModel, Separation,
+    TangentialModel,
 };
+use crate::normal::{Damping, Spring};
 use crate::pair::{Body, Pair};
+use crate::tangential::Tangential;
 use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -376,12 +379,26 @@ pub unsafe extern "C" fn dc_law_evaluate(
         };
         return fail(err, Error::NullPointer { parameter: which });
     }
-    // Hosts fill `pair` and `contact` one double at a time just before the
-    // call; reading them back with wider (vector) loads would stall on store
-    // forwarding, so each double is read by itself.
+    // One dispatch, then a function of its own per law: a tail jump, and each
+    // law saves only the registers it uses.
+    crate::law::dispatch!((*law).law.kind(), l => evaluate_with(l, pair, contact, state, force, err))
+}
+
+/// [`dc_law_evaluate`] for one composed law. Hosts fill `pair` and `contact`
+/// one double at a time just before the call; reading them back with wider
+/// (vector) loads would stall on store forwarding, so each double is read by
+/// itself.
+#[inline(never)]
+unsafe fn evaluate_with<S: Spring, D: Damping, T: Tangential>(
+    law: &ContactLaw<S, D, T>,
+    pair: *const dc_pair,
+    contact: *const dc_contact,
+    state: *mut dc_contact_state,
+    force: *mut dc_force,
+    err: *mut dc_error,
+) -> dc_status {
     let pair = read_pair(pair);
     let contact = read_contact(contact);
-    let law = &(*law).law;
     if law.step(&pair, &contact, &mut *state, &mut *force) {
         DC_OK
     } else {

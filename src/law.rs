@@ -381,22 +381,23 @@ pub enum LawKind {
 }
 
 /// Dispatches `$body` with `$l` bound to the concrete [`ContactLaw`].
-macro_rules! dispatch {
+macro_rules! dispatch_law {
     ($kind:expr, $l:ident => $body:expr) => {
         match $kind {
-            LawKind::Linear($l) => $body,
-            LawKind::LinearFriction($l) => $body,
-            LawKind::LinearElastic($l) => $body,
-            LawKind::LinearElasticFriction($l) => $body,
-            LawKind::Hertz($l) => $body,
-            LawKind::HertzFriction($l) => $body,
-            LawKind::HertzElastic($l) => $body,
-            LawKind::HertzElasticFriction($l) => $body,
-            LawKind::Tsuji($l) => $body,
-            LawKind::TsujiFriction($l) => $body,
+            $crate::law::LawKind::Linear($l) => $body,
+            $crate::law::LawKind::LinearFriction($l) => $body,
+            $crate::law::LawKind::LinearElastic($l) => $body,
+            $crate::law::LawKind::LinearElasticFriction($l) => $body,
+            $crate::law::LawKind::Hertz($l) => $body,
+            $crate::law::LawKind::HertzFriction($l) => $body,
+            $crate::law::LawKind::HertzElastic($l) => $body,
+            $crate::law::LawKind::HertzElasticFriction($l) => $body,
+            $crate::law::LawKind::Tsuji($l) => $body,
+            $crate::law::LawKind::TsujiFriction($l) => $body,
         }
     };
 }
+pub(crate) use dispatch_law as dispatch;
 
 /// A validated, calibrated contact law. Immutable; share it between threads.
 #[derive(Debug, Clone, Copy, PartialEq)]
