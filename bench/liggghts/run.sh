@@ -1,16 +1,24 @@
 #!/usr/bin/env bash
 # Benchmark of issue 3: the 20,000-sphere settling deck (settle.in) with the
 # built-in `model hertz tangential history` and with `model demcontact
-# tangential history`, alternating runs in one session. Reports the cost per
-# particle-step of the timed (compacted) phase, the second `run`:
+# tangential history`, in one session. Reports the cost per particle-step of
+# the timed (compacted) phase, the second `run`:
 #   - wall: LIGGGHTS's "Loop time" of that run / (steps * atoms);
 #   - cpu:  the process's user+system CPU time spent in that run (CPU time at
 #     the end minus CPU time when the first run's "Loop time" line appeared,
 #     read from /proc every 0.05 s) / (steps * atoms). On a machine shared
 #     with other jobs the wall time of a run varies by 25 % or more; the CPU
-#     time does not count time the process waited for a core.
+#     time does not count time the process waited for a core;
+#   - contacts: particle-particle contacts at the end of the run (the two
+#     laws settle slightly different beds).
 #
 #   bash bench/liggghts/run.sh [pairs] [settle] [timed]
+#
+# BENCH_MODE=sequential (default): hertz, then demcontact, alternating.
+# BENCH_MODE=concurrent: each pair runs hertz and demcontact at the same time,
+#   pinned to cores 0 and 1 (swapped in every other pair), so both see the
+#   same machine: on this shared VM the speed of a core drifts by several
+#   per cent between minutes, which moves the ratio of sequential runs.
 #
 # Needs `cargo build --release --features liggghts`; the launcher is used for
 # both models, so both run in the same executable.
@@ -19,9 +27,11 @@ cd "$(dirname "$0")/../.."
 pairs=${1:-2}
 settle=${2:-15000}
 timed=${3:-5000}
+mode=${BENCH_MODE:-sequential}
 target=${CARGO_TARGET_DIR:-target}
 exe="$target/release/demcontact-liggghts"
 [ -x "$exe" ] || { echo "build first: cargo build --release --features liggghts" >&2; exit 1; }
+case $mode in sequential | concurrent) ;; *) echo "BENCH_MODE must be sequential or concurrent" >&2; exit 2 ;; esac
 out=${BENCH_OUT:-bench/liggghts/results}
 mkdir -p "$out"
 tck=$(getconf CLK_TCK)
@@ -30,41 +40,78 @@ cpu_of() { # user+system CPU seconds of a live process
   awk -v t="$tck" '{ printf "%.3f", ($14 + $15) / t }' "/proc/$1/stat" 2>/dev/null || echo ""
 }
 
-echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "# command: $exe -in bench/liggghts/settle.in -var model '<MODEL> tangential history' -var settle $settle -var timed $timed"
-printf "%-11s %4s %6s %9s %9s %10s %10s %7s\n" model run atoms wall_s cpu_s wall_ns/ps cpu_ns/ps pair%
-for p in $(seq 1 "$pairs"); do
-  for model in hertz demcontact; do
-    log="$out/$model-$p.log"
-    : >"$log"
-    timefile="$out/$model-$p.time"
-    # line-buffered stdout, so the first run's "Loop time" line shows at once
-    /usr/bin/time -f "%U %S" -o "$timefile" stdbuf -oL "$exe" -in bench/liggghts/settle.in \
-      -var model "$model tangential history" -var settle "$settle" -var timed "$timed" \
-      -echo none -log none >"$log" 2>&1 &
-    tpid=$!
-    # the LIGGGHTS process is the child of /usr/bin/time (stdbuf execs it)
-    pid=""
-    while [ -z "$pid" ] && kill -0 "$tpid" 2>/dev/null; do
-      pid=$(pgrep -P "$tpid" || true)
-      sleep 0.01
-    done
-    cpu_mark=""
-    while kill -0 "$tpid" 2>/dev/null; do
-      if [ -z "$cpu_mark" ] && grep -q "^Loop time" "$log"; then
-        cpu_mark=$(cpu_of "$pid")
+declare -A tpid pid mark
+
+start() { # model tag [core]: starts one run in the background
+  local model=$1 tag=$2 core=${3:-}
+  local log="$out/$tag.log" pin=()
+  : >"$log"
+  [ -n "$core" ] && pin=(taskset -c "$core")
+  # line-buffered stdout, so the first run's "Loop time" line shows at once
+  /usr/bin/time -f "%U %S" -o "$out/$tag.time" "${pin[@]}" stdbuf -oL "$exe" -in bench/liggghts/settle.in \
+    -var model "$model tangential history" -var settle "$settle" -var timed "$timed" \
+    -echo none -log none >"$log" 2>&1 &
+  tpid[$tag]=$!
+  pid[$tag]=""
+  mark[$tag]=""
+}
+
+watch() { # tag...: waits for the runs, marking CPU time at the end of settling
+  local busy=1 t p
+  while [ $busy = 1 ]; do
+    busy=0
+    for t in "$@"; do
+      kill -0 "${tpid[$t]}" 2>/dev/null || continue
+      busy=1
+      if [ -z "${pid[$t]}" ]; then
+        # the LIGGGHTS process: the deepest descendant of /usr/bin/time
+        p=${tpid[$t]}
+        while c=$(pgrep -P "$p" | head -1) && [ -n "$c" ]; do p=$c; done
+        [ "$p" != "${tpid[$t]}" ] && pid[$t]=$p
       fi
-      sleep 0.05
+      if [ -n "${pid[$t]}" ] && [ -z "${mark[$t]}" ] && grep -q "^Loop time" "$out/$t.log"; then
+        mark[$t]=$(cpu_of "${pid[$t]}")
+      fi
     done
-    wait "$tpid" || { echo "run failed, see $log" >&2; exit 1; }
-    [ -n "$cpu_mark" ] || { echo "no settling phase seen in $log" >&2; exit 1; }
-    cpu_total=$(awk '{ printf "%.3f", $1 + $2 }' "$timefile")
-    line=$(grep "^Loop time" "$log" | sed -n 2p)
-    wall=$(echo "$line" | awk '{print $4}')
-    atoms=$(echo "$line" | awk '{print $12}')
-    pair_pct=$(grep "^Pair  time" "$log" | sed -n 2p | sed 's/.*(\(.*\))/\1/')
-    cpu=$(awk -v a="$cpu_total" -v b="$cpu_mark" 'BEGIN { printf "%.2f", a - b }')
-    awk -v m="$model" -v p="$p" -v n="$atoms" -v w="$wall" -v c="$cpu" -v s="$timed" -v pp="$pair_pct" \
-      'BEGIN { printf "%-11s %4s %6s %9.2f %9.2f %10.1f %10.1f %7.1f\n", m, p, n, w, c, w / (n * s) * 1e9, c / (n * s) * 1e9, pp }'
+    sleep 0.05
   done
+  for t in "$@"; do
+    wait "${tpid[$t]}" || { echo "run failed, see $out/$t.log" >&2; exit 1; }
+    [ -n "${mark[$t]}" ] || { echo "no settling phase seen in $out/$t.log" >&2; exit 1; }
+  done
+}
+
+report() { # model tag [label]
+  local model=$1 tag=$2 label=${3:-$2} log="$out/$2.log"
+  local cpu_total line wall atoms pair_pct cpu contacts
+  cpu_total=$(awk '{ printf "%.3f", $1 + $2 }' "$out/$tag.time")
+  line=$(grep "^Loop time" "$log" | sed -n 2p)
+  wall=$(echo "$line" | awk '{print $4}')
+  atoms=$(echo "$line" | awk '{print $12}')
+  pair_pct=$(grep "^Pair  time" "$log" | sed -n 2p | sed 's/.*(\(.*\))/\1/')
+  cpu=$(awk -v a="$cpu_total" -v b="${mark[$tag]}" 'BEGIN { printf "%.2f", a - b }')
+  # last thermo line before the second "Loop time": step atoms ke contacts
+  contacts=$(awk '/^Loop time/ { n++; if (n == 2) { print last; exit } } NF == 4 && $1 ~ /^[0-9]+$/ { last = $4 }' "$log")
+  awk -v m="$model" -v tag="$label" -v n="$atoms" -v w="$wall" -v c="$cpu" -v s="$timed" -v pp="$pair_pct" -v k="$contacts" \
+    'BEGIN { printf "%-11s %-14s %6s %9.2f %9.2f %10.1f %10.1f %7.1f %9s\n", m, tag, n, w, c, w / (n * s) * 1e9, c / (n * s) * 1e9, pp, k }'
+}
+
+echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "# mode: $mode; command: $exe -in bench/liggghts/settle.in -var model '<MODEL> tangential history' -var settle $settle -var timed $timed"
+printf "%-11s %-14s %6s %9s %9s %10s %10s %7s %9s\n" model run atoms wall_s cpu_s wall_ns/ps cpu_ns/ps pair% contacts
+for p in $(seq 1 "$pairs"); do
+  if [ "$mode" = concurrent ]; then
+    ch=$(((p + 1) % 2))
+    start hertz "hertz-$p" "$ch"
+    start demcontact "demcontact-$p" $((1 - ch))
+    watch "hertz-$p" "demcontact-$p"
+    report hertz "hertz-$p" "$p (core $ch)"
+    report demcontact "demcontact-$p" "$p (core $((1 - ch)))"
+  else
+    for model in hertz demcontact; do
+      start "$model" "$model-$p"
+      watch "$model-$p"
+      report "$model" "$model-$p" "$p"
+    done
+  fi
 done
