@@ -64,10 +64,9 @@ watch() { # tag...: waits for the runs, marking CPU time at the end of settling
       kill -0 "${tpid[$t]}" 2>/dev/null || continue
       busy=1
       if [ -z "${pid[$t]}" ]; then
-        # the LIGGGHTS process: the deepest descendant of /usr/bin/time
-        p=${tpid[$t]}
-        while c=$(pgrep -P "$p" | head -1) && [ -n "$c" ]; do p=$c; done
-        [ "$p" != "${tpid[$t]}" ] && pid[$t]=$p
+        # the LIGGGHTS process is the child of /usr/bin/time (taskset and
+        # stdbuf exec it; its own children are MPI helpers)
+        pid[$t]=$(pgrep -P "${tpid[$t]}" | head -1 || true)
       fi
       if [ -n "${pid[$t]}" ] && [ -z "${mark[$t]}" ] && grep -q "^Loop time" "$out/$t.log"; then
         mark[$t]=$(cpu_of "${pid[$t]}")
