@@ -33,15 +33,23 @@ fn contacts() -> Vec<Contact> {
         .collect()
 }
 
-fn time_ns(reps: usize, mut f: impl FnMut()) -> f64 {
-    f(); // warm up
+/// Best of 7 samples of `reps` passes over the contacts, ns per contact.
+/// Every pass starts from the same per-contact states (`start`, copied in
+/// untimed), so all three columns evaluate the same mix of sticking,
+/// sliding and released contacts.
+fn time_ns(reps: usize, start: &[ContactState], mut f: impl FnMut(&mut [ContactState])) -> f64 {
+    let mut states = start.to_vec();
+    f(&mut states); // warm up
     let mut best = f64::INFINITY;
     for _ in 0..7 {
-        let t = Instant::now();
+        let mut elapsed = 0.0;
         for _ in 0..reps {
-            f();
+            states.copy_from_slice(start);
+            let t = Instant::now();
+            f(&mut states);
+            elapsed += t.elapsed().as_secs_f64();
         }
-        best = best.min(t.elapsed().as_secs_f64() * 1e9 / (reps * N) as f64);
+        best = best.min(elapsed * 1e9 / (reps * N) as f64);
     }
     best
 }
@@ -50,8 +58,10 @@ fn main() {
     let bead = demcontact::Body::sphere(5e6, 0.45, 0.002, 2500.0);
     let pair = Pair::from_bodies(&bead, &bead, 0.5).unwrap();
     let cs = contacts();
-    println!("| law | Rust `Law::evaluate` | C ABI `dc_law_evaluate` | C ABI `dc_law_evaluate_batch` |");
-    println!("|---|---|---|---|");
+    println!(
+        "| law | Rust `Law::evaluate` | C ABI `dc_law_evaluate` | C ABI `dc_law_evaluate_batch` | contacts sliding / released |"
+    );
+    println!("|---|---|---|---|---|");
     let cases = [
         ("tsuji, force, frictionless", NormalModel::Tsuji, TangentialModel::None),
         (
@@ -76,9 +86,16 @@ fn main() {
             .with_stiffness(1e3)
             .with_tangential(tangential, 0.0);
         let law = Law::new(&cfg).unwrap();
-        let mut states = vec![ContactState::default(); N];
+        // States after 5 steps of each contact from first touch: a mix of
+        // sticking, sliding (Mindlin) and force-released contacts.
+        let mut start = vec![ContactState::default(); N];
+        for _ in 0..5 {
+            for i in 0..N {
+                law.evaluate(&pair, &cs[i], &mut start[i]).unwrap();
+            }
+        }
         let mut forces = vec![ContactForce::default(); N];
-        let rust = time_ns(50, || {
+        let rust = time_ns(50, &start, |states| {
             for i in 0..N {
                 forces[i] = law.evaluate(black_box(&pair), &cs[i], &mut states[i]).unwrap();
             }
@@ -112,7 +129,7 @@ fn main() {
             *mut dc_force,
             *mut dc_error,
         ) -> i32 = black_box(ffi::dc_law_evaluate);
-        let c_single = time_ns(50, || {
+        let c_single = time_ns(50, &start, |states| {
             for i in 0..N {
                 unsafe {
                     single(
@@ -128,7 +145,7 @@ fn main() {
             black_box(&forces);
         });
         let batch = black_box(ffi::dc_law_evaluate_batch);
-        let c_batch = time_ns(50, || {
+        let c_batch = time_ns(50, &start, |states| {
             let mut done = 0usize;
             unsafe {
                 batch(
@@ -146,6 +163,18 @@ fn main() {
             black_box(&forces);
         });
         unsafe { ffi::dc_law_free(handle) };
-        println!("| {name} | {rust:.1} ns | {c_single:.1} ns | {c_batch:.1} ns |");
+        let (mut sliding, mut released) = (0, 0);
+        let mut states = start.clone();
+        for i in 0..N {
+            let f = law.evaluate(&pair, &cs[i], &mut states[i]).unwrap();
+            sliding += (f.flags & demcontact::law::FLAG_SLIDING != 0) as usize;
+            released += (f.flags & demcontact::law::FLAG_RELEASED != 0) as usize;
+        }
+        let pct = |k: usize| 100.0 * k as f64 / N as f64;
+        println!(
+            "| {name} | {rust:.1} ns | {c_single:.1} ns | {c_batch:.1} ns | {:.0} % / {:.0} % |",
+            pct(sliding),
+            pct(released)
+        );
     }
 }
