@@ -379,8 +379,8 @@ pub unsafe extern "C" fn dc_law_evaluate(
         };
         return fail(err, Error::NullPointer { parameter: which });
     }
-    // One dispatch, then a function of its own per law: a tail jump, and each
-    // law saves only the registers it uses.
+    // One dispatch, then a function of its own per composed law, which saves
+    // only the registers that law uses.
     crate::law::dispatch!((*law).law.kind(), l => evaluate_with(l, pair, contact, state, force, err))
 }
 
