@@ -265,7 +265,47 @@ fn finite_or_null<S: serde::Serializer>(x: &f64, s: S) -> std::result::Result<S:
     }
 }
 
+/// How a continuous (normalised) solver's run ended, for [`Outcome::of_run`].
+pub(crate) struct RunEnd {
+    /// Time, overlap and overlap rate at the end.
+    pub t: f64,
+    pub overlap: f64,
+    pub rate: f64,
+    /// false: stuck (the attraction bookkeeping below already covers it).
+    pub separated: bool,
+    pub peak_force: f64,
+    pub peak_force_time: f64,
+    pub attractive_impulse: f64,
+    pub attractive_duration: f64,
+    pub max_overlap: f64,
+    pub steps: u64,
+}
+
 impl Outcome {
+    /// The normalised outcome of a continuous solver's run: e = −δ'(end), and
+    /// for bodies that stick e = 0, an infinite contact time and the limit
+    /// overlap 0 (see [`Outcome::separated`]).
+    pub(crate) fn of_run(integrator: &'static str, model: Model, separation: Criterion, end: RunEnd) -> Outcome {
+        let separated = end.separated;
+        Outcome {
+            integrator,
+            model: model_name(model.normal_model()),
+            separation,
+            damping: model.damping(),
+            restitution: if separated { -end.rate } else { 0.0 },
+            separated,
+            contact_time: if separated { end.t } else { f64::INFINITY },
+            peak_force: end.peak_force,
+            peak_force_time: end.peak_force_time,
+            attractive_impulse: end.attractive_impulse,
+            attractive_duration: end.attractive_duration,
+            max_overlap: end.max_overlap,
+            final_overlap: if separated { end.overlap.max(0.0) } else { 0.0 },
+            steps: end.steps,
+            history: None,
+        }
+    }
+
     /// Converts a normalised outcome into SI with the given scales.
     pub(crate) fn scaled(mut self, s: &Scales) -> Outcome {
         self.contact_time *= s.time;

@@ -56,7 +56,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::ode::{integrate, Gbs, State, Stop};
-use super::{model_name, Collision, Criterion, Model, Outcome, Sample};
+use super::{Collision, Criterion, Model, Outcome, RunEnd, Sample};
 use crate::error::{non_negative, Error, Result};
 use crate::law::Separation;
 
@@ -339,24 +339,23 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
             tr.attr_impulse += -v_start;
             tr.attr_duration = f64::INFINITY;
         }
-        Outcome {
-            integrator: "reference",
-            model: model_name(model.normal_model()),
+        Outcome::of_run(
+            "reference",
+            model,
             separation,
-            damping: model.damping(),
-            restitution: if separated { -v } else { 0.0 },
-            separated,
-            contact_time: if separated { t } else { f64::INFINITY },
-            peak_force: tr.peak,
-            peak_force_time: tr.peak_t,
-            attractive_impulse: tr.attr_impulse,
-            attractive_duration: tr.attr_duration,
-            max_overlap: tr.max_x,
-            // Stuck: the overlap tends to 0 (module docs).
-            final_overlap: if separated { xi.max(0.0) } else { 0.0 },
-            steps: tr.steps,
-            history: None,
-        }
+            RunEnd {
+                t,
+                overlap: xi,
+                rate: v,
+                separated,
+                peak_force: tr.peak,
+                peak_force_time: tr.peak_t,
+                attractive_impulse: tr.attr_impulse,
+                attractive_duration: tr.attr_duration,
+                max_overlap: tr.max_x,
+                steps: tr.steps,
+            },
+        )
     };
     let (t_exit, y_exit) = loop {
         let (attracting, tl) = (tr.attraction.is_some(), tail(&tr));

@@ -26,7 +26,7 @@
 
 use super::ode::State;
 use super::reference::Rhs;
-use super::{model_name, Collision, Criterion, Model, Outcome};
+use super::{model_name, Collision, Criterion, Model, Outcome, RunEnd};
 use crate::error::{positive, Error, Result};
 
 /// ξ (and ξ') at which phase A switches to τ.
@@ -417,21 +417,21 @@ fn finish(run: &Run, model: Model, separation: Criterion, end: End) -> Result<Ou
         imp += -run.attraction.map_or(v, |(_, v0)| v0);
         dur = f64::INFINITY;
     }
-    Ok(Outcome {
-        integrator: "rk4",
-        model: model_name(model.normal_model()),
+    Ok(Outcome::of_run(
+        "rk4",
+        model,
         separation,
-        damping: model.damping(),
-        restitution: if separated { -v } else { 0.0 },
-        separated,
-        contact_time: if separated { t } else { f64::INFINITY },
-        peak_force: run.peak,
-        peak_force_time: run.peak_t,
-        attractive_impulse: imp,
-        attractive_duration: dur,
-        max_overlap: run.max_x,
-        final_overlap: if separated { xi.max(0.0) } else { 0.0 },
-        steps: run.steps,
-        history: None,
-    })
+        RunEnd {
+            t,
+            overlap: xi,
+            rate: v,
+            separated,
+            peak_force: run.peak,
+            peak_force_time: run.peak_t,
+            attractive_impulse: imp,
+            attractive_duration: dur,
+            max_overlap: run.max_x,
+            steps: run.steps,
+        },
+    ))
 }
