@@ -269,28 +269,38 @@ fn two_sphere_restitution_equals_the_core_fixed_step_prediction() {
         // a gap that is not a whole number of steps: arbitrary touch phase
         let gap = 37.3 * c.v * dt;
         let m = collide(Host::Launcher, c, gap, dt, &format!("pp{i}"));
-        let law = c.law();
-        let (e_fs, attracts) = fixed_step(&law, &m.pair, m.v0, gap, dt);
-        let (e_ref, err) = reference_and_error(&law, &m.pair, m.v0, gap, dt);
-        let rel = (m.e - e_fs).abs() / e_fs;
-        report.push(format!(
-            "{c:?}: liggghts {:.12} fixed-step {:.12} (rel {rel:.1e}) reference {:.12} (error bound {err:.1e})",
-            m.e, e_fs, e_ref
-        ));
-        assert!(rel < 1e-9, "{}", report.last().unwrap());
-        assert!((m.e - e_ref).abs() <= err, "{}", report.last().unwrap());
-        // t_c/400 resolves e to better than 2e-3 for every case here
-        assert!(err < 2e-3, "{}", report.last().unwrap());
-        let lmin = m.forces.iter().cloned().fold(f64::INFINITY, f64::min);
-        match c.separation {
-            Separation::Force => assert!(lmin >= 0.0, "{c:?}: attractive force {lmin} N in LIGGGHTS"),
-            Separation::Overlap => {
-                assert!(lmin < 0.0, "{c:?}: no attraction under the overlap criterion?");
-                assert!(attracts, "{c:?}: the core predicts no attraction");
-            }
-        }
+        report.push(check_against_core(c, &m, gap, dt));
     }
     eprintln!("{}", report.join("\n"));
+}
+
+/// The checks of one LIGGGHTS collision against the core: e equals the
+/// fixed-step (host-identical) prediction to 1e-9 and the reference within
+/// the error bound the core reports for this dt (below 2e-3 at t_c/400 for
+/// every case here); the normal force is never attractive under the force
+/// criterion and is, as the core predicts, under the overlap criterion.
+/// Returns the report line.
+fn check_against_core(c: &Case, m: &Measured, gap: f64, dt: f64) -> String {
+    let law = c.law();
+    let (e_fs, attracts) = fixed_step(&law, &m.pair, m.v0, gap, dt);
+    let (e_ref, err) = reference_and_error(&law, &m.pair, m.v0, gap, dt);
+    let rel = (m.e - e_fs).abs() / e_fs;
+    let line = format!(
+        "{c:?}: liggghts {:.12} fixed-step {:.12} (rel {rel:.1e}) reference {:.12} (error bound {err:.1e})",
+        m.e, e_fs, e_ref
+    );
+    assert!(rel < 1e-9, "{line}");
+    assert!((m.e - e_ref).abs() <= err, "{line}");
+    assert!(err < 2e-3, "{line}");
+    let lmin = m.forces.iter().cloned().fold(f64::INFINITY, f64::min);
+    match c.separation {
+        Separation::Force => assert!(lmin >= 0.0, "{c:?}: attractive force {lmin} N in LIGGGHTS"),
+        Separation::Overlap => {
+            assert!(lmin < 0.0, "{c:?}: no attraction under the overlap criterion?");
+            assert!(attracts, "{c:?}: the core predicts no attraction");
+        }
+    }
+    line
 }
 
 #[test]
@@ -383,24 +393,7 @@ fn sphere_wall_restitution_equals_the_core_fixed_step_prediction() {
         let dt = contact_time(&pair, c.law, c.v) / 400.0;
         let gap = 13.9 * c.v * dt;
         let m = hit_wall(c, gap, dt, &format!("w{i}"));
-        let (e_fs, attracts) = fixed_step(&c.law(), &m.pair, m.v0, gap, dt);
-        let (e_ref, err) = reference_and_error(&c.law(), &m.pair, m.v0, gap, dt);
-        let rel = (m.e - e_fs).abs() / e_fs;
-        report.push(format!(
-            "{c:?}: liggghts {:.12} fixed-step {:.12} (rel {rel:.1e}) reference {:.12} (error bound {err:.1e})",
-            m.e, e_fs, e_ref
-        ));
-        assert!(rel < 1e-9, "{}", report.last().unwrap());
-        assert!((m.e - e_ref).abs() <= err, "{}", report.last().unwrap());
-        assert!(err < 2e-3, "{}", report.last().unwrap());
-        let lmin = m.forces.iter().cloned().fold(f64::INFINITY, f64::min);
-        match c.separation {
-            Separation::Force => assert!(lmin >= 0.0, "{c:?}: attractive wall force {lmin} N"),
-            Separation::Overlap => {
-                assert!(lmin < 0.0, "{c:?}: no attraction under the overlap criterion?");
-                assert!(attracts, "{c:?}: the core predicts no attraction");
-            }
-        }
+        report.push(format!("wall: {}", check_against_core(c, &m, gap, dt)));
     }
     eprintln!("{}", report.join("\n"));
 }
