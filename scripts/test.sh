@@ -13,6 +13,12 @@ cargo clippy --all-targets --features header-check -- -D warnings
 echo "== core, C ABI, C/C++ examples, CLI"
 cargo test --release --features header-check
 
+echo "== the README's main job, as the README gives it"
+report_dir=$(mktemp -d)
+cargo run --release -- report --out "$report_dir/report"
+test -s "$report_dir/report/report.md"
+rm -rf "$report_dir"
+
 for host in liggghts yade; do
   if grep -q "^$host = " Cargo.toml && ls tests/${host}_*.rs >/dev/null 2>&1; then
     echo "== $host plugin against the real $host"
