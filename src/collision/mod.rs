@@ -265,43 +265,87 @@ fn finite_or_null<S: serde::Serializer>(x: &f64, s: S) -> std::result::Result<S:
     }
 }
 
-/// How a continuous (normalised) solver's run ended, for [`Outcome::of_run`].
-pub(crate) struct RunEnd {
-    /// Time, overlap and overlap rate at the end.
-    pub t: f64,
-    pub overlap: f64,
-    pub rate: f64,
-    /// false: stuck (the attraction bookkeeping below already covers it).
-    pub separated: bool,
-    pub peak_force: f64,
-    pub peak_force_time: f64,
-    pub attractive_impulse: f64,
-    pub attractive_duration: f64,
-    pub max_overlap: f64,
+/// What a continuous (normalised) solver tallies over a collision, shared by
+/// the reference and RK4 solvers and turned into an [`Outcome`] by
+/// [`Outcome::of_run`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Tally {
+    pub peak: f64,
+    pub peak_t: f64,
+    pub max_x: f64,
+    /// (time, overlap rate) at the start of the attraction under way.
+    pub attraction: Option<(f64, f64)>,
+    pub attr_impulse: f64,
+    pub attr_duration: f64,
     pub steps: u64,
 }
 
+impl Tally {
+    /// Nothing seen yet; `peak` is the force to beat.
+    pub fn new(peak: f64) -> Tally {
+        Tally {
+            peak,
+            peak_t: 0.0,
+            max_x: 0.0,
+            attraction: None,
+            attr_impulse: 0.0,
+            attr_duration: 0.0,
+            steps: 0,
+        }
+    }
+    pub fn attraction_starts(&mut self, t: f64, v: f64) {
+        if self.attraction.is_none() {
+            self.attraction = Some((t, v));
+        }
+    }
+    pub fn attraction_ends(&mut self, t: f64, v: f64) {
+        if let Some((t0, v0)) = self.attraction.take() {
+            // v' = −φ, so the attractive impulse is the rise of ξ'.
+            self.attr_impulse += v - v0;
+            self.attr_duration += t - t0;
+        }
+    }
+}
+
 impl Outcome {
-    /// The normalised outcome of a continuous solver's run: e = −δ'(end), and
-    /// for bodies that stick e = 0, an infinite contact time and the limit
-    /// overlap 0 (see [`Outcome::separated`]).
-    pub(crate) fn of_run(integrator: &'static str, model: Model, separation: Criterion, end: RunEnd) -> Outcome {
-        let separated = end.separated;
+    /// The normalised outcome of a continuous solver's run that ended at time
+    /// `t` with overlap `xi` and rate `v`: e = −v. Bodies that stick
+    /// (`separated` false) get e = 0, an infinite contact time and the limit
+    /// overlap 0; the force stays attractive from its zero on and removes all
+    /// the momentum left there, over an infinite time (reference solver,
+    /// "Sticking"; without an attraction start the rest is below 1.5e-15).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn of_run(
+        integrator: &'static str,
+        model: Model,
+        separation: Criterion,
+        mut tally: Tally,
+        t: f64,
+        xi: f64,
+        v: f64,
+        separated: bool,
+    ) -> Outcome {
+        if separated {
+            tally.attraction_ends(t, v);
+        } else {
+            tally.attr_impulse += -tally.attraction.take().map_or(v, |(_, v0)| v0);
+            tally.attr_duration = f64::INFINITY;
+        }
         Outcome {
             integrator,
             model: model_name(model.normal_model()),
             separation,
             damping: model.damping(),
-            restitution: if separated { -end.rate } else { 0.0 },
+            restitution: if separated { -v } else { 0.0 },
             separated,
-            contact_time: if separated { end.t } else { f64::INFINITY },
-            peak_force: end.peak_force,
-            peak_force_time: end.peak_force_time,
-            attractive_impulse: end.attractive_impulse,
-            attractive_duration: end.attractive_duration,
-            max_overlap: end.max_overlap,
-            final_overlap: if separated { end.overlap.max(0.0) } else { 0.0 },
-            steps: end.steps,
+            contact_time: if separated { t } else { f64::INFINITY },
+            peak_force: tally.peak,
+            peak_force_time: tally.peak_t,
+            attractive_impulse: tally.attr_impulse,
+            attractive_duration: tally.attr_duration,
+            max_overlap: tally.max_x,
+            final_overlap: if separated { xi.max(0.0) } else { 0.0 },
+            steps: tally.steps,
             history: None,
         }
     }

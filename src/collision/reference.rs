@@ -56,7 +56,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::ode::{integrate, Gbs, State, Stop};
-use super::{Collision, Criterion, Model, Outcome, RunEnd, Sample};
+use super::{Collision, Criterion, Model, Outcome, Sample, Tally};
 use crate::error::{non_negative, Error, Result};
 use crate::law::Separation;
 
@@ -113,37 +113,20 @@ fn physical(phase: Phase, x: f64, y: &State) -> (f64, f64, f64) {
 
 struct Tracker {
     model: Model,
-    peak: f64,
-    peak_t: f64,
-    max_x: f64,
-    attraction: Option<(f64, f64)>,
-    attr_impulse: f64,
-    attr_duration: f64,
-    steps: u64,
+    tally: Tally,
     record: Option<Vec<(Phase, f64, State)>>,
 }
 
 impl Tracker {
     fn see(&mut self, t: f64, xi: f64, v: f64) {
         let phi = self.model.force(xi, v);
-        if phi > self.peak {
-            self.peak = phi;
-            self.peak_t = t;
+        let tally = &mut self.tally;
+        if phi > tally.peak {
+            tally.peak = phi;
+            tally.peak_t = t;
         }
-        if xi > self.max_x {
-            self.max_x = xi;
-        }
-    }
-    fn attraction_starts(&mut self, t: f64, v: f64) {
-        if self.attraction.is_none() {
-            self.attraction = Some((t, v));
-        }
-    }
-    fn attraction_ends(&mut self, t: f64, v: f64) {
-        if let Some((t0, v0)) = self.attraction.take() {
-            // v' = −φ, so the attractive impulse is the rise of ξ'.
-            self.attr_impulse += v - v0;
-            self.attr_duration += t - t0;
+        if xi > tally.max_x {
+            tally.max_x = xi;
         }
     }
 }
@@ -227,13 +210,7 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
     let rhs = Rhs { model };
     let mut tr = Tracker {
         model,
-        peak: f64::NEG_INFINITY,
-        peak_t: 0.0,
-        max_x: 0.0,
-        attraction: None,
-        attr_impulse: 0.0,
-        attr_duration: 0.0,
-        steps: 0,
+        tally: Tally::new(f64::NEG_INFINITY),
         record: if samples > 0 { Some(Vec::new()) } else { None },
     };
     tr.see(0.0, 0.0, 1.0);
@@ -249,7 +226,7 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
     };
     let tail = |tr: &Tracker| {
         if want {
-            HISTORY_TAIL * tr.max_x
+            HISTORY_TAIL * tr.tally.max_x
         } else {
             f64::INFINITY
         }
@@ -296,7 +273,7 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
                     &|_, _| false,
                     want.then_some(&mut rec_s),
                 )?;
-                tr.steps += r.steps as u64;
+                tr.tally.steps += r.steps as u64;
                 s = r.t;
                 ys = r.y;
                 h = r.h;
@@ -328,37 +305,11 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
     if want {
         rec_t.push((t, y));
     }
-    let finish = |tr: &mut Tracker, t: f64, xi: f64, v: f64, separated: bool| -> Outcome {
-        if separated {
-            tr.attraction_ends(t, v);
-        } else {
-            // Stuck (module docs): the force stays attractive from its zero on and
-            // removes all the momentum left there, over an infinite time. Without
-            // an attraction start (energy fallback) the rest is below 1.5e-15.
-            let v_start = tr.attraction.take().map_or(v, |(_, v0)| v0);
-            tr.attr_impulse += -v_start;
-            tr.attr_duration = f64::INFINITY;
-        }
-        Outcome::of_run(
-            "reference",
-            model,
-            separation,
-            RunEnd {
-                t,
-                overlap: xi,
-                rate: v,
-                separated,
-                peak_force: tr.peak,
-                peak_force_time: tr.peak_t,
-                attractive_impulse: tr.attr_impulse,
-                attractive_duration: tr.attr_duration,
-                max_overlap: tr.max_x,
-                steps: tr.steps,
-            },
-        )
+    let finish = |tr: &Tracker, t: f64, xi: f64, v: f64, separated: bool| -> Outcome {
+        Outcome::of_run("reference", model, separation, tr.tally, t, xi, v, separated)
     };
     let (t_exit, y_exit) = loop {
-        let (attracting, tl) = (tr.attraction.is_some(), tail(&tr));
+        let (attracting, tl) = (tr.tally.attraction.is_some(), tail(&tr));
         let r = integrate(
             &gbs,
             &f,
@@ -371,7 +322,7 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
             &|t, y: &State| stuck(t, y[0], y[1], attracting, tl),
             want.then_some(&mut rec_t),
         )?;
-        tr.steps += r.steps as u64;
+        tr.tally.steps += r.steps as u64;
         t = r.t;
         y = r.y;
         h = r.h;
@@ -380,22 +331,22 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
             Stop::Event(_) => {
                 if r.fired & 1 != 0 {
                     if overlap {
-                        tr.attraction_starts(t, y[1]);
+                        tr.tally.attraction_starts(t, y[1]);
                     } else {
                         flush!(Phase::T, rec_t);
-                        let o = finish(&mut tr, t, y[0], y[1], true);
+                        let o = finish(&tr, t, y[0], y[1], true);
                         return Ok(with_history(o, rhs, &gbs, tr.record.take(), samples));
                     }
                 }
                 if r.fired & 8 != 0 {
-                    tr.attraction_ends(t, y[1]);
+                    tr.tally.attraction_ends(t, y[1]);
                 }
                 if r.fired & 16 != 0 {
                     if linear {
                         // ξ = 0: the overlap-criterion end (the force criterion
                         // ended earlier, at φ = 0 ≤ ξ).
                         flush!(Phase::T, rec_t);
-                        let o = finish(&mut tr, t, 0.0, y[1], true);
+                        let o = finish(&tr, t, 0.0, y[1], true);
                         return Ok(with_history(o, rhs, &gbs, tr.record.take(), samples));
                     }
                     break (t, y);
@@ -403,7 +354,7 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
             }
             Stop::Predicate => {
                 flush!(Phase::T, rec_t);
-                let o = finish(&mut tr, t, y[0], y[1], false);
+                let o = finish(&tr, t, y[0], y[1], false);
                 return Ok(with_history(o, rhs, &gbs, tr.record.take(), samples));
             }
             Stop::End => {
@@ -430,13 +381,13 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
         rec_s.push((s, ys));
     }
     loop {
-        let (attracting, tl) = (tr.attraction.is_some(), tail(&tr));
+        let (attracting, tl) = (tr.tally.attraction.is_some(), tail(&tr));
         let stuck_s = |s: f64, y: &State| {
             let s2 = s * s;
             stuck(y[0], s2 * s2, y[1], attracting, tl)
         };
         let r = integrate(&gbs, &f, s, ys, 0.0, h, &g, 3, &stuck_s, want.then_some(&mut rec_s))?;
-        tr.steps += r.steps as u64;
+        tr.tally.steps += r.steps as u64;
         s = r.t;
         ys = r.y;
         h = r.h;
@@ -446,26 +397,26 @@ fn solve_inner(model: Model, separation: Criterion, samples: usize, switch: f64)
             Stop::Event(_) => {
                 if r.fired & 1 != 0 {
                     if overlap {
-                        tr.attraction_starts(tt, v);
+                        tr.tally.attraction_starts(tt, v);
                     } else {
                         break;
                     }
                 }
                 if r.fired & 4 != 0 {
-                    tr.attraction_ends(tt, v);
+                    tr.tally.attraction_ends(tt, v);
                 }
             }
             Stop::End => break,
             Stop::Predicate => {
                 flush!(Phase::S, rec_s);
-                let o = finish(&mut tr, tt, xi, v, false);
+                let o = finish(&tr, tt, xi, v, false);
                 return Ok(with_history(o, rhs, &gbs, tr.record.take(), samples));
             }
         }
     }
     flush!(Phase::S, rec_s);
     let (tt, xi, v) = physical(Phase::S, s, &ys);
-    let o = finish(&mut tr, tt, xi, v, true);
+    let o = finish(&tr, tt, xi, v, true);
     Ok(with_history(o, rhs, &gbs, tr.record.take(), samples))
 }
 

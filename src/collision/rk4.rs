@@ -26,7 +26,7 @@
 
 use super::ode::State;
 use super::reference::Rhs;
-use super::{model_name, Collision, Criterion, Model, Outcome, RunEnd};
+use super::{model_name, Collision, Criterion, Model, Outcome, Tally};
 use crate::error::{positive, Error, Result};
 
 /// ξ (and ξ') at which phase A switches to τ.
@@ -108,13 +108,7 @@ enum Phase {
 struct Run {
     rhs: Rhs,
     overlap: bool,
-    peak: f64,
-    peak_t: f64,
-    max_x: f64,
-    attraction: Option<(f64, f64)>,
-    attr_impulse: f64,
-    attr_duration: f64,
-    steps: u64,
+    tally: Tally,
     xi_max_elastic: f64,
     /// A-priori stability limit (dt/t0), quoted in runaway errors.
     limit: f64,
@@ -162,7 +156,7 @@ impl Run {
         // see the reference solver), so that the attraction is accounted for.
         self.overlap
             && v < 0.0
-            && ((self.attraction.is_some() && m.sticks(xi, v))
+            && ((self.tally.attraction.is_some() && m.sticks(xi, v))
                 || v * v + 2.0 * m.energy(xi) < STICK_SPEED * STICK_SPEED)
     }
 
@@ -195,8 +189,8 @@ impl Run {
             let hh = x1 - x;
             let y1 = rk4(&|xx, yy: &State| self.f(phase, xx, yy), x, &y, hh);
             k += 1;
-            self.steps += 1;
-            if self.steps > MAX_STEPS {
+            self.tally.steps += 1;
+            if self.tally.steps > MAX_STEPS {
                 return Err(Error::NoSolution(format!(
                     "RK4 collision (dt = {dt_label:e} t0) neither separated nor stuck within {MAX_STEPS} steps"
                 )));
@@ -249,20 +243,15 @@ impl Run {
                 match kind {
                     0 => {
                         if self.overlap {
-                            if self.attraction.is_none() {
-                                self.attraction = Some((t, v));
-                            }
+                            self.tally.attraction_starts(t, v);
                         } else {
                             return Ok(End::Separated(t, xi, v));
                         }
                     }
                     1 => {
-                        if let Some((t0, v0)) = self.attraction.take() {
-                            self.attr_impulse += v - v0;
-                            self.attr_duration += t - t0;
-                        }
+                        self.tally.attraction_ends(t, v);
                     }
-                    2 => self.max_x = self.max_x.max(xi),
+                    2 => self.tally.max_x = self.tally.max_x.max(xi),
                     3 => {
                         // Peak: maximise the interpolated force around θ.
                         let (_, f) = maximise(|s| {
@@ -270,9 +259,9 @@ impl Run {
                             self.phi(phase, xa, &ya)
                         });
                         let f = f.max(self.phi(phase, xx, &yy));
-                        if f > self.peak {
-                            self.peak = f;
-                            self.peak_t = t;
+                        if f > self.tally.peak {
+                            self.tally.peak = f;
+                            self.tally.peak_t = t;
                         }
                     }
                     _ => return Ok(End::Switch(xx, yy)),
@@ -282,11 +271,11 @@ impl Run {
             y = y1;
             let (t, xi, v) = Self::physical(phase, x, &y);
             let f = self.phi(phase, x, &y);
-            if f > self.peak {
-                self.peak = f;
-                self.peak_t = t;
+            if f > self.tally.peak {
+                self.tally.peak = f;
+                self.tally.peak_t = t;
             }
-            self.max_x = self.max_x.max(xi);
+            self.tally.max_x = self.tally.max_x.max(xi);
             if n_exact.is_some_and(|n| k == n) {
                 return Ok(End::Separated(t, 0.0, v));
             }
@@ -352,13 +341,7 @@ pub fn solve_normalised(model: Model, separation: Criterion, h: f64) -> Result<O
     let mut run = Run {
         rhs,
         overlap: separation == Criterion::Overlap,
-        peak: model.force(0.0, 1.0),
-        peak_t: 0.0,
-        max_x: 0.0,
-        attraction: None,
-        attr_impulse: 0.0,
-        attr_duration: 0.0,
-        steps: 0,
+        tally: Tally::new(model.force(0.0, 1.0)),
         xi_max_elastic: xm,
         limit,
     };
@@ -405,33 +388,7 @@ fn finish(run: &Run, model: Model, separation: Criterion, end: End) -> Result<Ou
             ))
         }
     };
-    let (mut imp, mut dur) = (run.attr_impulse, run.attr_duration);
-    if separated {
-        if let Some((t0, v0)) = run.attraction {
-            imp += v - v0;
-            dur += t - t0;
-        }
-    } else {
-        // Stuck: attraction from the force zero on removes all the momentum left
-        // there, over an infinite time (reference solver, module docs).
-        imp += -run.attraction.map_or(v, |(_, v0)| v0);
-        dur = f64::INFINITY;
-    }
     Ok(Outcome::of_run(
-        "rk4",
-        model,
-        separation,
-        RunEnd {
-            t,
-            overlap: xi,
-            rate: v,
-            separated,
-            peak_force: run.peak,
-            peak_force_time: run.peak_t,
-            attractive_impulse: imp,
-            attractive_duration: dur,
-            max_overlap: run.max_x,
-            steps: run.steps,
-        },
+        "rk4", model, separation, run.tally, t, xi, v, separated,
     ))
 }
