@@ -11,6 +11,8 @@ mod yade_shim;
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
+    // Set by the LIGGGHTS shim's build in the cross-language LTO build.
+    println!("cargo:rustc-check-cfg=cfg(demcontact_lto)");
     #[cfg(feature = "liggghts")]
     liggghts_shim::build();
     println!("cargo:rerun-if-changed=include/demcontact.h");

@@ -91,9 +91,30 @@ pub fn build() {
         .flag_if_supported("-Wno-reorder")
         .flag_if_supported("-Wno-overloaded-virtual")
         .flag_if_supported("-Wno-return-type")
-        .flag_if_supported("-Wno-extra");
+        .flag_if_supported("-Wno-extra")
+        // clang only (the cross-language LTO build)
+        .flag_if_supported("-Wno-deprecated-register")
+        .flag_if_supported("-Wno-unused-private-field");
     for dir in &mpi_include {
         build.include(dir);
+    }
+    if cross_language_lto() {
+        // LLVM bitcode, so that the linker (rust-lld, which also links the
+        // Rust bitcode) can inline the core's per-contact call into the shim.
+        let cxx = env::var("DEMCONTACT_LTO_CXX").unwrap_or_else(|_| "clang++".into());
+        let runs = Command::new(&cxx)
+            .arg("--version")
+            .output()
+            .is_ok_and(|o| o.status.success());
+        if !runs {
+            panic!(
+                "feature `liggghts` with -Clinker-plugin-lto: the shim must be compiled by clang as LLVM \
+                 bitcode, but `{cxx} --version` does not run (apt-get install clang, or set \
+                 DEMCONTACT_LTO_CXX)"
+            );
+        }
+        build.compiler(&cxx).flag("-flto=thin");
+        println!("cargo:rustc-cfg=demcontact_lto");
     }
     for f in SOURCES {
         build.file(f);
@@ -121,6 +142,27 @@ pub fn build() {
         println!("cargo:rustc-cdylib-link-arg={a}");
         println!("cargo:rustc-link-arg-bin=demcontact-liggghts={a}");
     }
+}
+
+/// True when the Rust code is built with `-Clinker-plugin-lto` (Rust objects
+/// as LLVM bitcode, optimised at link time): the opt-in cross-language LTO
+/// build of docs/liggghts.md, *Speed*.
+fn cross_language_lto() -> bool {
+    let flags = env::var("CARGO_ENCODED_RUSTFLAGS").unwrap_or_default();
+    let args: Vec<&str> = flags.split('\x1f').collect();
+    let mut on = false;
+    for (k, a) in args.iter().enumerate() {
+        let opt = match a.strip_prefix("-C") {
+            Some("") => args.get(k + 1).copied().unwrap_or(""),
+            Some(o) => o,
+            None => continue,
+        };
+        if let Some(v) = opt.strip_prefix("linker-plugin-lto") {
+            // the last occurrence wins, as for rustc
+            on = !matches!(v, "=no" | "=n" | "=off" | "=false");
+        }
+    }
+    on
 }
 
 /// A directory with links to all LIGGGHTS headers plus the generated ones.

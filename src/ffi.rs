@@ -356,6 +356,12 @@ unsafe fn fail(err: *mut dc_error, e: Error) -> dc_status {
 /// message formatting unless there is an error. The core never panics on
 /// this path (no indexing, no unwrap), so no `catch_unwind` is needed to keep
 /// panics out of the host.
+// Cross-language LTO build (docs/liggghts.md, *Speed*): the linker inlines
+// this call, law bodies included, into the LIGGGHTS shim. rustc warns that
+// `inline` is ignored on exported functions (Rust callers in other crates),
+// but still gives the function LLVM's `alwaysinline`, which is what the
+// link-time inliner reads; tests/liggghts_library.rs checks the result.
+#[cfg_attr(demcontact_lto, allow(unused_attributes), inline(always))]
 #[no_mangle]
 pub unsafe extern "C" fn dc_law_evaluate(
     law: *const dc_law,
@@ -388,7 +394,12 @@ pub unsafe extern "C" fn dc_law_evaluate(
 /// one double at a time just before the call; reading them back with wider
 /// (vector) loads would stall on store forwarding, so each double is read by
 /// itself.
-#[inline(never)]
+///
+/// In the cross-language LTO build (docs/liggghts.md, *Speed*) the law
+/// bodies go into `dc_law_evaluate` instead, which the linker then inlines
+/// into the LIGGGHTS shim.
+#[cfg_attr(demcontact_lto, inline(always))]
+#[cfg_attr(not(demcontact_lto), inline(never))]
 unsafe fn evaluate_with<S: Spring, D: Damping, T: Tangential>(
     law: &ContactLaw<S, D, T>,
     pair: *const dc_pair,

@@ -39,6 +39,44 @@ fn the_library_exports_the_c_abi_and_the_registration_only() {
     assert!(deps.contains("libliggghts.so") && deps.contains("libmpi.so"), "{deps}");
 }
 
+/// The cross-language LTO build (`RUSTFLAGS=-Clinker-plugin-lto`, the shim
+/// compiled by clang as LLVM bitcode; docs/liggghts.md, *Speed*) exists to
+/// inline the core into the shim's per-contact function: check that the
+/// launcher and the library have no call to `dc_law_evaluate` left there.
+#[cfg(demcontact_lto)]
+#[test]
+fn the_lto_build_inlines_the_core_into_the_shim() {
+    const SHIM: &str = "<LIGGGHTS::ContactModels::NormalModel<42>::surfacesIntersect(";
+    for exe in [launcher(), cdylib()] {
+        let out = Command::new("objdump")
+            .args(["-d", "-C", "--no-show-raw-insn"])
+            .arg(&exe)
+            .output()
+            .expect("objdump not found");
+        let text = String::from_utf8_lossy(&out.stdout);
+        // the function runs from its label line to the next blank line
+        let body: Vec<&str> = text
+            .lines()
+            .skip_while(|l| !(l.contains(SHIM) && l.ends_with(">:")))
+            .take_while(|l| !l.is_empty())
+            .collect();
+        assert!(
+            body.len() > 100,
+            "{}: the shim's surfacesIntersect was not found",
+            exe.display()
+        );
+        let calls: Vec<&&str> = body
+            .iter()
+            .filter(|l| l.contains("call") && l.contains("<dc_law_evaluate"))
+            .collect();
+        assert!(
+            calls.is_empty(),
+            "{}: the core is called, not inlined: {calls:?}",
+            exe.display()
+        );
+    }
+}
+
 #[test]
 fn only_the_library_and_the_launcher_link_liggghts() {
     assert!(ldd(&launcher()).contains("libliggghts.so"));
