@@ -26,3 +26,11 @@ for host in liggghts yade; do
     cargo test --release --features "$host" --target-dir "target/$host" $(for t in tests/${host}_*.rs; do echo --test "$(basename "$t" .rs)"; done)
   fi
 done
+
+if grep -q "^liggghts = " Cargo.toml; then
+  # docs/liggghts.md, Build: the shim as clang bitcode, the core inlined into it
+  echo "== liggghts plugin, cross-language LTO build"
+  RUSTFLAGS=-Clinker-plugin-lto cargo clippy --all-targets --features liggghts --target-dir target/liggghts-lto -- -D warnings
+  RUSTFLAGS=-Clinker-plugin-lto cargo test --release --features liggghts --target-dir target/liggghts-lto \
+    $(for t in tests/liggghts_*.rs; do echo --test "$(basename "$t" .rs)"; done)
+fi
