@@ -19,18 +19,22 @@ cargo run --release -- report --out "$report_dir/report"
 test -s "$report_dir/report/report.md"
 rm -rf "$report_dir"
 
+# clippy and a host's tests (tests/HOST_*.rs) against the real host, in its
+# own target directory
+host_checks() { # host target-dir
+  cargo clippy --all-targets --features "$1" --target-dir "$2" -- -D warnings
+  cargo test --release --features "$1" --target-dir "$2" $(for t in tests/"$1"_*.rs; do echo --test "$(basename "$t" .rs)"; done)
+}
+
 for host in liggghts yade; do
   if grep -q "^$host = " Cargo.toml && ls tests/${host}_*.rs >/dev/null 2>&1; then
     echo "== $host plugin against the real $host"
-    cargo clippy --all-targets --features "$host" --target-dir "target/$host" -- -D warnings
-    cargo test --release --features "$host" --target-dir "target/$host" $(for t in tests/${host}_*.rs; do echo --test "$(basename "$t" .rs)"; done)
+    host_checks "$host" "target/$host"
   fi
 done
 
 if grep -q "^liggghts = " Cargo.toml; then
   # docs/liggghts.md, Build: the shim as clang bitcode, the core inlined into it
   echo "== liggghts plugin, cross-language LTO build"
-  RUSTFLAGS=-Clinker-plugin-lto cargo clippy --all-targets --features liggghts --target-dir target/liggghts-lto -- -D warnings
-  RUSTFLAGS=-Clinker-plugin-lto cargo test --release --features liggghts --target-dir target/liggghts-lto \
-    $(for t in tests/liggghts_*.rs; do echo --test "$(basename "$t" .rs)"; done)
+  RUSTFLAGS=-Clinker-plugin-lto host_checks liggghts target/liggghts-lto
 fi
