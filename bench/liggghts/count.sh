@@ -18,13 +18,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 steps=${1:-40}
-target=${CARGO_TARGET_DIR:-target}
-exe="$target/release/demcontact-liggghts"
-out=${BENCH_OUT:-bench/liggghts/results}
-bed=${2:-$out/bed.data}
-[ -x "$exe" ] || { echo "build first: cargo build --release --features liggghts" >&2; exit 1; }
 command -v valgrind >/dev/null || { echo "needs valgrind: apt-get install -y valgrind" >&2; exit 1; }
-mkdir -p "$out"
+. bench/liggghts/common.sh
+bed=${2:-$out/bed.data}
 if [ ! -f "$bed" ]; then
   echo "# writing the settled bed $bed (15,000 steps, a few minutes)"
   "$exe" -in bench/liggghts/bed.in -var model "hertz tangential history" -var settle 15000 \
@@ -47,7 +43,7 @@ count() { # model: prints the inclusive event counts of the pair style
       print ""; done = 1 }'
 }
 
-echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+machine
 echo "# $exe -in bench/liggghts/profile.in -var data $bed -var steps $steps, under valgrind --tool=callgrind --cache-sim=yes --branch-sim=yes"
 h=$(count hertz)
 d=$(count demcontact)

@@ -28,12 +28,8 @@ pairs=${1:-2}
 settle=${2:-15000}
 timed=${3:-5000}
 mode=${BENCH_MODE:-sequential}
-target=${CARGO_TARGET_DIR:-target}
-exe="$target/release/demcontact-liggghts"
-[ -x "$exe" ] || { echo "build first: cargo build --release --features liggghts" >&2; exit 1; }
 case $mode in sequential | concurrent) ;; *) echo "BENCH_MODE must be sequential or concurrent" >&2; exit 2 ;; esac
-out=${BENCH_OUT:-bench/liggghts/results}
-mkdir -p "$out"
+. bench/liggghts/common.sh
 tck=$(getconf CLK_TCK)
 
 cpu_of() { # user+system CPU seconds of a live process
@@ -95,7 +91,7 @@ report() { # model tag [label]
     'BEGIN { printf "%-11s %-14s %6s %9.2f %9.2f %10.1f %10.1f %7.1f %9s\n", m, tag, n, w, c, w / (n * s) * 1e9, c / (n * s) * 1e9, pp, k }'
 }
 
-echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load $(cut -d' ' -f1-3 /proc/loadavg)"
+machine ", load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "# mode: $mode; command: $exe -in bench/liggghts/settle.in -var model '<MODEL> tangential history' -var settle $settle -var timed $timed"
 printf "%-11s %-14s %6s %9s %9s %10s %10s %7s %9s\n" model run atoms wall_s cpu_s wall_ns/ps cpu_ns/ps pair% contacts
 for p in $(seq 1 "$pairs"); do
