@@ -107,17 +107,18 @@ typedef struct dc_contact {
 } dc_contact;
 
 /* Host-owned per-contact history: DC_CONTACT_STATE_DOUBLES doubles, zero =
-   fresh contact. Hosts may store it as a plain double array. */
-#define DC_CONTACT_STATE_DOUBLES 4
+   fresh contact. Hosts may store it as a plain double array. The normal law
+   is memoryless (force criterion: F_n = max(0, F_s + F_d)); only the
+   tangential spring has history. It changes sign when i and j swap. */
+#define DC_CONTACT_STATE_DOUBLES 3
 typedef struct dc_contact_state {
-  double tangential_displacement[3]; /* spring elongation xi_t [m]           */
-  double reference_overlap;          /* delta_r: overlap at force release [m] */
+  double tangential_force[3]; /* elastic tangential spring force on i [N]  */
 } dc_contact_state;
 
 /* Result flags */
 #define DC_FLAG_ENGAGED 1u  /* the contact carries force this step          */
 #define DC_FLAG_SLIDING 2u  /* the Coulomb limit is active                  */
-#define DC_FLAG_RELEASED 4u /* force-released: overlapping but force-free   */
+#define DC_FLAG_RELEASED 4u /* force criterion: overlapping, F_s + F_d <= 0 */
 
 typedef struct dc_force {
   double force[3];            /* total force on i: F_n n + F_t  [N]         */

@@ -137,14 +137,13 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
   }
 
   void postSettings(IContactHistorySetup *hsetup, ContactModelBase *cmb) {
-    // Per-contact state: dc_contact_state (tangential displacement, sign
-    // flips when i and j swap: newton flag "1"; reference overlap: "0") and
-    // the step of its last update (to recognise a contact that ended while
-    // the pair stayed in the neighbour list, see surfacesIntersect).
+    // Per-contact state: dc_contact_state (the tangential spring force on i,
+    // whose sign flips when i and j swap: newton flag "1") and the step of
+    // its last update (to recognise a contact that ended while the pair
+    // stayed in the neighbour list, see surfacesIntersect).
     static const char *names[demcontact_liggghts::HISTORY_DOUBLES] = {
-        "demcontact_xi_t_x", "demcontact_xi_t_y", "demcontact_xi_t_z",
-        "demcontact_reference_overlap", "demcontact_last_step"};
-    static const char *newton[demcontact_liggghts::HISTORY_DOUBLES] = {"1", "1", "1", "0", "0"};
+        "demcontact_ft_x", "demcontact_ft_y", "demcontact_ft_z", "demcontact_last_step"};
+    static const char *newton[demcontact_liggghts::HISTORY_DOUBLES] = {"1", "1", "1", "0"};
     history_offset_ = hsetup->add_history_value(names[0], newton[0]);
     for (int k = 1; k < demcontact_liggghts::HISTORY_DOUBLES; ++k) {
       const int off = hsetup->add_history_value(names[k], newton[k]);

@@ -55,7 +55,7 @@ pub const DC_TANGENTIAL_NONE: dc_tangential_model = 0;
 pub const DC_TANGENTIAL_LINEAR: dc_tangential_model = 1;
 pub const DC_TANGENTIAL_MINDLIN: dc_tangential_model = 2;
 
-pub const DC_CONTACT_STATE_DOUBLES: usize = 4;
+pub const DC_CONTACT_STATE_DOUBLES: usize = 3;
 pub const DC_FLAG_ENGAGED: u32 = crate::law::FLAG_ENGAGED;
 pub const DC_FLAG_SLIDING: u32 = crate::law::FLAG_SLIDING;
 pub const DC_FLAG_RELEASED: u32 = crate::law::FLAG_RELEASED;

@@ -3,24 +3,23 @@
 //! name at run time ([`Law`]).
 //!
 //! # One contact step ([`ContactLaw::evaluate`])
-//! With overlap δ, unit normal n (j → i), relative velocity v = v_i − v_j:
+//! With overlap δ, unit normal n (j → i), relative velocity v = v_i − v_j
+//! (docs/physics.md, "Separation"):
+//! - the inputs are checked first (finite δ, dt ≥ 0 and velocity, unit n);
+//!   a failed step leaves the state as it was.
 //! - δ ≤ 0: no contact; the state is reset.
-//! - overlap rate δ' = −v·n.
-//! - Loading overlap x = δ − δ_r, with the reference overlap δ_r from the
-//!   state (always 0 under the overlap criterion).
-//! - F_n = F_s(x) + F_d(x, δ').
-//! - Force criterion (Zhang & Whiten 1996, sec. 5): the contact is released
-//!   when F_n ≤ 0 or x ≤ 0. Released, no force acts; δ_r follows the overlap
-//!   down (δ_r = min(δ_r, δ)), i.e. the surfaces are taken to recover more
-//!   slowly than the particles separate. If the particles approach again,
-//!   the contact re-engages as soon as δ > δ_r with loading overlap δ − δ_r:
-//!   the spring force starts from zero (no jump; the linear dashpot's own
-//!   jump q δ' remains, as at any first touch), and the particles cannot
-//!   pass through each other since the full Hertz law acts on δ − δ_r. The
-//!   contact ends (state reset) only when δ ≤ 0.
-//! - Overlap criterion: F_n acts, attractive or not, while δ > 0.
-//! - Tangential: spring + Coulomb slider on the elongation history, limited
-//!   by μ max(F_n, 0); zero and reset while released.
+//! - overlap rate δ' = −v·n; F = F_s(δ) + F_d(δ, δ').
+//! - Force criterion (Zhang & Whiten 1996, sec. 5), memoryless form:
+//!   F_n = max(0, F). While F ≤ 0 the contact is force-released: no force,
+//!   no tangential spring. For a binary collision this ends the contact
+//!   exactly when the force returns to zero (the free flight keeps F < 0
+//!   until δ = 0), so every closed form of the force criterion holds; on
+//!   re-approach the force rises continuously from zero, and nothing is
+//!   remembered from one loading to the next (no ratchet under cyclic
+//!   load, no loss of preload).
+//! - Overlap criterion: F_n = F acts, attractive or not, while δ > 0.
+//! - Tangential: incremental spring + Coulomb slider on the stored spring
+//!   force, limited by μ max(F_n, 0).
 
 use crate::error::{non_negative, positive, Error, Result};
 use crate::normal::{
@@ -145,21 +144,21 @@ pub struct Contact {
 }
 
 /// Host-owned per-contact history (layout of `dc_contact_state`); zero is a
-/// fresh contact.
+/// fresh contact. The normal law is memoryless: only the tangential spring
+/// has history.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactState {
-    /// Tangential spring elongation ξ_t [m].
-    pub tangential_displacement: Vector3<f64>,
-    /// δ_r: overlap at which the contact was force-released [m].
-    pub reference_overlap: f64,
+    /// Elastic tangential spring force on i, F_s [N] (incremental spring,
+    /// in the tangent plane of the last step).
+    pub tangential_force: Vector3<f64>,
 }
 
 /// The contact carries force this step.
 pub const FLAG_ENGAGED: u32 = 1;
 /// The Coulomb limit is active.
 pub const FLAG_SLIDING: u32 = 2;
-/// Overlapping but force-released (force criterion).
+/// Overlapping but force-free: F_s + F_d ≤ 0 under the force criterion.
 pub const FLAG_RELEASED: u32 = 4;
 
 /// Result of one contact step (layout of `dc_force`).
@@ -196,7 +195,8 @@ pub struct ContactLaw<S: Spring, D: Damping, T: Tangential> {
 }
 
 impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
-    /// Normal force at loading overlap `x > 0` and rate `xdot` (no state).
+    /// F_s(x) + F_d(x, xdot) at overlap `x > 0` and rate `xdot` (no state,
+    /// no clamp).
     #[inline(always)]
     pub fn normal_force(&self, pair: &Pair, x: f64, xdot: f64) -> f64 {
         let k = self.spring.constant(pair);
@@ -223,10 +223,16 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
     #[inline(always)]
     pub fn step(&self, pair: &Pair, contact: &Contact, state: &mut ContactState, out: &mut ContactForce) -> bool {
         let delta = contact.overlap;
+        let v = contact.relative_velocity;
+        let dt = contact.dt;
+        // Checked before the state is touched: NaN fails every comparison,
+        // and a sum of finite values is finite unless it overflows (then
+        // `explain` names no input and reports a non-finite force).
+        let sum = delta + dt + v.x + v.y + v.z;
+        if !((sum - sum) == 0.0 && dt >= 0.0) {
+            return false;
+        }
         if !(delta > 0.0) {
-            if delta.is_nan() {
-                return false;
-            }
             *state = ContactState::default();
             *out = ContactForce::default();
             return true;
@@ -235,53 +241,46 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         if !unit_length(&n) {
             return false;
         }
-        let v = contact.relative_velocity;
         let vn = v.dot(&n);
         let xdot = -vn;
-        let x = match self.separation {
-            Separation::Overlap => delta,
-            Separation::Force => {
-                let x = delta - state.reference_overlap;
-                if !(x > 0.0) {
-                    state.reference_overlap = delta;
-                    state.tangential_displacement = Vector3::zeros();
-                    *out = ContactForce::released();
-                    return true;
-                }
-                x
-            }
-        };
         let k = self.spring.constant(pair);
-        let spring = self.spring.at(pair, x);
+        let spring = self.spring.at(pair, delta);
         let fnorm = spring.force + self.damping.force_at(pair, k, &spring, xdot);
         if self.separation == Separation::Force && !(fnorm > 0.0) {
             if fnorm.is_nan() {
                 return false;
             }
-            state.reference_overlap = delta;
-            state.tangential_displacement = Vector3::zeros();
+            // force-released: max(0, F_s + F_d) = 0, and no tangential spring
+            state.tangential_force = Vector3::zeros();
             *out = ContactForce::released();
             return true;
         }
         let mut force = n * fnorm;
         let mut flags = FLAG_ENGAGED;
         let mut tangential_force = Vector3::zeros();
+        let mut history = state.tangential_force;
         if T::ACTIVE {
             let input = TangentialInput {
                 pair,
                 contact_radius: spring.contact_radius,
+                overlap: delta,
+                overlap_rate: xdot,
                 normal_force: fnorm,
                 normal: n,
                 tangential_velocity: v - n * vn,
-                dt: contact.dt,
+                dt,
             };
-            let t = self.tangential.force(&input, &mut state.tangential_displacement);
+            let t = self.tangential.force(&input, &mut history);
             tangential_force = t.force;
             if t.sliding {
                 flags |= FLAG_SLIDING;
             }
             force += t.force;
         }
+        if !(force.norm_squared() + history.norm_squared()).is_finite() {
+            return false;
+        }
+        state.tangential_force = history;
         *out = ContactForce {
             force,
             tangential_force,
@@ -289,7 +288,7 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
             flags,
             reserved: 0,
         };
-        force.norm_squared().is_finite()
+        true
     }
 
     /// Largest stable step of the host's explicit scheme; see [`Law::stable_timestep`].
@@ -333,10 +332,20 @@ fn unit_length(n: &Vector3<f64>) -> bool {
 #[cold]
 #[inline(never)]
 pub fn explain(pair: &Pair, contact: &Contact) -> Error {
-    if contact.overlap.is_nan() {
+    if !contact.overlap.is_finite() {
         return Error::invalid("overlap", contact.overlap, "finite");
     }
-    if !unit_length(&contact.normal) {
+    if !contact.relative_velocity.iter().all(|v| v.is_finite()) {
+        return Error::invalid(
+            "relative_velocity",
+            contact.relative_velocity.norm(),
+            "finite components",
+        );
+    }
+    if !(contact.dt.is_finite() && contact.dt >= 0.0) {
+        return Error::invalid("dt", contact.dt, "[0, inf)");
+    }
+    if contact.overlap > 0.0 && !unit_length(&contact.normal) {
         return Error::invalid("normal", contact.normal.norm(), "unit length (|n| - 1 within 5e-7)");
     }
     diagnose(pair, contact)

@@ -1,5 +1,15 @@
 //! Tangential ingredients: a spring with a Coulomb slider (Cundall & Strack
-//! 1979) with per-contact elongation history, or nothing.
+//! 1979) with per-contact history, or nothing.
+//!
+//! The spring is incremental (docs/physics.md, "Tangential spring"): the
+//! history is the elastic spring force F_s itself, advanced by
+//! ΔF_s = −k_t(δ) v_t dt, and scaled by k_t(δ)/k_t(δ_prev) only while the
+//! contact unloads (Di Renzo & Di Maio 2005; Thornton et al. 2013). The
+//! total form F_t = −k_t(δ) ξ would create (k_t(δ2) − k_t(δ1)) s²/2 of energy
+//! on a closed loop (shear at δ1, load to δ2, shear back, unload); the
+//! incremental form never increases the stored energy |F_s|²/(2 k_t) without
+//! work, since loading keeps F_s as k_t grows and unloading shrinks it with
+//! k_t.
 
 use crate::pair::Pair;
 use nalgebra::Vector3;
@@ -15,8 +25,12 @@ pub struct TangentialResult {
 #[derive(Debug, Clone, Copy)]
 pub struct TangentialInput<'a> {
     pub pair: &'a Pair,
-    /// Hertz contact radius a = sqrt(R* x) at the loading overlap x > 0.
+    /// Hertz contact radius a = sqrt(R* δ) at the overlap δ > 0.
     pub contact_radius: f64,
+    /// Overlap δ > 0 [m].
+    pub overlap: f64,
+    /// Overlap rate δ' (> 0 approaching) [m/s].
+    pub overlap_rate: f64,
     /// Current normal force F_n (may be < 0 under the overlap criterion).
     pub normal_force: f64,
     /// Unit normal from j to i.
@@ -30,8 +44,9 @@ pub struct TangentialInput<'a> {
 pub trait Tangential: Copy + Send + Sync + 'static {
     /// True if the model has friction (and so uses the history).
     const ACTIVE: bool;
-    /// Advances the elongation `xi` and returns the tangential force on i.
-    fn force(&self, input: &TangentialInput<'_>, xi: &mut Vector3<f64>) -> TangentialResult;
+    /// Advances the elastic spring force `spring` (the history) and returns
+    /// the tangential force on i.
+    fn force(&self, input: &TangentialInput<'_>, spring: &mut Vector3<f64>) -> TangentialResult;
     /// Spring stiffness k_t at contact radius a = sqrt(R* x).
     fn stiffness(&self, pair: &Pair, contact_radius: f64) -> f64;
     /// Dashpot ratio of critical damping.
@@ -45,7 +60,7 @@ pub struct Frictionless;
 impl Tangential for Frictionless {
     const ACTIVE: bool = false;
     #[inline(always)]
-    fn force(&self, _input: &TangentialInput<'_>, _xi: &mut Vector3<f64>) -> TangentialResult {
+    fn force(&self, _input: &TangentialInput<'_>, _spring: &mut Vector3<f64>) -> TangentialResult {
         TangentialResult {
             force: Vector3::zeros(),
             sliding: false,
@@ -64,11 +79,11 @@ impl Tangential for Frictionless {
 pub enum TangentialStiffness {
     /// Constant k_t [N/m].
     Linear(f64),
-    /// Mindlin (1949) no-slip stiffness k_t = 8 G* sqrt(R* x).
+    /// Mindlin (1949) no-slip stiffness k_t = 8 G* sqrt(R* δ).
     Mindlin,
 }
 
-/// Spring + optional dashpot + Coulomb slider |F_t| ≤ μ max(F_n, 0).
+/// Incremental spring + optional dashpot + Coulomb slider |F_t| ≤ μ max(F_n, 0).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CoulombSpring {
     pub stiffness: TangentialStiffness,
@@ -80,44 +95,50 @@ impl Tangential for CoulombSpring {
     const ACTIVE: bool = true;
 
     #[inline(always)]
-    fn force(&self, input: &TangentialInput<'_>, xi: &mut Vector3<f64>) -> TangentialResult {
+    fn force(&self, input: &TangentialInput<'_>, spring: &mut Vector3<f64>) -> TangentialResult {
         let n = input.normal;
-        // Rotate the stored elongation into the current tangent plane,
+        // Rotate the stored spring force into the current tangent plane,
         // keeping its length (the contact frame turns with the particles):
-        // project, then rescale by 1/sqrt(1 − ε), ε = (ξ·n)²/|ξ|². For
+        // project, then rescale by 1/sqrt(1 − ε), ε = (F·n)²/|F|². For
         // ε ≤ 1e-10 (a frame rotation below 1e-5 rad in one step, the usual
         // case) the rescale changes the length by less than 5e-11 and its
         // division and square root are skipped.
-        let along = xi.dot(&n);
-        let length2 = xi.norm_squared();
-        *xi -= n * along;
+        let along = spring.dot(&n);
+        let length2 = spring.norm_squared();
+        *spring -= n * along;
         if along * along > 1e-10 * length2 {
-            let projected2 = xi.norm_squared();
+            let projected2 = spring.norm_squared();
             if projected2 > 0.0 {
-                *xi *= (length2 / projected2).sqrt();
+                *spring *= (length2 / projected2).sqrt();
+            }
+        }
+        let kt = self.stiffness(input.pair, input.contact_radius);
+        // Unloading (δ' < 0) at an overlap-dependent k_t: F_s scales with
+        // k_t(δ)/k_t(δ_prev), δ_prev = δ − δ' dt the overlap of the previous
+        // step (docs/physics.md, "Tangential spring"). For Mindlin the ratio
+        // is a(δ)/a(δ_prev) = sqrt(δ/δ_prev) ≤ 1.
+        if let TangentialStiffness::Mindlin = self.stiffness {
+            if input.overlap_rate < 0.0 {
+                let previous = input.overlap - input.overlap_rate * input.dt;
+                *spring *= (input.overlap / previous).sqrt();
             }
         }
         let vt = input.tangential_velocity;
-        *xi += vt * input.dt;
-        let kt = self.stiffness(input.pair, input.contact_radius);
+        *spring -= vt * (kt * input.dt);
         let gamma = if self.damping_ratio > 0.0 {
             2.0 * self.damping_ratio * (input.pair.effective_mass * kt).sqrt()
         } else {
             0.0
         };
-        let mut force = -(*xi * kt) - vt * gamma;
+        let mut force = *spring - vt * gamma;
         let limit = input.pair.friction * input.normal_force.max(0.0);
         let f2 = force.norm_squared();
         let sliding = f2 > limit * limit;
         if sliding {
             // Slide: cap |F_t| at the Coulomb limit and keep the spring at the
-            // elongation that carries the capped force.
+            // force that, with the dashpot, gives the capped force.
             force *= if f2 > 0.0 { limit / f2.sqrt() } else { 0.0 };
-            *xi = if kt > 0.0 {
-                -(force + vt * gamma) / kt
-            } else {
-                Vector3::zeros()
-            };
+            *spring = force + vt * gamma;
         }
         TangentialResult { force, sliding }
     }
@@ -154,6 +175,8 @@ mod tests {
         TangentialInput {
             pair,
             contact_radius: (pair.effective_radius * 1e-4).sqrt(),
+            overlap: 1e-4,
+            overlap_rate: 0.0,
             normal_force: fnorm,
             normal: Vector3::z(),
             tangential_velocity: vt,
@@ -179,7 +202,7 @@ mod tests {
         let r = law.force(&input(&p, 10.0, Vector3::x()), &mut xi);
         assert!(r.sliding);
         assert_relative_eq!(r.force.norm(), 5.0, max_relative = 1e-14);
-        assert_relative_eq!(xi.x, 5.0 / 1000.0, max_relative = 1e-14);
+        assert_relative_eq!(xi.x, -5.0, max_relative = 1e-14);
     }
 
     #[test]
@@ -194,8 +217,8 @@ mod tests {
         let r = law.force(&input(&p, 1e6, Vector3::zeros()), &mut xi);
         assert_eq!(xi.z, 0.0);
         assert_relative_eq!(xi.norm(), len, max_relative = 1e-14);
-        let kt = 8.0 * 3e6 * (1e-2f64 * 1e-4).sqrt();
-        assert_relative_eq!(r.force.x, -kt * len, max_relative = 1e-14);
+        // the stored spring force is the force when the contact does not move
+        assert_relative_eq!(r.force.x, len, max_relative = 1e-14);
     }
 
     #[test]
@@ -218,6 +241,27 @@ mod tests {
                 xi.norm()
             );
         }
+    }
+
+    #[test]
+    fn mindlin_spring_force_scales_with_stiffness_only_while_unloading() {
+        let p = pair();
+        let law = CoulombSpring {
+            stiffness: TangentialStiffness::Mindlin,
+            damping_ratio: 0.0,
+        };
+        let f0 = Vector3::new(-2.0, 0.0, 0.0);
+        // loading (δ' > 0): the stored force is kept as k_t grows
+        let mut spring = f0;
+        let mut i = input(&p, 1e6, Vector3::zeros());
+        i.overlap_rate = 0.05;
+        law.force(&i, &mut spring);
+        assert_eq!(spring, f0);
+        // unloading from δ_prev = δ − δ' dt: scaled by sqrt(δ/δ_prev)
+        i.overlap_rate = -0.05;
+        law.force(&i, &mut spring);
+        let ratio = (1e-4f64 / (1e-4 + 0.05 * 1e-3)).sqrt();
+        assert_relative_eq!(spring.x, -2.0 * ratio, max_relative = 1e-15);
     }
 
     #[test]

@@ -100,12 +100,7 @@ fn structs_have_the_rust_layout() {
         friction
     );
     layout!(raw::dc_contact, ffi::dc_contact, overlap, normal, relative_velocity, dt);
-    layout!(
-        raw::dc_contact_state,
-        ffi::dc_contact_state,
-        tangential_displacement,
-        reference_overlap
-    );
+    layout!(raw::dc_contact_state, ffi::dc_contact_state, tangential_force);
     layout!(
         raw::dc_force,
         ffi::dc_force,

@@ -63,32 +63,39 @@ fn overlap_criterion_allows_attraction_force_criterion_releases() {
     assert_eq!(f.normal_force, 0.0);
     assert_eq!(f.force, Vector3::zeros());
     assert_eq!(f.flags, FLAG_RELEASED);
-    assert_eq!(s.reference_overlap, 0.01);
+    assert_eq!(s, ContactState::default());
 }
 
 #[test]
-fn re_approach_after_force_release_starts_from_zero_force() {
+fn force_criterion_is_memoryless_and_continuous_on_re_approach() {
+    // F_n = max(0, F_s(δ) + F_d(δ, δ')) (docs/physics.md, "Separation").
     let l = law(NormalModel::Tsuji, Separation::Force, DampingSpec::Normalised(2.0));
     let p = pair();
+    let phi = |d: f64, v: f64| d.powf(1.5) + 2.0 * d.powf(0.25) * v;
     let mut s = ContactState::default();
-    // Released at δ = 0.2 while separating fast.
+    // Released at δ = 0.2 while separating fast, and still at δ = 0.15.
     let f = l.evaluate(&p, &contact(0.2, -5.0), &mut s).unwrap();
     assert_eq!(f.flags, FLAG_RELEASED);
-    // Reference overlap follows the overlap down while separating ...
-    l.evaluate(&p, &contact(0.15, -1.0), &mut s).unwrap();
-    assert_eq!(s.reference_overlap, 0.15);
-    // ... and does not follow it up: re-engaged with x = δ − δ_r.
-    let f = l.evaluate(&p, &contact(0.15 + 1e-6, 0.1), &mut s).unwrap();
+    let f = l.evaluate(&p, &contact(0.15, -1.0), &mut s).unwrap();
+    assert_eq!((f.flags, f.normal_force), (FLAG_RELEASED, 0.0));
+    // Approaching again at the same overlap: the full law on δ, the same
+    // force as a fresh contact with the same kinematics (no memory).
+    let f = l.evaluate(&p, &contact(0.15, 0.1), &mut s).unwrap();
+    let fresh = l
+        .evaluate(&p, &contact(0.15, 0.1), &mut ContactState::default())
+        .unwrap();
+    assert_eq!(f, fresh);
     assert_eq!(f.flags & FLAG_ENGAGED, FLAG_ENGAGED);
-    assert_eq!(s.reference_overlap, 0.15);
-    let x: f64 = (0.15 + 1e-6) - 0.15;
-    let expect = x.powf(1.5) + 2.0 * x.powf(0.25) * 0.1;
+    let expect = phi(0.15, 0.1);
     assert!(
-        (f.normal_force - expect).abs() < 1e-12 * expect,
+        (f.normal_force - expect).abs() < 1e-14 * expect,
         "{} vs {expect}",
         f.normal_force
     );
-    assert!(f.normal_force < 1e-2, "no jump at re-engagement");
+    // No jump: just past the rate where F_s + F_d = 0 the force is tiny.
+    let v0 = -0.15f64.powf(1.5) / (2.0 * 0.15f64.powf(0.25));
+    let f = l.evaluate(&p, &contact(0.15, v0 + 1e-9), &mut s).unwrap();
+    assert!(f.normal_force >= 0.0 && f.normal_force < 1e-8, "{}", f.normal_force);
     // δ ≤ 0 ends the contact and resets the state.
     let f = l.evaluate(&p, &contact(-1e-9, -1.0), &mut s).unwrap();
     assert_eq!(f.flags, 0);
@@ -103,7 +110,7 @@ fn frictionless_law_leaves_history_alone_and_mindlin_slides() {
     let mut c = contact(0.1, 0.0);
     c.relative_velocity = Vector3::new(3.0, 0.0, 0.0);
     let f = l.evaluate(&p, &c, &mut s).unwrap();
-    assert_eq!(s.tangential_displacement, Vector3::zeros());
+    assert_eq!(s.tangential_force, Vector3::zeros());
     assert_eq!(f.tangential_force, Vector3::zeros());
 
     let cfg = LawConfig::new(NormalModel::Tsuji, Separation::Force, DampingSpec::Restitution(0.5))

@@ -21,7 +21,7 @@ fn yade_save_load_keeps_law_and_contact_state() {
     assert_eq!(r["material"]["en"], 0.4);
     assert!(before["fn"].as_f64().unwrap() > 0.0);
     assert!(
-        before["tangentialDisplacement"][1].as_f64().unwrap().abs() > 1e-7,
+        before["tangentialSpringForce"][1].as_f64().unwrap().abs() > 1e-7,
         "{before}"
     );
     for f in ["scene.xml", "scene.yade.gz"] {

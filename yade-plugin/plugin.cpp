@@ -210,7 +210,7 @@ using namespace demcontact_yade;
 class DemContactPhys : public FrictPhys {
  public:
   dc_pair pair;              // effective constants (computed by the core)
-  dc_contact_state state;    // the core's per-contact history (4 doubles)
+  dc_contact_state state;    // the core's per-contact history (3 doubles)
   dc_law_config config;      // the law of this interaction (to find it after O.load)
   const dc_law* law;         // shared, immutable, owned by law_for()
   Real fn;                   // signed normal force of the last step (repulsive > 0)
@@ -249,10 +249,9 @@ class DemContactPhys : public FrictPhys {
     ar& boost::serialization::make_nvp("effectiveYoung", pair.effective_young);
     ar& boost::serialization::make_nvp("effectiveShear", pair.effective_shear);
     ar& boost::serialization::make_nvp("friction", pair.friction);
-    ar& boost::serialization::make_nvp("tangentialDisplacementX", state.tangential_displacement[0]);
-    ar& boost::serialization::make_nvp("tangentialDisplacementY", state.tangential_displacement[1]);
-    ar& boost::serialization::make_nvp("tangentialDisplacementZ", state.tangential_displacement[2]);
-    ar& boost::serialization::make_nvp("referenceOverlap", state.reference_overlap);
+    ar& boost::serialization::make_nvp("tangentialSpringForceX", state.tangential_force[0]);
+    ar& boost::serialization::make_nvp("tangentialSpringForceY", state.tangential_force[1]);
+    ar& boost::serialization::make_nvp("tangentialSpringForceZ", state.tangential_force[2]);
     ar& boost::serialization::make_nvp("normalModel", config.normal_model);
     ar& boost::serialization::make_nvp("separation", config.separation);
     ar& boost::serialization::make_nvp("dampingKind", config.damping_kind);
@@ -581,8 +580,7 @@ void DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
   else if (key == "effectiveYoung") pair.effective_young = py::extract<Real>(v);
   else if (key == "effectiveShear") pair.effective_shear = py::extract<Real>(v);
   else if (key == "friction") pair.friction = py::extract<Real>(v);
-  else if (key == "tangentialDisplacement") set_vec(state.tangential_displacement, v);
-  else if (key == "referenceOverlap") state.reference_overlap = py::extract<Real>(v);
+  else if (key == "tangentialSpringForce") set_vec(state.tangential_force, v);
   else if (key == "fn") fn = py::extract<Real>(v);
   else FrictPhys::pySetAttr(key, v);
 }
@@ -594,8 +592,7 @@ py::dict DemContactPhys::pyDict() const {
   d["effectiveYoung"] = pair.effective_young;
   d["effectiveShear"] = pair.effective_shear;
   d["friction"] = pair.friction;
-  d["tangentialDisplacement"] = vec(state.tangential_displacement);
-  d["referenceOverlap"] = state.reference_overlap;
+  d["tangentialSpringForce"] = vec(state.tangential_force);
   d["fn"] = fn;
   d["flags"] = flags;
   return d;
@@ -679,8 +676,7 @@ void DemContactPhys::pyRegisterClass(py::object scope) {
       {"effectiveYoung", "effective modulus, 1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2 [Pa]"},
       {"effectiveShear", "effective shear modulus, 1/G* = (2-nu1)/G1 + (2-nu2)/G2 [Pa]"},
       {"friction", "Coulomb coefficient tan(min(frictionAngle1, frictionAngle2)) [-]"},
-      {"tangentialDisplacement", "tangential spring elongation of the core's history [m]"},
-      {"referenceOverlap", "overlap at force release (force separation; 0 otherwise) [m]"},
+      {"tangentialSpringForce", "elastic tangential spring force on body 1, the core's history [N]"},
       {"fn", "signed normal force of the last step, repulsive > 0 [N]"},
   };
   for (auto& a : attrs) {
