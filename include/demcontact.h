@@ -3,7 +3,7 @@
  *
  * One header, checked against the Rust side by `tests/header.rs` (bindgen).
  *
- * Conventions (see ARCHITECTURE.md and ../shared/physics.md):
+ * Conventions (see ARCHITECTURE.md and docs/physics.md):
  *  - SI units throughout.
  *  - Body i and body j; `normal` is the unit vector from j to i; the force
  *    returned acts on i (apply its negative to j).
@@ -14,8 +14,9 @@
  *    Zero-filled state is a fresh contact.
  *  - Every fallible call returns a dc_status; when `err` is not NULL it also
  *    receives a NUL-terminated message naming the parameter and its range.
- *  - No call panics across the boundary and the library has no global mutable
- *    state: a dc_law may be shared by any number of threads for evaluation.
+ *  - No call panics across the boundary (src/ffi.rs says how, per function)
+ *    and the library has no global mutable state: a dc_law may be shared by
+ *    any number of threads for evaluation.
  */
 #ifndef DEMCONTACT_H
 #define DEMCONTACT_H
@@ -146,19 +147,64 @@ dc_status dc_law_new(const dc_law_config *config, dc_law **law, dc_error *err);
 void dc_law_free(dc_law *law); /* NULL is accepted */
 /* The normalised damping the law uses (a, alpha or b, see dc_damping_kind). */
 dc_status dc_law_normalised_damping(const dc_law *law, double *damping, dc_error *err);
-/* Validates a pair against the law (positive, finite values it needs). */
+/* Validates a pair against the law: the fields this law reads, and only
+   those, each finite and > 0 (friction finite and >= 0):
+     effective_young, effective_radius   DC_NORMAL_HERTZ, DC_NORMAL_TSUJI
+     effective_mass                      DC_NORMAL_TSUJI; DC_NORMAL_LINEAR and
+                                         _HERTZ with DC_DAMPING_NORMALISED or
+                                         _RESTITUTION (the dashpot scales with
+                                         m*); a tangential_damping_ratio > 0
+     friction                            DC_TANGENTIAL_LINEAR, _MINDLIN
+     effective_shear, effective_radius   DC_TANGENTIAL_MINDLIN
+   Fields not listed for the law are not read by dc_law_evaluate and may hold
+   anything (e.g. G* = 0 for a frictionless law). DC_INVALID_ARGUMENT names
+   the first bad field, its range and what needs it, e.g.
+   "effective_young = -1 is invalid: allowed range (0, inf), for the Hertz
+   spring". dc_law_stable_timestep also needs effective_mass > 0. */
 dc_status dc_pair_check(const dc_law *law, const dc_pair *pair, dc_error *err);
 /* Effective pair constants of two spheres (E, nu, radius, mass each; mu).
-   A wall is radius_j = INFINITY and mass_j = INFINITY. */
+   A wall is radius_j = INFINITY and mass_j = INFINITY. Refuses (naming the
+   parameter and its range; *pair is then not written): E <= 0 or not
+   finite, nu outside (-1, 0.5], radius or mass <= 0 or NaN, both radii or
+   both masses infinite, friction < 0 or not finite, and a result with a
+   field that is not finite and > 0 (e.g. E* underflowing to 0). A pair
+   from here passes dc_pair_check for every law. */
 dc_status dc_pair_from_spheres(double young_i, double poisson_i, double radius_i, double mass_i,
                                double young_j, double poisson_j, double radius_j, double mass_j,
                                double friction, dc_pair *pair, dc_error *err);
 
-/* One contact: reads pair and contact, updates state, writes force. */
+/* One contact: reads pair and contact, updates state, writes force.
+
+   Checked on every call, before the state is touched:
+     contact->overlap            finite
+     contact->dt                 finite and >= 0
+     contact->relative_velocity  every component finite
+     contact->normal             unit length (|n| - 1 within 5e-7), only when
+                                 overlap > 0 (not read otherwise)
+   and after the step, before the state is written:
+     the result                  force, new tangential spring force and, for
+                                 a law with friction, pair->friction finite
+   On failure: DC_INVALID_ARGUMENT with a message naming the input (e.g.
+   "dt = -0.001 is invalid: allowed range [0, inf)", "relative_velocity[1] =
+   inf is invalid: allowed range finite"), *state exactly as it was (bitwise),
+   *force zeroed. A non-finite result from valid inputs names the pair field
+   at fault (DC_INVALID_ARGUMENT), a non-finite tangential state
+   ("state.tangential_force"), or else is DC_NO_SOLUTION ("not finite", an
+   overflow).
+
+   Trusted, not checked per call (validate once with dc_pair_check, or build
+   with dc_pair_from_spheres): the pair's m*, R*, E*, G*, mu. A non-finite
+   value of a field the law reads makes the result non-finite, so it fails
+   as above with the state untouched; a finite value out of range (m* <= 0,
+   E* < 0, mu < 0, ...) is not detected and gives meaningless forces.
+   NULL law, pair, contact, state or force: DC_NULL_POINTER. */
 dc_status dc_law_evaluate(const dc_law *law, const dc_pair *pair, const dc_contact *contact,
                           dc_contact_state *state, dc_force *force, dc_error *err);
-/* n contacts in one call. pairs has n entries, or 1 if pair_stride is 0.
-   Stops at the first invalid contact: *n_done tells how many were done. */
+/* n contacts in one call, each checked as by dc_law_evaluate. pairs has n
+   entries, or 1 if pair_stride is 0. Stops at the first invalid contact k:
+   *n_done = k, contacts 0..k-1 are evaluated (states updated, forces
+   written), state k and those after it are untouched, force k is zeroed, and
+   the message starts "contact k: ". */
 dc_status dc_law_evaluate_batch(const dc_law *law, size_t n, const dc_pair *pairs,
                                 size_t pair_stride, const dc_contact *contacts,
                                 dc_contact_state *states, dc_force *forces,

@@ -43,6 +43,23 @@ impl Error {
     }
 }
 
+/// A value in a message: plain decimals in [1e-4, 1e16) (and 0, NaN, inf),
+/// else scientific notation, so that a tiny or huge value does not push the
+/// allowed range out of a host's fixed-size message buffer (f64's `Display`
+/// writes 2.2e-308 with 300 digits).
+struct Value(f64);
+
+impl fmt::Display for Value {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-4..1e16).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
+
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
@@ -50,7 +67,7 @@ impl fmt::Display for Error {
                 parameter,
                 value,
                 allowed,
-            } => write!(f, "{parameter} = {value} is invalid: allowed range {allowed}"),
+            } => write!(f, "{parameter} = {} is invalid: allowed range {allowed}", Value(*value)),
             Error::InvalidChoice {
                 parameter,
                 value,
@@ -95,5 +112,26 @@ pub(crate) fn restitution(value: f64) -> Result<f64> {
         Ok(value)
     } else {
         Err(Error::invalid("restitution", value, "(0, 1]"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_in_messages_stay_short() {
+        let msg = |v: f64| Error::invalid("x", v, "(0, inf)").to_string();
+        assert_eq!(msg(-1.5), "x = -1.5 is invalid: allowed range (0, inf)");
+        assert_eq!(msg(-5e6), "x = -5000000 is invalid: allowed range (0, inf)");
+        assert_eq!(msg(0.0), "x = 0 is invalid: allowed range (0, inf)");
+        assert_eq!(msg(f64::NAN), "x = NaN is invalid: allowed range (0, inf)");
+        assert_eq!(msg(f64::NEG_INFINITY), "x = -inf is invalid: allowed range (0, inf)");
+        assert_eq!(
+            msg(-f64::MIN_POSITIVE),
+            "x = -2.2250738585072014e-308 is invalid: allowed range (0, inf)"
+        );
+        assert_eq!(msg(1e300), "x = 1e300 is invalid: allowed range (0, inf)");
+        assert_eq!(msg(1e-5), "x = 1e-5 is invalid: allowed range (0, inf)");
     }
 }

@@ -1,9 +1,22 @@
 //! C ABI (`include/demcontact.h`): opaque law handles, host-owned state,
 //! status codes with a message, panics caught at the boundary.
 //!
-//! Every function is `extern "C"`, validates its pointers, and runs its body
-//! inside `catch_unwind`, so no panic crosses into the host. There is no
-//! global mutable state: messages go to the caller's `dc_error`.
+//! Every function is `extern "C"` and validates its pointers. No panic
+//! crosses into the host; per function:
+//!
+//! | function | how |
+//! |---|---|
+//! | `dc_law_new`, `dc_law_normalised_damping`, `dc_pair_check`, `dc_pair_from_spheres`, `dc_law_evaluate_batch`, `dc_law_stable_timestep`, `dc_calibrate`, `dc_restitution` | whole body in [`guard`] (`catch_unwind`): a panic becomes `DC_INTERNAL` and a message |
+//! | `dc_law_free` | the drop in `catch_unwind` |
+//! | `dc_law_evaluate` | the hot path cannot panic (see the function); its error path, which formats and allocates the message, runs in [`guard`] |
+//! | `dc_version`, `dc_version_number`, `dc_status_name`, `dc_law_config_default` | cannot panic: a constant, a match on the status, one struct store (the version number is computed at compile time) |
+//!
+//! `tests/c_abi.rs` checks the "cannot panic" rows in the built library's
+//! machine code (nothing reachable from them outside [`guard`] calls a
+//! panic, unwinding, allocation or lock routine). Since Rust 1.81 (`rust-version`) a panic
+//! that did reach an `extern "C"` boundary would abort the process instead
+//! of unwinding into C (undefined behaviour before). There is no global
+//! mutable state: messages go to the caller's `dc_error`.
 
 #![allow(non_camel_case_types)]
 #![allow(clippy::missing_safety_doc)]
@@ -222,12 +235,33 @@ pub extern "C" fn dc_version() -> *const c_char {
     VERSION.as_ptr() as *const c_char
 }
 
+/// Decimal digits of a version component, evaluated at compile time: a
+/// component that is not a number below `limit` fails the build (100 for
+/// minor and patch, 429496 for the major, so the sum fits in a u32).
+const fn version_part(s: &str, limit: u32) -> u32 {
+    let b = s.as_bytes();
+    assert!(!b.is_empty(), "empty version component");
+    let mut v = 0u32;
+    let mut i = 0;
+    while i < b.len() {
+        assert!(b[i].is_ascii_digit(), "version component is not a number");
+        v = v * 10 + (b[i] - b'0') as u32;
+        assert!(
+            v < limit,
+            "version component too large for MAJOR*10000 + MINOR*100 + PATCH"
+        );
+        i += 1;
+    }
+    v
+}
+
+const VERSION_NUMBER: u32 = version_part(env!("CARGO_PKG_VERSION_MAJOR"), 429496) * 10000
+    + version_part(env!("CARGO_PKG_VERSION_MINOR"), 100) * 100
+    + version_part(env!("CARGO_PKG_VERSION_PATCH"), 100);
+
 #[no_mangle]
 pub extern "C" fn dc_version_number() -> u32 {
-    let major: u32 = env!("CARGO_PKG_VERSION_MAJOR").parse().unwrap_or(0);
-    let minor: u32 = env!("CARGO_PKG_VERSION_MINOR").parse().unwrap_or(0);
-    let patch: u32 = env!("CARGO_PKG_VERSION_PATCH").parse().unwrap_or(0);
-    major * 10000 + minor * 100 + patch
+    VERSION_NUMBER
 }
 
 #[no_mangle]
@@ -302,11 +336,12 @@ pub unsafe extern "C" fn dc_law_normalised_damping(
     })
 }
 
+/// The pair fields the law reads, and only those ([`Law::check_pair`]).
 #[no_mangle]
 pub unsafe extern "C" fn dc_pair_check(law: *const dc_law, pair: *const dc_pair, err: *mut dc_error) -> dc_status {
     guard(err, || {
-        non_null(law, "law")?;
-        non_null(pair, "pair")?.check()
+        let law = &non_null(law, "law")?.law;
+        law.check_pair(non_null(pair, "pair")?)
     })
 }
 
@@ -344,18 +379,33 @@ pub unsafe extern "C" fn dc_pair_from_spheres(
     })
 }
 
-/// Cold path of the per-contact call: turn an error into a status.
+/// Cold path of the per-contact call: builds the error (`why`) and its
+/// message inside [`guard`], so a panic there (there is none: the message
+/// is a `Display` into a `String`) would still not reach the host.
 #[cold]
 #[inline(never)]
-unsafe fn fail(err: *mut dc_error, e: Error) -> dc_status {
-    write_message(err, &e.to_string());
-    status_of(&e)
+unsafe fn fail(err: *mut dc_error, why: impl FnOnce() -> Error) -> dc_status {
+    guard(err, || Err(why()))
 }
 
 /// Per-contact entry point. Kept lean: pointer checks, one dispatch, no
-/// message formatting unless there is an error. The core never panics on
-/// this path (no indexing, no unwrap), so no `catch_unwind` is needed to keep
-/// panics out of the host.
+/// message formatting unless there is an error.
+///
+/// Panics: the hot path *cannot* panic, so it has no `catch_unwind`.
+/// Everything it runs outside [`fail`] is: null tests, one exhaustive
+/// `match` on the law's kind, loads and stores of `f64` through the
+/// caller's pointers, `f64` arithmetic, comparisons and `sqrt` (which do
+/// not panic: NaN and infinities are values), `powf` (libm) and fixed-size
+/// `nalgebra::Vector3` operations (no indexing, no bounds checks, no
+/// allocation, no `unwrap`). The error path ([`fail`]) formats the message
+/// inside [`guard`]. `tests/c_abi.rs` checks this in the built library's
+/// machine code: nothing reachable from `dc_law_evaluate` other than `fail`
+/// panics, unwinds, allocates or locks (the one panic routine there,
+/// `panic_cannot_unwind`, is the abort the compiler puts on the unwinding
+/// path of an `extern "C"` function, reached only if a callee unwound).
+///
+/// Checked per call (`DC_INVALID_ARGUMENT`, state untouched, force zeroed):
+/// see [`ContactLaw::step`] and the header.
 // Cross-language LTO build (docs/liggghts.md, *Speed*): the linker inlines
 // this call, law bodies included, into the LIGGGHTS shim. rustc warns that
 // `inline` is ignored on exported functions (Rust callers in other crates),
@@ -383,7 +433,7 @@ pub unsafe extern "C" fn dc_law_evaluate(
         } else {
             "force"
         };
-        return fail(err, Error::NullPointer { parameter: which });
+        return fail(err, || Error::NullPointer { parameter: which });
     }
     // One dispatch, then a function of its own per composed law, which saves
     // only the registers that law uses.
@@ -413,8 +463,9 @@ unsafe fn evaluate_with<S: Spring, D: Damping, T: Tangential>(
     if law.step(&pair, &contact, &mut *state, &mut *force) {
         DC_OK
     } else {
+        // `step` left the state as it was: `explain` reads it for the message.
         *force = ContactForce::default();
-        fail(err, crate::law::explain(&pair, &contact))
+        fail(err, || law.explain(&pair, &contact, &*state))
     }
 }
 

@@ -5,8 +5,12 @@
 //! # One contact step ([`ContactLaw::evaluate`])
 //! With overlap δ, unit normal n (j → i), relative velocity v = v_i − v_j
 //! (docs/physics.md, "Separation"):
-//! - the inputs are checked first (finite δ, dt ≥ 0 and velocity, unit n);
-//!   a failed step leaves the state as it was.
+//! - the inputs are checked first (finite δ, finite dt ≥ 0, finite
+//!   velocity, unit n when δ > 0), and the result last (finite force and
+//!   tangential spring force, finite μ): a failed step leaves the state
+//!   exactly as it was. The pair is not checked per step
+//!   ([`ContactLaw::check_pair`] validates it once); a non-finite value of
+//!   a field the law reads makes the result non-finite, so it fails too.
 //! - δ ≤ 0: no contact; the state is reset.
 //! - overlap rate δ' = −v·n; F = F_s(δ) + F_d(δ, δ').
 //! - Force criterion (Zhang & Whiten 1996, sec. 5), memoryless form:
@@ -204,32 +208,51 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         S::force(k, x) + D::force(c, x, xdot)
     }
 
-    /// One contact step; see the module docs. Never allocates.
+    /// One contact step; see the module docs. Never allocates on success.
     #[inline]
     pub fn evaluate(&self, pair: &Pair, contact: &Contact, state: &mut ContactState) -> Result<ContactForce> {
         let mut out = ContactForce::default();
         if self.step(pair, contact, state, &mut out) {
             Ok(out)
         } else {
-            Err(explain(pair, contact))
+            Err(self.explain(pair, contact, state))
         }
     }
 
+    /// Checks the pair fields this law reads, and only those: E* and R*
+    /// (Hertz spring), m* (normalised linear/Hertz dashpot, Tsuji damping,
+    /// tangential dashpot), μ (any friction), G* and R* (Mindlin). Each must
+    /// be finite and > 0 (μ ≥ 0); the error names the field, its range and
+    /// what needs it. [`Self::step`] trusts these fields.
+    pub fn check_pair(&self, pair: &Pair) -> Result<()> {
+        self.spring.check_pair(pair)?;
+        self.damping.check_pair(pair)?;
+        self.tangential.check_pair(pair)
+    }
+
     /// The hot path of [`Self::evaluate`]: writes every field of `out` and
-    /// returns `true`, or returns `false` (for inputs that [`explain`] turns
-    /// into an error) leaving `out` unspecified. The force goes straight to
-    /// `out` and a failure is one flag, so a host's call returns nothing
-    /// through the stack.
+    /// returns `true`, or returns `false` (for inputs that [`Self::explain`]
+    /// turns into an error) leaving `out` unspecified and `state` exactly as
+    /// it was. The force goes straight to `out` and a failure is one flag, so
+    /// a host's call returns nothing through the stack.
+    ///
+    /// Checked here: finite δ, finite dt ≥ 0 and finite velocity (before
+    /// anything is written), unit n when δ > 0, and a finite result (force,
+    /// new tangential spring force and, with friction, μ, which enters only
+    /// through a comparison). The pair is trusted ([`Self::check_pair`]): a
+    /// non-finite field the law reads makes the result non-finite and the
+    /// step fails; a finite value out of range is not detected.
     #[inline(always)]
     pub fn step(&self, pair: &Pair, contact: &Contact, state: &mut ContactState, out: &mut ContactForce) -> bool {
         let delta = contact.overlap;
         let v = contact.relative_velocity;
         let dt = contact.dt;
-        // Checked before the state is touched: NaN fails every comparison,
-        // and a sum of finite values is finite unless it overflows (then
-        // `explain` names no input and reports a non-finite force).
+        // Checked before the state is touched: a sum with a NaN or an
+        // infinity in it is not finite, and a sum of finite values is finite
+        // unless it overflows (then `explain` names no input and reports a
+        // non-finite force); one test instead of five.
         let sum = delta + dt + v.x + v.y + v.z;
-        if !((sum - sum) == 0.0 && dt >= 0.0) {
+        if !(finite(sum) && dt >= 0.0) {
             return false;
         }
         if !(delta > 0.0) {
@@ -247,7 +270,8 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         let spring = self.spring.at(pair, delta);
         let fnorm = spring.force + self.damping.force_at(pair, k, &spring, xdot);
         if self.separation == Separation::Force && !(fnorm > 0.0) {
-            if fnorm.is_nan() {
+            // NaN or −inf (a non-finite pair field): fail, state untouched.
+            if !(fnorm >= f64::MIN) {
                 return false;
             }
             // force-released: max(0, F_s + F_d) = 0, and no tangential spring
@@ -258,8 +282,9 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         let mut force = n * fnorm;
         let mut flags = FLAG_ENGAGED;
         let mut tangential_force = Vector3::zeros();
-        let mut history = state.tangential_force;
+        let mut history = Vector3::zeros();
         if T::ACTIVE {
+            history = state.tangential_force;
             let input = TangentialInput {
                 pair,
                 contact_radius: spring.contact_radius,
@@ -277,10 +302,20 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
             }
             force += t.force;
         }
-        if !(force.norm_squared() + history.norm_squared()).is_finite() {
+        // |n| = 1, so a non-finite F_n shows in the force. With friction the
+        // new spring force and μ (used only in the Coulomb comparison, which
+        // a NaN would pass silently) are checked too, before the commit.
+        let result = if T::ACTIVE {
+            force.norm_squared() + history.norm_squared() + pair.friction
+        } else {
+            force.norm_squared()
+        };
+        if !finite(result) {
             return false;
         }
-        state.tangential_force = history;
+        if T::ACTIVE {
+            state.tangential_force = history;
+        }
         *out = ContactForce {
             force,
             tangential_force,
@@ -321,54 +356,60 @@ pub fn leapfrog_limit(w2: f64, g: f64) -> f64 {
     2.0 / ((w2 + 0.25 * g * g).sqrt() + 0.5 * g)
 }
 
+/// `x` is finite: x − x is 0 for a finite x and NaN for NaN or ±inf. A
+/// subtraction and a compare in the SSE registers; `f64::is_finite` goes
+/// through the integer registers (measured: 3 more instructions per test).
+#[inline(always)]
+#[allow(clippy::eq_op)]
+fn finite(x: f64) -> bool {
+    x - x == 0.0
+}
+
 /// |n| = 1 within 5e-7 (squared length within 1e-6).
 #[inline(always)]
 fn unit_length(n: &Vector3<f64>) -> bool {
     (n.norm_squared() - 1.0).abs() < 1e-6
 }
 
-/// The error for inputs on which [`ContactLaw::step`] failed, checked in the
-/// order the step meets them.
-#[cold]
-#[inline(never)]
-pub fn explain(pair: &Pair, contact: &Contact) -> Error {
-    if !contact.overlap.is_finite() {
-        return Error::invalid("overlap", contact.overlap, "finite");
-    }
-    if !contact.relative_velocity.iter().all(|v| v.is_finite()) {
-        return Error::invalid(
-            "relative_velocity",
-            contact.relative_velocity.norm(),
-            "finite components",
-        );
-    }
-    if !(contact.dt.is_finite() && contact.dt >= 0.0) {
-        return Error::invalid("dt", contact.dt, "[0, inf)");
-    }
-    if contact.overlap > 0.0 && !unit_length(&contact.normal) {
-        return Error::invalid("normal", contact.normal.norm(), "unit length (|n| - 1 within 5e-7)");
-    }
-    diagnose(pair, contact)
-}
+const VELOCITY: [&str; 3] = ["relative_velocity[0]", "relative_velocity[1]", "relative_velocity[2]"];
 
-fn diagnose(pair: &Pair, contact: &Contact) -> Error {
-    if let Err(e) = pair.check() {
-        return e;
+impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
+    /// The error for inputs on which [`Self::step`] failed (`state` as the
+    /// step left it, i.e. as it was), checked in the order the step meets
+    /// them: the contact's inputs, the pair fields the law reads, the state.
+    #[cold]
+    #[inline(never)]
+    pub fn explain(&self, pair: &Pair, contact: &Contact, state: &ContactState) -> Error {
+        if !contact.overlap.is_finite() {
+            return Error::invalid("overlap", contact.overlap, "finite");
+        }
+        for (k, &v) in contact.relative_velocity.iter().enumerate() {
+            if !v.is_finite() {
+                return Error::invalid(VELOCITY[k], v, "finite");
+            }
+        }
+        if !(contact.dt.is_finite() && contact.dt >= 0.0) {
+            return Error::invalid("dt", contact.dt, "[0, inf)");
+        }
+        if contact.overlap > 0.0 && !unit_length(&contact.normal) {
+            return Error::invalid(
+                "|normal|",
+                contact.normal.norm(),
+                "1 within 5e-7 (normal: the unit vector from j to i)",
+            );
+        }
+        if let Err(e) = self.check_pair(pair) {
+            return e;
+        }
+        if T::ACTIVE && !state.tangential_force.iter().all(|f| f.is_finite()) {
+            return Error::invalid(
+                "state.tangential_force",
+                state.tangential_force.norm(),
+                "finite components (zero for a fresh contact)",
+            );
+        }
+        Error::NoSolution("the contact force is not finite for these inputs".into())
     }
-    if !contact.overlap.is_finite() {
-        return Error::invalid("overlap", contact.overlap, "finite");
-    }
-    if !contact.relative_velocity.iter().all(|v| v.is_finite()) {
-        return Error::invalid(
-            "relative_velocity",
-            contact.relative_velocity.norm(),
-            "finite components",
-        );
-    }
-    if !(contact.dt.is_finite() && contact.dt >= 0.0) {
-        return Error::invalid("dt", contact.dt, "[0, inf)");
-    }
-    Error::NoSolution("the contact force is not finite for these inputs".into())
 }
 
 type Tang = CoulombSpring;
@@ -538,6 +579,11 @@ impl Law {
         dispatch!(&self.kind, l => l.normal_force(pair, x, xdot))
     }
 
+    /// Checks the pair fields this law reads; see [`ContactLaw::check_pair`].
+    pub fn check_pair(&self, pair: &Pair) -> Result<()> {
+        dispatch!(&self.kind, l => l.check_pair(pair))
+    }
+
     /// One contact step (what hosts and the C ABI call).
     #[inline]
     pub fn evaluate(&self, pair: &Pair, contact: &Contact, state: &mut ContactState) -> Result<ContactForce> {
@@ -545,7 +591,7 @@ impl Law {
     }
 
     /// [`ContactLaw::step`] for the law selected at run time; on `false`,
-    /// [`explain`] gives the error.
+    /// [`ContactLaw::explain`] gives the error.
     #[inline]
     pub fn step(&self, pair: &Pair, contact: &Contact, state: &mut ContactState, out: &mut ContactForce) -> bool {
         dispatch!(&self.kind, l => l.step(pair, contact, state, out))
@@ -577,7 +623,7 @@ impl Law {
                 let pair = if shared { &pairs[0] } else { &pairs[i] };
                 if !l.step(pair, &contacts[i], &mut states[i], &mut forces[i]) {
                     forces[i] = ContactForce::default();
-                    return Err((i, explain(pair, &contacts[i])));
+                    return Err((i, l.explain(pair, &contacts[i], &states[i])));
                 }
             }
             Ok(())
@@ -589,8 +635,16 @@ impl Law {
     /// [`leapfrog_limit`] with the tangent stiffness and dashpot viscosity at
     /// the largest (elastic) overlap, for the normal and the tangential
     /// motion. No safety factor is applied.
+    ///
+    /// The pair must have m* (the limit is in m*) and what
+    /// [`Self::check_pair`] asks of it for this law.
     pub fn stable_timestep(&self, pair: &Pair, max_impact_speed: f64) -> Result<f64> {
-        pair.check()?;
+        crate::pair::require(
+            "effective_mass",
+            pair.effective_mass,
+            "(0, inf), for the stable time step",
+        )?;
+        self.check_pair(pair)?;
         positive("max_impact_speed", max_impact_speed)?;
         Ok(dispatch!(&self.kind, l => l.stable_timestep(pair, max_impact_speed)))
     }

@@ -6,7 +6,8 @@
 //! `xdot` (> 0 approaching), effective mass m*, normal force F_n repulsive
 //! when positive.
 
-use crate::pair::Pair;
+use crate::error::Result;
+use crate::pair::{self, Pair};
 
 /// A spring evaluated at one overlap: what the damper and the tangential
 /// part reuse, so that a contact takes as few square roots as possible.
@@ -35,6 +36,8 @@ pub trait Spring: Copy + Send + Sync + 'static {
     /// Largest overlap of an undamped impact at speed `v` with mass `m`
     /// (energy balance ½ m v² = ∫ F_s dx).
     fn elastic_max_overlap(k: f64, m: f64, v: f64) -> f64;
+    /// Checks the pair fields the spring reads (see [`crate::law::ContactLaw::check_pair`]).
+    fn check_pair(&self, pair: &Pair) -> Result<()>;
 }
 
 /// Linear spring F = k x (Cundall & Strack 1979; paper eq. 1).
@@ -68,6 +71,11 @@ impl Spring for LinearSpring {
     }
     fn elastic_max_overlap(k: f64, m: f64, v: f64) -> f64 {
         v * (m / k).sqrt()
+    }
+    /// k comes from the config; R* only feeds the contact radius, which
+    /// only a Mindlin tangential stiffness uses (and checks).
+    fn check_pair(&self, _pair: &Pair) -> Result<()> {
+        Ok(())
     }
 }
 
@@ -105,6 +113,18 @@ impl Spring for HertzSpring {
         // ½ m v² = (2/5) k x^{5/2}
         (1.25 * m * v * v / k).powf(0.4)
     }
+    fn check_pair(&self, pair: &Pair) -> Result<()> {
+        pair::require(
+            "effective_young",
+            pair.effective_young,
+            "(0, inf), for the Hertz spring",
+        )?;
+        pair::require(
+            "effective_radius",
+            pair.effective_radius,
+            "(0, inf), for the Hertz spring",
+        )
+    }
 }
 
 /// The dissipative part F_d(x, xdot) = c g(x) xdot with a pair coefficient c.
@@ -115,6 +135,8 @@ pub trait Damping: Copy + Send + Sync + 'static {
     fn force(c: f64, x: f64, xdot: f64) -> f64;
     /// dF_d/dxdot at overlap `x` (the dashpot's effective viscosity).
     fn viscosity(c: f64, x: f64) -> f64;
+    /// Checks the pair fields the damper reads (see [`crate::law::ContactLaw::check_pair`]).
+    fn check_pair(&self, pair: &Pair) -> Result<()>;
     /// Damping force on the hot path, from the spring already evaluated
     /// (`k` is the spring constant; unused values are optimised away).
     #[inline(always)]
@@ -139,6 +161,9 @@ impl Damping for NoDamping {
     #[inline(always)]
     fn viscosity(_c: f64, _x: f64) -> f64 {
         0.0
+    }
+    fn check_pair(&self, _pair: &Pair) -> Result<()> {
+        Ok(())
     }
 }
 
@@ -180,6 +205,18 @@ impl Damping for ViscousDamping {
     fn viscosity(c: f64, _x: f64) -> f64 {
         c
     }
+    /// The normalised forms scale q with m* (a restitution request gives one
+    /// of them, even for e = 1); a physical q reads nothing of the pair.
+    fn check_pair(&self, pair: &Pair) -> Result<()> {
+        match self.coefficient {
+            ViscousCoefficient::Physical(_) => Ok(()),
+            _ => pair::require(
+                "effective_mass",
+                pair.effective_mass,
+                "(0, inf), for the normalised dashpot",
+            ),
+        }
+    }
 }
 
 /// Tsuji et al. (1992) damping F_d = α sqrt(m* k) x^{1/4} xdot (paper eq. 6).
@@ -202,6 +239,11 @@ impl Damping for TsujiDamping {
     #[inline(always)]
     fn viscosity(c: f64, x: f64) -> f64 {
         c * x.sqrt().sqrt()
+    }
+    /// m* is read even for α = 0 (elastic): the damping term is then
+    /// 0 × sqrt(m* κ), which a non-finite m* turns into NaN.
+    fn check_pair(&self, pair: &Pair) -> Result<()> {
+        pair::require("effective_mass", pair.effective_mass, "(0, inf), for the Tsuji damping")
     }
     /// α sqrt(m* k) x^{1/4} = α sqrt(m* κ) with the spring's secant stiffness
     /// κ = k sqrt(x): one square root.

@@ -110,7 +110,8 @@ impl Pair {
         Ok(pair)
     }
 
-    /// Checks every field: all finite and positive, friction ≥ 0.
+    /// Checks every field: all finite and positive, friction ≥ 0. (What a
+    /// particular law reads is checked by [`crate::Law::check_pair`].)
     pub fn check(&self) -> Result<()> {
         positive("effective_mass", self.effective_mass)?;
         positive("effective_radius", self.effective_radius)?;
@@ -118,6 +119,17 @@ impl Pair {
         positive("effective_shear", self.effective_shear)?;
         crate::error::non_negative("friction", self.friction)?;
         Ok(())
+    }
+}
+
+/// `value` finite and `> 0`, else an error naming `parameter` with the
+/// range and what needs it (`allowed`, e.g. "(0, inf), for the Hertz spring").
+#[inline]
+pub(crate) fn require(parameter: &'static str, value: f64, allowed: &'static str) -> Result<()> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(parameter, value, allowed))
     }
 }
 

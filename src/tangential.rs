@@ -11,7 +11,8 @@
 //! work, since loading keeps F_s as k_t grows and unloading shrinks it with
 //! k_t.
 
-use crate::pair::Pair;
+use crate::error::{Error, Result};
+use crate::pair::{self, Pair};
 use nalgebra::Vector3;
 
 /// What a tangential model returns for one step.
@@ -51,6 +52,8 @@ pub trait Tangential: Copy + Send + Sync + 'static {
     fn stiffness(&self, pair: &Pair, contact_radius: f64) -> f64;
     /// Dashpot ratio of critical damping.
     fn damping_ratio(&self) -> f64;
+    /// Checks the pair fields the model reads (see [`crate::law::ContactLaw::check_pair`]).
+    fn check_pair(&self, pair: &Pair) -> Result<()>;
 }
 
 /// Frictionless: no tangential force, no history work.
@@ -71,6 +74,9 @@ impl Tangential for Frictionless {
     }
     fn damping_ratio(&self) -> f64 {
         0.0
+    }
+    fn check_pair(&self, _pair: &Pair) -> Result<()> {
+        Ok(())
     }
 }
 
@@ -153,6 +159,27 @@ impl Tangential for CoulombSpring {
 
     fn damping_ratio(&self) -> f64 {
         self.damping_ratio
+    }
+
+    /// μ always; G* and R* for the Mindlin stiffness; m* for the dashpot.
+    fn check_pair(&self, pair: &Pair) -> Result<()> {
+        let mu = pair.friction;
+        if !(mu.is_finite() && mu >= 0.0) {
+            return Err(Error::invalid("friction", mu, "[0, inf), for the Coulomb slider"));
+        }
+        if let TangentialStiffness::Mindlin = self.stiffness {
+            const WHY: &str = "(0, inf), for the Mindlin tangential stiffness";
+            pair::require("effective_shear", pair.effective_shear, WHY)?;
+            pair::require("effective_radius", pair.effective_radius, WHY)?;
+        }
+        if self.damping_ratio > 0.0 {
+            pair::require(
+                "effective_mass",
+                pair.effective_mass,
+                "(0, inf), for the tangential dashpot",
+            )?;
+        }
+        Ok(())
     }
 }
 

@@ -99,6 +99,192 @@ fn c_program_calibrates_evaluates_and_gets_errors() {
     assert!((e - 0.5).abs() < 1e-3, "e = {e}");
     assert!(num(&out, "min_force") >= 0.0, "force separation: never attractive");
     assert!(num(&out, "peak_force") > 0.0);
+    // The guard checks ran for all 18 compositions normal x tangential x
+    // separation: per law 3 non-finite values x (overlap, dt, 3 velocity
+    // components, normal, m*, plus mu with friction and E* for Hertz/Tsuji),
+    // a negative dt, a non-unit normal and one batch.
+    let mut cases = 0;
+    for normal in ["linear", "hertz", "tsuji"] {
+        for tangential in ["none", "linear", "mindlin"] {
+            let per_value = 7 + usize::from(tangential != "none") + usize::from(normal != "linear");
+            cases += 2 * (3 * per_value + 2 + 1); // two separation criteria
+        }
+    }
+    assert_eq!(out["guard_laws"], "18");
+    assert_eq!(num(&out, "guard_cases") as usize, cases);
+}
+
+/// What `dc_law_evaluate` can reach in the built library's machine code
+/// (src/ffi.rs, *Panics*): from the entry point through every direct call,
+/// jump and GOT call, not into `demcontact::ffi::fail` (the cold error path,
+/// which runs inside `catch_unwind`). Nothing reached may panic, unwind,
+/// allocate or lock; `core::panicking::panic_cannot_unwind` is allowed: it
+/// is the abort that Rust (>= 1.81) puts on the unwinding path of an
+/// `extern "C"` function, reached only if a callee unwound. The other
+/// exports claimed not to panic are checked the same way. Release builds
+/// only (the debug build leaves library helpers out of line).
+#[test]
+fn the_per_contact_path_cannot_panic_allocate_or_lock() {
+    if cfg!(debug_assertions) {
+        eprintln!("skipped: the machine code is checked in release builds (cargo test --release)");
+        return;
+    }
+    let lib = lib_dir().join("libdemcontact.so");
+    let run = |tool: &str, args: &[&str]| {
+        let out = Command::new(tool)
+            .args(args)
+            .arg(&lib)
+            .output()
+            .unwrap_or_else(|e| panic!("{tool}: {e}"));
+        assert!(out.status.success(), "{tool} failed");
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    let dis = run("objdump", &["-d", "-C", "--no-show-raw-insn"]);
+    let relocs = run("readelf", &["-rW"]);
+    // GOT slot -> what it holds: a symbol (pow@GLIBC_2.29) or, for a
+    // relative relocation, an address in the library.
+    let mut got: HashMap<u64, Result<u64, String>> = HashMap::new();
+    for l in relocs.lines() {
+        let f: Vec<&str> = l.split_whitespace().collect();
+        if f.len() < 4 {
+            continue;
+        }
+        let Ok(slot) = u64::from_str_radix(f[0], 16) else {
+            continue;
+        };
+        if f[2] == "R_X86_64_RELATIVE" {
+            if let Ok(a) = u64::from_str_radix(f[3], 16) {
+                got.insert(slot, Ok(a));
+            }
+        } else if f.len() >= 5 && (f[2] == "R_X86_64_GLOB_DAT" || f[2] == "R_X86_64_JUMP_SLOT") {
+            got.insert(slot, Err(f[4].to_string()));
+        }
+    }
+    // functions: start address -> (name, instruction lines)
+    let mut funcs: std::collections::BTreeMap<u64, (String, Vec<String>)> = Default::default();
+    let mut current = None;
+    for l in dis.lines() {
+        if let Some(rest) = l.strip_suffix(">:") {
+            if let Some((a, name)) = rest.split_once(" <") {
+                if let Ok(a) = u64::from_str_radix(a, 16) {
+                    funcs.insert(a, (name.to_string(), Vec::new()));
+                    current = Some(a);
+                    continue;
+                }
+            }
+        }
+        if let (Some(a), Some((_, ins))) = (current, l.split_once(":\t")) {
+            funcs.get_mut(&a).unwrap().1.push(ins.to_string());
+        }
+    }
+    let containing = |addr: u64| funcs.range(..=addr).next_back().map(|(a, _)| *a);
+    let by_name = |name: &str| -> Vec<u64> { funcs.iter().filter(|(_, f)| f.0 == name).map(|(a, _)| *a).collect() };
+    let roots = [
+        "dc_law_evaluate",
+        "dc_version",
+        "dc_version_number",
+        "dc_status_name",
+        "dc_law_config_default",
+    ];
+    const COLD: &str = "demcontact::ffi::fail";
+    const ABORT_ON_UNWIND: &str = "core::panicking::panic_cannot_unwind";
+    let mut todo: Vec<u64> = roots.iter().flat_map(|r| by_name(r)).collect();
+    assert_eq!(todo.len(), roots.len(), "an export is missing from the disassembly");
+    let mut seen: std::collections::BTreeSet<u64> = todo.iter().copied().collect();
+    let mut external: std::collections::BTreeSet<String> = Default::default();
+    let mut skipped_cold = 0;
+    let mut problems = Vec::new();
+    while let Some(f) = todo.pop() {
+        let (name, body) = &funcs[&f];
+        if name == COLD {
+            skipped_cold += 1;
+            continue;
+        }
+        if name == ABORT_ON_UNWIND {
+            continue;
+        }
+        for ins in body {
+            let mut it = ins.splitn(2, char::is_whitespace);
+            let op = it.next().unwrap_or("");
+            let args = it.next().unwrap_or("").trim();
+            let args = args.strip_prefix("notrack ").unwrap_or(args);
+            if !(op.starts_with("call") || op.starts_with('j')) {
+                continue;
+            }
+            let target = if let Some(ind) = args.strip_prefix('*') {
+                match ind.split_once("# ") {
+                    // through a GOT slot
+                    Some((_, slot)) if ind.contains("(%rip)") => {
+                        let slot = u64::from_str_radix(slot.split_whitespace().next().unwrap_or(""), 16).unwrap();
+                        match got.get(&slot) {
+                            Some(Ok(a)) => Ok(*a),
+                            Some(Err(sym)) => Err(sym.clone()),
+                            None => {
+                                problems.push(format!("{name}: {op} {args}: unknown GOT slot"));
+                                continue;
+                            }
+                        }
+                    }
+                    // a jump table of a match inside the function
+                    _ if op.starts_with('j') => continue,
+                    _ => {
+                        problems.push(format!("{name}: indirect {op} {args}: target unknown"));
+                        continue;
+                    }
+                }
+            } else {
+                match u64::from_str_radix(args.split_whitespace().next().unwrap_or(""), 16) {
+                    Ok(a) => Ok(a),
+                    Err(_) => continue,
+                }
+            };
+            match target {
+                Ok(a) => {
+                    let Some(g) = containing(a) else { continue };
+                    if g != f && seen.insert(g) {
+                        let callee = &funcs[&g].0;
+                        if callee.ends_with("@plt") {
+                            external.insert(callee.clone());
+                        }
+                        todo.push(g);
+                    }
+                }
+                Err(sym) => {
+                    external.insert(sym);
+                }
+            }
+        }
+    }
+    let mut reached: Vec<String> = seen.iter().map(|a| funcs[a].0.clone()).filter(|n| n != COLD).collect();
+    reached.extend(external.iter().cloned());
+    const FORBIDDEN: [&str; 14] = [
+        "panic",
+        "unwrap_failed",
+        "expect_failed",
+        "index_len_fail",
+        "index_order_fail",
+        "Unwind",
+        "unwind",
+        "alloc",
+        "free",
+        "pthread",
+        "futex",
+        "Mutex",
+        "RwLock",
+        "Once",
+    ];
+    for n in &reached {
+        if n != ABORT_ON_UNWIND && FORBIDDEN.iter().any(|w| n.contains(w)) {
+            problems.push(format!("reaches {n}"));
+        }
+    }
+    let evaluators = reached
+        .iter()
+        .filter(|n| *n == "demcontact::ffi::evaluate_with")
+        .count();
+    assert!(evaluators >= 10, "{evaluators} law bodies reached: {reached:?}");
+    assert!(skipped_cold >= 1, "the cold error path was not found: {reached:?}");
+    assert!(problems.is_empty(), "{problems:#?}\nreached: {reached:#?}");
 }
 
 #[test]
