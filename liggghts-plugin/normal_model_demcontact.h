@@ -80,7 +80,7 @@ void register_enum_setting(Settings &settings, const char *name,
 static const double DEFAULT_MAX_IMPACT_SPEED = 10.0;
 
 /* Layout of the per-contact history this model registers. */
-static const int HISTORY_STATE = 0;       // dc_contact_state, 4 doubles
+static const int HISTORY_STATE = 0;  // dc_contact_state, DC_CONTACT_STATE_DOUBLES (3) doubles
 static const int HISTORY_LAST_STEP = DC_CONTACT_STATE_DOUBLES;  // step of the last update
 static const int HISTORY_DOUBLES = DC_CONTACT_STATE_DOUBLES + 1;
 

@@ -7,9 +7,10 @@ mod harness;
 
 use harness::{run, scratch, text, Host};
 
-/// Two spheres about to touch; `{model}`, `{e}`, `{dt}`, `{materials}` and
-/// `{wall}` are replaced per case.
+/// Two spheres about to touch; `{prelude}`, `{model}`, `{e}`, `{dt}`,
+/// `{materials}` and `{wall}` are replaced per case.
 const DECK: &str = "\
+{prelude}
 atom_style granular
 atom_modify map array
 boundary f f f
@@ -35,23 +36,29 @@ run 200
 ";
 
 const MATERIALS: [&str; 4] = [
-    "fix m1 all property/global youngsModulus peratomtype 5.e6",
+    "fix m1 all property/global youngsModulus peratomtype {young}",
     "fix m2 all property/global poissonsRatio peratomtype 0.45",
     "fix m3 all property/global coefficientRestitution peratomtypepair 1 {e}",
-    "fix m4 all property/global coefficientFriction peratomtypepair 1 0.5",
+    "fix m4 all property/global coefficientFriction peratomtypepair 1 {mu}",
 ];
 
 struct Deck {
+    prelude: &'static str,
     model: &'static str,
+    young: &'static str,
     e: &'static str,
+    mu: &'static str,
     dt: &'static str,
     skip_material: Option<usize>,
     wall: &'static str,
 }
 
 const OK: Deck = Deck {
+    prelude: "",
     model: "demcontact tangential history",
+    young: "5.e6",
     e: "0.5",
+    mu: "0.5",
     dt: "1e-6",
     skip_material: None,
     wall: "",
@@ -62,9 +69,10 @@ fn render(d: &Deck) -> String {
         .iter()
         .enumerate()
         .filter(|(i, _)| Some(*i) != d.skip_material)
-        .map(|(_, m)| m.replace("{e}", d.e))
+        .map(|(_, m)| m.replace("{e}", d.e).replace("{young}", d.young).replace("{mu}", d.mu))
         .collect();
-    DECK.replace("{materials}", &materials.join("\n"))
+    DECK.replace("{prelude}", d.prelude)
+        .replace("{materials}", &materials.join("\n"))
         .replace("{model}", d.model)
         .replace("{dt}", d.dt)
         .replace("{wall}", d.wall)
@@ -208,4 +216,45 @@ fn wall_errors_are_named_too() {
         ..OK
     };
     fails_naming(&d, "wall-dt", &["fix wall/gran model demcontact", "timestep"]);
+}
+
+/// Pair constants are built by the core (dc_pair_from_spheres in
+/// build_laws), which refuses a negative friction coefficient or Young's
+/// modulus; the ERROR line carries the core's message (parameter and range).
+#[test]
+fn negative_friction_or_youngs_modulus_is_refused_with_the_cores_message() {
+    fails_naming(
+        &Deck { mu: "-0.5", ..OK },
+        "mu-negative",
+        &[
+            "coefficientFriction",
+            "atom types 1 and 1",
+            "friction = -0.5 is invalid: allowed range [0, inf)",
+        ],
+    );
+    let wall = "fix w all wall/gran model demcontact tangential history primitive type 1 zplane -0.02";
+    fails_naming(
+        &Deck { mu: "-0.5", wall, ..OK },
+        "mu-negative-wall",
+        &["friction = -0.5 is invalid: allowed range [0, inf)"],
+    );
+    // LIGGGHTS's own check (E >= 5e6 in SI) is off with soft_particles; the
+    // core still refuses E <= 0.
+    fails_naming(
+        &Deck {
+            prelude: "soft_particles yes",
+            young: "-5.e6",
+            ..OK
+        },
+        "young-negative",
+        &["youngsModulus", "young_i = -5000000 is invalid: allowed range (0, inf)"],
+    );
+    // ... and a soft but positive E runs
+    let soft = Deck {
+        prelude: "soft_particles yes",
+        young: "1.e6",
+        ..OK
+    };
+    let (code, t) = outcome(&soft, "young-soft");
+    assert_eq!(code, Some(0), "{t}");
 }

@@ -51,7 +51,38 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         (
             "material_friction_negative",
             "ValueError",
-            &["O.materials[0]", "friction"],
+            &[
+                "O.materials[0]",
+                "friction = -0.3",
+                "is invalid: allowed range [0, inf)",
+            ],
+        ),
+        // the core's messages, passed on by the shim
+        (
+            "phys_friction_negative",
+            "ValueError",
+            &[
+                "DemContactPhys.friction",
+                "friction = -0.5 is invalid: allowed range [0, inf)",
+            ],
+        ),
+        (
+            "phys_young_nan",
+            "ValueError",
+            &[
+                "DemContactPhys.effectiveYoung",
+                "effective_young = NaN is invalid",
+                "Hertz",
+            ],
+        ),
+        (
+            "phys_mass_zero",
+            "ValueError",
+            &[
+                "DemContactPhys.effectiveMass",
+                "effective_mass = 0 is invalid",
+                "(0, inf)",
+            ],
         ),
     ];
     for (case, kind, words) in expect {
@@ -73,6 +104,28 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         serde_json::json!([0.0, 0.0, 0.0]),
         "force applied despite the error: {l}"
     );
+    // a negative friction coefficient met by the Ip2 inside the loop
+    let l = &r["in_loop_friction"];
+    assert!(l["newErrors"].as_i64().unwrap() >= 1, "{l}");
+    let msg = l["lastError"].as_str().unwrap();
+    assert!(
+        msg.contains("Ip2_FrictMat_FrictMat_DemContactPhys")
+            && msg.contains("friction = -0.3")
+            && msg.contains("is invalid: allowed range [0, inf)"),
+        "{l}"
+    );
+    assert_eq!(l["force"], serde_json::json!([0.0, 0.0, 0.0]), "{l}");
+    // failed sets keep the old values; a valid one is taken
+    let mu = r["phys_friction_before"].as_f64().unwrap();
+    assert!((mu - 0.46f64.tan()).abs() < 1e-15, "{mu}");
+    assert_eq!(r["phys_friction_after"], r["phys_friction_before"]);
+    assert!(r["phys_young_after"].as_f64().unwrap() > 0.0);
+    assert!(
+        r["phys_friction_zero"]["raised"].is_null(),
+        "{}",
+        r["phys_friction_zero"]
+    );
+    assert_eq!(r["phys_friction_set"], 0.0);
 }
 
 #[test]

@@ -575,12 +575,24 @@ void set_vec(double* d, const py::object& o) {
 }  // namespace
 
 void DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
-  if (key == "effectiveMass") pair.effective_mass = py::extract<Real>(v);
-  else if (key == "effectiveRadius") pair.effective_radius = py::extract<Real>(v);
-  else if (key == "effectiveYoung") pair.effective_young = py::extract<Real>(v);
-  else if (key == "effectiveShear") pair.effective_shear = py::extract<Real>(v);
-  else if (key == "friction") pair.friction = py::extract<Real>(v);
-  else if (key == "tangentialSpringForce") set_vec(state.tangential_force, v);
+  double* field = key == "effectiveMass"     ? &pair.effective_mass
+                  : key == "effectiveRadius" ? &pair.effective_radius
+                  : key == "effectiveYoung"  ? &pair.effective_young
+                  : key == "effectiveShear"  ? &pair.effective_shear
+                  : key == "friction"        ? &pair.friction
+                                             : nullptr;
+  if (field) {
+    // The core trusts the pair on every step (include/demcontact.h,
+    // dc_law_evaluate): a pair changed from Python is checked against the
+    // interaction's law (if it has one) and the old value kept on error.
+    const double old = *field;
+    *field = py::extract<Real>(v);
+    dc_error err;
+    if (law && dc_pair_check(law, &pair, &err) != DC_OK) {
+      *field = old;
+      throw std::invalid_argument(std::string(kPhysName) + "." + key + ": " + err.message);
+    }
+  } else if (key == "tangentialSpringForce") set_vec(state.tangential_force, v);
   else if (key == "fn") fn = py::extract<Real>(v);
   else FrictPhys::pySetAttr(key, v);
 }

@@ -58,5 +58,39 @@ O.run(10, True)
 out['in_loop'] = {'nErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors,
                   'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
                   'force': list(O.forces.f(b))}
+
+def two_spheres(**material):
+    O.reset()
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [IP2(en=0.5)], [Law2_ScGeom_DemContactPhys_DemContact()]),
+                 NewtonIntegrator(gravity=(0, 0, 0), damping=0)]
+    kw = dict(young=5e6, poisson=0.45, frictionAngle=0.46, density=2500)
+    kw.update(material)
+    m = O.materials.append(FrictMat(**kw))
+    a = O.bodies.append(utils.sphere((0, 0, 0), 5e-3, material=m))
+    b = O.bodies.append(utils.sphere((9.9e-3, 0, 0), 5e-3, material=m))
+    O.dt = 1e-6
+    O.run(10, True)
+    return a, b
+
+# a negative friction coefficient (frictionAngle < 0) found inside the loop:
+# refused by the core when the Ip2 builds the pair, no force
+before = Law2_ScGeom_DemContactPhys_DemContact.nErrors
+a, b = two_spheres(frictionAngle=-0.3)
+out['in_loop_friction'] = {'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
+                           'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
+                           'force': list(O.forces.f(b))}
+# a pair changed from Python is checked against the interaction's law, and
+# the old value kept on error
+a, b = two_spheres()
+phys = O.interactions[a, b].phys
+out['phys_friction_before'] = phys.friction
+attempt('phys_friction_negative', lambda: setattr(phys, 'friction', -0.5))
+out['phys_friction_after'] = phys.friction
+attempt('phys_young_nan', lambda: setattr(phys, 'effectiveYoung', float('nan')))
+out['phys_young_after'] = phys.effectiveYoung
+attempt('phys_mass_zero', lambda: setattr(phys, 'effectiveMass', 0.0))
+attempt('phys_friction_zero', lambda: setattr(phys, 'friction', 0.0))
+out['phys_friction_set'] = phys.friction
 json.dump(out, open(sys.argv[1], 'w'), indent=1)
 print('errors.py done')
