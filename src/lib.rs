@@ -20,6 +20,7 @@ pub mod ffi;
 pub mod law;
 pub mod normal;
 pub mod pair;
+pub mod scene;
 pub mod stability;
 pub mod tangential;
 
