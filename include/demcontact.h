@@ -3,7 +3,7 @@
  *
  * One header, checked against the Rust side by `tests/header.rs` (bindgen).
  *
- * Conventions (see ARCHITECTURE.md and ../shared/physics.md):
+ * Conventions (see ARCHITECTURE.md and docs/physics.md):
  *  - SI units throughout.
  *  - Body i and body j; `normal` is the unit vector from j to i; the force
  *    returned acts on i (apply its negative to j).

@@ -15,7 +15,7 @@
 //! phase-plane equation v dv/ds + (4α/5) v + (4/5) s = 0 becomes the linear
 //! one with y = 2s/√5 and a = α/√5, and the force φ = ξ^{1/4}(s + α v)
 //! vanishes exactly where y + 2a v = 0 does. So e_tsuji(α) = e_linear(α/√5)
-//! for both criteria (physics.md; checked numerically in the tests of the
+//! for both criteria (docs/physics.md, "Calibration"; checked numerically in the tests of the
 //! reference solver).
 //!
 //! Hertz spring with a constant dashpot, ξ'' + b ξ' + ξ^{3/2} = 0: no closed

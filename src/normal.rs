@@ -2,7 +2,7 @@
 //! job (LAMMPS `gran_sub_mod_normal`/`_damping` style), composed into a
 //! [`crate::law::ContactLaw`].
 //!
-//! Notation (see `../shared/physics.md`): loading overlap `x ≥ 0`, its rate
+//! Notation (see docs/physics.md): loading overlap `x ≥ 0`, its rate
 //! `xdot` (> 0 approaching), effective mass m*, normal force F_n repulsive
 //! when positive.
 

@@ -6,7 +6,7 @@
 //! error. Checks per row:
 //! - reference e against the expected value: the requested e (damping from
 //!   a restitution, calibrated for model and criterion) or the closed form
-//!   (linear: physics.md; Tsuji: e_linear(α/√5); Hertz + dashpot: the
+//!   (linear: docs/physics.md; Tsuji: e_linear(α/√5); Hertz + dashpot: the
 //!   solver's own e(b), so only the sticking/monotonicity is checked);
 //! - host scheme (leapfrog, [`crate::collision::fixed_step::solve`]) at
 //!   dt = min(0.01 t_c, 0.01 t0, 0.5 dt_stable): |e − e_ref| ≤ 0.01 (the

@@ -6,13 +6,13 @@
 //! Two bodies approach head-on with normal relative speed v0 > 0 (for a
 //! sphere–wall contact the pair's m* is the sphere mass). The relative motion
 //! obeys m* δ'' = −F_n(δ, δ') while the contact is engaged (δ overlap, δ' its
-//! rate, F_n repulsive when positive; physics.md, paper eq. 1). At first touch
+//! rate, F_n repulsive when positive; docs/physics.md, paper eq. 1). At first touch
 //! δ = 0, δ' = v0. The contact ends per the law's separation criterion:
 //! overlap (δ returns to 0) or force (F_n returns to 0; Zhang & Whiten 1996).
 //! Restitution e = −δ'(end)/v0.
 //!
 //! # Normalised units
-//! Time t0, overlap δ0 = v0 t0, force m* v0/t0, impulse m* v0 (physics.md):
+//! Time t0, overlap δ0 = v0 t0, force m* v0/t0, impulse m* v0 (docs/physics.md):
 //! - linear: t0 = sqrt(m*/k); ξ'' + 2a ξ' + ξ = 0, a = q/(2 sqrt(m* k)) (paper eq. 2);
 //! - hertz: δ0 = (m* v0²/k)^{2/5}, t0 = δ0/v0 (paper eqs. 7–8);
 //!   ξ'' + b ξ' + ξ^{3/2} = 0 with b = q t0/m*;

@@ -186,7 +186,7 @@ fn fig6(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
          a damping calibrated with one criterion and simulated with the other gives the wrong e \
          (paper sec. 5). Largest difference between the closed forms and the reference solver over \
          the dots: {max_dev:.1e}. The closed forms for Tsuji are those of the linear model at a = α/√5 \
-         (physics.md); the Tsuji dots, integrated from eq. 9 itself, check that mapping. {}",
+         (docs/physics.md); the Tsuji dots, integrated from eq. 9 itself, check that mapping. {}",
         stuck_note.join(" ")
     ));
 
