@@ -5,7 +5,7 @@
 //!
 //! - The ratchet scene (`demcontact::scene::cyclic_load_on_wall`): a glass
 //!   bead pressed on a primitive wall by P (1 + 0.95 sin ωt), P = 100 m g,
-//!   e = 0.1, ω = ω0, for Tsuji and linear laws under both separation
+//!   e = 0.1, ω = 0.5 ω0 (Tsuji) and ω0 (linear), for Tsuji and linear laws under both separation
 //!   criteria. LIGGGHTS's overlap history equals the core's prediction (same
 //!   leapfrog, same dt and start) cycle by cycle, and the late maximum
 //!   overlap stays below 3 δ_s, which the old reference-overlap rule breaks
@@ -88,6 +88,8 @@ struct RatchetCase {
     separation: Separation,
     /// Linear stiffness [N/m] (law linear only).
     stiffness: f64,
+    /// ω/ω0 of the load.
+    frequency_ratio: f64,
 }
 
 impl RatchetCase {
@@ -115,6 +117,8 @@ impl RatchetCase {
             model,
             separation,
             stiffness,
+            // issue 9's cases: where the old rule ratcheted most
+            frequency_ratio: if model == NormalModel::Linear { 1.0 } else { 0.5 },
         }
     }
 
@@ -132,11 +136,11 @@ impl RatchetCase {
     }
 }
 
-fn cyclic_load(pair: &Pair) -> CyclicLoad {
+fn cyclic_load(pair: &Pair, frequency_ratio: f64) -> CyclicLoad {
     CyclicLoad {
         mean_load: mean_load(pair),
         amplitude: LOAD_AMPLITUDE,
-        frequency_ratio: 1.0,
+        frequency_ratio,
         cycles: CYCLES,
         steps_per_period: STEPS_PER_PERIOD,
     }
@@ -153,7 +157,7 @@ fn steps_per_cycle(core: &CyclicResult, load: &CyclicLoad) -> usize {
 /// LIGGGHTS gave the bead and the output.
 fn ratchet_in_liggghts(host: Host, case: &RatchetCase, core: &CyclicResult, tag: &str) -> (Vec<f64>, f64, String) {
     let pair = bead_pair();
-    let load = cyclic_load(&pair);
+    let load = cyclic_load(&pair, case.frequency_ratio);
     let spc = steps_per_cycle(core, &load);
     let dir = scratch(tag);
     let px = match host {
@@ -222,7 +226,7 @@ fn core_agreement(overlaps: &[f64], dt: f64, static_overlap: f64) -> f64 {
 /// Returns the report line.
 fn check_ratchet(case: &RatchetCase, tag: &str) -> String {
     let pair = bead_pair();
-    let load = cyclic_load(&pair);
+    let load = cyclic_load(&pair, case.frequency_ratio);
     let core = scene::cyclic_load_on_wall(&case.law, &pair, &load, Rule::Law).unwrap();
     let ds = core.static_overlap;
     let spc = steps_per_cycle(&core, &load);
@@ -279,8 +283,13 @@ fn cyclic_load_on_a_wall_does_not_ratchet() {
         if separation == Separation::Force {
             // the bound can fail: the old reference-overlap rule, same scene
             let pair = bead_pair();
-            let old =
-                scene::cyclic_load_on_wall(&case.law, &pair, &cyclic_load(&pair), Rule::ReferenceOverlap).unwrap();
+            let old = scene::cyclic_load_on_wall(
+                &case.law,
+                &pair,
+                &cyclic_load(&pair, case.frequency_ratio),
+                Rule::ReferenceOverlap,
+            )
+            .unwrap();
             let ratio = old.late_max_ratio(LATE_CYCLES);
             let first_past = old
                 .max_overlap_per_cycle
@@ -304,7 +313,8 @@ fn cyclic_load_on_a_wall_does_not_ratchet() {
 fn cyclic_load_on_two_mpi_ranks_gives_the_same_history() {
     let case = RatchetCase::new(NormalModel::Tsuji, Separation::Force);
     let pair = bead_pair();
-    let core = scene::cyclic_load_on_wall(&case.law, &pair, &cyclic_load(&pair), Rule::Law).unwrap();
+    let core =
+        scene::cyclic_load_on_wall(&case.law, &pair, &cyclic_load(&pair, case.frequency_ratio), Rule::Law).unwrap();
     let (one, _, _) = ratchet_in_liggghts(Host::Launcher, &case, &core, "mpi1");
     let (two, _, out) = ratchet_in_liggghts(Host::MpiLauncher(2), &case, &core, "mpi2");
     assert!(out.contains("2 by 1 by 1 MPI processor grid"), "{out}");
