@@ -1,6 +1,8 @@
 //! Two-body head-on collisions: a reference solver accurate to near machine
 //! precision ([`reference`](mod@reference)) and the fixed-step scheme DEM hosts use
-//! ([`fixed_step`]), both reporting an [`Outcome`].
+//! ([`fixed_step`]), both reporting an [`Outcome`]. Oblique impacts of a
+//! sphere on a wall with rotation, in the same host scheme: [`oblique`], with
+//! Maw, Barber & Fawcett's theory and the no-slip limits in [`mbf`].
 //!
 //! # Setting
 //! Two bodies approach head-on with normal relative speed v0 > 0 (for a
@@ -27,6 +29,8 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod fixed_step;
+pub mod mbf;
+pub mod oblique;
 pub(crate) mod ode;
 pub mod reference;
 pub mod rk4;
