@@ -24,6 +24,7 @@ fn report_writes_markdown_and_figures() {
         "same_restitution_force_time.svg",
         "work_precision.svg",
         "error_vs_dt.svg",
+        "oblique_mbf.svg",
     ] {
         assert!(
             links.contains(&expected),
@@ -52,6 +53,8 @@ fn report_writes_markdown_and_figures() {
         "dt advisor",
         "Stiff and extreme cases",
         "0 failed",
+        "Maw, Barber & Fawcett",
+        "largest relative energy gain",
     ] {
         assert!(md.contains(needle), "report.md lacks {needle:?}");
     }

@@ -10,9 +10,12 @@
 //! 3. calibration e → damping for every model and criterion, round trips, and
 //!    what the β formula of LIGGGHTS/YADE with an attraction clamp gives;
 //! 4. error of the fixed-step integrators against dt and CPU time (work–precision);
-//! 5. the stiff/extreme table.
+//! 5. the stiff/extreme table;
+//! 6. elastic oblique impacts against Maw, Barber & Fawcett (1976) and the
+//!    energy of the tangential spring.
 
 pub mod doc;
+mod oblique_section;
 pub mod plot;
 mod sections;
 mod sections_tail;

@@ -1,5 +1,6 @@
-//! Report sections 4 and 5: integrator accuracy (work–precision) and the
-//! stiff/extreme table, from `demcontact::accuracy` and `demcontact::stability`.
+//! Report sections 4 to 6: integrator accuracy (work–precision), the
+//! stiff/extreme table (`demcontact::accuracy`, `demcontact::stability`) and
+//! the oblique impacts (`super::oblique_section`).
 
 use super::doc::Doc;
 use super::plot::{Axis, Legend, Plot, Series};
@@ -36,15 +37,16 @@ fn lib<T>(r: demcontact::Result<T>, what: &str) -> Result<T, String> {
     r.map_err(|e| format!("{what}: {e}"))
 }
 
-pub fn work_units(_res: &Resolution) -> u64 {
+pub fn work_units(res: &Resolution) -> u64 {
     let studies = (MODELS.len() * SEPARATIONS.len() * INTEGRATORS.len()) as u64;
     let advice = (MODELS.len() * SEPARATIONS.len() * TOLERANCES.len()) as u64;
-    studies + advice + super::stability_section::work_units()
+    studies + advice + super::stability_section::work_units() + super::oblique_section::work_units(res)
 }
 
 pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
     accuracy_section(doc, res, p)?;
     super::stability_section::write(doc, res, p)?;
+    super::oblique_section::write(doc, res, p)?;
     Ok(())
 }
 
