@@ -15,7 +15,7 @@
 //! under the Hertz normal history. The method of dimensionality reduction
 //! solves the same problem exactly for any loading history of an
 //! axisymmetric contact (Popov & Heß 2015, *Method of Dimensionality
-//! Reduction in Contact Mechanics and Friction*, Springer, ch. 2 and 7;
+//! Reduction in Contact Mechanics and Friction*, Springer;
 //! applied to this impact by Lyashenko & Popov 2015, Sci. Rep. 5:8479): a
 //! row of independent springs at x ∈ (−a, a) on the 1-D profile
 //! g(x) = x²/R, each of normal stiffness E* dx and tangential stiffness
