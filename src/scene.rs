@@ -297,7 +297,8 @@ pub struct CyclicLoad {
     pub frequency_ratio: f64,
     /// Load cycles to run.
     pub cycles: usize,
-    /// Time steps per period 2π/ω0.
+    /// Time steps per period 2π/ω0, rounded so that one load cycle 2π/ω is
+    /// a whole number of steps (`round(steps_per_period / frequency_ratio)`).
     pub steps_per_period: usize,
 }
 
@@ -334,8 +335,17 @@ pub fn cyclic_load_on_wall(law: &Law, pair: &Pair, load: &CyclicLoad, rule: Rule
     let r = pair.effective_radius;
     let ds = static_overlap(law, pair, load.mean_load)?;
     let w0 = (tangent_stiffness(law, pair, ds) / m).sqrt();
-    let dt = 2.0 * std::f64::consts::PI / w0 / load.steps_per_period.max(1) as f64;
     let omega = load.frequency_ratio * w0;
+    let period = 2.0 * std::f64::consts::PI / omega;
+    // A whole number of steps per load cycle, so that cycle k of the record
+    // is exactly [kT, (k+1)T) and the load phase at its start is the same
+    // in every cycle. (Taking dt = 2π/(ω0 N) and rounding T/dt instead let
+    // the record's cycles drift against the load by up to half a step per
+    // cycle when N/ratio is not an integer.)
+    let steps_per_cycle = (load.steps_per_period.max(1) as f64 / load.frequency_ratio)
+        .round()
+        .max(1.0) as usize;
+    let dt = period / steps_per_cycle as f64;
     let mut bead = Member::sphere(r, m, r - ds);
     bead.load = Load::Sinusoid {
         mean: -load.mean_load,
@@ -343,8 +353,6 @@ pub fn cyclic_load_on_wall(law: &Law, pair: &Pair, load: &CyclicLoad, rule: Rule
         omega,
     };
     let mut column = Column::new(vec![Member::wall(0.0), bead], vec![*law], vec![*pair], rule)?;
-    let period = 2.0 * std::f64::consts::PI / omega;
-    let steps_per_cycle = (period / dt).round().max(1.0) as usize;
     let mut maxima = Vec::with_capacity(load.cycles);
     for _ in 0..load.cycles {
         let mut peak = f64::NEG_INFINITY;
