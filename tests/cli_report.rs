@@ -24,6 +24,7 @@ fn report_writes_markdown_and_figures() {
         "same_restitution_force_time.svg",
         "work_precision.svg",
         "error_vs_dt.svg",
+        "loaded_ratchet.svg",
     ] {
         assert!(
             links.contains(&expected),
@@ -52,6 +53,9 @@ fn report_writes_markdown_and_figures() {
         "dt advisor",
         "Stiff and extreme cases",
         "0 failed",
+        "Loaded contacts: why the force criterion is memoryless",
+        "The kicked prestress",
+        "old rule: re-engage on δ − δ_r",
     ] {
         assert!(md.contains(needle), "report.md lacks {needle:?}");
     }

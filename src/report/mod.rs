@@ -10,9 +10,12 @@
 //! 3. calibration e → damping for every model and criterion, round trips, and
 //!    what the β formula of LIGGGHTS/YADE with an attraction clamp gives;
 //! 4. error of the fixed-step integrators against dt and CPU time (work–precision);
-//! 5. the stiff/extreme table.
+//! 5. the stiff/extreme table;
+//! 6. loaded contacts: the ratchet and the kicked prestress of `scene`, and
+//!    why the force criterion is memoryless (issue 9).
 
 pub mod doc;
+mod loaded_section;
 pub mod plot;
 mod sections;
 mod sections_tail;
