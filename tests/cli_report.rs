@@ -25,6 +25,7 @@ fn report_writes_markdown_and_figures() {
         "work_precision.svg",
         "error_vs_dt.svg",
         "oblique_mbf.svg",
+        "loaded_ratchet.svg",
     ] {
         assert!(
             links.contains(&expected),
@@ -55,6 +56,9 @@ fn report_writes_markdown_and_figures() {
         "0 failed",
         "Maw, Barber & Fawcett",
         "largest relative energy gain",
+        "Loaded contacts: why the force criterion is memoryless",
+        "The kicked prestress",
+        "old rule: re-engage on δ − δ_r",
     ] {
         assert!(md.contains(needle), "report.md lacks {needle:?}");
     }
