@@ -1,4 +1,4 @@
-//! Report section 6: loaded contacts, and why the force criterion is
+//! Report section 7: loaded contacts, and why the force criterion is
 //! memoryless (issue 9; docs/physics.md, "Separation" and "Loaded
 //! contacts"). Every number comes from `demcontact::scene`: the ratchet
 //! (a bead pressed on a wall by a cyclic load that never pulls) and the
