@@ -225,11 +225,11 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         let delta = contact.overlap;
         let v = contact.relative_velocity;
         let dt = contact.dt;
-        // Checked before the state is touched: NaN fails every comparison,
-        // and a sum of finite values is finite unless it overflows (then
-        // `explain` names no input and reports a non-finite force).
+        // Checked before the state is touched: the sum is finite iff every
+        // input is, unless it overflows (then `explain` names no input and
+        // reports a non-finite force).
         let sum = delta + dt + v.x + v.y + v.z;
-        if !((sum - sum) == 0.0 && dt >= 0.0) {
+        if !(sum.is_finite() && dt >= 0.0) {
             return false;
         }
         if !(delta > 0.0) {
