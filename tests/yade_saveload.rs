@@ -24,6 +24,12 @@ fn yade_save_load_keeps_law_and_contact_state() {
         before["tangentialSpringForce"][1].as_f64().unwrap().abs() > 1e-7,
         "{before}"
     );
+    // the spring force is the core's history of the force on i = body 2, as
+    // shearForce is (they differ by the tangential dashpot)
+    assert!(
+        before["tangentialSpringForce"][1].as_f64().unwrap() * before["shearForce"][1].as_f64().unwrap() > 0.0,
+        "tangentialSpringForce and shearForce point opposite ways: {before}"
+    );
     for f in ["scene.xml", "scene.yade.gz"] {
         let l = &r[f];
         assert_eq!(l["ip2_class"], "Ip2_FrictMat_FrictMat_DemContactPhys", "{f}");

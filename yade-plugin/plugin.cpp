@@ -676,7 +676,7 @@ void DemContactPhys::pyRegisterClass(py::object scope) {
       {"effectiveYoung", "effective modulus, 1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2 [Pa]"},
       {"effectiveShear", "effective shear modulus, 1/G* = (2-nu1)/G1 + (2-nu2)/G2 [Pa]"},
       {"friction", "Coulomb coefficient tan(min(frictionAngle1, frictionAngle2)) [-]"},
-      {"tangentialSpringForce", "elastic tangential spring force on body 1, the core's history [N]"},
+      {"tangentialSpringForce", "elastic tangential spring force on body 2 (the core's i), the core's history [N]"},
       {"fn", "signed normal force of the last step, repulsive > 0 [N]"},
   };
   for (auto& a : attrs) {
