@@ -229,7 +229,7 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         // and a sum of finite values is finite unless it overflows (then
         // `explain` names no input and reports a non-finite force).
         let sum = delta + dt + v.x + v.y + v.z;
-        if !((sum - sum) == 0.0 && dt >= 0.0) {
+        if !(sum.is_finite() && dt >= 0.0) {
             return false;
         }
         if !(delta > 0.0) {
