@@ -165,8 +165,10 @@ dc_status dc_law_evaluate_batch(const dc_law *law, size_t n, const dc_pair *pair
                                 size_t *n_done, dc_error *err);
 
 /* Largest time step [s] for which the host's explicit integrator stays stable
-   for this law and pair, for impacts up to max_impact_speed [m/s] (Hertz
-   stiffness grows with overlap), with a safety margin left to the caller. */
+   for this law and pair, for impacts up to max_impact_speed [m/s]: the Jury
+   limit of the leapfrog with the stiffness and dashpot at the largest overlap
+   it visits (Hertz stiffness grows with overlap), with a safety margin left to
+   the caller. Stable is not accurate: accuracy of e needs far smaller steps. */
 dc_status dc_law_stable_timestep(const dc_law *law, const dc_pair *pair, double max_impact_speed,
                                  double *dt, dc_error *err);
 

@@ -67,7 +67,9 @@
 //! by less than dt/t_c that shifts t_c/dt by k/K. Ê is smooth and grows like
 //! C dt^p. The advisor (1) fits C, p to Ê on a geometric grid, (2) takes
 //! dt = (tol/C)^{1/p}, (3) verifies Ê(dt) ≤ tol with 4P touch × 8 end
-//! phases, shrinking dt by 0.9 until it holds. Any dt' ≤ dt then meets the
+//! phases, shrinking dt by 0.9 until it holds; a dt at which a checked run
+//! is refused (it gains energy, [`crate::collision::fixed_step`], "Energy")
+//! fails, and refused points are left out of the fit. Any dt' ≤ dt then meets the
 //! tolerance up to the sampling of the phases (tested against 97 other
 //! phases at dt, 0.95 dt and 0.85 dt to within 10 %).
 
@@ -194,13 +196,13 @@ pub fn expected_order(model: NormalModel, damping: f64, integrator: Integrator) 
 }
 
 /// Least-squares slope of log(error) against log(dt), over the points whose
-/// error is above `floor` (the reference's own accuracy). NaN with fewer than
-/// two such points.
+/// error is finite and above `floor` (the reference's own accuracy). NaN
+/// with fewer than two such points.
 pub fn observed_order(dts: &[f64], errors: &[f64], floor: f64) -> f64 {
     let pts: Vec<(f64, f64)> = dts
         .iter()
         .zip(errors)
-        .filter(|(d, e)| **e > floor && **d > 0.0)
+        .filter(|(d, e)| **e > floor && e.is_finite() && **d > 0.0)
         .map(|(d, e)| (d.ln(), e.ln()))
         .collect();
     let n = pts.len() as f64;
@@ -224,7 +226,7 @@ const FLOOR: f64 = 1e-12;
 
 fn one(c: &Collision, integrator: Integrator, dt: f64, theta: f64) -> Result<crate::collision::Outcome> {
     match integrator {
-        Integrator::Verlet => fixed_step::solve(
+        Integrator::Verlet => fixed_step::solve_without_advice(
             c,
             &FixedStep {
                 dt,
@@ -389,7 +391,7 @@ pub struct DtAdvice {
 }
 
 /// Envelope of the error in e at `dt`: the worst |e − e_ref| over `phases`
-/// touch phases and `ends` end phases. The end phase frac(t_c/dt) is swept by
+/// touch phases and `ends` end phases (∞ if a run is refused as unstable). The end phase frac(t_c/dt) is swept by
 /// the steps dt (1 − k/ends · dt/t_c), k = 0..ends−1, which shift t_c/dt by
 /// k/ends while changing dt itself by less than dt/t_c (relative).
 fn envelope(c: &Collision, r: &Reference, integrator: Integrator, dt: f64, phases: usize, ends: usize) -> Result<f64> {
@@ -401,8 +403,13 @@ fn envelope(c: &Collision, r: &Reference, integrator: Integrator, dt: f64, phase
     let mut w = 0.0f64;
     for k in 0..ends {
         let d = dt * (1.0 - k as f64 / ends as f64 * (dt / tc).min(0.5));
-        // Errors only: no repeated timing.
-        w = w.max(errors_at(c, r, integrator, d, phases, false)?.error_restitution);
+        // Errors only: no repeated timing. A run the scheme refuses (it
+        // gained energy: fixed_step, "Energy") meets no tolerance.
+        match errors_at(c, r, integrator, d, phases, false) {
+            Ok(p) => w = w.max(p.error_restitution),
+            Err(Error::Unstable { .. }) => return Ok(f64::INFINITY),
+            Err(e) => return Err(e),
+        }
     }
     Ok(w)
 }
@@ -448,7 +455,7 @@ pub fn advise_dt(c: &Collision, integrator: Integrator, tolerance: f64, phases: 
         .iter()
         .zip(&worst)
         .rev()
-        .find(|(_, e)| **e > FLOOR)
+        .find(|(_, e)| **e > FLOOR && e.is_finite())
         .map(|(d, e)| (*d, *e))
         .unwrap_or((grid[grid.len() - 1], FLOOR));
     let cfit = eref / dref.powf(p);

@@ -27,7 +27,12 @@ pub enum Error {
     /// The request is valid but cannot be met (e.g. no damping gives the
     /// requested restitution).
     NoSolution(String),
-    /// The time step is too large for the explicit integrator to be stable.
+    /// The time step does not give a usable run of the explicit integrator:
+    /// either dt ≥ `limit`, its stability limit (allowed range (0, limit)),
+    /// or dt < `limit` and the run itself failed (it gained energy, or
+    /// reached a locally unstable state; `reason` has the measured numbers
+    /// and the advice). The message says which, so it never tells a dt below
+    /// the limit that it "must be below" it.
     Unstable { dt: f64, limit: f64, reason: String },
     /// An error of one contact of a batch.
     AtContact { index: usize, error: Box<Error> },
@@ -60,7 +65,19 @@ impl fmt::Display for Error {
             Error::NoSolution(msg) => write!(f, "no solution: {msg}"),
             Error::AtContact { index, error } => write!(f, "contact {index}: {error}"),
             Error::Unstable { dt, limit, reason } => {
-                write!(f, "dt = {dt:e} s is unstable: it must be below {limit:e} s ({reason})")
+                if dt < limit {
+                    write!(
+                        f,
+                        "dt = {dt:e} s is numerically unstable for this run although below the stability limit \
+                         {limit:e} s: {reason}"
+                    )
+                } else {
+                    write!(
+                        f,
+                        "dt = {dt:e} s is unstable: it must be below {limit:e} s, allowed range (0, {limit:e}) s \
+                         ({reason})"
+                    )
+                }
             }
         }
     }

@@ -294,20 +294,78 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
     /// Largest stable step of the host's explicit scheme; see [`Law::stable_timestep`].
     pub fn stable_timestep(&self, pair: &Pair, max_impact_speed: f64) -> f64 {
         let m = pair.effective_mass;
+        let v = max_impact_speed;
         let k = self.spring.constant(pair);
         let c = self.damping.coefficient(pair, k);
-        let x = S::elastic_max_overlap(k, m, max_impact_speed);
-        let normal = leapfrog_limit(S::stiffness(k, x) / m, D::viscosity(c, x) / m);
-        if T::ACTIVE {
-            // A solid sphere's tangential motion at the contact point has
-            // effective mass (2/7) m* (translation + rotation).
-            let mt = 2.0 / 7.0 * m;
-            let kt = self.tangential.stiffness(pair, (pair.effective_radius * x).sqrt());
-            let gt = 2.0 * self.tangential.damping_ratio() * (m * kt).sqrt();
-            normal.min(leapfrog_limit(kt / mt, gt / mt))
-        } else {
-            normal
+        let x_el = S::elastic_max_overlap(k, m, v);
+        // Jury limit with the coefficients frozen at overlap x.
+        let at = |x: f64| -> f64 {
+            let normal = leapfrog_limit(S::stiffness(k, x) / m, D::viscosity(c, x) / m);
+            if T::ACTIVE {
+                // A solid sphere's tangential motion at the contact point has
+                // effective mass (2/7) m* (translation + rotation).
+                let mt = 2.0 / 7.0 * m;
+                let kt = self.tangential.stiffness(pair, (pair.effective_radius * x).sqrt());
+                let gt = 2.0 * self.tangential.damping_ratio() * (m * kt).sqrt();
+                normal.min(leapfrog_limit(kt / mt, gt / mt))
+            } else {
+                normal
+            }
+        };
+        // Largest overlap of the first two force evaluations at step h
+        // (Law::stable_timestep, "Largest overlap"): δ_1 = s v h, s ∈ (0, 1]
+        // (no force has acted yet), δ_2 = δ_1 + h (v − h F(δ_1, v)/m*).
+        let reach = |h: f64| -> f64 {
+            let x2 = |s: f64| {
+                let x1 = s * v * h;
+                x1 + h * (v - h * (S::force(k, x1) + D::force(c, x1, v)) / m)
+            };
+            // δ_2(s) is concave for the linear and Hertz springs; the Tsuji
+            // term −δ^{1/4} is convex, so a grid first, then golden section
+            // around its best point.
+            const GRID: usize = 32;
+            let mut best = 0;
+            for i in 1..=GRID {
+                if x2(i as f64 / GRID as f64) > x2(best as f64 / GRID as f64) {
+                    best = i;
+                }
+            }
+            let (mut lo, mut hi) = (
+                (best as f64 - 1.0).max(0.0) / GRID as f64,
+                (best as f64 + 1.0).min(GRID as f64) / GRID as f64,
+            );
+            let r = 0.5 * (5f64.sqrt() - 1.0);
+            for _ in 0..60 {
+                let (a, b) = (hi - r * (hi - lo), lo + r * (hi - lo));
+                if x2(a) < x2(b) {
+                    lo = a;
+                } else {
+                    hi = b;
+                }
+            }
+            (v * h).max(x2(0.5 * (lo + hi))).max(x2(best as f64 / GRID as f64))
+        };
+        let h_el = at(x_el);
+        if !(at(x_el.max(reach(h_el))) < h_el) {
+            // The first two evaluations stay within the elastic maximum, or
+            // the coefficients do not depend on the overlap (linear spring
+            // and dashpot without Mindlin friction).
+            return h_el;
         }
+        // h − J(max(x_el, reach(h))) is increasing (docs): bisection.
+        let (mut lo, mut hi) = (0.0, h_el);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid < at(x_el.max(reach(mid))) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+            if hi - lo <= 4.0 * f64::EPSILON * hi {
+                break;
+            }
+        }
+        lo
     }
 }
 
@@ -585,10 +643,40 @@ impl Law {
     }
 
     /// Largest time step [s] for which the hosts' explicit leapfrog stays
-    /// stable, for impacts up to `max_impact_speed`: the limit of
-    /// [`leapfrog_limit`] with the tangent stiffness and dashpot viscosity at
-    /// the largest (elastic) overlap, for the normal and the tangential
-    /// motion. No safety factor is applied.
+    /// stable, for impacts up to `max_impact_speed` v: the limit of
+    /// [`leapfrog_limit`] J(x) with the tangent stiffness and dashpot
+    /// viscosity frozen at the largest overlap x_top the scheme visits, for
+    /// the normal and the tangential motion. No safety factor is applied.
+    ///
+    /// # Largest overlap
+    /// Both coefficients grow with the overlap (Hertz 3/2 k x^{1/2}, Tsuji
+    /// α sqrt(m* k) x^{1/4}, Mindlin 8 G* sqrt(R* x); constant for the linear
+    /// law), so J(x) is smallest at the largest overlap. The continuous
+    /// impact reaches the elastic maximum x_el (½ m* v² = ∫ F_s). The host
+    /// scheme also evaluates the force at δ_1 = s v dt, s ∈ (0, 1] (the
+    /// touch phase; no force has acted before the first evaluation), and at
+    /// δ_2 = δ_1 + dt (v − dt F(δ_1, v)/m*), which exceed x_el once
+    /// v dt ≳ x_el, i.e. exactly where J(x_el) stops being small (Hertz:
+    /// J(x_el) = 1.597 t0 against x_el = 1.093 v t0). With
+    /// x_top(dt) = max(x_el, max_s δ_1, max_s δ_2) the limit is the largest
+    /// dt with dt < J(x_top(dt)), found by bisection: x_top(dt) ≥ v dt, and
+    /// its dips (where the touch phase of the largest δ_2 moves) are too
+    /// shallow for J(x_top) ∝ x_top^{−1/4} (Hertz, Tsuji) to rise as fast as
+    /// dt, so dt − J(x_top(dt)) increases. Normalised (docs/physics.md,
+    /// "Time step and stability"): elastic Hertz 1.4742 t0 (J(x_el) would
+    /// be 1.5970), Tsuji α = 0.5708 (e = 0.5, force criterion) 1.2307 t0
+    /// (1.2676); linear unchanged, 2 (sqrt(1 + a²) − a) t0. Later
+    /// evaluations stay below x_top near the limit (the contact is over in
+    /// two or three steps there). tests/solver_fixed_step.rs checks the
+    /// limit against a brute-force scan of the overlaps the scheme visits
+    /// (dt on a grid of 2.5e-4 of the limit, 256 touch phases): the limit is
+    /// never above the first dt that visits an overlap where it exceeds the
+    /// frozen-coefficient limit, and within 2 grid steps of it where x_top
+    /// binds; J(x_el) is above it by 8 % (elastic Hertz).
+    ///
+    /// Stability is not accuracy: below this limit a collision resolved by
+    /// a few steps can still be far off, and can even gain energy;
+    /// [`crate::collision::fixed_step`] measures that on each run.
     pub fn stable_timestep(&self, pair: &Pair, max_impact_speed: f64) -> Result<f64> {
         pair.check()?;
         positive("max_impact_speed", max_impact_speed)?;

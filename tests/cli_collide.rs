@@ -476,3 +476,39 @@ fn sticking_contact_reports_null_durations_and_the_whole_attraction() {
         assert_eq!(f(&j, "restitution"), 0.0);
     }
 }
+
+/// Issue 9, linear a = 5 near its limit 2(sqrt(26) − 5) but below the one-step
+/// energy gain (dt < (sqrt(27) − 5) t0, solver_fixed_step): the host scheme is
+/// stable and passive there, and `collide --dt` returns what a host computes,
+/// e ≤ 1, exactly the library's host run, with the reference and the error
+/// (here O(1): the explicit dashpot reverses the velocity for dt > t0/(2a)).
+#[test]
+fn strongly_damped_near_limit_run_is_the_hosts_passive_result() {
+    let c = Collision::normalised(NormalModel::Linear, Separation::Force, 5.0).unwrap();
+    let lim = fixed_step::stable_timestep(&c).unwrap();
+    let dt = 0.98 * lim;
+    assert!(dt < 27f64.sqrt() - 5.0 && dt > 0.1);
+    let dts = format!("{dt:e}");
+    let j = json(&[
+        "collide",
+        "--model",
+        "linear",
+        "--separation",
+        "force",
+        "--damping",
+        "5",
+        "--dt",
+        &dts,
+    ]);
+    let lib = fixed_step::solve(&c, &fixed_step::FixedStep { dt, initial_gap: 0.0 }).unwrap();
+    let r = reference::solve(&c).unwrap();
+    assert!(
+        close(f(&j, "restitution"), lib.restitution) && lib.restitution <= 1.0,
+        "{j}"
+    );
+    assert!(close(
+        f(&j["reference"], "error_restitution"),
+        lib.restitution - r.restitution
+    ));
+    assert!(close(f(&j, "stable_dt"), lim));
+}

@@ -48,15 +48,68 @@
 //! ```
 //!
 //! (a = 0: the classical dt < 2 sqrt(m*/k); a ≫ 1: dt < t0/a = m*/q, the
-//! explicit-dashpot limit). For Hertz and Tsuji the same bound is applied with
-//! the tangent stiffness 3/2 k δ^{1/2} and the dashpot viscosity at the
-//! largest (elastic) overlap, where both are largest: this is
-//! [`Law::stable_timestep`](crate::law::Law::stable_timestep) (the lead's
-//! `leapfrog_limit`), which [`solve`] checks before it starts
-//! ([`Error::Unstable`]). At run time a runaway (|δ'| > 10 v0, δ > 10 times
-//! the elastic largest overlap, or the energy ½δ'² + U(δ) above 4 times the
-//! impact energy) and a restitution above [`MAX_RESTITUTION`] (energy created
-//! by a step too close to the limit) are also reported as [`Error::Unstable`].
+//! explicit-dashpot limit). The force criterion's clamp changes nothing
+//! before the release, and after it the pair flies apart force-free
+//! (docs/physics.md, "Separation"), so the limit holds for both criteria.
+//! For Hertz and Tsuji the same bound is applied with the tangent stiffness
+//! 3/2 k δ^{1/2} and the dashpot viscosity at the largest overlap the
+//! scheme visits: the elastic maximum, or the first two force evaluations
+//! once v0 dt is comparable to it. This is
+//! [`Law::stable_timestep`](crate::law::Law::stable_timestep) (docs there),
+//! which [`solve`] checks before it starts: dt ≥ limit is refused with
+//! [`Error::Unstable`] "it must be below <limit>", the number checked.
+//!
+//! # Energy: what a run may gain
+//! Stability is about the growth of errors over many steps; a collision
+//! near the limit is over in two or three steps, where the scheme can be
+//! stable and still create energy. By hand (tests/solver_fixed_step.rs,
+//! `damped_runs_gain_energy_below_the_stability_limit`; touch phases sampled,
+//! dt in steps of 1/2000 of the limit) a damped law's e first exceeds 1 at
+//! 0.53 of the limit for linear a = 0.05, 0.75 (a = 0.2), 0.82 (a = 0.57),
+//! 0.9905 (a = 5) and 0.9995 (a = 20), and at 0.91 for Tsuji with
+//! α = 0.5708 (e = 0.5, force criterion). Strong damping: the first gain is
+//! the one-step exit: the first evaluation at δ_1 = v0 dt (touch on a step
+//! boundary) leaves δ'_{3/2} = v0 (1 − h(h + 2a)), so e = h(h + 2a) − 1 > 1
+//! for h > sqrt(a² + 2) − a. Tsuji at 0.9 of the former limit
+//! J(x_el) = 1.2676 t0 likewise has one force evaluation,
+//! φ(1.1408, 1) = 1.8085, and leaves with e = 1.1408 · 1.8085 − 1 = 1.063.
+//! Weak damping: the gain starts where the leapfrog's energy band (below:
+//! e up to (1 − (ω dt/2)²)^{−1/2} ≈ 1 + (ω dt)²/8) exceeds the loss
+//! 1 − e ≈ πa, dt ≈ sqrt(8πa) t0 (measured 0.051 t0 for a = 1e-4, 0.160 t0
+//! for 1e-3). So every run is checked:
+//!
+//! - Elastic linear spring, exactly: the scheme conserves
+//!   E_n = ½ m* δ'_{n−1/2} δ'_{n+1/2} + ½ k δ_n², and with the synchronous
+//!   rate v̄_n = (δ'_{n−1/2} + δ'_{n+1/2})/2,
+//!   E_n = ½ m* v̄_n² + ½ k δ_n² (1 − q), q = (ω dt/2)², ω² = k/m*. The first
+//!   evaluation at δ_1 ∈ (0, v0 dt] gives
+//!   E_1 = ½ m* v0² − ½ k δ_1 (v0 dt − δ_1) ∈ [½ m* v0² (1 − q), ½ m* v0²],
+//!   and the last one likewise with the exit rate. Hence, for every step,
+//!   H_n = ½ m* v̄_n² + U(δ_n) ≤ ½ m* v0² G and e² ∈ [1 − q, G], with
+//!   G = 1/(1 − q) (bounded for ω dt < 2, O((ω dt)²) for small steps).
+//! - Hertz spring: no exact invariant; the same band with ω² = 3/2 k δ^{1/2}/m*
+//!   at the largest overlap of the run holds with room: by hand over dt up
+//!   to the limit and 64 touch phases, at most 22 % of G − 1 at the exit and
+//!   38 % during the contact (the Hertz spring is softer than its tangent at
+//!   the largest overlap everywhere below it; tests/solver_fixed_step.rs,
+//!   `elastic_energy_stays_in_the_leapfrog_band`, which also finds the
+//!   linear band sharp).
+//! - The run is refused ([`Error::Unstable`], with the measured numbers and
+//!   a verified accurate dt from [`crate::accuracy::advise_dt`]) when
+//!   ω dt ≥ 2 at an overlap it visits; when H_n > ½ m* v0² G during the
+//!   contact; at the end, for a dissipative law (damping > 0), when e > 1:
+//!   the kinetic energy after exceeds the kinetic energy before; for an
+//!   elastic law, when e² > G. Every comparison allows for the run's
+//!   round-off, [`roundoff`]. The message then says "numerically unstable
+//!   although below the stability limit <limit>", never "must be below" a
+//!   dt it was given.
+//!
+//! Below the energy threshold a near-limit run is stable but inaccurate: the
+//! dashpot factor 1 − q dt/m* = 1 − 2ah of the explicit step is negative for
+//! dt > m*/q = t0/(2a) (the velocity is reversed, not damped), so linear
+//! a = 5 (force criterion) at 0.98 of the limit gives e = 0.978 (exact
+//! 0.0093). That is a host's genuine, passive result: it is returned, and
+//! the output carries the reference and the error.
 //!
 //! # A more accurate alternative ([`solve_rk4`])
 //! Classical RK4 started exactly at the touch (no phase-of-touch error), with
@@ -84,13 +137,27 @@ pub struct FixedStep {
 
 /// Steps after which a collision that neither separates nor sticks is an error.
 pub const MAX_STEPS: u64 = 50_000_000;
-/// Largest restitution accepted from the host scheme: a passive law has
-/// e ≤ 1, the leapfrog adds O(dt²); more than this is garbage from a step
-/// too close to the stability limit and is reported as `Error::Unstable`.
-pub const MAX_RESTITUTION: f64 = 1.1;
 /// Residual speed (relative to v0) below which a creeping overlap-criterion
 /// contact is reported as stuck.
 const STICK_SPEED: f64 = 1e-12;
+/// Tolerance on |e − e_exact| of the dt advised when a run is refused
+/// ([`crate::accuracy::advise_dt`]), and the touch phases it fits with (it
+/// verifies with 4× as many, each at 8 end phases).
+pub const ADVICE_TOLERANCE: f64 = 1e-2;
+const ADVICE_PHASES: usize = 4;
+
+/// Allowance for the round-off of a run of `evaluations` force evaluations
+/// whose impulses add up to `impulse` (in units of m* v0), relative to the
+/// impact energy: 16 ε (N + 1)(1 + Σ|F| dt/(m* v0)). The exit rate is a
+/// recursive sum of N impulses; its rounding is at most (N − 1) ε Σ|terms|
+/// (Higham 2002, Accuracy and Stability of Numerical Algorithms, §4.2), and
+/// each term carries the few roundings of its force evaluation (a handful
+/// of operations, one square root) and of the overlap it was evaluated at:
+/// the factor 16 covers both with a margin. ~1e-13 for a typical run, far
+/// below any truncation error of the scheme.
+pub fn roundoff(evaluations: u64, impulse: f64) -> f64 {
+    16.0 * f64::EPSILON * (evaluations as f64 + 1.0) * (1.0 + impulse)
+}
 
 /// Raw result of a host-like run (SI).
 #[derive(Debug, Clone, Default)]
@@ -117,10 +184,10 @@ struct Bounds {
     mass: f64,
     /// v0 \[m/s\].
     impact_speed: f64,
-    /// Runaway detection: an overlap above this is reported as unstable \[m\].
-    max_overlap: f64,
-    /// Stability limit \[s\] quoted in errors.
+    /// Stability limit \[s\] quoted in errors (the number [`check_step`] used).
     stable_dt: f64,
+    /// The law dissipates (damping > 0): e ≤ 1 up to round-off.
+    damped: bool,
     /// Overlap criterion: stop as stuck when the force is attractive and the
     /// sticking certificate holds, or when sqrt(δ'² + 2U(δ)) < 1e-12 v0
     /// (U = `energy(δ)`, elastic energy per unit mass \[m²/s²\]).
@@ -129,34 +196,51 @@ struct Bounds {
 
 /// The host scheme over any force closure `force(δ, δ'_{n−1/2}) → (F_n, engaged)`,
 /// called only when δ > 0 (a fresh closure is a fresh contact).
-/// `energy(δ)` is the elastic energy per unit mass and `sticks(δ, δ')` the
-/// sticking certificate, both for the overlap-criterion stick test (the
-/// continuous-time certificate [`Model::sticks`] applied to the discrete
-/// state: a host would see such a pair creep together for ever).
-fn leapfrog<F, U, S>(step: &FixedStep, b: &Bounds, mut force: F, energy: U, sticks: S, history: bool) -> Result<Stats>
+/// `energy(δ)` is the elastic energy per unit mass, `omega2(δ)` the
+/// spring's tangent stiffness over m* \[1/s²\] (module docs, "Energy") and
+/// `sticks(δ, δ')` the sticking certificate for the overlap-criterion stick
+/// test (the continuous-time certificate [`Model::sticks`] applied to the
+/// discrete state: a host would see such a pair creep together for ever).
+/// Run-time failures are [`Error::Unstable`] without advice ([`run`] adds it).
+fn leapfrog<F, U, W, S>(
+    step: &FixedStep,
+    b: &Bounds,
+    mut force: F,
+    energy: U,
+    omega2: W,
+    sticks: S,
+    history: bool,
+) -> Result<Stats>
 where
     F: FnMut(f64, f64) -> Result<(f64, bool)>,
     U: Fn(f64) -> f64,
+    W: Fn(f64) -> f64,
     S: Fn(f64, f64) -> bool,
 {
     let dt = step.dt;
     let v0 = b.impact_speed;
     let inv_m = 1.0 / b.mass;
+    let e_in = 0.5 * v0 * v0;
     let t_touch = step.initial_gap / v0;
     let mut delta = -step.initial_gap;
     let mut u = v0;
     let mut n: u64 = 0;
     let mut touched = false;
+    // Σ |F| dt / (m* v0), for the round-off allowance.
+    let mut impulse = 0.0f64;
+    // (ω dt)² at the largest overlap so far, and G = 1/(1 − (ω dt/2)²).
+    let mut wdt2 = 0.0f64;
     let mut s = Stats {
         peak: f64::NEG_INFINITY,
         history: if history { Some(Vec::new()) } else { None },
         ..Default::default()
     };
-    let runaway = |what: &str, value: f64| Error::Unstable {
+    let unstable = |reason: String| Error::Unstable {
         dt,
         limit: b.stable_dt,
-        reason: format!("runaway at run time (dt too close to the stability limit): {what} = {value:e}"),
+        reason,
     };
+    let band = |wdt2: f64| 1.0 / (1.0 - 0.25 * wdt2);
     loop {
         if delta > 0.0 {
             touched = true;
@@ -176,6 +260,14 @@ where
             }
             if delta > s.max_overlap {
                 s.max_overlap = delta;
+                wdt2 = omega2(delta) * dt * dt;
+                if !(wdt2 < 4.0) {
+                    return Err(unstable(format!(
+                        "the run reached overlap {delta:e} m, where the spring's tangent stiffness gives \
+                         omega dt = {:.6} >= 2 (omega = sqrt(k_t/m*)): the step is unstable there",
+                        wdt2.sqrt()
+                    )));
+                }
             }
             if let Some(h) = s.history.as_mut() {
                 h.push(Sample {
@@ -185,19 +277,23 @@ where
                     normal_force: f,
                 });
             }
+            let u_old = u;
             u -= dt * f * inv_m;
-            if !(u.abs() <= 10.0 * v0) {
-                return Err(runaway("|overlap rate|/v0", u.abs() / v0));
-            }
-            if !(delta <= 10.0 * b.max_overlap) {
-                return Err(runaway("overlap/elastic maximum", delta / b.max_overlap));
-            }
-            // A passive law cannot raise the energy ½u² + U(δ) above ½v0²; the
-            // leapfrog's own (bounded) energy error stays far below 4× for any
-            // dt that gives a usable answer.
-            let e2 = (u * u + 2.0 * energy(delta)) / (v0 * v0);
-            if !(e2 <= 4.0) {
-                return Err(runaway("energy/impact energy", e2));
+            impulse += (dt * f * inv_m).abs() / v0;
+            // Energy with the synchronous rate (module docs, "Energy"): the
+            // elastic scheme keeps it below ½ m* v0² G; so must a passive law.
+            let ubar = 0.5 * (u_old + u);
+            let ratio = (0.5 * ubar * ubar + energy(delta)) / e_in;
+            let g = band(wdt2);
+            let eps = roundoff(s.evaluations, impulse);
+            if !(ratio <= g * (1.0 + eps)) {
+                return Err(unstable(format!(
+                    "the energy grew during the contact: ½ m* v² + U(overlap) reached {ratio:.6} x the impact \
+                     energy at force evaluation {}, above the elastic leapfrog's bound 1/(1 - (omega dt/2)^2) = \
+                     {g:.6} (omega dt = {:.6} at the largest overlap so far)",
+                    s.evaluations,
+                    wdt2.sqrt()
+                )));
             }
             // Stuck: the certificate once the force has turned attractive (the
             // continuous flow then stays attractive for ever, see the reference
@@ -218,15 +314,23 @@ where
             s.separated = true;
             s.restitution = -u / v0;
             s.final_overlap = 0.0;
-            if !(s.restitution <= MAX_RESTITUTION) {
-                return Err(Error::Unstable {
-                    dt,
-                    limit: b.stable_dt,
-                    reason: format!(
-                        "the scheme created energy: e = {} > {MAX_RESTITUTION} for a passive contact law",
-                        s.restitution
-                    ),
-                });
+            let e2 = s.restitution * s.restitution;
+            let eps = roundoff(s.evaluations, impulse);
+            if b.damped && !(s.restitution <= 1.0 + eps) {
+                return Err(unstable(format!(
+                    "the run gained energy: e = {} > 1 for a dissipative law (kinetic energy after/before = \
+                     {e2:.6}, round-off allowance {eps:.1e}) in {} force evaluation(s)",
+                    s.restitution, s.evaluations
+                )));
+            }
+            let g = band(wdt2);
+            if !b.damped && !(e2 <= g * (1.0 + eps)) {
+                return Err(unstable(format!(
+                    "the run gained more energy than the elastic leapfrog's error allows: kinetic energy \
+                     after/before = e^2 = {e2:.6} > 1/(1 - (omega dt/2)^2) = {g:.6} (omega dt = {:.6} at the \
+                     largest overlap)",
+                    wdt2.sqrt()
+                )));
             }
             return Ok(s);
         }
@@ -241,13 +345,22 @@ where
 }
 
 /// The host scheme (module docs) for `c`, through `Law::evaluate` in 3D.
+/// A run refused at run time (module docs, "Energy") carries a verified
+/// accurate dt ([`crate::accuracy::advise_dt`]) in its message.
 pub fn solve(c: &Collision, step: &FixedStep) -> Result<Outcome> {
-    run(c, step, false)
+    run(c, step, false, true)
 }
 
 /// [`solve`] with the history of every force evaluation.
 pub fn solve_with_history(c: &Collision, step: &FixedStep) -> Result<Outcome> {
-    run(c, step, true)
+    run(c, step, true, true)
+}
+
+/// [`solve`] without the computed dt advice on a run-time refusal (the
+/// advisor itself runs the scheme through this; the message then only says
+/// to reduce dt).
+pub(crate) fn solve_without_advice(c: &Collision, step: &FixedStep) -> Result<Outcome> {
+    run(c, step, false, false)
 }
 
 /// Largest stable dt \[s\] of the host scheme for this collision (module docs).
@@ -267,14 +380,34 @@ fn check_step(c: &Collision, step: &FixedStep) -> Result<f64> {
             dt: step.dt,
             limit,
             reason: "leapfrog with the force from x_n and v_{n-1/2}: dt < 2/(sqrt(k_t/m* + (c/2m*)^2) + c/2m*) \
-                     with tangent stiffness k_t and dashpot viscosity c at the largest overlap"
+                     with tangent stiffness k_t and dashpot viscosity c at the largest overlap the scheme \
+                     visits"
                 .into(),
         });
     }
     Ok(limit)
 }
 
-fn run(c: &Collision, step: &FixedStep, history: bool) -> Result<Outcome> {
+/// The advice appended to a run-time refusal: the accurate dt of
+/// [`crate::accuracy::advise_dt`] (which never returns a dt whose checked
+/// runs are refused) and the contact time in steps of the refused dt.
+fn advice(c: &Collision, dt: f64) -> String {
+    match crate::accuracy::advise_dt(c, crate::accuracy::Integrator::Verlet, ADVICE_TOLERANCE, ADVICE_PHASES) {
+        Ok(a) => {
+            let tc = a.dt / a.dt_over_contact_time;
+            format!(
+                "; use dt <= {:e} s: there |e - e_exact| <= {ADVICE_TOLERANCE} at all {} touch x 8 end phases \
+                 checked (accuracy::advise_dt); the contact lasts {tc:e} s = {:.3} dt",
+                a.dt,
+                a.verification_phases,
+                tc / dt
+            )
+        }
+        Err(e) => format!("; reduce dt (the dt advisor found none: {e})"),
+    }
+}
+
+fn run(c: &Collision, step: &FixedStep, history: bool, advise: bool) -> Result<Outcome> {
     let limit = check_step(c, step)?;
     let nrm = c.normalise()?;
     let sc = nrm.scales;
@@ -292,17 +425,34 @@ fn run(c: &Collision, step: &FixedStep, history: bool) -> Result<Outcome> {
         let f = law.evaluate(pair, &contact, &mut state)?;
         Ok((f.normal_force, f.flags & FLAG_ENGAGED != 0))
     };
-    // Elastic energy per unit mass: U = v0² U_norm(δ/δ0).
+    // Elastic energy per unit mass: U = v0² U_norm(δ/δ0); tangent stiffness
+    // over m*: ω² = φ'_spring(δ/δ0)/t0².
     let energy = |delta: f64| sc.speed * sc.speed * model.energy(delta / sc.overlap);
+    let omega2 = |delta: f64| model.spring_stiffness(delta / sc.overlap) / (sc.time * sc.time);
     let bounds = Bounds {
         mass: c.pair.effective_mass,
         impact_speed: c.impact_speed,
-        max_overlap: model.elastic_max_overlap() * sc.overlap,
         stable_dt: limit,
+        damped: model.damping() > 0.0,
         stick: nrm.separation == Criterion::Overlap,
     };
     let sticks = |delta: f64, rate: f64| model.sticks(delta / sc.overlap, rate / sc.speed);
-    let s = leapfrog(step, &bounds, force, energy, sticks, history)?;
+    let s = match leapfrog(step, &bounds, force, energy, omega2, sticks, history) {
+        Ok(s) => s,
+        Err(Error::Unstable { dt, limit, reason }) => {
+            let advice = if advise {
+                advice(c, dt)
+            } else {
+                "; reduce dt (accuracy::advise_dt gives a verified one)".to_string()
+            };
+            return Err(Error::Unstable {
+                dt,
+                limit,
+                reason: reason + &advice,
+            });
+        }
+        Err(e) => return Err(e),
+    };
     Ok(Outcome {
         integrator: "verlet",
         model: model_name(c.law.normal_model()),
@@ -391,30 +541,45 @@ mod tests {
 
     /// The run-time checks: a linear spring k = m = 1 stepped at h = 2.5 > 2
     /// (unstable) with a deliberately wrong claimed limit, so that only the
-    /// run-time checks can catch it: energy/restitution, not returned as e.
+    /// run-time checks can catch it: ω dt = 2.5 ≥ 2 at the first overlap.
+    /// At h = 1.9 (stable, G = 1/(1 − 0.95²) = 10.3) the elastic run is
+    /// accepted and e² stays in the band [1 − q, G] (module docs); the same
+    /// step with a dissipative flag is refused when e > 1.
     #[test]
-    fn runaway_is_caught_at_run_time() {
-        let step = FixedStep {
-            dt: 2.5,
-            initial_gap: 0.0,
-        };
-        let b = Bounds {
+    fn run_time_checks() {
+        let b = |damped: bool| Bounds {
             mass: 1.0,
             impact_speed: 1.0,
-            max_overlap: 1.0,
             stable_dt: 10.0,
+            damped,
             stick: false,
         };
-        // One step: δ1 = 2.5, δ'_{3/2} = 1 − 2.5² = −5.25, δ2 < 0: e = 5.25.
-        let r = leapfrog(&step, &b, |d, _| Ok((d, true)), |d| 0.5 * d * d, |_, _| false, false);
-        match r {
+        let at = |dt: f64, damped: bool| {
+            leapfrog(
+                &FixedStep { dt, initial_gap: 0.0 },
+                &b(damped),
+                |d, _| Ok((d, true)),
+                |d| 0.5 * d * d,
+                |_| 1.0,
+                |_, _| false,
+                false,
+            )
+        };
+        match at(2.5, false) {
             Err(Error::Unstable { dt, reason, .. }) => {
                 assert_eq!(dt, 2.5);
-                assert!(
-                    reason.contains("runaway") || reason.contains("created energy"),
-                    "{reason}"
-                );
+                assert!(reason.contains("omega dt = 2.5"), "{reason}");
             }
+            other => panic!("expected Unstable, got {other:?}"),
+        }
+        // h = 1.9: δ1 = 1.9, δ'_{3/2} = 1 − 1.9² = −2.61, δ2 < 0: e = 2.61,
+        // e² = 6.81 < G = 10.26 (elastic: accepted).
+        let o = at(1.9, false).unwrap();
+        assert!((o.restitution - 2.61).abs() < 1e-12, "{}", o.restitution);
+        let q = 0.25 * 1.9f64 * 1.9;
+        assert!(o.restitution.powi(2) <= 1.0 / (1.0 - q));
+        match at(1.9, true) {
+            Err(Error::Unstable { reason, .. }) => assert!(reason.contains("gained energy"), "{reason}"),
             other => panic!("expected Unstable, got {other:?}"),
         }
     }

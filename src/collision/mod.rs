@@ -104,6 +104,16 @@ impl Model {
             Model::Tsuji { alpha } => x * x.sqrt() + alpha * x.sqrt().sqrt() * v,
         }
     }
+    /// Normalised tangent stiffness of the spring dφ_spring/dξ (ω² in units
+    /// of 1/t0²): 1 (linear) or 3/2 ξ^{1/2} (Hertz, Tsuji).
+    #[inline]
+    pub fn spring_stiffness(&self, xi: f64) -> f64 {
+        let x = xi.max(0.0);
+        match self {
+            Model::Linear { .. } => 1.0,
+            _ => 1.5 * x.sqrt(),
+        }
+    }
     /// Normalised elastic energy U(ξ) = ∫0^ξ φ_spring.
     #[inline]
     pub fn energy(&self, xi: f64) -> f64 {

@@ -112,6 +112,8 @@ struct Run {
     xi_max_elastic: f64,
     /// A-priori stability limit (dt/t0), quoted in runaway errors.
     limit: f64,
+    /// The step h = dt/t0, quoted in errors.
+    dt: f64,
 }
 
 /// What ended a phase.
@@ -344,6 +346,7 @@ pub fn solve_normalised(model: Model, separation: Criterion, h: f64) -> Result<O
         tally: Tally::new(model.force(0.0, 1.0)),
         xi_max_elastic: xm,
         limit,
+        dt: h,
     };
     let never = |_: f64, _: &State| 1.0;
     let no = |_: f64, _: &State| false;
@@ -388,6 +391,22 @@ fn finish(run: &Run, model: Model, separation: Criterion, end: End) -> Result<Ou
             ))
         }
     };
+    // A dissipative law cannot leave faster than it came (e ≤ 1 up to the
+    // round-off of the run, fixed_step::roundoff with four evaluations per
+    // step); RK4 near its limit is not guaranteed to respect that.
+    let eps = super::fixed_step::roundoff(4 * run.tally.steps, 1.0 + v.abs() + run.tally.attr_impulse);
+    if separated && model.damping() > 0.0 && !(-v <= 1.0 + eps) {
+        return Err(Error::Unstable {
+            dt: run.dt,
+            limit: run.limit,
+            reason: format!(
+                "RK4 run gained energy: e = {} > 1 for a dissipative law (kinetic energy after/before = {:.6}, \
+                 round-off allowance {eps:.1e}); reduce dt (normalised units: dt/t0)",
+                -v,
+                v * v
+            ),
+        });
+    }
     Ok(Outcome::of_run(
         "rk4", model, separation, run.tally, t, xi, v, separated,
     ))
