@@ -175,38 +175,22 @@ impl Column {
         for c in 0..n - 1 {
             let delta = self.overlap(c);
             let rate = self.members[c].v - self.members[c + 1].v; // δ' = −(v_i − v_j)
-            let record = match self.rule {
-                Rule::Law => {
-                    let contact = Contact {
-                        overlap: delta,
-                        normal: Vector3::z(),
-                        relative_velocity: Vector3::new(0.0, 0.0, -rate),
-                        dt,
-                    };
-                    let f = self.laws[c].evaluate(&self.pairs[c], &contact, &mut self.states[c])?;
-                    ContactRecord {
-                        overlap: delta,
-                        normal_force: f.normal_force,
-                        released: f.flags & FLAG_RELEASED != 0,
-                    }
-                }
-                Rule::ReferenceOverlap if self.laws[c].separation() == Separation::Force => {
-                    self.reference_overlap_force(c, delta, rate)
-                }
-                Rule::ReferenceOverlap => {
-                    // the rule only ever applied to the force criterion
-                    let contact = Contact {
-                        overlap: delta,
-                        normal: Vector3::z(),
-                        relative_velocity: Vector3::new(0.0, 0.0, -rate),
-                        dt,
-                    };
-                    let f = self.laws[c].evaluate(&self.pairs[c], &contact, &mut self.states[c])?;
-                    ContactRecord {
-                        overlap: delta,
-                        normal_force: f.normal_force,
-                        released: false,
-                    }
+                                                                  // the old rule only ever applied to the force criterion
+            let legacy = self.rule == Rule::ReferenceOverlap && self.laws[c].separation() == Separation::Force;
+            let record = if legacy {
+                self.reference_overlap_force(c, delta, rate)
+            } else {
+                let contact = Contact {
+                    overlap: delta,
+                    normal: Vector3::z(),
+                    relative_velocity: Vector3::new(0.0, 0.0, -rate),
+                    dt,
+                };
+                let f = self.laws[c].evaluate(&self.pairs[c], &contact, &mut self.states[c])?;
+                ContactRecord {
+                    overlap: delta,
+                    normal_force: f.normal_force,
+                    released: f.flags & FLAG_RELEASED != 0,
                 }
             };
             force[c + 1] += record.normal_force;
