@@ -28,9 +28,9 @@ use crate::law::{
     Contact, ContactForce, ContactLaw, ContactState, DampingSpec, Law, LawConfig, NormalModel, Separation,
     TangentialModel,
 };
-use crate::model::{Composed, Damping, Spring};
+use crate::model::{Composed, Damping, HeldBy, Spring};
 use crate::pair::{Body, Pair};
-use crate::tangential::Tangential;
+use crate::tangential::{HeldByOption, Tangential};
 use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -97,6 +97,15 @@ pub type dc_force = ContactForce;
 /// `dc_law`: the opaque handle.
 pub struct dc_law {
     law: Law,
+    /// Entry point of [`dc_law_evaluate`] for this law's parts.
+    evaluate: EvaluateFn,
+}
+
+impl dc_law {
+    fn new(law: Law) -> dc_law {
+        let evaluate = crate::law::dispatch_parts!(&law, n, t => entry_point(n, t));
+        dc_law { law, evaluate }
+    }
 }
 
 const _: () = assert!(std::mem::size_of::<ContactState>() == DC_CONTACT_STATE_DOUBLES * 8);
@@ -336,7 +345,7 @@ pub unsafe extern "C" fn dc_law_new(
                 )));
             }
         }
-        *out = Box::into_raw(Box::new(dc_law { law }));
+        *out = Box::into_raw(Box::new(dc_law::new(law)));
         Ok(())
     })
 }
@@ -419,19 +428,19 @@ unsafe fn fail(err: *mut dc_error, why: impl FnOnce() -> Error) -> dc_status {
     guard(err, || Err(why()))
 }
 
-/// Per-contact entry point. Kept lean: pointer checks, one dispatch (on the
-/// normal composition, then the tangential part), no message formatting
-/// unless there is an error.
+/// Per-contact entry point. Kept lean: pointer checks, then a tail call
+/// through the law's own entry point (chosen once, in [`dc_law_new`]), no
+/// message formatting unless there is an error.
 ///
 /// Panics: the hot path *cannot* panic, so it has no `catch_unwind`.
-/// Everything it runs outside [`fail`] is: null tests, two exhaustive
-/// `match`es (normal composition, tangential part), loads and stores of `f64` through the
+/// Everything it runs outside [`fail`] is: null tests, the law's entry
+/// point (one per normal composition × tangential part), loads and stores of `f64` through the
 /// caller's pointers, `f64` arithmetic, comparisons and `sqrt` (which do
 /// not panic: NaN and infinities are values), `powf` (libm) and fixed-size
 /// `nalgebra::Vector3` operations (no indexing, no bounds checks, no
 /// allocation, no `unwrap`). The error path (`failed`, then [`fail`])
 /// formats the message inside [`guard`]. `tests/c_abi.rs` checks this in the built library's
-/// machine code: nothing reachable from `dc_law_evaluate` other than `fail`
+/// machine code: nothing reachable from `dc_law_evaluate` or an entry point other than `fail`
 /// panics, unwinds, allocates or locks (the one panic routine there,
 /// `panic_cannot_unwind`, is the abort the compiler puts on the unwinding
 /// path of an `extern "C"` function, reached only if a callee unwound).
@@ -439,7 +448,8 @@ unsafe fn fail(err: *mut dc_error, why: impl FnOnce() -> Error) -> dc_status {
 /// Checked per call (`DC_INVALID_ARGUMENT`, state untouched, force zeroed):
 /// see [`ContactLaw::step`] and the header.
 // Cross-language LTO build (docs/liggghts.md, *Speed*): the linker inlines
-// this call, law bodies included, into the LIGGGHTS shim. rustc warns that
+// this call, law bodies included, into the LIGGGHTS shim, so there it
+// dispatches with a match (a pointer call could not be inlined). rustc warns that
 // `inline` is ignored on exported functions (Rust callers in other crates),
 // but still gives the function LLVM's `alwaysinline`, which is what the
 // link-time inliner reads; tests/liggghts_library.rs checks the result.
@@ -467,43 +477,76 @@ pub unsafe extern "C" fn dc_law_evaluate(
         };
         return fail(err, || Error::NullPointer { parameter: which });
     }
-    // One dispatch, then a tail call into a function of its own per composed
-    // law (six arguments, all in registers on x86-64), which saves only the
-    // registers that law uses and holds the cold error path: nothing of
-    // this frame is live after the call.
-    crate::law::dispatch_parts!(&(*law).law, n, t => evaluate_with(&Parts(n, t), pair, contact, state, force, err))
+    if cfg!(demcontact_lto) {
+        crate::law::dispatch_parts!(&(*law).law, n, t => evaluate_parts(n, t, law, pair, contact, state, force, err))
+    } else {
+        // The entry point takes this function's six arguments in the same
+        // registers: a jump, nothing saved or moved.
+        ((*law).evaluate)(law, pair, contact, state, force, err)
+    }
 }
 
-/// The normal and tangential parts of one composed law, passed as one
-/// pointer so that [`evaluate_with`] keeps to six arguments.
-struct Parts<'a, S, D, T>(&'a Composed<S, D>, &'a T);
+/// A law's per-contact entry point: [`dc_law_evaluate`]'s arguments, checked.
+type EvaluateFn = unsafe extern "C" fn(
+    *const dc_law,
+    *const dc_pair,
+    *const dc_contact,
+    *mut dc_contact_state,
+    *mut dc_force,
+    *mut dc_error,
+) -> dc_status;
 
-/// [`dc_law_evaluate`] for one composed law. Hosts fill `pair` and `contact` one double at a time just
-/// before the call; reading them back with wider (vector) loads would stall
-/// on store forwarding, so each double is read by itself. The parts are
-/// read where the law keeps them (the composed law is a local the optimiser
-/// takes apart).
-///
-/// In the cross-language LTO build (docs/liggghts.md, *Speed*) the law
-/// bodies go into `dc_law_evaluate` instead, which the linker then inlines
-/// into the LIGGGHTS shim.
-#[cfg_attr(demcontact_lto, inline(always))]
-#[cfg_attr(not(demcontact_lto), inline(never))]
-unsafe fn evaluate_with<S: Spring, D: Damping, T: Tangential>(
-    parts: &Parts<'_, S, D, T>,
+/// The entry point of the law whose parts are `_n` and `_t` (types only).
+fn entry_point<S: Spring, D: Damping, T: Tangential + HeldByOption>(_n: &Composed<S, D>, _t: &T) -> EvaluateFn
+where
+    Composed<S, D>: HeldBy,
+{
+    evaluate_entry::<S, D, T>
+}
+
+/// [`dc_law_evaluate`] for one composed law, past the pointer checks: takes
+/// the parts from `law` (no match: this entry point was chosen for them).
+#[inline(never)]
+unsafe extern "C" fn evaluate_entry<S: Spring, D: Damping, T: Tangential + HeldByOption>(
+    law: *const dc_law,
+    pair: *const dc_pair,
+    contact: *const dc_contact,
+    state: *mut dc_contact_state,
+    force: *mut dc_force,
+    err: *mut dc_error,
+) -> dc_status
+where
+    Composed<S, D>: HeldBy,
+{
+    let l = &(*law).law;
+    // SAFETY: `dc_law::new` chose this entry point for these parts.
+    let (n, t) = (Composed::<S, D>::held_by(&l.normal), T::held_by(&l.tangential));
+    evaluate_parts(n, t, law, pair, contact, state, force, err)
+}
+
+/// One contact step of the law of parts `n`, `t`. Hosts fill `pair` and
+/// `contact` one double at a time just before the call; reading them back
+/// with wider (vector) loads would stall on store forwarding, so each double
+/// is read by itself. Nothing but the pointers is kept for the error path,
+/// which reads the inputs again (they are `const`).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn evaluate_parts<S: Spring, D: Damping, T: Tangential>(
+    n: &Composed<S, D>,
+    t: &T,
+    law: *const dc_law,
     pair: *const dc_pair,
     contact: *const dc_contact,
     state: *mut dc_contact_state,
     force: *mut dc_force,
     err: *mut dc_error,
 ) -> dc_status {
-    let pair = read_pair(pair);
-    let contact = read_contact(contact);
-    let law = ContactLaw::from_parts(parts.0, parts.1);
-    if law.step(&pair, &contact, &mut *state, &mut *force) {
+    let p = read_pair(pair);
+    let c = read_contact(contact);
+    if ContactLaw::from_parts(n, t).step(&p, &c, &mut *state, &mut *force) {
         DC_OK
     } else {
-        failed(&law, &pair, &contact, state, force, err)
+        failed(law, pair, contact, state, force, err)
     }
 }
 
@@ -511,16 +554,17 @@ unsafe fn evaluate_with<S: Spring, D: Damping, T: Tangential>(
 /// zero the force and name what is wrong ([`ContactLaw::explain`]) in `err`.
 #[cold]
 #[inline(never)]
-unsafe fn failed<S: Spring, D: Damping, T: Tangential>(
-    law: &ContactLaw<S, D, T>,
-    pair: &Pair,
-    contact: &Contact,
+unsafe fn failed(
+    law: *const dc_law,
+    pair: *const dc_pair,
+    contact: *const dc_contact,
     state: *mut dc_contact_state,
     force: *mut dc_force,
     err: *mut dc_error,
 ) -> dc_status {
     *force = ContactForce::default();
-    fail(err, || law.explain(pair, contact, &*state))
+    let (p, c) = (read_pair(pair), read_contact(contact));
+    fail(err, || (*law).law.explain(&p, &c, &*state))
 }
 
 /// `N` doubles from `p`, each with its own 8-byte load.

@@ -196,6 +196,36 @@ impl Tangential for CoulombSpring {
     }
 }
 
+/// The tangential part that a law's `Option<CoulombSpring>` holds:
+/// [`Frictionless`] for `None` (see [`crate::model::HeldBy`], its normal
+/// counterpart).
+pub trait HeldByOption: Sized {
+    /// The part `t` holds.
+    ///
+    /// # Safety
+    /// `t` must hold `Self`: `Some` for [`CoulombSpring`] (undefined
+    /// behaviour otherwise).
+    unsafe fn held_by(t: &Option<CoulombSpring>) -> &Self;
+}
+
+impl HeldByOption for Frictionless {
+    #[inline(always)]
+    unsafe fn held_by(_t: &Option<CoulombSpring>) -> &Self {
+        &Frictionless
+    }
+}
+
+impl HeldByOption for CoulombSpring {
+    #[inline(always)]
+    unsafe fn held_by(t: &Option<CoulombSpring>) -> &Self {
+        match t {
+            Some(c) => c,
+            // SAFETY: the caller's contract.
+            None => unsafe { std::hint::unreachable_unchecked() },
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -180,6 +180,12 @@ fn the_per_contact_path_cannot_panic_allocate_or_lock() {
     const ABORT_ON_UNWIND: &str = "core::panicking::panic_cannot_unwind";
     let mut todo: Vec<u64> = roots.iter().flat_map(|r| by_name(r)).collect();
     assert_eq!(todo.len(), roots.len(), "an export is missing from the disassembly");
+    // `dc_law_evaluate` jumps through the law's entry point (one per
+    // composed law), which a disassembly cannot follow: they are roots.
+    const ENTRY: &str = "demcontact::ffi::evaluate_entry";
+    let entries = by_name(ENTRY);
+    assert!(entries.len() >= 12, "{} per-law entry points found", entries.len());
+    todo.extend(&entries);
     let mut seen: std::collections::BTreeSet<u64> = todo.iter().copied().collect();
     let mut external: std::collections::BTreeSet<String> = Default::default();
     let mut skipped_cold = 0;
@@ -215,7 +221,8 @@ fn the_per_contact_path_cannot_panic_allocate_or_lock() {
                             }
                         }
                     }
-                    // a jump table of a match inside the function
+                    // a jump table of a match inside the function, or
+                    // the jump to a law's entry point (roots, above)
                     _ if op.starts_with('j') => continue,
                     _ => {
                         problems.push(format!("{name}: indirect {op} {args}: target unknown"));
@@ -268,11 +275,8 @@ fn the_per_contact_path_cannot_panic_allocate_or_lock() {
             problems.push(format!("reaches {n}"));
         }
     }
-    let evaluators = reached
-        .iter()
-        .filter(|n| *n == "demcontact::ffi::evaluate_with")
-        .count();
-    assert!(evaluators >= 10, "{evaluators} law bodies reached: {reached:?}");
+    let evaluators = reached.iter().filter(|n| *n == ENTRY).count();
+    assert_eq!(evaluators, entries.len(), "law bodies reached: {reached:?}");
     assert!(skipped_cold >= 1, "the cold error path was not found: {reached:?}");
     assert!(problems.is_empty(), "{problems:#?}\nreached: {reached:#?}");
 }

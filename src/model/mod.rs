@@ -67,6 +67,19 @@ pub struct Composed<S, D> {
     pub separation: Separation,
 }
 
+/// A composition that exactly one variant of [`NormalLaw`] holds (each
+/// registry row's (spring, damper) pair is its own type). The C ABI stores,
+/// with each law, the entry point monomorphised for its composition and
+/// gets the parts back with this, without a second match.
+pub trait HeldBy: Sized {
+    /// The composition `n` holds.
+    ///
+    /// # Safety
+    /// `n` must be the variant that holds `Self` (undefined behaviour
+    /// otherwise): take `Self` from a [`dispatch_normal`] of the same `n`.
+    unsafe fn held_by(n: &NormalLaw) -> &Self;
+}
+
 /// The damping of a [`NormalSpec`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum NormalDamping {
@@ -339,6 +352,20 @@ macro_rules! registry {
                 match self { $( $( NormalLaw::$Law(..) => NormalModel::$Variant ),+ ),+ }
             }
         }
+
+        $( $(
+            impl HeldBy for Composed<$S, $D> {
+                #[inline(always)]
+                unsafe fn held_by(n: &NormalLaw) -> &Self {
+                    match n {
+                        NormalLaw::$Law(c) => c,
+                        // SAFETY: the caller's contract (see `HeldBy`).
+                        #[allow(unreachable_patterns)]
+                        _ => unsafe { std::hint::unreachable_unchecked() },
+                    }
+                }
+            }
+        )+ )+
 
         /// Runs `$body` with `$c` bound to the [`Composed`] parts (concrete
         /// types) of a [`NormalLaw`]: one match, monomorphised bodies.
