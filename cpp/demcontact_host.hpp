@@ -99,6 +99,9 @@ struct Names {
   const char *reference_speed;
   const char *tangential_stiffness;
   const char *tangential_damping_ratio;
+  /// The largest impact speed the time-step check assumes (the core's
+  /// max_impact_speed of dc_law_stable_timestep).
+  const char *max_impact_speed;
   /// Values in messages as script values (law = 'linear') rather than as
   /// deck keywords (law linear).
   bool quoted;
@@ -138,6 +141,7 @@ inline std::string host_message(const std::string &core, const Names &names) {
       std::make_pair("tangential_stiffness", names.tangential_stiffness),
       std::make_pair("tangential_damping_ratio", names.tangential_damping_ratio),
       std::make_pair("restitution", names.restitution),
+      std::make_pair("max_impact_speed", names.max_impact_speed),
   };
   for (size_t k = 0; k < sizeof(map) / sizeof(map[0]); ++k) {
     const std::string field = std::string(map[k].first) + " = ";
@@ -251,10 +255,69 @@ inline bool check_restitution(double e, const char *name, std::string &why) {
   dc_error err;
   const dc_status st = dc_calibrate(DC_NORMAL_LINEAR, DC_SEPARATION_OVERLAP, e, &d, &err);
   if (st == DC_OK) return true;
-  Names n = {NULL, NULL, NULL, name, NULL, NULL, NULL, NULL, false, false};
+  Names n = {NULL, NULL, NULL, name, NULL, NULL, NULL, NULL, NULL, false, false};
   why = st == DC_NO_SOLUTION ? std::string(name) + " = " + number(e) +
                                    ": no damping gives this coefficient of restitution (DC_NO_SOLUTION)"
                              : host_message(err.message, n);
+  return false;
+}
+
+/// A law parameter a host sets on its own (a script attribute, a deck
+/// keyword outside the law's keywords).
+enum Parameter {
+  NORMAL_STIFFNESS,          // dc_law_config.normal_stiffness
+  REFERENCE_SPEED,           // dc_law_config.reference_speed
+  TANGENTIAL_STIFFNESS,      // dc_law_config.tangential_stiffness
+  TANGENTIAL_DAMPING_RATIO,  // dc_law_config.tangential_damping_ratio
+  MAX_IMPACT_SPEED           // max_impact_speed of dc_law_stable_timestep
+};
+
+/// The core's rule and message for `value` of `p`, whatever law it will be
+/// used with: checked by the core function that reads it (dc_law_new on a
+/// law whose model reads it, dc_law_stable_timestep on a unit pair), so a
+/// host holds no range of its own. False with the message, in the host's
+/// names `n`, in `why`.
+inline bool check_parameter(Parameter p, double value, const Names &n, std::string &why) {
+  dc_law_config c;
+  dc_law_config_default(&c);
+  c.damping_kind = DC_DAMPING_RESTITUTION;
+  c.damping_value = 1.0;  // elastic: no calibration to run
+  // a model that reads the parameter (dc_law_info) for the two that only
+  // some models read, else one that needs neither; what else it reads is 1
+  Choices all = normal_models();
+  for (size_t k = 0; k < all.size(); ++k) {
+    dc_model_info info;
+    if (!model_info(all[k].second, info)) continue;
+    const bool stiffness = info.uses_normal_stiffness != 0, speed = info.uses_reference_speed != 0;
+    if (p == NORMAL_STIFFNESS ? stiffness : p == REFERENCE_SPEED ? speed : !stiffness && !speed) {
+      c.normal_model = all[k].second;
+      if (stiffness) c.normal_stiffness = p == NORMAL_STIFFNESS ? value : 1.0;
+      if (speed) c.reference_speed = p == REFERENCE_SPEED ? value : 1.0;
+      break;
+    }
+  }
+  if (p == TANGENTIAL_STIFFNESS) {
+    c.tangential_model = DC_TANGENTIAL_LINEAR;
+    c.tangential_stiffness = value;
+  }
+  if (p == TANGENTIAL_DAMPING_RATIO) {
+    c.tangential_model = DC_TANGENTIAL_MINDLIN;
+    c.tangential_damping_ratio = value;
+  }
+  dc_law *law = NULL;
+  dc_error err;
+  dc_status st = dc_law_new(&c, &law, &err);
+  if (st == DC_OK && p == MAX_IMPACT_SPEED) {
+    // on a unit pair: the speed's own range; a speed too small for the
+    // step of a given pair (DC_NO_SOLUTION) is that pair's time-step check's
+    const dc_pair unit = {1.0, 1.0, 1.0, 1.0, 0.0};
+    double dt = 0.0;
+    st = dc_law_stable_timestep(law, &unit, value, &dt, &err);
+    if (st == DC_NO_SOLUTION) st = DC_OK;
+  }
+  dc_law_free(law);
+  if (st == DC_OK) return true;
+  why = host_message(err.message, n) + " (" + dc_status_name(st) + ")";
   return false;
 }
 

@@ -304,13 +304,23 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     return cmb_->is_wall() ? "fix wall/gran model demcontact" : "pair_style gran model demcontact";
   }
 
-  /* The keywords only this host has; the law's parameters are checked by the
-     core when the laws are built (build_laws). */
+  /* The deck's names of the law's parameters, for the core's messages. */
+  static demcontact::host::Names names(const char *restitution) {
+    const demcontact::host::Names n = {"law",       "separation",       "tangential",
+                                       restitution, "stiffness",        "reference_speed",
+                                       NULL,        "tangential_damping_ratio", "max_impact_speed",
+                                       false,       true};
+    return n;
+  }
+
+  /* max_impact_speed, the one keyword outside the law's, with the core's
+     rule (the law's keywords are checked when the laws are built). */
   void check_settings() {
-    char buf[512];
-    if (!(max_impact_speed_ > 0.0) || !std::isfinite(max_impact_speed_)) {
-      snprintf(buf, sizeof(buf), "%s: max_impact_speed = %g m/s must be finite and > 0", who(),
-               max_impact_speed_);
+    std::string why;
+    if (!demcontact::host::check_parameter(demcontact::host::MAX_IMPACT_SPEED, max_impact_speed_,
+                                           names("coefficientRestitution"), why)) {
+      char buf[512];
+      snprintf(buf, sizeof(buf), "%s: %s", who(), why.c_str());
       error->all(FLERR, buf);
     }
   }
@@ -355,13 +365,8 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         set.tangential_damping_ratio = tangential_damping_ratio_;
         char restitution[64];
         snprintf(restitution, sizeof(restitution), "coefficientRestitution %d %d", i, j);
-        const demcontact::host::Names names = {
-            "law",       "separation",      "tangential",
-            restitution, "stiffness",       "reference_speed",
-            NULL,        "tangential_damping_ratio",
-            false,       true};
         std::string why;
-        tp.law = demcontact::host::make_law(set, names, why);
+        tp.law = demcontact::host::make_law(set, names(restitution), why);
         if (!tp.law) {
           snprintf(buf, sizeof(buf), "%s: %s", who(), why.c_str());
           error->all(FLERR, buf);
@@ -414,19 +419,11 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         double dt_max = 0.0;
         dc_error err;
         const dc_status st = dc_law_stable_timestep(tp.law, &p, max_impact_speed_, &dt_max, &err);
+        // DC_OK: a finite limit > 0 (the core refuses a speed it cannot
+        // give one for, naming it)
         if (st != DC_OK) {
-          snprintf(buf, sizeof(buf), "%s: stable time step for atom types %d and %d: %s", who(),
-                   i, j, err.message);
-          error->all(FLERR, buf);
-        }
-        if (!(dt_max > 0.0) || !std::isfinite(dt_max)) {
-          // e.g. an impact speed so small that the check would pass any step
-          snprintf(buf, sizeof(buf),
-                   "%s: max_impact_speed = %g m/s is too small for the time-step check (the "
-                   "stable time step for contacts between atom types %d and %d at that speed "
-                   "comes out as %g s, no usable limit): give the largest normal impact speed "
-                   "of the run",
-                   who(), max_impact_speed_, i, j, dt_max);
+          snprintf(buf, sizeof(buf), "%s: stable time step for atom types %d and %d: %s (%s)",
+                   who(), i, j, err.message, dc_status_name(st));
           error->all(FLERR, buf);
         }
         if (!(dt <= dt_max)) {

@@ -335,3 +335,85 @@ fn an_impact_beyond_max_impact_speed_warns_once_with_the_speed() {
     let (_, t) = outcome(&OK, "slow-impact");
     assert!(!t.contains("exceeds max_impact_speed"), "{t}");
 }
+
+/// The law's keywords are checked by the core's rules (cpp/demcontact_host.hpp),
+/// not by the shim: the ERROR line carries the core's message with the
+/// deck's keyword for the core's parameter name (tests/yade_errors.rs checks
+/// the same values in YADE's attribute names).
+#[test]
+fn parameter_messages_are_the_cores() {
+    use demcontact::{DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
+    let e = |e: f64| DampingSpec::Restitution(e);
+    let core = |c: LawConfig| Law::new(&c).expect_err("the core refuses it").to_string();
+    let linear = LawConfig::new(NormalModel::Linear, Separation::Force, e(0.5));
+    let hertz = LawConfig::new(NormalModel::Hertz, Separation::Force, e(0.5));
+    let tsuji = LawConfig::new(NormalModel::Tsuji, Separation::Force, e(0.5));
+    let unit = Pair {
+        effective_mass: 1.0,
+        effective_radius: 1.0,
+        effective_young: 1.0,
+        effective_shear: 1.0,
+        friction: 0.0,
+    };
+    let speed = |v: f64| {
+        let law = Law::new(&linear.with_stiffness(1.0)).unwrap();
+        law.stable_timestep(&unit, v).expect_err("refused").to_string()
+    };
+    // (keywords, e, deck keyword, core parameter, core message)
+    let cases = [
+        (
+            "law linear stiffness -1",
+            "0.5",
+            "stiffness",
+            "normal_stiffness",
+            core(linear.with_stiffness(-1.0)),
+        ),
+        (
+            "law hertz reference_speed -1",
+            "0.5",
+            "reference_speed",
+            "reference_speed",
+            core(hertz.with_reference_speed(-1.0)),
+        ),
+        (
+            "tangential_damping_ratio -0.5",
+            "0.5",
+            "tangential_damping_ratio",
+            "tangential_damping_ratio",
+            core(tsuji.with_tangential(TangentialModel::Mindlin, -0.5)),
+        ),
+        (
+            "max_impact_speed -1",
+            "0.5",
+            "max_impact_speed",
+            "max_impact_speed",
+            speed(-1.0),
+        ),
+        (
+            "max_impact_speed 0",
+            "0.5",
+            "max_impact_speed",
+            "max_impact_speed",
+            speed(0.0),
+        ),
+        (
+            "",
+            "1.5",
+            "coefficientRestitution 1 1",
+            "restitution",
+            core(LawConfig::new(NormalModel::Tsuji, Separation::Force, e(1.5))),
+        ),
+    ];
+    for (i, (keywords, e, keyword, parameter, core)) in cases.into_iter().enumerate() {
+        let tail = core
+            .strip_prefix(&format!("{parameter} = "))
+            .unwrap_or_else(|| panic!("the core's message {core:?} does not start with {parameter}"));
+        let model = format!("demcontact tangential history {keywords}");
+        let d = Deck {
+            model: Box::leak(model.into_boxed_str()),
+            e,
+            ..OK
+        };
+        fails_naming(&d, &format!("rule{i}"), &[&format!("{keyword} = {tail}")]);
+    }
+}

@@ -17,7 +17,7 @@ fn load(path: &std::path::Path) -> Value {
 fn yade_bad_parameters_raise_naming_the_parameter() {
     let dir = common::scratch("errors");
     let out = dir.join("results.json");
-    common::run_yade(&dir, 1, "errors.py", &[out.to_str().unwrap()]);
+    let (_, stderr) = common::run_yade(&dir, 1, "errors.py", &[out.to_str().unwrap()]);
     let r = load(&out);
     // (case, exception type, words the message must contain)
     let expect: &[(&str, &str, &[&str])] = &[
@@ -34,7 +34,7 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         ("en_nan", "ValueError", &[".en = NaN"]),
         ("kn_negative", "ValueError", &[".kn = -1"]),
         ("kn_missing", "ValueError", &[".kn = 0", "(0, inf)"]),
-        ("ks_nan", "ValueError", &[".ks = nan"]),
+        ("ks_nan", "ValueError", &[".ks = NaN"]),
         ("positional", "ValueError", &["keyword"]),
         ("material_en", "ValueError", &["DemContactMat.en = 1.5", "(0, 1]"]),
         ("unknown_attribute", "AttributeError", &["colour"]),
@@ -177,19 +177,130 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         assert!(msg.contains(".en = 1e-300"), "{case}: {msg}");
         assert!(!msg.contains("NaN") && !msg.contains("t = "), "{case}: {msg}");
     }
+    // a foreign Law2 on a one-contact scene: refused the step after the
+    // interaction was made (iteration 0), the run stopped after iteration 1
     let foreign = &r["foreign_law2"];
     assert_eq!(foreign["newErrors"], 1, "{foreign}");
+    assert_eq!(foreign["iter"], 2, "the run was not stopped: {foreign}");
     let msg = foreign["lastError"].as_str().unwrap();
+    for w in [
+        "DemContactPhys (bodies 0, 1)",
+        "Law2_ScGeom_DemContactPhys_DemContact",
+        "no demcontact force",
+        "the run stops after iteration 1",
+    ] {
+        assert!(msg.contains(w), "{w:?} missing in {msg}");
+    }
     assert!(
-        msg.contains("Law2_ScGeom_DemContactPhys_DemContact") && msg.contains("no demcontact force"),
-        "{msg}"
+        stderr.contains(msg),
+        "the refusal is not printed (a previous error was): {stderr}"
     );
-    assert_eq!(r["own_law2"]["newErrors"], 0, "{}", r["own_law2"]);
+    parameter_messages_are_the_cores(&r);
+    let own = &r["own_law2"];
+    assert_eq!(own["newErrors"], 0, "{own}");
+    assert_eq!(own["iter"], 400, "{own}");
+    // an impact beyond maxImpactSpeed: one warning with the speed, between
+    // the markers of its scene; none for the default 10 m/s
+    let warnings: Vec<&str> = stderr.lines().filter(|l| l.contains("exceeds")).collect();
+    assert_eq!(warnings.len(), 1, "{stderr}");
+    let w = warnings[0];
+    for word in [
+        "WARNING",
+        "an impact at 2 m/s",
+        "Ip2_FrictMat_FrictMat_DemContactPhys.maxImpactSpeed = 0.5 m/s",
+        "warned once",
+    ] {
+        assert!(w.contains(word), "{word:?} missing in {w}");
+    }
+    let fast = &stderr[stderr.find("impacts {'maxImpactSpeed': 0.5} begin").expect("marker")..];
     assert!(
-        r["own_law2"]["interactions"].as_i64().unwrap() >= 2,
-        "{}",
-        r["own_law2"]
+        fast.find(w).unwrap() < fast.find("impacts {'maxImpactSpeed': 0.5} end").unwrap(),
+        "{stderr}"
     );
+}
+
+/// The Ip2's attributes for the law's parameters are checked by the core's
+/// rules (cpp/demcontact_host.hpp), not by the shim: the message is the
+/// core's, with the attribute's name for the core's parameter name
+/// (tests/liggghts_errors.rs checks the same for the deck's keywords).
+/// (Called with the results of errors.py.)
+fn parameter_messages_are_the_cores(r: &Value) {
+    use demcontact::{DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
+    let e = |e: f64| DampingSpec::Restitution(e);
+    let core = |c: LawConfig| Law::new(&c).expect_err("the core refuses it").to_string();
+    let linear = LawConfig::new(NormalModel::Linear, Separation::Force, e(0.5));
+    let hertz = LawConfig::new(NormalModel::Hertz, Separation::Force, e(0.5));
+    let tsuji = LawConfig::new(NormalModel::Tsuji, Separation::Force, e(0.5));
+    let speed = Law::new(&linear.with_stiffness(1.0))
+        .unwrap()
+        .stable_timestep(
+            &Pair {
+                effective_mass: 1.0,
+                effective_radius: 1.0,
+                effective_young: 1.0,
+                effective_shear: 1.0,
+                friction: 0.0,
+            },
+            f64::NAN,
+        )
+        .expect_err("NaN speed refused")
+        .to_string();
+    // (case, attribute, core parameter, core message)
+    let cases = [
+        (
+            "kn_negative",
+            "kn",
+            "normal_stiffness",
+            core(linear.with_stiffness(-1.0)),
+        ),
+        (
+            "rule_kn_unused",
+            "kn",
+            "normal_stiffness",
+            core(linear.with_stiffness(-1.0)),
+        ),
+        (
+            "rule_ks",
+            "ks",
+            "tangential_stiffness",
+            core(tsuji.with_tangential(TangentialModel::Linear { stiffness: -1.0 }, 0.0)),
+        ),
+        (
+            "rule_reference_speed",
+            "referenceSpeed",
+            "reference_speed",
+            core(hertz.with_reference_speed(-1.0)),
+        ),
+        (
+            "rule_reference_speed_unused",
+            "referenceSpeed",
+            "reference_speed",
+            core(hertz.with_reference_speed(f64::INFINITY)),
+        ),
+        (
+            "rule_tangential_damping",
+            "tangentialDamping",
+            "tangential_damping_ratio",
+            core(tsuji.with_tangential(TangentialModel::Mindlin, -0.5)),
+        ),
+        ("rule_max_impact_speed_nan", "maxImpactSpeed", "max_impact_speed", speed),
+        (
+            "en_above_one",
+            "en",
+            "restitution",
+            core(LawConfig::new(NormalModel::Tsuji, Separation::Force, e(1.5))),
+        ),
+    ];
+    for (case, attribute, parameter, core) in cases {
+        let c = &r[case];
+        assert_eq!(c["raised"], "ValueError", "{case}: {c}");
+        let msg = c["message"].as_str().unwrap();
+        let tail = core
+            .strip_prefix(&format!("{parameter} = "))
+            .unwrap_or_else(|| panic!("{case}: the core's message {core:?} does not start with {parameter}"));
+        let expected = format!("Ip2_FrictMat_FrictMat_DemContactPhys.{attribute} = {tail}");
+        assert!(msg.contains(&expected), "{case}: {msg:?} lacks {expected:?}");
+    }
 }
 
 #[test]

@@ -91,9 +91,11 @@ const char* const kMatName = "DemContactMat";
 const demcontact::host::Names& ip2_names() {
   static const std::string p = std::string(kIp2Name) + ".";
   static const std::string law = p + "law", sep = p + "separation", tan = p + "tangential", en = p + "en",
-                           kn = p + "kn", v = p + "referenceSpeed", ks = p + "ks", td = p + "tangentialDamping";
-  static const demcontact::host::Names names = {law.c_str(), sep.c_str(), tan.c_str(), en.c_str(), kn.c_str(),
-                                                v.c_str(),   ks.c_str(),  td.c_str(),  true,        false};
+                           kn = p + "kn", v = p + "referenceSpeed", ks = p + "ks", td = p + "tangentialDamping",
+                           vmax = p + "maxImpactSpeed";
+  static const demcontact::host::Names names = {law.c_str(), sep.c_str(), tan.c_str(), en.c_str(),
+                                                kn.c_str(),  v.c_str(),   ks.c_str(),  td.c_str(),
+                                                vmax.c_str(), true,       false};
   return names;
 }
 
@@ -128,11 +130,13 @@ struct ErrorLog {
   std::atomic<long> count{0};
   std::mutex mutex;
   std::string last;
-  void record(const std::string& where, const std::string& what) {
+  // `always`: printed even if it is not the first (an error that stops the run)
+  void record(const std::string& where, const std::string& what, bool always = false) {
     long n = count.fetch_add(1);
     std::lock_guard<std::mutex> lock(mutex);
     last = where + ": " + what;
-    if (n == 0) std::fprintf(stderr, "demcontact: %s (further errors are counted in nErrors)\n", last.c_str());
+    if (n == 0 || always)
+      std::fprintf(stderr, "demcontact: %s (further errors are counted in nErrors)\n", last.c_str());
   }
 };
 ErrorLog& errors() {
@@ -185,17 +189,6 @@ py::object raw_constructor(F f) {
       RawConstructor<F>(f), boost::mpl::vector2<void, py::object>(), 1, std::numeric_limits<unsigned>::max()));
 }
 
-template <class T>
-Real positive_or_throw(const char* cls, const char* name, const py::object& value) {
-  Real v = py::extract<Real>(value);
-  if (!(v > 0) || !std::isfinite(v)) {
-    std::ostringstream s;
-    s << cls << "." << name << " = " << v << ": must be finite and > 0";
-    throw std::invalid_argument(s.str());
-  }
-  return v;
-}
-
 }  // namespace demcontact_yade
 
 // What YADE's REGISTER_CLASS_INDEX and class-name macros expand to (YADE ships
@@ -231,6 +224,7 @@ class DemContactPhys : public FrictPhys {
   Real fn;                   // signed normal force of the last step (repulsive > 0)
   unsigned int flags;        // DC_FLAG_* of the last step
   bool evaluated = false;    // seen by our Law2 (a foreign Law2 leaves it false)
+  long made_at = -1;         // iteration the Ip2 made it (-1: loaded or made from Python)
 
   DemContactPhys() : FrictPhys(), law(nullptr), fn(0), flags(0) {
     std::memset(&pair, 0, sizeof pair);
@@ -358,12 +352,14 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
   const dc_law* law = nullptr;
   // A DemContactPhys handled by another Law2 (it is a FrictPhys, so e.g.
   // Law2_ScGeom_FrictPhys_CundallStrack takes it and, with kn = ks = 0,
-  // applies no force): one interaction this Ip2 made is watched until a
-  // later step shows whether our Law2 saw it (check_law).
-  std::mutex probe_mutex;
-  boost::weak_ptr<IPhys> probe;
-  long probe_iter = 0;
+  // applies no force): InteractionLoop calls this Ip2 on every step for
+  // every interaction, before the Law2, so the step after an interaction
+  // was made shows whether our Law2 saw it (check_law), from the first
+  // interaction on; until then one relaxed load per interaction and step.
   std::atomic<bool> law_checked{false};
+  // An impact faster than maxImpactSpeed (the time-step check did not
+  // cover it): warned once, as LIGGGHTS's shim.
+  std::atomic<bool> warned_impact{false};
 
   Ip2_FrictMat_FrictMat_DemContactPhys() { dc_law_config_default(&config); }
   ~Ip2_FrictMat_FrictMat_DemContactPhys() override {}
@@ -391,6 +387,21 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
          prm.separation_name);
     name(dc_tangential_model_from_name(prm.tangential_name.c_str(), &c.tangential_model, &err), n.tangential_model,
          prm.tangential_name);
+    // the core's rules for the parameters that a law may not read (0 = not
+    // given for kn, ks, referenceSpeed), in the attributes' names
+    const struct {
+      demcontact::host::Parameter p;
+      Real value;
+      bool given;
+    } own[] = {{demcontact::host::NORMAL_STIFFNESS, prm.kn, prm.kn != 0},
+               {demcontact::host::TANGENTIAL_STIFFNESS, prm.ks, prm.ks != 0},
+               {demcontact::host::REFERENCE_SPEED, prm.referenceSpeed, prm.referenceSpeed != 0},
+               {demcontact::host::TANGENTIAL_DAMPING_RATIO, prm.tangentialDamping, true},
+               {demcontact::host::MAX_IMPACT_SPEED, prm.maxImpactSpeed, true}};
+    for (const auto& o : own) {
+      std::string why;
+      if (o.given && !demcontact::host::check_parameter(o.p, o.value, n, why)) throw std::invalid_argument(why);
+    }
     c.damping_kind = DC_DAMPING_RESTITUTION;
     c.damping_value = prm.en;
     c.normal_stiffness = prm.kn;
@@ -407,7 +418,8 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
   void go(const boost::shared_ptr<Material>& m1, const boost::shared_ptr<Material>& m2,
           const boost::shared_ptr<Interaction>& I) override;
   void check_timestep(DemContactPhys& p, int id1, int id2) const;
-  void check_law(const boost::shared_ptr<DemContactPhys>& p);
+  void check_law(const IPhys& p, int id1, int id2);
+  void check_impact_speed(const Interaction* I, int id1, int id2);
 
   void pySetAttr(const std::string& key, const py::object& v) override;
   py::dict pyDict() const override;
@@ -475,9 +487,12 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>&
                                              const boost::shared_ptr<Material>& m2,
                                              const boost::shared_ptr<Interaction>& I) {
   boost::shared_ptr<IPhys>& phys = abi::at<boost::shared_ptr<IPhys>>(I.get(), abi::interaction_phys);
-  if (phys) return;
   const int id1 = abi::at<int>(I.get(), abi::interaction_id1);
   const int id2 = abi::at<int>(I.get(), abi::interaction_id2);
+  if (phys) {
+    if (!law_checked.load(std::memory_order_relaxed)) check_law(*phys, id1, id2);
+    return;
+  }
   const FrictMat* f1 = static_cast<const FrictMat*>(m1.get());
   const FrictMat* f2 = static_cast<const FrictMat*>(m2.get());
   boost::shared_ptr<DemContactPhys> p(new DemContactPhys);
@@ -525,27 +540,56 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>&
   }
   p->config = pair_config;
   p->tangensOfFrictionAngle = mu;
+  p->made_at = abi::at<long>(scene, abi::scene_iter);
   phys = p;
-  if (!law_checked.load(std::memory_order_relaxed)) check_law(p);
+  if (!warned_impact.load(std::memory_order_relaxed)) check_impact_speed(I.get(), id1, id2);
 }
 
-void Ip2_FrictMat_FrictMat_DemContactPhys::check_law(const boost::shared_ptr<DemContactPhys>& p) {
-  std::lock_guard<std::mutex> lock(probe_mutex);
-  if (law_checked) return;
+// An interaction made in an earlier step that our Law2 did not evaluate is
+// handled by another Law2: a clear error, and the run stops after this step
+// (Scene::stopAtIter; nothing can raise inside the interaction loop).
+void Ip2_FrictMat_FrictMat_DemContactPhys::check_law(const IPhys& phys, int id1, int id2) {
+  const DemContactPhys* p = dynamic_cast<const DemContactPhys*>(&phys);
   const long iter = abi::at<long>(scene, abi::scene_iter);
-  boost::shared_ptr<IPhys> old = probe.lock();
-  if (old && probe_iter < iter) {
-    law_checked = true;
-    if (!static_cast<const DemContactPhys*>(old.get())->evaluated)
-      errors().record(kPhysName, std::string("an interaction made by ") + kIp2Name + " at iteration " +
-                                     std::to_string(probe_iter) + " was not evaluated by " + kLawName +
-                                     ": another Law2 functor of the InteractionLoop takes DemContactPhys (it is a "
-                                     "FrictPhys, e.g. Law2_ScGeom_FrictPhys_CundallStrack, which sees kn = ks = 0), "
-                                     "so no demcontact force is applied; use " + kLawName);
-  } else if (!old && p->law) {
-    probe = p;
-    probe_iter = iter;
+  if (!p || p->made_at < 0 || p->made_at >= iter) return;  // not made by the loop in an earlier step
+  if (p->evaluated) {
+    law_checked.store(true, std::memory_order_relaxed);
+    return;
   }
+  if (law_checked.exchange(true)) return;  // one report
+  abi::at<long>(scene, abi::scene_stop_at_iter) = iter + 1;
+  std::ostringstream where;
+  where << kPhysName << " (bodies " << id1 << ", " << id2 << ")";
+  errors().record(where.str(),
+                  std::string("made by ") + kIp2Name + ", but not evaluated by " + kLawName +
+                      ": another Law2 functor of the InteractionLoop takes DemContactPhys (it is a FrictPhys, e.g. "
+                      "Law2_ScGeom_FrictPhys_CundallStrack, which sees kn = ks = 0), so no demcontact force is "
+                      "applied; use " + kLawName + " (the run stops after iteration " + std::to_string(iter) + ")",
+                  true);
+}
+
+// The speed of an impact at the step its interaction is made (the normal
+// part of v_2 - v_1 at the contact point, as Law2::go computes it).
+void Ip2_FrictMat_FrictMat_DemContactPhys::check_impact_speed(const Interaction* I, int id1, int id2) {
+  const ScGeom* geom =
+      dynamic_cast<const ScGeom*>(abi::at<boost::shared_ptr<IGeom>>(I, abi::interaction_geom).get());
+  if (!geom) return;
+  const State* s1 = abi::at<boost::shared_ptr<State>>(Body::byId(id1, scene).get(), abi::body_state).get();
+  const State* s2 = abi::at<boost::shared_ptr<State>>(Body::byId(id2, scene).get(), abi::body_state).get();
+  const Vector3r& cp = geom->contactPoint;
+  const Vector3r v =
+      (abi::at<Vector3r>(s2, abi::state_vel) +
+       abi::at<Vector3r>(s2, abi::state_angvel).cross(cp - abi::at<Vector3r>(s2, abi::state_pos))) -
+      (abi::at<Vector3r>(s1, abi::state_vel) +
+       abi::at<Vector3r>(s1, abi::state_angvel).cross(cp - abi::at<Vector3r>(s1, abi::state_pos)));
+  const Real speed = std::fabs(v.dot(geom->normal));
+  if (!(speed > prm.maxImpactSpeed) || warned_impact.exchange(true)) return;
+  std::fprintf(stderr,
+               "WARNING: demcontact: %s: an impact at %g m/s (bodies %d and %d at iteration %ld) exceeds "
+               "%s.maxImpactSpeed = %g m/s, the speed the time-step check assumed; O.dt may be unstable for it "
+               "(raise maxImpactSpeed to have it checked; warned once)\n",
+               kIp2Name, double(speed), id1, id2, abi::at<long>(scene, abi::scene_iter), kIp2Name,
+               double(prm.maxImpactSpeed));
 }
 
 // The time-step check of LIGGGHTS's shim, per new interaction (YADE has no
@@ -558,7 +602,8 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_timestep(DemContactPhys& p, int
   double dt_max = 0.0;
   dc_error err;
   const dc_status st = dc_law_stable_timestep(p.law, &p.pair, prm.maxImpactSpeed, &dt_max, &err);
-  if (st == DC_OK && dt > 0.0 && std::isfinite(dt) && dt <= dt_max && dt_max > 0.0 && std::isfinite(dt_max)) return;
+  // DC_OK: a finite limit > 0 (the core refuses a speed it cannot give one for)
+  if (st == DC_OK && dt > 0.0 && std::isfinite(dt) && dt <= dt_max) return;
   std::ostringstream where, what;
   where << kIp2Name << " (bodies " << id1 << ", " << id2 << ")";
   if (st != DC_OK)
@@ -567,10 +612,6 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_timestep(DemContactPhys& p, int
                                                "max_impact_speed", std::string(kIp2Name) + ".maxImpactSpeed");
   else if (!(dt > 0.0) || !std::isfinite(dt))
     what << "O.dt = " << dt << " s: the time step must be finite and > 0";
-  else if (!(dt_max > 0.0) || !std::isfinite(dt_max))
-    what << kIp2Name << ".maxImpactSpeed = " << prm.maxImpactSpeed
-         << " m/s is too small for the time-step check (the stable step at that speed comes out as " << dt_max
-         << " s, no usable limit)";
   else
     what << "O.dt = " << dt << " s is too large for a stable integration of this contact (R* = "
          << p.pair.effective_radius << " m, m* = " << p.pair.effective_mass << " kg, impacts up to " << kIp2Name
@@ -689,19 +730,16 @@ py::dict DemContactPhys::pyDict() const {
 }
 
 void Ip2_FrictMat_FrictMat_DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
-  const char* c = kIp2Name;
   if (key == "law") prm.law_name = py::extract<std::string>(v);
   else if (key == "separation") prm.separation_name = py::extract<std::string>(v);
   else if (key == "tangential") prm.tangential_name = py::extract<std::string>(v);
   else if (key == "en") prm.en = py::extract<Real>(v);
-  else if (key == "kn") prm.kn = positive_or_throw<Real>(c, "kn", v);
-  else if (key == "ks") prm.ks = positive_or_throw<Real>(c, "ks", v);
-  else if (key == "tangentialDamping") {
-    Real x = py::extract<Real>(v);
-    if (!(x >= 0) || !std::isfinite(x)) throw std::invalid_argument(std::string(c) + ".tangentialDamping must be finite and >= 0");
-    prm.tangentialDamping = x;
-  } else if (key == "referenceSpeed") prm.referenceSpeed = positive_or_throw<Real>(c, "referenceSpeed", v);
-  else if (key == "maxImpactSpeed") prm.maxImpactSpeed = positive_or_throw<Real>(c, "maxImpactSpeed", v);
+  // checked with the core's rules by callPostLoad (after every set)
+  else if (key == "kn") prm.kn = py::extract<Real>(v);
+  else if (key == "ks") prm.ks = py::extract<Real>(v);
+  else if (key == "tangentialDamping") prm.tangentialDamping = py::extract<Real>(v);
+  else if (key == "referenceSpeed") prm.referenceSpeed = py::extract<Real>(v);
+  else if (key == "maxImpactSpeed") prm.maxImpactSpeed = py::extract<Real>(v);
   else IPhysFunctor::pySetAttr(key, v);
 }
 
@@ -1029,9 +1067,15 @@ py::dict self_check_report() {
   double dt = py::extract<double>(O.attr("dt"));
   long iter = py::extract<long>(O.attr("iter"));
   bool periodic = py::extract<bool>(O.attr("periodic"));
+  // stopAtIter is written by the shim (a foreign Law2 stops the run): set
+  // from Python, read here, restored
+  const long stop_before = py::extract<long>(O.attr("stopAtIter"));
+  O.attr("stopAtIter") = 987654321L;
+  const long stop_seen = abi::at<long>(scp, abi::scene_stop_at_iter);
+  O.attr("stopAtIter") = stop_before;
   p.expect("Scene", same(abi::at<Real>(scp, abi::scene_dt), dt) && abi::at<long>(scp, abi::scene_iter) == iter &&
-                        abi::at<bool>(scp, abi::scene_is_periodic) == periodic,
-           "dt/iter/isPeriodic not at 0x1b8/0x1c0/0x1f0");
+                        abi::at<bool>(scp, abi::scene_is_periodic) == periodic && stop_seen == 987654321L,
+           "dt/iter/stopAtIter/isPeriodic not at 0x1b8/0x1c0/0x1e0/0x1f0");
   p.report["ok"] = p.ok;
   return p.report;
 }

@@ -399,6 +399,9 @@ constexpr std::size_t state_pos = 0x58, state_vel = 0x90, state_mass = 0xa8, sta
 constexpr std::size_t sphere_radius = 0x60;
 // Scene (Scene::moveToNextTimeStep, CundallStrack::go)
 constexpr std::size_t scene_forces = 0x20, scene_dt = 0x1b8, scene_iter = 0x1c0, scene_is_periodic = 0x1f0;
+// Scene::stopAtIter (SimulationFlow::singleAction: after moveToNextTimeStep,
+// stopAtIter > 0 && iter == stopAtIter ends the run)
+constexpr std::size_t scene_stop_at_iter = 0x1e0;
 
 template <class T>
 inline T& at(const void* base, std::size_t offset) {

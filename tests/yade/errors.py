@@ -26,6 +26,15 @@ attempt('kn_negative', lambda: IP2(law='linear', kn=-1.0, en=0.5))
 attempt('kn_missing', lambda: IP2(law='linear', en=0.5))
 attempt('ks_nan', lambda: IP2(tangential='linear', ks=float('nan')))
 attempt('positional', lambda: IP2('tsuji'))
+# the core's rules and ranges for the law's parameters (tests/yade_errors.rs
+# compares with the core's messages; tests/liggghts_errors.rs the same for
+# the deck's keywords)
+attempt('rule_kn_unused', lambda: IP2(kn=-1.0))
+attempt('rule_ks', lambda: IP2(tangential='linear', ks=-1.0))
+attempt('rule_reference_speed', lambda: IP2(law='hertz', referenceSpeed=-1.0, en=0.5))
+attempt('rule_reference_speed_unused', lambda: IP2(referenceSpeed=float('inf')))
+attempt('rule_tangential_damping', lambda: IP2(tangentialDamping=-0.5))
+attempt('rule_max_impact_speed_nan', lambda: IP2(maxImpactSpeed=float('nan')))
 attempt('unknown_attribute', lambda: IP2(colour='red'))
 attempt('valid', lambda: IP2(law='tsuji', separation='force', en=0.5))
 attempt('material_en', lambda: DemContactMat(en=1.5))
@@ -131,8 +140,9 @@ attempt('material_en_loaded', lambda: O.load(saved))
 attempt('en_no_solution', lambda: IP2(law='hertz', separation='overlap', referenceSpeed=1.0, en=1e-300))
 attempt('en_no_solution_tsuji', lambda: IP2(en=1e-300))
 # DemContactPhys with a foreign Law2 (CundallStrack takes FrictPhys): refused
-# (counted, printed once) once a later interaction shows ours never ran
-def three_spheres(law2):
+# from the first interaction (one contact): the error is counted, printed,
+# and the run stops after the step that found it
+def one_contact(law2):
     O.reset()
     O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
                  InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [IP2(en=0.5)], [law2]),
@@ -140,15 +150,36 @@ def three_spheres(law2):
     m = O.materials.append(FrictMat(young=5e6, poisson=0.45, frictionAngle=0.46, density=2500))
     O.bodies.append(utils.sphere((0, 0, 0), 5e-3, material=m))
     O.bodies.append(utils.sphere((9.9e-3, 0, 0), 5e-3, material=m))
-    c = O.bodies.append(utils.sphere((20.1e-3, 0, 0), 5e-3, material=m))
-    O.bodies[c].state.vel = (-1, 0, 0)
     before = Law2_ScGeom_DemContactPhys_DemContact.nErrors
     O.dt = 1e-6
     O.run(400, True)
     return {'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
             'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
+            'iter': O.iter,
             'interactions': len([i for i in O.interactions if i.isReal])}
-out['foreign_law2'] = three_spheres(Law2_ScGeom_FrictPhys_CundallStrack())
-out['own_law2'] = three_spheres(Law2_ScGeom_DemContactPhys_DemContact())
+out['foreign_law2'] = one_contact(Law2_ScGeom_FrictPhys_CundallStrack())
+out['own_law2'] = one_contact(Law2_ScGeom_DemContactPhys_DemContact())
+# an impact faster than maxImpactSpeed: one warning on stderr with its speed
+# (two such impacts, 2 m/s each: warned once), none at the default 10 m/s
+def impacts(**ip2):
+    O.reset()
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [IP2(en=0.5, **ip2)],
+                                 [Law2_ScGeom_DemContactPhys_DemContact()]),
+                 NewtonIntegrator(gravity=(0, 0, 0), damping=0)]
+    m = O.materials.append(FrictMat(young=5e6, poisson=0.45, frictionAngle=0.46, density=2500))
+    for y in (0.0, 0.05):
+        a = O.bodies.append(utils.sphere((-5.02e-3, y, 0), 5e-3, material=m))
+        b = O.bodies.append(utils.sphere((5.02e-3, y, 0), 5e-3, material=m))
+        O.bodies[a].state.vel = (1, 0, 0)
+        O.bodies[b].state.vel = (-1, 0, 0)
+    O.dt = 1e-6
+    sys.stderr.flush()
+    print('impacts', ip2, 'begin', file=sys.stderr, flush=True)
+    O.run(200, True)
+    print('impacts', ip2, 'end', file=sys.stderr, flush=True)
+    return {'interactions_made': O.iter}
+out['impacts_fast'] = impacts(maxImpactSpeed=0.5)
+out['impacts_default'] = impacts()
 json.dump(out, open(sys.argv[1], 'w'), indent=1)
 print('errors.py done')
