@@ -314,8 +314,9 @@ pub fn convergence(
     let refo = reference::solve(&c)?;
     if !refo.separated {
         return Err(Error::NoSolution(format!(
-            "{} with {separation:?} separation and damping {damping} sticks (e = 0): no convergence study",
-            model.name()
+            "{} with {} separation and damping {damping} sticks (e = 0): no convergence study",
+            model.name(),
+            separation.name()
         )));
     }
     let r = Reference {

@@ -63,7 +63,7 @@ fn negative_values() {
         "--speed",
         "1",
     ]));
-    assert_names(&err, &["--stiffness", "(0, inf)"]);
+    assert_names(&err, &["--stiffness", "[1e-20, 1e20]"]);
 }
 
 #[test]
@@ -271,5 +271,315 @@ fn unknown_subcommand_and_help() {
         "--young",
     ] {
         assert!(help.contains(flag), "help lacks {flag}");
+    }
+}
+
+// ---- every numeric flag of every subcommand, with bad values -----------------
+
+/// The values every numeric flag is tried with (issue 13: 58 bad argument
+/// sets, 6 errors naming no argument).
+const BAD_VALUES: [&str; 10] = ["0", "-1", "NaN", "inf", "-inf", "1e300", "1e-320", "", "abc", "1e21"];
+
+/// Known cases left to the core (issue 13, "Wrong answers with DC_OK" and
+/// the reference solver's limits): a heavily overdamped `--damping` and a
+/// subnormal `--restitution` are fixed in the reference solver and the
+/// calibration on branch dyn-range (tests/cli_overdamped.rs); skipped here.
+const KNOWN: [(&str, &str); 2] = [("--damping", "1e300"), ("--restitution", "1e-320")];
+
+/// Words of the solvers' internals that a message must not show.
+const INTERNAL: [&str; 12] = [
+    " t = ",
+    "state",
+    "subdivision",
+    "f64",
+    "u32",
+    "Some(",
+    "None",
+    "Overlap",
+    "NormalModel",
+    "Separation::",
+    "Error::",
+    "panicked",
+];
+
+/// One numeric flag in one command line: `args` with `{}` where its value
+/// goes, the flag, and its allowed range as the message states it and as a
+/// predicate on the parsed value.
+struct Case {
+    args: Vec<String>,
+    flag: &'static str,
+    allowed: &'static str,
+    ok: fn(f64) -> bool,
+}
+
+fn unit_interval(v: f64) -> bool {
+    v > 0.0 && v <= 1.0
+}
+fn non_negative(v: f64) -> bool {
+    v >= 0.0
+}
+fn positive(v: f64) -> bool {
+    v > 0.0
+}
+fn physical(v: f64) -> bool {
+    (1e-20..=1e20).contains(&v)
+}
+fn poisson(v: f64) -> bool {
+    v > -1.0 && v <= 0.5
+}
+fn tolerance(v: f64) -> bool {
+    (1e-10..1.0).contains(&v)
+}
+fn points(v: f64) -> bool {
+    v.fract() == 0.0 && (1.0..=60.0).contains(&v)
+}
+fn phases(v: f64) -> bool {
+    v.fract() == 0.0 && (1.0..=1000.0).contains(&v)
+}
+
+/// `base` with `flag {}` set (replacing the flag if `base` has it, and the
+/// flags it excludes).
+fn case(base: &[&str], flag: &'static str, allowed: &'static str, ok: fn(f64) -> bool) -> Case {
+    let mut args: Vec<String> = base.iter().map(|s| s.to_string()).collect();
+    let excluded: &[&str] = match flag {
+        "--damping" => &["--restitution"],
+        "--restitution" => &["--damping"],
+        "--mass" => &["--density"],
+        "--density" => &["--mass"],
+        _ => &[],
+    };
+    for f in std::iter::once(&flag).chain(excluded) {
+        if let Some(i) = args.iter().position(|a| a == f) {
+            args.drain(i..i + 2);
+        }
+    }
+    args.push(flag.into());
+    args.push("{}".into());
+    Case {
+        args,
+        flag,
+        allowed,
+        ok,
+    }
+}
+
+/// Runs every case with every bad value: exit status 2 (never a signal or a
+/// panic), nothing on stdout; a value outside the flag's range (or no
+/// number) is refused naming the flag and its allowed range; a value inside
+/// it runs, or is refused naming a flag; no message shows internals.
+fn check_all(cases: &[Case]) -> usize {
+    let mut runs = 0;
+    for c in cases {
+        for v in BAD_VALUES {
+            if KNOWN.contains(&(c.flag, v)) {
+                continue;
+            }
+            let args: Vec<String> = c.args.iter().map(|a| a.replace("{}", v)).collect();
+            let a: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
+            let out = cli_common::run(&a);
+            runs += 1;
+            let err = String::from_utf8_lossy(&out.stderr);
+            let parsed = v.trim().parse::<f64>().ok().filter(|x| x.is_finite());
+            let in_range = parsed.is_some_and(c.ok);
+            assert!(
+                out.status.code().is_some(),
+                "{a:?}: killed by a signal ({:?}): {err}",
+                out.status
+            );
+            for w in INTERNAL {
+                assert!(!err.contains(w), "{a:?}: message shows {w:?}: {err}");
+            }
+            if out.status.success() {
+                assert!(in_range, "{a:?}: accepted a value outside {}", c.allowed);
+                continue;
+            }
+            assert_eq!(out.status.code(), Some(2), "{a:?}: {err}");
+            assert!(out.stdout.is_empty(), "{a:?}: output on stdout with an error");
+            if in_range {
+                // refused for what it does with the other values: names a flag
+                assert!(err.contains("--"), "{a:?}: names no flag: {err}");
+            } else {
+                assert_names(&err, &[c.flag, "allowed range", c.allowed]);
+            }
+        }
+    }
+    runs
+}
+
+/// The models and criteria, in turns (each flag meets each model).
+fn laws() -> Vec<(&'static str, &'static str)> {
+    use demcontact::{NormalModel, Separation};
+    NormalModel::ALL
+        .iter()
+        .enumerate()
+        .map(|(i, m)| (m.name(), Separation::ALL[i % Separation::ALL.len()].name()))
+        .collect()
+}
+
+#[test]
+fn collide_flags_one_by_one() {
+    let mut cases = Vec::new();
+    for (m, s) in laws() {
+        let base = ["collide", "--model", m, "--separation", s, "--restitution", "0.5"];
+        cases.push(case(&base, "--restitution", "(0, 1]", unit_interval));
+        cases.push(case(&base, "--damping", "[0, inf)", non_negative));
+        cases.push(case(&base, "--dt", "(0, inf)", positive));
+    }
+    let linear = [
+        "collide",
+        "--model",
+        "linear",
+        "--separation",
+        "force",
+        "--restitution",
+        "0.5",
+        "--stiffness",
+        "1e4",
+        "--mass",
+        "0.01",
+        "--speed",
+        "1",
+    ];
+    for f in ["--stiffness", "--mass", "--speed"] {
+        cases.push(case(&linear, f, "[1e-20, 1e20]", physical));
+    }
+    let with_radius: Vec<&str> = linear.iter().copied().chain(["--radius", "0.005"]).collect();
+    for f in ["--radius", "--density"] {
+        cases.push(case(&with_radius, f, "[1e-20, 1e20]", physical));
+    }
+    for (m, s) in laws().into_iter().filter(|(m, _)| *m != "linear") {
+        let base = [
+            "collide",
+            "--model",
+            m,
+            "--separation",
+            s,
+            "--restitution",
+            "0.5",
+            "--young",
+            "5e6",
+            "--poisson",
+            "0.45",
+            "--radius",
+            "0.005",
+            "--density",
+            "2500",
+            "--speed",
+            "1",
+        ];
+        for f in ["--young", "--radius", "--density", "--mass", "--speed"] {
+            cases.push(case(&base, f, "[1e-20, 1e20]", physical));
+        }
+        cases.push(case(&base, "--poisson", "(-1, 0.5]", poisson));
+        cases.push(case(&base, "--dt", "(0, inf)", positive));
+    }
+    let runs = check_all(&cases);
+    assert!(runs > 300, "{runs}");
+}
+
+#[test]
+fn calibrate_and_accuracy_flags_one_by_one() {
+    let mut cases = Vec::new();
+    for (m, s) in laws() {
+        let base = ["calibrate", "--model", m, "--separation", s, "--restitution", "0.5"];
+        cases.push(case(&base, "--restitution", "(0, 1]", unit_interval));
+        let study = [
+            "accuracy",
+            "--model",
+            m,
+            "--separation",
+            s,
+            "--points",
+            "2",
+            "--phases",
+            "1",
+        ];
+        cases.push(case(&study, "--restitution", "(0, 1]", unit_interval));
+        cases.push(case(&study, "--damping", "[0, inf)", non_negative));
+        cases.push(case(&study, "--largest-dt", "(0, inf)", positive));
+        cases.push(case(&study, "--target-error", "[1e-10, 1)", tolerance));
+    }
+    // --points and --phases: the cost grows with them, so with one law
+    let study = [
+        "accuracy",
+        "--model",
+        "linear",
+        "--separation",
+        "force",
+        "--points",
+        "2",
+        "--phases",
+        "1",
+    ];
+    cases.push(case(&study, "--points", "[1, 60]", points));
+    cases.push(case(&study, "--phases", "[1, 1000]", phases));
+    // the dt advisor with physical parameters
+    let advisor = [
+        "accuracy",
+        "--model",
+        "tsuji",
+        "--separation",
+        "force",
+        "--phases",
+        "1",
+        "--target-error",
+        "1e-2",
+        "--young",
+        "5e6",
+        "--poisson",
+        "0.45",
+        "--radius",
+        "0.005",
+        "--density",
+        "2500",
+        "--speed",
+        "1",
+    ];
+    cases.push(case(&advisor, "--speed", "[1e-20, 1e20]", physical));
+    cases.push(case(&advisor, "--young", "[1e-20, 1e20]", physical));
+    let runs = check_all(&cases);
+    assert!(runs > 150, "{runs}");
+}
+
+/// The physical range holds what it promises: at its corners, the
+/// combinations that make the overlap scale largest and smallest (and every
+/// parameter at one end), the collision runs with the requested e (the
+/// reference solver meets the calibration to 1e-6, far below the tolerance
+/// the corners could break: a non-finite scale gives no e at all).
+#[test]
+fn the_corners_of_the_physical_range_run() {
+    let (lo, hi) = ("1e-20", "1e20");
+    for (m, s) in laws() {
+        let corners: Vec<Vec<&str>> = if m == "linear" {
+            // δ0 = v0 sqrt(m*/k)
+            vec![
+                vec!["--stiffness", lo, "--mass", hi, "--speed", hi],
+                vec!["--stiffness", hi, "--mass", lo, "--speed", lo],
+                vec!["--stiffness", lo, "--radius", hi, "--density", hi, "--speed", hi],
+                vec!["--stiffness", hi, "--radius", lo, "--density", lo, "--speed", lo],
+            ]
+        } else {
+            // δ0 = (m* v0²/k)^(2/5), k ∝ E* sqrt(R*)
+            vec![
+                vec!["--young", lo, "--radius", hi, "--density", hi, "--speed", hi],
+                vec!["--young", hi, "--radius", lo, "--density", lo, "--speed", lo],
+                vec!["--young", lo, "--radius", lo, "--density", lo, "--speed", lo],
+                vec!["--young", hi, "--radius", hi, "--mass", hi, "--speed", hi],
+            ]
+        };
+        for corner in corners {
+            let mut a = vec!["collide", "--model", m, "--separation", s, "--restitution", "0.5"];
+            if m != "linear" {
+                a.extend(["--poisson", "0.45"]);
+            }
+            a.extend(corner);
+            let j = cli_common::json(&a);
+            let e = cli_common::f(&j, "restitution");
+            assert!((e - 0.5).abs() < 1e-6, "{a:?}: e = {e}");
+            for k in ["contact_time", "peak_force", "max_overlap"] {
+                let x = cli_common::f(&j, k);
+                assert!(x.is_finite() && x > 0.0, "{a:?}: {k} = {x}");
+            }
+        }
     }
 }

@@ -5,6 +5,7 @@ use super::args::{AccuracyArgs, IntegratorChoice, TableFormat};
 use super::error::CliError;
 use super::table::{num, sci, Table};
 use demcontact::accuracy::{self, Convergence, DtAdvice, Integrator};
+use demcontact::collision::{reference, Collision};
 use demcontact::{calibration, NormalModel, Separation};
 use serde_json::json;
 
@@ -147,22 +148,29 @@ pub fn run(args: &AccuracyArgs) -> Result<String, CliError> {
     }
     let e = args.restitution;
     let dts = accuracy::dt_grid(args.largest_dt, 2f64.sqrt(), args.points as usize);
+    let flag = if args.damping.is_some() {
+        "--damping"
+    } else {
+        "--restitution"
+    };
     let mut studies = Vec::new();
     for model in models(args.model) {
         for sep in separations(args.separation) {
             let damping = match args.damping {
                 Some(d) => d,
-                None => calibration::calibrate(model, sep, e)?,
+                None => calibration::calibrate(model, sep, e).map_err(|e| CliError::core(e, flag))?,
             };
+            // the smallest step of the grid takes at most the solvers' number
+            // of steps (refused before the study, not after hours)
+            let unit = Collision::normalised(model, sep, damping).map_err(|e| CliError::core(e, flag))?;
+            let r = reference::solve(&unit).map_err(|e| CliError::core(e, flag))?;
+            let smallest = dts.iter().copied().fold(f64::INFINITY, f64::min);
+            super::collide::check_step_count(r.contact_time, 1.0, smallest, false, "--largest-dt")?;
             for integ in integrators(args.integrator) {
-                studies.push(accuracy::convergence(
-                    model,
-                    sep,
-                    damping,
-                    integ,
-                    &dts,
-                    args.phases as usize,
-                )?);
+                studies.push(
+                    accuracy::convergence(model, sep, damping, integ, &dts, args.phases as usize)
+                        .map_err(|e| CliError::core_dt(e, flag, "--largest-dt"))?,
+                );
             }
         }
     }
@@ -184,7 +192,8 @@ pub fn run(args: &AccuracyArgs) -> Result<String, CliError> {
         };
         let (c, physical) = super::collide::collision(&law, &args.physical)?;
         for integ in integrators(args.integrator) {
-            let a = accuracy::advise_dt(&c, integ, tol, args.phases as usize)?;
+            let a = accuracy::advise_dt(&c, integ, tol, args.phases as usize)
+                .map_err(|e| CliError::core(e, "--target-error"))?;
             let case = format!("{} {}{}", model.name(), sep.name(), if physical { " (SI)" } else { "" });
             advice.push((case, a));
         }

@@ -87,38 +87,38 @@ pub struct LawArgs {
     pub separation: Separation,
     /// Normalised damping: a = q/(2 sqrt(m* k)) (linear), α (tsuji, m* convention) or
     /// b = q t0/m* (hertz); >= 0
-    #[arg(long, value_name = "A", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long, value_name = "A", value_parser = damping, allow_hyphen_values = true)]
     pub damping: Option<f64>,
     /// Requested coefficient of restitution e in (0, 1]; the damping is calibrated
     /// exactly for the model and the separation criterion
-    #[arg(long, value_name = "E", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long, value_name = "E", value_parser = restitution, allow_hyphen_values = true)]
     pub restitution: Option<f64>,
 }
 
 /// Physical parameters of the colliding pair. With none of them the collision runs in
-/// normalised units (m* = k = v0 = 1).
+/// normalised units (m* = k = v0 = 1). Each lies in [`PHYSICAL_RANGE`].
 #[derive(Debug, Clone, Default, Args)]
 pub struct PhysicalArgs {
     /// Young's modulus E [Pa] of both bodies (hertz, tsuji)
-    #[arg(long, value_name = "PA", value_parser = positive, allow_hyphen_values = true)]
+    #[arg(long, value_name = "PA", value_parser = physical, allow_hyphen_values = true)]
     pub young: Option<f64>,
     /// Poisson's ratio ν of both bodies, in (-1, 0.5] (hertz, tsuji)
-    #[arg(long, value_name = "NU", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long, value_name = "NU", value_parser = poisson, allow_hyphen_values = true)]
     pub poisson: Option<f64>,
     /// Sphere radius R [m]
-    #[arg(long, value_name = "M", value_parser = positive, allow_hyphen_values = true)]
+    #[arg(long, value_name = "M", value_parser = physical, allow_hyphen_values = true)]
     pub radius: Option<f64>,
     /// Density ρ [kg/m³] (sphere mass = ρ 4/3 π R³)
-    #[arg(long, value_name = "KG_M3", value_parser = positive, allow_hyphen_values = true, conflicts_with = "mass")]
+    #[arg(long, value_name = "KG_M3", value_parser = physical, allow_hyphen_values = true, conflicts_with = "mass")]
     pub density: Option<f64>,
     /// Sphere mass m [kg] (instead of --density)
-    #[arg(long, value_name = "KG", value_parser = positive, allow_hyphen_values = true)]
+    #[arg(long, value_name = "KG", value_parser = physical, allow_hyphen_values = true)]
     pub mass: Option<f64>,
     /// Linear spring stiffness k [N/m] (linear)
-    #[arg(long, value_name = "N_M", value_parser = positive, allow_hyphen_values = true)]
+    #[arg(long, value_name = "N_M", value_parser = physical, allow_hyphen_values = true)]
     pub stiffness: Option<f64>,
     /// Impact speed v0 [m/s]: normal relative velocity before the contact
-    #[arg(long, value_name = "M_S", value_parser = positive, allow_hyphen_values = true)]
+    #[arg(long, value_name = "M_S", value_parser = physical, allow_hyphen_values = true)]
     pub speed: Option<f64>,
     /// A sphere against a rigid flat wall of the same material, instead of two equal spheres
     #[arg(long)]
@@ -168,7 +168,7 @@ pub struct CalibrateArgs {
     #[arg(long, value_parser = separation_parser())]
     pub separation: Separation,
     /// Requested coefficient of restitution e in (0, 1]
-    #[arg(long, value_name = "E", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long, value_name = "E", value_parser = restitution, allow_hyphen_values = true)]
     pub restitution: f64,
     /// Print JSON instead of text
     #[arg(long)]
@@ -195,26 +195,26 @@ pub struct AccuracyArgs {
     #[arg(long, value_parser = separation_parser())]
     pub separation: Option<Separation>,
     /// Restitution e in (0, 1] the damping is calibrated for, per model and criterion
-    #[arg(long, value_name = "E", value_parser = finite, allow_hyphen_values = true, default_value_t = 0.5)]
+    #[arg(long, value_name = "E", value_parser = restitution, allow_hyphen_values = true, default_value_t = 0.5)]
     pub restitution: f64,
     /// Normalised damping (a, b or α) instead of --restitution, >= 0
-    #[arg(long, value_name = "A", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long, value_name = "A", value_parser = damping, allow_hyphen_values = true)]
     pub damping: Option<f64>,
     /// Integrators to study
     #[arg(long, value_enum, default_value_t = IntegratorChoice::Both)]
     pub integrator: IntegratorChoice,
     /// Number of time steps, from --largest-dt down by a factor sqrt(2) each
-    #[arg(long, value_name = "N", default_value_t = 14, value_parser = clap::value_parser!(u32).range(1..=60))]
+    #[arg(long, value_name = "N", default_value_t = 14, value_parser = points, allow_hyphen_values = true)]
     pub points: u32,
     /// Largest normalised time step dt/t0 of the study, > 0
     #[arg(long, value_name = "DT", value_parser = positive, allow_hyphen_values = true, default_value_t = 0.1)]
     pub largest_dt: f64,
     /// Touch phases per dt for the host scheme (the error depends on where in a step the touch falls)
-    #[arg(long, value_name = "P", default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    #[arg(long, value_name = "P", default_value_t = 8, value_parser = phases, allow_hyphen_values = true)]
     pub phases: u32,
     /// dt advisor: the largest dt whose error in e stays below ERR, in [1e-10, 1)
     /// (needs --model and --separation; with physical parameters dt is in seconds)
-    #[arg(long, value_name = "ERR", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long, value_name = "ERR", value_parser = target_error, allow_hyphen_values = true)]
     pub target_error: Option<f64>,
     #[command(flatten)]
     pub physical: PhysicalArgs,
@@ -249,24 +249,90 @@ pub struct ReportArgs {
     pub no_progress: bool,
 }
 
-/// A finite real number (rejects NaN and ±inf with the argument's name).
-pub fn finite(s: &str) -> Result<f64, String> {
-    let v: f64 = s.trim().parse().map_err(|_| format!("'{s}' is not a number"))?;
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("{s} is not finite: allowed range is a finite number"))
+// Value parsers: clap prefixes their messages with the flag ("invalid
+// value 'x' for '--speed <M_S>': ..."); each message states the allowed
+// range. Where the range is the core's rule (restitution, damping, poisson,
+// tolerance) the parser checks only that the text is a finite number and the
+// core checks the range (its message is mapped to the flag, src/cli/error.rs).
+
+/// A finite number, or a message with the flag's allowed range.
+fn number(s: &str, allowed: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(format!("{s} is not finite: allowed range {allowed}")),
+        Err(_) => Err(format!("'{s}' is not a number: allowed range {allowed}")),
+    }
+}
+
+/// A whole number in [lo, hi].
+fn count(s: &str, lo: u32, hi: u32) -> Result<u32, String> {
+    match s.trim().parse::<u32>() {
+        Ok(v) if (lo..=hi).contains(&v) => Ok(v),
+        _ => Err(format!(
+            "'{s}' is out of range: allowed range: whole numbers in [{lo}, {hi}]"
+        )),
     }
 }
 
 /// A finite number > 0.
 pub fn positive(s: &str) -> Result<f64, String> {
-    let v = finite(s)?;
+    let v = number(s, "(0, inf)")?;
     if v > 0.0 {
         Ok(v)
     } else {
         Err(format!("{s} is out of range: allowed range (0, inf)"))
     }
+}
+
+/// The range of every physical parameter (--young, --radius, --density,
+/// --mass, --stiffness, --speed) in its SI unit: any combination of values in
+/// it keeps the collision's mass ρ 4/3 π R³, its overlap, time and force
+/// scales (docs/physics.md, "Normal models", normalised forms) and the
+/// products that form them within about 1e±140, far from overflow (1e308)
+/// and from the subnormals (below 1e-308); a value outside it is refused here
+/// rather than ending in a non-finite scale.
+pub const PHYSICAL_RANGE: (f64, f64) = (1e-20, 1e20);
+
+/// A physical parameter: a finite number in [`PHYSICAL_RANGE`].
+pub fn physical(s: &str) -> Result<f64, String> {
+    let (lo, hi) = PHYSICAL_RANGE;
+    let allowed = format!("[{lo:e}, {hi:e}] (keeps the collision's scales within double precision)");
+    let v = number(s, &allowed)?;
+    if (lo..=hi).contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!("{s} is out of range: allowed range {allowed}"))
+    }
+}
+
+/// A requested restitution (the range is the core's: (0, 1]).
+pub fn restitution(s: &str) -> Result<f64, String> {
+    number(s, "(0, 1]")
+}
+
+/// A normalised damping (the range is the core's: [0, inf)).
+pub fn damping(s: &str) -> Result<f64, String> {
+    number(s, "[0, inf)")
+}
+
+/// Poisson's ratio (the range is the core's: (-1, 0.5]).
+pub fn poisson(s: &str) -> Result<f64, String> {
+    number(s, "(-1, 0.5]")
+}
+
+/// The dt advisor's tolerance (the range is the core's: [1e-10, 1)).
+pub fn target_error(s: &str) -> Result<f64, String> {
+    number(s, "[1e-10, 1)")
+}
+
+/// Number of time steps of an accuracy study.
+pub fn points(s: &str) -> Result<u32, String> {
+    count(s, 1, 60)
+}
+
+/// Touch phases per time step of an accuracy study.
+pub fn phases(s: &str) -> Result<u32, String> {
+    count(s, 1, 1000)
 }
 
 #[cfg(test)]
@@ -281,13 +347,19 @@ mod tests {
 
     #[test]
     fn value_parsers() {
-        assert_eq!(finite("0.5"), Ok(0.5));
-        assert!(finite("NaN").is_err());
-        assert!(finite("inf").is_err());
-        assert!(finite("abc").is_err());
+        assert_eq!(restitution("0.5"), Ok(0.5));
+        for bad in ["NaN", "inf", "abc", ""] {
+            assert!(restitution(bad).unwrap_err().contains("(0, 1]"), "{bad}");
+            assert!(positive(bad).unwrap_err().contains("(0, inf)"), "{bad}");
+        }
         assert!(positive("0").is_err());
         assert!(positive("-1").unwrap_err().contains("(0, inf)"));
         assert_eq!(positive("1e-3"), Ok(1e-3));
+        assert_eq!(physical("1e20"), Ok(1e20));
+        assert!(physical("1e21").unwrap_err().contains("[1e-20, 1e20]"));
+        assert!(physical("1e-320").is_err());
+        assert_eq!(points("60"), Ok(60));
+        assert!(points("-1").unwrap_err().contains("[1, 60]"));
     }
 
     #[test]

@@ -14,12 +14,15 @@ pub fn run(args: &CalibrateArgs) -> Result<String, CliError> {
     let model: NormalModel = args.model;
     let separation: Separation = args.separation;
     let e = args.restitution;
-    let damping = calibration::calibrate(model, separation, e)?;
+    // every step works from the damping calibrated for --restitution
+    let flag = |e| CliError::core(e, "--restitution");
+    let damping = calibration::calibrate(model, separation, e).map_err(flag)?;
     // Independent check: the reference collision solver with this damping.
-    let check = reference::solve(&Collision::normalised(model, separation, damping)?)?.restitution;
+    let unit = Collision::normalised(model, separation, damping).map_err(flag)?;
+    let check = reference::solve(&unit).map_err(flag)?.restitution;
     // The paper's point (Fig. 6): the same damping under the other criterion.
     let other = separation.other();
-    let e_other = calibration::restitution(model, other, damping)?;
+    let e_other = calibration::restitution(model, other, damping).map_err(flag)?;
     let other_name = other.name();
     let (symbol, meaning) = (model.damping_symbol(), model.damping_meaning());
     if args.json {

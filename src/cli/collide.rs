@@ -74,7 +74,7 @@ fn physical_pair(model: NormalModel, p: &PhysicalArgs) -> Result<Pair, CliError>
                 mass: m,
             };
             let other = if p.wall { Body::wall(young, poisson) } else { sphere };
-            Ok(Pair::from_bodies(&sphere, &other, 0.0)?)
+            Pair::from_bodies(&sphere, &other, 0.0).map_err(|e| CliError::core(e, "--young"))
         }
     }
 }
@@ -84,6 +84,15 @@ fn required_list(m: NormalModel) -> &'static str {
         "--young, --poisson, --radius, --speed and --density (or --mass)"
     } else {
         "--stiffness, --speed and --mass (or --radius and --density)"
+    }
+}
+
+/// The flag the damping of `args` comes from.
+pub fn damping_flag(args: &LawArgs) -> &'static str {
+    if args.restitution.is_some() {
+        "--restitution"
+    } else {
+        "--damping"
     }
 }
 
@@ -100,15 +109,17 @@ pub fn law(args: &LawArgs, stiffness: f64, speed: f64) -> Result<Law, CliError> 
     let config = LawConfig::new(args.model, args.separation, spec)
         .with_stiffness(stiffness)
         .with_reference_speed(speed);
-    Ok(Law::new(&config)?)
+    Law::new(&config).map_err(|e| CliError::core(e, damping_flag(args)))
 }
 
 /// The collision described by `args`, and whether it is in physical units.
 pub fn collision(args: &LawArgs, p: &PhysicalArgs) -> Result<(Collision, bool), CliError> {
+    let flag = damping_flag(args);
     if !p.any() {
-        let unit = Collision::normalised(args.model, args.separation, 0.0)?;
+        let unit = Collision::normalised(args.model, args.separation, 0.0).map_err(|e| CliError::core(e, flag))?;
         let law = law(args, 1.0, 1.0)?;
-        return Ok((Collision::new(law, unit.pair, 1.0)?, false));
+        let c = Collision::new(law, unit.pair, 1.0).map_err(|e| CliError::core(e, flag))?;
+        return Ok((c, false));
     }
     let pair = physical_pair(args.model, p)?;
     let speed = p.speed.ok_or_else(|| {
@@ -118,15 +129,18 @@ pub fn collision(args: &LawArgs, p: &PhysicalArgs) -> Result<(Collision, bool), 
         ))
     })?;
     let law = law(args, p.stiffness.unwrap_or(0.0), speed)?;
-    Ok((Collision::new(law, pair, speed)?, true))
+    let c = Collision::new(law, pair, speed).map_err(|e| CliError::core(e, "--speed"))?;
+    Ok((c, true))
 }
 
-/// Runs the collision with the chosen integrator; `history` asks for samples.
+/// Runs the collision with the chosen integrator; `history` asks for samples;
+/// `flag` is the flag of the damping (errors of the reference run are its).
 pub fn run_collision(
     c: &Collision,
     integrator: IntegratorArg,
     dt: Option<f64>,
     history: bool,
+    flag: &'static str,
 ) -> Result<Outcome, CliError> {
     match integrator {
         IntegratorArg::Reference => {
@@ -135,24 +149,27 @@ pub fn run_collision(
                     "--dt applies only to --integrator verlet or rk4 (the reference integrator is adaptive)",
                 ));
             }
-            Ok(if history {
-                reference::solve_with_history(c, 400)?
+            if history {
+                reference::solve_with_history(c, 400)
             } else {
-                reference::solve(c)?
-            })
+                reference::solve(c)
+            }
+            .map_err(|e| CliError::core(e, flag))
         }
         IntegratorArg::Verlet | IntegratorArg::Rk4 => {
             let dt =
                 dt.ok_or_else(|| CliError::usage("--dt is required with --integrator verlet or rk4: a time step > 0"))?;
+            let dt_error = |e| CliError::core(e, "--dt");
             if integrator == IntegratorArg::Rk4 {
-                return Ok(fixed_step::solve_rk4(c, dt)?);
+                return fixed_step::solve_rk4(c, dt).map_err(dt_error);
             }
             let step = fixed_step::FixedStep { dt, initial_gap: 0.0 };
-            Ok(if history {
-                fixed_step::solve_with_history(c, &step)?
+            if history {
+                fixed_step::solve_with_history(c, &step)
             } else {
-                fixed_step::solve(c, &step)?
-            })
+                fixed_step::solve(c, &step)
+            }
+            .map_err(dt_error)
         }
     }
 }
@@ -165,14 +182,19 @@ pub fn run(args: &CollideArgs) -> Result<String, CliError> {
     } else {
         IntegratorArg::Reference
     });
-    let out = run_collision(&c, integrator, args.dt, args.history.is_some())?;
-    let nrm = c.normalise()?;
-    // The reference solution alongside a fixed-step run: its error at this dt.
+    let flag = damping_flag(&args.law);
+    let nrm = c.normalise().map_err(|e| CliError::core(e, flag))?;
+    // The reference solution alongside a fixed-step run: its error at this
+    // dt, and the contact time that bounds the number of steps.
     let reference = if integrator == IntegratorArg::Reference {
         None
     } else {
-        Some(reference::solve(&c)?)
+        Some(reference::solve(&c).map_err(|e| CliError::core(e, flag))?)
     };
+    if let (Some(r), Some(dt)) = (&reference, args.dt) {
+        check_step_count(r.contact_time, nrm.scales.time, dt, physical, "--dt")?;
+    }
+    let out = run_collision(&c, integrator, args.dt, args.history.is_some(), flag)?;
     if let (Some(path), Some(h)) = (&args.history, &out.history) {
         let mut csv = String::from("t,overlap,overlap_rate,normal_force\n");
         for s in h {
@@ -242,6 +264,36 @@ pub fn run(args: &CollideArgs) -> Result<String, CliError> {
         return Ok(serde_json::to_string_pretty(&Value::Object(j)).unwrap_or_default() + "\n");
     }
     Ok(text(&out, &c, physical, stable_dt, reference.as_ref(), args))
+}
+
+/// A fixed-step run of a contact lasting `contact_time` (or, if it never
+/// ends, a few `time_scale`s) with step `dt` takes at most the solvers'
+/// [`fixed_step::MAX_STEPS`] steps: a smaller dt is refused before the run,
+/// naming `flag` and the smallest dt allowed, instead of running that many
+/// steps to fail.
+pub fn check_step_count(
+    contact_time: f64,
+    time_scale: f64,
+    dt: f64,
+    physical: bool,
+    flag: &'static str,
+) -> Result<(), CliError> {
+    let duration = if contact_time.is_finite() && contact_time > 0.0 {
+        contact_time
+    } else {
+        time_scale
+    };
+    let max = fixed_step::MAX_STEPS as f64;
+    if duration / dt <= max {
+        return Ok(());
+    }
+    let unit = if physical { "s" } else { "t0" };
+    Err(CliError::usage(format!(
+        "{flag}: dt = {dt:e} {unit} is too small: the contact lasts {duration:e} {unit}, {:e} steps of it, more \
+         than the {max:e} steps a fixed-step run may take: allowed range [{:e}, stability limit) {unit}",
+        duration / dt,
+        duration / max
+    )))
 }
 
 fn text(
