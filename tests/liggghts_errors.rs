@@ -417,3 +417,106 @@ fn parameter_messages_are_the_cores() {
         fails_naming(&d, &format!("rule{i}"), &[&format!("{keyword} = {tail}")]);
     }
 }
+
+/// Issue 13 counted 192,994 NO_SOLUTION messages that named no parameter and
+/// 847 that showed an internal "t = NaN". A deck family over tiny
+/// coefficients of restitution (every law and criterion), extreme
+/// `stiffness`, `reference_speed` and `max_impact_speed`, extreme speeds and
+/// a huge `youngsModulus`: no run ends by a signal, and every ERROR line of
+/// the model (the messages of dc_* reaching the deck) names a parameter
+/// (`name = value`) and shows none of the solvers' internals.
+#[test]
+fn messages_name_a_parameter_sweep() {
+    fn leak(s: String) -> &'static str {
+        Box::leak(s.into_boxed_str())
+    }
+    let mut decks: Vec<(String, Deck)> = Vec::new();
+    let laws = [
+        "law tsuji",
+        "law hertz reference_speed 1",
+        "law linear stiffness 2e4",
+        "law viscoelastic reference_speed 1",
+    ];
+    for law in laws {
+        for sep in ["force", "overlap"] {
+            for e in ["1e-320", "1e-100", "1e-10"] {
+                let model = leak(format!("demcontact tangential history {law} separation {sep}"));
+                decks.push((format!("{law} {sep} e {e}"), Deck { model, e, ..OK }));
+            }
+        }
+    }
+    for kw in [
+        "law hertz reference_speed 1e-300",
+        "law hertz reference_speed 1e300",
+        "law viscoelastic reference_speed 1e-300",
+        "law viscoelastic reference_speed 1e300",
+        "law linear stiffness 1e-300",
+        "law linear stiffness 1e300",
+        "max_impact_speed 1e300",
+        "max_impact_speed 1e-100",
+    ] {
+        let model = leak(format!("demcontact tangential history {kw}"));
+        decks.push((kw.to_string(), Deck { model, ..OK }));
+    }
+    for v in ["1e300", "1e150", "1e20"] {
+        let after = leak(format!("set atom 1 vx {v}"));
+        decks.push((format!("vx {v}"), Deck { after, ..OK }));
+    }
+    decks.push((
+        "youngsModulus 1e300".into(),
+        Deck {
+            prelude: "soft_particles yes",
+            young: "1.e300",
+            ..OK
+        },
+    ));
+    let (mut refused, mut unnamed, mut internal) = (0, Vec::new(), Vec::new());
+    for (i, (case, d)) in decks.iter().enumerate() {
+        let (code, t) = outcome(d, &format!("sweep{i}"));
+        assert!(code.is_some(), "{case}: ended by a signal:\n{t}");
+        let Some(line) = t
+            .lines()
+            .find(|l| l.starts_with("ERROR") && l.contains("model demcontact"))
+        else {
+            continue;
+        };
+        refused += 1;
+        if !names_a_parameter(line) {
+            unnamed.push(format!("{case}: {line}"));
+        }
+        if line.contains(" t = ") || line.contains("t = NaN") || line.contains("subdivision") {
+            internal.push(format!("{case}: {line}"));
+        }
+    }
+    eprintln!(
+        "sweep: {} decks, {refused} refused by the model, {} naming no parameter, {} with internals",
+        decks.len(),
+        unnamed.len(),
+        internal.len()
+    );
+    assert!(refused > 10, "{refused}");
+    assert!(unnamed.is_empty(), "{unnamed:#?}");
+    assert!(internal.is_empty(), "{internal:#?}");
+}
+
+/// A message names a parameter: `name = value` with a name of letters,
+/// digits, `_`, `.` or `[k]` other than the time `t`, or a table entry
+/// `name i j = value`.
+fn names_a_parameter(msg: &str) -> bool {
+    msg.match_indices(" = ").any(|(at, _)| {
+        let mut head = &msg[..at];
+        while let Some(p) = head.rfind(' ') {
+            let index = &head[p + 1..];
+            if index.is_empty() || !index.chars().all(|c| c.is_ascii_digit()) {
+                break;
+            }
+            head = &head[..p];
+        }
+        let name: String = head
+            .chars()
+            .rev()
+            .take_while(|c| c.is_ascii_alphanumeric() || "_.[]".contains(*c))
+            .collect();
+        !name.is_empty() && name != "t" && name.chars().any(|c| c.is_ascii_alphabetic())
+    })
+}

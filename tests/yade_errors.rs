@@ -354,3 +354,67 @@ fn yade_self_check_refuses_with_a_python_exception() {
         assert!(msg.contains("refuses to run") && msg.contains(probe), "{probe}: {msg}");
     }
 }
+
+/// Issue 13 counted 192,994 NO_SOLUTION messages that named no parameter and
+/// 847 that showed an internal "t = NaN". A sweep (tests/yade/sweep.py) of
+/// bad and extreme en, kn, ks, referenceSpeed, tangentialDamping,
+/// maxImpactSpeed, DemContactMat.en over every law and criterion, and of
+/// extreme speeds, time steps, impact speeds and moduli inside the loop:
+/// every message that reaches the user names a parameter (`name = value`)
+/// and none shows the solvers' internals.
+#[test]
+fn yade_messages_name_a_parameter_sweep() {
+    let dir = common::scratch("sweep");
+    let out = dir.join("results.json");
+    common::run_yade(&dir, 1, "sweep.py", &[out.to_str().unwrap()]);
+    let r = load(&out);
+    let cases = r.as_array().unwrap();
+    let (mut refused, mut unnamed, mut internal) = (0, Vec::new(), Vec::new());
+    for c in cases {
+        let Some(msg) = c["message"].as_str() else {
+            continue;
+        };
+        refused += 1;
+        if !names_a_parameter(msg) {
+            unnamed.push(format!("{}: {msg}", c["case"]));
+        }
+        if msg.contains(" t = ") || msg.contains("t = NaN") || msg.contains("subdivision") {
+            internal.push(format!("{}: {msg}", c["case"]));
+        }
+    }
+    eprintln!(
+        "sweep: {} cases, {refused} refused, {} naming no parameter, {} with internals",
+        cases.len(),
+        unnamed.len(),
+        internal.len()
+    );
+    assert!(
+        cases.len() > 200 && refused > 100,
+        "{} cases, {refused} refused",
+        cases.len()
+    );
+    assert!(unnamed.is_empty(), "{unnamed:#?}");
+    assert!(internal.is_empty(), "{internal:#?}");
+}
+
+/// A message names a parameter: `name = value` with a name of letters,
+/// digits, `_`, `.` or `[k]` other than the time `t`, or a table entry
+/// `name i j = value`.
+fn names_a_parameter(msg: &str) -> bool {
+    msg.match_indices(" = ").any(|(at, _)| {
+        let mut head = &msg[..at];
+        while let Some(p) = head.rfind(' ') {
+            let index = &head[p + 1..];
+            if index.is_empty() || !index.chars().all(|c| c.is_ascii_digit()) {
+                break;
+            }
+            head = &head[..p];
+        }
+        let name: String = head
+            .chars()
+            .rev()
+            .take_while(|c| c.is_ascii_alphanumeric() || "_.[]".contains(*c))
+            .collect();
+        !name.is_empty() && name != "t" && name.chars().any(|c| c.is_ascii_alphabetic())
+    })
+}
