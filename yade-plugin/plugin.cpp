@@ -418,7 +418,7 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
   void go(const boost::shared_ptr<Material>& m1, const boost::shared_ptr<Material>& m2,
           const boost::shared_ptr<Interaction>& I) override;
   void check_timestep(DemContactPhys& p, int id1, int id2) const;
-  void check_law(const IPhys& p, int id1, int id2);
+  void check_law(const IPhys& p, const Interaction* I);
   void check_impact_speed(const Interaction* I, int id1, int id2);
 
   void pySetAttr(const std::string& key, const py::object& v) override;
@@ -487,12 +487,12 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>&
                                              const boost::shared_ptr<Material>& m2,
                                              const boost::shared_ptr<Interaction>& I) {
   boost::shared_ptr<IPhys>& phys = abi::at<boost::shared_ptr<IPhys>>(I.get(), abi::interaction_phys);
-  const int id1 = abi::at<int>(I.get(), abi::interaction_id1);
-  const int id2 = abi::at<int>(I.get(), abi::interaction_id2);
   if (phys) {
-    if (!law_checked.load(std::memory_order_relaxed)) check_law(*phys, id1, id2);
+    if (!law_checked.load(std::memory_order_relaxed)) check_law(*phys, I.get());
     return;
   }
+  const int id1 = abi::at<int>(I.get(), abi::interaction_id1);
+  const int id2 = abi::at<int>(I.get(), abi::interaction_id2);
   const FrictMat* f1 = static_cast<const FrictMat*>(m1.get());
   const FrictMat* f2 = static_cast<const FrictMat*>(m2.get());
   boost::shared_ptr<DemContactPhys> p(new DemContactPhys);
@@ -548,18 +548,20 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>&
 // An interaction made in an earlier step that our Law2 did not evaluate is
 // handled by another Law2: a clear error, and the run stops after this step
 // (Scene::stopAtIter; nothing can raise inside the interaction loop).
-void Ip2_FrictMat_FrictMat_DemContactPhys::check_law(const IPhys& phys, int id1, int id2) {
+void Ip2_FrictMat_FrictMat_DemContactPhys::check_law(const IPhys& phys, const Interaction* I) {
   const DemContactPhys* p = dynamic_cast<const DemContactPhys*>(&phys);
-  const long iter = abi::at<long>(scene, abi::scene_iter);
-  if (!p || p->made_at < 0 || p->made_at >= iter) return;  // not made by the loop in an earlier step
-  if (p->evaluated) {
+  if (!p) return;
+  if (p->evaluated) {  // (also a loaded one, the step after our Law2 saw it)
     law_checked.store(true, std::memory_order_relaxed);
     return;
   }
-  if (law_checked.exchange(true)) return;  // one report
+  const long iter = abi::at<long>(scene, abi::scene_iter);
+  if (p->made_at < 0 || p->made_at >= iter) return;  // loaded, or made in this step
+  if (law_checked.exchange(true)) return;             // one report
   abi::at<long>(scene, abi::scene_stop_at_iter) = iter + 1;
   std::ostringstream where;
-  where << kPhysName << " (bodies " << id1 << ", " << id2 << ")";
+  where << kPhysName << " (bodies " << abi::at<int>(I, abi::interaction_id1) << ", "
+        << abi::at<int>(I, abi::interaction_id2) << ")";
   errors().record(where.str(),
                   std::string("made by ") + kIp2Name + ", but not evaluated by " + kLawName +
                       ": another Law2 functor of the InteractionLoop takes DemContactPhys (it is a FrictPhys, e.g. "

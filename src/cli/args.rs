@@ -99,25 +99,25 @@ pub struct LawArgs {
 /// normalised units (m* = k = v0 = 1). Each lies in [`PHYSICAL_RANGE`].
 #[derive(Debug, Clone, Default, Args)]
 pub struct PhysicalArgs {
-    /// Young's modulus E [Pa] of both bodies (hertz, tsuji)
+    /// Young's modulus E [Pa] of both bodies (hertz, tsuji), in [1e-20, 1e20]
     #[arg(long, value_name = "PA", value_parser = physical, allow_hyphen_values = true)]
     pub young: Option<f64>,
     /// Poisson's ratio ν of both bodies, in (-1, 0.5] (hertz, tsuji)
     #[arg(long, value_name = "NU", value_parser = poisson, allow_hyphen_values = true)]
     pub poisson: Option<f64>,
-    /// Sphere radius R [m]
+    /// Sphere radius R [m], in [1e-20, 1e20]
     #[arg(long, value_name = "M", value_parser = physical, allow_hyphen_values = true)]
     pub radius: Option<f64>,
-    /// Density ρ [kg/m³] (sphere mass = ρ 4/3 π R³)
+    /// Density ρ [kg/m³] (sphere mass = ρ 4/3 π R³), in [1e-20, 1e20]
     #[arg(long, value_name = "KG_M3", value_parser = physical, allow_hyphen_values = true, conflicts_with = "mass")]
     pub density: Option<f64>,
-    /// Sphere mass m [kg] (instead of --density)
+    /// Sphere mass m [kg] (instead of --density), in [1e-20, 1e20]
     #[arg(long, value_name = "KG", value_parser = physical, allow_hyphen_values = true)]
     pub mass: Option<f64>,
-    /// Linear spring stiffness k [N/m] (linear)
+    /// Linear spring stiffness k [N/m] (linear), in [1e-20, 1e20]
     #[arg(long, value_name = "N_M", value_parser = physical, allow_hyphen_values = true)]
     pub stiffness: Option<f64>,
-    /// Impact speed v0 [m/s]: normal relative velocity before the contact
+    /// Impact speed v0 [m/s]: normal relative velocity before the contact, in [1e-20, 1e20]
     #[arg(long, value_name = "M_S", value_parser = physical, allow_hyphen_values = true)]
     pub speed: Option<f64>,
     /// A sphere against a rigid flat wall of the same material, instead of two equal spheres
