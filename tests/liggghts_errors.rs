@@ -335,3 +335,188 @@ fn an_impact_beyond_max_impact_speed_warns_once_with_the_speed() {
     let (_, t) = outcome(&OK, "slow-impact");
     assert!(!t.contains("exceeds max_impact_speed"), "{t}");
 }
+
+/// The law's keywords are checked by the core's rules (cpp/demcontact_host.hpp),
+/// not by the shim: the ERROR line carries the core's message with the
+/// deck's keyword for the core's parameter name (tests/yade_errors.rs checks
+/// the same values in YADE's attribute names).
+#[test]
+fn parameter_messages_are_the_cores() {
+    use demcontact::{DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
+    let e = |e: f64| DampingSpec::Restitution(e);
+    let core = |c: LawConfig| Law::new(&c).expect_err("the core refuses it").to_string();
+    let linear = LawConfig::new(NormalModel::Linear, Separation::Force, e(0.5));
+    let hertz = LawConfig::new(NormalModel::Hertz, Separation::Force, e(0.5));
+    let tsuji = LawConfig::new(NormalModel::Tsuji, Separation::Force, e(0.5));
+    let unit = Pair {
+        effective_mass: 1.0,
+        effective_radius: 1.0,
+        effective_young: 1.0,
+        effective_shear: 1.0,
+        friction: 0.0,
+    };
+    let speed = |v: f64| {
+        let law = Law::new(&linear.with_stiffness(1.0)).unwrap();
+        law.stable_timestep(&unit, v).expect_err("refused").to_string()
+    };
+    // (keywords, e, deck keyword, core parameter, core message)
+    let cases = [
+        (
+            "law linear stiffness -1",
+            "0.5",
+            "stiffness",
+            "normal_stiffness",
+            core(linear.with_stiffness(-1.0)),
+        ),
+        (
+            "law hertz reference_speed -1",
+            "0.5",
+            "reference_speed",
+            "reference_speed",
+            core(hertz.with_reference_speed(-1.0)),
+        ),
+        (
+            "tangential_damping_ratio -0.5",
+            "0.5",
+            "tangential_damping_ratio",
+            "tangential_damping_ratio",
+            core(tsuji.with_tangential(TangentialModel::Mindlin, -0.5)),
+        ),
+        (
+            "max_impact_speed -1",
+            "0.5",
+            "max_impact_speed",
+            "max_impact_speed",
+            speed(-1.0),
+        ),
+        (
+            "max_impact_speed 0",
+            "0.5",
+            "max_impact_speed",
+            "max_impact_speed",
+            speed(0.0),
+        ),
+        (
+            "",
+            "1.5",
+            "coefficientRestitution 1 1",
+            "restitution",
+            core(LawConfig::new(NormalModel::Tsuji, Separation::Force, e(1.5))),
+        ),
+    ];
+    for (i, (keywords, e, keyword, parameter, core)) in cases.into_iter().enumerate() {
+        let tail = core
+            .strip_prefix(&format!("{parameter} = "))
+            .unwrap_or_else(|| panic!("the core's message {core:?} does not start with {parameter}"));
+        let model = format!("demcontact tangential history {keywords}");
+        let d = Deck {
+            model: Box::leak(model.into_boxed_str()),
+            e,
+            ..OK
+        };
+        fails_naming(&d, &format!("rule{i}"), &[&format!("{keyword} = {tail}")]);
+    }
+}
+
+/// Issue 13 counted 192,994 NO_SOLUTION messages that named no parameter and
+/// 847 that showed an internal "t = NaN". A deck family over tiny
+/// coefficients of restitution (every law and criterion), extreme
+/// `stiffness`, `reference_speed` and `max_impact_speed`, extreme speeds and
+/// a huge `youngsModulus`: no run ends by a signal, and every ERROR line of
+/// the model (the messages of dc_* reaching the deck) names a parameter
+/// (`name = value`) and shows none of the solvers' internals.
+#[test]
+fn messages_name_a_parameter_sweep() {
+    fn leak(s: String) -> &'static str {
+        Box::leak(s.into_boxed_str())
+    }
+    let mut decks: Vec<(String, Deck)> = Vec::new();
+    let laws = [
+        "law tsuji",
+        "law hertz reference_speed 1",
+        "law linear stiffness 2e4",
+        "law viscoelastic reference_speed 1",
+    ];
+    for law in laws {
+        for sep in ["force", "overlap"] {
+            for e in ["1e-320", "1e-100", "1e-10"] {
+                let model = leak(format!("demcontact tangential history {law} separation {sep}"));
+                decks.push((format!("{law} {sep} e {e}"), Deck { model, e, ..OK }));
+            }
+        }
+    }
+    for kw in [
+        "law hertz reference_speed 1e-300",
+        "law hertz reference_speed 1e300",
+        "law viscoelastic reference_speed 1e-300",
+        "law viscoelastic reference_speed 1e300",
+        "law linear stiffness 1e-300",
+        "law linear stiffness 1e300",
+        "max_impact_speed 1e300",
+        "max_impact_speed 1e-100",
+    ] {
+        let model = leak(format!("demcontact tangential history {kw}"));
+        decks.push((kw.to_string(), Deck { model, ..OK }));
+    }
+    for v in ["1e300", "1e150", "1e20"] {
+        let after = leak(format!("set atom 1 vx {v}"));
+        decks.push((format!("vx {v}"), Deck { after, ..OK }));
+    }
+    decks.push((
+        "youngsModulus 1e300".into(),
+        Deck {
+            prelude: "soft_particles yes",
+            young: "1.e300",
+            ..OK
+        },
+    ));
+    let (mut refused, mut unnamed, mut internal) = (0, Vec::new(), Vec::new());
+    for (i, (case, d)) in decks.iter().enumerate() {
+        let (code, t) = outcome(d, &format!("sweep{i}"));
+        assert!(code.is_some(), "{case}: ended by a signal:\n{t}");
+        let Some(line) = t
+            .lines()
+            .find(|l| l.starts_with("ERROR") && l.contains("model demcontact"))
+        else {
+            continue;
+        };
+        refused += 1;
+        if !names_a_parameter(line) {
+            unnamed.push(format!("{case}: {line}"));
+        }
+        if line.contains(" t = ") || line.contains("t = NaN") || line.contains("subdivision") {
+            internal.push(format!("{case}: {line}"));
+        }
+    }
+    eprintln!(
+        "sweep: {} decks, {refused} refused by the model, {} naming no parameter, {} with internals",
+        decks.len(),
+        unnamed.len(),
+        internal.len()
+    );
+    assert!(refused > 10, "{refused}");
+    assert!(unnamed.is_empty(), "{unnamed:#?}");
+    assert!(internal.is_empty(), "{internal:#?}");
+}
+
+/// A message names a parameter: `name = value` with a name of letters,
+/// digits, `_`, `.` or `[k]` other than the time `t`, or a table entry
+/// `name i j = value`.
+fn names_a_parameter(msg: &str) -> bool {
+    msg.match_indices(" = ").any(|(at, _)| {
+        let mut head = &msg[..at];
+        while let Some(p) = head.rfind(' ') {
+            let index = &head[p + 1..];
+            if index.is_empty() || !index.chars().all(|c| c.is_ascii_digit()) {
+                break;
+            }
+            head = &head[..p];
+        }
+        let name: String = head
+            .chars()
+            .rev()
+            .take_while(|c| c.is_ascii_alphanumeric() || "_.[]".contains(*c))
+            .collect();
+        !name.is_empty() && name != "t" && name.chars().any(|c| c.is_ascii_alphabetic())
+    })
+}
