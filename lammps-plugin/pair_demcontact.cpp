@@ -1,0 +1,497 @@
+// pair_demcontact.cpp - see pair_demcontact.h for what this shim owns.
+//
+// Deck syntax (docs/lammps.md):
+//   pair_style demcontact [law L] [separation S] [tangential T] [stiffness k]
+//                         [reference_speed v] [tangential_stiffness kt]
+//                         [tangential_damping_ratio r] [max_impact_speed v]
+//   pair_coeff I J [youngs_modulus E] [poisson_ratio nu] [restitution e] [friction mu]
+// E and nu belong to the atom types (every type in I and J gets them); e and
+// mu belong to the type pair, and a pair without its own takes the mean e and
+// the smaller mu of the two types' own pairs (I I and J J).
+
+#include "pair_demcontact.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+const char *const WHO = "pair_style demcontact";
+
+const demcontact::host::Names &names() {
+  static const demcontact::host::Names n = {"law",         "separation",           "tangential",
+                                            "restitution", "stiffness",            "reference_speed",
+                                            "tangential_stiffness", "tangential_damping_ratio",
+                                            false,         true};
+  return n;
+}
+
+bool parse_number(const char *text, double &out) {
+  char *end = nullptr;
+  out = std::strtod(text, &end);
+  return end != text && *end == '\0';
+}
+
+int choice(Error *error, const demcontact::host::Choices &choices, const char *keyword, const char *value) {
+  for (const auto &c : choices)
+    if (c.first == value) return c.second;
+  error->all(FLERR, std::string(WHO) + ": " + keyword + " " + value + " is not one of " +
+                        demcontact::host::quoted_list(choices));
+  return -1;
+}
+
+}  // namespace
+
+PairDemContact::PairDemContact(LAMMPS *lmp) : PairGranHookeHistory(lmp) {
+  size_history = DC_CONTACT_STATE_DOUBLES;
+  max_impact_speed_ = 10.0;
+  restartinfo = 1;
+  // The state is the tangential spring force on i: it changes sign with the
+  // roles of i and j, which is LAMMPS's default transfer.
+  nondefault_history_transfer = 0;
+}
+
+PairDemContact::~PairDemContact() { free_laws(); }
+
+void PairDemContact::free_laws() {
+  for (auto &p : pairs_) {
+    dc_law_free(p.law);
+    p.law = nullptr;
+  }
+}
+
+void PairDemContact::grow(int ntypes) {
+  if (ntypes == ntypes_) return;
+  free_laws();
+  ntypes_ = ntypes;
+  const size_t n = static_cast<size_t>(ntypes + 1);
+  young_.assign(n, 0.0);
+  poisson_.assign(n, -2.0);  // not given
+  restitution_.assign(n * n, 0.0);
+  friction_.assign(n * n, 0.0);
+  pair_given_.assign(n * n, 0);
+  pairs_.assign(n * n, TypePair{nullptr, 0.0, 0.0, 0.0});
+}
+
+void PairDemContact::settings(int narg, char **arg) {
+  demcontact::host::Settings s;
+  double speed = 10.0;
+  for (int k = 0; k < narg; k += 2) {
+    const std::string key = arg[k];
+    if (k + 1 >= narg) error->all(FLERR, std::string(WHO) + ": keyword " + key + " needs a value");
+    const char *value = arg[k + 1];
+    double x = 0.0;
+    if (key == "law") {
+      s.normal_model = choice(error, demcontact::host::normal_models(), "law", value);
+    } else if (key == "separation") {
+      s.separation = choice(error, demcontact::host::separations(), "separation", value);
+    } else if (key == "tangential") {
+      s.tangential_model = choice(error, demcontact::host::tangential_models(), "tangential", value);
+    } else if (key == "stiffness" || key == "reference_speed" || key == "tangential_stiffness" ||
+               key == "tangential_damping_ratio" || key == "max_impact_speed") {
+      if (!parse_number(value, x))
+        error->all(FLERR, std::string(WHO) + ": " + key + " " + value + " is not a number");
+      if (key == "stiffness") s.normal_stiffness = x;
+      if (key == "reference_speed") s.reference_speed = x;
+      if (key == "tangential_stiffness") s.tangential_stiffness = x;
+      if (key == "tangential_damping_ratio") s.tangential_damping_ratio = x;
+      if (key == "max_impact_speed") speed = x;
+    } else {
+      error->all(FLERR, std::string(WHO) + ": unknown keyword " + key +
+                            " (allowed: law, separation, tangential, stiffness, reference_speed, "
+                            "tangential_stiffness, tangential_damping_ratio, max_impact_speed)");
+    }
+  }
+  if (!(speed > 0.0) || !std::isfinite(speed))
+    error->all(FLERR, std::string(WHO) + ": max_impact_speed = " + demcontact::host::number(speed) +
+                          " must be finite and > 0");
+  law_ = s;
+  max_impact_speed_ = speed;
+  // The law is checked now (with e = 1), so that a bad keyword stops at the
+  // pair_style line, not at the first run.
+  std::string why;
+  dc_law *probe = demcontact::host::make_law(s, names(), why);
+  if (!probe) error->all(FLERR, std::string(WHO) + ": " + why);
+  dc_law_free(probe);
+  free_laws();
+}
+
+void PairDemContact::coeff(int narg, char **arg) {
+  if (narg < 2) error->all(FLERR, std::string(WHO) + ": pair_coeff needs I J");
+  if (!allocated) allocate();
+  grow(atom->ntypes);
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  double young = 0.0, poisson = -2.0, e = 0.0, mu = -1.0;
+  for (int k = 2; k < narg; k += 2) {
+    const std::string key = arg[k];
+    if (k + 1 >= narg) error->all(FLERR, std::string(WHO) + ": pair_coeff keyword " + key + " needs a value");
+    double x = 0.0;
+    if (!parse_number(arg[k + 1], x))
+      error->all(FLERR, std::string(WHO) + ": pair_coeff " + key + " " + arg[k + 1] + " is not a number");
+    if (key == "youngs_modulus") young = x;
+    else if (key == "poisson_ratio") poisson = x;
+    else if (key == "restitution") e = x;
+    else if (key == "friction") mu = x;
+    else
+      error->all(FLERR, std::string(WHO) + ": unknown pair_coeff keyword " + key +
+                            " (allowed: youngs_modulus, poisson_ratio, restitution, friction)");
+  }
+  std::string why;
+  if (e != 0.0 && !demcontact::host::check_restitution(e, "restitution", why))
+    error->all(FLERR, std::string(WHO) + ": pair_coeff " + why);
+  if (young != 0.0 || poisson != -2.0) {
+    // the core's rules for a material: through dc_pair_from_spheres
+    dc_pair p;
+    const double E = young != 0.0 ? young : 1.0, nu = poisson != -2.0 ? poisson : 0.0;
+    if (!demcontact::host::material_pair(E, nu, E, nu, 0.0, p, why))
+      error->all(FLERR, std::string(WHO) + ": pair_coeff " + demcontact::host::rename_parameter(
+                                                                  demcontact::host::rename_parameter(
+                                                                      why, "young_i", "youngs_modulus"),
+                                                                  "poisson_i", "poisson_ratio"));
+  }
+  if (mu != -1.0 && !(mu >= 0.0 && std::isfinite(mu)))
+    error->all(FLERR, std::string(WHO) + ": pair_coeff friction = " + demcontact::host::number(mu) +
+                          " must be finite and >= 0");
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      for (int t : {i, j}) {
+        if (young != 0.0) young_[t] = young;
+        if (poisson != -2.0) poisson_[t] = poisson;
+      }
+      if (e != 0.0) restitution_[index(i, j)] = restitution_[index(j, i)] = e;
+      if (mu != -1.0) friction_[index(i, j)] = friction_[index(j, i)] = mu + 0.0;
+      if (e != 0.0 || mu != -1.0) pair_given_[index(i, j)] = pair_given_[index(j, i)] = 1;
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
+  free_laws();
+}
+
+void PairDemContact::init_style() {
+  PairGranHookeHistory::init_style();
+  if (!(update->dt > 0.0) || !std::isfinite(update->dt))
+    error->all(FLERR, std::string(WHO) + ": timestep = " + demcontact::host::number(update->dt) +
+                          " must be finite and > 0");
+}
+
+void PairDemContact::build_law(int i, int j) {
+  if (young_[i] == 0.0 || young_[j] == 0.0 || poisson_[i] == -2.0 || poisson_[j] == -2.0)
+    error->all(FLERR, fmt::format("{}: atom types {} and {} need youngs_modulus and poisson_ratio "
+                                  "(pair_coeff {} {} youngs_modulus E poisson_ratio nu)",
+                                  WHO, i, j, i, i));
+  double e = restitution_[index(i, j)], mu = friction_[index(i, j)];
+  if (!pair_given_[index(i, j)] || e == 0.0) {
+    const double ei = restitution_[index(i, i)], ej = restitution_[index(j, j)];
+    if (ei == 0.0 || ej == 0.0)
+      error->all(FLERR, fmt::format("{}: atom types {} and {} have no restitution (pair_coeff {} {} "
+                                    "restitution e)", WHO, i, j, i, j));
+    e = demcontact::host::mixed_restitution(ei, ej);
+  }
+  if (!pair_given_[index(i, j)]) mu = MIN(friction_[index(i, i)], friction_[index(j, j)]);
+  demcontact::host::Settings s = law_;
+  s.restitution = e;
+  std::string why;
+  dc_law *law = demcontact::host::make_law(s, names(), why);
+  if (!law) error->all(FLERR, fmt::format("{}: atom types {} {}: {}", WHO, i, j, why));
+  dc_pair p;
+  if (!demcontact::host::material_pair(young_[i], poisson_[i], young_[j], poisson_[j], mu, p, why)) {
+    dc_law_free(law);
+    error->all(FLERR, fmt::format("{}: atom types {} {}: {}", WHO, i, j, why));
+  }
+  // the law is held by (i, j), i <= j, only (evaluate reads that entry)
+  dc_law_free(pairs_[index(i, j)].law);
+  pairs_[index(i, j)] = TypePair{law, p.effective_young, p.effective_shear, p.friction};
+}
+
+double PairDemContact::init_one(int i, int j) {
+  const double cutoff = PairGranHookeHistory::init_one(i, j);
+  grow(atom->ntypes);
+  if (!pairs_[index(MIN(i, j), MAX(i, j))].law) build_law(MIN(i, j), MAX(i, j));
+  if (i == atom->ntypes && j == atom->ntypes) check_timestep();
+  return cutoff;
+}
+
+// The stable step of every type pair at max_impact_speed, for the smallest
+// atoms of each type present now (as LIGGGHTS's shim does).
+void PairDemContact::check_timestep() {
+  const int nt = atom->ntypes;
+  std::vector<double> rmin(nt + 1, INFINITY), mmin(nt + 1, INFINITY), all_r(nt + 1), all_m(nt + 1);
+  for (int k = 0; k < atom->nlocal; k++) {
+    const int t = atom->type[k];
+    rmin[t] = MIN(rmin[t], atom->radius[k]);
+    mmin[t] = MIN(mmin[t], atom->rmass[k]);
+  }
+  MPI_Allreduce(rmin.data(), all_r.data(), nt + 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(mmin.data(), all_m.data(), nt + 1, MPI_DOUBLE, MPI_MIN, world);
+  for (int i = 1; i <= nt; i++) {
+    for (int j = i; j <= nt; j++) {
+      if (std::isinf(all_r[i]) || std::isinf(all_r[j])) continue;
+      const TypePair &tp = pairs_[index(i, j)];
+      dc_pair p;
+      p.effective_mass = demcontact::host::effective_mass(all_m[i], all_m[j]);
+      p.effective_radius = demcontact::host::effective_radius(all_r[i], all_r[j]);
+      p.effective_young = tp.young;
+      p.effective_shear = tp.shear;
+      p.friction = tp.friction;
+      double dt_max = 0.0;
+      dc_error err;
+      if (dc_law_stable_timestep(tp.law, &p, max_impact_speed_, &dt_max, &err) != DC_OK)
+        error->all(FLERR, fmt::format("{}: atom types {} {}: {}", WHO, i, j,
+                                      demcontact::host::rename_parameter(err.message, "max_impact_speed",
+                                                                         "max_impact_speed")));
+      if (update->dt > dt_max)
+        error->all(FLERR, fmt::format("{}: timestep {} is above the stable step {} of atom types {} {} "
+                                      "at max_impact_speed {} m/s", WHO, update->dt, dt_max, i, j,
+                                      max_impact_speed_));
+    }
+  }
+}
+
+void PairDemContact::report(int i, int j, const dc_pair &pair, const dc_contact &c, const char *message) {
+  error->one(FLERR, fmt::format("{}: contact of atoms {} and {} (overlap {}, m* {}, R* {}): {}", WHO,
+                                atom->tag[i], atom->tag[j], c.overlap, pair.effective_mass,
+                                pair.effective_radius, message));
+}
+
+// The contact of i and j (touching: the caller checked), into `out`; the
+// state is advanced only when `advance`.
+dc_status PairDemContact::evaluate(int i, int j, double *state, bool advance, dc_force &out, dc_pair &pair,
+                                   dc_contact &c, dc_error *err) {
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const int *mask = atom->mask, *type = atom->type;
+  const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+  const double r = std::sqrt(dx * dx + dy * dy + dz * dz), rinv = 1.0 / r;
+  const double radi = radius[i], radj = radius[j];
+  const double delta = radi + radj - r;
+  const double nx = dx * rinv, ny = dy * rinv, nz = dz * rinv;
+  // contact point in the middle of the overlap (LIGGGHTS's convention)
+  const double cri = radi - 0.5 * delta, crj = radj - 0.5 * delta;
+  // v_i - v_j at the contact point: v_i + w_i x (-cri n) - v_j - w_j x (crj n)
+  const double wx = cri * omega[i][0] + crj * omega[j][0];
+  const double wy = cri * omega[i][1] + crj * omega[j][1];
+  const double wz = cri * omega[i][2] + crj * omega[j][2];
+  c.overlap = delta;
+  c.normal[0] = nx;
+  c.normal[1] = ny;
+  c.normal[2] = nz;
+  c.relative_velocity[0] = v[i][0] - v[j][0] - (wy * nz - wz * ny);
+  c.relative_velocity[1] = v[i][1] - v[j][1] - (wz * nx - wx * nz);
+  c.relative_velocity[2] = v[i][2] - v[j][2] - (wx * ny - wy * nx);
+  c.dt = update->dt;
+
+  double mi = rmass[i], mj = rmass[j];
+  if (fix_rigid) {
+    if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
+    if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
+  }
+  double meff = mi * mj / (mi + mj);
+  if (mask[i] & freeze_group_bit) meff = mj;
+  if (mask[j] & freeze_group_bit) meff = mi;
+  const int ti = type[i], tj = type[j];
+  const TypePair &tp = pairs_[index(MIN(ti, tj), MAX(ti, tj))];
+  pair.effective_mass = meff;
+  pair.effective_radius = radi * radj / (radi + radj);
+  pair.effective_young = tp.young;
+  pair.effective_shear = tp.shear;
+  pair.friction = tp.friction;
+  if (advance) return dc_law_evaluate(tp.law, &pair, &c, reinterpret_cast<dc_contact_state *>(state), &out, err);
+  dc_contact_state copy;
+  std::memcpy(&copy, state, sizeof(copy));
+  return dc_law_evaluate(tp.law, &pair, &c, &copy, &out, err);
+}
+
+void PairDemContact::compute(int eflag, int vflag) {
+  ev_init(eflag, vflag);
+  // setup-time force calls do not advance the contact state
+  const bool advance = !update->setupflag;
+
+  if (fix_rigid && neighbor->ago == 0) {
+    int tmp;
+    int *body = (int *) fix_rigid->extract("body", tmp);
+    double *mass_body = (double *) fix_rigid->extract("masstotal", tmp);
+    if (atom->nmax > nmax) {
+      memory->destroy(mass_rigid);
+      nmax = atom->nmax;
+      memory->create(mass_rigid, nmax, "pair:mass_rigid");
+    }
+    for (int i = 0; i < atom->nlocal; i++) mass_rigid[i] = body[i] >= 0 ? mass_body[body[i]] : 0.0;
+    comm->forward_comm_pair(this);
+  }
+
+  double **x = atom->x, **f = atom->f, **torque = atom->torque;
+  const double *radius = atom->radius;
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  const int inum = list->inum;
+  int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firststate = fix_history->firstvalue;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    int *touch = firsttouch[i];
+    double *allstate = firststate[i];
+    int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double radsum = radius[i] + radius[j];
+      double *state = &allstate[size_history * jj];
+      if (rsq >= radsum * radsum) {
+        touch[jj] = 0;
+        for (int k = 0; k < size_history; k++) state[k] = 0.0;
+        continue;
+      }
+      touch[jj] = 1;
+      dc_force out;
+      dc_pair pair;
+      dc_contact c;
+      dc_error err;
+      if (evaluate(i, j, state, advance, out, pair, c, &err) != DC_OK) report(i, j, pair, c, err.message);
+      double tor[3];
+      demcontact::host::normal_cross_tangential(c.normal, out.tangential_force, tor);
+      const double cri = radius[i] - 0.5 * c.overlap, crj = radius[j] - 0.5 * c.overlap;
+      f[i][0] += out.force[0];
+      f[i][1] += out.force[1];
+      f[i][2] += out.force[2];
+      torque[i][0] -= cri * tor[0];
+      torque[i][1] -= cri * tor[1];
+      torque[i][2] -= cri * tor[2];
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= out.force[0];
+        f[j][1] -= out.force[1];
+        f[j][2] -= out.force[2];
+        torque[j][0] -= crj * tor[0];
+        torque[j][1] -= crj * tor[1];
+        torque[j][2] -= crj * tor[2];
+      }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, out.force[0], out.force[1], out.force[2], dx, dy, dz);
+    }
+  }
+}
+
+double PairDemContact::single(int i, int j, int, int, double rsq, double, double, double &fforce) {
+  const double radsum = atom->radius[i] + atom->radius[j];
+  for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
+  fforce = 0.0;
+  if (rsq >= radsum * radsum) return 0.0;
+  // the state of this contact: find j in i's neighbours
+  const int jnum = list->numneigh[i];
+  int *jlist = list->firstneigh[i];
+  double *allstate = fix_history->firstvalue[i];
+  double zero[DC_CONTACT_STATE_DOUBLES] = {0.0};
+  double *state = zero;
+  for (int jj = 0; jj < jnum; jj++)
+    if ((jlist[jj] & NEIGHMASK) == j) state = &allstate[size_history * jj];
+  dc_force out;
+  dc_pair pair;
+  dc_contact c;
+  dc_error err;
+  if (evaluate(i, j, state, false, out, pair, c, &err) != DC_OK) return 0.0;
+  // LAMMPS's convention: fforce is the normal force over r (pair/local)
+  fforce = out.normal_force / std::sqrt(rsq);
+  svector[0] = out.tangential_force[0];
+  svector[1] = out.tangential_force[1];
+  svector[2] = out.tangential_force[2];
+  svector[3] = std::sqrt(out.tangential_force[0] * out.tangential_force[0] +
+                         out.tangential_force[1] * out.tangential_force[1] +
+                         out.tangential_force[2] * out.tangential_force[2]);
+  svector[4] = out.normal_force;
+  svector[5] = c.overlap;
+  svector[6] = c.normal[0];
+  svector[7] = c.normal[1];
+  svector[8] = c.normal[2];
+  svector[9] = static_cast<double>(out.flags);
+  return 0.0;
+}
+
+// ---- restart: the deck's settings, so that read_restart continues the run --
+
+void PairDemContact::write_restart_settings(FILE *fp) {
+  const int ints[3] = {law_.normal_model, law_.separation, law_.tangential_model};
+  const double reals[5] = {law_.normal_stiffness, law_.reference_speed, law_.tangential_stiffness,
+                           law_.tangential_damping_ratio, max_impact_speed_};
+  fwrite(ints, sizeof(int), 3, fp);
+  fwrite(reals, sizeof(double), 5, fp);
+}
+
+void PairDemContact::read_restart_settings(FILE *fp) {
+  int ints[3];
+  double reals[5];
+  if (comm->me == 0) {
+    utils::sfread(FLERR, ints, sizeof(int), 3, fp, nullptr, error);
+    utils::sfread(FLERR, reals, sizeof(double), 5, fp, nullptr, error);
+  }
+  MPI_Bcast(ints, 3, MPI_INT, 0, world);
+  MPI_Bcast(reals, 5, MPI_DOUBLE, 0, world);
+  law_.normal_model = ints[0];
+  law_.separation = ints[1];
+  law_.tangential_model = ints[2];
+  law_.normal_stiffness = reals[0];
+  law_.reference_speed = reals[1];
+  law_.tangential_stiffness = reals[2];
+  law_.tangential_damping_ratio = reals[3];
+  max_impact_speed_ = reals[4];
+}
+
+void PairDemContact::write_restart(FILE *fp) {
+  write_restart_settings(fp);
+  const int n = atom->ntypes;
+  fwrite(&young_[1], sizeof(double), n, fp);
+  fwrite(&poisson_[1], sizeof(double), n, fp);
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      const double v[3] = {restitution_[index(i, j)], friction_[index(i, j)],
+                           static_cast<double>(pair_given_[index(i, j)])};
+      fwrite(v, sizeof(double), 3, fp);
+    }
+}
+
+void PairDemContact::read_restart(FILE *fp) {
+  read_restart_settings(fp);
+  allocate();
+  grow(atom->ntypes);
+  const int n = atom->ntypes;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &young_[1], sizeof(double), n, fp, nullptr, error);
+    utils::sfread(FLERR, &poisson_[1], sizeof(double), n, fp, nullptr, error);
+  }
+  MPI_Bcast(&young_[1], n, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&poisson_[1], n, MPI_DOUBLE, 0, world);
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      double v[3];
+      if (comm->me == 0) {
+        utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, v, sizeof(double), 3, fp, nullptr, error);
+      }
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      MPI_Bcast(v, 3, MPI_DOUBLE, 0, world);
+      restitution_[index(i, j)] = restitution_[index(j, i)] = v[0];
+      friction_[index(i, j)] = friction_[index(j, i)] = v[1];
+      pair_given_[index(i, j)] = pair_given_[index(j, i)] = v[2] != 0.0;
+    }
+}

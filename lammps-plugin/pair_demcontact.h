@@ -1,0 +1,74 @@
+// pair_demcontact.h - `pair_style demcontact`: the demcontact contact law as
+// a LAMMPS (29 Sep 2021) granular pair style.
+//
+// What this shim owns (everything else comes from the core through the host
+// layer cpp/demcontact_host.hpp): LAMMPS's deck syntax (pair_style and
+// pair_coeff keywords), the neighbour loop, the contact kinematics from
+// LAMMPS's atom arrays, the contact state in LAMMPS's neighbour history
+// (FixNeighHistory, inherited from PairGranHookeHistory together with its
+// neighbour request, freeze and rigid-body handling), restart files and
+// single(). Physics, names, parameter rules and messages are the core's.
+//
+// Licence: this file includes LAMMPS's headers (GPL-2.0), so lammps-plugin/
+// is distributed under the GPL-2.0-or-later.
+
+#ifndef DEMCONTACT_PAIR_DEMCONTACT_H
+#define DEMCONTACT_PAIR_DEMCONTACT_H
+
+#include "pair_gran_hooke_history.h"
+
+#include <string>
+#include <vector>
+
+#include "../cpp/demcontact_host.hpp"
+
+namespace LAMMPS_NS {
+
+class PairDemContact : public PairGranHookeHistory {
+ public:
+  explicit PairDemContact(class LAMMPS *);
+  ~PairDemContact() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+
+ private:
+  // global law settings (pair_style keywords)
+  demcontact::host::Settings law_;
+  double max_impact_speed_;
+
+  // per type (1..ntypes): material
+  std::vector<double> young_, poisson_;
+  // per type pair: requested restitution and friction (0 = mixed from the diagonal)
+  std::vector<double> restitution_, friction_;
+  std::vector<char> pair_given_;
+
+  struct TypePair {
+    dc_law *law;
+    double young;     // E*
+    double shear;     // G*
+    double friction;  // mu
+  };
+  std::vector<TypePair> pairs_;
+
+  int ntypes_ = 0;
+  int index(int i, int j) const { return i * (ntypes_ + 1) + j; }
+  void grow(int ntypes);
+  void free_laws();
+  void build_law(int i, int j);
+  void check_timestep();
+  void report(int i, int j, const dc_pair &pair, const dc_contact &contact, const char *message);
+  dc_status evaluate(int i, int j, double *state, bool advance, dc_force &out, dc_pair &pair,
+                     dc_contact &contact, dc_error *err);
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
