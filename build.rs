@@ -9,7 +9,7 @@ fn main() {
     // the plugin packages, whose build scripts set these cfgs; in this
     // package they compile to nothing.
     println!("cargo:rustc-check-cfg=cfg(demcontact_lto)");
-    println!("cargo:rustc-check-cfg=cfg(demcontact_host, values(\"liggghts\", \"yade\"))");
+    println!("cargo:rustc-check-cfg=cfg(demcontact_host, values(\"liggghts\", \"yade\", \"lammps\"))");
     // The cross-language LTO build of the LIGGGHTS plugin (docs/liggghts.md,
     // *Speed*): the core's per-contact entry point is marked for inlining
     // into the shim (src/ffi.rs); the plugin's build script compiles the shim

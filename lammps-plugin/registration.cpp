@@ -40,7 +40,7 @@ extern "C" int demcontact_lammps_register_impl(void *handle, char *why, size_t n
   return 0;
 }
 
-extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
+extern "C" void lammpsplugin_init_impl(void *lmp, void *handle, void *regfunc) {
   char why[512];
   LAMMPS *l = static_cast<LAMMPS *>(lmp);
   if (l && std::strcmp(l->version, LAMMPS_VERSION) != 0) {

@@ -49,7 +49,7 @@ fn main() {
     // The host tests of tests/ are this package's: `#![cfg(demcontact_host
     // = "liggghts")]` (in the core package they compile to nothing).
     println!("cargo:rustc-check-cfg=cfg(demcontact_lto)");
-    println!("cargo:rustc-check-cfg=cfg(demcontact_host, values(\"liggghts\", \"yade\"))");
+    println!("cargo:rustc-check-cfg=cfg(demcontact_host, values(\"liggghts\", \"yade\", \"lammps\"))");
     println!("cargo:rustc-cfg=demcontact_host=\"liggghts\"");
     println!("cargo:rerun-if-env-changed=DEMCONTACT_LIGGGHTS_INCLUDE");
     println!("cargo:rerun-if-env-changed=DEMCONTACT_MPI_INCLUDE");

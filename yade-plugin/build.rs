@@ -25,7 +25,7 @@ fn main() {
     // The host tests of tests/ are this package's: `#![cfg(demcontact_host
     // = "yade")]` (in the core package they compile to nothing).
     println!("cargo:rustc-check-cfg=cfg(demcontact_lto)");
-    println!("cargo:rustc-check-cfg=cfg(demcontact_host, values(\"liggghts\", \"yade\"))");
+    println!("cargo:rustc-check-cfg=cfg(demcontact_host, values(\"liggghts\", \"yade\", \"lammps\"))");
     println!("cargo:rustc-cfg=demcontact_host=\"yade\"");
 
     let lib_dir = Path::new(YADE_LIB_DIR);

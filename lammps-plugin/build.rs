@@ -1,0 +1,128 @@
+//! Build script of the LAMMPS plugin package (lammps-plugin/Cargo.toml).
+//!
+//! Debian's liblammps-dev ships only part of LAMMPS's C++ headers (no
+//! fmt/, GRANULAR/, fix_neigh_history.h, lammpsplugin.h, version.h), so the
+//! shim is compiled against the headers of the source package of exactly
+//! the installed version, which `scripts/lammps-headers.sh` (called by
+//! scripts/install-deps.sh) puts in target/lammps-src/<version>/src, or
+//! against DEMCONTACT_LAMMPS_SRC. The C++ goes into a static archive linked
+//! whole into libdemcontact_lammps.so and the demcontact-lammps launcher,
+//! with liblammps and MPI.
+
+use std::env;
+use std::path::PathBuf;
+use std::process::Command;
+
+const SOURCES: &[&str] = &["pair_demcontact.cpp", "registration.cpp", "launcher.cpp"];
+const HEADERS: &[&str] = &["pair_demcontact.h", "../include/demcontact.h", "../cpp/demcontact_host.hpp"];
+
+fn main() {
+    for f in SOURCES.iter().chain(HEADERS) {
+        println!("cargo:rerun-if-changed={f}");
+    }
+    println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rustc-check-cfg=cfg(demcontact_host, values(\"liggghts\", \"yade\", \"lammps\"))");
+    println!("cargo:rustc-check-cfg=cfg(demcontact_lto)");
+    println!("cargo:rustc-cfg=demcontact_host=\"lammps\"");
+    println!("cargo:rerun-if-env-changed=DEMCONTACT_LAMMPS_SRC");
+
+    let src = lammps_src();
+    println!("cargo:rerun-if-changed={}", src.display());
+    let (mpi_include, mpi_libdir) = mpi_paths();
+    let mut build = cc::Build::new();
+    build
+        .cpp(true)
+        .cargo_metadata(false)
+        .std("c++11")
+        .define("OMPI_SKIP_MPICXX", None)
+        // the size of tagint/bigint of Debian's build (lmp -h)
+        .define("LAMMPS_SMALLBIG", None)
+        .include(&src)
+        .include(src.join("GRANULAR"))
+        .include("../include")
+        .include("../cpp")
+        .include(".")
+        .flag("-fvisibility=hidden")
+        .flag("-fvisibility-inlines-hidden")
+        .flag_if_supported("-Wno-unused-parameter");
+    for dir in &mpi_include {
+        build.include(dir);
+    }
+    for f in SOURCES {
+        build.file(f);
+    }
+    build.compile("demcontact_lammps_shim");
+    let archive = PathBuf::from(env::var("OUT_DIR").unwrap()).join("libdemcontact_lammps_shim.a");
+    let mut args: Vec<String> = vec![
+        "-Wl,--whole-archive".into(),
+        archive.display().to_string(),
+        "-Wl,--no-whole-archive".into(),
+        "-Wl,--no-as-needed".into(),
+        "-llammps".into(),
+    ];
+    for dir in &mpi_libdir {
+        args.push(format!("-L{}", dir.display()));
+        args.push(format!("-Wl,-rpath,{}", dir.display()));
+    }
+    args.push("-lmpi".into());
+    args.push("-Wl,--as-needed".into());
+    args.push("-lstdc++".into());
+    for a in &args {
+        println!("cargo:rustc-cdylib-link-arg={a}");
+        println!("cargo:rustc-link-arg-bin=demcontact-lammps={a}");
+    }
+}
+
+/// LAMMPS's source headers for the installed version.
+fn lammps_src() -> PathBuf {
+    if let Ok(dir) = env::var("DEMCONTACT_LAMMPS_SRC") {
+        return PathBuf::from(dir);
+    }
+    let version = Command::new("dpkg-query")
+        .args(["-W", "-f=${Version}", "lammps"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).into_owned())
+        .unwrap_or_else(|| {
+            panic!("demcontact-lammps: LAMMPS is not installed (apt-get install lammps liblammps-dev)")
+        });
+    let root = PathBuf::from(env::var("CARGO_MANIFEST_DIR").unwrap()).join("..");
+    let dir = root.join("target/lammps-src").join(&version).join("src");
+    if !dir.join("pair.h").exists() || !dir.join("fix_neigh_history.h").exists() {
+        panic!(
+            "demcontact-lammps: the C++ headers of LAMMPS {version} are not in {} (run `bash \
+             scripts/lammps-headers.sh`, which scripts/install-deps.sh calls, or set DEMCONTACT_LAMMPS_SRC)",
+            dir.display()
+        );
+    }
+    dir
+}
+
+/// OpenMPI include and library directories: `mpicxx --showme`, else the
+/// Debian default locations.
+fn mpi_paths() -> (Vec<PathBuf>, Vec<PathBuf>) {
+    let showme = |what: &str, flag: &str| -> Vec<PathBuf> {
+        Command::new("mpicxx")
+            .arg(format!("--showme:{what}"))
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| {
+                String::from_utf8_lossy(&o.stdout)
+                    .split_whitespace()
+                    .filter_map(|t| t.strip_prefix(flag).map(PathBuf::from))
+                    .collect()
+            })
+            .unwrap_or_default()
+    };
+    let mut inc = showme("compile", "-I");
+    let mut lib = showme("link", "-L");
+    if inc.is_empty() {
+        inc.push("/usr/lib/x86_64-linux-gnu/openmpi/include".into());
+    }
+    if lib.is_empty() {
+        lib.push("/usr/lib/x86_64-linux-gnu/openmpi/lib".into());
+    }
+    (inc, lib)
+}
