@@ -14,7 +14,11 @@ use std::path::PathBuf;
 use std::process::Command;
 
 const SOURCES: &[&str] = &["pair_demcontact.cpp", "registration.cpp", "launcher.cpp"];
-const HEADERS: &[&str] = &["pair_demcontact.h", "../include/demcontact.h", "../cpp/demcontact_host.hpp"];
+const HEADERS: &[&str] = &[
+    "pair_demcontact.h",
+    "../include/demcontact.h",
+    "../cpp/demcontact_host.hpp",
+];
 
 fn main() {
     for f in SOURCES.iter().chain(HEADERS) {
@@ -84,9 +88,7 @@ fn lammps_src() -> PathBuf {
         .ok()
         .filter(|o| o.status.success())
         .map(|o| String::from_utf8_lossy(&o.stdout).into_owned())
-        .unwrap_or_else(|| {
-            panic!("demcontact-lammps: LAMMPS is not installed (apt-get install lammps liblammps-dev)")
-        });
+        .unwrap_or_else(|| panic!("demcontact-lammps: LAMMPS is not installed (apt-get install lammps liblammps-dev)"));
     let root = PathBuf::from(env::var("CARGO_MANIFEST_DIR").unwrap()).join("..");
     let dir = root.join("target/lammps-src").join(&version).join("src");
     if !dir.join("pair.h").exists() || !dir.join("fix_neigh_history.h").exists() {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what the whole test suite needs on a fresh Debian bookworm machine:
-# the two DEM hosts with their development files, a C/C++ toolchain and
+# the three DEM hosts with their development files, a C/C++ toolchain and
 # libclang (bindgen header check). Only missing packages are installed.
 set -euo pipefail
 
@@ -8,6 +8,7 @@ packages=(
   build-essential clang libclang-dev
   liggghts libliggghts-dev libopenmpi-dev openmpi-bin
   yade libboost-python1.74-dev libboost-serialization1.74-dev libeigen3-dev
+  lammps liblammps-dev
   python3-dev libpython3.11-dev
 )
 
@@ -23,4 +24,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
+# LAMMPS's full C++ headers (liblammps-dev ships only part of them), from
+# the source package of the installed version (docs/lammps.md, Build)
+bash "$(dirname "$0")/lammps-headers.sh" >/dev/null
 echo "dependencies present"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: formatting, lints, the core (with the header check),
 # then the host plugins against the real hosts, from one build with every
-# host plugin (the workspace members liggghts-plugin/ and yade-plugin/).
+# host plugin (the workspace members liggghts-plugin/, yade-plugin/ and
+# lammps-plugin/).
 # Called by .ci/run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,7 +24,7 @@ rm -rf "$report_dir"
 
 # The host plugin packages (tests/HOST_*.rs are their test targets).
 plugins=()
-for host in liggghts yade; do
+for host in liggghts yade lammps; do
   if grep -q "\"$host-plugin\"" Cargo.toml && [ -f "$host-plugin/Cargo.toml" ]; then
     plugins+=(-p "demcontact-$host")
   fi

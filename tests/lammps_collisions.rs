@@ -286,16 +286,27 @@ fn restitution_equals_the_cores_fixed_step_prediction() {
         let (e_pred, attractive) = predicted(c, &m);
         let rel = (m.e - e_pred).abs() / e_pred;
         worst = worst.max(rel);
-        assert!(rel < 1e-9, "{c:?}: LAMMPS e = {}, core fixed-step {e_pred} (rel {rel:e})", m.e);
+        assert!(
+            rel < 1e-9,
+            "{c:?}: LAMMPS e = {}, core fixed-step {e_pred} (rel {rel:e})",
+            m.e
+        );
         let min_force = m.forces.iter().cloned().fold(f64::INFINITY, f64::min);
         match c.separation {
             Separation::Force => assert!(min_force >= 0.0, "{c:?}: attractive force {min_force}"),
             Separation::Overlap => {
-                assert_eq!(min_force < 0.0, attractive, "{c:?}: attraction in LAMMPS {min_force} vs core")
+                assert_eq!(
+                    min_force < 0.0,
+                    attractive,
+                    "{c:?}: attraction in LAMMPS {min_force} vs core"
+                )
             }
         }
     }
-    eprintln!("{} cases, worst relative difference from the core {worst:e}", cases().len());
+    eprintln!(
+        "{} cases, worst relative difference from the core {worst:e}",
+        cases().len()
+    );
 }
 
 #[test]
@@ -332,11 +343,27 @@ fn bad_keywords_stop_with_messages_naming_them() {
     };
     let (dt, _) = base.steps(0.0);
     let bad: &[(&str, &str, &str)] = &[
-        ("style", "demcontact law foo", "law foo is not one of 'linear', 'hertz', 'tsuji'"),
-        ("style", "demcontact separation sideways", "separation sideways is not one of"),
-        ("style", "demcontact max_impact_speed 0", "max_impact_speed = 0 must be finite and > 0"),
+        (
+            "style",
+            "demcontact law foo",
+            "law foo is not one of 'linear', 'hertz', 'tsuji'",
+        ),
+        (
+            "style",
+            "demcontact separation sideways",
+            "separation sideways is not one of",
+        ),
+        (
+            "style",
+            "demcontact max_impact_speed 0",
+            "max_impact_speed = 0 must be finite and > 0",
+        ),
         ("style", "demcontact law linear", "stiffness = 0 is invalid"),
-        ("style", "demcontact stiffness 5", "stiffness = 5 is not a parameter of law tsuji"),
+        (
+            "style",
+            "demcontact stiffness 5",
+            "stiffness = 5 is not a parameter of law tsuji",
+        ),
         ("style", "demcontact colour red", "unknown keyword colour"),
         ("e", "1.5", "restitution = 1.5 is invalid: allowed range (0, 1]"),
         ("poisson", "0.7", "poisson_ratio"),
@@ -369,8 +396,14 @@ fn bad_keywords_stop_with_messages_naming_them() {
         let out = run(Host::Launcher, &dir, &vars);
         let t = text(&dir, &out);
         let _ = std::fs::remove_dir_all(&dir);
-        assert!(!out.status.success() || t.contains("ERROR"), "{var} {value} accepted:\n{t}");
+        assert!(
+            !out.status.success() || t.contains("ERROR"),
+            "{var} {value} accepted:\n{t}"
+        );
         let line = t.lines().find(|l| l.contains("ERROR")).unwrap_or("");
-        assert!(line.contains("pair_style demcontact") && line.contains(expect), "{var} {value}: {line}");
+        assert!(
+            line.contains("pair_style demcontact") && line.contains(expect),
+            "{var} {value}: {line}"
+        );
     }
 }

@@ -1,11 +1,11 @@
 //! The one build every host test runs against: `cargo build -p
-//! demcontact-liggghts -p demcontact-yade --lib --bins` (both plugin
-//! libraries and both launchers, with the core they link, whose
+//! demcontact-liggghts -p demcontact-yade -p demcontact-lammps --lib --bins`
+//! (every plugin library and launcher, with the core they link, whose
 //! libdemcontact.so/.a this build writes to deps/), in the target directory
 //! and profile of the test binary. `cargo test` builds no cdylib, so the
 //! build is run here once per test binary; it selects the same packages as
-//! `cargo test -p demcontact-liggghts -p demcontact-yade` (scripts/test.sh),
-//! so the core is built once for both, with the same features. Since every
+//! `cargo test -p demcontact-liggghts -p demcontact-yade -p demcontact-lammps`
+//! (scripts/test.sh), so the core is built once for all, with the same features. Since every
 //! host has its own library, no build in the same directory can replace one
 //! host's library with another's.
 #![allow(dead_code)]
@@ -37,7 +37,14 @@ pub fn build() -> PathBuf {
             .args(if cfg!(demcontact_lto) {
                 &["-p", "demcontact-liggghts"][..]
             } else {
-                &["-p", "demcontact-liggghts", "-p", "demcontact-yade"][..]
+                &[
+                    "-p",
+                    "demcontact-liggghts",
+                    "-p",
+                    "demcontact-yade",
+                    "-p",
+                    "demcontact-lammps",
+                ][..]
             })
             .args(["--lib", "--bins", "--target-dir"])
             .arg(dir.parent().unwrap());
@@ -46,7 +53,7 @@ pub fn build() -> PathBuf {
         }
         assert!(
             cmd.status().unwrap().success(),
-            "cargo build -p demcontact-liggghts -p demcontact-yade --lib --bins failed"
+            "cargo build -p demcontact-liggghts -p demcontact-yade -p demcontact-lammps --lib --bins failed"
         );
     });
     dir
