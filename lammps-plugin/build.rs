@@ -13,7 +13,12 @@ use std::env;
 use std::path::PathBuf;
 use std::process::Command;
 
-const SOURCES: &[&str] = &["pair_demcontact.cpp", "registration.cpp", "launcher.cpp"];
+const SOURCES: &[&str] = &[
+    "pair_demcontact.cpp",
+    "fix_wall_gran_demcontact.cpp",
+    "registration.cpp",
+    "launcher.cpp",
+];
 const HEADERS: &[&str] = &[
     "pair_demcontact.h",
     "../include/demcontact.h",

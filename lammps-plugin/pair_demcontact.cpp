@@ -11,6 +11,8 @@
 
 #include "pair_demcontact.h"
 
+#include "deck_keywords.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -29,32 +31,10 @@
 using namespace LAMMPS_NS;
 
 namespace {
-
 const char *const WHO = "pair_style demcontact";
-
-const demcontact::host::Names &names() {
-  static const demcontact::host::Names n = {"law",         "separation",           "tangential",
-                                            "restitution", "stiffness",            "reference_speed",
-                                            "tangential_stiffness", "tangential_damping_ratio",
-                                            false,         true};
-  return n;
-}
-
-bool parse_number(const char *text, double &out) {
-  char *end = nullptr;
-  out = std::strtod(text, &end);
-  return end != text && *end == '\0';
-}
-
-int choice(Error *error, const demcontact::host::Choices &choices, const char *keyword, const char *value) {
-  for (const auto &c : choices)
-    if (c.first == value) return c.second;
-  error->all(FLERR, std::string(WHO) + ": " + keyword + " " + value + " is not one of " +
-                        demcontact::host::quoted_list(choices));
-  return -1;
-}
-
 }  // namespace
+
+using demcontact_lammps::names;
 
 PairDemContact::PairDemContact(LAMMPS *lmp) : PairGranHookeHistory(lmp) {
   size_history = DC_CONTACT_STATE_DOUBLES;
@@ -93,40 +73,13 @@ void PairDemContact::settings(int narg, char **arg) {
   for (int k = 0; k < narg; k += 2) {
     const std::string key = arg[k];
     if (k + 1 >= narg) error->all(FLERR, std::string(WHO) + ": keyword " + key + " needs a value");
-    const char *value = arg[k + 1];
-    double x = 0.0;
-    if (key == "law") {
-      s.normal_model = choice(error, demcontact::host::normal_models(), "law", value);
-    } else if (key == "separation") {
-      s.separation = choice(error, demcontact::host::separations(), "separation", value);
-    } else if (key == "tangential") {
-      s.tangential_model = choice(error, demcontact::host::tangential_models(), "tangential", value);
-    } else if (key == "stiffness" || key == "reference_speed" || key == "tangential_stiffness" ||
-               key == "tangential_damping_ratio" || key == "max_impact_speed") {
-      if (!parse_number(value, x))
-        error->all(FLERR, std::string(WHO) + ": " + key + " " + value + " is not a number");
-      if (key == "stiffness") s.normal_stiffness = x;
-      if (key == "reference_speed") s.reference_speed = x;
-      if (key == "tangential_stiffness") s.tangential_stiffness = x;
-      if (key == "tangential_damping_ratio") s.tangential_damping_ratio = x;
-      if (key == "max_impact_speed") speed = x;
-    } else {
-      error->all(FLERR, std::string(WHO) + ": unknown keyword " + key +
-                            " (allowed: law, separation, tangential, stiffness, reference_speed, "
-                            "tangential_stiffness, tangential_damping_ratio, max_impact_speed)");
-    }
+    if (!demcontact_lammps::law_keyword(error, WHO, key, arg[k + 1], s, speed))
+      error->all(FLERR, std::string(WHO) + ": unknown keyword " + key + " (allowed: " +
+                            demcontact_lammps::law_keywords() + ")");
   }
-  if (!(speed > 0.0) || !std::isfinite(speed))
-    error->all(FLERR, std::string(WHO) + ": max_impact_speed = " + demcontact::host::number(speed) +
-                          " must be finite and > 0");
+  demcontact_lammps::check_law(error, WHO, s, speed);
   law_ = s;
   max_impact_speed_ = speed;
-  // The law is checked now (with e = 1), so that a bad keyword stops at the
-  // pair_style line, not at the first run.
-  std::string why;
-  dc_law *probe = demcontact::host::make_law(s, names(), why);
-  if (!probe) error->all(FLERR, std::string(WHO) + ": " + why);
-  dc_law_free(probe);
   free_laws();
 }
 
@@ -141,9 +94,7 @@ void PairDemContact::coeff(int narg, char **arg) {
   for (int k = 2; k < narg; k += 2) {
     const std::string key = arg[k];
     if (k + 1 >= narg) error->all(FLERR, std::string(WHO) + ": pair_coeff keyword " + key + " needs a value");
-    double x = 0.0;
-    if (!parse_number(arg[k + 1], x))
-      error->all(FLERR, std::string(WHO) + ": pair_coeff " + key + " " + arg[k + 1] + " is not a number");
+    const double x = demcontact_lammps::number(error, "pair_style demcontact: pair_coeff", key, arg[k + 1]);
     if (key == "youngs_modulus") young = x;
     else if (key == "poisson_ratio") poisson = x;
     else if (key == "restitution") e = x;
@@ -160,10 +111,7 @@ void PairDemContact::coeff(int narg, char **arg) {
     dc_pair p;
     const double E = young != 0.0 ? young : 1.0, nu = poisson != -2.0 ? poisson : 0.0;
     if (!demcontact::host::material_pair(E, nu, E, nu, 0.0, p, why))
-      error->all(FLERR, std::string(WHO) + ": pair_coeff " + demcontact::host::rename_parameter(
-                                                                  demcontact::host::rename_parameter(
-                                                                      why, "young_i", "youngs_modulus"),
-                                                                  "poisson_i", "poisson_ratio"));
+      error->all(FLERR, std::string(WHO) + ": pair_coeff " + demcontact_lammps::material_message(why));
   }
   if (mu != -1.0 && !(mu >= 0.0 && std::isfinite(mu)))
     error->all(FLERR, std::string(WHO) + ": pair_coeff friction = " + demcontact::host::number(mu) +

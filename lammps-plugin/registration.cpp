@@ -11,6 +11,8 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "fix_wall_gran_demcontact.h"
+#include "modify.h"
 #include "pair_demcontact.h"
 
 #include <cstdio>
@@ -20,12 +22,13 @@ using namespace LAMMPS_NS;
 
 namespace {
 Pair *create_pair(LAMMPS *lmp) { return new PairDemContact(lmp); }
+Fix *create_wall(LAMMPS *lmp, int narg, char **arg) { return new FixWallGranDemContact(lmp, narg, arg); }
 }  // namespace
 
 /// 0 on success; otherwise a message in `why` (size `n`).
 extern "C" int demcontact_lammps_register_impl(void *handle, char *why, size_t n) {
   LAMMPS *lmp = static_cast<LAMMPS *>(handle);
-  if (!lmp || !lmp->force || !lmp->force->pair_map) {
+  if (!lmp || !lmp->force || !lmp->force->pair_map || !lmp->modify || !lmp->modify->fix_map) {
     std::snprintf(why, n, "demcontact: not a LAMMPS instance (null, or not yet constructed)");
     return 1;
   }
@@ -37,6 +40,7 @@ extern "C" int demcontact_lammps_register_impl(void *handle, char *why, size_t n
     return 2;
   }
   (*lmp->force->pair_map)["demcontact"] = &create_pair;
+  (*lmp->modify->fix_map)["wall/gran/demcontact"] = &create_wall;
   return 0;
 }
 
@@ -57,5 +61,10 @@ extern "C" void lammpsplugin_init_impl(void *lmp, void *handle, void *regfunc) {
   plugin.author = "demcontact maintainers";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &create_pair;
   plugin.handle = handle;
+  (*(lammpsplugin_regfunc) regfunc)(&plugin, lmp);
+  plugin.style = "fix";
+  plugin.name = "wall/gran/demcontact";
+  plugin.info = "flat and cylindrical walls with the demcontact contact law";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &create_wall;
   (*(lammpsplugin_regfunc) regfunc)(&plugin, lmp);
 }

@@ -52,6 +52,10 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 fn run(host: Host, dir: &Path, vars: &[(&str, String)]) -> Output {
+    run_deck(host, dir, "two_spheres.in", vars)
+}
+
+fn run_deck(host: Host, dir: &Path, input: &str, vars: &[(&str, String)]) -> Output {
     let launcher = env!("CARGO_BIN_EXE_demcontact-lammps");
     let mut cmd = match host {
         Host::Launcher => {
@@ -80,7 +84,7 @@ fn run(host: Host, dir: &Path, vars: &[(&str, String)]) -> Output {
     };
     cmd.current_dir(dir)
         .arg("-in")
-        .arg(deck("two_spheres.in"))
+        .arg(deck(input))
         .args(["-echo", "none", "-log", "none", "-screen", "none"]);
     for (k, v) in vars {
         cmd.arg("-var").arg(k).arg(v);
@@ -124,8 +128,13 @@ struct Case {
 
 impl Case {
     fn style(&self) -> String {
+        format!("demcontact {}", self.law_keywords())
+    }
+
+    /// The law keywords of pair_style and the wall fix.
+    fn law_keywords(&self) -> String {
         let mut s = format!(
-            "demcontact law {} separation {} tangential mindlin",
+            "law {} separation {} tangential mindlin",
             self.law.name(),
             self.separation.name()
         );
@@ -307,6 +316,76 @@ fn restitution_equals_the_cores_fixed_step_prediction() {
         "{} cases, worst relative difference from the core {worst:e}",
         cases().len()
     );
+}
+
+/// One sphere on a flat wall (`fix wall/gran/demcontact ... xplane 0 NULL`):
+/// LAMMPS's e equals the core's fixed-step prediction for the sphere–wall
+/// pair (m* = m, R* = r, E* from the same material on both sides) to 1e-9.
+#[test]
+fn sphere_wall_restitution_equals_the_cores_fixed_step_prediction() {
+    let mut worst: f64 = 0.0;
+    for (k, c) in cases().iter().filter(|c| c.r1 == c.r2).enumerate() {
+        let wall_pair = Pair::from_bodies(
+            &Body::sphere(YOUNG, POISSON, c.r1, c.rho1),
+            &Body::wall(YOUNG, POISSON),
+            FRICTION,
+        )
+        .unwrap();
+        // the two-sphere dt of this case (about 200 steps per contact of two
+        // spheres; the wall contact, with twice the m*, lasts longer), and
+        // steps for the approach and 6 two-sphere contact times
+        let (dt, _) = c.steps(0.0);
+        let gap = 0.61 * c.v * dt;
+        let steps = ((gap / c.v) / dt).ceil() as u64 + 6 * 200 + 10;
+        let dir = scratch(&format!("wall{k}"));
+        let f = |x: f64| format!("{x:e}");
+        let vars: Vec<(&str, String)> = vec![
+            ("law", c.law_keywords()),
+            ("r", f(c.r1)),
+            ("rho", f(c.rho1)),
+            ("young", f(YOUNG)),
+            ("poisson", f(POISSON)),
+            ("e", f(c.e)),
+            ("mu", f(FRICTION)),
+            ("v", f(c.v)),
+            ("gap", f(gap)),
+            ("dt", f(dt)),
+            ("steps", steps.to_string()),
+            ("out", "wall".into()),
+        ];
+        let out = run_deck(Host::Launcher, &dir, "sphere_wall.in", &vars);
+        let t = text(&dir, &out);
+        assert!(out.status.success() && !t.contains("ERROR"), "{c:?} failed:\n{t}");
+        let r = result(&t);
+        let forces: Vec<f64> = std::fs::read_to_string(dir.join("wall.forces"))
+            .unwrap()
+            .lines()
+            .filter_map(|l| l.trim().parse::<f64>().ok())
+            .collect();
+        let _ = std::fs::remove_dir_all(&dir);
+        let e = r["w1"] / -r["u1"];
+        let pair = Pair {
+            effective_mass: r["m1"],
+            ..wall_pair
+        };
+        let col = Collision::new(c.law(), pair, c.v).unwrap();
+        let o = fixed_step::solve(&col, &FixedStep { dt, initial_gap: gap }).unwrap();
+        assert!(o.separated);
+        let rel = (e - o.restitution).abs() / o.restitution;
+        worst = worst.max(rel);
+        assert!(
+            rel < 1e-9,
+            "{c:?}: LAMMPS wall e = {e}, core fixed-step {} (rel {rel:e})",
+            o.restitution
+        );
+        // the wall at x = 0 pushes along +x
+        let min_force = forces.iter().cloned().fold(f64::INFINITY, f64::min);
+        match c.separation {
+            Separation::Force => assert!(min_force >= 0.0, "{c:?}: attractive wall force {min_force}"),
+            Separation::Overlap => assert_eq!(min_force < 0.0, o.attractive_duration > 0.0, "{c:?}"),
+        }
+    }
+    eprintln!("sphere-wall: worst relative difference from the core {worst:e}");
 }
 
 #[test]

@@ -1,0 +1,96 @@
+// deck_keywords.h - the law's deck keywords, shared by `pair_style
+// demcontact` and `fix wall/gran/demcontact` so both read them the same
+// way. The values' rules and messages are the core's (host layer).
+
+#ifndef DEMCONTACT_LAMMPS_DECK_KEYWORDS_H
+#define DEMCONTACT_LAMMPS_DECK_KEYWORDS_H
+
+#include "error.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "../cpp/demcontact_host.hpp"
+
+namespace demcontact_lammps {
+
+/// The deck's names of the law's parameters (messages use them).
+inline const demcontact::host::Names &names() {
+  static const demcontact::host::Names n = {"law",         "separation",           "tangential",
+                                            "restitution", "stiffness",            "reference_speed",
+                                            "tangential_stiffness", "tangential_damping_ratio",
+                                            false,         true};
+  return n;
+}
+
+/// The law keywords, for "unknown keyword" messages.
+inline const char *law_keywords() {
+  return "law, separation, tangential, stiffness, reference_speed, tangential_stiffness, "
+         "tangential_damping_ratio, max_impact_speed";
+}
+
+inline bool parse_number(const char *text, double &out) {
+  char *end = nullptr;
+  out = std::strtod(text, &end);
+  return end != text && *end == '\0';
+}
+
+/// A number for keyword `key`, or error->all naming it.
+inline double number(LAMMPS_NS::Error *error, const char *who, const std::string &key, const char *value) {
+  double x = 0.0;
+  if (!parse_number(value, x)) error->all(FLERR, std::string(who) + ": " + key + " " + value + " is not a number");
+  return x;
+}
+
+inline int choice(LAMMPS_NS::Error *error, const char *who, const demcontact::host::Choices &choices,
+                  const std::string &key, const char *value) {
+  for (const auto &c : choices)
+    if (c.first == value) return c.second;
+  error->all(FLERR, std::string(who) + ": " + key + " " + value + " is not one of " +
+                        demcontact::host::quoted_list(choices));
+  return -1;
+}
+
+/// Reads `key value` into `s` (or `max_impact_speed`) if `key` is a law
+/// keyword; false otherwise.
+inline bool law_keyword(LAMMPS_NS::Error *error, const char *who, const std::string &key, const char *value,
+                        demcontact::host::Settings &s, double &max_impact_speed) {
+  using namespace demcontact::host;
+  if (key == "law") s.normal_model = choice(error, who, normal_models(), key, value);
+  else if (key == "separation") s.separation = choice(error, who, separations(), key, value);
+  else if (key == "tangential") s.tangential_model = choice(error, who, tangential_models(), key, value);
+  else if (key == "stiffness") s.normal_stiffness = number(error, who, key, value);
+  else if (key == "reference_speed") s.reference_speed = number(error, who, key, value);
+  else if (key == "tangential_stiffness") s.tangential_stiffness = number(error, who, key, value);
+  else if (key == "tangential_damping_ratio") s.tangential_damping_ratio = number(error, who, key, value);
+  else if (key == "max_impact_speed") max_impact_speed = number(error, who, key, value);
+  else return false;
+  return true;
+}
+
+/// The law's keywords checked at once (with e = 1), so that a bad one stops
+/// the deck at its own line.
+inline void check_law(LAMMPS_NS::Error *error, const char *who, const demcontact::host::Settings &s,
+                      double max_impact_speed) {
+  if (!(max_impact_speed > 0.0) || !std::isfinite(max_impact_speed))
+    error->all(FLERR, std::string(who) + ": max_impact_speed = " + demcontact::host::number(max_impact_speed) +
+                          " must be finite and > 0");
+  std::string why;
+  dc_law *probe = demcontact::host::make_law(s, names(), why);
+  if (!probe) error->all(FLERR, std::string(who) + ": " + why);
+  dc_law_free(probe);
+}
+
+/// The core's message for a bad material, in the deck's names.
+inline std::string material_message(const std::string &core) {
+  using demcontact::host::rename_parameter;
+  std::string m = rename_parameter(core, "young_i", "youngs_modulus");
+  m = rename_parameter(m, "young_j", "youngs_modulus");
+  m = rename_parameter(m, "poisson_i", "poisson_ratio");
+  return rename_parameter(m, "poisson_j", "poisson_ratio");
+}
+
+}  // namespace demcontact_lammps
+
+#endif
