@@ -318,28 +318,37 @@ fn restitution_equals_the_cores_fixed_step_prediction() {
     );
 }
 
-/// One sphere on a flat wall (`fix wall/gran/demcontact ... xplane 0 NULL`):
-/// LAMMPS's e equals the core's fixed-step prediction for the sphere–wall
-/// pair (m* = m, R* = r, E* from the same material on both sides) to 1e-9.
-#[test]
-fn sphere_wall_restitution_equals_the_cores_fixed_step_prediction() {
+/// One sphere against a wall of `fix wall/gran/demcontact`, head-on: the
+/// plane `xplane 0.0 NULL` (`cylinder` None; R* = r) or the inside of
+/// `zcylinder R` (R* = r R/(R − r), a concave Hertz contact). LAMMPS's e
+/// equals the core's fixed-step prediction for that sphere–wall pair (m* = m,
+/// E* from the same material on both sides) to 1e-9, and the wall never
+/// pulls under the force criterion. Returns the worst relative difference.
+fn wall_cases(cylinder: Option<f64>) -> f64 {
     let mut worst: f64 = 0.0;
     for (k, c) in cases().iter().filter(|c| c.r1 == c.r2).enumerate() {
-        let wall_pair = Pair::from_bodies(
+        let plane = Pair::from_bodies(
             &Body::sphere(YOUNG, POISSON, c.r1, c.rho1),
             &Body::wall(YOUNG, POISSON),
             FRICTION,
         )
         .unwrap();
+        let wall_pair = Pair {
+            effective_radius: match cylinder {
+                None => c.r1,
+                Some(big) => c.r1 * big / (big - c.r1),
+            },
+            ..plane
+        };
         // the two-sphere dt of this case (about 200 steps per contact of two
         // spheres; the wall contact, with twice the m*, lasts longer), and
         // steps for the approach and 6 two-sphere contact times
         let (dt, _) = c.steps(0.0);
         let gap = 0.61 * c.v * dt;
         let steps = ((gap / c.v) / dt).ceil() as u64 + 6 * 200 + 10;
-        let dir = scratch(&format!("wall{k}"));
+        let dir = scratch(&format!("wall{k}-{}", cylinder.unwrap_or(0.0)));
         let f = |x: f64| format!("{x:e}");
-        let vars: Vec<(&str, String)> = vec![
+        let mut vars: Vec<(&str, String)> = vec![
             ("law", c.law_keywords()),
             ("r", f(c.r1)),
             ("rho", f(c.rho1)),
@@ -353,6 +362,9 @@ fn sphere_wall_restitution_equals_the_cores_fixed_step_prediction() {
             ("steps", steps.to_string()),
             ("out", "wall".into()),
         ];
+        if let Some(big) = cylinder {
+            vars.push(("cylinder", f(big)));
+        }
         let out = run_deck(Host::Launcher, &dir, "sphere_wall.in", &vars);
         let t = text(&dir, &out);
         assert!(out.status.success() && !t.contains("ERROR"), "{c:?} failed:\n{t}");
@@ -363,7 +375,7 @@ fn sphere_wall_restitution_equals_the_cores_fixed_step_prediction() {
             .filter_map(|l| l.trim().parse::<f64>().ok())
             .collect();
         let _ = std::fs::remove_dir_all(&dir);
-        let e = r["w1"] / -r["u1"];
+        let e = -r["w1"] / r["u1"];
         let pair = Pair {
             effective_mass: r["m1"],
             ..wall_pair
@@ -375,17 +387,38 @@ fn sphere_wall_restitution_equals_the_cores_fixed_step_prediction() {
         worst = worst.max(rel);
         assert!(
             rel < 1e-9,
-            "{c:?}: LAMMPS wall e = {e}, core fixed-step {} (rel {rel:e})",
+            "{c:?} {cylinder:?}: LAMMPS wall e = {e}, core fixed-step {} (rel {rel:e})",
             o.restitution
         );
-        // the wall at x = 0 pushes along +x
-        let min_force = forces.iter().cloned().fold(f64::INFINITY, f64::min);
+        // the wall pushes the sphere back, against its approach velocity u1
+        let repulsive = |fx: f64| -fx * r["u1"].signum();
+        let min_force = forces.iter().map(|&fx| repulsive(fx)).fold(f64::INFINITY, f64::min);
         match c.separation {
             Separation::Force => assert!(min_force >= 0.0, "{c:?}: attractive wall force {min_force}"),
             Separation::Overlap => assert_eq!(min_force < 0.0, o.attractive_duration > 0.0, "{c:?}"),
         }
     }
-    eprintln!("sphere-wall: worst relative difference from the core {worst:e}");
+    worst
+}
+
+#[test]
+fn sphere_wall_restitution_equals_the_cores_fixed_step_prediction() {
+    eprintln!(
+        "sphere-plane: worst relative difference from the core {:e}",
+        wall_cases(None)
+    );
+}
+
+/// R = 5 cm for spheres of r = 5 mm: R* = 5.56 mm. The calibrated e does not
+/// depend on R*, but the fixed-step error does (through the contact time):
+/// predicting with the plane's R* = r instead misses LAMMPS's e by up to
+/// 2.2e-3 (measured), far above the 1e-9 checked.
+#[test]
+fn sphere_inside_a_cylinder_uses_the_concave_contact_radius() {
+    eprintln!(
+        "sphere-cylinder: worst relative difference from the core {:e}",
+        wall_cases(Some(0.05))
+    );
 }
 
 #[test]

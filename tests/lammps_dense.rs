@@ -31,12 +31,21 @@ fn settle(style: &str, steps: u32) -> Vec<Vec<f64>> {
         .output()
         .expect("cannot start demcontact-lammps");
     let _ = std::fs::remove_dir_all(&dir);
-    let t = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    let t = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(out.status.success() && !t.contains("ERROR"), "{style}:\n{t}");
     let rows: Vec<Vec<f64>> = t
         .lines()
         .filter(|l| l.starts_with("ENERGY "))
-        .map(|l| l.split_whitespace().skip(1).map(|w| w.parse().unwrap_or(f64::NAN)).collect())
+        .map(|l| {
+            l.split_whitespace()
+                .skip(1)
+                .map(|w| w.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
         .collect();
     assert!(rows.len() > 10, "{style}: no energy output:\n{t}");
     rows
@@ -44,7 +53,12 @@ fn settle(style: &str, steps: u32) -> Vec<Vec<f64>> {
 
 #[test]
 fn a_bed_of_2000_spheres_settles_without_gaining_energy() {
-    for law in ["tsuji", "hertz reference_speed 0.3", "linear stiffness 20000", "viscoelastic reference_speed 0.3"] {
+    for law in [
+        "tsuji",
+        "hertz reference_speed 0.3",
+        "linear stiffness 20000",
+        "viscoelastic reference_speed 0.3",
+    ] {
         let style = format!("law {law} separation force tangential mindlin");
         let rows = settle(&style, 16_000);
         // columns: step, ke, rke, pe, zmin, atoms
@@ -56,7 +70,11 @@ fn a_bed_of_2000_spheres_settles_without_gaining_energy() {
             // no sphere (r = 2 mm) more than a tenth of its radius into the floor
             assert!(r[4] > 0.0018, "{law}: zmin {} at step {}", r[4], r[0]);
             let e = r[1] + r[2] + r[3];
-            assert!(e <= e0 * (1.0 + 1e-9), "{law}: energy {e} above the initial {e0} at step {}", r[0]);
+            assert!(
+                e <= e0 * (1.0 + 1e-9),
+                "{law}: energy {e} above the initial {e0} at step {}",
+                r[0]
+            );
             peak_ke = peak_ke.max(r[1] + r[2]);
         }
         let last = rows.last().unwrap();
