@@ -220,15 +220,15 @@ void PairDemContact::report(int i, int j, const dc_pair &pair, const dc_contact 
                                 pair.effective_radius, message));
 }
 
-// The contact of i and j (touching: the caller checked), into `out`; the
-// state is advanced only when `advance`.
-dc_status PairDemContact::evaluate(int i, int j, double *state, bool advance, dc_force &out, dc_pair &pair,
-                                   dc_contact &c, dc_error *err) {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+// The contact of i and j (touching: the caller checked; x_i - x_j = d, |d|^2
+// = rsq), into `out`; the state is advanced only when `advance`.
+dc_status PairDemContact::evaluate(int i, int j, const double d[3], double rsq, double *state, bool advance,
+                                   dc_force &out, dc_pair &pair, dc_contact &c, dc_error *err) {
+  double **v = atom->v, **omega = atom->omega;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *mask = atom->mask, *type = atom->type;
-  const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-  const double r = std::sqrt(dx * dx + dy * dy + dz * dz), rinv = 1.0 / r;
+  const double dx = d[0], dy = d[1], dz = d[2];
+  const double r = std::sqrt(rsq), rinv = 1.0 / r;
   const double radi = radius[i], radj = radius[j];
   const double delta = radi + radj - r;
   const double nx = dx * rinv, ny = dy * rinv, nz = dz * rinv;
@@ -316,7 +316,8 @@ void PairDemContact::compute(int eflag, int vflag) {
       dc_pair pair;
       dc_contact c;
       dc_error err;
-      if (evaluate(i, j, state, advance, out, pair, c, &err) != DC_OK) report(i, j, pair, c, err.message);
+      const double d[3] = {dx, dy, dz};
+      if (evaluate(i, j, d, rsq, state, advance, out, pair, c, &err) != DC_OK) report(i, j, pair, c, err.message);
       double tor[3];
       demcontact::host::normal_cross_tangential(c.normal, out.tangential_force, tor);
       const double cri = radius[i] - 0.5 * c.overlap, crj = radius[j] - 0.5 * c.overlap;
@@ -357,7 +358,9 @@ double PairDemContact::single(int i, int j, int, int, double rsq, double, double
   dc_pair pair;
   dc_contact c;
   dc_error err;
-  if (evaluate(i, j, state, false, out, pair, c, &err) != DC_OK) return 0.0;
+  double **x = atom->x;
+  const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+  if (evaluate(i, j, d, rsq, state, false, out, pair, c, &err) != DC_OK) return 0.0;
   // LAMMPS's convention: fforce is the normal force over r (pair/local)
   fforce = out.normal_force / std::sqrt(rsq);
   svector[0] = out.tangential_force[0];

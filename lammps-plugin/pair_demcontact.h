@@ -65,8 +65,8 @@ class PairDemContact : public PairGranHookeHistory {
   void build_law(int i, int j);
   void check_timestep();
   void report(int i, int j, const dc_pair &pair, const dc_contact &contact, const char *message);
-  dc_status evaluate(int i, int j, double *state, bool advance, dc_force &out, dc_pair &pair,
-                     dc_contact &contact, dc_error *err);
+  dc_status evaluate(int i, int j, const double d[3], double rsq, double *state, bool advance, dc_force &out,
+                     dc_pair &pair, dc_contact &contact, dc_error *err);
 };
 
 }  // namespace LAMMPS_NS
