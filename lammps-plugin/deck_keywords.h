@@ -17,10 +17,17 @@ namespace demcontact_lammps {
 
 /// The deck's names of the law's parameters (messages use them).
 inline const demcontact::host::Names &names() {
-  static const demcontact::host::Names n = {"law",         "separation",           "tangential",
-                                            "restitution", "stiffness",            "reference_speed",
-                                            "tangential_stiffness", "tangential_damping_ratio",
-                                            false,         true};
+  static const demcontact::host::Names n = {"law",
+                                            "separation",
+                                            "tangential",
+                                            "restitution",
+                                            "stiffness",
+                                            "reference_speed",
+                                            "tangential_stiffness",
+                                            "tangential_damping_ratio",
+                                            "max_impact_speed",
+                                            false,
+                                            true};
   return n;
 }
 
@@ -73,10 +80,9 @@ inline bool law_keyword(LAMMPS_NS::Error *error, const char *who, const std::str
 /// the deck at its own line.
 inline void check_law(LAMMPS_NS::Error *error, const char *who, const demcontact::host::Settings &s,
                       double max_impact_speed) {
-  if (!(max_impact_speed > 0.0) || !std::isfinite(max_impact_speed))
-    error->all(FLERR, std::string(who) + ": max_impact_speed = " + demcontact::host::number(max_impact_speed) +
-                          " must be finite and > 0");
   std::string why;
+  if (!demcontact::host::check_parameter(demcontact::host::MAX_IMPACT_SPEED, max_impact_speed, names(), why))
+    error->all(FLERR, std::string(who) + ": " + why);
   dc_law *probe = demcontact::host::make_law(s, names(), why);
   if (!probe) error->all(FLERR, std::string(who) + ": " + why);
   dc_law_free(probe);

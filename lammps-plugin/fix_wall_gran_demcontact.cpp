@@ -141,8 +141,6 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
     error->all(FLERR, std::string(WHO) + ": needs youngs_modulus and poisson_ratio");
   std::string why;
   if (!demcontact::host::check_restitution(e, "restitution", why)) error->all(FLERR, std::string(WHO) + ": " + why);
-  if (!(mu >= 0.0) || !std::isfinite(mu))
-    error->all(FLERR, std::string(WHO) + ": friction = " + demcontact::host::number(mu) + " must be finite and >= 0");
   if (!demcontact::host::material_pair(young_, poisson_, young_, poisson_, mu, material_, why))
     error->all(FLERR, std::string(WHO) + ": " + demcontact_lammps::material_message(why));
   law_settings_.restitution = e;

@@ -106,16 +106,14 @@ void PairDemContact::coeff(int narg, char **arg) {
   std::string why;
   if (e != 0.0 && !demcontact::host::check_restitution(e, "restitution", why))
     error->all(FLERR, std::string(WHO) + ": pair_coeff " + why);
-  if (young != 0.0 || poisson != -2.0) {
-    // the core's rules for a material: through dc_pair_from_spheres
+  if (young != 0.0 || poisson != -2.0 || mu != -1.0) {
+    // the core's rules for a material and a friction coefficient: through
+    // dc_pair_from_spheres (a value not given is one the core accepts)
     dc_pair p;
     const double E = young != 0.0 ? young : 1.0, nu = poisson != -2.0 ? poisson : 0.0;
-    if (!demcontact::host::material_pair(E, nu, E, nu, 0.0, p, why))
+    if (!demcontact::host::material_pair(E, nu, E, nu, mu != -1.0 ? mu : 0.0, p, why))
       error->all(FLERR, std::string(WHO) + ": pair_coeff " + demcontact_lammps::material_message(why));
   }
-  if (mu != -1.0 && !(mu >= 0.0 && std::isfinite(mu)))
-    error->all(FLERR, std::string(WHO) + ": pair_coeff friction = " + demcontact::host::number(mu) +
-                          " must be finite and >= 0");
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
     for (int j = MAX(jlo, i); j <= jhi; j++) {

@@ -468,7 +468,7 @@ fn bad_keywords_stop_with_messages_naming_them() {
         (
             "style",
             "demcontact max_impact_speed 0",
-            "max_impact_speed = 0 must be finite and > 0",
+            "max_impact_speed = 0 is invalid: allowed range (0, inf)",
         ),
         ("style", "demcontact law linear", "stiffness = 0 is invalid"),
         (
@@ -479,6 +479,7 @@ fn bad_keywords_stop_with_messages_naming_them() {
         ("style", "demcontact colour red", "unknown keyword colour"),
         ("e", "1.5", "restitution = 1.5 is invalid: allowed range (0, 1]"),
         ("poisson", "0.7", "poisson_ratio"),
+        ("mu", "-0.5", "friction = -0.5 is invalid"),
         ("dt", "1e-2", "is above the stable step"),
     ];
     for (k, (var, value, expect)) in bad.iter().enumerate() {
