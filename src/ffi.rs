@@ -274,9 +274,12 @@ const fn version_part(s: &str, limit: u32) -> u32 {
     v
 }
 
-const VERSION_NUMBER: u32 = version_part(env!("CARGO_PKG_VERSION_MAJOR"), 429496) * 10000
-    + version_part(env!("CARGO_PKG_VERSION_MINOR"), 100) * 100
-    + version_part(env!("CARGO_PKG_VERSION_PATCH"), 100);
+/// The header's `DC_VERSION_*`: Cargo.toml's version.
+pub const DC_VERSION_MAJOR: u32 = version_part(env!("CARGO_PKG_VERSION_MAJOR"), 429496);
+pub const DC_VERSION_MINOR: u32 = version_part(env!("CARGO_PKG_VERSION_MINOR"), 100);
+pub const DC_VERSION_PATCH: u32 = version_part(env!("CARGO_PKG_VERSION_PATCH"), 100);
+
+const VERSION_NUMBER: u32 = DC_VERSION_MAJOR * 10000 + DC_VERSION_MINOR * 100 + DC_VERSION_PATCH;
 
 #[no_mangle]
 pub extern "C" fn dc_version_number() -> u32 {
