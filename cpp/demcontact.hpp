@@ -127,12 +127,15 @@ class Law {
     return dc_law_evaluate(handle_.get(), &pair, &contact, &state, &force, err);
   }
 
-  /// n contacts in one call (pair_stride 0: the same pair for all).
-  void evaluate_batch(size_t n, const dc_pair *pairs, size_t pair_stride, const dc_contact *contacts,
+  /// n contacts in one call: pairs[k] for contact k if pair_per_contact,
+  /// else pairs[0] for all.
+  void evaluate_batch(size_t n, const dc_pair *pairs, bool pair_per_contact, const dc_contact *contacts,
                       dc_contact_state *states, dc_force *forces) const {
     size_t done = 0;
     dc_error err;
-    check(dc_law_evaluate_batch(handle_.get(), n, pairs, pair_stride, contacts, states, forces, &done, &err), err);
+    check(dc_law_evaluate_batch(handle_.get(), n, pairs, pair_per_contact ? 1 : 0, contacts, states, forces, &done,
+                                &err),
+          err);
   }
 
   const dc_law *raw() const noexcept { return handle_.get(); }

@@ -143,7 +143,8 @@ const char *dc_version(void);
 uint32_t dc_version_number(void);
 /* Name of a status code ("DC_OK", ...), static storage. */
 const char *dc_status_name(dc_status status);
-/* A config with defaults: tsuji, force separation, restitution 1, no friction. */
+/* A config with defaults: tsuji, force separation, elastic (DC_DAMPING_NONE),
+   no friction; the same as LawConfig::default of the Rust API. */
 void dc_law_config_default(dc_law_config *config);
 
 /* ---- names --------------------------------------------------------------- */
@@ -231,13 +232,15 @@ dc_status dc_pair_from_spheres(double young_i, double poisson_i, double radius_i
    NULL law, pair, contact, state or force: DC_NULL_POINTER. */
 dc_status dc_law_evaluate(const dc_law *law, const dc_pair *pair, const dc_contact *contact,
                           dc_contact_state *state, dc_force *force, dc_error *err);
-/* n contacts in one call, each checked as by dc_law_evaluate. pairs has n
-   entries, or 1 if pair_stride is 0. Stops at the first invalid contact k:
+/* n contacts in one call, each checked as by dc_law_evaluate.
+   pair_per_contact = 1: pairs has n entries, pairs[k] is contact k's pair;
+   pair_per_contact = 0: pairs has 1 entry, the pair of every contact; any
+   other value is DC_INVALID_ARGUMENT (nothing evaluated). Stops at the first invalid contact k:
    *n_done = k, contacts 0..k-1 are evaluated (states updated, forces
    written), state k and those after it are untouched, force k is zeroed, and
    the message starts "contact k: ". */
 dc_status dc_law_evaluate_batch(const dc_law *law, size_t n, const dc_pair *pairs,
-                                size_t pair_stride, const dc_contact *contacts,
+                                size_t pair_per_contact, const dc_contact *contacts,
                                 dc_contact_state *states, dc_force *forces,
                                 size_t *n_done, dc_error *err);
 

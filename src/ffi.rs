@@ -166,6 +166,35 @@ impl dc_law_config {
     }
 }
 
+impl From<&LawConfig> for dc_law_config {
+    /// The C configuration of a Rust one (the inverse of
+    /// [`dc_law_config::to_config`]); fields the config does not use are 0.
+    fn from(c: &LawConfig) -> Self {
+        let (damping_kind, damping_value) = match c.damping {
+            DampingSpec::None => (DC_DAMPING_NONE, 0.0),
+            DampingSpec::Normalised(d) => (DC_DAMPING_NORMALISED, d),
+            DampingSpec::Restitution(e) => (DC_DAMPING_RESTITUTION, e),
+            DampingSpec::Coefficient(q) => (DC_DAMPING_COEFFICIENT, q),
+        };
+        let (tangential_model, tangential_stiffness) = match c.tangential {
+            TangentialModel::None => (DC_TANGENTIAL_NONE, 0.0),
+            TangentialModel::Linear { stiffness } => (DC_TANGENTIAL_LINEAR, stiffness),
+            TangentialModel::Mindlin => (DC_TANGENTIAL_MINDLIN, 0.0),
+        };
+        dc_law_config {
+            normal_model: c.normal.index() as dc_normal_model,
+            separation: c.separation.index() as dc_separation,
+            damping_kind,
+            tangential_model,
+            damping_value,
+            normal_stiffness: c.normal_stiffness,
+            reference_speed: c.reference_speed,
+            tangential_stiffness,
+            tangential_damping_ratio: c.tangential_damping_ratio,
+        }
+    }
+}
+
 fn status_of(e: &Error) -> dc_status {
     match e {
         Error::InvalidParameter { .. } | Error::InvalidChoice { .. } | Error::UnknownName { .. } => DC_INVALID_ARGUMENT,
@@ -303,17 +332,8 @@ pub extern "C" fn dc_status_name(status: dc_status) -> *const c_char {
 #[no_mangle]
 pub unsafe extern "C" fn dc_law_config_default(config: *mut dc_law_config) {
     if let Some(c) = config.as_mut() {
-        *c = dc_law_config {
-            normal_model: DC_NORMAL_TSUJI,
-            separation: DC_SEPARATION_FORCE,
-            damping_kind: DC_DAMPING_RESTITUTION,
-            tangential_model: DC_TANGENTIAL_NONE,
-            damping_value: 1.0,
-            normal_stiffness: 0.0,
-            reference_speed: 0.0,
-            tangential_stiffness: 0.0,
-            tangential_damping_ratio: 0.0,
-        };
+        // The Rust default is the one definition of the defaults.
+        *c = dc_law_config::from(&LawConfig::default());
     }
 }
 
@@ -568,7 +588,7 @@ pub unsafe extern "C" fn dc_law_evaluate_batch(
     law: *const dc_law,
     n: usize,
     pairs: *const dc_pair,
-    pair_stride: usize,
+    pair_per_contact: usize,
     contacts: *const dc_contact,
     states: *mut dc_contact_state,
     forces: *mut dc_force,
@@ -587,7 +607,18 @@ pub unsafe extern "C" fn dc_law_evaluate_batch(
         non_null(contacts, "contacts")?;
         non_null_mut(states, "states")?;
         non_null_mut(forces, "forces")?;
-        let pairs = std::slice::from_raw_parts(pairs, if pair_stride == 0 { 1 } else { n });
+        let pairs_len = match pair_per_contact {
+            0 => 1,
+            1 => n,
+            v => {
+                return Err(Error::InvalidChoice {
+                    parameter: "pair_per_contact",
+                    value: i64::try_from(v).unwrap_or(i64::MAX),
+                    allowed: "0 (pairs[0] for every contact) or 1 (pairs[k] for contact k)",
+                })
+            }
+        };
+        let pairs = std::slice::from_raw_parts(pairs, pairs_len);
         let contacts = std::slice::from_raw_parts(contacts, n);
         let states = std::slice::from_raw_parts_mut(states, n);
         let forces = std::slice::from_raw_parts_mut(forces, n);

@@ -519,7 +519,7 @@ fn batches_stop_at_the_bad_contact_and_leave_it_and_the_rest_alone() {
             cases.push((ps, vec![probe(); LEN], field.name()));
         }
         for (pairs, contacts, name) in cases {
-            let stride = if pairs.len() == 1 { 0 } else { 1 };
+            let pair_per_contact = usize::from(pairs.len() > 1);
             let mut states = vec![start; LEN];
             let mut forces = vec![garbage_force(); LEN];
             let mut done = 99usize;
@@ -529,7 +529,7 @@ fn batches_stop_at_the_bad_contact_and_leave_it_and_the_rest_alone() {
                     law.0,
                     LEN,
                     pairs.as_ptr(),
-                    stride,
+                    pair_per_contact,
                     contacts.as_ptr(),
                     states.as_mut_ptr(),
                     forces.as_mut_ptr(),

@@ -155,3 +155,40 @@ fn law_info_gives_the_exponent_of_each_models_force_law() {
         DC_NULL_POINTER
     );
 }
+
+/// `dc_law_config_default` is `LawConfig::default` (one definition, in
+/// src/law.rs), and the C config converts to and from the Rust one without
+/// loss for each kind of damping and tangential model.
+#[test]
+fn the_c_default_config_is_the_rust_default() {
+    let mut c = dc_law_config::from(&LawConfig::new(
+        NormalModel::Linear,
+        Separation::Overlap,
+        DampingSpec::Coefficient(3.0),
+    ));
+    unsafe { dc_law_config_default(&mut c) };
+    assert_eq!(c.to_config().unwrap(), LawConfig::default());
+    assert_eq!(c, dc_law_config::from(&LawConfig::default()));
+    use demcontact::law::TangentialModel;
+    for damping in [
+        DampingSpec::None,
+        DampingSpec::Normalised(0.25),
+        DampingSpec::Restitution(0.5),
+        DampingSpec::Coefficient(3.0),
+    ] {
+        for tangential in [
+            TangentialModel::None,
+            TangentialModel::Linear { stiffness: 7.0 },
+            TangentialModel::Mindlin,
+        ] {
+            for &normal in NormalModel::ALL {
+                let mut rust = LawConfig::new(normal, Separation::Overlap, damping);
+                rust.tangential = tangential;
+                rust.normal_stiffness = 2.0;
+                rust.reference_speed = 0.5;
+                rust.tangential_damping_ratio = 0.125;
+                assert_eq!(dc_law_config::from(&rust).to_config().unwrap(), rust);
+            }
+        }
+    }
+}

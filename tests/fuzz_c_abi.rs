@@ -249,6 +249,7 @@ fn names(f: Fun) -> Vec<&'static str> {
             "|normal|",
             "state.tangential_force",
             "n",
+            "pair_per_contact",
             "pairs",
             "contacts",
             "states",
@@ -766,11 +767,10 @@ impl Fuzz {
         self.timed(Fun::ConfigDefault, String::new, || unsafe {
             dc_law_config_default(&mut c)
         });
-        // The header: tsuji, force separation, restitution 1, no friction.
+        // The header: tsuji, force separation, elastic, no friction.
         let ok = c.normal_model == DC_NORMAL_TSUJI
             && c.separation == DC_SEPARATION_FORCE
-            && c.damping_kind == DC_DAMPING_RESTITUTION
-            && c.damping_value == 1.0
+            && c.damping_kind == DC_DAMPING_NONE
             && c.tangential_model == DC_TANGENTIAL_NONE;
         let mut h = null_mut();
         let s = unsafe { dc_law_new(&c, &mut h, null_mut()) };
@@ -1248,8 +1248,14 @@ impl Fuzz {
         let law = self.laws[k].law;
         let config = self.laws[k].config;
         let n = [0, 1, 2, 3, 5, 8][self.r.below(6)];
-        let stride = if self.r.chance(0.3) { 0 } else { 1 };
-        let pairs: Vec<dc_pair> = (0..if stride == 0 { 1 } else { n.max(1) })
+        let per_contact = !self.r.chance(0.3);
+        // Now and then a value that is neither 0 nor 1: refused.
+        let pair_per_contact: usize = if self.r.chance(0.03) {
+            [2, 3, usize::MAX][self.r.below(3)]
+        } else {
+            usize::from(per_contact)
+        };
+        let pairs: Vec<dc_pair> = (0..if per_contact { n.max(1) } else { 1 })
             .map(|_| {
                 if self.r.chance(0.8) {
                     sane_pair(&mut self.r)
@@ -1260,7 +1266,7 @@ impl Fuzz {
             .collect();
         let contacts: Vec<dc_contact> = (0..n)
             .map(|i| {
-                let p = pairs[if stride == 0 { 0 } else { i }];
+                let p = pairs[if per_contact { i } else { 0 }];
                 self.contact(&p)
             })
             .collect();
@@ -1279,7 +1285,7 @@ impl Fuzz {
         let mut err = error();
         let describe = || {
             format!(
-                "law {config:?}, n {n}, stride {stride}, pairs {pairs:?}, contacts {contacts:?}, states {start:?}, NULL \
+                "law {config:?}, n {n}, pair_per_contact {pair_per_contact}, pairs {pairs:?}, contacts {contacts:?}, states {start:?}, NULL \
                  {nulls:?}"
             )
         };
@@ -1288,7 +1294,7 @@ impl Fuzz {
                 if nulls[0] { null() } else { law },
                 n,
                 if nulls[1] { null() } else { pairs.as_ptr() },
-                stride,
+                pair_per_contact,
                 if nulls[2] { null() } else { contacts.as_ptr() },
                 if nulls[3] { null_mut() } else { states.as_mut_ptr() },
                 if nulls[4] { null_mut() } else { forces.as_mut_ptr() },
@@ -1314,13 +1320,30 @@ impl Fuzz {
             }
             return;
         }
+        if pair_per_contact > 1 && n > 0 {
+            let named = !err_given || message(&err).is_ok_and(|m| m.starts_with("pair_per_contact = "));
+            let untouched = states
+                .iter()
+                .zip(&start)
+                .all(|(a, b)| bits3(&a.tangential_force) == bits3(&b.tangential_force));
+            if s != DC_INVALID_ARGUMENT || !named || !untouched || (!null_done && done != 0) {
+                self.fail(
+                    Fun::EvaluateBatch,
+                    format!(
+                        "pair_per_contact refused wrongly (status {s}, n_done {done}): {}",
+                        describe()
+                    ),
+                );
+            }
+            return;
+        }
         // The oracle: one dc_law_evaluate per contact, stopping at the first
         // failure; the batch must give the same bits.
         let mut first_bad = None;
         let mut single_msg = String::new();
         let mut single_status = DC_OK;
         for i in 0..n {
-            let p = pairs[if stride == 0 { 0 } else { i }];
+            let p = pairs[if per_contact { i } else { 0 }];
             let mut st = start[i];
             let mut f = garbage_force();
             let mut e = error();

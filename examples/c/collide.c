@@ -168,7 +168,7 @@ static int check_guards(const dc_pair *pair) {
         dc_contact_state ss[3] = {start, start, start};
         dc_force fs[3];
         size_t done = 99;
-        const dc_status st = dc_law_evaluate_batch(law, 3, pair, 0, cs, ss, fs, &done, &err);
+        const dc_status st = dc_law_evaluate_batch(law, 3, pair, 0 /* one pair for all */, cs, ss, fs, &done, &err);
         if (st != DC_INVALID_ARGUMENT || done != 1 || strstr(err.message, "contact 1: relative_velocity[0]") == NULL ||
             memcmp(&ss[0], &s, sizeof s) != 0 || memcmp(&ss[1], &start, sizeof start) != 0 ||
             memcmp(&ss[2], &start, sizeof start) != 0) {
@@ -253,6 +253,10 @@ int main(void) {
     cs[i] = c;
   }
   size_t done = 99;
+  /* pair_per_contact: 0 (one pair for all) or 1; anything else is refused by name */
+  if (dc_law_evaluate_batch(law, 4, &pair, 2, cs, ss, fs, &done, &err) != DC_INVALID_ARGUMENT || done != 0 ||
+      strstr(err.message, "pair_per_contact = 2") == NULL)
+    return 1;
   if (dc_law_evaluate_batch(law, 4, &pair, 0, cs, ss, fs, &done, &err) != DC_OK || done != 4) return 1;
   dc_force single;
   dc_contact_state s1;
