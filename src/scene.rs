@@ -118,6 +118,9 @@ pub struct Column {
     pub contacts: Vec<ContactRecord>,
     states: Vec<ContactState>,
     reference_overlaps: Vec<f64>,
+    /// Net force on each member in the current step (kept so that a step
+    /// does not allocate).
+    force: Vec<f64>,
 }
 
 impl Column {
@@ -158,6 +161,7 @@ impl Column {
             contacts: vec![ContactRecord::default(); n - 1],
             states: vec![ContactState::default(); n - 1],
             reference_overlaps: vec![0.0; n - 1],
+            force: vec![0.0; n],
         })
     }
 
@@ -171,7 +175,11 @@ impl Column {
     pub fn step(&mut self, dt: f64) -> Result<()> {
         positive("dt", dt)?;
         let n = self.members.len();
-        let mut force: Vec<f64> = self.members.iter().map(|m| m.load.at(self.time)).collect();
+        // (grows only if members were added after `new`)
+        self.force.resize(n, 0.0);
+        for (f, m) in self.force.iter_mut().zip(&self.members) {
+            *f = m.load.at(self.time);
+        }
         for c in 0..n - 1 {
             let delta = self.overlap(c);
             let rate = self.members[c].v - self.members[c + 1].v; // δ' = −(v_i − v_j)
@@ -193,11 +201,11 @@ impl Column {
                     released: f.flags & FLAG_RELEASED != 0,
                 }
             };
-            force[c + 1] += record.normal_force;
-            force[c] -= record.normal_force;
+            self.force[c + 1] += record.normal_force;
+            self.force[c] -= record.normal_force;
             self.contacts[c] = record;
         }
-        for (m, f) in self.members.iter_mut().zip(&force) {
+        for (m, f) in self.members.iter_mut().zip(&self.force) {
             if !m.fixed {
                 m.v += dt * f / m.mass;
                 m.z += dt * m.v;
