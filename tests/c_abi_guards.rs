@@ -7,10 +7,13 @@
 //! bodies and friction. (examples/c/collide.c repeats the per-call checks
 //! from C, tests/c_abi.rs runs it.)
 
+mod common;
+
+use common::c_abi::{
+    bits, contact_along_n, error, force_bits, garbage_force, glass_pair, message, sentinel_pair, Handle,
+};
 use demcontact::ffi::*;
-use nalgebra::Vector3;
-use std::ffi::CStr;
-use std::ptr::{null, null_mut};
+use std::ptr::null;
 
 /// A law of the C ABI and what its evaluation reads of the pair.
 struct Kind {
@@ -130,100 +133,12 @@ fn kinds() -> Vec<Kind> {
     out
 }
 
-/// Owns a `dc_law`.
-struct Handle(*mut dc_law);
-
-impl Handle {
-    fn new(k: &Kind) -> Handle {
-        let mut h = null_mut();
-        let mut err = error();
-        let s = unsafe { dc_law_new(&k.config, &mut h, &mut err) };
-        assert_eq!(s, DC_OK, "{}: {}", k.name, message(&err));
-        Handle(h)
-    }
-}
-
-impl Drop for Handle {
-    fn drop(&mut self) {
-        unsafe { dc_law_free(self.0) };
-    }
-}
-
-fn error() -> dc_error {
-    dc_error {
-        message: [0; DC_ERROR_MESSAGE_CAPACITY],
-    }
-}
-
-fn message(e: &dc_error) -> String {
-    unsafe { CStr::from_ptr(e.message.as_ptr()) }
-        .to_string_lossy()
-        .into_owned()
-}
-
-/// Two glass beads, r = 5 mm, E = 5 MPa, ν = 0.45, ρ = 2500 kg/m³, μ = 0.5.
-fn pair() -> dc_pair {
-    let r = 0.005;
-    let m = 2500.0 * 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
-    let mut p = sentinel_pair();
-    let mut err = error();
-    let s = unsafe { dc_pair_from_spheres(5e6, 0.45, r, m, 5e6, 0.45, r, m, 0.5, &mut p, &mut err) };
-    assert_eq!(s, DC_OK, "{}", message(&err));
-    p
-}
-
-fn sentinel_pair() -> dc_pair {
-    dc_pair {
-        effective_mass: 1234.5,
-        effective_radius: 2345.5,
-        effective_young: 3456.5,
-        effective_shear: 4567.5,
-        friction: 5678.5,
-    }
-}
-
 // Unit normal n (j → i) and a unit tangent t ⊥ n; the bodies approach at
 // 0.2 m/s and slip at 0.05 m/s.
-const N: [f64; 3] = [1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0];
-const T: [f64; 3] = [2.0 / 3.0, 1.0 / 3.0, -2.0 / 3.0];
 const DT: f64 = 1e-5;
 
 fn contact(overlap: f64) -> dc_contact {
-    let n = Vector3::from(N);
-    dc_contact {
-        overlap,
-        normal: n,
-        relative_velocity: n * -0.2 + Vector3::from(T) * 0.05,
-        dt: DT,
-    }
-}
-
-fn bits(s: &dc_contact_state) -> [u64; 3] {
-    [0, 1, 2].map(|k| s.tangential_force[k].to_bits())
-}
-
-fn force_bits(f: &dc_force) -> Vec<u64> {
-    let mut b: Vec<u64> = f
-        .force
-        .iter()
-        .chain(f.tangential_force.iter())
-        .map(|x| x.to_bits())
-        .collect();
-    b.push(f.normal_force.to_bits());
-    b.push(((f.flags as u64) << 32) | f.reserved as u64);
-    b
-}
-
-/// A force filled with a pattern, to see what a call writes.
-fn garbage_force() -> dc_force {
-    let g = Vector3::new(-7.25, 8.5, 9.75);
-    dc_force {
-        force: g,
-        tangential_force: g,
-        normal_force: 11.5,
-        flags: 0xdead,
-        reserved: 0xbeef,
-    }
+    contact_along_n(overlap, 0.2, 0.05, DT)
 }
 
 /// The state of a contact 5 steps into a loading (overlap 2, 4, ..., 10 µm):
@@ -317,10 +232,10 @@ fn bad_contacts() -> Vec<(String, dc_contact, String)> {
 fn bad_contact_inputs_leave_the_state_and_are_named_for_every_law() {
     let kinds = kinds();
     assert_eq!(kinds.len(), 8 * 5 * 2, "compositions");
-    let p = pair();
+    let p = glass_pair();
     let mut refused = 0;
     for k in &kinds {
-        let law = Handle::new(k);
+        let law = Handle::new(&k.config, &k.name);
         let start = loaded_state(&law, k, &p);
         // The probe itself is valid and, with friction, advances the state:
         // the refusals below leave a state the call would have changed.
@@ -348,8 +263,8 @@ fn bad_contact_inputs_leave_the_state_and_are_named_for_every_law() {
 fn a_normal_is_only_read_in_contact() {
     // overlap <= 0: no contact, the state is reset whatever the normal.
     for k in kinds() {
-        let law = Handle::new(&k);
-        let p = pair();
+        let law = Handle::new(&k.config, &k.name);
+        let p = glass_pair();
         let start = loaded_state(&law, &k, &p);
         let mut c = contact(-1e-6);
         c.normal[0] = f64::NAN;
@@ -362,11 +277,11 @@ fn a_normal_is_only_read_in_contact() {
 
 #[test]
 fn non_finite_pair_fields_fail_if_read_and_change_nothing_if_not() {
-    let p = pair();
+    let p = glass_pair();
     let mut read_cases = 0;
     let mut unread_cases = 0;
     for k in kinds() {
-        let law = Handle::new(&k);
+        let law = Handle::new(&k.config, &k.name);
         let start = loaded_state(&law, &k, &p);
         let valid = evaluate(&law, &p, &probe(), &start);
         assert_eq!(valid.0, DC_OK, "{}: {}", k.name, valid.1);
@@ -395,9 +310,9 @@ fn non_finite_pair_fields_fail_if_read_and_change_nothing_if_not() {
 
 #[test]
 fn a_non_finite_tangential_state_is_named_and_kept() {
-    let p = pair();
+    let p = glass_pair();
     for k in kinds() {
-        let law = Handle::new(&k);
+        let law = Handle::new(&k.config, &k.name);
         let mut start = loaded_state(&law, &k, &p);
         start.tangential_force[2] = f64::NAN;
         let r = evaluate(&law, &p, &probe(), &start);
@@ -413,9 +328,9 @@ fn a_non_finite_tangential_state_is_named_and_kept() {
 
 #[test]
 fn pair_check_checks_what_the_law_reads_and_only_that() {
-    let p = pair();
+    let p = glass_pair();
     for k in kinds() {
-        let law = Handle::new(&k);
+        let law = Handle::new(&k.config, &k.name);
         let mut err = error();
         assert_eq!(unsafe { dc_pair_check(law.0, &p, &mut err) }, DC_OK, "{}", k.name);
         for field in FIELDS {
@@ -460,8 +375,8 @@ fn pair_check_checks_what_the_law_reads_and_only_that() {
 #[test]
 fn pair_check_and_stable_timestep_need_their_pointers_and_m_star() {
     let k = &kinds()[0];
-    let law = Handle::new(k);
-    let p = pair();
+    let law = Handle::new(&k.config, &k.name);
+    let p = glass_pair();
     let mut err = error();
     assert_eq!(unsafe { dc_pair_check(null(), &p, &mut err) }, DC_NULL_POINTER);
     assert!(message(&err).contains("law"));
@@ -477,7 +392,7 @@ fn pair_check_and_stable_timestep_need_their_pointers_and_m_star() {
                 && k.config.tangential_model == DC_TANGENTIAL_NONE
         })
         .unwrap();
-    let law = Handle::new(&elastic);
+    let law = Handle::new(&elastic.config, &elastic.name);
     let mut q = p;
     q.effective_mass = 0.0;
     q.effective_young = -1.0;
@@ -499,11 +414,11 @@ fn pair_check_and_stable_timestep_need_their_pointers_and_m_star() {
 
 #[test]
 fn batches_stop_at_the_bad_contact_and_leave_it_and_the_rest_alone() {
-    let p = pair();
+    let p = glass_pair();
     const LEN: usize = 5;
     const BAD: usize = 2;
     for k in kinds() {
-        let law = Handle::new(&k);
+        let law = Handle::new(&k.config, &k.name);
         let start = loaded_state(&law, &k, &p);
         let single = evaluate(&law, &p, &probe(), &start);
         assert_eq!(single.0, DC_OK);
@@ -637,7 +552,7 @@ fn pair_from_spheres_refuses_bad_bodies_and_friction_and_writes_nothing() {
     let mut err = error();
     assert_eq!(call(&good, &mut out, &mut err), DC_OK, "{}", message(&err));
     for k in kinds() {
-        let law = Handle::new(&k);
+        let law = Handle::new(&k.config, &k.name);
         assert_eq!(unsafe { dc_pair_check(law.0, &out, &mut err) }, DC_OK, "{}", k.name);
     }
 }

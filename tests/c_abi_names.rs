@@ -4,21 +4,12 @@
 //! refused with a message, and the stress–strain exponent of each model is
 //! that of its force law.
 
+mod common;
+
+use common::c_abi::{error, message};
 use demcontact::ffi::*;
 use demcontact::{DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
 use std::ffi::{CStr, CString};
-
-fn message(err: &dc_error) -> String {
-    unsafe { CStr::from_ptr(err.message.as_ptr()) }
-        .to_string_lossy()
-        .into_owned()
-}
-
-fn empty_error() -> dc_error {
-    dc_error {
-        message: [0; DC_ERROR_MESSAGE_CAPACITY],
-    }
-}
 
 type Name = extern "C" fn(i32) -> *const std::ffi::c_char;
 type FromName = unsafe extern "C" fn(*const std::ffi::c_char, *mut i32, *mut dc_error) -> dc_status;
@@ -39,7 +30,7 @@ fn check_enumeration(what: &str, count: u32, name: Name, from_name: FromName, ex
     for (k, n) in names.iter().enumerate() {
         let c = CString::new(n.as_str()).unwrap();
         let mut v = -7;
-        let mut err = empty_error();
+        let mut err = error();
         assert_eq!(unsafe { from_name(c.as_ptr(), &mut v, &mut err) }, DC_OK);
         assert_eq!(v, k as i32, "{what} {n}");
     }
@@ -47,7 +38,7 @@ fn check_enumeration(what: &str, count: u32, name: Name, from_name: FromName, ex
     for bad in ["bogus", &names[0].to_uppercase(), ""] {
         let c = CString::new(bad).unwrap();
         let mut v = -7;
-        let mut err = empty_error();
+        let mut err = error();
         assert_eq!(unsafe { from_name(c.as_ptr(), &mut v, &mut err) }, DC_INVALID_ARGUMENT);
         assert_eq!(v, -7, "{what}: value written on error");
         let m = message(&err);
@@ -65,7 +56,7 @@ fn check_enumeration(what: &str, count: u32, name: Name, from_name: FromName, ex
         }
     }
     let mut v = 0;
-    let mut err = empty_error();
+    let mut err = error();
     assert_eq!(
         unsafe { from_name(std::ptr::null(), &mut v, &mut err) },
         DC_NULL_POINTER
@@ -128,7 +119,7 @@ fn law_info_gives_the_exponent_of_each_models_force_law() {
             uses_normal_stiffness: 7,
             uses_reference_speed: 7,
         };
-        let mut err = empty_error();
+        let mut err = error();
         assert_eq!(unsafe { dc_law_info(code, &mut info, &mut err) }, DC_OK);
         assert_eq!(info.stress_strain_exponent, p, "{model:?}");
         assert_eq!(info.uses_normal_stiffness, u32::from(model == NormalModel::Linear));
@@ -147,7 +138,7 @@ fn law_info_gives_the_exponent_of_each_models_force_law() {
         uses_normal_stiffness: 0,
         uses_reference_speed: 0,
     };
-    let mut err = empty_error();
+    let mut err = error();
     assert_eq!(unsafe { dc_law_info(17, &mut info, &mut err) }, DC_INVALID_ARGUMENT);
     assert!(message(&err).contains("normal_model = 17"), "{}", message(&err));
     assert_eq!(

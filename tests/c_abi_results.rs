@@ -4,31 +4,13 @@
 //! state becomes an error naming the input, and a failed call leaves the
 //! state as it was.
 
+mod common;
+
+use common::c_abi::{bits, contact_along_n, error, glass_pair, message, Handle, N, T};
 use demcontact::ffi::*;
 use nalgebra::Vector3;
-use std::ffi::CStr;
 use std::ptr::null_mut;
 use std::time::{Duration, Instant};
-
-fn error() -> dc_error {
-    dc_error {
-        message: [0; DC_ERROR_MESSAGE_CAPACITY],
-    }
-}
-
-fn message(e: &dc_error) -> String {
-    unsafe { CStr::from_ptr(e.message.as_ptr()) }
-        .to_string_lossy()
-        .into_owned()
-}
-
-struct Handle(*mut dc_law);
-
-impl Drop for Handle {
-    fn drop(&mut self) {
-        unsafe { dc_law_free(self.0) };
-    }
-}
 
 fn law(normal: dc_normal_model, separation: dc_separation, tangential: dc_tangential_model) -> Handle {
     let config = dc_law_config {
@@ -42,40 +24,11 @@ fn law(normal: dc_normal_model, separation: dc_separation, tangential: dc_tangen
         tangential_stiffness: 1e3,
         tangential_damping_ratio: 0.0,
     };
-    let mut h = null_mut();
-    let mut err = error();
-    let s = unsafe { dc_law_new(&config, &mut h, &mut err) };
-    assert_eq!(s, DC_OK, "{}", message(&err));
-    Handle(h)
+    Handle::new(&config, "law")
 }
-
-/// Glass beads, r = 5 mm, E = 5 MPa, ν = 0.45, ρ = 2500 kg/m³, μ = 0.5.
-fn pair() -> dc_pair {
-    let r = 0.005;
-    let m = 2500.0 * 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
-    let mut p = dc_pair {
-        effective_mass: 0.0,
-        effective_radius: 0.0,
-        effective_young: 0.0,
-        effective_shear: 0.0,
-        friction: 0.0,
-    };
-    let s = unsafe { dc_pair_from_spheres(5e6, 0.45, r, m, 5e6, 0.45, r, m, 0.5, &mut p, null_mut()) };
-    assert_eq!(s, DC_OK);
-    p
-}
-
-const N: [f64; 3] = [1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0];
-const T: [f64; 3] = [2.0 / 3.0, 1.0 / 3.0, -2.0 / 3.0];
 
 fn contact(overlap: f64, vn: f64, vt: f64) -> dc_contact {
-    let n = Vector3::from(N);
-    dc_contact {
-        overlap,
-        normal: n,
-        relative_velocity: n * -vn + Vector3::from(T) * vt,
-        dt: 1e-5,
-    }
+    contact_along_n(overlap, vn, vt, 1e-5)
 }
 
 fn evaluate(l: &Handle, p: &dc_pair, c: &dc_contact, s: &mut dc_contact_state) -> (dc_status, String, dc_force) {
@@ -97,15 +50,11 @@ fn loaded(l: &Handle, p: &dc_pair) -> dc_contact_state {
     s
 }
 
-fn bits(s: &dc_contact_state) -> [u64; 3] {
-    [0, 1, 2].map(|k| s.tangential_force[k].to_bits())
-}
-
 /// Issue 13: v = 1e300 (finite) gave DC_OK with a non-finite state. Now the
 /// overflow is refused, named by the inputs, and the state is kept.
 #[test]
 fn an_overflowing_contact_is_refused_by_name_and_keeps_the_state() {
-    let p = pair();
+    let p = glass_pair();
     for normal in [DC_NORMAL_LINEAR, DC_NORMAL_HERTZ, DC_NORMAL_TSUJI] {
         for sep in [DC_SEPARATION_OVERLAP, DC_SEPARATION_FORCE] {
             let l = law(normal, sep, DC_TANGENTIAL_MINDLIN);
@@ -137,7 +86,7 @@ fn an_overflowing_contact_is_refused_by_name_and_keeps_the_state() {
 /// spring at all); now dt must be finite and > 0.
 #[test]
 fn dt_must_be_positive() {
-    let p = pair();
+    let p = glass_pair();
     let l = law(DC_NORMAL_TSUJI, DC_SEPARATION_FORCE, DC_TANGENTIAL_MINDLIN);
     let start = loaded(&l, &p);
     for dt in [0.0, -0.0, -1e-5, -f64::MIN_POSITIVE] {
@@ -162,7 +111,7 @@ fn dt_must_be_positive() {
 /// silent release). Refused on every call, named with dc_pair_check's range.
 #[test]
 fn negative_pair_constants_that_would_create_energy_are_refused() {
-    let good = pair();
+    let good = glass_pair();
     type Case = (&'static str, fn(&mut dc_pair), &'static str, dc_tangential_model);
     let cases: [Case; 4] = [
         (
@@ -224,7 +173,7 @@ fn negative_pair_constants_that_would_create_energy_are_refused() {
 /// round-off along n as well. F_t is in the tangent plane to round-off.
 #[test]
 fn a_far_turned_spring_lands_in_the_tangent_plane() {
-    let p = pair();
+    let p = glass_pair();
     let l = law(DC_NORMAL_HERTZ, DC_SEPARATION_OVERLAP, DC_TANGENTIAL_LINEAR);
     let n = Vector3::from(N);
     let t = Vector3::from(T);
@@ -269,7 +218,7 @@ fn stable_timestep_is_finite_and_positive_or_an_error() {
     let mut h = null_mut();
     assert_eq!(unsafe { dc_law_new(&config, &mut h, null_mut()) }, DC_OK);
     let l = Handle(h);
-    let good = pair();
+    let good = glass_pair();
     let cases = [
         (good, 1e-300),
         (good, 5e-324),

@@ -1,8 +1,8 @@
 //! `demcontact collide` and `demcontact calibrate` against the paper's closed
 //! forms and against the library called directly.
 
-mod cli_common;
-use cli_common::{close, f, json};
+mod common;
+use common::cli::{close, collide, f, json};
 use demcontact::calibration;
 use demcontact::collision::{fixed_step, reference, Collision};
 use demcontact::{NormalModel, Separation};
@@ -17,15 +17,7 @@ const SEPARATIONS: [(&str, Separation); 2] = [("overlap", Separation::Overlap), 
 
 #[test]
 fn json_has_the_documented_keys() {
-    let j = json(&[
-        "collide",
-        "--model",
-        "tsuji",
-        "--separation",
-        "force",
-        "--restitution",
-        "0.5",
-    ]);
+    let j = json(&collide("tsuji", "force", &["--restitution", "0.5"]));
     for key in [
         "restitution",
         "contact_time",
@@ -60,7 +52,7 @@ fn requested_restitution_is_met() {
     for (m, model) in MODELS {
         for (s, sep) in SEPARATIONS {
             for e in ["0.05", "0.5", "0.9"] {
-                let j = json(&["collide", "--model", m, "--separation", s, "--restitution", e]);
+                let j = json(&collide(m, s, &["--restitution", e]));
                 let e: f64 = e.parse().unwrap();
                 assert!((f(&j, "restitution") - e).abs() < 1e-10, "{m} {s} e={e}: {j}");
                 let d = calibration::calibrate(model, sep, e).unwrap();
@@ -75,15 +67,7 @@ fn requested_restitution_is_met() {
 #[test]
 fn linear_overlap_matches_eq_10() {
     for a in [0.1f64, 0.3, 0.7] {
-        let j = json(&[
-            "collide",
-            "--model",
-            "linear",
-            "--separation",
-            "overlap",
-            "--damping",
-            &a.to_string(),
-        ]);
+        let j = json(&collide("linear", "overlap", &["--damping", &a.to_string()]));
         let w = (1.0 - a * a).sqrt();
         assert!((f(&j, "contact_time") - PI / w).abs() < 1e-10, "a={a}: {j}");
         assert!((f(&j, "restitution") - (-PI * a / w).exp()).abs() < 1e-12, "a={a}: {j}");
@@ -98,15 +82,7 @@ fn linear_overlap_matches_eq_10() {
 #[test]
 fn linear_force_criterion_closed_forms() {
     for a in [0.6f64, 0.9] {
-        let j = json(&[
-            "collide",
-            "--model",
-            "linear",
-            "--separation",
-            "force",
-            "--damping",
-            &a.to_string(),
-        ]);
+        let j = json(&collide("linear", "force", &["--damping", &a.to_string()]));
         assert!((f(&j, "peak_force") - 2.0 * a).abs() < 1e-12, "a={a}: {j}");
         assert!(f(&j, "peak_force_time").abs() < 1e-12);
         let w = (1.0 - a * a).sqrt();
@@ -122,7 +98,7 @@ fn linear_force_criterion_closed_forms() {
 #[test]
 fn elastic_hertz_contact_time() {
     for m in ["hertz", "tsuji"] {
-        let j = json(&["collide", "--model", m, "--separation", "force", "--damping", "0"]);
+        let j = json(&collide(m, "force", &["--damping", "0"]));
         assert!((f(&j, "contact_time") - 3.21807).abs() < 1e-5, "{m}: {j}");
         assert!((f(&j, "restitution") - 1.0).abs() < 1e-12, "{m}: {j}");
     }
@@ -134,19 +110,11 @@ fn elastic_hertz_contact_time() {
 fn verlet_matches_library_call() {
     for (m, model) in MODELS {
         for (s, sep) in SEPARATIONS {
-            let j = json(&[
-                "collide",
-                "--model",
+            let j = json(&collide(
                 m,
-                "--separation",
                 s,
-                "--damping",
-                "0.4",
-                "--integrator",
-                "verlet",
-                "--dt",
-                "0.01",
-            ]);
+                &["--damping", "0.4", "--integrator", "verlet", "--dt", "0.01"],
+            ));
             assert_eq!(j["integrator"], "verlet");
             let c = Collision::normalised(model, sep, 0.4).unwrap();
             let lib = fixed_step::solve(
@@ -174,20 +142,10 @@ fn verlet_matches_library_call() {
 /// (4th order against the host scheme's 1st order with damping, src/accuracy.rs).
 #[test]
 fn dt_selects_verlet_and_rk4_is_more_accurate() {
-    let base = [
-        "collide",
-        "--model",
-        "linear",
-        "--separation",
-        "force",
-        "--restitution",
-        "0.5",
-        "--dt",
-        "0.02",
-    ];
+    let base = collide("linear", "force", &["--restitution", "0.5", "--dt", "0.02"]);
     let v = json(&base);
     assert_eq!(v["integrator"], "verlet");
-    let mut a = base.to_vec();
+    let mut a = base.clone();
     a.extend(["--integrator", "rk4"]);
     let r = json(&a);
     assert_eq!(r["integrator"], "rk4");
@@ -202,25 +160,24 @@ fn dt_selects_verlet_and_rk4_is_more_accurate() {
 #[test]
 fn physical_units_scale_like_eqs_7_8() {
     let (young, nu, r, rho, v0) = (7e10_f64, 0.25_f64, 1e-3_f64, 2500.0_f64, 0.5_f64);
-    let j = json(&[
-        "collide",
-        "--model",
+    let j = json(&collide(
         "tsuji",
-        "--separation",
         "force",
-        "--restitution",
-        "0.4",
-        "--young",
-        "7e10",
-        "--poisson",
-        "0.25",
-        "--radius",
-        "1e-3",
-        "--density",
-        "2500",
-        "--speed",
-        "0.5",
-    ]);
+        &[
+            "--restitution",
+            "0.4",
+            "--young",
+            "7e10",
+            "--poisson",
+            "0.25",
+            "--radius",
+            "1e-3",
+            "--density",
+            "2500",
+            "--speed",
+            "0.5",
+        ],
+    ));
     assert_eq!(j["units"], "SI");
     let m = rho * 4.0 / 3.0 * PI * r.powi(3);
     let (m_eff, r_eff, e_eff) = (m / 2.0, r / 2.0, young / (2.0 * (1.0 - nu * nu)));
@@ -233,38 +190,29 @@ fn physical_units_scale_like_eqs_7_8() {
     assert!((f(&j, "spring_constant") / k - 1.0).abs() < 1e-12);
     // Tsuji's e does not depend on the impact speed or the material.
     assert!((f(&j, "restitution") - 0.4).abs() < 1e-10, "{j}");
-    let n = json(&[
-        "collide",
-        "--model",
-        "tsuji",
-        "--separation",
-        "force",
-        "--restitution",
-        "0.4",
-    ]);
+    let n = json(&collide("tsuji", "force", &["--restitution", "0.4"]));
     assert!((f(&j, "contact_time") / t0 - f(&n, "contact_time")).abs() < 1e-10);
     assert!((f(&j["normalised"], "peak_force") - f(&n, "peak_force")).abs() < 1e-10);
     // Sphere on a wall: m* = m, R* = R, E* = E/(2(1−ν²)).
-    let w = json(&[
-        "collide",
-        "--model",
+    let w = json(&collide(
         "hertz",
-        "--separation",
         "overlap",
-        "--damping",
-        "0",
-        "--young",
-        "7e10",
-        "--poisson",
-        "0.25",
-        "--radius",
-        "1e-3",
-        "--mass",
-        "1e-5",
-        "--speed",
-        "0.5",
-        "--wall",
-    ]);
+        &[
+            "--damping",
+            "0",
+            "--young",
+            "7e10",
+            "--poisson",
+            "0.25",
+            "--radius",
+            "1e-3",
+            "--mass",
+            "1e-5",
+            "--speed",
+            "0.5",
+            "--wall",
+        ],
+    ));
     assert!((f(&w, "effective_mass") - 1e-5).abs() < 1e-18);
     assert!((f(&w, "spring_constant") / (4.0 / 3.0 * e_eff * r.sqrt()) - 1.0).abs() < 1e-12);
 }
@@ -273,21 +221,20 @@ fn physical_units_scale_like_eqs_7_8() {
 /// when undamped, and a requested e is met.
 #[test]
 fn physical_linear() {
-    let j = json(&[
-        "collide",
-        "--model",
+    let j = json(&collide(
         "linear",
-        "--separation",
         "overlap",
-        "--restitution",
-        "0.7",
-        "--stiffness",
-        "1e5",
-        "--mass",
-        "0.002",
-        "--speed",
-        "2",
-    ]);
+        &[
+            "--restitution",
+            "0.7",
+            "--stiffness",
+            "1e5",
+            "--mass",
+            "0.002",
+            "--speed",
+            "2",
+        ],
+    ));
     let t0 = (0.001f64 / 1e5).sqrt();
     assert!((f(&j["scales"], "time") / t0 - 1.0).abs() < 1e-12);
     assert!((f(&j, "restitution") - 0.7).abs() < 1e-10);
@@ -297,23 +244,22 @@ fn physical_linear() {
     // q = 2 a sqrt(m* k)
     assert!((f(&j, "dashpot_coefficient") / (2.0 * a * (0.001f64 * 1e5).sqrt()) - 1.0).abs() < 1e-12);
     // Mass from --radius and --density: m = ρ 4/3 π R³, m* = m/2.
-    let j = json(&[
-        "collide",
-        "--model",
+    let j = json(&collide(
         "linear",
-        "--separation",
         "force",
-        "--damping",
-        "0.1",
-        "--stiffness",
-        "1e5",
-        "--radius",
-        "0.01",
-        "--density",
-        "2000",
-        "--speed",
-        "1",
-    ]);
+        &[
+            "--damping",
+            "0.1",
+            "--stiffness",
+            "1e5",
+            "--radius",
+            "0.01",
+            "--density",
+            "2000",
+            "--speed",
+            "1",
+        ],
+    ));
     let m = 2000.0 * 4.0 / 3.0 * PI * 1e-6;
     assert!((f(&j, "effective_mass") / (m / 2.0) - 1.0).abs() < 1e-12);
 }
@@ -323,25 +269,24 @@ fn physical_linear() {
 #[test]
 fn physical_hertz_dashpot_meets_e_at_its_speed() {
     for v in ["0.01", "3"] {
-        let j = json(&[
-            "collide",
-            "--model",
+        let j = json(&collide(
             "hertz",
-            "--separation",
             "force",
-            "--restitution",
-            "0.6",
-            "--young",
-            "2.1e11",
-            "--poisson",
-            "0.3",
-            "--radius",
-            "1e-3",
-            "--density",
-            "7800",
-            "--speed",
-            v,
-        ]);
+            &[
+                "--restitution",
+                "0.6",
+                "--young",
+                "2.1e11",
+                "--poisson",
+                "0.3",
+                "--radius",
+                "1e-3",
+                "--density",
+                "7800",
+                "--speed",
+                v,
+            ],
+        ));
         assert!((f(&j, "restitution") - 0.6).abs() < 1e-10, "v0 = {v}: {j}");
     }
 }
@@ -374,15 +319,7 @@ fn calibrate_round_trip() {
                     f(&c, "other_separation_restitution"),
                     calibration::restitution(model, other, d).unwrap()
                 ));
-                let j = json(&[
-                    "collide",
-                    "--model",
-                    m,
-                    "--separation",
-                    s,
-                    "--damping",
-                    &format!("{d:e}"),
-                ]);
+                let j = json(&collide(m, s, &["--damping", &format!("{d:e}")]));
                 assert!((f(&j, "restitution") - e).abs() < 1e-10, "{m} {s} {e}: {j}");
             }
         }
@@ -410,19 +347,13 @@ fn wrong_criterion_gives_wrong_restitution() {
 
 #[test]
 fn text_output_and_history_csv() {
-    let dir = cli_common::temp_dir("history");
+    let dir = common::cli::temp_dir("history");
     let csv = dir.join("h.csv");
-    let out = cli_common::ok(&[
-        "collide",
-        "--model",
+    let out = common::cli::ok(&collide(
         "linear",
-        "--separation",
         "overlap",
-        "--damping",
-        "0.3",
-        "--history",
-        csv.to_str().unwrap(),
-    ]);
+        &["--damping", "0.3", "--history", csv.to_str().unwrap()],
+    ));
     assert!(out.contains("restitution e") && out.contains("contact time"), "{out}");
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
@@ -450,15 +381,7 @@ fn sticking_contact_reports_null_durations_and_the_whole_attraction() {
     let a = 1.5f64;
     let e_f = (-2.0 * a * a.acosh() / (a * a - 1.0).sqrt()).exp();
     for (dt, tol) in [(None, 1e-12), (Some("0.005"), 2e-3)] {
-        let mut args = vec![
-            "collide",
-            "--model",
-            "linear",
-            "--separation",
-            "overlap",
-            "--damping",
-            "1.5",
-        ];
+        let mut args = collide("linear", "overlap", &["--damping", "1.5"]);
         if let Some(dt) = dt {
             args.extend(["--dt", dt]);
         }
@@ -489,17 +412,7 @@ fn strongly_damped_near_limit_run_is_the_hosts_passive_result() {
     let dt = 0.98 * lim;
     assert!(dt < 27f64.sqrt() - 5.0 && dt > 0.1);
     let dts = format!("{dt:e}");
-    let j = json(&[
-        "collide",
-        "--model",
-        "linear",
-        "--separation",
-        "force",
-        "--damping",
-        "5",
-        "--dt",
-        &dts,
-    ]);
+    let j = json(&collide("linear", "force", &["--damping", "5", "--dt", &dts]));
     let lib = fixed_step::solve(&c, &fixed_step::FixedStep { dt, initial_gap: 0.0 }).unwrap();
     let r = reference::solve(&c).unwrap();
     assert!(

@@ -1,7 +1,7 @@
 //! Bad arguments: a message naming the argument and its valid range, exit code 2.
 
-mod cli_common;
-use cli_common::usage_error;
+mod common;
+use common::cli::usage_error;
 
 const BASE: [&str; 5] = ["collide", "--model", "linear", "--separation", "force"];
 
@@ -186,13 +186,13 @@ fn refusal_states_the_limit_the_check_used() {
         let run = |dt: &str| {
             let a = args(dt);
             let a: Vec<&str> = a.iter().map(|s| s.as_str()).collect();
-            cli_common::run(&a)
+            common::cli::run(&a)
         };
         // The printed shortest form of stable_dt (serde_json's parser may land
         // an ulp off it; Rust's and clap's f64 parsing does not).
         let mut a = args("0.01");
         a.push("--json".into());
-        let text = cli_common::ok(&a.iter().map(|s| s.as_str()).collect::<Vec<_>>());
+        let text = common::cli::ok(&a.iter().map(|s| s.as_str()).collect::<Vec<_>>());
         let tail = &text[text.find("\"stable_dt\": ").expect("stable_dt in the JSON") + 13..];
         let lim: f64 = tail[..tail.find([',', '\n']).unwrap()].trim().parse().unwrap();
         let err = usage_error(&args(&format!("{lim:e}")).iter().map(|s| s.as_str()).collect::<Vec<_>>());
@@ -257,9 +257,9 @@ fn energy_gaining_dt_is_refused() {
 
 #[test]
 fn unknown_subcommand_and_help() {
-    let out = cli_common::run(&["frobnicate"]);
+    let out = common::cli::run(&["frobnicate"]);
     assert_eq!(out.status.code(), Some(2));
-    let help = cli_common::ok(&["collide", "--help"]);
+    let help = common::cli::ok(&["collide", "--help"]);
     for flag in [
         "--model",
         "--separation",

@@ -1,12 +1,12 @@
 //! `demcontact report --quick --out DIR`: report.md and every SVG it links.
 
-mod cli_common;
+mod common;
 
 #[test]
 fn report_writes_markdown_and_figures() {
-    let dir = cli_common::temp_dir("report");
+    let dir = common::cli::temp_dir("report");
     let out = dir.join("nested").join("report");
-    let stdout = cli_common::ok(&["report", "--quick", "--no-progress", "--out", out.to_str().unwrap()]);
+    let stdout = common::cli::ok(&["report", "--quick", "--no-progress", "--out", out.to_str().unwrap()]);
     assert!(stdout.contains("report.md"), "{stdout}");
     let md = std::fs::read_to_string(out.join("report.md")).expect("report.md written");
 
@@ -68,16 +68,16 @@ fn report_writes_markdown_and_figures() {
     }
 
     // Running again into the same folder overwrites it.
-    cli_common::ok(&["report", "--quick", "--no-progress", "--out", out.to_str().unwrap()]);
+    common::cli::ok(&["report", "--quick", "--no-progress", "--out", out.to_str().unwrap()]);
     let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn report_into_a_file_is_an_error() {
-    let dir = cli_common::temp_dir("report-file");
+    let dir = common::cli::temp_dir("report-file");
     let file = dir.join("plain-file");
     std::fs::write(&file, "x").unwrap();
-    let out = cli_common::run(&["report", "--quick", "--no-progress", "--out", file.to_str().unwrap()]);
+    let out = common::cli::run(&["report", "--quick", "--no-progress", "--out", file.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("--out"), "{err}");

@@ -1,7 +1,7 @@
 //! `demcontact accuracy` and `demcontact stability`: JSON consistent with the library.
 
-mod cli_common;
-use cli_common::{close, f, json};
+mod common;
+use common::cli::{close, f, json};
 use demcontact::accuracy::{self, Integrator};
 use demcontact::collision::Collision;
 use demcontact::{calibration, NormalModel, Separation};
@@ -53,7 +53,7 @@ fn accuracy_default_covers_everything() {
     let j = json(&["accuracy", "--points", "3", "--phases", "1"]);
     // every model of the registry × 2 criteria × 2 integrators
     assert_eq!(j["studies"].as_array().unwrap().len(), NormalModel::ALL.len() * 2 * 2);
-    let md = cli_common::ok(&["accuracy", "--points", "3", "--phases", "1", "--format", "markdown"]);
+    let md = common::cli::ok(&["accuracy", "--points", "3", "--phases", "1", "--format", "markdown"]);
     assert!(md.contains("| model | separation | integrator |"), "{md}");
 }
 
@@ -129,9 +129,9 @@ fn dt_advisor() {
 
 #[test]
 fn accuracy_errors() {
-    let err = cli_common::usage_error(&["accuracy", "--target-error", "1e-3"]);
+    let err = common::cli::usage_error(&["accuracy", "--target-error", "1e-3"]);
     assert!(err.contains("--model") && err.contains("--separation"), "{err}");
-    let err = cli_common::usage_error(&[
+    let err = common::cli::usage_error(&[
         "accuracy",
         "--model",
         "linear",
@@ -143,11 +143,11 @@ fn accuracy_errors() {
         "2",
     ]);
     assert!(err.contains("tolerance") && err.contains("[1e-10, 1)"), "{err}");
-    let err = cli_common::usage_error(&["accuracy", "--points", "0"]);
+    let err = common::cli::usage_error(&["accuracy", "--points", "0"]);
     assert!(err.contains("--points"), "{err}");
-    let err = cli_common::usage_error(&["accuracy", "--speed", "1", "--points", "2"]);
+    let err = common::cli::usage_error(&["accuracy", "--speed", "1", "--points", "2"]);
     assert!(err.contains("--target-error"), "{err}");
-    let err = cli_common::usage_error(&["accuracy", "--restitution", "1.5"]);
+    let err = common::cli::usage_error(&["accuracy", "--restitution", "1.5"]);
     assert!(err.contains("restitution") && err.contains("(0, 1]"), "{err}");
 }
 
@@ -166,7 +166,7 @@ fn stability_table() {
             assert!(status.contains("invalid: allowed"), "{status}");
         }
     }
-    let md = cli_common::ok(&["stability", "--format", "markdown"]);
+    let md = common::cli::ok(&["stability", "--format", "markdown"]);
     assert!(md.contains("| case | model |"));
     // No number cell is NaN (a case label or an error message may say "NaN").
     for line in md.lines().filter(|l| l.starts_with('|')) {

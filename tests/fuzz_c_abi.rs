@@ -28,6 +28,9 @@
 // `!(x <= bound)` on purpose: a NaN must fail the check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod common;
+
+use common::c_abi::{force_bits, garbage_force};
 use demcontact::ffi::*;
 use nalgebra::Vector3;
 use std::ffi::CStr;
@@ -269,6 +272,8 @@ fn names(f: Fun) -> Vec<&'static str> {
     v
 }
 
+/// A message buffer filled with 0x55, to see whether and what a call writes
+/// (common::c_abi::error is empty).
 fn error() -> dc_error {
     dc_error {
         message: [0x55; DC_ERROR_MESSAGE_CAPACITY],
@@ -369,30 +374,6 @@ struct Fuzz {
 
 fn bits3(v: &Vector3<f64>) -> [u64; 3] {
     [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()]
-}
-
-fn force_bits(f: &dc_force) -> Vec<u64> {
-    let mut b: Vec<u64> = f
-        .force
-        .iter()
-        .chain(f.tangential_force.iter())
-        .map(|x| x.to_bits())
-        .collect();
-    b.push(f.normal_force.to_bits());
-    b.push(((f.flags as u64) << 32) | f.reserved as u64);
-    b
-}
-
-/// A force filled with a pattern, to see what a call writes.
-fn garbage_force() -> dc_force {
-    let g = Vector3::new(-7.25, 8.5, 9.75);
-    dc_force {
-        force: g,
-        tangential_force: g,
-        normal_force: 11.5,
-        flags: 0xdead,
-        reserved: 0xbeef,
-    }
 }
 
 /// |v| without overflow or underflow of the squares.

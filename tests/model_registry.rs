@@ -5,7 +5,9 @@
 //! contact with overdamping that used to run for ever, calibration requests
 //! that returned a wrong damping with DC_OK).
 
-mod cli_common;
+mod common;
+
+use common::c_abi::{error, message};
 
 use demcontact::ffi::*;
 use demcontact::law::TangentialModel;
@@ -13,18 +15,6 @@ use demcontact::{calibration, NormalModel, Separation};
 use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};
 use std::time::{Duration, Instant};
-
-fn message(err: &dc_error) -> String {
-    unsafe { CStr::from_ptr(err.message.as_ptr()) }
-        .to_string_lossy()
-        .into_owned()
-}
-
-fn new_error() -> dc_error {
-    dc_error {
-        message: [0; DC_ERROR_MESSAGE_CAPACITY],
-    }
-}
 
 type Count = extern "C" fn() -> u32;
 type Name = extern "C" fn(i32) -> *const std::ffi::c_char;
@@ -41,7 +31,7 @@ fn check_enumeration(rust_names: &[&str], parameter: &str, count: Count, name: N
         let got = unsafe { CStr::from_ptr(p) }.to_str().unwrap();
         assert_eq!(got, *want, "{parameter}: name({i})");
         let c = CString::new(got).unwrap();
-        let (mut v, mut err) = (-1, new_error());
+        let (mut v, mut err) = (-1, error());
         assert_eq!(
             unsafe { from_name(c.as_ptr(), &mut v, &mut err) },
             DC_OK,
@@ -54,7 +44,7 @@ fn check_enumeration(rust_names: &[&str], parameter: &str, count: Count, name: N
         assert!(name(bad).is_null(), "{parameter}: name({bad}) must be NULL");
     }
     let unknown = CString::new("no such name").unwrap();
-    let (mut v, mut err) = (7, new_error());
+    let (mut v, mut err) = (7, error());
     let status = unsafe { from_name(unknown.as_ptr(), &mut v, &mut err) };
     let msg = message(&err);
     assert_eq!(status, DC_INVALID_ARGUMENT, "{parameter}: {msg}");
@@ -62,10 +52,10 @@ fn check_enumeration(rust_names: &[&str], parameter: &str, count: Count, name: N
         msg.contains(parameter) && msg.contains(&rust_names.join(", ")),
         "{parameter}: {msg}"
     );
-    let mut err = new_error();
+    let mut err = error();
     assert_eq!(unsafe { from_name(null(), &mut v, &mut err) }, DC_NULL_POINTER);
     assert!(message(&err).contains("name"), "{}", message(&err));
-    let mut err = new_error();
+    let mut err = error();
     let c = CString::new(rust_names[0]).unwrap();
     assert_eq!(unsafe { from_name(c.as_ptr(), null_mut(), &mut err) }, DC_NULL_POINTER);
     // A NULL error buffer is allowed.
@@ -124,7 +114,7 @@ fn rust_names_round_trip_and_unknown_names_are_errors() {
         "{e}"
     );
     // The CLI offers exactly the registry's names.
-    let err = cli_common::usage_error(&[
+    let err = common::cli::usage_error(&[
         "calibrate",
         "--model",
         "hetz",
@@ -139,7 +129,7 @@ fn rust_names_round_trip_and_unknown_names_are_errors() {
 }
 
 fn restitution_c(model: dc_normal_model, sep: dc_separation, damping: f64) -> (dc_status, f64, String) {
-    let (mut e, mut err) = (f64::NAN, new_error());
+    let (mut e, mut err) = (f64::NAN, error());
     let s = unsafe { dc_restitution(model, sep, damping, &mut e, &mut err) };
     (s, e, message(&err))
 }
@@ -191,7 +181,7 @@ fn log_sweep_of_hertz_damping_is_bounded() {
 #[test]
 fn cli_collide_with_overdamped_hertz_ends() {
     let t = Instant::now();
-    let out = cli_common::json(&[
+    let out = common::cli::json(&[
         "collide",
         "--model",
         "hertz",
@@ -235,7 +225,7 @@ fn calibration_meets_its_accuracy_or_refuses() {
                     "{model} {sep} e = {e:e}: {:?}",
                     t.elapsed()
                 );
-                let (mut d, mut err) = (f64::NAN, new_error());
+                let (mut d, mut err) = (f64::NAN, error());
                 let s = unsafe { dc_calibrate(model.index() as i32, sep.index() as i32, e, &mut d, &mut err) };
                 assert!(
                     s == DC_OK && d.is_finite() || s == DC_NO_SOLUTION,

@@ -1,6 +1,5 @@
-//! Helpers shared by the CLI tests: run the built binary, parse its JSON.
-
-#![allow(dead_code)]
+//! Running the built `demcontact` binary: its output, its JSON, its usage
+//! errors, and the argument lists the CLI tests share.
 
 use std::process::{Command, Output};
 
@@ -68,4 +67,11 @@ pub fn temp_dir(name: &str) -> std::path::PathBuf {
 /// amplified in error values that are differences of nearly equal numbers).
 pub fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-14 + 1e-12 * b.abs()
+}
+
+/// `collide --model MODEL --separation SEPARATION` followed by `rest`.
+pub fn collide<'a>(model: &'a str, separation: &'a str, rest: &[&'a str]) -> Vec<&'a str> {
+    let mut a = vec!["collide", "--model", model, "--separation", separation];
+    a.extend_from_slice(rest);
+    a
 }
