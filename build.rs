@@ -5,6 +5,7 @@
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=support/cross_language_lto.rs");
     // The host tests (tests/liggghts_*.rs, tests/yade_*.rs) are targets of
     // the plugin packages, whose build scripts set these cfgs; in this
     // package they compile to nothing.
@@ -22,24 +23,7 @@ fn main() {
     header_check();
 }
 
-/// True when the Rust code is built with `-Clinker-plugin-lto` (the last
-/// occurrence wins, as for rustc); the same test as liggghts-plugin/build.rs.
-fn cross_language_lto() -> bool {
-    let flags = std::env::var("CARGO_ENCODED_RUSTFLAGS").unwrap_or_default();
-    let args: Vec<&str> = flags.split('\x1f').collect();
-    let mut on = false;
-    for (k, a) in args.iter().enumerate() {
-        let opt = match a.strip_prefix("-C") {
-            Some("") => args.get(k + 1).copied().unwrap_or(""),
-            Some(o) => o,
-            None => continue,
-        };
-        if let Some(v) = opt.strip_prefix("linker-plugin-lto") {
-            on = !matches!(v, "=no" | "=n" | "=off" | "=false");
-        }
-    }
-    on
-}
+include!("support/cross_language_lto.rs");
 
 /// Generates Rust declarations from `include/demcontact.h` for
 /// `tests/header.rs`, and the lists that test walks, so that no list of the

@@ -46,6 +46,7 @@ fn main() {
         println!("cargo:rerun-if-changed={f}");
     }
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=../support/cross_language_lto.rs");
     // The host tests of tests/ are this package's: `#![cfg(demcontact_host
     // = "liggghts")]` (in the core package they compile to nothing).
     println!("cargo:rustc-check-cfg=cfg(demcontact_lto)");
@@ -149,26 +150,7 @@ fn main() {
     }
 }
 
-/// True when the Rust code is built with `-Clinker-plugin-lto` (Rust objects
-/// as LLVM bitcode, optimised at link time): the opt-in cross-language LTO
-/// build of docs/liggghts.md, *Speed*.
-fn cross_language_lto() -> bool {
-    let flags = env::var("CARGO_ENCODED_RUSTFLAGS").unwrap_or_default();
-    let args: Vec<&str> = flags.split('\x1f').collect();
-    let mut on = false;
-    for (k, a) in args.iter().enumerate() {
-        let opt = match a.strip_prefix("-C") {
-            Some("") => args.get(k + 1).copied().unwrap_or(""),
-            Some(o) => o,
-            None => continue,
-        };
-        if let Some(v) = opt.strip_prefix("linker-plugin-lto") {
-            // the last occurrence wins, as for rustc
-            on = !matches!(v, "=no" | "=n" | "=off" | "=false");
-        }
-    }
-    on
-}
+include!("../support/cross_language_lto.rs");
 
 /// A directory with links to all LIGGGHTS headers plus the generated ones.
 fn make_include_dir(liggghts: &Path, dir: &Path) {

@@ -3,9 +3,11 @@
 //! `mpirun`); the body is LIGGGHTS's own `main` in
 //! `liggghts-plugin/launcher.cpp`.
 
-use std::ffi::CString;
 use std::os::raw::{c_char, c_int};
-use std::os::unix::ffi::OsStringExt;
+
+#[path = "../support/launcher.rs"]
+#[allow(dead_code)]
+mod common;
 
 extern "C" {
     fn demcontact_liggghts_main(argc: c_int, argv: *mut *mut c_char) -> c_int;
@@ -25,15 +27,9 @@ fn main() {
         ffi::dc_law_stable_timestep as *const (),
         ffi::dc_status_name as *const (),
     ]);
-    // Arguments as the C runtime would pass them (NUL-free by construction
-    // on Unix); the strings live until exit.
-    let args: Vec<*mut c_char> = std::env::args_os()
-        .map(|a| {
-            CString::new(a.into_vec())
-                .expect("command-line argument with an interior NUL byte")
-                .into_raw()
-        })
-        .collect();
+    // Arguments as the C runtime would pass them; the strings live until
+    // exit.
+    let args: Vec<*mut c_char> = common::c_args().into_iter().map(|a| a.into_raw()).collect();
     let argc = args.len() as c_int;
     let mut argv = args;
     argv.push(std::ptr::null_mut());

@@ -16,18 +16,18 @@
 //!   `demcontact-yade-prefix` next to the library);
 //! - `DEMCONTACT_YADE_BIN`: the YADE executable (default `/usr/bin/yade-double`).
 
+use common::fail;
 use std::ffi::OsString;
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
-use std::process::{exit, Command};
+use std::process::Command;
+
+#[path = "../support/launcher.rs"]
+#[allow(dead_code)]
+mod common;
 
 const SYSTEM_LIB_DIR: &str = "/usr/lib/x86_64-linux-gnu/yade-double";
 const LIB_SUBDIR: &str = "lib/x86_64-linux-gnu/yade-double";
-
-fn fail(msg: String) -> ! {
-    eprintln!("demcontact-yade: {msg}");
-    exit(2)
-}
 
 /// Creates `link -> target` unless it already points there (safe when
 /// several launchers start at once).
@@ -56,46 +56,10 @@ const PLUGIN: &str = "libdemcontact_yade.so";
 
 const MARKER: &[u8] = b"Law2_ScGeom_DemContactPhys_DemContact";
 
-/// Whether `lib` carries the YADE shim (e.g. DEMCONTACT_YADE_LIB pointing at
-/// the core's libdemcontact.so by mistake): YADE would boot without the
-/// classes.
-fn has_shim(lib: &Path) -> bool {
-    std::fs::read(lib)
-        .map(|bytes| bytes.windows(MARKER.len()).any(|w| w == MARKER))
-        .unwrap_or(false)
-}
-
-/// The most recently modified of `candidates` that carries the YADE shim.
-fn newest_with_shim(candidates: &[PathBuf]) -> Option<PathBuf> {
-    let mut found: Vec<(std::time::SystemTime, &PathBuf)> = candidates
-        .iter()
-        .filter_map(|p| std::fs::metadata(p).and_then(|m| m.modified()).ok().map(|t| (t, p)))
-        .collect();
-    found.sort_by_key(|(t, _)| std::cmp::Reverse(*t));
-    found.into_iter().map(|(_, p)| p).find(|p| has_shim(p)).cloned()
-}
-
 fn main() {
-    let exe = std::env::current_exe().unwrap_or_else(|e| fail(format!("cannot locate myself: {e}")));
-    let exe_dir = exe.parent().map(Path::to_path_buf).unwrap_or_default();
-    let candidates = [exe_dir.join(PLUGIN), exe_dir.join("deps").join(PLUGIN)];
-    let lib = match std::env::var_os("DEMCONTACT_YADE_LIB") {
-        Some(l) => PathBuf::from(l),
-        None => newest_with_shim(&candidates).unwrap_or_else(|| candidates[0].clone()),
-    };
-    let lib = lib.canonicalize().unwrap_or_else(|e| {
-        fail(format!(
-            "plugin library {} not found ({e}); build it with `cargo build --release -p demcontact-yade`",
-            lib.display()
-        ))
-    });
-    if !has_shim(&lib) {
-        fail(format!(
-            "{} has no YADE classes (it is not {PLUGIN}); build the plugin with `cargo build --release -p \
-             demcontact-yade` (or point DEMCONTACT_YADE_LIB at it)",
-            lib.display()
-        ));
-    }
+    // a library without the YADE classes (e.g. the core's libdemcontact.so):
+    // YADE would boot without them
+    let lib = common::plugin_library("DEMCONTACT_YADE_LIB", PLUGIN, MARKER, "demcontact-yade");
     let prefix = std::env::var_os("DEMCONTACT_YADE_PREFIX")
         .map(PathBuf::from)
         .unwrap_or_else(|| lib.parent().unwrap_or(Path::new(".")).join("demcontact-yade-prefix"));
