@@ -216,7 +216,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     // pass (or already in this one): each history carries the step of its
     // last update. Steps are compared with the step of the previous pass, not
     // with now - 1, because `reset_timestep` renumbers the steps between two
-    // passes and must not end every contact (issue 13). A model made anew
+    // passes and must not end every contact. A model made anew
     // (read_restart) takes the previous pass to be now - 1: restart restores
     // the step number.
     double *const hist = &sidata.contact_history[history_offset_];

@@ -1,5 +1,5 @@
-//! No wrong answer with DC_OK (issue 13): the cases the fuzz harness
-//! (tests/fuzz_c_abi.rs) and the issue's probe found, each through the
+//! No wrong answer with DC_OK: the cases the fuzz harness
+//! (tests/fuzz_c_abi.rs) and a hostile-caller probe found, each through the
 //! exported `extern "C"` functions. A result out of range or a non-finite
 //! state becomes an error naming the input, and a failed call leaves the
 //! state as it was.

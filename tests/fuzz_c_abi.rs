@@ -1,4 +1,4 @@
-//! Fuzz harness of the C ABI (issue 13): every function of
+//! Fuzz harness of the C ABI: every function of
 //! include/demcontact.h, called from Rust through its `extern "C"`
 //! definition, with random, extreme and adversarial values (NaN, ±inf, ±0,
 //! subnormals, ±DBL_MAX, huge and tiny physical values, random bit

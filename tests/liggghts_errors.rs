@@ -272,7 +272,7 @@ fn negative_friction_or_youngs_modulus_is_refused_with_the_cores_message() {
     assert_eq!(code, Some(0), "{t}");
 }
 
-/// Time steps that are not a time step (issue 13: LIGGGHTS itself takes
+/// Time steps that are not a time step (LIGGGHTS itself takes
 /// them), and a declared impact speed so small that the time-step check
 /// would pass any step, are refused naming the deck parameter.
 #[test]

@@ -101,7 +101,7 @@ fn only_the_plugin_library_and_the_launcher_link_liggghts() {
 }
 
 /// Built with every host plugin, the core libraries still link into a plain
-/// C/C++ program (issue 13: they used to need YADE or LIGGGHTS symbols).
+/// C/C++ program (they used to need YADE or LIGGGHTS symbols).
 #[test]
 fn the_core_of_a_build_with_all_hosts_links_into_plain_programs() {
     workspace::core_links_into_plain_programs();

@@ -1,5 +1,5 @@
-//! Loaded contacts in the real LIGGGHTS with `model demcontact` (issue 9,
-//! "Force-based separation without memory"): contacts that stay loaded,
+//! Loaded contacts in the real LIGGGHTS with `model demcontact` (force-based
+//! separation without memory, docs/physics.md "Separation"): contacts that stay loaded,
 //! unload and reload over many cycles, where a separation rule with memory
 //! ratchets.
 //!
@@ -31,13 +31,13 @@ const G: f64 = 9.81;
 // ---------------------------------------------------------------------------
 // 1. The ratchet scene
 
-/// The glass bead of issue 9.
+/// The glass bead of the ratchet case (docs/physics.md, "Loaded contacts").
 const BEAD_RADIUS: f64 = 0.002;
 const BEAD_DENSITY: f64 = 2500.0;
 const BEAD_RESTITUTION: f64 = 0.1;
 /// Load amplitude as a fraction of P.
 const LOAD_AMPLITUDE: f64 = 0.95;
-/// Cycles of the load: as many as in issue 9 (cheap: 40,000 steps of one
+/// Cycles of the load: as many as in the core's ratchet test, tests/loaded_contacts.rs (cheap: 40,000 steps of one
 /// sphere). The core's per-cycle maxima are periodic from cycle 11 on
 /// (checked below), so 50 would do; the old rule grows by 0.6–0.7 δ_s per
 /// cycle, is past 3 δ_s in cycle 4 and at 124–143 δ_s by the end.
@@ -118,7 +118,7 @@ impl RatchetCase {
             model,
             separation,
             stiffness,
-            // issue 9's cases: where the old rule ratcheted most
+            // the ratchet cases: where the old rule ratcheted most
             frequency_ratio: if model == NormalModel::Linear { 1.0 } else { 0.5 },
         }
     }

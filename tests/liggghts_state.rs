@@ -1,4 +1,4 @@
-//! No host operation loses contact state (issue 13): a settling bed run
+//! No host operation loses contact state: a settling bed run
 //! straight through equals, bit for bit, the same bed run in two parts with
 //! `reset_timestep 0`, or `write_restart` / `read_restart` in a new process,
 //! in between; LIGGGHTS's built-in `model hertz` is run the same way as the

@@ -1,5 +1,5 @@
 #![allow(clippy::needless_range_loop)] // index loops mirror the bodies of a column
-//! Loaded contacts (issue 9; docs/physics.md, "Separation" and "Loaded
+//! Loaded contacts (docs/physics.md, "Separation" and "Loaded
 //! contacts"): contacts that stay loaded, are confined or re-approach over
 //! many cycles, integrated with the hosts' leapfrog by `demcontact::scene`.
 //!
@@ -14,7 +14,7 @@
 //!   fixed spheres and loaded): the contact forces are the loads, the
 //!   overlaps the closed-form static overlaps.
 //!
-//! Material of issue 9: glass-like beads, R = 2 mm, E = 5 MPa, ν = 0.45,
+//! Material of the ratchet case: glass-like beads, R = 2 mm, E = 5 MPa, ν = 0.45,
 //! ρ = 2500 kg/m³, on a wall of the same material.
 
 use demcontact::ffi::{
@@ -50,12 +50,12 @@ fn hertz_constant(p: &Pair) -> f64 {
     4.0 / 3.0 * p.effective_young * p.effective_radius.sqrt()
 }
 
-/// Steady load of the ratchet (issue 9): P = 100 m g.
+/// Steady load of the ratchet: P = 100 m g.
 fn ratchet_load() -> f64 {
     100.0 * bead().mass * G
 }
 
-/// Linear stiffness of issue 9: the Hertz secant stiffness k = P/δ_s at the
+/// Linear stiffness of the ratchet case: the Hertz secant stiffness k = P/δ_s at the
 /// steady load, δ_s = (P/k_H)^{2/3} (the Hertz spring's closed form).
 fn linear_stiffness() -> f64 {
     let p = ratchet_load();
@@ -81,7 +81,7 @@ fn law(model: NormalModel, sep: Separation, e: f64) -> Law {
     Law::new(&cfg).unwrap()
 }
 
-/// The two laws of the ratchet and their load frequency ω/ω0 (issue 9):
+/// The two laws of the ratchet and their load frequency ω/ω0:
 /// Tsuji at 0.5 ω0, linear at resonance.
 const RATCHET_LAWS: [(NormalModel, f64); 2] = [(NormalModel::Tsuji, 0.5), (NormalModel::Linear, 1.0)];
 
@@ -95,7 +95,7 @@ fn ratchet_load_case(frequency_ratio: f64, steps_per_period: usize) -> CyclicLoa
     }
 }
 
-/// The ratchet with e = 0.1 (issue 9).
+/// The ratchet with e = 0.1.
 fn ratchet(model: NormalModel, sep: Separation, rule: Rule, ratio: f64, steps_per_period: usize) -> CyclicResult {
     cyclic_load_on_wall(
         &law(model, sep, 0.1),
@@ -154,7 +154,7 @@ fn ratchet_cycles_are_whole_load_periods() {
     }
 }
 
-/// The bound of issue 9. A contact without memory under a load that peaks
+/// The bound on the maximum overlap. A contact without memory under a load that peaks
 /// at 1.95 P responds like a damped oscillator about δ_s: for the linear law
 /// (damping ratio a, paper eq. 2) the steady peak is
 /// δ_s (1 + 0.95/sqrt((1 − r²)² + (2ar)²)), r = ω/ω0, which is 1.80 δ_s at
@@ -394,7 +394,7 @@ fn kicked_prestress_keeps_the_preload() {
     // the preload, whatever happened during the kick, unless the rule
     // remembers something. Round-off: δ_p is r − z with z ≈ r = 2 mm, one
     // ulp of z is 4e-13 δ_p, so 1e-10 is far above it (and implies the
-    // issue's ≥ 0.99). At rest: after 200 periods the speed is at its
+    // required ≥ 0.99). At rest: after 200 periods the speed is at its
     // round-off floor, a fraction of an ulp of z per step (≈ 3e-14 m/s),
     // below 1e-9 of the kick.
     let pw = wall_pair();
@@ -420,7 +420,7 @@ fn kicked_prestress_keeps_the_preload() {
                     assert!(r.final_speed <= 1e-9 * kick, "{what}: speed {}", r.final_speed);
                 }
                 if e == 0.1 && kick == 0.01 {
-                    // The issue's case: the old rule ends with δ_r > 0 kept
+                    // The lost-preload case: the old rule ends with δ_r > 0 kept
                     // from a release and loses most of the preload.
                     let old = kicked_prestress(&law(model, Separation::Force, e), &pw, &case, Rule::ReferenceOverlap)
                         .unwrap();

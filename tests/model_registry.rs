@@ -1,7 +1,7 @@
 //! The model registry as seen from outside: names through the Rust API and
 //! the C ABI (every name round-trips, unknown names are errors listing the
 //! allowed ones, NULL pointers are named), and the bounded-time guarantees
-//! of the reference solver and the calibration (issue 13: a Hertz + dashpot
+//! of the reference solver and the calibration (a Hertz + dashpot
 //! contact with overdamping that used to run for ever, calibration requests
 //! that returned a wrong damping with DC_OK).
 

@@ -827,7 +827,7 @@ fn dt_scan_no_damped_run_gains_energy_and_refusals_are_consistent() {
     assert!(refused_run > 0 && refused_limit > 0 && accepted > refused_run);
 }
 
-/// The two cases of issue 9. (1) Tsuji, e = 0.5 under the force criterion,
+/// The two cases of the loaded-contacts study (docs/physics.md, "Time step"). (1) Tsuji, e = 0.5 under the force criterion,
 /// at 0.9 of the former limit J(ξ_el): with the touch at a step boundary
 /// (the CLI's gap 0) the contact gets a single force evaluation, at ξ_1 = h
 /// with rate 1, and leaves with e = h φ(h, 1) − 1 > 1 (1.063): refused, with

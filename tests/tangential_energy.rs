@@ -4,7 +4,7 @@
 //! while unloading (Di Renzo & Di Maio 2005, Chem. Eng. Sci. 60:1303;
 //! Thornton et al. 2013, Powder Technol. 233:30).
 //!
-//! 1. Quasi-static paths (closed loop of issue 9, random closed paths,
+//! 1. Quasi-static paths (the closed loop of docs/physics.md, "Tangential spring", random closed paths,
 //!    through `Law::evaluate` and the C ABI): the work the contact does on
 //!    the particles over a closed path is ≤ round-off; the total form
 //!    F_t = −k_t(δ) ξ, evaluated along the same paths, creates
@@ -32,7 +32,7 @@ use nalgebra::Vector3;
 
 const EPS: f64 = f64::EPSILON;
 
-/// The glass bead of issue 9 on a wall of the same material: R = 2 mm,
+/// The glass bead of the ratchet case on a wall of the same material: R = 2 mm,
 /// E = 5 MPa, ν = 0.45, ρ = 2500 kg/m³.
 fn bead_on_wall(friction: f64) -> Pair {
     let bead = Body::sphere(5e6, 0.45, 0.002, 2500.0);
@@ -217,7 +217,7 @@ fn total_form(pair: Pair) -> impl FnMut(&Contact) -> ContactForce {
     }
 }
 
-/// The loop of issue 9: shear by s at δ1, load to δ2, shear back by s,
+/// The closed loop: shear by s at δ1, load to δ2, shear back by s,
 /// unload to δ1, `n` steps per leg.
 fn closed_loop<F: FnMut(&Contact) -> ContactForce>(w: &mut Walker<F>, d1: f64, d2: f64, s: f64, n: usize) {
     w.shear_by(Vector3::new(s, 0.0, 0.0), n);
@@ -226,7 +226,7 @@ fn closed_loop<F: FnMut(&Contact) -> ContactForce>(w: &mut Walker<F>, d1: f64, d
     w.normal_to(d1, n);
 }
 
-/// δ1, δ2, s of the loop: the issue's bead, no slip at μ = 0.5.
+/// δ1, δ2, s of the loop: the glass bead, no slip at μ = 0.5.
 const LOOP: (f64, f64, f64) = (5e-7, 5e-6, 2e-7);
 
 #[test]
@@ -237,7 +237,7 @@ fn closed_loop_creates_no_energy_unlike_the_total_form() {
     // Total form: +k1 s²/2 spent shearing at δ1, k2 s²/2 returned at δ2.
     let gain = (k2 - k1) * s * s / 2.0;
     println!(
-        "issue 9 loop (δ1 = {d1:e} m, δ2 = {d2:e} m, s = {s:e} m): total form gains (k2 − k1) s²/2 = {gain:.3e} J"
+        "closed loop (δ1 = {d1:e} m, δ2 = {d2:e} m, s = {s:e} m): total form gains (k2 − k1) s²/2 = {gain:.3e} J"
     );
 
     let mut old = Walker::new(p, d1, kt_mindlin, total_form(p));
@@ -470,7 +470,7 @@ fn elastic_oblique_impacts_create_no_energy_beyond_the_integrator_error() {
         (NormalModel::Linear, TangentialModel::Linear { stiffness: 300.0 }),
         (NormalModel::Linear, TangentialModel::Mindlin),
     ];
-    // ν = 0.45 is the issue's bead; ν = 0.22 (a glass's Poisson ratio) is
+    // ν = 0.45 is the glass bead of the ratchet case; ν = 0.22 (a glass's Poisson ratio) is
     // where the total form gains energy in these impacts (its no-slip
     // response c_out/c_in exceeds 1 for small ν).
     let materials = [(0.45, 0.3), (0.45, 3.0), (0.22, 0.3), (0.22, 3.0)];
@@ -774,7 +774,7 @@ fn two_sphere_impact(
 /// (`energy_tolerance`) plus round-off (4 ε per step), and the largest gain
 /// falls at least 4× when dt falls 4× (the scheme is second order in the
 /// energy). (The total form F_t = −k_t(δ) ξ gained up to 2.2 % on the wall
-/// impacts above, independent of dt: issue 13's 0.44 % is that form.)
+/// impacts above, independent of dt: the 0.44 % of docs/physics.md is that form.)
 #[test]
 fn elastic_two_sphere_impacts_with_spin_create_no_energy_for_every_law() {
     let (ri, rj) = (0.002, 0.003);

@@ -1,4 +1,4 @@
-//! Loaded contacts in real YADE (issue 9: force-based separation without
+//! Loaded contacts in real YADE (force-based separation without
 //! memory). The old force criterion kept a release overlap δ_r and
 //! re-engaged on δ − δ_r, so a contact under a cyclic load sank a little
 //! more every cycle (a ratchet). Here, with the memoryless law:

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 3: the 20,000-sphere settling deck (settle.in) with the
+# Benchmark: the 20,000-sphere settling deck (settle.in) with the
 # built-in `model hertz tangential history` and with `model demcontact
 # tangential history`, in one session. Reports the cost per particle-step of
 # the timed (compacted) phase, the second `run`:
