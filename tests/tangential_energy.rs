@@ -236,9 +236,7 @@ fn closed_loop_creates_no_energy_unlike_the_total_form() {
     let (k1, k2) = (kt_mindlin(&p, d1), kt_mindlin(&p, d2));
     // Total form: +k1 s²/2 spent shearing at δ1, k2 s²/2 returned at δ2.
     let gain = (k2 - k1) * s * s / 2.0;
-    println!(
-        "closed loop (δ1 = {d1:e} m, δ2 = {d2:e} m, s = {s:e} m): total form gains (k2 − k1) s²/2 = {gain:.3e} J"
-    );
+    println!("closed loop (δ1 = {d1:e} m, δ2 = {d2:e} m, s = {s:e} m): total form gains (k2 − k1) s²/2 = {gain:.3e} J");
 
     let mut old = Walker::new(p, d1, kt_mindlin, total_form(p));
     closed_loop(&mut old, d1, d2, s, 50);
