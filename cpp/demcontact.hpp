@@ -40,7 +40,8 @@ inline void check(dc_status status, const dc_error &err) {
 enum class NormalModel : dc_normal_model {
   Linear = DC_NORMAL_LINEAR,
   Hertz = DC_NORMAL_HERTZ,
-  Tsuji = DC_NORMAL_TSUJI
+  Tsuji = DC_NORMAL_TSUJI,
+  Viscoelastic = DC_NORMAL_VISCOELASTIC
 };
 enum class Separation : dc_separation { Overlap = DC_SEPARATION_OVERLAP, Force = DC_SEPARATION_FORCE };
 
