@@ -359,6 +359,10 @@ struct Watch {
 
 struct Fuzz {
     r: Rng,
+    /// Draws added after the counts of docs/c_abi.md were taken (refused
+    /// `pair_per_contact` values): a stream of their own, so that `r` and
+    /// every call it drives stay as they were for a given seed.
+    extra: Rng,
     counts: Vec<Counts>,
     failures: Vec<String>,
     failure_count: u64,
@@ -536,6 +540,7 @@ impl Fuzz {
     fn new(seed: u64, trace: Option<u64>, watch: Arc<Watch>) -> Fuzz {
         let mut f = Fuzz {
             r: Rng(seed),
+            extra: Rng(seed ^ 0x9e37_79b9_7f4a_7c15),
             counts: vec![Counts::default(); FUNS.len()],
             failures: Vec::new(),
             failure_count: 0,
@@ -1231,8 +1236,8 @@ impl Fuzz {
         let n = [0, 1, 2, 3, 5, 8][self.r.below(6)];
         let per_contact = !self.r.chance(0.3);
         // Now and then a value that is neither 0 nor 1: refused.
-        let pair_per_contact: usize = if self.r.chance(0.03) {
-            [2, 3, usize::MAX][self.r.below(3)]
+        let pair_per_contact: usize = if self.extra.chance(0.03) {
+            [2, 3, usize::MAX][self.extra.below(3)]
         } else {
             usize::from(per_contact)
         };
