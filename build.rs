@@ -5,6 +5,7 @@
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=support/cross_language_lto.rs");
     // The host tests (tests/liggghts_*.rs, tests/yade_*.rs) are targets of
     // the plugin packages, whose build scripts set these cfgs; in this
     // package they compile to nothing.
@@ -22,31 +23,52 @@ fn main() {
     header_check();
 }
 
-/// True when the Rust code is built with `-Clinker-plugin-lto` (the last
-/// occurrence wins, as for rustc); the same test as liggghts-plugin/build.rs.
-fn cross_language_lto() -> bool {
-    let flags = std::env::var("CARGO_ENCODED_RUSTFLAGS").unwrap_or_default();
-    let args: Vec<&str> = flags.split('\x1f').collect();
-    let mut on = false;
-    for (k, a) in args.iter().enumerate() {
-        let opt = match a.strip_prefix("-C") {
-            Some("") => args.get(k + 1).copied().unwrap_or(""),
-            Some(o) => o,
-            None => continue,
-        };
-        if let Some(v) = opt.strip_prefix("linker-plugin-lto") {
-            on = !matches!(v, "=no" | "=n" | "=off" | "=false");
-        }
-    }
-    on
-}
+include!("support/cross_language_lto.rs");
 
 /// Generates Rust declarations from `include/demcontact.h` for
-/// `tests/header.rs`: `header_bindings.rs` with bindgen's own types (layout
-/// and constants), and `header_functions.rs` with the structs left out so the
-/// declarations name the Rust definitions of `src/ffi.rs` (signatures).
+/// `tests/header.rs`, and the lists that test walks, so that no list of the
+/// header's items is kept by hand outside the header:
+/// - `header_bindings.rs`: bindgen's own types and constants (layout, values);
+/// - `header_functions.rs`: the functions, with every `dc_*` type left out so
+///   that the declarations name the Rust definitions of `src/ffi.rs`;
+/// - `header_items.rs`: `for_each_function!`, `for_each_struct!` and
+///   `for_each_constant!`, one entry per item the header declares (a
+///   function with its argument count, a struct with its fields, a
+///   `DC_*` define).
 #[cfg(feature = "header-check")]
 fn header_check() {
+    use std::cell::RefCell;
+    use std::fmt::Write;
+    use std::rc::Rc;
+
+    /// What bindgen reports while it reads the header.
+    #[derive(Debug, Default)]
+    struct Seen {
+        constants: Vec<String>,
+        fields: Vec<(String, Vec<String>)>,
+    }
+    #[derive(Debug)]
+    struct Collect(Rc<RefCell<Seen>>);
+    impl bindgen::callbacks::ParseCallbacks for Collect {
+        fn int_macro(&self, name: &str, _value: i64) -> Option<bindgen::callbacks::IntKind> {
+            let mut seen = self.0.borrow_mut();
+            if name.starts_with("DC_") && !seen.constants.iter().any(|c| c == name) {
+                seen.constants.push(name.to_string());
+            }
+            None
+        }
+        fn field_visibility(&self, info: bindgen::callbacks::FieldInfo<'_>) -> Option<bindgen::FieldVisibilityKind> {
+            let mut seen = self.0.borrow_mut();
+            let (ty, field) = (info.type_name.to_string(), info.field_name.to_string());
+            match seen.fields.iter_mut().find(|(t, _)| *t == ty) {
+                Some((_, fields)) if fields.contains(&field) => {}
+                Some((_, fields)) => fields.push(field),
+                None => seen.fields.push((ty, vec![field])),
+            }
+            None
+        }
+    }
+
     let out = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap());
     let base = || {
         bindgen::Builder::default()
@@ -54,33 +76,45 @@ fn header_check() {
             .allowlist_type("dc_.*")
             .layout_tests(false)
     };
+    let seen = Rc::new(RefCell::new(Seen::default()));
     base()
         .allowlist_var("DC_.*")
+        .parse_callbacks(Box::new(Collect(seen.clone())))
         .generate()
         .expect("bindgen could not parse include/demcontact.h")
         .write_to_file(out.join("header_bindings.rs"))
         .expect("could not write header bindings");
-    let mut functions = base().allowlist_function("dc_.*");
-    for t in [
-        "dc_status",
-        "dc_error",
-        "dc_normal_model",
-        "dc_separation",
-        "dc_damping_kind",
-        "dc_tangential_model",
-        "dc_law_config",
-        "dc_pair",
-        "dc_contact",
-        "dc_contact_state",
-        "dc_force",
-        "dc_law",
-        "dc_model_info",
-    ] {
-        functions = functions.blocklist_type(t);
-    }
-    functions
+    let functions = base()
+        .allowlist_function("dc_.*")
+        .blocklist_type("dc_.*")
         .generate()
         .expect("bindgen could not parse include/demcontact.h")
-        .write_to_file(out.join("header_functions.rs"))
-        .expect("could not write header bindings");
+        .to_string();
+    std::fs::write(out.join("header_functions.rs"), &functions).expect("could not write header bindings");
+
+    // `pub fn NAME(a: A, b: B) -> R;`: the name and one `_` per argument
+    // (an argument is `name: type`; bindgen spells paths `::a::b`, so ": "
+    // only follows an argument name).
+    let mut items = String::from("// Generated by build.rs from include/demcontact.h.\n");
+    items.push_str("macro_rules! for_each_function {\n    ($m:ident) => {\n        [\n");
+    for decl in functions.split("pub fn ").skip(1) {
+        let (name, rest) = decl.split_once('(').expect("a function declaration");
+        let args = &rest[..rest.find(')').expect("a function's argument list")];
+        let arity = args.matches(": ").count();
+        let blanks = vec!["_"; arity].join(", ");
+        writeln!(items, "            $m!({}, {blanks}),", name.trim()).unwrap();
+    }
+    items.push_str("        ]\n    };\n}\n");
+    let seen = seen.borrow();
+    items.push_str("macro_rules! for_each_struct {\n    ($m:ident) => {\n        [\n");
+    for (ty, fields) in &seen.fields {
+        writeln!(items, "            $m!({ty}, {}),", fields.join(", ")).unwrap();
+    }
+    items.push_str("        ]\n    };\n}\n");
+    items.push_str("macro_rules! for_each_constant {\n    ($m:ident) => {\n        [\n");
+    for c in &seen.constants {
+        writeln!(items, "            $m!({c}),").unwrap();
+    }
+    items.push_str("        ]\n    };\n}\n");
+    std::fs::write(out.join("header_items.rs"), items).expect("could not write the header's item lists");
 }

@@ -1,4 +1,4 @@
-//! Fuzz harness of the C ABI (issue 13): every function of
+//! Fuzz harness of the C ABI: every function of
 //! include/demcontact.h, called from Rust through its `extern "C"`
 //! definition, with random, extreme and adversarial values (NaN, ±inf, ±0,
 //! subnormals, ±DBL_MAX, huge and tiny physical values, random bit
@@ -28,6 +28,9 @@
 // `!(x <= bound)` on purpose: a NaN must fail the check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod common;
+
+use common::c_abi::{force_bits, garbage_force};
 use demcontact::ffi::*;
 use nalgebra::Vector3;
 use std::ffi::CStr;
@@ -249,6 +252,7 @@ fn names(f: Fun) -> Vec<&'static str> {
             "|normal|",
             "state.tangential_force",
             "n",
+            "pair_per_contact",
             "pairs",
             "contacts",
             "states",
@@ -268,6 +272,8 @@ fn names(f: Fun) -> Vec<&'static str> {
     v
 }
 
+/// A message buffer filled with 0x55, to see whether and what a call writes
+/// (common::c_abi::error is empty).
 fn error() -> dc_error {
     dc_error {
         message: [0x55; DC_ERROR_MESSAGE_CAPACITY],
@@ -353,6 +359,10 @@ struct Watch {
 
 struct Fuzz {
     r: Rng,
+    /// Draws added after the counts of docs/c_abi.md were taken (refused
+    /// `pair_per_contact` values): a stream of their own, so that `r` and
+    /// every call it drives stay as they were for a given seed.
+    extra: Rng,
     counts: Vec<Counts>,
     failures: Vec<String>,
     failure_count: u64,
@@ -368,30 +378,6 @@ struct Fuzz {
 
 fn bits3(v: &Vector3<f64>) -> [u64; 3] {
     [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()]
-}
-
-fn force_bits(f: &dc_force) -> Vec<u64> {
-    let mut b: Vec<u64> = f
-        .force
-        .iter()
-        .chain(f.tangential_force.iter())
-        .map(|x| x.to_bits())
-        .collect();
-    b.push(f.normal_force.to_bits());
-    b.push(((f.flags as u64) << 32) | f.reserved as u64);
-    b
-}
-
-/// A force filled with a pattern, to see what a call writes.
-fn garbage_force() -> dc_force {
-    let g = Vector3::new(-7.25, 8.5, 9.75);
-    dc_force {
-        force: g,
-        tangential_force: g,
-        normal_force: 11.5,
-        flags: 0xdead,
-        reserved: 0xbeef,
-    }
 }
 
 /// |v| without overflow or underflow of the squares.
@@ -554,6 +540,7 @@ impl Fuzz {
     fn new(seed: u64, trace: Option<u64>, watch: Arc<Watch>) -> Fuzz {
         let mut f = Fuzz {
             r: Rng(seed),
+            extra: Rng(seed ^ 0x9e37_79b9_7f4a_7c15),
             counts: vec![Counts::default(); FUNS.len()],
             failures: Vec::new(),
             failure_count: 0,
@@ -766,11 +753,10 @@ impl Fuzz {
         self.timed(Fun::ConfigDefault, String::new, || unsafe {
             dc_law_config_default(&mut c)
         });
-        // The header: tsuji, force separation, restitution 1, no friction.
+        // The header: tsuji, force separation, elastic, no friction.
         let ok = c.normal_model == DC_NORMAL_TSUJI
             && c.separation == DC_SEPARATION_FORCE
-            && c.damping_kind == DC_DAMPING_RESTITUTION
-            && c.damping_value == 1.0
+            && c.damping_kind == DC_DAMPING_NONE
             && c.tangential_model == DC_TANGENTIAL_NONE;
         let mut h = null_mut();
         let s = unsafe { dc_law_new(&c, &mut h, null_mut()) };
@@ -1248,8 +1234,14 @@ impl Fuzz {
         let law = self.laws[k].law;
         let config = self.laws[k].config;
         let n = [0, 1, 2, 3, 5, 8][self.r.below(6)];
-        let stride = if self.r.chance(0.3) { 0 } else { 1 };
-        let pairs: Vec<dc_pair> = (0..if stride == 0 { 1 } else { n.max(1) })
+        let per_contact = !self.r.chance(0.3);
+        // Now and then a value that is neither 0 nor 1: refused.
+        let pair_per_contact: usize = if self.extra.chance(0.03) {
+            [2, 3, usize::MAX][self.extra.below(3)]
+        } else {
+            usize::from(per_contact)
+        };
+        let pairs: Vec<dc_pair> = (0..if per_contact { n.max(1) } else { 1 })
             .map(|_| {
                 if self.r.chance(0.8) {
                     sane_pair(&mut self.r)
@@ -1260,7 +1252,7 @@ impl Fuzz {
             .collect();
         let contacts: Vec<dc_contact> = (0..n)
             .map(|i| {
-                let p = pairs[if stride == 0 { 0 } else { i }];
+                let p = pairs[if per_contact { i } else { 0 }];
                 self.contact(&p)
             })
             .collect();
@@ -1279,7 +1271,7 @@ impl Fuzz {
         let mut err = error();
         let describe = || {
             format!(
-                "law {config:?}, n {n}, stride {stride}, pairs {pairs:?}, contacts {contacts:?}, states {start:?}, NULL \
+                "law {config:?}, n {n}, pair_per_contact {pair_per_contact}, pairs {pairs:?}, contacts {contacts:?}, states {start:?}, NULL \
                  {nulls:?}"
             )
         };
@@ -1288,7 +1280,7 @@ impl Fuzz {
                 if nulls[0] { null() } else { law },
                 n,
                 if nulls[1] { null() } else { pairs.as_ptr() },
-                stride,
+                pair_per_contact,
                 if nulls[2] { null() } else { contacts.as_ptr() },
                 if nulls[3] { null_mut() } else { states.as_mut_ptr() },
                 if nulls[4] { null_mut() } else { forces.as_mut_ptr() },
@@ -1314,13 +1306,30 @@ impl Fuzz {
             }
             return;
         }
+        if pair_per_contact > 1 && n > 0 {
+            let named = !err_given || message(&err).is_ok_and(|m| m.starts_with("pair_per_contact = "));
+            let untouched = states
+                .iter()
+                .zip(&start)
+                .all(|(a, b)| bits3(&a.tangential_force) == bits3(&b.tangential_force));
+            if s != DC_INVALID_ARGUMENT || !named || !untouched || (!null_done && done != 0) {
+                self.fail(
+                    Fun::EvaluateBatch,
+                    format!(
+                        "pair_per_contact refused wrongly (status {s}, n_done {done}): {}",
+                        describe()
+                    ),
+                );
+            }
+            return;
+        }
         // The oracle: one dc_law_evaluate per contact, stopping at the first
         // failure; the batch must give the same bits.
         let mut first_bad = None;
         let mut single_msg = String::new();
         let mut single_status = DC_OK;
         for i in 0..n {
-            let p = pairs[if stride == 0 { 0 } else { i }];
+            let p = pairs[if per_contact { i } else { 0 }];
             let mut st = start[i];
             let mut f = garbage_force();
             let mut e = error();
