@@ -2,9 +2,11 @@
 //! registered. Takes exactly the command line of `lmp` (also under
 //! `mpirun`); the body is LAMMPS's own `main` in `lammps-plugin/launcher.cpp`.
 
-use std::ffi::CString;
 use std::os::raw::{c_char, c_int};
-use std::os::unix::ffi::OsStringExt;
+
+#[path = "../support/launcher.rs"]
+#[allow(dead_code)]
+mod common;
 
 extern "C" {
     fn demcontact_lammps_main(argc: c_int, argv: *mut *mut c_char) -> c_int;
@@ -32,13 +34,9 @@ fn main() {
         ffi::dc_separation_count as *const (),
         ffi::dc_separation_name as *const (),
     ]);
-    let args: Vec<*mut c_char> = std::env::args_os()
-        .map(|a| {
-            CString::new(a.into_vec())
-                .expect("command-line argument with an interior NUL byte")
-                .into_raw()
-        })
-        .collect();
+    // Arguments as the C runtime would pass them; the strings live until
+    // exit.
+    let args: Vec<*mut c_char> = common::c_args().into_iter().map(|a| a.into_raw()).collect();
     let argc = args.len() as c_int;
     let mut argv = args;
     argv.push(std::ptr::null_mut());

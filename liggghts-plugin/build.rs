@@ -47,6 +47,7 @@ fn main() {
     }
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=../support/cross_language_lto.rs");
+    println!("cargo:rerun-if-changed=../support/mpi_paths.rs");
     // The host tests of tests/ are this package's: `#![cfg(demcontact_host
     // = "liggghts")]` (in the core package they compile to nothing).
     println!("cargo:rustc-check-cfg=cfg(demcontact_lto)");
@@ -192,33 +193,4 @@ fn make_include_dir(liggghts: &Path, dir: &Path) {
     }
 }
 
-/// OpenMPI include and library directories: `mpicxx --showme`, else the
-/// Debian default locations.
-fn mpi_paths() -> (Vec<PathBuf>, Vec<PathBuf>) {
-    if let Ok(dir) = env::var("DEMCONTACT_MPI_INCLUDE") {
-        return (vec![PathBuf::from(dir)], vec![]);
-    }
-    let showme = |what: &str, flag: &str| -> Vec<PathBuf> {
-        Command::new("mpicxx")
-            .arg(format!("--showme:{what}"))
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| {
-                String::from_utf8_lossy(&o.stdout)
-                    .split_whitespace()
-                    .filter_map(|t| t.strip_prefix(flag).map(PathBuf::from))
-                    .collect()
-            })
-            .unwrap_or_default()
-    };
-    let mut inc = showme("compile", "-I");
-    let mut lib = showme("link", "-L");
-    if inc.is_empty() {
-        inc.push("/usr/lib/x86_64-linux-gnu/openmpi/include".into());
-    }
-    if lib.is_empty() {
-        lib.push("/usr/lib/x86_64-linux-gnu/openmpi/lib".into());
-    }
-    (inc, lib)
-}
+include!("../support/mpi_paths.rs");

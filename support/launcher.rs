@@ -1,5 +1,6 @@
-//! What the launchers of both host plugins share (liggghts-plugin/launcher.rs
-//! and yade-plugin/launcher.rs include this file as their module `common`):
+//! What the launchers of the host plugins share (liggghts-plugin/,
+//! yade-plugin/ and lammps-plugin/launcher.rs include this file as their
+//! module `common`):
 //! one form for their own errors and one rule for finding the plugin library.
 
 use std::ffi::CString;
