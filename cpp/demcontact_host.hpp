@@ -138,6 +138,8 @@ inline std::string host_message(const std::string &core, const Names &names) {
       std::make_pair("tangential_stiffness", names.tangential_stiffness),
       std::make_pair("tangential_damping_ratio", names.tangential_damping_ratio),
       std::make_pair("restitution", names.restitution),
+      // dc_law_new's name for the requested restitution (make_law).
+      std::make_pair("damping_value", names.restitution),
   };
   for (size_t k = 0; k < sizeof(map) / sizeof(map[0]); ++k) {
     const std::string field = std::string(map[k].first) + " = ";

@@ -12,7 +12,10 @@
 //! Every result is checked: the damping must be finite and give the
 //! requested e to [`CALIBRATION_TOLERANCE`] (relative); otherwise the
 //! request is refused with an error naming `restitution` and the range the
-//! calibration reaches. Under the overlap criterion a model that sticks
+//! calibration reaches. Both directions keep to the model's verified damping
+//! range ([`NormalModel::check_damping`]; docs/physics.md, "The overdamped
+//! limit"): a damping beyond it is refused naming `damping`, an e below
+//! e(largest damping) naming `restitution`, each with its allowed range. Under the overlap criterion a model that sticks
 //! beyond some damping (Hertz + dashpot for b ≥ b* ≈ 1.128: `src/model/hertz.rs`)
 //! reaches e → 0 only in the limit d → b*, where e(d) falls faster than a
 //! double can resolve d: below some e the request cannot be met.
@@ -21,20 +24,18 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use crate::dynamics::reference::restitution_normalised;
-use crate::error::{non_negative, restitution as check_e, Error, Result};
+use crate::error::{restitution as check_e, Error, Result};
 pub use crate::model::linear::{linear_damping, linear_restitution};
 use crate::model::{NormalModel, Separation};
 
 /// Relative accuracy in e that every calibration meets (or refuses).
 pub const CALIBRATION_TOLERANCE: f64 = 1e-9;
-/// Largest dimensionless damping the numerical calibration tries.
-const MAX_DAMPING: f64 = 1e6;
 /// Solves of the numerical calibration after the bracket (bounded time).
 const MAX_ITERATIONS: usize = 300;
 
 /// Restitution of a model with normalised damping (a, α or b).
 pub fn restitution(model: NormalModel, separation: Separation, damping: f64) -> Result<f64> {
-    let d = non_negative("damping", damping)?;
+    let d = model.check_damping(separation, damping)?;
     match model.closed_form_restitution(separation, d) {
         Some(e) => Ok(e),
         None => numerical_restitution(model, separation, d),
@@ -43,7 +44,7 @@ pub fn restitution(model: NormalModel, separation: Separation, damping: f64) -> 
 
 /// e(d) from the reference solver (any model).
 pub fn numerical_restitution(model: NormalModel, separation: Separation, damping: f64) -> Result<f64> {
-    let d = non_negative("damping", damping)?;
+    let d = model.check_damping(separation, damping)?;
     restitution_normalised(model.normalised(d), separation)
 }
 
@@ -58,6 +59,11 @@ pub fn calibrate(model: NormalModel, separation: Separation, e: f64) -> Result<f
     match model.closed_form_damping(separation, e) {
         Some(d) => {
             let d = d?;
+            let max = model.max_damping(separation);
+            if !(d <= max) {
+                let e_min = model.closed_form_restitution(separation, max).unwrap_or(f64::NAN);
+                return Err(below_range(model, separation, e, e_min));
+            }
             let back = model.closed_form_restitution(separation, d);
             match back {
                 Some(got) if d.is_finite() && (got - e).abs() <= CALIBRATION_TOLERANCE * e => Ok(d),
@@ -83,6 +89,25 @@ fn out_of_reach(model: NormalModel, separation: Separation, e: f64, got: f64, re
     ))
 }
 
+/// The refusal of an e below `e_min`, the restitution at the largest
+/// damping of the verified range.
+fn below_range(model: NormalModel, separation: Separation, e: f64, e_min: f64) -> Error {
+    Error::OutOfRange {
+        parameter: "restitution",
+        value: e,
+        // e_min rounded up to the digits shown: the bound printed is allowed.
+        allowed: format!(
+            "[{:.4e}, 1] for the {} model under the {} criterion (e at the largest damping, {} ≤ {:e}, of the \
+             range within which the reference solver is verified)",
+            e_min * (1.0 + 1e-4),
+            model.name(),
+            separation.name(),
+            model.damping_symbol(),
+            model.max_damping(separation)
+        ),
+    }
+}
+
 /// The generic calibration (module docs): e(d) is decreasing, e(0) = 1.
 pub fn numerical_damping(model: NormalModel, separation: Separation, e: f64) -> Result<f64> {
     let e = check_e(e)?;
@@ -94,18 +119,19 @@ pub fn numerical_damping(model: NormalModel, separation: Separation, e: f64) -> 
     let (mut flo, mut fhi) = (1.0 - e, f(hi)?);
     // e(lo) itself (flo is reweighted by the Illinois steps).
     let mut e_lo = 1.0;
+    let max = model.max_damping(separation);
     while fhi > 0.0 {
+        // e(max) > e: below the verified range.
+        if hi >= max {
+            return Err(below_range(model, separation, e, fhi + e));
+        }
         lo = hi;
         flo = fhi;
         e_lo = fhi + e;
-        hi *= 2.0;
-        // Beyond the largest damping, or where the solver gives up (its work
-        // limits), the request is out of reach: e(lo) is the smallest e met.
-        let reach = || out_of_reach(model, separation, e, e_lo, Some(e_lo));
-        if hi > MAX_DAMPING {
-            return Err(reach());
-        }
-        fhi = f(hi).map_err(|_| reach())?;
+        hi = (2.0 * hi).min(max);
+        // Where the solver gives up (its work limits), the request is out of
+        // reach: e(lo) is the smallest e met.
+        fhi = f(hi).map_err(|_| out_of_reach(model, separation, e, e_lo, Some(e_lo)))?;
     }
     // Illinois (modified regula falsi), bisection every third step.
     let mut side = 0i32;

@@ -16,6 +16,13 @@ pub enum Error {
         value: f64,
         allowed: &'static str,
     },
+    /// A real parameter outside a range that depends on other parameters
+    /// (e.g. the verified damping range of a model and criterion).
+    OutOfRange {
+        parameter: &'static str,
+        value: f64,
+        allowed: String,
+    },
     /// An enumerated parameter (model, criterion, ...) has an unknown value.
     InvalidChoice {
         parameter: &'static str,
@@ -80,6 +87,11 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::InvalidParameter {
+                parameter,
+                value,
+                allowed,
+            } => write!(f, "{parameter} = {} is invalid: allowed range {allowed}", Value(*value)),
+            Error::OutOfRange {
                 parameter,
                 value,
                 allowed,

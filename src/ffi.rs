@@ -168,7 +168,10 @@ impl dc_law_config {
 
 fn status_of(e: &Error) -> dc_status {
     match e {
-        Error::InvalidParameter { .. } | Error::InvalidChoice { .. } | Error::UnknownName { .. } => DC_INVALID_ARGUMENT,
+        Error::InvalidParameter { .. }
+        | Error::OutOfRange { .. }
+        | Error::InvalidChoice { .. }
+        | Error::UnknownName { .. } => DC_INVALID_ARGUMENT,
         Error::NullPointer { .. } => DC_NULL_POINTER,
         Error::NoSolution(_) => DC_NO_SOLUTION,
         Error::Unstable { .. } => DC_UNSTABLE,
@@ -231,6 +234,12 @@ fn naming(parameter: &'static str, value: f64) -> impl FnOnce(Error) -> Error {
             };
             Error::NoSolution(format!("{parameter} = {}: {why}", shown(value)))
         }
+        // The verified damping range (and the e it reaches), under the C name.
+        Error::OutOfRange { value, allowed, .. } => Error::OutOfRange {
+            parameter,
+            value,
+            allowed,
+        },
         e => e,
     }
 }

@@ -38,10 +38,13 @@ use nalgebra::Vector3;
 pub enum DampingSpec {
     /// Elastic, e = 1.
     None,
-    /// a (linear), α (Tsuji, m* convention) or b = q t0/m* (Hertz).
+    /// a (linear), α (Tsuji, m* convention), b = q t0/m* (Hertz) or d
+    /// (viscoelastic), within the model's verified range
+    /// ([`NormalModel::check_damping`]).
     Normalised(f64),
     /// Requested restitution e in (0, 1], calibrated exactly for the model
-    /// and separation criterion.
+    /// and separation criterion (down to e at the largest damping of the
+    /// verified range).
     Restitution(f64),
     /// q [N s/m] (linear, Hertz).
     Coefficient(f64),
@@ -597,9 +600,25 @@ impl Law {
         // Normalised damping (None = physical coefficient or elastic).
         let damping = match c.damping {
             DampingSpec::None => NormalDamping::Elastic,
-            DampingSpec::Normalised(d) => NormalDamping::Normalised(non_negative("damping", d)?),
+            DampingSpec::Normalised(d) => {
+                let d = non_negative("damping", d)?;
+                NormalDamping::Normalised(c.normal.check_damping(c.separation, d)?)
+            }
             DampingSpec::Restitution(e) => {
-                NormalDamping::Normalised(crate::calibration::calibrate(c.normal, c.separation, e)?)
+                let d = crate::calibration::calibrate(c.normal, c.separation, e)?;
+                // Checked here too, whatever the calibration returned: a damping
+                // outside the verified range (or not finite) would make every
+                // contact of the law fail or be wrong.
+                if c.normal.check_damping(c.separation, d).is_err() {
+                    return Err(Error::NoSolution(format!(
+                        "restitution = {}: the calibrated damping {} = {} is outside {}",
+                        crate::error::shown(e),
+                        c.normal.damping_symbol(),
+                        crate::error::shown(d),
+                        c.normal.damping_range(c.separation)
+                    )));
+                }
+                NormalDamping::Normalised(d)
             }
             DampingSpec::Coefficient(q) => NormalDamping::Coefficient(q),
         };

@@ -145,43 +145,55 @@ fn restitution_c(model: dc_normal_model, sep: dc_separation, damping: f64) -> (d
 }
 
 /// Issue 13: dc_restitution for Hertz + dashpot, overlap criterion, at
-/// b = 6844236.8652021261 did not return. b is far beyond b* ≈ 1.128, where
-/// the contact sticks: e = 0 exactly (the solver's sticking certificate).
+/// b = 6844236.8652021261 did not return. That b lies beyond the verified
+/// damping range of the model (docs/physics.md, "The overdamped limit"): it
+/// is refused at once, naming the damping and the range.
 #[test]
 #[allow(clippy::excessive_precision)] // the value as the issue reports it
 fn overdamped_hertz_dashpot_returns_quickly() {
     let t = Instant::now();
-    let (s, e, msg) = restitution_c(DC_NORMAL_HERTZ, DC_SEPARATION_OVERLAP, 6844236.8652021261);
+    let (s, _, msg) = restitution_c(DC_NORMAL_HERTZ, DC_SEPARATION_OVERLAP, 6844236.8652021261);
     assert!(t.elapsed() < Duration::from_secs(2), "took {:?}", t.elapsed());
-    assert_eq!(s, DC_OK, "{msg}");
-    assert_eq!(e, 0.0);
+    assert_eq!(s, DC_INVALID_ARGUMENT, "{msg}");
+    let max = NormalModel::Hertz.max_damping(Separation::Overlap);
+    assert!(
+        msg.starts_with("damping = ") && msg.contains(&format!("allowed range [0, {max:e}]")),
+        "{msg}"
+    );
 }
 
-/// A log sweep of b over [1e5, 1e9]: every call ends quickly, with e = 0
-/// (all these b are above b*, the overlap criterion sticks) or an error
-/// that says why; under the force criterion with a finite e in [0, 1]
-/// that does not increase with b, or an error.
+/// A log sweep of b over [1e2, 1e9]: every call ends quickly; within the
+/// verified range with e = 0 (all these b are above b* ≈ 1.128, the overlap
+/// criterion sticks) or, under the force criterion, a finite e in [0, 1]
+/// that does not increase with b; beyond it refused naming the damping.
 #[test]
 fn log_sweep_of_hertz_damping_is_bounded() {
-    let n = 120;
+    let n = 140;
     let mut worst = Duration::ZERO;
     for sep in [DC_SEPARATION_OVERLAP, DC_SEPARATION_FORCE] {
+        let max = NormalModel::Hertz.max_damping(Separation::from_index(sep as usize).unwrap());
         let mut last = 1.0f64;
         for i in 0..=n {
-            let b = 1e5 * 1e4f64.powf(i as f64 / n as f64) * (1.0 + 1e-3 * (i % 7) as f64);
+            let b = 1e2 * 1e7f64.powf(i as f64 / n as f64) * (1.0 + 1e-3 * (i % 7) as f64);
             let t = Instant::now();
             let (s, e, msg) = restitution_c(DC_NORMAL_HERTZ, sep, b);
             let dt = t.elapsed();
             worst = worst.max(dt);
-            assert!(dt < Duration::from_secs(2), "b = {b}: {dt:?}");
-            match s {
-                DC_OK if sep == DC_SEPARATION_OVERLAP => assert_eq!(e, 0.0, "b = {b}"),
-                DC_OK => {
-                    assert!((0.0..=1.0).contains(&e), "b = {b}: e = {e}");
-                    assert!(e <= last * (1.0 + 1e-9), "b = {b}: e = {e} after {last}");
-                    last = e;
-                }
-                _ => assert!(s == DC_NO_SOLUTION && msg.contains("damping"), "b = {b}: {s} {msg}"),
+            assert!(dt < Duration::from_secs(1), "b = {b}: {dt:?}");
+            if b > max {
+                assert!(
+                    s == DC_INVALID_ARGUMENT && msg.starts_with("damping = "),
+                    "b = {b}: {s} {msg}"
+                );
+                continue;
+            }
+            assert_eq!(s, DC_OK, "b = {b}: {msg}");
+            if sep == DC_SEPARATION_OVERLAP {
+                assert_eq!(e, 0.0, "b = {b}");
+            } else {
+                assert!((0.0..=1.0).contains(&e), "b = {b}: e = {e}");
+                assert!(e <= last * (1.0 + 1e-9), "b = {b}: e = {e} after {last}");
+                last = e;
             }
         }
     }
@@ -191,7 +203,7 @@ fn log_sweep_of_hertz_damping_is_bounded() {
 #[test]
 fn cli_collide_with_overdamped_hertz_ends() {
     let t = Instant::now();
-    let out = cli_common::json(&[
+    let err = cli_common::usage_error(&[
         "collide",
         "--model",
         "hertz",
@@ -201,7 +213,10 @@ fn cli_collide_with_overdamped_hertz_ends() {
         "6844236.8652021261",
     ]);
     assert!(t.elapsed() < Duration::from_secs(10), "took {:?}", t.elapsed());
-    assert_eq!(out["restitution"].as_f64(), Some(0.0), "{out}");
+    assert!(
+        err.contains("damping") && err.contains("allowed range [0, 1e5]"),
+        "{err}"
+    );
 }
 
 /// Calibration meets its stated accuracy or refuses, naming `restitution`
@@ -238,7 +253,7 @@ fn calibration_meets_its_accuracy_or_refuses() {
                 let (mut d, mut err) = (f64::NAN, new_error());
                 let s = unsafe { dc_calibrate(model.index() as i32, sep.index() as i32, e, &mut d, &mut err) };
                 assert!(
-                    s == DC_OK && d.is_finite() || s == DC_NO_SOLUTION,
+                    s == DC_OK && d.is_finite() || s == DC_NO_SOLUTION || s == DC_INVALID_ARGUMENT,
                     "{model} {sep} e = {e:e}: {s}"
                 );
                 if s != DC_OK {

@@ -271,10 +271,7 @@ fn solve_inner(
     switch: f64,
     restitution_only: bool,
 ) -> Result<Outcome> {
-    let d = model.damping();
-    if !(d.is_finite() && d >= 0.0) {
-        return Err(Error::invalid("damping", d, "[0, inf)"));
-    }
+    model.normal_model().check_damping(separation, model.damping())?;
     let events = std::cell::Cell::new(0u32);
     // Counts the work of each integration call against the limits.
     let budget = |steps: u64| -> Result<()> {

@@ -156,6 +156,11 @@ pub struct ModelInfo {
     pub damping_speed_exponent: f64,
     /// C1 of e = 1 − C1 d + O(d²), where the model file states it.
     pub first_order_restitution: Option<f64>,
+    /// Largest dimensionless damping, per separation criterion (overlap,
+    /// force), within which the reference solver is verified to converge to
+    /// its accuracy (tests/solver_range.rs); every layer refuses a larger one
+    /// (docs/physics.md, "The overdamped limit").
+    pub max_damping: [f64; 2],
 }
 
 /// The registry: one row per normal model. A row names the variant, its C
@@ -402,6 +407,36 @@ impl NormalModel {
     /// "linear, hertz, tsuji": the allowed names, for messages.
     pub fn allowed() -> String {
         Self::NAMES.join(", ")
+    }
+    /// The largest dimensionless damping of the verified range
+    /// ([`ModelInfo::max_damping`]).
+    pub fn max_damping(self, separation: Separation) -> f64 {
+        self.info().max_damping[separation.index()]
+    }
+    /// The verified range of the damping, for messages: "[0, 1e6] (b of the
+    /// hertz model under the force criterion)".
+    pub fn damping_range(self, separation: Separation) -> String {
+        format!(
+            "[0, {:e}] ({} of the {} model under the {} criterion: the range within which the reference solver is \
+             verified)",
+            self.max_damping(separation),
+            self.damping_symbol(),
+            self.name(),
+            separation.name()
+        )
+    }
+    /// `d` if it is a dimensionless damping of the verified range, else an
+    /// error naming `damping` and the range.
+    pub fn check_damping(self, separation: Separation, d: f64) -> Result<f64> {
+        if d >= 0.0 && d <= self.max_damping(separation) {
+            Ok(d)
+        } else {
+            Err(Error::OutOfRange {
+                parameter: "damping",
+                value: d,
+                allowed: self.damping_range(separation),
+            })
+        }
     }
 }
 

@@ -50,6 +50,10 @@ pub const INFO: ModelInfo = ModelInfo {
     // expansion constant, 1.15344); tests/viscoelastic.rs recomputes it from
     // the elastic trajectory.
     first_order_restitution: Some(1.153_448_858_095_288),
+    // [overlap, force]: force e0 = (3/2)^{2/3} d^{-5/3} = 6.1e-14 at d = 1e8;
+    // overlap: the creep's cost grows like d^{5/3}, e(100) = 5.2e-10
+    // (docs/physics.md, "The overdamped limit").
+    max_damping: [100.0, 1e8],
 };
 
 /// How the dissipative constant A is set.
