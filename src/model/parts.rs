@@ -133,6 +133,86 @@ impl Damping for ViscousDamping {
     }
 }
 
+/// The normalised form φ = ξ^{3/2} + D ξ^q ξ' of a Hertz spring with a
+/// power-law damper, q = M/4 (M = 1: Tsuji, `tsuji.rs`; M = 2: viscoelastic
+/// Hertz, `viscoelastic.rs`), with the derivatives the solvers need (module
+/// docs of `crate::model` for the notation; ξ = s⁴ in the s-forms).
+pub struct HertzPowerDamper<const M: u32>;
+
+impl<const M: u32> HertzPowerDamper<M> {
+    /// q of the damper ξ^q.
+    const Q: f64 = M as f64 / 4.0;
+    /// ξ^q (x ≥ 0).
+    #[inline(always)]
+    fn power(x: f64) -> f64 {
+        match M {
+            1 => x.sqrt().sqrt(),
+            _ => x.sqrt(),
+        }
+    }
+    /// ξ^{1−q} from w = ξ^q.
+    #[inline(always)]
+    fn complement(w: f64) -> f64 {
+        match M {
+            1 => w * w * w,
+            _ => w,
+        }
+    }
+    /// s^M.
+    #[inline(always)]
+    fn s_power(s: f64) -> f64 {
+        match M {
+            1 => s,
+            _ => s * s,
+        }
+    }
+    /// φ(ξ, ξ') for ξ ≥ 0 (a negative ξ is clamped to 0).
+    #[inline]
+    pub fn force(d: f64, xi: f64, v: f64) -> f64 {
+        let x = xi.max(0.0);
+        x * x.sqrt() + d * Self::power(x) * v
+    }
+    /// dφ/dτ = (3/2) ξ^{1/2} ξ' + D (q ξ'²/ξ^{1−q} − ξ^q φ) along ξ'' = −φ.
+    #[inline]
+    pub fn dforce_t(d: f64, xi: f64, v: f64) -> f64 {
+        let x = xi.max(0.0);
+        let w = Self::power(x);
+        let phi = Self::force(d, xi, v);
+        1.5 * x.sqrt() * v + d * (Self::Q * v * v / Self::complement(w) - w * phi)
+    }
+    /// s^{6−M}: the spring's s⁶ over the damper's s^M.
+    #[inline(always)]
+    fn s_reduced_spring(s: f64) -> f64 {
+        let s2 = s * s;
+        match M {
+            1 => s2 * s2 * s,
+            _ => s2 * s2,
+        }
+    }
+    /// φ at ξ = s⁴: s⁶ + D s^M ξ'.
+    #[inline]
+    pub fn force_s(d: f64, s: f64, v: f64) -> f64 {
+        let s2 = s * s;
+        s2 * s2 * s2 + d * Self::s_power(s) * v
+    }
+    /// φ/s^M = s^{6−M} + D ξ' (its sign at s = 0 is that just inside).
+    #[inline]
+    pub fn force_s_reduced(d: f64, s: f64, v: f64) -> f64 {
+        Self::s_reduced_spring(s) + d * v
+    }
+    /// s^{4−M} dφ/dτ = (3/2) s^{6−M} ξ' + D (q ξ'² − s⁴ φ), smooth at s = 0.
+    #[inline]
+    pub fn dforce_s(d: f64, s: f64, v: f64) -> f64 {
+        let phi = Self::force_s(d, s, v);
+        let s2 = s * s;
+        1.5 * Self::s_reduced_spring(s) * v + d * (Self::Q * v * v - s2 * s2 * phi)
+    }
+    /// (tangent stiffness (3/2) ξ^{1/2}, dashpot viscosity D ξ^q) at `x`.
+    pub fn frozen_coefficients(d: f64, x: f64) -> (f64, f64) {
+        (1.5 * x.sqrt(), d * Self::power(x))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

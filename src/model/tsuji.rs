@@ -17,7 +17,7 @@
 
 use super::hertz::{self, HertzSpring};
 use super::linear::{linear_damping, linear_restitution};
-use super::parts::{Damping, SpringAt};
+use super::parts::{Damping, HertzPowerDamper, SpringAt};
 use super::{ModelInfo, NormalDamping, NormalLaw, NormalSpec, NormalisedForm, Separation};
 use crate::error::{Error, Result};
 use crate::pair::{self, Pair};
@@ -99,39 +99,34 @@ pub fn normalise(k: f64, c: f64, m: f64, v0: f64) -> (f64, f64) {
 /// The normalised form φ = ξ^{3/2} + α ξ^{1/4} ξ'.
 pub struct Form;
 
+/// The Hertz spring with the damper α ξ^{1/4} ξ' (shared with `viscoelastic.rs`).
+type Shared = HertzPowerDamper<1>;
+
 impl NormalisedForm for Form {
     const SMOOTH_AT_TOUCH: bool = false;
     /// As the Hertz spring's (the touch limits it).
     const ELASTIC_VERLET_ORDER: f64 = 2.5;
     #[inline]
     fn force(alpha: f64, xi: f64, v: f64) -> f64 {
-        let x = xi.max(0.0);
-        x * x.sqrt() + alpha * x.sqrt().sqrt() * v
+        Shared::force(alpha, xi, v)
     }
     #[inline]
     fn dforce_t(alpha: f64, xi: f64, v: f64) -> f64 {
-        let x = xi.max(0.0);
-        let q = x.sqrt().sqrt();
-        let phi = Self::force(alpha, xi, v);
-        1.5 * x.sqrt() * v + alpha * (0.25 * v * v / (q * q * q) - q * phi)
+        Shared::dforce_t(alpha, xi, v)
     }
     #[inline]
     fn force_s(alpha: f64, s: f64, v: f64) -> f64 {
-        let s2 = s * s;
-        s2 * s2 * s2 + alpha * s * v
+        Shared::force_s(alpha, s, v)
     }
     /// φ/s = s⁵ + α ξ'.
     #[inline]
     fn force_s_reduced(alpha: f64, s: f64, v: f64) -> f64 {
-        let s2 = s * s;
-        s2 * s2 * s + alpha * v
+        Shared::force_s_reduced(alpha, s, v)
     }
     /// s³ dφ/dτ (smooth at s = 0).
     #[inline]
     fn dforce_s(alpha: f64, s: f64, v: f64) -> f64 {
-        let phi = Self::force_s(alpha, s, v);
-        let s2 = s * s;
-        1.5 * s2 * s2 * s * v + alpha * (0.25 * v * v - s2 * s2 * phi)
+        Shared::dforce_s(alpha, s, v)
     }
     #[inline]
     fn spring_stiffness(xi: f64) -> f64 {
@@ -145,7 +140,7 @@ impl NormalisedForm for Form {
         <hertz::Form as NormalisedForm>::elastic_max_overlap()
     }
     fn frozen_coefficients(alpha: f64, x: f64) -> (f64, f64) {
-        (1.5 * x.sqrt(), alpha * x.sqrt().sqrt())
+        Shared::frozen_coefficients(alpha, x)
     }
     /// α² ≥ 5: {ξ' ≥ −c ξ^{5/4}}, c = (α + sqrt(α² − 5))/2.5, is invariant
     /// (on the boundary d(ξ' + cξ^{5/4})/dτ = ξ^{3/2}(αc − 1 − 1.25c²) ≥ 0),
