@@ -1,13 +1,16 @@
 //! The normalised dynamics of a head-on collision, independent of the SI
 //! law: m* δ'' = −F_n in the units of [`crate::model`] (ξ'' = −φ(ξ, ξ'),
 //! ξ(0) = 0, ξ'(0) = 1), solved near machine precision ([`reference`](mod@reference))
-//! or by fixed-step RK4 ([`rk4`]), with the result of a run ([`Outcome`]).
+//! or by fixed-step RK4 ([`rk4`]), with the result of a run ([`Outcome`]);
+//! `phase.rs` holds what both solvers share about one phase (variable,
+//! named events, the force events' effect).
 //! `crate::collision` puts the SI law, pair and impact speed on top.
 
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub(crate) mod ode;
+pub(crate) mod phase;
 pub mod reference;
 pub mod rk4;
 

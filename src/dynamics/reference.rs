@@ -22,6 +22,9 @@
 //! 3. s from s_exit down to 0 (ξ = 0: overlap-criterion end).
 //!    The linear model is smooth and uses phase 2 only.
 //!
+//! One phase runner (in `solve_inner`) runs all three, with the phase's
+//! variable, events and end from `phase.rs`.
+//!
 //! # Sticking
 //! Under the overlap criterion an overdamped contact never reaches ξ = 0
 //! (linear a ≥ 1, Tsuji α ≥ √5, Hertz with b ≥ b* ≈ 1.12799): the bodies
@@ -57,6 +60,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::ode::{integrate, Gbs, State, Stop};
+use super::phase::{force_event, End, Event, Rhs, Variable};
 use super::{Outcome, Sample, Tally};
 use crate::error::{non_negative, Error, Result};
 use crate::model::{Model, Separation};
@@ -84,73 +88,10 @@ pub fn hertz_dashpot_restitution(b: f64, separation: Separation) -> Result<f64> 
     restitution_normalised(Model::Hertz { b }, separation)
 }
 
-/// Events of the start phase (in s), in the order of the event functions:
-/// ξ' reaching the switch value, and the peak force (dφ/dτ falling through 0).
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum StartEvent {
-    Switch,
-    PeakForce,
-}
-
-impl StartEvent {
-    const ALL: [StartEvent; 2] = [StartEvent::Switch, StartEvent::PeakForce];
-}
-
-/// Events of the time phase: the force falling through 0 (force-criterion
-/// end, start of attraction), the largest overlap (ξ' = 0), the peak force,
-/// the force rising through 0 (end of attraction), ξ below half its value at
-/// the switch (on to the exit phase).
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum TimeEvent {
-    ForceFalls,
-    MaxOverlap,
-    PeakForce,
-    ForceRises,
-    Exit,
-}
-
-impl TimeEvent {
-    const ALL: [TimeEvent; 5] = [
-        TimeEvent::ForceFalls,
-        TimeEvent::MaxOverlap,
-        TimeEvent::PeakForce,
-        TimeEvent::ForceRises,
-        TimeEvent::Exit,
-    ];
-}
-
-/// Events of the exit phase (in s, down to ξ = 0).
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum ExitEvent {
-    ForceFalls,
-    PeakForce,
-    ForceRises,
-}
-
-impl ExitEvent {
-    const ALL: [ExitEvent; 3] = [ExitEvent::ForceFalls, ExitEvent::PeakForce, ExitEvent::ForceRises];
-}
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Phase {
-    /// s-variable, state (τ, ξ').
-    S,
-    /// time, state (ξ, ξ').
-    T,
-}
-
-/// (τ, ξ, ξ') of a phase point.
-fn physical(phase: Phase, x: f64, y: &State) -> (f64, f64, f64) {
-    match phase {
-        Phase::T => (x, y[0], y[1]),
-        Phase::S => (y[0], (x * x) * (x * x), y[1]),
-    }
-}
-
 struct Tracker {
     model: Model,
     tally: Tally,
-    record: Option<Vec<(Phase, f64, State)>>,
+    record: Option<Vec<(Variable, f64, State)>>,
 }
 
 impl Tracker {
@@ -164,44 +105,6 @@ impl Tracker {
         if xi > tally.max_x {
             tally.max_x = xi;
         }
-    }
-}
-
-/// Normalised right-hand sides and force derivatives of a model.
-#[derive(Clone, Copy)]
-pub(crate) struct Rhs {
-    pub(crate) model: Model,
-}
-
-impl Rhs {
-    /// φ in the time phase ([`Model::force_t`]).
-    #[inline]
-    pub(crate) fn phi_t(&self, y: &State) -> f64 {
-        self.model.force_t(y[0], y[1])
-    }
-    #[inline]
-    pub(crate) fn f_t(&self, y: &State) -> State {
-        [y[1], -self.phi_t(y)]
-    }
-    /// dφ/dτ in the time phase.
-    #[inline]
-    pub(crate) fn dphi_t(&self, y: &State) -> f64 {
-        self.model.dforce_t(y[0], y[1])
-    }
-    /// φ at ξ = s⁴.
-    #[inline]
-    pub(crate) fn phi_s(&self, s: f64, v: f64) -> f64 {
-        self.model.force_s(s, v)
-    }
-    #[inline]
-    pub(crate) fn f_s(&self, s: f64, y: &State) -> State {
-        let w = 4.0 * s * s * s / y[1];
-        [w, -w * self.phi_s(s, y[1])]
-    }
-    /// A positive multiple of dφ/dτ at ξ = s⁴ ([`Model::dforce_s`]).
-    #[inline]
-    pub(crate) fn dphi_s(&self, s: f64, v: f64) -> f64 {
-        self.model.dforce_s(s, v)
     }
 }
 
@@ -312,219 +215,180 @@ fn solve_inner(
         }
     };
 
-    let mut rec_t: Vec<(f64, State)> = Vec::new();
-    let mut rec_s: Vec<(f64, State)> = Vec::new();
-    macro_rules! flush {
-        ($phase:expr, $buf:ident) => {
+    // The outcome of a run that ended with `end`.
+    let finish = |mut tr: Tracker, end: End| -> Result<Outcome> {
+        let (t, xi, v, separated) = match end {
+            End::Separated(t, xi, v) => (t, xi, v, true),
+            End::Stuck(t, xi, v) => (t, xi, v, false),
+            End::Switch(..) => return Err(Error::NoSolution("the contact neither ended nor stuck".into())),
+        };
+        let o = Outcome::of_run("reference", model, separation, tr.tally, t, xi, v, separated);
+        Ok(with_history(o, rhs, &gbs, tr.record.take(), samples))
+    };
+
+    // One phase (the phase runner of this solver): GBS in `var` from (x0, y0)
+    // towards x_end with the phase's events, until a force event ends the
+    // contact, the bodies stick, the switch fires, or x_end is reached (then
+    // `at_end`).
+    let mut run = |var: Variable,
+                   events: &[Event],
+                   switch: &dyn Fn(f64, &State) -> f64,
+                   (x0, y0): (f64, State),
+                   x_end: f64,
+                   h0: f64,
+                   at_end: AtEnd|
+     -> Result<End> {
+        let mut buf: Vec<(f64, State)> = Vec::new();
+        if want {
+            buf.push((x0, y0));
+        }
+        let flush = |tr: &mut Tracker, buf: &mut Vec<(f64, State)>| {
             if let Some(r) = tr.record.as_mut() {
-                for (x, y) in $buf.drain(..) {
-                    r.push(($phase, x, y));
-                }
+                r.extend(buf.drain(..).map(|(x, y)| (var, x, y)));
             }
         };
-    }
+        let f = |x: f64, y: &State| var.f(&rhs, x, y);
+        let g = |i: usize, x: f64, y: &State| events[i].g(&rhs, var, x, y, switch);
+        let (mut x, mut y, mut h) = (x0, y0, h0);
+        loop {
+            let (attracting, tl) = (tr.tally.attraction.is_some(), tail(&tr));
+            let stop = |x: f64, y: &State| {
+                let (t, xi, v) = var.physical(x, y);
+                stuck(t, xi, v, attracting, tl)
+            };
+            let r = integrate(
+                &gbs,
+                &f,
+                x,
+                y,
+                x_end,
+                h,
+                &g,
+                events.len(),
+                &stop,
+                want.then_some(&mut buf),
+            )?;
+            tr.tally.steps += r.steps as u64;
+            budget(tr.tally.steps)?;
+            x = r.t;
+            y = r.y;
+            h = r.h;
+            let (t, xi, v) = var.physical(x, &y);
+            tr.see(t, xi, v);
+            let end = match r.stop {
+                Stop::Event(_) => {
+                    let fired = |e: Event| events.iter().position(|&x| x == e).is_some_and(|i| r.has_fired(i));
+                    let mut end = None;
+                    for e in Event::ALL.into_iter().filter(|&e| fired(e)) {
+                        end = match e {
+                            Event::Switch => Some(End::Switch(x, y)),
+                            _ => force_event(&mut tr.tally, overlap, e, t, xi, v),
+                        };
+                        if end.is_some() {
+                            break;
+                        }
+                    }
+                    // Events end a step before the stop test: check it here too
+                    // (a force within round-off of zero fires one every step).
+                    end.or_else(|| {
+                        stuck(t, xi, v, tr.tally.attraction.is_some(), tail(&tr)).then_some(End::Stuck(t, xi, v))
+                    })
+                }
+                Stop::Predicate => Some(End::Stuck(t, xi, v)),
+                Stop::End => Some(match at_end {
+                    AtEnd::Switch => End::Switch(x, y),
+                    AtEnd::Separated => End::Separated(t, xi, v),
+                    AtEnd::Fail => {
+                        return Err(Error::NoSolution(format!(
+                            "reference solver: no separation before normalised time {T_END:e}"
+                        )))
+                    }
+                }),
+            };
+            if let Some(end) = end {
+                flush(&mut tr, &mut buf);
+                return Ok(end);
+            }
+        }
+    };
+    let never = |_: f64, _: &State| 1.0;
 
     // ---- Phase 1: start in s (Hertz, Tsuji) ----
-    let (mut t, mut y, xi_switch) = match model.smooth_at_touch() {
-        true => (0.0, [0.0, 1.0], 0.0),
-        false => {
-            let s_end = switch.sqrt().sqrt();
-            let f = |s: f64, y: &State| rhs.f_s(s, y);
-            let g = |i: usize, s: f64, y: &State| match StartEvent::ALL[i] {
-                StartEvent::Switch => y[1] - switch,
-                StartEvent::PeakForce => rhs.dphi_s(s, y[1]),
-            };
-            let mut s = 0.0;
-            let mut ys: State = [0.0, 1.0];
-            let mut h = 0.05;
-            if want {
-                rec_s.push((s, ys));
-            }
-            loop {
-                let r = integrate(
-                    &gbs,
-                    &f,
-                    s,
-                    ys,
-                    s_end,
-                    h,
-                    &g,
-                    StartEvent::ALL.len(),
-                    &|_, _| false,
-                    want.then_some(&mut rec_s),
-                )?;
-                tr.tally.steps += r.steps as u64;
-                budget(tr.tally.steps)?;
-                s = r.t;
-                ys = r.y;
-                h = r.h;
-                let (tt, xi, v) = physical(Phase::S, s, &ys);
-                tr.see(tt, xi, v);
-                match r.stop {
-                    Stop::Event(_) if !r.has_fired(StartEvent::Switch as usize) => continue,
-                    _ => break,
-                }
-            }
-            flush!(Phase::S, rec_s);
-            let (tt, xi, v) = physical(Phase::S, s, &ys);
-            (tt, [xi, v], xi)
-        }
-    };
-
-    // ---- Phase 2: time ----
     let smooth = model.smooth_at_touch();
-    let xi_exit = 0.5 * xi_switch;
-    let f = |_t: f64, y: &State| rhs.f_t(y);
-    let g = |i: usize, _t: f64, y: &State| match TimeEvent::ALL[i] {
-        TimeEvent::ForceFalls => rhs.phi_t(y),
-        TimeEvent::MaxOverlap => y[1],
-        TimeEvent::PeakForce => rhs.dphi_t(y),
-        TimeEvent::ForceRises => -rhs.phi_t(y),
-        TimeEvent::Exit => y[0] - xi_exit,
-    };
-    let mut h = 0.1;
-    if want {
-        rec_t.push((t, y));
-    }
-    let finish = |tr: &Tracker, t: f64, xi: f64, v: f64, separated: bool| -> Outcome {
-        Outcome::of_run("reference", model, separation, tr.tally, t, xi, v, separated)
-    };
-    let (t_exit, y_exit) = loop {
-        let (attracting, tl) = (tr.tally.attraction.is_some(), tail(&tr));
-        let r = integrate(
-            &gbs,
-            &f,
-            t,
-            y,
-            T_END,
-            h,
-            &g,
-            TimeEvent::ALL.len(),
-            &|t, y: &State| stuck(t, y[0], y[1], attracting, tl),
-            want.then_some(&mut rec_t),
-        )?;
-        tr.tally.steps += r.steps as u64;
-        budget(tr.tally.steps)?;
-        t = r.t;
-        y = r.y;
-        h = r.h;
-        tr.see(t, y[0], y[1]);
-        match r.stop {
-            Stop::Event(_) => {
-                if r.has_fired(TimeEvent::ForceFalls as usize) {
-                    if overlap {
-                        tr.tally.attraction_starts(t, y[1]);
-                    } else {
-                        flush!(Phase::T, rec_t);
-                        let o = finish(&tr, t, y[0], y[1], true);
-                        return Ok(with_history(o, rhs, &gbs, tr.record.take(), samples));
-                    }
-                }
-                if r.has_fired(TimeEvent::ForceRises as usize) {
-                    tr.tally.attraction_ends(t, y[1]);
-                }
-                if r.has_fired(TimeEvent::Exit as usize) {
-                    if smooth {
-                        // ξ = 0: the overlap-criterion end (the force criterion
-                        // ended earlier, at φ = 0 ≤ ξ).
-                        flush!(Phase::T, rec_t);
-                        let o = finish(&tr, t, 0.0, y[1], true);
-                        return Ok(with_history(o, rhs, &gbs, tr.record.take(), samples));
-                    }
-                    break (t, y);
-                }
-                // Events end a step before the stop test: check it here too
-                // (a force within round-off of zero fires one every step).
-                if stuck(t, y[0], y[1], tr.tally.attraction.is_some(), tail(&tr)) {
-                    flush!(Phase::T, rec_t);
-                    let o = finish(&tr, t, y[0], y[1], false);
-                    return Ok(with_history(o, rhs, &gbs, tr.record.take(), samples));
-                }
+    let start = if smooth {
+        End::Switch(0.0, [0.0, 1.0])
+    } else {
+        let s_end = switch.sqrt().sqrt();
+        let sw = |_: f64, y: &State| y[1] - switch;
+        match run(
+            Variable::S,
+            &[Event::Switch, Event::PeakForce],
+            &sw,
+            (0.0, [0.0, 1.0]),
+            s_end,
+            0.05,
+            AtEnd::Switch,
+        )? {
+            End::Switch(s, ys) => {
+                let (t, xi, v) = Variable::S.physical(s, &ys);
+                End::Switch(t, [xi, v])
             }
-            Stop::Predicate => {
-                flush!(Phase::T, rec_t);
-                let o = finish(&tr, t, y[0], y[1], false);
-                return Ok(with_history(o, rhs, &gbs, tr.record.take(), samples));
-            }
-            Stop::End => {
-                return Err(Error::NoSolution(format!(
-                    "reference solver: no separation before normalised time {T_END:e}"
-                )))
-            }
+            end => end,
         }
     };
-    flush!(Phase::T, rec_t);
+    let End::Switch(t, y) = start else {
+        return finish(tr, start);
+    };
 
-    // ---- Phase 3: exit in s, from s_exit down to 0 ----
-    let s_exit = y_exit[0].sqrt().sqrt();
-    let f = |s: f64, y: &State| rhs.f_s(s, y);
-    let g = |i: usize, s: f64, y: &State| match ExitEvent::ALL[i] {
-        // The reduced force: φ itself vanishes at the end point s = 0 too.
-        ExitEvent::ForceFalls => rhs.model.force_s_reduced(s, y[1]),
-        ExitEvent::PeakForce => rhs.dphi_s(s, y[1]),
-        ExitEvent::ForceRises => -rhs.model.force_s_reduced(s, y[1]),
+    // ---- Phase 2: time, until ξ falls below half its value at the switch ----
+    let xi_exit = 0.5 * y[0];
+    let exit = |_: f64, y: &State| y[0] - xi_exit;
+    let time = run(
+        Variable::T,
+        &[
+            Event::ForceFalls,
+            Event::MaxOverlap,
+            Event::PeakForce,
+            Event::ForceRises,
+            Event::Switch,
+        ],
+        &exit,
+        (t, y),
+        T_END,
+        0.1,
+        AtEnd::Fail,
+    )?;
+    let (t_exit, y_exit) = match time {
+        // ξ = 0: the overlap-criterion end of a smooth model (the force
+        // criterion ended earlier, at φ = 0 ≤ ξ).
+        End::Switch(t, y) if smooth => return finish(tr, End::Separated(t, y[0], y[1])),
+        End::Switch(t, y) => (t, y),
+        end => return finish(tr, end),
     };
-    let mut s = s_exit;
-    let mut ys: State = [t_exit, y_exit[1]];
-    let mut h = -0.1 * s_exit;
-    if want {
-        rec_s.push((s, ys));
-    }
-    loop {
-        let (attracting, tl) = (tr.tally.attraction.is_some(), tail(&tr));
-        let stuck_s = |s: f64, y: &State| {
-            let s2 = s * s;
-            stuck(y[0], s2 * s2, y[1], attracting, tl)
-        };
-        let r = integrate(
-            &gbs,
-            &f,
-            s,
-            ys,
-            0.0,
-            h,
-            &g,
-            ExitEvent::ALL.len(),
-            &stuck_s,
-            want.then_some(&mut rec_s),
-        )?;
-        tr.tally.steps += r.steps as u64;
-        budget(tr.tally.steps)?;
-        s = r.t;
-        ys = r.y;
-        h = r.h;
-        let (tt, xi, v) = physical(Phase::S, s, &ys);
-        tr.see(tt, xi, v);
-        match r.stop {
-            Stop::Event(_) => {
-                if r.has_fired(ExitEvent::ForceFalls as usize) {
-                    if overlap {
-                        tr.tally.attraction_starts(tt, v);
-                    } else {
-                        break;
-                    }
-                }
-                if r.has_fired(ExitEvent::ForceRises as usize) {
-                    tr.tally.attraction_ends(tt, v);
-                }
-                if stuck(tt, xi, v, tr.tally.attraction.is_some(), tail(&tr)) {
-                    flush!(Phase::S, rec_s);
-                    let o = finish(&tr, tt, xi, v, false);
-                    return Ok(with_history(o, rhs, &gbs, tr.record.take(), samples));
-                }
-            }
-            Stop::End => break,
-            Stop::Predicate => {
-                flush!(Phase::S, rec_s);
-                let o = finish(&tr, tt, xi, v, false);
-                return Ok(with_history(o, rhs, &gbs, tr.record.take(), samples));
-            }
-        }
-    }
-    flush!(Phase::S, rec_s);
-    let (tt, xi, v) = physical(Phase::S, s, &ys);
-    let o = finish(&tr, tt, xi, v, true);
-    Ok(with_history(o, rhs, &gbs, tr.record.take(), samples))
+
+    // ---- Phase 3: exit in s, from s_exit down to 0 (ξ = 0) ----
+    let s_exit = y_exit[0].sqrt().sqrt();
+    let end = run(
+        Variable::S,
+        &[Event::ForceFalls, Event::PeakForce, Event::ForceRises],
+        &never,
+        (s_exit, [t_exit, y_exit[1]]),
+        0.0,
+        -0.1 * s_exit,
+        AtEnd::Separated,
+    )?;
+    finish(tr, end)
+}
+
+/// What the end of a phase's interval means.
+#[derive(Clone, Copy)]
+enum AtEnd {
+    /// On to the next phase (the start phase at s_sw).
+    Switch,
+    /// The contact is over (the exit phase at s = 0).
+    Separated,
+    /// The contact did not end (the time phase at [`T_END`]).
+    Fail,
 }
 
 /// Fills the history: every accepted step end, each interval subdivided by
@@ -533,14 +397,14 @@ fn with_history(
     mut o: Outcome,
     rhs: Rhs,
     gbs: &Gbs,
-    record: Option<Vec<(Phase, f64, State)>>,
+    record: Option<Vec<(Variable, f64, State)>>,
     samples: usize,
 ) -> Outcome {
     let Some(rec) = record else { return o };
     let m = samples.div_ceil(rec.len().max(1)) + 1;
     let mut out = Vec::with_capacity(rec.len() * m);
-    let mut push = |phase: Phase, x: f64, y: &State| {
-        let (t, xi, v) = physical(phase, x, y);
+    let mut push = |var: Variable, x: f64, y: &State| {
+        let (t, xi, v) = var.physical(x, y);
         out.push(Sample {
             t,
             overlap: xi,
@@ -558,8 +422,8 @@ fn with_history(
         for j in 1..m {
             let dx = (x1 - x0) * j as f64 / m as f64;
             let y = match p0 {
-                Phase::T => gbs.step_exact(&|_t: f64, y: &State| rhs.f_t(y), x0, &y0, dx),
-                Phase::S => gbs.step_exact(&|s: f64, y: &State| rhs.f_s(s, y), x0, &y0, dx),
+                Variable::T => gbs.step_exact(&|_t: f64, y: &State| rhs.f_t(y), x0, &y0, dx),
+                Variable::S => gbs.step_exact(&|s: f64, y: &State| rhs.f_s(s, y), x0, &y0, dx),
             };
             if let Ok(y) = y {
                 push(p0, x0 + dx, &y);

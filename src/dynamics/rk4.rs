@@ -25,7 +25,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::ode::State;
-use super::reference::Rhs;
+use super::phase::{force_event, End, Event, Rhs, Variable};
 use super::{Outcome, Tally};
 use crate::error::{positive, Error, Result};
 use crate::model::{Model, Separation};
@@ -98,14 +98,6 @@ fn maximise<G: Fn(f64) -> f64>(g: G) -> (f64, f64) {
     (th, g(th))
 }
 
-#[derive(Clone, Copy, PartialEq)]
-enum Phase {
-    /// Independent variable s (ξ = s⁴), state (τ, ξ').
-    S,
-    /// Independent variable τ, state (ξ, ξ').
-    T,
-}
-
 struct Run {
     rhs: Rhs,
     overlap: bool,
@@ -117,50 +109,7 @@ struct Run {
     dt: f64,
 }
 
-/// What ended a phase.
-enum End {
-    /// Contact over: (τ, ξ, ξ').
-    Separated(f64, f64, f64),
-    /// Stuck (overlap criterion, certificate or energy).
-    Stuck(f64, f64, f64),
-    /// Switch to the next phase at (x, state).
-    Switch(f64, State),
-}
-
 impl Run {
-    /// (τ, ξ, ξ') of a phase point.
-    fn physical(phase: Phase, x: f64, y: &State) -> (f64, f64, f64) {
-        match phase {
-            Phase::T => (x, y[0], y[1]),
-            Phase::S => (y[0], (x * x) * (x * x), y[1]),
-        }
-    }
-    fn f(&self, phase: Phase, x: f64, y: &State) -> State {
-        match phase {
-            Phase::T => self.rhs.f_t(y),
-            Phase::S => self.rhs.f_s(x, y),
-        }
-    }
-    fn phi(&self, phase: Phase, x: f64, y: &State) -> f64 {
-        match phase {
-            Phase::T => self.rhs.phi_t(y),
-            Phase::S => self.rhs.phi_s(x, y[1]),
-        }
-    }
-    /// A positive multiple of φ whose sign is right up to s = 0 (the force
-    /// events: in s, φ itself also vanishes at the end point).
-    fn phi_sign(&self, phase: Phase, x: f64, y: &State) -> f64 {
-        match phase {
-            Phase::T => self.rhs.phi_t(y),
-            Phase::S => self.rhs.model.force_s_reduced(x, y[1]),
-        }
-    }
-    fn dphi(&self, phase: Phase, x: f64, y: &State) -> f64 {
-        match phase {
-            Phase::T => self.rhs.dphi_t(y),
-            Phase::S => self.rhs.dphi_s(x, y[1]),
-        }
-    }
     fn stuck(&self, xi: f64, v: f64) -> bool {
         let m = self.rhs.model;
         // The certificate only once the force is attractive (it then stays so:
@@ -179,7 +128,7 @@ impl Run {
     #[allow(clippy::too_many_arguments)]
     fn phase(
         &mut self,
-        phase: Phase,
+        var: Variable,
         mut x: f64,
         mut y: State,
         h: f64,
@@ -198,7 +147,9 @@ impl Run {
                 x0 + (k + 1) as f64 * h
             };
             let hh = x1 - x;
-            let y1 = rk4(&|xx, yy: &State| self.f(phase, xx, yy), x, &y, hh);
+            let rhs = self.rhs;
+            let f = |xx: f64, yy: &State| var.f(&rhs, xx, yy);
+            let y1 = rk4(&f, x, &y, hh);
             k += 1;
             self.tally.steps += 1;
             if self.tally.steps > MAX_STEPS {
@@ -206,7 +157,7 @@ impl Run {
                     "RK4 collision (dt = {dt_label:e} t0) neither separated nor stuck within {MAX_STEPS} steps"
                 )));
             }
-            let (_, xi1, v1) = Self::physical(phase, x1, &y1);
+            let (_, xi1, v1) = var.physical(x1, &y1);
             if !(v1.abs() <= 10.0 && xi1 <= 10.0 * self.xi_max_elastic) {
                 return Err(Error::Unstable {
                     dt: dt_label,
@@ -214,8 +165,8 @@ impl Run {
                     reason: format!("RK4 runaway at run time: overlap {xi1:e}, rate {v1:e} (normalised)"),
                 });
             }
-            let d0 = self.f(phase, x, &y);
-            let d1 = self.f(phase, x1, &y1);
+            let d0 = f(x, &y);
+            let d1 = f(x1, &y1);
             let (y0c, x0c) = (y, x);
             let interp = |th: f64| -> (f64, State) {
                 (
@@ -226,62 +177,49 @@ impl Run {
                     ],
                 )
             };
-            // Events inside the step, in order: collect (θ, kind).
-            let mut evs: Vec<(f64, u8)> = Vec::new();
-            let g_at = |kind: u8, xx: f64, yy: &State| -> f64 {
-                match kind {
-                    0 => self.phi_sign(phase, xx, yy),
-                    1 => -self.phi_sign(phase, xx, yy),
-                    2 => Self::physical(phase, xx, yy).2,
-                    3 => self.dphi(phase, xx, yy),
-                    _ => switch(xx, yy),
-                }
-            };
-            for kind in 0..5u8 {
-                let (ga, gb) = (g_at(kind, x, &y), g_at(kind, x1, &y1));
+            // Events inside the step, in order: collect (θ, event).
+            let mut evs: Vec<(f64, Event)> = Vec::new();
+            let g_at = |e: Event, xx: f64, yy: &State| e.g(&rhs, var, xx, yy, switch);
+            for e in Event::ALL {
+                let (ga, gb) = (g_at(e, x, &y), g_at(e, x1, &y1));
                 if ga > 0.0 && gb <= 0.0 {
                     let th = root(|th| {
                         let (xx, yy) = interp(th);
-                        g_at(kind, xx, &yy)
+                        g_at(e, xx, &yy)
                     });
-                    evs.push((th, kind));
+                    evs.push((th, e));
                 }
             }
             evs.sort_by(|a, b| a.0.total_cmp(&b.0));
-            for &(th, kind) in &evs {
+            for &(th, e) in &evs {
                 let (xx, yy) = interp(th);
-                let (t, xi, v) = Self::physical(phase, xx, &yy);
-                match kind {
-                    0 => {
-                        if self.overlap {
-                            self.tally.attraction_starts(t, v);
-                        } else {
-                            return Ok(End::Separated(t, xi, v));
+                let (t, xi, v) = var.physical(xx, &yy);
+                match e {
+                    Event::ForceFalls | Event::ForceRises => {
+                        if let Some(end) = force_event(&mut self.tally, self.overlap, e, t, xi, v) {
+                            return Ok(end);
                         }
                     }
-                    1 => {
-                        self.tally.attraction_ends(t, v);
-                    }
-                    2 => self.tally.max_x = self.tally.max_x.max(xi),
-                    3 => {
+                    Event::MaxOverlap => self.tally.max_x = self.tally.max_x.max(xi),
+                    Event::PeakForce => {
                         // Peak: maximise the interpolated force around θ.
                         let (_, f) = maximise(|s| {
                             let (xa, ya) = interp(s);
-                            self.phi(phase, xa, &ya)
+                            var.force(&rhs, xa, &ya)
                         });
-                        let f = f.max(self.phi(phase, xx, &yy));
+                        let f = f.max(var.force(&rhs, xx, &yy));
                         if f > self.tally.peak {
                             self.tally.peak = f;
                             self.tally.peak_t = t;
                         }
                     }
-                    _ => return Ok(End::Switch(xx, yy)),
+                    Event::Switch => return Ok(End::Switch(xx, yy)),
                 }
             }
             x = x1;
             y = y1;
-            let (t, xi, v) = Self::physical(phase, x, &y);
-            let f = self.phi(phase, x, &y);
+            let (t, xi, v) = var.physical(x, &y);
+            let f = var.force(&rhs, x, &y);
             if f > self.tally.peak {
                 self.tally.peak = f;
                 self.tally.peak_t = t;
@@ -290,11 +228,11 @@ impl Run {
             if n_exact.is_some_and(|n| k == n) {
                 return Ok(End::Separated(t, 0.0, v));
             }
-            if phase == Phase::T && self.rhs.model.smooth_at_touch() && y[0] <= 0.0 {
+            if var == Variable::T && self.rhs.model.smooth_at_touch() && y[0] <= 0.0 {
                 // Linear overlap end: δ falls through 0 inside this step.
                 let th = root(|th| interp(th).1[0]);
                 let (xx, yy) = interp(th);
-                let (t, _, v) = Self::physical(phase, xx, &yy);
+                let (t, _, v) = var.physical(xx, &yy);
                 return Ok(End::Separated(t, 0.0, v));
             }
             if self.stuck(xi, v) {
@@ -336,7 +274,7 @@ pub fn solve_normalised(model: Model, separation: Separation, h: f64) -> Result<
     let never = |_: f64, _: &State| 1.0;
     let no = |_: f64, _: &State| false;
     let end = match model.smooth_at_touch() {
-        true => run.phase(Phase::T, 0.0, [0.0, 1.0], h, None, &never, &no, h)?,
+        true => run.phase(Variable::T, 0.0, [0.0, 1.0], h, None, &never, &no, h)?,
         _ => {
             // Phase A: s from 0.
             // ds ≈ (s_sw/ξ_sw) h, rounded so that a whole number of steps ends
@@ -344,23 +282,23 @@ pub fn solve_normalised(model: Model, separation: Separation, h: f64) -> Result<
             let s_sw = SWITCH.sqrt().sqrt();
             let ds = s_sw / (SWITCH / h).ceil();
             let stop_a = |s: f64, y: &State| s >= s_sw * (1.0 - 1e-12) || y[1] <= SWITCH;
-            let a = run.phase(Phase::S, 0.0, [0.0, 1.0], ds, None, &never, &stop_a, h)?;
+            let a = run.phase(Variable::S, 0.0, [0.0, 1.0], ds, None, &never, &stop_a, h)?;
             let (t, xi, v) = match a {
-                End::Switch(s, y) => Run::physical(Phase::S, s, &y),
+                End::Switch(s, y) => Variable::S.physical(s, &y),
                 other => return finish(&run, model, separation, other),
             };
             // Phase B: time, until ξ < ξ_exit.
             let xi_exit = 0.5 * xi;
             let sw = move |_: f64, y: &State| y[0] - xi_exit;
-            let b = run.phase(Phase::T, t, [xi, v], h, None, &sw, &no, h)?;
+            let b = run.phase(Variable::T, t, [xi, v], h, None, &sw, &no, h)?;
             let (t, xi, v) = match b {
-                End::Switch(x, y) => Run::physical(Phase::T, x, &y),
+                End::Switch(x, y) => Variable::T.physical(x, &y),
                 other => return finish(&run, model, separation, other),
             };
             // Phase C: s from s_exit down to exactly 0.
             let s_exit = xi.sqrt().sqrt();
             let n = (s_exit / ds).ceil().max(1.0) as u64;
-            run.phase(Phase::S, s_exit, [t, v], -s_exit / n as f64, Some(n), &never, &no, h)?
+            run.phase(Variable::S, s_exit, [t, v], -s_exit / n as f64, Some(n), &never, &no, h)?
         }
     };
     finish(&run, model, separation, end)
