@@ -327,3 +327,35 @@ fn every_calibration_and_restitution_returns_fast() {
     }
     eprintln!("slowest call: {:?} ({})", worst.0, worst.1);
 }
+
+/// `Law::new` itself (not only `dc_law_new`) gives a law whose calibrated
+/// damping is finite and in the verified range, or refuses naming the
+/// restitution: tiny and subnormal e for every model and criterion.
+#[test]
+fn law_new_keeps_a_calibrated_damping_in_range() {
+    for &model in NormalModel::ALL {
+        for &sep in Separation::ALL {
+            for e in [0.5, 1e-6, 1e-15, 1.3e-45, f64::MIN_POSITIVE, 1e-320, 5e-324] {
+                let config = LawConfig::new(model, sep, DampingSpec::Restitution(e))
+                    .with_stiffness(1.0)
+                    .with_reference_speed(1.0);
+                match Law::new(&config) {
+                    Ok(law) => {
+                        let d = law.normalised_damping().unwrap();
+                        assert!(
+                            d.is_finite() && (0.0..=model.max_damping(sep)).contains(&d),
+                            "{model} {sep} e = {e:e}: d = {d:e}"
+                        );
+                    }
+                    Err(err) => {
+                        let m = err.to_string();
+                        assert!(
+                            m.contains("restitution = ") && m.contains("allowed range"),
+                            "{model} {sep}: {m}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
