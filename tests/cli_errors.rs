@@ -280,12 +280,6 @@ fn unknown_subcommand_and_help() {
 /// sets, 6 errors naming no argument).
 const BAD_VALUES: [&str; 10] = ["0", "-1", "NaN", "inf", "-inf", "1e300", "1e-320", "", "abc", "1e21"];
 
-/// Known cases left to the core (issue 13, "Wrong answers with DC_OK" and
-/// the reference solver's limits): a heavily overdamped `--damping` and a
-/// subnormal `--restitution` are fixed in the reference solver and the
-/// calibration on branch dyn-range (tests/cli_overdamped.rs); skipped here.
-const KNOWN: [(&str, &str); 2] = [("--damping", "1e300"), ("--restitution", "1e-320")];
-
 /// Words of the solvers' internals that a message must not show.
 const INTERNAL: [&str; 12] = [
     " t = ",
@@ -371,12 +365,9 @@ fn check_all(cases: &[Case]) -> usize {
     let mut runs = 0;
     for c in cases {
         for v in BAD_VALUES {
-            if KNOWN.contains(&(c.flag, v)) {
-                continue;
-            }
             let args: Vec<String> = c.args.iter().map(|a| a.replace("{}", v)).collect();
             let a: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
-            let out = cli_common::run(&a);
+            let out = common::cli::run(&a);
             runs += 1;
             let err = String::from_utf8_lossy(&out.stderr);
             let parsed = v.trim().parse::<f64>().ok().filter(|x| x.is_finite());
@@ -573,11 +564,11 @@ fn the_corners_of_the_physical_range_run() {
                 a.extend(["--poisson", "0.45"]);
             }
             a.extend(corner);
-            let j = cli_common::json(&a);
-            let e = cli_common::f(&j, "restitution");
+            let j = common::cli::json(&a);
+            let e = common::cli::f(&j, "restitution");
             assert!((e - 0.5).abs() < 1e-6, "{a:?}: e = {e}");
             for k in ["contact_time", "peak_force", "max_overlap"] {
-                let x = cli_common::f(&j, k);
+                let x = common::cli::f(&j, k);
                 assert!(x.is_finite() && x > 0.0, "{a:?}: {k} = {x}");
             }
         }
