@@ -1,5 +1,5 @@
 //! Report section 7: loaded contacts, and why the force criterion is
-//! memoryless (issue 9; docs/physics.md, "Separation" and "Loaded
+//! memoryless (docs/physics.md, "Separation" and "Loaded
 //! contacts"). Every number comes from `demcontact::scene`: the ratchet
 //! (a bead pressed on a wall by a cyclic load that never pulls) and the
 //! kicked prestress (a bead squeezed between two walls and kicked), each
@@ -20,14 +20,14 @@ type R = Result<(), String>;
 
 /// Gravity [m/s²] for the loads m g.
 const G: f64 = 9.81;
-/// Steady load P of the ratchet in weights of the bead (issue 9).
+/// Steady load P of the ratchet in weights of the bead.
 const LOAD_IN_WEIGHTS: f64 = 100.0;
 /// Load amplitude as a fraction of P: the load never pulls.
 const AMPLITUDE: f64 = 0.95;
 /// Restitution of the ratchet.
 const E_RATCHET: f64 = 0.1;
 const CYCLES: usize = 200;
-/// The two laws and their load frequency ω/ω0 (issue 9).
+/// The two laws and their load frequency ω/ω0.
 const LAWS: [(NormalModel, f64); 2] = [(NormalModel::Tsuji, 0.5), (NormalModel::Linear, 1.0)];
 /// Prestress: overlap with each wall [m], restitutions, kicks [m/s].
 const PRELOAD_OVERLAP: f64 = 1e-6;
@@ -91,7 +91,7 @@ pub fn work_units() -> u64 {
     (LAWS.len() * VARIANTS.len() * 2 + LAWS.len() * E_PRESTRESS.len() * KICKS.len() * VARIANTS.len()) as u64
 }
 
-/// Glass-like bead of issue 9 (R = 2 mm, E = 5 MPa, ν = 0.45, ρ = 2500) and
+/// Glass-like bead (R = 2 mm, E = 5 MPa, ν = 0.45, ρ = 2500) and
 /// its pair with a wall of the same material.
 fn bead_on_wall() -> Result<(Body, Pair), String> {
     let bead = Body::sphere(5e6, 0.45, 0.002, 2500.0);
@@ -374,7 +374,7 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         worst_memoryless
     ));
     doc.finding(format!(
-        "Loaded contacts (issue 9): a bead pressed on a wall by P (1 + {AMPLITUDE} sin ωt) with e = {E_RATCHET} \
+        "Loaded contacts: a bead pressed on a wall by P (1 + {AMPLITUDE} sin ωt) with e = {E_RATCHET} \
          peaks at {:.2} δ_s (Tsuji) and {:.2} δ_s (linear) in every cycle with the memoryless force criterion; \
          the old reference-overlap rule sinks to {:.1} δ_s ({:.2} R*) and {:.0} δ_s in {CYCLES} cycles, and a \
          kicked pre-squeezed bead keeps as little as {:.1} % of its preload under it, against all of it (to \

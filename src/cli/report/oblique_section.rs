@@ -17,7 +17,7 @@ use nalgebra::Vector3;
 
 type R = Result<(), String>;
 
-/// The glass bead of issue 9 on a wall of the same material.
+/// The glass-like bead of the loaded-contact section on a wall of the same material.
 const BEAD: (f64, f64, f64, f64) = (5e6, 0.45, 0.002, 2500.0);
 const FRICTION: f64 = 0.5;
 /// Constant tangential stiffness of the linear k_t law [N/m] (about the
@@ -90,7 +90,7 @@ fn law(tangential: TangentialModel) -> Result<Law, String> {
     lib(Law::new(&config), "law")
 }
 
-/// Work of the tangential force on the particles over issue 9's closed loop
+/// Work of the tangential force on the particles over the closed shear–load loop
 /// (shear by s at δ1, load to δ2, shear back, unload to δ1; 50 steps a leg),
 /// by the trapezoid rule on each shear step (exact: at fixed δ the force is
 /// linear in the displacement), and the spring force left.
@@ -164,7 +164,7 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
 
     doc.heading(2, "6. Oblique elastic impacts and the energy of the tangential spring");
     doc.para(&format!(
-        "A glass bead (R = {} mm, E = {} MPa, ν = {nu}, ρ = {density} kg/m³, issue 9) hits a wall of the same \
+        "A glass bead (R = {} mm, E = {} MPa, ν = {nu}, ρ = {density} kg/m³) hits a wall of the same \
          material at v_n = 1 m/s, elastic (e = 1), μ = {FRICTION}, with the Hertz normal spring and the \
          incremental Mindlin spring–slider (k_t = 8 G* sqrt(R* δ); the spring force is kept while loading and \
          scaled with k_t while unloading). Translation and rotation (I = 2/5 m R²) are integrated with the host \
@@ -411,13 +411,13 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
     ));
     doc.table(&e);
 
-    // Issue 9's closed loop.
+    // The closed shear–load loop.
     let (d1, d2, s) = (5e-7, 5e-6, 2e-7);
     let kt = |d: f64| 8.0 * pair.effective_shear * (pair.effective_radius * d).sqrt();
     let total_gain = (kt(d2) - kt(d1)) * s * s / 2.0;
     let (work, left) = closed_loop(&mindlin, &pair, d1, d2, s)?;
     doc.para(&format!(
-        "Issue 9's closed loop on the bead (shear by s = {s:e} m at δ1 = {d1:e} m, load to δ2 = {d2:e} m, shear \
+        "A closed shear–load loop on the bead (shear by s = {s:e} m at δ1 = {d1:e} m, load to δ2 = {d2:e} m, shear \
          back, unload to δ1): the total form F_t = −k_t(δ) ξ gains (k_t(δ2) − k_t(δ1)) s²/2 = {total_gain:.3e} J; \
          the incremental spring's work on the particles is {work:.3e} J (its closed form −(k_t(δ2) − k_t(δ1)) s²/2) \
          with {:.3e} J left in the spring, which the unloading releases without work. Over random closed \
@@ -428,7 +428,7 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
     doc.finding(format!(
         "Tangential spring (incremental, Mindlin): no energy created; the largest energy gain of elastic oblique \
          impacts with spin is {:.1e} (Mindlin) at dt = t_c/{}, the normal integrator's own error ({:.1e}); the \
-         total form would gain {total_gain:.2e} J on issue 9's loop. Against Maw, Barber & Fawcett: gross sliding \
+         total form would gain {total_gain:.2e} J on this loop. Against Maw, Barber & Fawcett: gross sliding \
          exact (to {model_line:.0e}), small-angle limit Ψ2/Ψ1 = {r_spring:.3} against the theory's {r_mbf:.3}, \
          largest difference {worst:.2} in Ψ2 in the partial-slip range (Figure {}, Tables {}–{}).",
         finest[1],
