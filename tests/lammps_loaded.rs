@@ -186,3 +186,112 @@ fn a_sphere_on_a_vibrated_floor() {
         eprintln!("{name}: replica {worst_replica:e} m g; quasi-static {worst_quasi_static:e} m g (bound {bound:e}, w/w_n = {:.3})", omega / omega_n);
     }
 }
+
+/// A sphere resting on a floor that starts to move along x at V (`shear x
+/// V`): friction drags it, it slides, then rolls. Angular momentum about the
+/// contact point is conserved while the floor's force acts there (lever arm
+/// c = r − δ/2, the shim's contact point), so rolling sets in at
+/// v = V / (1 + m c²/I) = V / (1 + 5/2 (c/r)²), with ω_y = (v − V)/c. After
+/// that the tangential spring (Mindlin, undamped) keeps the sphere
+/// oscillating about that state; the mean over a window of N oscillation
+/// periods differs from it by at most the oscillation's half range / (π N).
+#[test]
+fn a_sphere_dragged_by_a_sheared_floor_rolls_at_the_momentum_balance() {
+    let (r, rho, young, poisson, e, mu, speed, dt) = (0.005, 2500.0, 5e6, 0.45, 0.5, 0.5, 0.1, 2e-6);
+    let root = workspace::root();
+    let dir = std::env::temp_dir().join(format!("demcontact-lammps-sheared-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = |x: f64| format!("{x:e}");
+    let out = Command::new(env!("CARGO_BIN_EXE_demcontact-lammps"))
+        .current_dir(&dir)
+        .arg("-in")
+        .arg(root.join("tests/lammps/sheared.in"))
+        .args(["-echo", "none", "-log", "none"])
+        .arg("-var")
+        .arg("register")
+        .arg(root.join("tests/lammps/registered.in"))
+        .args([
+            "-var",
+            "law",
+            "law tsuji separation force tangential mindlin",
+            "-var",
+            "out",
+            "sh",
+        ])
+        .args(["-var", "r", &f(r), "-var", "rho", &f(rho), "-var", "young", &f(young)])
+        .args(["-var", "poisson", &f(poisson), "-var", "e", &f(e), "-var", "mu", &f(mu)])
+        .args([
+            "-var",
+            "v",
+            &f(speed),
+            "-var",
+            "dt",
+            &f(dt),
+            "-var",
+            "settle",
+            "20000",
+            "-var",
+            "steps",
+            "100000",
+        ])
+        .output()
+        .expect("cannot start demcontact-lammps");
+    let t = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.status.success() && !t.contains("ERROR"), "{t}");
+    let rows: Vec<(f64, f64)> = std::fs::read_to_string(dir.join("sh.steps"))
+        .unwrap()
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| {
+            let v: Vec<f64> = l.split_whitespace().map(|x| x.parse().unwrap()).collect();
+            (v[0], v[1])
+        })
+        .collect();
+    let _ = std::fs::remove_dir_all(&dir);
+    // static overlap under the weight (Hertz, sphere on a plane of the same material)
+    let pair = Pair::from_bodies(&Body::sphere(young, poisson, r, rho), &Body::wall(young, poisson), mu).unwrap();
+    let m = pair.effective_mass;
+    let k = 4.0 / 3.0 * pair.effective_young * r.sqrt();
+    let delta = (m * G / k).powf(2.0 / 3.0);
+    let c = r - 0.5 * delta;
+    let rolling = speed / (1.0 + 2.5 * (c / r).powi(2));
+    // the tangential oscillation about the rolling state: k_t = 8 G* sqrt(R δ)
+    // on the effective mass (2/7) m of a sphere's contact point
+    let kt = 8.0 * pair.effective_shear * (r * delta).sqrt();
+    let period = 2.0 * std::f64::consts::PI * (2.0 / 7.0 * m / kt).sqrt();
+    // the last 60 % of the sheared run (sliding ends after V (2/7) / (μ g) = 6 ms)
+    let window = &rows[rows.len() * 2 / 5..];
+    let periods = window.len() as f64 * dt / period;
+    let mean = |g: &dyn Fn(&(f64, f64)) -> f64| window.iter().map(g).sum::<f64>() / window.len() as f64;
+    let half_range = |g: &dyn Fn(&(f64, f64)) -> f64| {
+        let (lo, hi) = window
+            .iter()
+            .map(g)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+        0.5 * (hi - lo)
+    };
+    let v = |s: &(f64, f64)| s.0;
+    let slip = |s: &(f64, f64)| s.0 - s.1 * c - speed;
+    let (mv, hv) = (mean(&v), half_range(&v));
+    assert!(periods > 20.0, "{periods} periods");
+    assert!(
+        (mv - rolling).abs() <= hv / (std::f64::consts::PI * periods),
+        "mean v {mv} against the momentum balance {rolling} (bound {:e})",
+        hv / (std::f64::consts::PI * periods)
+    );
+    // rolling without slip: the contact point moves with the floor on average
+    let (ms, hs) = (mean(&slip), half_range(&slip));
+    assert!(
+        ms.abs() <= hs / (std::f64::consts::PI * periods),
+        "mean slip velocity {ms} (half range {hs})"
+    );
+    // the plane's lever arm r instead of c would be off by more than the bound
+    let with_r = speed / 3.5;
+    assert!((with_r - rolling).abs() > hv / (std::f64::consts::PI * periods));
+    eprintln!("rolling at {mv} (momentum balance {rolling}, {periods:.1} periods, half range {hv:e})");
+}
