@@ -520,3 +520,48 @@ fn bad_keywords_stop_with_messages_naming_them() {
         );
     }
 }
+
+/// The wall fix's own keywords (geometry and motion) stop LAMMPS with a
+/// message naming them; its law and material keywords are the core's
+/// (checked through pair_style above and the same host layer).
+#[test]
+fn bad_wall_keywords_stop_with_messages_naming_them() {
+    let bad: &[(&str, &str, &str)] = &[
+        ("extra", "wiggle q 1 1", "wiggle dim q is not x, y or z"),
+        ("extra", "wiggle x 1e-5 0.01 shear y 1", "wiggle and shear together"),
+        ("extra", "shear x 1", "moves a"),
+        ("extra", "wiggle x 1e-5 0", "wiggle period must be finite and > 0"),
+        ("extra", "bogus 1", "unknown keyword bogus after the wall"),
+        ("cylinder", "-0.05", "zcylinder radius = -0.05 must be finite and > 0"),
+    ];
+    for (k, (var, value, expect)) in bad.iter().enumerate() {
+        let dir = scratch(&format!("badwall{k}"));
+        let mut vars: Vec<(&str, String)> = vec![
+            ("law", "law tsuji separation force tangential mindlin".into()),
+            ("r", "0.005".into()),
+            ("rho", "2500".into()),
+            ("young", "5e6".into()),
+            ("poisson", "0.45".into()),
+            ("e", "0.5".into()),
+            ("mu", "0.5".into()),
+            ("v", "1".into()),
+            ("gap", "1e-5".into()),
+            ("dt", "1e-6".into()),
+            ("steps", "10".into()),
+            ("out", "wall".into()),
+        ];
+        match vars.iter_mut().find(|v| v.0 == *var) {
+            Some(v) => v.1 = value.to_string(),
+            None => vars.push((var, value.to_string())),
+        }
+        let out = run_deck(Host::Launcher, &dir, "sphere_wall.in", &vars);
+        let t = text(&dir, &out);
+        let _ = std::fs::remove_dir_all(&dir);
+        let line = t.lines().find(|l| l.contains("ERROR")).unwrap_or("");
+        assert!(
+            !out.status.success() || !line.is_empty(),
+            "{var} {value} accepted:\n{t}"
+        );
+        assert!(line.contains(expect), "{var} {value}: {line}");
+    }
+}
