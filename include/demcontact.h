@@ -57,6 +57,10 @@ typedef int32_t dc_separation;
 #define DC_SEPARATION_OVERLAP 0 /* contact ends when the overlap returns to zero    */
 #define DC_SEPARATION_FORCE 1   /* contact ends when the normal force returns to 0  */
 
+typedef int32_t dc_integration;
+#define DC_INTEGRATION_POINT 0        /* F at the step's overlap and half-step rate  */
+#define DC_INTEGRATION_STEP_AVERAGE 1 /* F averaged over the step (second order)     */
+
 typedef int32_t dc_damping_kind;
 #define DC_DAMPING_NONE 0        /* elastic: damping_value ignored, e = 1            */
 #define DC_DAMPING_NORMALISED 1  /* damping_value = a (linear), alpha (tsuji, m*
@@ -91,6 +95,11 @@ typedef struct dc_law_config {
   /* tangential dashpot, as a ratio of critical damping: gamma_t = 2 ratio
      sqrt(m* k_t); 0 = none. */
   double tangential_damping_ratio;
+  /* how a host step evaluates the law: DC_INTEGRATION_POINT (the default) or
+     DC_INTEGRATION_STEP_AVERAGE (the force averaged over the step, with the
+     overlap rate extrapolated to the step's time; keeps the last rate in the
+     contact state). */
+  dc_integration integration;
 } dc_law_config;
 
 /* Physical constants of one contacting pair (host computes them from its
@@ -113,11 +122,18 @@ typedef struct dc_contact {
 
 /* Host-owned per-contact history: DC_CONTACT_STATE_DOUBLES doubles, zero =
    fresh contact. Hosts may store it as a plain double array. The normal law
-   is memoryless (force criterion: F_n = max(0, F_s + F_d)); only the
-   tangential spring has history. It changes sign when i and j swap. */
-#define DC_CONTACT_STATE_DOUBLES 3
+   is memoryless (force criterion: F_n = max(0, F_s + F_d)); the tangential
+   spring has history (it changes sign when i and j swap), and the step
+   average keeps the last overlap rate and normal force (unchanged when i and
+   j swap). A point law without friction reads and writes none of it. */
+#define DC_CONTACT_STATE_DOUBLES 6
 typedef struct dc_contact_state {
-  double tangential_force[3]; /* elastic tangential spring force on i [N]  */
+  double tangential_force[3];   /* elastic tangential spring force on i [N]  */
+  double previous_overlap_rate; /* step average: -(v_i - v_j).n of the last
+                                   step [m/s]                                 */
+  double previous_normal_force; /* step average: F_n of the last step [N]     */
+  double previous_reach;        /* step average: 0 fresh; else 1 + the part of
+                                   this step the last force covered [steps]   */
 } dc_contact_state;
 
 /* Result flags */
@@ -163,6 +179,9 @@ dc_status dc_tangential_model_from_name(const char *name, dc_tangential_model *m
 uint32_t dc_separation_count(void);
 const char *dc_separation_name(dc_separation separation);
 dc_status dc_separation_from_name(const char *name, dc_separation *separation, dc_error *err);
+uint32_t dc_integration_count(void);
+const char *dc_integration_name(dc_integration integration);
+dc_status dc_integration_from_name(const char *name, dc_integration *integration, dc_error *err);
 
 /* ---- laws -------------------------------------------------------------- */
 dc_status dc_law_new(const dc_law_config *config, dc_law **law, dc_error *err);

@@ -10,8 +10,8 @@
 //! | `dc_law_free` | the drop in `catch_unwind` |
 //! | `dc_law_evaluate` | the hot path cannot panic (see the function); its error path, which formats and allocates the message, runs in [`guard`] |
 //! | `dc_version`, `dc_version_number`, `dc_status_name`, `dc_law_config_default` | cannot panic: a constant, a match on the status, one struct store (the version number is computed at compile time) |
-//! | `dc_normal_model_count`, `dc_normal_model_name` and the same for `dc_tangential_model`, `dc_separation` | cannot panic: a constant, a bounds-checked `get` on a static table |
-//! | `dc_normal_model_from_name` and the same for `dc_tangential_model`, `dc_separation` | whole body in [`guard`] |
+//! | `dc_normal_model_count`, `dc_normal_model_name` and the same for `dc_tangential_model`, `dc_separation`, `dc_integration` | cannot panic: a constant, a bounds-checked `get` on a static table |
+//! | `dc_normal_model_from_name` and the same for `dc_tangential_model`, `dc_separation`, `dc_integration` | whole body in [`guard`] |
 //!
 //! `tests/c_abi.rs` checks the "cannot panic" rows in the built library's
 //! machine code (nothing reachable from them outside [`guard`] calls a
@@ -25,7 +25,7 @@
 
 use crate::error::{shown, Error};
 use crate::law::{
-    Contact, ContactForce, ContactLaw, ContactState, DampingSpec, Law, LawConfig, NormalModel, Separation,
+    Contact, ContactForce, ContactLaw, ContactState, DampingSpec, Integration, Law, LawConfig, NormalModel, Separation,
     TangentialModel,
 };
 use crate::model::{Composed, Damping, HeldBy, Spring};
@@ -58,6 +58,10 @@ pub type dc_separation = i32;
 pub const DC_SEPARATION_OVERLAP: dc_separation = 0;
 pub const DC_SEPARATION_FORCE: dc_separation = 1;
 
+pub type dc_integration = i32;
+pub const DC_INTEGRATION_POINT: dc_integration = 0;
+pub const DC_INTEGRATION_STEP_AVERAGE: dc_integration = 1;
+
 pub type dc_damping_kind = i32;
 pub const DC_DAMPING_NONE: dc_damping_kind = 0;
 pub const DC_DAMPING_NORMALISED: dc_damping_kind = 1;
@@ -69,7 +73,7 @@ pub const DC_TANGENTIAL_NONE: dc_tangential_model = 0;
 pub const DC_TANGENTIAL_LINEAR: dc_tangential_model = 1;
 pub const DC_TANGENTIAL_MINDLIN: dc_tangential_model = 2;
 
-pub const DC_CONTACT_STATE_DOUBLES: usize = 3;
+pub const DC_CONTACT_STATE_DOUBLES: usize = crate::law::CONTACT_STATE_DOUBLES;
 pub const DC_FLAG_ENGAGED: u32 = crate::law::FLAG_ENGAGED;
 pub const DC_FLAG_SLIDING: u32 = crate::law::FLAG_SLIDING;
 pub const DC_FLAG_RELEASED: u32 = crate::law::FLAG_RELEASED;
@@ -87,6 +91,7 @@ pub struct dc_law_config {
     pub reference_speed: f64,
     pub tangential_stiffness: f64,
     pub tangential_damping_ratio: f64,
+    pub integration: dc_integration,
 }
 
 pub type dc_pair = Pair;
@@ -133,6 +138,17 @@ fn separation(v: dc_separation) -> Result<Separation, Error> {
     }
 }
 
+fn integration(v: dc_integration) -> Result<Integration, Error> {
+    match usize::try_from(v).ok().and_then(Integration::from_index) {
+        Some(s) => Ok(s),
+        None => Err(Error::InvalidChoice {
+            parameter: "integration",
+            value: v as i64,
+            allowed: "0 to dc_integration_count() - 1 (the DC_INTEGRATION_* constants; dc_integration_name names them)",
+        }),
+    }
+}
+
 impl dc_law_config {
     /// The Rust configuration this C configuration describes.
     pub fn to_config(&self) -> Result<LawConfig, Error> {
@@ -171,6 +187,7 @@ impl dc_law_config {
             reference_speed: self.reference_speed,
             tangential,
             tangential_damping_ratio: self.tangential_damping_ratio,
+            integration: integration(self.integration)?,
         })
     }
 }
@@ -200,6 +217,7 @@ impl From<&LawConfig> for dc_law_config {
             reference_speed: c.reference_speed,
             tangential_stiffness,
             tangential_damping_ratio: c.tangential_damping_ratio,
+            integration: c.integration.index() as dc_integration,
         }
     }
 }
@@ -774,6 +792,7 @@ pub unsafe extern "C" fn dc_restitution(
 // src/model/separation.rs, `TangentialModel::NAMES`) ----
 
 const _: () = assert!(Separation::C_NAMES.len() == Separation::NAMES.len());
+const _: () = assert!(Integration::C_NAMES.len() == Integration::NAMES.len());
 const _: () = assert!(TangentialModel::C_NAMES.len() == TangentialModel::NAMES.len());
 
 /// The static NUL-terminated name `i` of `names`, or NULL out of range.
@@ -872,6 +891,25 @@ pub unsafe extern "C" fn dc_separation_from_name(
     err: *mut dc_error,
 ) -> dc_status {
     from_name(Separation::NAMES, "separation", name, separation, "separation", err)
+}
+
+#[no_mangle]
+pub extern "C" fn dc_integration_count() -> u32 {
+    Integration::ALL.len() as u32
+}
+
+#[no_mangle]
+pub extern "C" fn dc_integration_name(integration: dc_integration) -> *const c_char {
+    name_of(Integration::C_NAMES, integration)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn dc_integration_from_name(
+    name: *const c_char,
+    integration: *mut dc_integration,
+    err: *mut dc_error,
+) -> dc_status {
+    from_name(Integration::NAMES, "integration", name, integration, "integration", err)
 }
 
 /// `dc_model_info`: what hosts need to know about a normal model.

@@ -25,10 +25,16 @@
 //! - Overlap criterion: F_n = F acts, attractive or not, while δ > 0.
 //! - Tangential: incremental spring + Coulomb slider on the stored spring
 //!   force, limited by μ max(F_n, 0).
+//! - Integration ([`Integration`]): `point` evaluates F at (δ, δ') as
+//!   above; `step_average` returns the mean of F over the host's step
+//!   instead (`crate::model::integration`; docs/physics.md, "Step-averaged
+//!   force"), with the criteria applied inside the step, and keeps the last
+//!   rate in the state.
 
 use crate::error::{non_negative, positive, Error, Result};
+use crate::model::integration::{step_average, StepInput};
 use crate::model::{Damping, NormalDamping, NormalLaw, NormalSpec, Spring};
-pub use crate::model::{NormalModel, Separation};
+pub use crate::model::{Integration, NormalModel, Separation};
 use crate::pair::Pair;
 use crate::tangential::{CoulombSpring, Tangential, TangentialInput, TangentialStiffness};
 use nalgebra::Vector3;
@@ -112,6 +118,8 @@ pub struct LawConfig {
     pub tangential: TangentialModel,
     /// Tangential dashpot as a ratio of critical damping.
     pub tangential_damping_ratio: f64,
+    /// How a host step evaluates the force.
+    pub integration: Integration,
 }
 
 impl Default for LawConfig {
@@ -125,6 +133,7 @@ impl Default for LawConfig {
             reference_speed: 0.0,
             tangential: TangentialModel::None,
             tangential_damping_ratio: 0.0,
+            integration: Integration::Point,
         }
     }
 }
@@ -151,6 +160,10 @@ impl LawConfig {
         self.tangential_damping_ratio = damping_ratio;
         self
     }
+    pub fn with_integration(mut self, integration: Integration) -> Self {
+        self.integration = integration;
+        self
+    }
 }
 
 /// Kinematics of one contact (layout of `dc_contact`).
@@ -168,15 +181,31 @@ pub struct Contact {
 }
 
 /// Host-owned per-contact history (layout of `dc_contact_state`); zero is a
-/// fresh contact. The normal law is memoryless: only the tangential spring
-/// has history.
+/// fresh contact. The normal law is memoryless: the tangential spring has
+/// history, and the step average keeps the last overlap rate (a law reads
+/// and writes only the fields its composition uses:
+/// [`Law::state_doubles`]).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactState {
     /// Elastic tangential spring force on i, F_s [N] (incremental spring,
     /// in the tangent plane of the last step).
     pub tangential_force: Vector3<f64>,
+    /// Step average: the overlap rate ẋ = −(v_i − v_j)·n [m/s] of the last
+    /// step (unchanged when i and j swap).
+    pub previous_overlap_rate: f64,
+    /// Step average: the normal force F_n [N] the last step returned
+    /// (unchanged when i and j swap).
+    pub previous_normal_force: f64,
+    /// Step average: 0 for a fresh contact; else 1 + the part of the next
+    /// step [steps, 0 to 1/2] the last force already covered (non-zero only
+    /// after a step that integrated up to the exit).
+    pub previous_reach: f64,
 }
+
+/// Doubles of [`ContactState`] (`DC_CONTACT_STATE_DOUBLES`).
+pub const CONTACT_STATE_DOUBLES: usize = 6;
+const _: () = assert!(std::mem::size_of::<ContactState>() == CONTACT_STATE_DOUBLES * 8);
 
 /// The contact carries force this step.
 pub const FLAG_ENGAGED: u32 = 1;
@@ -216,6 +245,7 @@ pub struct ContactLaw<S: Spring, D: Damping, T: Tangential> {
     pub damping: D,
     pub tangential: T,
     pub separation: Separation,
+    pub integration: Integration,
 }
 
 impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
@@ -227,6 +257,7 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
             damping: n.damping,
             tangential: *t,
             separation: n.separation,
+            integration: n.integration,
         }
     }
 
@@ -258,6 +289,14 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
     pub fn check_pair(&self, pair: &Pair) -> Result<()> {
         self.spring.check_pair(pair)?;
         self.damping.check_pair(pair)?;
+        if self.integration == Integration::StepAverage {
+            // the step's rate reads dt/m* (crate::model::integration)
+            crate::pair::require(
+                "effective_mass",
+                pair.effective_mass,
+                "(0, inf), for the step-averaged force",
+            )?;
+        }
         self.tangential.check_pair(pair)
     }
 
@@ -301,7 +340,27 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         let xdot = -vn;
         let k = self.spring.constant(pair);
         let spring = self.spring.at(pair, delta);
-        let fnorm = spring.force + self.damping.force_at(pair, k, &spring, xdot);
+        let mut reach = 0.0;
+        let fnorm = if self.integration == Integration::Point {
+            spring.force + self.damping.force_at(pair, k, &spring, xdot)
+        } else {
+            let input = StepInput {
+                overlap: delta,
+                rate: xdot,
+                previous_rate: state.previous_overlap_rate,
+                previous_force: state.previous_normal_force,
+                reach: if state.previous_reach != 0.0 {
+                    Some(state.previous_reach - 1.0)
+                } else {
+                    None
+                },
+                dt,
+            };
+            let c = self.damping.coefficient(pair, k);
+            let (f, covered) = step_average::<S, D>(pair, self.separation, k, c, spring.force, &input);
+            reach = 1.0 + covered;
+            f
+        };
         if self.separation == Separation::Force && !(fnorm > 0.0) {
             // NaN or −inf (a non-finite pair field), or a negative spring
             // (E* < 0, which would pass for a release): fail, state untouched.
@@ -310,6 +369,11 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
             }
             // force-released: max(0, F_s + F_d) = 0, and no tangential spring
             state.tangential_force = Vector3::zeros();
+            if self.integration == Integration::StepAverage {
+                state.previous_overlap_rate = xdot;
+                state.previous_normal_force = 0.0;
+                state.previous_reach = reach;
+            }
             *out = ContactForce::released();
             return true;
         }
@@ -354,6 +418,11 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         }
         if T::ACTIVE {
             state.tangential_force = history;
+        }
+        if self.integration == Integration::StepAverage {
+            state.previous_overlap_rate = xdot;
+            state.previous_normal_force = fnorm;
+            state.previous_reach = reach;
         }
         *out = ContactForce {
             force,
@@ -517,6 +586,17 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
                 "finite components (zero for a fresh contact)",
             );
         }
+        if self.integration == Integration::StepAverage && state.previous_reach != 0.0 {
+            for (name, value) in [
+                ("state.previous_overlap_rate", state.previous_overlap_rate),
+                ("state.previous_normal_force", state.previous_normal_force),
+                ("state.previous_reach", state.previous_reach),
+            ] {
+                if !value.is_finite() {
+                    return Error::invalid(name, value, "finite (zero for a fresh contact)");
+                }
+            }
+        }
         // Finite inputs and pair, and still no finite result: an overflow.
         // Named by the inputs that scale the force.
         let v = crate::error::shown(contact.relative_velocity.norm());
@@ -625,6 +705,7 @@ impl Law {
         let normal = c.normal.compose(&NormalSpec {
             damping,
             separation: c.separation,
+            integration: c.integration,
             normal_stiffness: c.normal_stiffness,
             reference_speed: c.reference_speed,
         })?;

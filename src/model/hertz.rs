@@ -85,6 +85,11 @@ impl Spring for HertzSpring {
             "(0, inf), for the Hertz spring",
         )
     }
+    const EXPONENT: f64 = 1.5;
+    #[inline(always)]
+    fn mean_force(k: f64, a: f64, b: f64) -> f64 {
+        k * super::integration::mean_power_3_2(a, b)
+    }
 }
 
 /// The SI law: a dashpot given as b at `reference_speed`, or as q.

@@ -76,6 +76,11 @@ impl Spring for LinearSpring {
     fn check_pair(&self, _pair: &Pair) -> Result<()> {
         Ok(())
     }
+    const EXPONENT: f64 = 1.0;
+    #[inline(always)]
+    fn mean_force(k: f64, a: f64, b: f64) -> f64 {
+        k * super::integration::mean_power_1(a, b)
+    }
 }
 
 /// The SI law: k from the config (`normal_stiffness`), a dashpot given as a

@@ -19,12 +19,14 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod hertz;
+pub mod integration;
 pub mod linear;
 pub mod parts;
 mod separation;
 pub mod tsuji;
 pub mod viscoelastic;
 
+pub use integration::Integration;
 pub use parts::{Damping, NoDamping, Spring, SpringAt, ViscousCoefficient, ViscousDamping};
 pub use separation::Separation;
 
@@ -40,6 +42,8 @@ pub struct NormalSpec {
     /// The separation criterion (kept with the normal parts: the hot path
     /// reads all three from one place).
     pub separation: Separation,
+    /// How a host step evaluates the force (with the criterion, for the same reason).
+    pub integration: Integration,
     /// Linear spring stiffness k [N/m] (the linear model's own parameter).
     pub normal_stiffness: f64,
     /// Impact speed [m/s] a normalised damping refers to (models whose
@@ -54,6 +58,7 @@ impl NormalSpec {
             spring,
             damping,
             separation: self.separation,
+            integration: self.integration,
         }
     }
 }
@@ -65,6 +70,7 @@ pub struct Composed<S, D> {
     pub spring: S,
     pub damping: D,
     pub separation: Separation,
+    pub integration: Integration,
 }
 
 /// A composition that exactly one variant of [`NormalLaw`] holds (each

@@ -39,6 +39,11 @@ pub trait Spring: Copy + Send + Sync + 'static {
     fn elastic_max_overlap(k: f64, m: f64, v: f64) -> f64;
     /// Checks the pair fields the spring reads (see [`crate::law::ContactLaw::check_pair`]).
     fn check_pair(&self, pair: &Pair) -> Result<()>;
+    /// p of F_s = k x^p.
+    const EXPONENT: f64;
+    /// Mean of F_s over the overlaps [a, b] (a, b ≥ 0, either order, a ≠ b
+    /// or both > 0), in closed form (`super::integration`).
+    fn mean_force(k: f64, a: f64, b: f64) -> f64;
 }
 
 /// The dissipative part F_d(x, xdot) = c g(x) xdot with a pair coefficient c.
@@ -51,6 +56,13 @@ pub trait Damping: Copy + Send + Sync + 'static {
     fn viscosity(c: f64, x: f64) -> f64;
     /// Checks the pair fields the damper reads (see [`crate::law::ContactLaw::check_pair`]).
     fn check_pair(&self, pair: &Pair) -> Result<()>;
+    /// The damper dissipates (false only for [`NoDamping`]).
+    const ACTIVE: bool = true;
+    /// q of F_d = c x^q xdot.
+    const EXPONENT: f64;
+    /// Mean of F_d over the overlaps [a, b] at the constant rate `xdot`
+    /// (as [`Spring::mean_force`]).
+    fn mean_force(c: f64, a: f64, b: f64, xdot: f64) -> f64;
     /// Damping force on the hot path, from the spring already evaluated
     /// (`k` is the spring constant; unused values are optimised away).
     #[inline(always)]
@@ -78,6 +90,12 @@ impl Damping for NoDamping {
     }
     fn check_pair(&self, _pair: &Pair) -> Result<()> {
         Ok(())
+    }
+    const ACTIVE: bool = false;
+    const EXPONENT: f64 = 0.0;
+    #[inline(always)]
+    fn mean_force(_c: f64, _a: f64, _b: f64, _xdot: f64) -> f64 {
+        0.0
     }
 }
 
@@ -118,6 +136,11 @@ impl Damping for ViscousDamping {
     #[inline(always)]
     fn viscosity(c: f64, _x: f64) -> f64 {
         c
+    }
+    const EXPONENT: f64 = 0.0;
+    #[inline(always)]
+    fn mean_force(c: f64, _a: f64, _b: f64, xdot: f64) -> f64 {
+        c * xdot
     }
     /// The normalised forms scale q with m* (a restitution request gives one
     /// of them, even for e = 1); a physical q reads nothing of the pair.

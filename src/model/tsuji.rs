@@ -65,6 +65,12 @@ impl Damping for TsujiDamping {
     fn check_pair(&self, pair: &Pair) -> Result<()> {
         pair::require("effective_mass", pair.effective_mass, "(0, inf), for the Tsuji damping")
     }
+    const EXPONENT: f64 = 0.25;
+    #[inline(always)]
+    fn mean_force(c: f64, a: f64, b: f64, xdot: f64) -> f64 {
+        let (r, s) = (a.sqrt().sqrt(), b.sqrt().sqrt());
+        c * super::integration::mean_power_1_4_roots(r, s) * xdot
+    }
     /// α sqrt(m* k) x^{1/4} = α sqrt(m* κ) with the spring's secant stiffness
     /// κ = k sqrt(x): one square root.
     #[inline(always)]

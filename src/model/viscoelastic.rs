@@ -93,6 +93,11 @@ impl Damping for ViscoelasticDamping {
     fn viscosity(c: f64, x: f64) -> f64 {
         c * x.sqrt()
     }
+    const EXPONENT: f64 = 0.5;
+    #[inline(always)]
+    fn mean_force(c: f64, a: f64, b: f64, xdot: f64) -> f64 {
+        c * super::integration::mean_power_1_2_roots(a.sqrt(), b.sqrt()) * xdot
+    }
     fn check_pair(&self, pair: &Pair) -> Result<()> {
         match self.constant {
             DissipativeConstant::Physical(_) => Ok(()),
