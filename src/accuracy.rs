@@ -85,12 +85,15 @@ use std::time::Instant;
 
 /// Fixed-step integrator of a study.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "snake_case")]
 pub enum Integrator {
-    /// The host scheme ([`fixed_step::solve`]).
+    /// The host scheme ([`fixed_step::solve`]) with the law evaluated at the point.
     Verlet,
     /// RK4 with touch-aligned start and event interpolation ([`fixed_step::solve_rk4`]).
     Rk4,
+    /// The host scheme with the step-averaged force
+    /// ([`crate::law::Integration::StepAverage`]).
+    StepAverage,
 }
 
 impl Integrator {
@@ -98,7 +101,20 @@ impl Integrator {
         match self {
             Integrator::Verlet => "verlet",
             Integrator::Rk4 => "rk4",
+            Integrator::StepAverage => "step_average",
         }
+    }
+    /// The collision `c` as this integrator runs it (the law with the
+    /// step-averaged force for [`Integrator::StepAverage`]).
+    pub fn prepare(&self, c: &Collision) -> Result<Collision> {
+        let integration = match self {
+            Integrator::StepAverage => crate::law::Integration::StepAverage,
+            _ => crate::law::Integration::Point,
+        };
+        Ok(Collision {
+            law: crate::law::Law::new(&c.law.config().with_integration(integration))?,
+            ..c.clone()
+        })
     }
 }
 
@@ -190,6 +206,8 @@ pub fn expected_order(model: NormalModel, damping: f64, integrator: Integrator) 
             }
         }
         Integrator::Rk4 => 4.0,
+        // docs/physics.md, "Step-averaged force"
+        Integrator::StepAverage => 2.0,
     }
 }
 
@@ -224,7 +242,7 @@ const FLOOR: f64 = 1e-12;
 
 fn one(c: &Collision, integrator: Integrator, dt: f64, theta: f64) -> Result<crate::collision::Outcome> {
     match integrator {
-        Integrator::Verlet => leapfrog::solve_unadvised(
+        Integrator::Verlet | Integrator::StepAverage => leapfrog::solve_unadvised(
             c,
             &FixedStep {
                 dt,
@@ -250,6 +268,8 @@ fn errors_at(
     } else {
         phases.max(1)
     };
+    let prepared = integrator.prepare(c)?;
+    let c = &prepared;
     let (mut we, mut me, mut wt, mut wp, mut evals) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
     let mut ms = 0.0f64;
     let theta = |j: usize| (j as f64 + 0.5) / phases as f64;
@@ -357,7 +377,7 @@ pub fn study(e: f64, points: usize, phases: usize) -> Result<Vec<Convergence>> {
     for &model in NormalModel::ALL {
         for sep in [Separation::Overlap, Separation::Force] {
             let d = crate::calibration::calibrate(model, sep, e)?;
-            for integ in [Integrator::Verlet, Integrator::Rk4] {
+            for integ in [Integrator::Verlet, Integrator::StepAverage, Integrator::Rk4] {
                 let dts = dt_grid(0.1, 2f64.sqrt(), points);
                 out.push(convergence(model, sep, d, integ, &dts, phases)?);
             }

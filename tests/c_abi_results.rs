@@ -23,6 +23,7 @@ fn law(normal: dc_normal_model, separation: dc_separation, tangential: dc_tangen
         reference_speed: 1.0,
         tangential_stiffness: 1e3,
         tangential_damping_ratio: 0.0,
+        integration: 0,
     };
     Handle::new(&config, "law")
 }
@@ -182,6 +183,7 @@ fn a_far_turned_spring_lands_in_the_tangent_plane() {
         let tilt = 10f64.powi(-k);
         let mut s = dc_contact_state {
             tangential_force: (n + t * tilt) * 1e-3,
+            ..Default::default()
         };
         let c = dc_contact {
             relative_velocity: Vector3::zeros(),
@@ -214,6 +216,7 @@ fn stable_timestep_is_finite_and_positive_or_an_error() {
         reference_speed: 0.0,
         tangential_stiffness: 0.0,
         tangential_damping_ratio: 0.0,
+        integration: 0,
     };
     let mut h = null_mut();
     assert_eq!(unsafe { dc_law_new(&config, &mut h, null_mut()) }, DC_OK);
@@ -277,6 +280,7 @@ fn calibration_of_a_tiny_restitution_is_finite_or_refused_by_name() {
                     reference_speed: 1.0,
                     tangential_stiffness: 0.0,
                     tangential_damping_ratio: 0.0,
+                    integration: 0,
                 };
                 let mut h = null_mut();
                 let mut err = error();

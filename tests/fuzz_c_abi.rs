@@ -433,6 +433,7 @@ fn sane_config(r: &mut Rng) -> dc_law_config {
         reference_speed: r.decades(-2.0, 1.0),
         tangential_stiffness: r.decades(1.0, 7.0),
         tangential_damping_ratio: if r.chance(0.5) { 0.0 } else { r.range(0.0, 1.0) },
+        integration: r.below(2) as i32,
     }
 }
 
@@ -1052,9 +1053,20 @@ impl Fuzz {
             let scale = own.tangential_force.norm().max(1e-6);
             let mut s = dc_contact_state {
                 tangential_force: self.r.unit_vector() * scale * self.r.decades(-3.0, 3.0),
+                ..own
             };
             if self.r.chance(0.5) {
                 s.tangential_force[self.r.below(3)] = value(&mut self.r, scale);
+            }
+            // the step average's history: a hostile rate, force or reach
+            if self.r.chance(0.3) {
+                let rate_scale = own.previous_overlap_rate.abs().max(1e-3);
+                let force_scale = own.previous_normal_force.abs().max(1e-3);
+                match self.r.below(3) {
+                    0 => s.previous_overlap_rate = value(&mut self.r, rate_scale),
+                    1 => s.previous_normal_force = value(&mut self.r, force_scale),
+                    _ => s.previous_reach = value(&mut self.r, 1.0),
+                }
             }
             s
         }

@@ -26,7 +26,9 @@ use demcontact::scene::{
     cyclic_load_on_wall, kicked_prestress, static_overlap, tangent_stiffness, Column, CyclicLoad, CyclicResult, Load,
     Member, Prestress, Rule,
 };
-use demcontact::{Body, ContactForce, ContactState, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
+use demcontact::{
+    Body, ContactForce, ContactState, DampingSpec, Integration, Law, LawConfig, NormalModel, Pair, Separation,
+};
 use nalgebra::{Complex, Vector3};
 use std::f64::consts::PI;
 
@@ -454,12 +456,17 @@ fn settle(col: &mut Column, dt: f64, force_scale: f64, max_steps: usize) -> usiz
     panic!("not at rest after {max_steps} steps");
 }
 
-/// Laws of the rest tests: every model, both criteria, e = 0.5.
+/// Laws of the rest tests: every model, both criteria, e = 0.5, point and
+/// step-averaged (at rest the step average is the point force exactly:
+/// docs/physics.md, "Step-averaged force").
 fn rest_laws() -> Vec<(NormalModel, Separation, Law)> {
     let mut out = Vec::new();
     for model in [NormalModel::Linear, NormalModel::Hertz, NormalModel::Tsuji] {
         for sep in SEPARATIONS {
-            out.push((model, sep, law(model, sep, 0.5)));
+            let point = law(model, sep, 0.5);
+            let averaged = Law::new(&point.config().with_integration(Integration::StepAverage)).unwrap();
+            out.push((model, sep, point));
+            out.push((model, sep, averaged));
         }
     }
     out

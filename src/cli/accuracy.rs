@@ -14,7 +14,9 @@ pub fn integrators(choice: IntegratorChoice) -> Vec<Integrator> {
     match choice {
         IntegratorChoice::Verlet => vec![Integrator::Verlet],
         IntegratorChoice::Rk4 => vec![Integrator::Rk4],
+        IntegratorChoice::StepAverage => vec![Integrator::StepAverage],
         IntegratorChoice::Both => vec![Integrator::Verlet, Integrator::Rk4],
+        IntegratorChoice::All => vec![Integrator::Verlet, Integrator::StepAverage, Integrator::Rk4],
     }
 }
 

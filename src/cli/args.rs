@@ -182,8 +182,12 @@ pub enum IntegratorChoice {
     Verlet,
     /// Fixed-step RK4 with the contact end located inside the step
     Rk4,
-    /// Both
+    /// The host scheme with the step-averaged force (the law's integration step_average)
+    StepAverage,
+    /// Verlet and RK4
     Both,
+    /// Verlet, step average and RK4
+    All,
 }
 
 #[derive(Debug, Clone, Args)]

@@ -263,15 +263,18 @@ fn mean_over<S: Spring, D: Damping>(
     (t_hi - t_lo) * (S::mean_force(k, x0, x1) + D::mean_force(c, x0, x1, w))
 }
 
-/// The step's rate w (module docs); a fresh contact takes G = 0.
+/// The step's rate w (module docs). A fresh contact's G is unknown: if it
+/// touched during the last step it takes G = 0 (a collision: the contact
+/// force dominates), else (made overlapping, or its history lost) its
+/// half-step rate, so that at rest it gets the point force.
 #[inline(always)]
 pub fn step_rate<D: Damping>(pair: &Pair, c: f64, spring_force: f64, input: &StepInput) -> f64 {
-    let half = 0.5 * input.dt / pair.effective_mass;
-    let rest = if input.reach.is_some() {
-        (input.rate - input.previous_rate) / (2.0 * half) + input.previous_force
-    } else {
-        0.0
+    let rest = match input.reach {
+        Some(_) => (input.rate - input.previous_rate) * pair.effective_mass / input.dt + input.previous_force,
+        None if input.overlap < input.rate * input.dt => 0.0,
+        None => return input.rate,
     };
+    let half = 0.5 * input.dt / pair.effective_mass;
     let drive = input.rate + half * (rest - spring_force);
     if D::ACTIVE {
         drive / (1.0 + half * D::viscosity(c, input.overlap))

@@ -14,7 +14,7 @@ type R = Result<(), String>;
 
 const MODELS: &[NormalModel] = NormalModel::ALL;
 const SEPARATIONS: [Separation; 2] = [Separation::Overlap, Separation::Force];
-const INTEGRATORS: [Integrator; 2] = [Integrator::Verlet, Integrator::Rk4];
+const INTEGRATORS: [Integrator; 3] = [Integrator::Verlet, Integrator::StepAverage, Integrator::Rk4];
 /// Restitution of the accuracy study (damping calibrated per model and criterion).
 const E_STUDY: f64 = 0.5;
 /// Tolerances of the dt advisor table.
@@ -52,7 +52,8 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
 
 fn integrator_label(i: Integrator) -> &'static str {
     match i {
-        Integrator::Verlet => "Verlet (host)",
+        Integrator::Verlet => "Verlet (host), point",
+        Integrator::StepAverage => "Verlet (host), step average",
         Integrator::Rk4 => "RK4",
     }
 }
@@ -64,7 +65,8 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
     doc.para(&format!(
         "Each model and criterion with the damping calibrated for e = {E_STUDY}, integrated with the host scheme \
          (velocity Verlet, the force evaluated once per step from the half-step velocity, the contact end checked \
-         once per step: what LIGGGHTS and YADE do) and with the RK4 alternative (touch-aligned start, contact end \
+         once per step: what LIGGGHTS and YADE do), with the host scheme and the law's step-averaged force \
+         (`integration step_average`: docs/physics.md, \"Step-averaged force\") and with the RK4 alternative (touch-aligned start, contact end \
          located inside the step), against the reference solution. dt/t0 runs from 0.1 down by √2 over {} steps; \
          the host scheme is run at {} touch phases per dt and the worst error is shown (the error of a host \
          depends on where in a step the first touch falls). CPU time is per collision, measured on this machine \
@@ -119,7 +121,8 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         // The empty corner: errors fall with cost and rise with dt.
         pl.legend = if x_cpu { Legend::UpperRight } else { Legend::LowerRight };
         for c in studies.iter().filter(|c| c.model == name) {
-            let color = if c.separation == Separation::Overlap { 0 } else { 1 };
+            let color = if c.separation == Separation::Overlap { 0 } else { 1 }
+                + if c.integrator == Integrator::StepAverage { 2 } else { 0 };
             let pts = c
                 .points
                 .iter()
@@ -242,6 +245,35 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         order("tsuji", Integrator::Rk4),
         pick("linear force"),
         pick("tsuji force"),
+    ));
+    let worst_at = |model: &str, fraction: f64| {
+        study(model, Integrator::StepAverage).map_or(f64::NAN, |c| {
+            c.points
+                .iter()
+                .filter(|p| p.dt_over_contact_time <= fraction)
+                .map(|p| p.error_restitution)
+                .fold(f64::NAN, f64::max)
+        })
+    };
+    let point_at = |model: &str, fraction: f64| {
+        study(model, Integrator::Verlet).map_or(f64::NAN, |c| {
+            c.points
+                .iter()
+                .filter(|p| p.dt_over_contact_time <= fraction)
+                .map(|p| p.error_restitution)
+                .fold(f64::NAN, f64::max)
+        })
+    };
+    doc.finding(format!(
+        "The same host scheme with the step-averaged force converges at order {:.2} (Tsuji, force criterion; \
+         theory {:.2}): at dt ≤ t_c/50 its error in e is at most {:.1e} against {:.1e} with the point force, and \
+         at dt ≤ t_c/100 {:.1e} against {:.1e}, for about the same CPU time per collision (Figures 5–6).",
+        order("tsuji", Integrator::StepAverage),
+        expected("tsuji", Integrator::StepAverage),
+        worst_at("tsuji", 0.02),
+        point_at("tsuji", 0.02),
+        worst_at("tsuji", 0.01),
+        point_at("tsuji", 0.01),
     ));
 
     // Appendix material: the full tables.
