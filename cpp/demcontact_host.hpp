@@ -10,6 +10,7 @@
 //    parameter rules of the core (dc_law_new, dc_law_info) and messages that
 //    name the host's own parameters (a deck keyword, a script attribute);
 //  - the pair from radii and masses, and the mixing rules;
+//  - the message for a host model that cannot be combined with ours;
 //  - force and torque application helpers;
 //  - model properties (stress-strain exponent) from dc_law_info.
 //
@@ -321,6 +322,21 @@ inline bool check_parameter(Parameter p, double value, const Names &n, std::stri
   if (st == DC_OK) return true;
   why = host_message(err.message, n) + " (" + dc_status_name(st) + ")";
   return false;
+}
+
+// ---- combinations with a host's own models ------------------------------------
+/// The message for a host model that cannot be combined with ours, in the
+/// host's words: "<kind> <given> is not supported with <ours> (supported:
+/// a, b, c)", with `reason` (if any) after it. E.g. LIGGGHTS's "cohesion
+/// washino/capillary/viscous is not supported with model demcontact
+/// (supported: off, sjkr, sjkr2)".
+inline std::string not_supported(const std::string &kind, const std::string &given, const std::string &ours,
+                                 const std::vector<std::string> &supported, const std::string &reason = "") {
+  std::string s = kind + " " + given + " is not supported with " + ours + " (supported: ";
+  for (size_t k = 0; k < supported.size(); ++k) s += (k ? ", " : "") + supported[k];
+  s += ")";
+  if (!reason.empty()) s += ": " + reason;
+  return s;
 }
 
 // ---- the pair ---------------------------------------------------------------

@@ -252,6 +252,23 @@ dc_status dc_law_evaluate_batch(const dc_law *law, size_t n, const dc_pair *pair
 dc_status dc_law_stable_timestep(const dc_law *law, const dc_pair *pair, double max_impact_speed,
                                  double *dt, dc_error *err);
 
+/* Stiffnesses of a contact at one overlap, for a host's own models built on
+   them (LIGGGHTS's rolling-resistance models read the normal and tangential
+   stiffness its normal models set). */
+typedef struct dc_stiffness {
+  double normal;     /* secant stiffness of the spring F_s(d)/d [N/m]: k (linear),
+                        4/3 E* sqrt(R* d) (Hertz springs)                       */
+  double tangential; /* k_t of the tangential spring at d [N/m]; 0 frictionless */
+} dc_stiffness;
+
+/* The stiffnesses of law's contact of pair at overlap [m] (both 0 for
+   overlap <= 0). The pair is trusted as in dc_law_evaluate. NaN overlap:
+   DC_INVALID_ARGUMENT; a result that is not finite and >= 0 (a non-finite
+   or negative pair field): DC_NO_SOLUTION naming the pair's fields. NULL
+   law, pair or stiffness: DC_NULL_POINTER. */
+dc_status dc_law_stiffness(const dc_law *law, const dc_pair *pair, double overlap,
+                           dc_stiffness *stiffness, dc_error *err);
+
 /* ---- calibration (normalised units) ------------------------------------ */
 /* Damping (a, alpha or b) that gives restitution e for model and separation. */
 dc_status dc_calibrate(dc_normal_model model, dc_separation separation, double restitution,

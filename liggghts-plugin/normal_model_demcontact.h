@@ -187,6 +187,17 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
 
   inline void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces,
                                 ForceData &j_forces) {
+    intersect<false>(sidata, i_forces, j_forces);
+  }
+
+  /* The contact's force from the core; with STIFFNESS (a rolling-friction
+     model follows) also sidata.kn and sidata.kt, the stiffnesses LIGGGHTS's
+     own normal models set and its rolling models read: the spring's secant
+     F_s/delta and the tangential k_t from the core (dc_law_stiffness), 0 for
+     a contact that carries no force this step (released by the force
+     criterion). */
+  template <bool STIFFNESS>
+  inline void intersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces) {
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
     const TypePair &tp = pairs_[sidata.itype * (ntypes_ + 1) + sidata.jtype];
 
@@ -252,6 +263,14 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     if (status != DC_OK) report_contact_error(sidata, pair, contact);
 
     sidata.Fn = out.normal_force;
+    if (STIFFNESS) {
+      dc_stiffness k = {0.0, 0.0};
+      if ((out.flags & DC_FLAG_ENGAGED) &&
+          dc_law_stiffness(tp.law, &pair, contact.overlap, &k, NULL) != DC_OK)
+        report_stiffness_error(sidata, pair, contact);
+      sidata.kn = k.normal;
+      sidata.kt = k.tangential;
+    }
     // torques of the tangential force: -cri (n x F_t) on i, -crj (n x F_t) on j
     double tor[3];
     demcontact::host::normal_cross_tangential(sidata.en, out.tangential_force, tor);
@@ -486,6 +505,43 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     error->warning(FLERR, buf);
   }
 
+  __attribute__((noinline, cold)) void report_stiffness_error(const SurfacesIntersectData &sidata,
+                                                              const dc_pair &pair,
+                                                              const dc_contact &contact) {
+    dc_stiffness k;
+    dc_error err;
+    err.message[0] = '\0';
+    const dc_status st = dc_law_stiffness(pairs_[sidata.itype * (ntypes_ + 1) + sidata.jtype].law,
+                                          &pair, contact.overlap, &k, &err);
+    char buf[1024];
+    snprintf(buf, sizeof(buf),
+             "%s: stiffness for the rolling_friction model, contact of atom %d (type %d) with %s %d "
+             "at step " BIGINT_FORMAT ": %s (%s)",
+             who(), atom->tag[sidata.i], sidata.itype, sidata.is_wall ? "wall type" : "atom",
+             sidata.is_wall ? sidata.jtype : atom->tag[sidata.j], update->ntimestep, err.message,
+             dc_status_name(st));
+    error->one(FLERR, buf);
+  }
+
+ public:
+  /* LIGGGHTS's cohesion models can take their force off the normal force
+     the tangential model's Coulomb limit sees (`tangential_reduce on`); the
+     core computes the tangential force with its own normal force, before the
+     cohesion is added, so that keyword is refused with `tangential
+     history` (ContactModel::postSettings). */
+  void check_tangential_reduce(bool tangential_reduce, const char *cohesion) {
+    if (!(tangential_reduce && friction_)) return;
+    std::vector<std::string> ok(1, "off");
+    const std::string why =
+        std::string(who()) + ": " +
+        demcontact::host::not_supported(
+            std::string("cohesion ") + cohesion + " with tangential_reduce", "on",
+            "model demcontact tangential history", ok,
+            "demcontact's Coulomb limit uses its own normal force; the cohesion is added on top");
+    error->all(FLERR, why.c_str());
+  }
+
+ private:
   __attribute__((noinline, cold)) void report_contact_error(const SurfacesIntersectData &sidata,
                                                             const dc_pair &pair,
                                                             const dc_contact &contact) {
@@ -535,16 +591,24 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
   std::vector<TypePair> pairs_;
 };
 
-/* The contact model of `model demcontact [tangential history|off]`:
+/* The contact model of `model demcontact [tangential history|off]
+   [cohesion sjkr|sjkr2] [rolling_friction cdt|epsd|epsd2|epsd3]`:
    LIGGGHTS's default surface model for the kinematics, the core for the
-   force. Cohesion and rolling-friction models are not combined with it
-   (registration.cpp rejects such decks with a message). */
-template <int TANGENTIAL>
-class ContactModel<GranStyle<DEMCONTACT, TANGENTIAL, COHESION_OFF, ROLLING_OFF, SURFACE_DEFAULT> >
+   normal and tangential force, then LIGGGHTS's own cohesion and
+   rolling-friction models, in the order and with the data of LIGGGHTS's
+   ContactModel<Style> (contact_models.h): the cohesion adds its force on top
+   of ours; the rolling model reads the normal force we set (sidata.Fn) and
+   the stiffnesses (sidata.kn, kt). registration.cpp registers the
+   combinations and refuses the others in the deck's words. */
+template <int TANGENTIAL, int COHESION, int ROLLING>
+class ContactModel<GranStyle<DEMCONTACT, TANGENTIAL, COHESION, ROLLING, SURFACE_DEFAULT> >
     : public ContactModelBase {
-  typedef GranStyle<DEMCONTACT, TANGENTIAL, COHESION_OFF, ROLLING_OFF, SURFACE_DEFAULT> Style;
+  typedef GranStyle<DEMCONTACT, TANGENTIAL, COHESION, ROLLING, SURFACE_DEFAULT> Style;
   SurfaceModel<SURFACE_DEFAULT> surfaceModel;
   NormalModel<DEMCONTACT> normalModel;
+  CohesionModel<COHESION> cohesionModel;
+  RollingModel<ROLLING> rollingModel;
+  bool tangential_reduce_;  // the cohesion model's keyword, read to refuse it (postSettings)
 
  public:
   static const int64_t STYLE_HASHCODE = Style::HASHCODE;
@@ -552,7 +616,10 @@ class ContactModel<GranStyle<DEMCONTACT, TANGENTIAL, COHESION_OFF, ROLLING_OFF, 
   ContactModel(LAMMPS *lmp, IContactHistorySetup *hsetup, bool is_wall, const int64_t)
       : ContactModelBase(lmp, is_wall),
         surfaceModel(lmp, hsetup, this),
-        normalModel(lmp, hsetup, this) {
+        normalModel(lmp, hsetup, this),
+        cohesionModel(lmp, hsetup, this),
+        rollingModel(lmp, hsetup, this),
+        tangential_reduce_(false) {
     normalModel.set_friction(TANGENTIAL == TANGENTIAL_HISTORY);
   }
 
@@ -561,20 +628,35 @@ class ContactModel<GranStyle<DEMCONTACT, TANGENTIAL, COHESION_OFF, ROLLING_OFF, 
   inline void registerSettings(Settings &settings) {
     surfaceModel.registerSettings(settings);
     normalModel.registerSettings(settings);
+    cohesionModel.registerSettings(settings);
+    rollingModel.registerSettings(settings);
+    // a second target of the cohesion model's own setting (LIGGGHTS's
+    // Settings sets every registered target)
+    if (COHESION != COHESION_OFF) settings.registerOnOff("tangential_reduce", tangential_reduce_, false);
   }
   inline void postSettings(IContactHistorySetup *hsetup) {
     surfaceModel.postSettings(hsetup, this);
     normalModel.postSettings(hsetup, this);
+    cohesionModel.postSettings(hsetup, this);
+    rollingModel.postSettings(hsetup, this);
+    if (COHESION != COHESION_OFF)
+      normalModel.check_tangential_reduce(tangential_reduce_, COHESION == COHESION_SJKR ? "sjkr" : "sjkr2");
   }
   inline void connectToProperties(PropertyRegistry &registry) {
     surfaceModel.connectToProperties(registry);
     normalModel.connectToProperties(registry);
+    cohesionModel.connectToProperties(registry);
+    rollingModel.connectToProperties(registry);
   }
   inline void beginPass(SurfacesIntersectData &sidata, ForceData &fi, ForceData &fj) {
     surfaceModel.beginPass(sidata, fi, fj);
     normalModel.beginPass(sidata, fi, fj);
+    cohesionModel.beginPass(sidata, fi, fj);
+    rollingModel.beginPass(sidata, fi, fj);
   }
   inline void endPass(SurfacesIntersectData &sidata, ForceData &fi, ForceData &fj) {
+    rollingModel.endPass(sidata, fi, fj);
+    cohesionModel.endPass(sidata, fi, fj);
     normalModel.endPass(sidata, fi, fj);
     surfaceModel.endPass(sidata, fi, fj);
   }
@@ -586,15 +668,20 @@ class ContactModel<GranStyle<DEMCONTACT, TANGENTIAL, COHESION_OFF, ROLLING_OFF, 
   }
   inline void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &fi, ForceData &fj) {
     surfaceModel.surfacesIntersect(sidata, fi, fj);
-    normalModel.surfacesIntersect(sidata, fi, fj);
+    normalModel.template intersect<ROLLING != ROLLING_OFF>(sidata, fi, fj);
+    cohesionModel.surfacesIntersect(sidata, fi, fj);
+    rollingModel.surfacesIntersect(sidata, fi, fj);
   }
   inline void endSurfacesIntersect(SurfacesIntersectData &sidata, class TriMesh *mesh,
-                                   ForceData &fi, ForceData &) {
+                                   ForceData &fi, ForceData &fj) {
     surfaceModel.endSurfacesIntersect(sidata, mesh, fi.delta_F);
+    cohesionModel.endSurfacesIntersect(sidata, fi, fj);
   }
   inline void surfacesClose(SurfacesCloseData &scdata, ForceData &fi, ForceData &fj) {
     surfaceModel.surfacesClose(scdata, fi, fj);
     normalModel.surfacesClose(scdata, fi, fj);
+    cohesionModel.surfacesClose(scdata, fi, fj);
+    rollingModel.surfacesClose(scdata, fi, fj);
   }
   bool contact_match(const std::string mtype, const std::string model) {
     if (mtype.compare("surface") == 0)

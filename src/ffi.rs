@@ -6,7 +6,7 @@
 //!
 //! | function | how |
 //! |---|---|
-//! | `dc_law_new`, `dc_law_normalised_damping`, `dc_pair_check`, `dc_pair_from_spheres`, `dc_law_evaluate_batch`, `dc_law_stable_timestep`, `dc_calibrate`, `dc_restitution` | whole body in [`guard`] (`catch_unwind`): a panic becomes `DC_INTERNAL` and a message |
+//! | `dc_law_new`, `dc_law_normalised_damping`, `dc_pair_check`, `dc_pair_from_spheres`, `dc_law_evaluate_batch`, `dc_law_stable_timestep`, `dc_law_stiffness`, `dc_calibrate`, `dc_restitution` | whole body in [`guard`] (`catch_unwind`): a panic becomes `DC_INTERNAL` and a message |
 //! | `dc_law_free` | the drop in `catch_unwind` |
 //! | `dc_law_evaluate` | the hot path cannot panic (see the function); its error path, which formats and allocates the message, runs in [`guard`] |
 //! | `dc_version`, `dc_version_number`, `dc_status_name`, `dc_law_config_default` | cannot panic: a constant, a match on the status, one struct store (the version number is computed at compile time) |
@@ -25,8 +25,8 @@
 
 use crate::error::{shown, Error};
 use crate::law::{
-    Contact, ContactForce, ContactLaw, ContactState, DampingSpec, Law, LawConfig, NormalModel, Separation,
-    TangentialModel,
+    Contact, ContactForce, ContactLaw, ContactState, ContactStiffness, DampingSpec, Law, LawConfig, NormalModel,
+    Separation, TangentialModel,
 };
 use crate::model::{Composed, Damping, HeldBy, Spring};
 use crate::pair::{Body, Pair};
@@ -93,6 +93,7 @@ pub type dc_pair = Pair;
 pub type dc_contact = Contact;
 pub type dc_contact_state = ContactState;
 pub type dc_force = ContactForce;
+pub type dc_stiffness = ContactStiffness;
 
 /// `dc_law`: the opaque handle.
 pub struct dc_law {
@@ -692,6 +693,25 @@ pub unsafe extern "C" fn dc_law_evaluate_batch(
                 })
             }
         }
+    })
+}
+
+/// `dc_law_stiffness`: the contact's stiffnesses at `overlap` (see
+/// [`Law::stiffness`]); the whole body runs in [`guard`].
+#[no_mangle]
+pub unsafe extern "C" fn dc_law_stiffness(
+    law: *const dc_law,
+    pair: *const dc_pair,
+    overlap: f64,
+    stiffness: *mut dc_stiffness,
+    err: *mut dc_error,
+) -> dc_status {
+    guard(err, || {
+        let law = &non_null(law, "law")?.law;
+        let pair = non_null(pair, "pair")?;
+        let out = non_null_mut(stiffness, "stiffness")?;
+        *out = law.stiffness(pair, overlap)?;
+        Ok(())
     })
 }
 

@@ -26,7 +26,7 @@
 //! - Tangential: incremental spring + Coulomb slider on the stored spring
 //!   force, limited by μ max(F_n, 0).
 
-use crate::error::{non_negative, positive, Error, Result};
+use crate::error::{non_negative, positive, shown, Error, Result};
 use crate::model::{Damping, NormalDamping, NormalLaw, NormalSpec, Spring};
 pub use crate::model::{NormalModel, Separation};
 use crate::pair::Pair;
@@ -209,6 +209,20 @@ impl ContactForce {
     }
 }
 
+/// The stiffnesses of a contact at one overlap, for host models that are
+/// built on them (LIGGGHTS's rolling-resistance models read them as its own
+/// normal models set them; docs/liggghts.md, "Rolling friction").
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactStiffness {
+    /// Secant stiffness of the normal spring, F_s(x)/x [N/m]: k (linear),
+    /// 4/3 E* sqrt(R* x) (Hertz springs).
+    pub normal: f64,
+    /// Stiffness k_t of the tangential spring at x [N/m] (Mindlin
+    /// 8 G* sqrt(R* x), or the linear k_t); 0 for a frictionless law.
+    pub tangential: f64,
+}
+
 /// A law composed at compile time: parts a scene does not use cost nothing.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactLaw<S: Spring, D: Damping, T: Tangential> {
@@ -237,6 +251,24 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         let k = self.spring.constant(pair);
         let c = self.damping.coefficient(pair, k);
         S::force(k, x) + D::force(c, x, xdot)
+    }
+
+    /// The spring's secant stiffness and k_t at overlap `x` (both 0 for
+    /// `x <= 0`); trusts the pair as [`Self::step`] does.
+    #[inline(always)]
+    pub fn stiffness(&self, pair: &Pair, x: f64) -> ContactStiffness {
+        if !(x > 0.0) {
+            return ContactStiffness::default();
+        }
+        let spring = self.spring.at(pair, x);
+        ContactStiffness {
+            normal: spring.secant_stiffness,
+            tangential: if T::ACTIVE {
+                self.tangential.stiffness(pair, spring.contact_radius)
+            } else {
+                0.0
+            },
+        }
     }
 
     /// One contact step; see the module docs. Never allocates on success.
@@ -664,6 +696,32 @@ impl Law {
     #[inline]
     pub fn normal_force(&self, pair: &Pair, x: f64, xdot: f64) -> f64 {
         dispatch!(self, l => l.normal_force(pair, x, xdot))
+    }
+
+    /// The stiffnesses of the contact at overlap `x` ([`ContactStiffness`];
+    /// 0 for `x <= 0`): what a host's own models built on the contact
+    /// stiffness read (LIGGGHTS's rolling resistance). The pair is trusted
+    /// as in [`Self::step`]; a NaN overlap, or a result that is not finite
+    /// and >= 0 (a non-finite or negative pair field), is an error.
+    #[inline]
+    pub fn stiffness(&self, pair: &Pair, x: f64) -> Result<ContactStiffness> {
+        if x.is_nan() {
+            return Err(Error::invalid("overlap", x, "a number (<= 0: no contact)"));
+        }
+        let k = dispatch!(self, l => l.stiffness(pair, x));
+        if !(finite(k.normal + k.tangential) && k.normal >= 0.0 && k.tangential >= 0.0) {
+            return Err(Error::NoSolution(format!(
+                "overlap = {}: the stiffnesses are {} (normal) and {} (tangential) N/m, not finite and >= 0 \
+                 (effective_young = {}, effective_shear = {}, effective_radius = {})",
+                shown(x),
+                shown(k.normal),
+                shown(k.tangential),
+                shown(pair.effective_young),
+                shown(pair.effective_shear),
+                shown(pair.effective_radius)
+            )));
+        }
+        Ok(k)
     }
 
     /// Checks the pair fields this law reads; see [`ContactLaw::check_pair`].

@@ -27,7 +27,7 @@ pub mod tangential;
 
 pub use error::{Error, Result};
 pub use law::{
-    Contact, ContactForce, ContactLaw, ContactState, DampingSpec, Law, LawConfig, NormalModel, Separation,
-    TangentialModel,
+    Contact, ContactForce, ContactLaw, ContactState, ContactStiffness, DampingSpec, Law, LawConfig, NormalModel,
+    Separation, TangentialModel,
 };
 pub use pair::{Body, Pair};

@@ -361,3 +361,75 @@ fn hertz_restitution_returns_in_bounded_time() {
         "b* ≈ 1.128 < b: the contact sticks, e = 0; got {e}"
     );
 }
+
+fn stiffness(l: &Handle, p: &dc_pair, x: f64) -> (dc_status, String, dc_stiffness) {
+    let mut k = dc_stiffness::default();
+    let mut err = error();
+    let st = unsafe { dc_law_stiffness(l.0, p, x, &mut k, &mut err) };
+    (st, message(&err), k)
+}
+
+/// `dc_law_stiffness` (what LIGGGHTS's rolling-resistance models read as
+/// sidata.kn and kt): the spring's secant F_s/δ equals the normal force of
+/// `dc_law_evaluate` at rest (no damping force at δ' = 0) over δ, and the
+/// closed forms 4/3 E* sqrt(R* δ) (Hertz springs) or k (linear); k_t is
+/// Mindlin's 8 G* sqrt(R* δ), the linear k_t, or 0 without friction. No
+/// contact (δ <= 0) has no stiffness; a NaN overlap, a NULL pointer and a
+/// negative E* are refused by name.
+#[test]
+fn the_contact_stiffness_is_the_springs_secant_and_k_t() {
+    let p = glass_pair();
+    let hertz = |x: f64| 4.0 / 3.0 * p.effective_young * (p.effective_radius * x).sqrt();
+    let mindlin = |x: f64| 8.0 * p.effective_shear * (p.effective_radius * x).sqrt();
+    for normal in [DC_NORMAL_LINEAR, DC_NORMAL_HERTZ, DC_NORMAL_TSUJI] {
+        for (tangential, expect_kt) in [
+            (DC_TANGENTIAL_NONE, 0.0),
+            (DC_TANGENTIAL_LINEAR, 1e3),
+            (DC_TANGENTIAL_MINDLIN, f64::NAN),
+        ] {
+            let l = law(normal, DC_SEPARATION_FORCE, tangential);
+            for x in [1e-7, 3.3e-6, 1e-4] {
+                let (st, msg, k) = stiffness(&l, &p, x);
+                assert_eq!(st, DC_OK, "{msg}");
+                let kn = if normal == DC_NORMAL_LINEAR { 1e3 } else { hertz(x) };
+                assert!(
+                    (k.normal - kn).abs() <= 4.0 * f64::EPSILON * kn,
+                    "{normal} {x}: {k:?} against {kn}"
+                );
+                let kt = if expect_kt.is_nan() { mindlin(x) } else { expect_kt };
+                assert!(
+                    (k.tangential - kt).abs() <= 4.0 * f64::EPSILON * kt,
+                    "{tangential}: {k:?} against {kt}"
+                );
+                // at rest the normal force is the spring's: F_n = secant x
+                let mut s = dc_contact_state::default();
+                let (st, msg, f) = evaluate(&l, &p, &contact(x, 0.0, 0.0), &mut s);
+                assert_eq!(st, DC_OK, "{msg}");
+                let fs = k.normal * x;
+                assert!(
+                    (f.normal_force - fs).abs() <= 4.0 * f64::EPSILON * fs,
+                    "{f:?} against {fs}"
+                );
+            }
+            for x in [0.0, -1e-5] {
+                let (st, msg, k) = stiffness(&l, &p, x);
+                assert_eq!((st, k.normal, k.tangential), (DC_OK, 0.0, 0.0), "{msg}");
+            }
+            let (st, msg, _) = stiffness(&l, &p, f64::NAN);
+            assert_eq!(st, DC_INVALID_ARGUMENT);
+            assert!(msg.contains("overlap = NaN"), "{msg}");
+        }
+    }
+    let l = law(DC_NORMAL_TSUJI, DC_SEPARATION_FORCE, DC_TANGENTIAL_MINDLIN);
+    let bad = dc_pair {
+        effective_young: -5e6,
+        ..glass_pair()
+    };
+    let (st, msg, _) = stiffness(&l, &bad, 1e-6);
+    assert_eq!(st, DC_NO_SOLUTION);
+    assert!(msg.contains("effective_young = -5000000"), "{msg}");
+    let mut err = error();
+    let st = unsafe { dc_law_stiffness(l.0, &p, 1e-6, null_mut(), &mut err) };
+    assert_eq!(st, DC_NULL_POINTER);
+    assert!(message(&err).contains("stiffness"), "{}", message(&err));
+}
