@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Installs what the whole test suite needs on a fresh Debian bookworm machine:
 # the three DEM hosts with their development files, a C/C++ toolchain and
-# libclang (bindgen header check). Only missing packages are installed.
+# libclang (bindgen header check), and liggghts-doc (its tutorials are the
+# regression decks of scripts/host-examples.sh). Only missing packages are installed.
 set -euo pipefail
 
 packages=(
   build-essential clang libclang-dev
   liggghts libliggghts-dev libopenmpi-dev openmpi-bin
+  liggghts-doc
   yade libboost-python1.74-dev libboost-serialization1.74-dev libeigen3-dev
   lammps liblammps-dev
   python3-dev libpython3.11-dev

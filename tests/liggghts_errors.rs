@@ -179,10 +179,14 @@ fn unknown_keywords_and_options_are_named() {
 
 #[test]
 fn unsupported_model_combinations_are_refused() {
-    for (i, model) in [
-        "demcontact tangential no_history",
-        "demcontact tangential history cohesion sjkr",
-        "demcontact tangential history rolling_friction cdt",
+    // (tests/liggghts_models.rs has every refused model and its message)
+    for (i, (model, named)) in [
+        ("demcontact tangential no_history", "tangential no_history"),
+        (
+            "demcontact tangential history cohesion washino/capillary/viscous",
+            "cohesion washino/capillary/viscous",
+        ),
+        ("demcontact tangential history rolling_friction luding", "rolling_friction luding"),
     ]
     .iter()
     .enumerate()
@@ -190,7 +194,7 @@ fn unsupported_model_combinations_are_refused() {
         fails_naming(
             &Deck { model, ..OK },
             &format!("combo{i}"),
-            &["model demcontact", "unsupported"],
+            &["model demcontact", named, "is not supported", "supported:"],
         );
     }
 }
