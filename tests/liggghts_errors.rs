@@ -186,7 +186,10 @@ fn unsupported_model_combinations_are_refused() {
             "demcontact tangential history cohesion washino/capillary/viscous",
             "cohesion washino/capillary/viscous",
         ),
-        ("demcontact tangential history rolling_friction luding", "rolling_friction luding"),
+        (
+            "demcontact tangential history rolling_friction luding",
+            "rolling_friction luding",
+        ),
     ]
     .iter()
     .enumerate()

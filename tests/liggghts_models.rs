@@ -56,7 +56,8 @@ fn rolling(dir: &Path, model: &str, name: &str, z0: f64, w0: f64, steps: f64) ->
     table(&out)
 }
 
-/// With coefficientFriction 0 the rolling model gives the only torque. The
+/// With coefficientFriction 0 (and, for hertz, no tangential model) the
+/// rolling model gives the only torque. The
 /// sphere starts at its static overlap delta_s (m g = 4/3 E* sqrt(R) delta^{3/2},
 /// so the normal force of both laws is m g and stays so: the torques and
 /// the spin are about y, nothing moves the sphere vertically). Then:
@@ -81,17 +82,19 @@ fn rolling_torque_equals_the_built_in_hertz_for_the_same_normal_force() {
     let inertia = 0.4 * m * R * R;
     let (w0, steps) = (10.0, 4000.0);
     for model in ["cdt", "epsd", "epsd2", "epsd3"] {
-        let ours = rolling(
-            &dir,
-            &format!("demcontact tangential history rolling_friction {model}"),
-            &format!("{model}-demcontact"),
-            z0,
-            w0,
-            steps,
-        );
+        // epsd2 needs our `tangential history` (its stiffness is k_t); the
+        // built-in hertz sets k_t without it. Without tangential models on
+        // the hertz side: LIGGGHTS's `tangential history` adds its
+        // tangential dashpot, unlimited by mu = 0, in the setup pass.
+        let ours_model = if model == "epsd2" {
+            format!("demcontact tangential history rolling_friction {model}")
+        } else {
+            format!("demcontact rolling_friction {model}")
+        };
+        let ours = rolling(&dir, &ours_model, &format!("{model}-demcontact"), z0, w0, steps);
         let hertz = rolling(
             &dir,
-            &format!("hertz tangential history rolling_friction {model}"),
+            &format!("hertz rolling_friction {model}"),
             &format!("{model}-hertz"),
             z0,
             w0,
@@ -100,7 +103,10 @@ fn rolling_torque_equals_the_built_in_hertz_for_the_same_normal_force() {
         assert_eq!(ours.len(), steps as usize);
         assert_eq!(hertz.len(), ours.len());
         let largest = ours.iter().map(|r| r[2].abs()).fold(0.0, f64::max);
-        assert!(largest > 0.5 * limit, "{model}: torque {largest} against mu_r m g R = {limit}");
+        assert!(
+            largest > 0.5 * limit,
+            "{model}: torque {largest} against mu_r m g R = {limit}"
+        );
         for (a, b) in ours.iter().zip(&hertz) {
             assert!(
                 (a[2] - b[2]).abs() <= 1e-9 * largest,
@@ -109,21 +115,40 @@ fn rolling_torque_equals_the_built_in_hertz_for_the_same_normal_force() {
                 a[2],
                 b[2]
             );
-            assert!((a[3] - z0).abs() <= 1e-9 * delta_s, "{model}: the sphere moved vertically: z {}", a[3]);
+            assert!(
+                (a[3] - z0).abs() <= 1e-9 * delta_s,
+                "{model}: the sphere moved vertically: z {}",
+                a[3]
+            );
         }
         match model {
             "cdt" => {
                 for r in &ours {
-                    assert!((r[2] + limit).abs() <= 1e-9 * limit, "cdt step {}: torque {}", r[0], r[2]);
+                    assert!(
+                        (r[2] + limit).abs() <= 1e-9 * limit,
+                        "cdt step {}: torque {}",
+                        r[0],
+                        r[2]
+                    );
                     let w = w0 - limit / inertia * r[0] * 1e-6;
-                    assert!((r[1] - w).abs() <= 1e-9 * w0, "cdt step {}: omega {} against {w}", r[0], r[1]);
+                    assert!(
+                        (r[1] - w).abs() <= 1e-9 * w0,
+                        "cdt step {}: omega {} against {w}",
+                        r[0],
+                        r[1]
+                    );
                 }
             }
             "epsd2" => {
                 let mobilised: Vec<&Vec<f64>> = ours.iter().filter(|r| r[2].abs() >= 0.999 * limit).collect();
                 assert!(mobilised.len() > ours.len() / 2, "epsd2 was not mobilised");
                 for r in mobilised {
-                    assert!((r[2].abs() - limit).abs() <= 1e-9 * limit, "epsd2 step {}: torque {}", r[0], r[2]);
+                    assert!(
+                        (r[2].abs() - limit).abs() <= 1e-9 * limit,
+                        "epsd2 step {}: torque {}",
+                        r[0],
+                        r[2]
+                    );
                 }
             }
             _ => {}
@@ -278,9 +303,8 @@ fn a_cohesive_pair_settles_at_the_closed_form_overlap() {
     for c in [Cohesion::Sjkr, Cohesion::Sjkr2] {
         let eq = equilibrium(c);
         let coh = c.name();
-        let run = |model: &str, name: &str| {
-            cohesive_pair(&dir, model, name, 0.5, 2.0 * eq, 0.0, 0.0, 1.0, 2e-6, 2e5, 100.0)
-        };
+        let run =
+            |model: &str, name: &str| cohesive_pair(&dir, model, name, 0.5, 2.0 * eq, 0.0, 0.0, 1.0, 2e-6, 2e5, 100.0);
         let force = run(&format!("demcontact cohesion {coh}"), &format!("{coh}-force"));
         let overlap = run(
             &format!("demcontact cohesion {coh} separation overlap"),
@@ -357,7 +381,19 @@ fn a_cohesive_pair_separates_with_the_closed_form_pull_off_energy() {
         let coh = c.name();
         let model = format!("demcontact cohesion {coh}");
         let v0 = 2f64.sqrt() * vc;
-        let p = cohesive_pair(&dir, &model, &format!("{coh}-escape"), 1.0, eq, v0, 0.0, 1.0, dt, steps as f64, 10.0);
+        let p = cohesive_pair(
+            &dir,
+            &model,
+            &format!("{coh}-escape"),
+            1.0,
+            eq,
+            v0,
+            0.0,
+            1.0,
+            dt,
+            steps as f64,
+            10.0,
+        );
         let last = p.last();
         let vf = last[4] - last[3];
         assert!(Pair::overlap(last) < 0.0, "{coh}: the pair did not separate");
@@ -415,9 +451,25 @@ fn a_cohesive_pair_is_pulled_off_at_the_closed_form_force() {
         let coh = c.name();
         let model = format!("demcontact cohesion {coh}");
         let hold = 0.95 * fmax;
-        let p = cohesive_pair(&dir, &model, &format!("{coh}-hold"), 0.5, eq, 0.0, hold, ramp, dt, steps, 100.0);
+        let p = cohesive_pair(
+            &dir,
+            &model,
+            &format!("{coh}-hold"),
+            0.5,
+            eq,
+            0.0,
+            hold,
+            ramp,
+            dt,
+            steps,
+            100.0,
+        );
         for r in &p.rows {
-            assert!(Pair::overlap(r) > 0.0, "{coh}: 0.95 f_max separated the pair at step {}", r[0]);
+            assert!(
+                Pair::overlap(r) > 0.0,
+                "{coh}: 0.95 f_max separated the pair at step {}",
+                r[0]
+            );
         }
         let expect = bisect(|d| attraction(c, d) - hold, dm, eq);
         let d = Pair::overlap(p.last());
@@ -481,15 +533,21 @@ fn unsupported_combinations_are_refused_in_the_decks_words() {
             "rolling_friction epsd2 is not supported with model demcontact without 'tangential history'",
         ),
         (
-            "demcontact tangential history cohesion sjkr tangential_reduce on",
+            "demcontact tangential history cohesion sjkr|tangential_reduce on",
             "cohesion sjkr with tangential_reduce on is not supported with model demcontact tangential history (supported: off)",
         ),
     ];
+    // "models|keywords": a wall takes its keywords after the wall's definition
+    let lines = |model: &str, wall: &str| {
+        let (models, keywords) = model.split_once('|').unwrap_or((model, ""));
+        (
+            format!("pair_style gran model {models} {keywords}"),
+            format!("fix w all wall/gran model {models} primitive type 1 {wall} {keywords}"),
+        )
+    };
     for (k, (model, expect)) in cases.iter().enumerate() {
-        for (what, line) in [
-            ("pair", format!("pair_style gran model {model}")),
-            ("wall", format!("fix w all wall/gran model {model} primitive type 1 zplane 0.0")),
-        ] {
+        let (pair_line, wall_line) = lines(model, "zplane 0.0");
+        for (what, line) in [("pair", pair_line), ("wall", wall_line)] {
             let path = dir.join(format!("refused-{k}-{what}.in"));
             let pair = if what == "pair" {
                 line.clone()
@@ -500,7 +558,11 @@ fn unsupported_combinations_are_refused_in_the_decks_words() {
             std::fs::write(&path, refused_deck(&pair, &wall)).unwrap();
             let out = run(Host::Launcher, &dir, &path, &[]);
             let t = text(&out);
-            let prefix = if what == "pair" { "pair_style gran" } else { "fix wall/gran" };
+            let prefix = if what == "pair" {
+                "pair_style gran"
+            } else {
+                "fix wall/gran"
+            };
             assert_eq!(out.status.code(), Some(1), "{model} ({what}):\n{t}");
             assert!(
                 t.contains(&format!("ERROR: {prefix} model demcontact: {expect}")),
@@ -516,11 +578,10 @@ fn unsupported_combinations_are_refused_in_the_decks_words() {
         "demcontact rolling_friction cdt",
         "demcontact cohesion sjkr2 rolling_friction epsd",
         "demcontact tangential history cohesion sjkr rolling_friction epsd3",
-        "demcontact cohesion sjkr tangential_reduce on",
+        "demcontact cohesion sjkr|tangential_reduce on",
     ] {
         let path = dir.join("supported.in");
-        let pair = format!("pair_style gran model {model}");
-        let wall = format!("fix w all wall/gran model {model} primitive type 1 zplane -0.00505");
+        let (pair, wall) = lines(model, "zplane -0.00505");
         std::fs::write(&path, refused_deck(&pair, &wall)).unwrap();
         let out = run(Host::Launcher, &dir, &path, &[]);
         let t = text(&out);
