@@ -29,10 +29,10 @@ Exit status 0 if every case passes, 1 otherwise; prints a Markdown table.
 import argparse
 import os
 import re
+import resource
 import shutil
 import subprocess
 import sys
-import time
 
 TUTORIALS = "/usr/share/doc/liggghts/examples/LIGGGHTS/Tutorials_public"
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
@@ -121,10 +121,12 @@ def run(launcher, case, law, seed2, scratch):
         os.symlink(meshes, os.path.join(work, "meshes"))
     with open(os.path.join(work, "in.deck"), "w") as f:
         f.write(generate(case, law, seed2))
-    start = time.time()
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     p = subprocess.run([launcher, "-in", "in.deck", "-echo", "none", "-log", "log.txt"],
                        cwd=work, capture_output=True, text=True)
-    seconds = time.time() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    # CPU time of the run (user + system): wall time depends on the machine's load
+    seconds = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     out = p.stdout + p.stderr
     result = [l for l in out.splitlines() if l.startswith("RESULT ")]
     if p.returncode != 0 or "ERROR" in out or not result:
@@ -165,7 +167,7 @@ def main():
             print(f"{c:14s} {obs:6s} hertz {hz[obs]:.6g} (seed2 {hz2[obs]:.6g}) demcontact {dc[obs]:.6g} "
                   f"diff {diff:+.3g} tol {tol:.3g} {'ok' if ok else 'FAIL'}", flush=True)
     table = ["| tutorial (shortened) | observable | `model hertz` | `model hertz`, 2nd seed | "
-             "`model demcontact` | difference | tolerance | result | run time hertz / demcontact |",
+             "`model demcontact` | difference | tolerance | result | CPU time hertz / demcontact |",
              "|---|---|---|---|---|---|---|---|---|"]
     for c, obs, h, h2, d, diff, tol, floor, ok, t1, t2 in rows:
         table.append(f"| {c} | {obs} | {h:.6g} | {h2:.6g} | {d:.6g} | {diff:+.3g} | {tol:.3g} "
