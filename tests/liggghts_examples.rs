@@ -3,8 +3,10 @@
 //! liggghts-doc's `cohesion` and `packing` tutorials, shortened, with
 //! `model hertz` -> `model demcontact`, against the built-in law: they run,
 //! and the bed's centre height and the number of particles stay within the
-//! built-in law's seed-to-seed scatter (or the stated floor). The whole
-//! suite, with the table of docs/liggghts.md, is the script.
+//! stated floor of the built-in law's (`--floors-only`: the tolerance without
+//! the second-seed run, never wider than the full script's, which adds the
+//! built-in law's seed-to-seed scatter). About 35 s of CPU. The whole suite,
+//! with the table of docs/liggghts.md, is the script.
 #![cfg(demcontact_host = "liggghts")]
 
 #[path = "liggghts/harness.rs"]
@@ -20,7 +22,7 @@ fn shipped_tutorials_with_model_demcontact_match_the_built_in_hertz() {
         .arg(root().join("tests/examples/liggghts/examples.py"))
         .arg("--launcher")
         .arg(launcher())
-        .args(["--only", "cohesion,packing", "--scratch"])
+        .args(["--only", "cohesion,packing", "--floors-only", "--scratch"])
         .arg(&dir)
         .output()
         .expect("python3 not found");

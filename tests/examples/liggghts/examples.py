@@ -23,7 +23,7 @@ restitution and friction cannot give the same trajectories, only the same
 macroscopic state within its scatter, and that scatter is what the second
 seed measures; the floor covers a second seed that happens to land close.
 
-Usage: examples.py [--launcher PATH] [--only a,b] [--table FILE] [--scratch DIR]
+Usage: examples.py [--launcher PATH] [--only a,b] [--table FILE] [--scratch DIR] [--floors-only]
 Exit status 0 if every case passes, 1 otherwise; prints a Markdown table.
 """
 import argparse
@@ -143,8 +143,12 @@ def main():
         "DEMCONTACT_LIGGGHTS", os.path.join(ROOT, "target/release/demcontact-liggghts")))
     ap.add_argument("--only", default=",".join(CASES))
     ap.add_argument("--table", help="write the Markdown table to this file too")
+    ap.add_argument("--floors-only", action="store_true",
+                    help="skip the second-seed run: the tolerance is the floor alone (never "
+                         "wider than with the scatter; the test suite's short subset)")
     ap.add_argument("--scratch", default=os.path.join(ROOT, "target/host-examples/liggghts"))
     a = ap.parse_args()
+    a.launcher = os.path.abspath(a.launcher)
     if not os.path.isdir(TUTORIALS):
         raise SystemExit(f"{TUTORIALS} not found: apt-get install liggghts-doc (scripts/install-deps.sh)")
     if not os.access(a.launcher, os.X_OK):
@@ -156,7 +160,7 @@ def main():
     rows, failed = [], 0
     for c in cases:
         hz, t_hz = run(a.launcher, c, "hertz", False, a.scratch)
-        hz2, _ = run(a.launcher, c, "hertz", True, a.scratch)
+        hz2 = hz if a.floors_only else run(a.launcher, c, "hertz", True, a.scratch)[0]
         dc, t_dc = run(a.launcher, c, "demcontact", False, a.scratch)
         for obs, floor in CASES[c][3].items():
             tol = max(3 * abs(hz[obs] - hz2[obs]), floor * abs(hz[obs]))
