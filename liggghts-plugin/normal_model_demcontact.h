@@ -38,6 +38,10 @@
  * spring with a Coulomb limit, history in the contact history); it is
  * evaluated by the core with the Mindlin stiffness k_t = 8 G* sqrt(R* delta).
  * `tangential off` (or no tangential keyword) gives frictionless contacts.
+ * LIGGGHTS's own cohesion (sjkr, sjkr2) and rolling-friction (cdt, epsd,
+ * epsd2, epsd3) models run after it, as in LIGGGHTS's generic ContactModel:
+ * the cohesion adds its force on top of ours, the rolling model reads our
+ * normal force and the stiffnesses the core gives (dc_law_stiffness).
  */
 #ifndef DEMCONTACT_LIGGGHTS_NORMAL_MODEL_DEMCONTACT_H
 #define DEMCONTACT_LIGGGHTS_NORMAL_MODEL_DEMCONTACT_H
