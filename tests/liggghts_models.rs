@@ -156,6 +156,72 @@ fn rolling_torque_equals_the_built_in_hertz_for_the_same_normal_force() {
     }
 }
 
+/// A released contact (force criterion: overlapping, F_s + F_d <= 0) carries
+/// no force, and no rolling torque either: the shim gives the rolling model
+/// k_n = k_t = 0 for it. A spinning sphere dropped 1 mm onto the floor
+/// (e = 0.3, cdt, frictionless): in every step with overlap its torque is
+/// either cdt's mu_r (k_n delta) R with the Hertz secant k_n (to 1e-9), or 0,
+/// and 0 in some steps while the sphere still overlaps the floor (the
+/// release before the overlap closes); with `separation overlap` the
+/// contact is never released and the torque is never 0 in contact.
+#[test]
+fn a_released_contact_carries_no_rolling_torque() {
+    let dir = scratch("released");
+    let k = 4.0 / 3.0 * e_star() * R.sqrt();
+    let mut released = Vec::new();
+    for (sep, name) in [("force", "drop-force"), ("overlap", "drop-overlap")] {
+        let out = dir.join(format!("{name}.txt"));
+        let mut v = vars(&[
+            ("young", YOUNG),
+            ("poisson", POISSON),
+            ("e", 0.3),
+            ("mur", 0.1),
+            ("etar", 0.0),
+            ("kr", 2.25),
+            ("r", R),
+            ("rho", RHO),
+            ("z0", R + 1e-3),
+            ("w0", 10.0),
+            ("dt", 1e-6),
+            ("steps", 20000.0),
+        ]);
+        v.push(("model", "demcontact rolling_friction cdt".to_string()));
+        v.push(("keywords", format!("separation {sep}")));
+        v.push(("out", out.display().to_string()));
+        run_ok(Host::Launcher, &dir, &deck("rolling_wall.in"), &v);
+        let rows = table(&out);
+        let mut touching = 0;
+        let mut zero = 0;
+        // a row's torque is that of the step's force pass, at the row's
+        // position (velocity Verlet: drift, force, kick, then the print)
+        for w in &rows {
+            let delta = R - w[3];
+            let torque = w[2];
+            if delta <= 0.0 {
+                continue;
+            }
+            touching += 1;
+            let cdt = 0.1 * k * delta.powf(1.5) * R;
+            if torque == 0.0 {
+                zero += 1;
+            } else {
+                assert!(
+                    (torque.abs() - cdt).abs() <= 1e-9 * cdt,
+                    "{sep} step {}: torque {torque} against mu_r k_n delta R = {cdt}",
+                    w[0]
+                );
+            }
+        }
+        assert!(
+            touching > 100,
+            "{sep}: the sphere did not land ({touching} steps in contact)"
+        );
+        released.push(zero);
+    }
+    assert!(released[0] > 0, "separation force: no released step");
+    assert_eq!(released[1], 0, "separation overlap: a step in contact without torque");
+}
+
 // ---- cohesion --------------------------------------------------------------------
 
 /// The cohesion models' contact area between two equal spheres of radius R
