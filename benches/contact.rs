@@ -4,7 +4,8 @@
 
 use demcontact::ffi::{self, dc_contact, dc_contact_state, dc_error, dc_force, dc_law};
 use demcontact::{
-    Contact, ContactForce, ContactState, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel,
+    Contact, ContactForce, ContactState, DampingSpec, Integration, Law, LawConfig, NormalModel, Pair, Separation,
+    TangentialModel,
 };
 use nalgebra::Vector3;
 use std::hint::black_box;
@@ -76,7 +77,11 @@ fn main() {
             TangentialModel::None,
         ),
     ];
-    for (name, model, tangential) in cases {
+    for (name, model, tangential, integration) in cases
+        .iter()
+        .flat_map(|&(n, m, t)| [Integration::Point, Integration::StepAverage].map(move |i| (n, m, t, i)))
+    {
+        let name = format!("{name}, {integration}");
         let damping = if model == NormalModel::Hertz {
             DampingSpec::None
         } else {
@@ -84,7 +89,8 @@ fn main() {
         };
         let cfg = LawConfig::new(model, Separation::Force, damping)
             .with_stiffness(1e3)
-            .with_tangential(tangential, 0.0);
+            .with_tangential(tangential, 0.0)
+            .with_integration(integration);
         let law = Law::new(&cfg).unwrap();
         // States after 5 steps of each contact from first touch: a mix of
         // sticking, sliding (Mindlin) and force-released contacts.
@@ -116,6 +122,7 @@ fn main() {
                 reference_speed: 0.0,
                 tangential_stiffness: 0.0,
                 tangential_damping_ratio: 0.0,
+                integration: integration as i32,
             };
             let mut h = std::ptr::null_mut();
             assert_eq!(unsafe { ffi::dc_law_new(&c_cfg, &mut h, std::ptr::null_mut()) }, 0);

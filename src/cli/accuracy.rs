@@ -191,6 +191,8 @@ pub fn run(args: &AccuracyArgs) -> Result<String, CliError> {
             separation: sep,
             damping: args.damping,
             restitution: if args.damping.is_some() { None } else { Some(e) },
+            // the integrator chooses the mode (accuracy::Integrator::prepare)
+            integration: demcontact::Integration::Point,
         };
         let (c, physical) = super::collide::collision(&law, &args.physical)?;
         for integ in integrators(args.integrator) {

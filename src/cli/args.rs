@@ -2,7 +2,7 @@
 
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
-use demcontact::{NormalModel, Separation};
+use demcontact::{Integration, NormalModel, Separation};
 use std::path::PathBuf;
 
 /// DEM contact laws done right: collide two particles, calibrate damping,
@@ -39,6 +39,16 @@ pub fn model_parser() -> impl TypedValueParser<Value = NormalModel> {
             .map(|m| PossibleValue::new(m.name()).help(m.info().formula)),
     )
     .map(|name| name.parse::<NormalModel>().expect("a name of the registry"))
+}
+
+/// The `--integration` values.
+pub fn integration_parser() -> impl TypedValueParser<Value = Integration> {
+    PossibleValuesParser::new(
+        Integration::ALL
+            .iter()
+            .map(|s| PossibleValue::new(s.name()).help(s.meaning())),
+    )
+    .map(|name| name.parse::<Integration>().expect("a name of the registry"))
 }
 
 /// The `--separation` values.
@@ -93,6 +103,9 @@ pub struct LawArgs {
     /// exactly for the model and the separation criterion
     #[arg(long, value_name = "E", value_parser = restitution, allow_hyphen_values = true)]
     pub restitution: Option<f64>,
+    /// How the host scheme (--integrator verlet) evaluates the law once a step
+    #[arg(long, value_parser = integration_parser(), default_value = "point")]
+    pub integration: Integration,
 }
 
 /// Physical parameters of the colliding pair. With none of them the collision runs in

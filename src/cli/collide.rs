@@ -108,7 +108,8 @@ pub fn law(args: &LawArgs, stiffness: f64, speed: f64) -> Result<Law, CliError> 
     // a model does not read are ignored.
     let config = LawConfig::new(args.model, args.separation, spec)
         .with_stiffness(stiffness)
-        .with_reference_speed(speed);
+        .with_reference_speed(speed)
+        .with_integration(args.integration);
     Law::new(&config).map_err(|e| CliError::core(e, damping_flag(args)))
 }
 
