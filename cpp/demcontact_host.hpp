@@ -323,6 +323,44 @@ inline bool check_parameter(Parameter p, double value, const Names &n, std::stri
   return false;
 }
 
+// ---- the time step --------------------------------------------------------
+/// The host's time step `dt`, named `dt_name` ("timestep", "O.dt"): true if
+/// finite and > 0, else false with the message in `why`.
+inline bool check_time_step_value(double dt, const char *dt_name, std::string &why) {
+  if (dt > 0.0 && std::isfinite(dt)) return true;
+  why = std::string(dt_name) + " = " + number(dt) + " s: the time step must be finite and > 0";
+  return false;
+}
+
+/// The time-step check of every host, for one kind of contact: the host's
+/// step `dt` (named `dt_name`) against the core's stable step of `law` for
+/// `pair` (R* and m* of the stiffest such contact: the smallest bodies)
+/// hit at up to `max_impact_speed` (dc_law_stable_timestep). True if dt is
+/// finite, > 0 and not above that step; else false with the message in
+/// `why`, naming the contact as `contact` ("contacts between atom types 1
+/// and 2") and the parameters by the host's names `n`.
+inline bool check_timestep(const dc_law *law, const dc_pair &pair, double max_impact_speed, double dt,
+                           const char *dt_name, const std::string &contact, const Names &n, std::string &why) {
+  if (!check_time_step_value(dt, dt_name, why)) return false;
+  double dt_max = 0.0;
+  dc_error err;
+  const dc_status st = dc_law_stable_timestep(law, &pair, max_impact_speed, &dt_max, &err);
+  // DC_OK: a finite limit > 0 (the core refuses a speed it cannot give one
+  // for, naming it)
+  if (st != DC_OK) {
+    why = "stable time step for " + contact + ": " +
+          rename_parameter(host_message(err.message, n), "max_impact_speed", n.max_impact_speed) + " (" +
+          dc_status_name(st) + ")";
+    return false;
+  }
+  if (dt <= dt_max) return true;
+  why = std::string(dt_name) + " = " + number(dt) + " s is too large for a stable integration of " + contact +
+        " (R* = " + number(pair.effective_radius) + " m, m* = " + number(pair.effective_mass) +
+        " kg, impacts up to " + n.max_impact_speed + " = " + number(max_impact_speed) + " m/s): the limit is " +
+        number(dt_max) + " s";
+  return false;
+}
+
 // ---- the pair ---------------------------------------------------------------
 /// R* of two spheres, or of a sphere against a flat wall (radius_j = inf).
 inline double effective_radius(double radius_i, double radius_j) {

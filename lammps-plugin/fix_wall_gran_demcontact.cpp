@@ -166,9 +166,9 @@ FixWallGranDemContact::~FixWallGranDemContact() {
 int FixWallGranDemContact::setmask() { return POST_FORCE; }
 
 void FixWallGranDemContact::init() {
-  if (!(update->dt > 0.0) || !std::isfinite(update->dt))
-    error->all(FLERR, std::string(WHO) + ": timestep = " + demcontact::host::number(update->dt) +
-                          " must be finite and > 0");
+  std::string why;
+  if (!demcontact::host::check_time_step_value(update->dt, "timestep", why))
+    error->all(FLERR, std::string(WHO) + ": " + why);
   fix_rigid_ = nullptr;
   for (int i = 0; i < modify->nfix; i++)
     if (modify->fix[i]->rigid_flag) {
@@ -181,7 +181,7 @@ void FixWallGranDemContact::init() {
 void FixWallGranDemContact::setup(int vflag) { post_force(vflag); }
 
 // The stable step of the smallest atom of the group against the wall at
-// max_impact_speed (the wall is immovable: m* = m).
+// max_impact_speed (the wall is immovable: m* = m; R* that of contact()).
 void FixWallGranDemContact::check_timestep() {
   double rm[2] = {INFINITY, INFINITY}, all[2];
   for (int i = 0; i < atom->nlocal; i++)
@@ -192,15 +192,12 @@ void FixWallGranDemContact::check_timestep() {
   MPI_Allreduce(rm, all, 2, MPI_DOUBLE, MPI_MIN, world);
   if (std::isinf(all[0])) return;
   dc_pair p = material_;
-  p.effective_radius = all[0];
+  p.effective_radius = style_ == ZCYLINDER ? cylinder_contact_radius(all[0]) : all[0];
   p.effective_mass = all[1];
-  double dt_max = 0.0;
-  dc_error err;
-  if (dc_law_stable_timestep(law_, &p, max_impact_speed_, &dt_max, &err) != DC_OK)
-    error->all(FLERR, std::string(WHO) + ": " + err.message);
-  if (update->dt > dt_max)
-    error->all(FLERR, fmt::format("{}: timestep {} is above the stable step {} of the wall contact at "
-                                  "max_impact_speed {} m/s", WHO, update->dt, dt_max, max_impact_speed_));
+  std::string why;
+  if (!demcontact::host::check_timestep(law_, p, max_impact_speed_, update->dt, "timestep",
+                                        "the wall contact of the smallest atom", demcontact_lammps::names(), why))
+    error->all(FLERR, std::string(WHO) + ": " + why);
 }
 
 void FixWallGranDemContact::contact(int i, int wall, double delta, const double n[3], const double vwall[3],
@@ -284,8 +281,7 @@ void FixWallGranDemContact::post_force(int) {
       }
       // the wall pushes the atom towards the axis
       const double n[3] = {-x[i][0] / rxy, -x[i][1] / rxy, 0.0};
-      const double R = r * cylinder_radius_ / (cylinder_radius_ - r);
-      contact(i, 0, delta, n, vwall, R, advance, s);
+      contact(i, 0, delta, n, vwall, cylinder_contact_radius(r), advance, s);
       continue;
     }
     const int a = static_cast<int>(style_);

@@ -67,6 +67,9 @@ class FixWallGranDemContact : public Fix {
   int nmax_rigid_;
 
   void check_timestep();
+  // R* of an atom of radius r inside the zcylinder: r R/(R - r) (a concave
+  // Hertz contact); against a plane it is r
+  double cylinder_contact_radius(double r) const { return r * cylinder_radius_ / (cylinder_radius_ - r); }
   void contact(int i, int wall, double delta, const double n[3], const double vwall[3], double R, bool advance,
                double *state);
 };

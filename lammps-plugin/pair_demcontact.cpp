@@ -15,6 +15,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "compute.h"
 #include "error.h"
 #include "fix.h"
 #include "fix_neigh_history.h"
@@ -40,6 +41,9 @@ PairDemContact::PairDemContact(LAMMPS *lmp) : PairGranHookeHistory(lmp) {
   size_history = DC_CONTACT_STATE_DOUBLES;
   max_impact_speed_ = 10.0;
   restartinfo = 1;
+  // write_data writes the pair coefficients (Pair Coeffs / PairIJ Coeffs),
+  // which read_data hands back to coeff()
+  writedata = 1;
   // The state is the tangential spring force on i: it changes sign with the
   // roles of i and j, which is LAMMPS's default transfer.
   nondefault_history_transfer = 0;
@@ -134,9 +138,16 @@ void PairDemContact::coeff(int narg, char **arg) {
 
 void PairDemContact::init_style() {
   PairGranHookeHistory::init_style();
-  if (!(update->dt > 0.0) || !std::isfinite(update->dt))
-    error->all(FLERR, std::string(WHO) + ": timestep = " + demcontact::host::number(update->dt) +
-                          " must be finite and > 0");
+  std::string why;
+  if (!demcontact::host::check_time_step_value(update->dt, "timestep", why))
+    error->all(FLERR, std::string(WHO) + ": " + why);
+  // compute pair/local reads single() at the end of a step: keep the forces
+  // applied in it (what LAMMPS's own granular styles recompute from the
+  // velocities of the step's end instead)
+  record_ = false;
+  for (int k = 0; k < modify->ncompute; k++)
+    if (std::strcmp(modify->compute[k]->style, "pair/local") == 0) record_ = true;
+  record_stale_ = true;
 }
 
 void PairDemContact::build_law(int i, int j) {
@@ -177,7 +188,7 @@ double PairDemContact::init_one(int i, int j) {
 }
 
 // The stable step of every type pair at max_impact_speed, for the smallest
-// atoms of each type present now (as LIGGGHTS's shim does).
+// atoms of each type present now (the host layer's check, as in LIGGGHTS).
 void PairDemContact::check_timestep() {
   const int nt = atom->ntypes;
   std::vector<double> rmin(nt + 1, INFINITY), mmin(nt + 1, INFINITY), all_r(nt + 1), all_m(nt + 1);
@@ -198,16 +209,11 @@ void PairDemContact::check_timestep() {
       p.effective_young = tp.young;
       p.effective_shear = tp.shear;
       p.friction = tp.friction;
-      double dt_max = 0.0;
-      dc_error err;
-      if (dc_law_stable_timestep(tp.law, &p, max_impact_speed_, &dt_max, &err) != DC_OK)
-        error->all(FLERR, fmt::format("{}: atom types {} {}: {}", WHO, i, j,
-                                      demcontact::host::rename_parameter(err.message, "max_impact_speed",
-                                                                         "max_impact_speed")));
-      if (update->dt > dt_max)
-        error->all(FLERR, fmt::format("{}: timestep {} is above the stable step {} of atom types {} {} "
-                                      "at max_impact_speed {} m/s", WHO, update->dt, dt_max, i, j,
-                                      max_impact_speed_));
+      std::string why;
+      if (!demcontact::host::check_timestep(tp.law, p, max_impact_speed_, update->dt, "timestep",
+                                            fmt::format("contacts between atom types {} and {}", i, j), names(),
+                                            why))
+        error->all(FLERR, std::string(WHO) + ": " + why);
     }
   }
 }
@@ -219,9 +225,10 @@ void PairDemContact::report(int i, int j, const dc_pair &pair, const dc_contact 
 }
 
 // The contact of i and j (touching: the caller checked; x_i - x_j = d, |d|^2
-// = rsq), into `out`; the state is advanced only when `advance`.
+// = rsq), into `out`; the state is advanced only when `advance`. `lever`:
+// the distances of the contact point from the centres of i and j.
 dc_status PairDemContact::evaluate(int i, int j, const double d[3], double rsq, double *state, bool advance,
-                                   dc_force &out, dc_pair &pair, dc_contact &c, dc_error *err) {
+                                   dc_force &out, dc_pair &pair, dc_contact &c, double lever[2], dc_error *err) {
   double **v = atom->v, **omega = atom->omega;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *mask = atom->mask, *type = atom->type;
@@ -232,6 +239,8 @@ dc_status PairDemContact::evaluate(int i, int j, const double d[3], double rsq, 
   const double nx = dx * rinv, ny = dy * rinv, nz = dz * rinv;
   // contact point in the middle of the overlap (LIGGGHTS's convention)
   const double cri = radi - 0.5 * delta, crj = radj - 0.5 * delta;
+  lever[0] = cri;
+  lever[1] = crj;
   // v_i - v_j at the contact point: v_i + w_i x (-cri n) - v_j - w_j x (crj n)
   const double wx = cri * omega[i][0] + crj * omega[j][0];
   const double wy = cri * omega[i][1] + crj * omega[j][1];
@@ -291,6 +300,7 @@ void PairDemContact::compute(int eflag, int vflag) {
   int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
   int **firsttouch = fix_history->firstflag;
   double **firststate = fix_history->firstvalue;
+  if (record_ && (neighbor->ago == 0 || record_stale_)) index_records();
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -314,11 +324,14 @@ void PairDemContact::compute(int eflag, int vflag) {
       dc_pair pair;
       dc_contact c;
       dc_error err;
+      double lever[2];
       const double d[3] = {dx, dy, dz};
-      if (evaluate(i, j, d, rsq, state, advance, out, pair, c, &err) != DC_OK) report(i, j, pair, c, err.message);
+      if (evaluate(i, j, d, rsq, state, advance, out, pair, c, lever, &err) != DC_OK)
+        report(i, j, pair, c, err.message);
+      if (record_) records_[record_at_[i] + jj] = out;
       double tor[3];
       demcontact::host::normal_cross_tangential(c.normal, out.tangential_force, tor);
-      const double cri = radius[i] - 0.5 * c.overlap, crj = radius[j] - 0.5 * c.overlap;
+      const double cri = lever[0], crj = lever[1];
       f[i][0] += out.force[0];
       f[i][1] += out.force[1];
       f[i][2] += out.force[2];
@@ -339,27 +352,48 @@ void PairDemContact::compute(int eflag, int vflag) {
   }
 }
 
+// Slot k of atom i's neighbours is records_[record_at_[i] + k].
+void PairDemContact::index_records() {
+  if (static_cast<int>(record_at_.size()) < atom->nmax) record_at_.resize(atom->nmax);
+  int total = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    record_at_[i] = total;
+    total += list->numneigh[i];
+  }
+  records_.resize(total);
+  record_stale_ = false;
+}
+
+// The force of the contact of i and j: with a compute pair/local (whose
+// calls come at the end of a step, after the velocities have moved on), the
+// one applied at the step's force call; otherwise evaluated now, from the
+// contact's state, without advancing it. LAMMPS's convention: fforce is the
+// normal force over r (pair/local's fx = dx fforce is the normal part);
+// svector: p1-p3 tangential force on i, p4 its magnitude, p5 normal force,
+// p6 overlap, p7-p9 unit normal (j to i), p10 DC_FLAG_* bits.
 double PairDemContact::single(int i, int j, int, int, double rsq, double, double, double &fforce) {
   const double radsum = atom->radius[i] + atom->radius[j];
   for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
   fforce = 0.0;
   if (rsq >= radsum * radsum) return 0.0;
-  // the state of this contact: find j in i's neighbours
+  // this contact's slot: find j in i's neighbours
   const int jnum = list->numneigh[i];
   int *jlist = list->firstneigh[i];
-  double *allstate = fix_history->firstvalue[i];
-  double zero[DC_CONTACT_STATE_DOUBLES] = {0.0};
-  double *state = zero;
+  int slot = -1;
   for (int jj = 0; jj < jnum; jj++)
-    if ((jlist[jj] & NEIGHMASK) == j) state = &allstate[size_history * jj];
+    if ((jlist[jj] & NEIGHMASK) == j) slot = jj;
+  double zero[DC_CONTACT_STATE_DOUBLES] = {0.0};
+  double *state = slot >= 0 ? &fix_history->firstvalue[i][size_history * slot] : zero;
   dc_force out;
   dc_pair pair;
   dc_contact c;
   dc_error err;
+  double lever[2];
   double **x = atom->x;
   const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-  if (evaluate(i, j, d, rsq, state, false, out, pair, c, &err) != DC_OK) return 0.0;
-  // LAMMPS's convention: fforce is the normal force over r (pair/local)
+  if (evaluate(i, j, d, rsq, state, false, out, pair, c, lever, &err) != DC_OK) return 0.0;
+  if (record_ && !record_stale_ && slot >= 0) out = records_[record_at_[i] + slot];
   fforce = out.normal_force / std::sqrt(rsq);
   svector[0] = out.tangential_force[0];
   svector[1] = out.tangential_force[1];
@@ -374,6 +408,36 @@ double PairDemContact::single(int i, int j, int, int, double rsq, double, double
   svector[8] = c.normal[2];
   svector[9] = static_cast<double>(out.flags);
   return 0.0;
+}
+
+// ---- data files: the pair coefficients as pair_coeff words ------------------
+
+// The pair_coeff keywords of (i, j), i <= j, that recreate its settings:
+// E and nu on the diagonal (they belong to the atom type), e and mu where
+// the pair has its own. Printed with 17 digits, so that they read back
+// exactly.
+std::string PairDemContact::coeff_words(int i, int j) const {
+  std::string w;
+  const auto add = [&w](const char *key, double v) { w += fmt::format(" {} {:.17g}", key, v); };
+  if (i == j && young_[i] != 0.0) add("youngs_modulus", young_[i]);
+  if (i == j && poisson_[i] != -2.0) add("poisson_ratio", poisson_[i]);
+  if (pair_given_[index(i, j)]) {
+    if (restitution_[index(i, j)] != 0.0) add("restitution", restitution_[index(i, j)]);
+    add("friction", friction_[index(i, j)]);
+  }
+  return w;
+}
+
+// write_data (pair ii): per type; read_data gives coeff() "i i words". A
+// type pair with its own e or mu needs `write_data ... pair ij`.
+void PairDemContact::write_data(FILE *fp) {
+  for (int i = 1; i <= atom->ntypes; i++) fmt::print(fp, "{}{}\n", i, coeff_words(i, i));
+}
+
+// write_data ... pair ij: every type pair, i <= j.
+void PairDemContact::write_data_all(FILE *fp) {
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) fmt::print(fp, "{} {}{}\n", i, j, coeff_words(i, j));
 }
 
 // ---- restart: the deck's settings, so that read_restart continues the run --

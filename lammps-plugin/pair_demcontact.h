@@ -37,6 +37,8 @@ class PairDemContact : public PairGranHookeHistory {
   void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
 
  private:
@@ -58,6 +60,16 @@ class PairDemContact : public PairGranHookeHistory {
   };
   std::vector<TypePair> pairs_;
 
+  // The force each neighbour pair got at the last force call, for single()
+  // (compute pair/local) to report what was applied: kept only while a
+  // compute pair/local exists (init_style), indexed by neighbour slot
+  // (record_at_[i] + jj, renumbered when the list is rebuilt).
+  bool record_ = false, record_stale_ = true;
+  std::vector<int> record_at_;
+  std::vector<dc_force> records_;
+  void index_records();
+  std::string coeff_words(int i, int j) const;
+
   int ntypes_ = 0;
   int index(int i, int j) const { return i * (ntypes_ + 1) + j; }
   void grow(int ntypes);
@@ -66,7 +78,7 @@ class PairDemContact : public PairGranHookeHistory {
   void check_timestep();
   void report(int i, int j, const dc_pair &pair, const dc_contact &contact, const char *message);
   dc_status evaluate(int i, int j, const double d[3], double rsq, double *state, bool advance, dc_force &out,
-                     dc_pair &pair, dc_contact &contact, dc_error *err);
+                     dc_pair &pair, dc_contact &contact, double lever[2], dc_error *err);
 };
 
 }  // namespace LAMMPS_NS

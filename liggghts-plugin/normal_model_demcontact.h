@@ -382,12 +382,8 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
   void check_timestep() {
     const int nt = ntypes_;
     const double dt = update->dt;
-    char buf[1024];
-    if (!(dt > 0.0) || !std::isfinite(dt)) {
-      snprintf(buf, sizeof(buf), "%s: timestep = %g s: the time step must be finite and > 0", who(),
-               dt);
-      error->all(FLERR, buf);
-    }
+    std::string why;
+    if (!demcontact::host::check_time_step_value(dt, "timestep", why)) report_setting(why);
     std::vector<double> rmin(nt + 1, INFINITY), mmin(nt + 1, INFINITY);
     const int nlocal = atom->nlocal;
     const int *type = atom->type;
@@ -411,32 +407,25 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         if (!wall && (!std::isfinite(rall[j]) || !std::isfinite(mall[j]))) continue;
         const TypePair &tp = pairs_[i * (nt + 1) + j];
         dc_pair p;
-        p.effective_mass = wall ? mall[i] : mall[i] * mall[j] / (mall[i] + mall[j]);
-        p.effective_radius = wall ? rall[i] : rall[i] * rall[j] / (rall[i] + rall[j]);
+        p.effective_mass = wall ? mall[i] : demcontact::host::effective_mass(mall[i], mall[j]);
+        p.effective_radius = wall ? rall[i] : demcontact::host::effective_radius(rall[i], rall[j]);
         p.effective_young = tp.young;
         p.effective_shear = tp.shear;
         p.friction = tp.friction;
-        double dt_max = 0.0;
-        dc_error err;
-        const dc_status st = dc_law_stable_timestep(tp.law, &p, max_impact_speed_, &dt_max, &err);
-        // DC_OK: a finite limit > 0 (the core refuses a speed it cannot
-        // give one for, naming it)
-        if (st != DC_OK) {
-          snprintf(buf, sizeof(buf), "%s: stable time step for atom types %d and %d: %s (%s)",
-                   who(), i, j, err.message, dc_status_name(st));
-          error->all(FLERR, buf);
-        }
-        if (!(dt <= dt_max)) {
-          snprintf(buf, sizeof(buf),
-                   "%s: timestep %g s is too large for a stable integration of contacts between "
-                   "atom types %d and %d%s (smallest radius %g m, mass %g kg, impacts up to "
-                   "max_impact_speed = %g m/s): the limit is %g s",
-                   who(), dt, i, j, wall ? " (wall)" : "", rall[i], mall[i], max_impact_speed_,
-                   dt_max);
-          error->all(FLERR, buf);
-        }
+        char contact[128];
+        snprintf(contact, sizeof(contact), "contacts between atom types %d and %d%s", i, j, wall ? " (wall)" : "");
+        if (!demcontact::host::check_timestep(tp.law, p, max_impact_speed_, dt, "timestep", contact,
+                                              names("coefficientRestitution"), why))
+          report_setting(why);
       }
     }
+  }
+
+  /* error->all with `why` after who(). */
+  void report_setting(const std::string &why) {
+    char buf[1024];
+    snprintf(buf, sizeof(buf), "%s: %s", who(), why.c_str());
+    error->all(FLERR, buf);
   }
 
   /* An atom whose radius or mass the law cannot use (zero diameter, say),

@@ -480,7 +480,11 @@ fn bad_keywords_stop_with_messages_naming_them() {
         ("e", "1.5", "restitution = 1.5 is invalid: allowed range (0, 1]"),
         ("poisson", "0.7", "poisson_ratio"),
         ("mu", "-0.5", "friction = -0.5 is invalid"),
-        ("dt", "1e-2", "is above the stable step"),
+        (
+            "dt",
+            "1e-2",
+            "timestep = 0.01 s is too large for a stable integration of contacts between atom types 1 and 1",
+        ),
     ];
     for (k, (var, value, expect)) in bad.iter().enumerate() {
         let dir = scratch(&format!("bad{k}"));
@@ -533,6 +537,14 @@ fn bad_wall_keywords_stop_with_messages_naming_them() {
         ("extra", "wiggle x 1e-5 0", "wiggle period must be finite and > 0"),
         ("extra", "bogus 1", "unknown keyword bogus after the wall"),
         ("cylinder", "-0.05", "zcylinder radius = -0.05 must be finite and > 0"),
+        // a wall 100 times stiffer than the spheres: the pair's check
+        // passes (limit 2.5e-4 s), the wall's does not
+        (
+            "dt,wall_young",
+            "1e-4,5e8",
+            "timestep = 0.0001 s is too large for a stable integration of the wall contact",
+        ),
+        ("dt", "0", "timestep = 0 s: the time step must be finite and > 0"),
     ];
     for (k, (var, value, expect)) in bad.iter().enumerate() {
         let dir = scratch(&format!("badwall{k}"));
@@ -550,9 +562,12 @@ fn bad_wall_keywords_stop_with_messages_naming_them() {
             ("steps", "10".into()),
             ("out", "wall".into()),
         ];
-        match vars.iter_mut().find(|v| v.0 == *var) {
-            Some(v) => v.1 = value.to_string(),
-            None => vars.push((var, value.to_string())),
+        // "a,b" sets variables a and b to the values "x,y"
+        for (var, value) in var.split(',').zip(value.split(',')) {
+            match vars.iter_mut().find(|v| v.0 == var) {
+                Some(v) => v.1 = value.to_string(),
+                None => vars.push((var, value.to_string())),
+            }
         }
         let out = run_deck(Host::Launcher, &dir, "sphere_wall.in", &vars);
         let t = text(&dir, &out);

@@ -5,6 +5,12 @@
 //! rank to the other during the contact (LAMMPS carries each atom's
 //! neighbour history with it and negates the copy re-stored from the other
 //! atom, which is right for the state: the tangential force on i).
+//! `write_data ... pair ij` + `read_data` keep the pair coefficients; LAMMPS
+//! writes no contact history to a data file, so a run continued from one
+//! equals the uninterrupted run bitwise exactly where the history is empty
+//! or unused: written before the contact, or mid-contact without friction
+//! (the normal law keeps no state). `compute pair/local` reports the force
+//! each contact was given.
 #![cfg(demcontact_host = "lammps")]
 
 #[path = "hosts/workspace.rs"]
@@ -70,6 +76,63 @@ fn vars(first: u32, second: u32, restart: u32, drift: f64) -> Vec<(&'static str,
     ]
 }
 
+/// The uninterrupted run of `first` + `second` steps and the one continued
+/// by continue_data.in from the data file written after `first` steps (the
+/// pair style's `tangential` model), as RESULT lines; asserts that writing
+/// the data file did not change the run.
+fn data_continuation(tag: &str, first: u32, tangential: &str) -> (String, String) {
+    let dir = scratch(tag);
+    let mut v = vars(first, 1000, 0, 0.0);
+    v.push(("tangential", tangential.into()));
+    let (whole, _) = run(1, &dir, "oblique.in", &v);
+    v.push(("data", "1".into()));
+    let (written, _) = run(1, &dir, "oblique.in", &v);
+    assert_eq!(written, whole, "writing the data file changed the run");
+    let data = std::fs::read_to_string(dir.join("state.data")).unwrap();
+    let coeffs = data
+        .split("PairIJ Coeffs")
+        .nth(1)
+        .unwrap_or_else(|| panic!("no PairIJ Coeffs in the data file:\n{data}"));
+    assert!(
+        coeffs.contains(
+            "1 1 youngs_modulus 5000000 poisson_ratio 0.45000000000000001 restitution 0.5 friction 0.29999999999999999"
+        ),
+        "{coeffs}"
+    );
+    let (continued, _) = run(
+        1,
+        &dir,
+        "continue_data.in",
+        &[
+            ("out", "state".into()),
+            ("second", "1000".into()),
+            ("tangential", tangential.into()),
+        ],
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    (whole, continued)
+}
+
+#[test]
+fn write_data_continues_bitwise_where_no_history_is_lost() {
+    // before the contact (touch at about step 460), with friction and spin
+    let (whole, continued) = data_continuation("data-before", 300, "mindlin");
+    assert_eq!(continued, whole, "continued from write_data before the contact");
+    let spin: f64 = whole.split_whitespace().nth(3).unwrap().parse().unwrap();
+    assert!((spin - 30.0).abs() > 1.0, "the tangential force did not act: {whole}");
+    // mid-contact (step 700 of 460-1020), frictionless: the normal force
+    // depends on the overlap and its rate only
+    let (whole, continued) = data_continuation("data-mid", 700, "none");
+    assert_eq!(continued, whole, "frictionless, continued from write_data mid-contact");
+    // ... and with friction the tangential spring's state is lost there,
+    // which the comparison sees (it could fail)
+    let (whole, continued) = data_continuation("data-mid-friction", 700, "mindlin");
+    assert_ne!(
+        continued, whole,
+        "continued mid-contact with friction equals the uninterrupted run: the check is blind"
+    );
+}
+
 #[test]
 fn restart_continues_bitwise_mid_contact() {
     let dir = scratch("restart");
@@ -117,4 +180,98 @@ fn mpi_equals_serial_while_the_pair_changes_rank() {
             "drift {drift}: {nlocal:?}"
         );
     }
+}
+
+/// The rows of each snapshot of a LAMMPS dump file (`dump local` or `dump
+/// custom`), by time step.
+fn dump_rows(path: &Path) -> std::collections::BTreeMap<u64, Vec<Vec<f64>>> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut out = std::collections::BTreeMap::new();
+    let mut lines = text.lines();
+    while let Some(l) = lines.next() {
+        assert_eq!(l, "ITEM: TIMESTEP", "{}", path.display());
+        let step: u64 = lines.next().unwrap().trim().parse().unwrap();
+        lines.next(); // ITEM: NUMBER OF ...
+        let n: usize = lines.next().unwrap().trim().parse().unwrap();
+        for _ in 0..4 {
+            lines.next(); // ITEM: BOX BOUNDS and its three lines
+        }
+        lines.next(); // ITEM: ENTRIES ... | ITEM: ATOMS ...
+        let rows = (0..n)
+            .map(|_| {
+                lines
+                    .next()
+                    .unwrap()
+                    .split_whitespace()
+                    .map(|w| w.parse().unwrap())
+                    .collect()
+            })
+            .collect();
+        out.insert(step, rows);
+    }
+    out
+}
+
+/// `compute pair/local` reports the force the pair style applied to each
+/// contact: on every step of an oblique collision with spin and friction,
+/// its normal part (fx, fy, fz = d F_n / r) plus its tangential force
+/// (p1-p3) equals the force LAMMPS's atom carries (the contact is its only
+/// force) to round-off. The applied force is F_n n + F_t, summed in the core;
+/// pair/local rebuilds it as d (F_n / r) + F_t: n = d / r and d F_n / r
+/// differ by at most two roundings of F_n, the sum adds one, so every
+/// component agrees to 3 ulp of |F| (checked: 4 eps |F|). A force recomputed
+/// at the end of the step (from the velocities after the step's second half
+/// kick, as LAMMPS's own granular styles do) misses by the damping force's
+/// change over half a step: up to 2.0e-3 |F| here (measured with the record
+/// switched off).
+#[test]
+fn pair_local_gives_the_applied_force() {
+    let dir = scratch("local");
+    let mut v = vars(300, 1000, 0, 0.0);
+    v.push(("local", "1".into()));
+    run(1, &dir, "oblique.in", &v);
+    let local = dump_rows(&dir.join("state.local"));
+    let atoms = dump_rows(&dir.join("state.atoms"));
+    let _ = std::fs::remove_dir_all(&dir);
+    let (mut contacts, mut released, mut worst, mut tangential): (u32, u32, f64, f64) = (0, 0, 0.0, 0.0);
+    for (step, rows) in &local {
+        let f = &atoms[step];
+        assert!(rows.len() <= 1, "step {step}: {rows:?}");
+        let Some(r) = rows.first() else {
+            // no contact: no force on either atom
+            assert!(f.iter().all(|a| a[1..].iter().all(|&x| x == 0.0)), "step {step}: {f:?}");
+            continue;
+        };
+        contacts += 1;
+        // r: patom1 patom2 dist fx fy fz p1 p2 p3 p5 p6
+        // overlapping; the force criterion releases a contact whose F_s + F_d
+        // is not positive (F_n = 0, never attractive)
+        assert!(
+            r[9] >= 0.0 && r[10] > 0.0,
+            "step {step}: normal force and overlap {r:?}"
+        );
+        let on = |id: f64| f.iter().find(|a| a[0] == id).unwrap();
+        let (fi, fj) = (on(r[0]), on(r[1]));
+        let reported: Vec<f64> = (0..3).map(|k| r[3 + k] + r[6 + k]).collect();
+        let size = (0..3).map(|k| fi[1 + k] * fi[1 + k]).sum::<f64>().sqrt();
+        released += (r[9] == 0.0) as u32;
+        if size == 0.0 {
+            assert!(reported.iter().all(|&x| x == 0.0), "step {step}: {r:?}");
+            continue;
+        }
+        for k in 0..3 {
+            let diff = (reported[k] - fi[1 + k]).abs();
+            worst = worst.max(diff / size);
+            assert!(
+                diff <= 4.0 * f64::EPSILON * size,
+                "step {step}: pair/local {reported:?}, applied {:?}",
+                &fi[1..]
+            );
+            assert_eq!(fj[1 + k], -fi[1 + k], "step {step}: action and reaction");
+        }
+        tangential = tangential.max((r[6] * r[6] + r[7] * r[7] + r[8] * r[8]).sqrt() / size);
+    }
+    eprintln!("{contacts} contact steps ({released} released), worst |pair/local - applied| / |F| = {worst:e}, largest |F_t|/|F| {tangential:e}");
+    assert!(contacts > 400, "{contacts} contact steps");
+    assert!(tangential > 0.05, "the tangential force hardly acted: {tangential}");
 }

@@ -600,25 +600,13 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_impact_speed(const Interaction*
 // can raise: a refused interaction is counted (nErrors, first one printed)
 // and gets no force.
 void Ip2_FrictMat_FrictMat_DemContactPhys::check_timestep(DemContactPhys& p, int id1, int id2) const {
-  const Real dt = abi::at<Real>(scene, abi::scene_dt);
-  double dt_max = 0.0;
-  dc_error err;
-  const dc_status st = dc_law_stable_timestep(p.law, &p.pair, prm.maxImpactSpeed, &dt_max, &err);
-  // DC_OK: a finite limit > 0 (the core refuses a speed it cannot give one for)
-  if (st == DC_OK && dt > 0.0 && std::isfinite(dt) && dt <= dt_max) return;
-  std::ostringstream where, what;
+  std::string why;
+  if (demcontact::host::check_timestep(p.law, p.pair, prm.maxImpactSpeed, abi::at<Real>(scene, abi::scene_dt), "O.dt",
+                                       "this contact", ip2_names(), why))
+    return;
+  std::ostringstream where;
   where << kIp2Name << " (bodies " << id1 << ", " << id2 << ")";
-  if (st != DC_OK)
-    what << "stable time step: "
-         << demcontact::host::rename_parameter(demcontact::host::host_message(err.message, ip2_names()),
-                                               "max_impact_speed", std::string(kIp2Name) + ".maxImpactSpeed");
-  else if (!(dt > 0.0) || !std::isfinite(dt))
-    what << "O.dt = " << dt << " s: the time step must be finite and > 0";
-  else
-    what << "O.dt = " << dt << " s is too large for a stable integration of this contact (R* = "
-         << p.pair.effective_radius << " m, m* = " << p.pair.effective_mass << " kg, impacts up to " << kIp2Name
-         << ".maxImpactSpeed = " << prm.maxImpactSpeed << " m/s): the limit is " << dt_max << " s";
-  errors().record(where.str(), what.str() + " (no force applied)");
+  errors().record(where.str(), why + " (no force applied)");
   p.law = nullptr;
 }
 
