@@ -21,6 +21,7 @@ const SOURCES: &[&str] = &[
 ];
 const HEADERS: &[&str] = &[
     "../support/mpi_paths.rs",
+    "../support/plugin_link.rs",
     "pair_demcontact.h",
     "../include/demcontact.h",
     "../cpp/demcontact_host.hpp",
@@ -63,24 +64,7 @@ fn main() {
     }
     build.compile("demcontact_lammps_shim");
     let archive = PathBuf::from(env::var("OUT_DIR").unwrap()).join("libdemcontact_lammps_shim.a");
-    let mut args: Vec<String> = vec![
-        "-Wl,--whole-archive".into(),
-        archive.display().to_string(),
-        "-Wl,--no-whole-archive".into(),
-        "-Wl,--no-as-needed".into(),
-        "-llammps".into(),
-    ];
-    for dir in &mpi_libdir {
-        args.push(format!("-L{}", dir.display()));
-        args.push(format!("-Wl,-rpath,{}", dir.display()));
-    }
-    args.push("-lmpi".into());
-    args.push("-Wl,--as-needed".into());
-    args.push("-lstdc++".into());
-    for a in &args {
-        println!("cargo:rustc-cdylib-link-arg={a}");
-        println!("cargo:rustc-link-arg-bin=demcontact-lammps={a}");
-    }
+    link_plugin(&archive, "lammps", &mpi_libdir, "demcontact-lammps");
 }
 
 /// LAMMPS's source headers for the installed version.
@@ -108,3 +92,4 @@ fn lammps_src() -> PathBuf {
 }
 
 include!("../support/mpi_paths.rs");
+include!("../support/plugin_link.rs");

@@ -48,6 +48,7 @@ fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=../support/cross_language_lto.rs");
     println!("cargo:rerun-if-changed=../support/mpi_paths.rs");
+    println!("cargo:rerun-if-changed=../support/plugin_link.rs");
     // The host tests of tests/ are this package's: `#![cfg(demcontact_host
     // = "liggghts")]` (in the core package they compile to nothing).
     println!("cargo:rustc-check-cfg=cfg(demcontact_lto)");
@@ -131,24 +132,7 @@ fn main() {
 
     // Link flags: the whole archive (the static constructor that registers
     // the model must be kept), then LIGGGHTS, MPI and the C++ runtime.
-    let mut args: Vec<String> = vec![
-        "-Wl,--whole-archive".into(),
-        archive.display().to_string(),
-        "-Wl,--no-whole-archive".into(),
-        "-Wl,--no-as-needed".into(),
-        "-lliggghts".into(),
-    ];
-    for dir in &mpi_libdir {
-        args.push(format!("-L{}", dir.display()));
-        args.push(format!("-Wl,-rpath,{}", dir.display()));
-    }
-    args.push("-lmpi".into());
-    args.push("-Wl,--as-needed".into());
-    args.push("-lstdc++".into());
-    for a in &args {
-        println!("cargo:rustc-cdylib-link-arg={a}");
-        println!("cargo:rustc-link-arg-bin=demcontact-liggghts={a}");
-    }
+    link_plugin(&archive, "liggghts", &mpi_libdir, "demcontact-liggghts");
 }
 
 include!("../support/cross_language_lto.rs");
@@ -194,3 +178,4 @@ fn make_include_dir(liggghts: &Path, dir: &Path) {
 }
 
 include!("../support/mpi_paths.rs");
+include!("../support/plugin_link.rs");

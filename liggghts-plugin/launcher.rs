@@ -14,25 +14,5 @@ extern "C" {
 }
 
 fn main() {
-    // The C++ shim calls the core through the C ABI: referencing the `dc_*`
-    // functions here keeps their definitions (from the rlib) in the
-    // executable for it.
-    use demcontact::ffi;
-    std::hint::black_box([
-        ffi::dc_law_new as *const (),
-        ffi::dc_law_free as *const (),
-        ffi::dc_law_evaluate as *const (),
-        ffi::dc_law_config_default as *const (),
-        ffi::dc_pair_from_spheres as *const (),
-        ffi::dc_law_stable_timestep as *const (),
-        ffi::dc_status_name as *const (),
-    ]);
-    // Arguments as the C runtime would pass them; the strings live until
-    // exit.
-    let args: Vec<*mut c_char> = common::c_args().into_iter().map(|a| a.into_raw()).collect();
-    let argc = args.len() as c_int;
-    let mut argv = args;
-    argv.push(std::ptr::null_mut());
-    let rc = unsafe { demcontact_liggghts_main(argc, argv.as_mut_ptr()) };
-    std::process::exit(rc);
+    common::run_c_main(demcontact_liggghts_main)
 }

@@ -1,9 +1,12 @@
 //! What the launchers of the host plugins share (liggghts-plugin/,
 //! yade-plugin/ and lammps-plugin/launcher.rs include this file as their
 //! module `common`):
-//! one form for their own errors and one rule for finding the plugin library.
+//! one form for their own errors, one rule for finding the plugin library, and
+//! (for the hosts whose launcher is the host's own C++ `main`) the call of
+//! that `main` with this process's arguments.
 
 use std::ffi::CString;
+use std::os::raw::{c_char, c_int};
 use std::os::unix::ffi::OsStringExt;
 use std::path::{Path, PathBuf};
 
@@ -74,4 +77,42 @@ pub fn c_args() -> Vec<CString> {
             CString::new(a.into_vec()).unwrap_or_else(|e| fail(format!("argument {:?} holds a NUL byte", e.into_vec())))
         })
         .collect()
+}
+
+/// The C ABI functions the C++ shims call: referencing them keeps their
+/// definitions (from the core's rlib) in a launcher executable.
+pub fn keep_c_abi() {
+    use demcontact::ffi;
+    std::hint::black_box([
+        ffi::dc_law_new as *const (),
+        ffi::dc_law_free as *const (),
+        ffi::dc_law_evaluate as *const (),
+        ffi::dc_law_config_default as *const (),
+        ffi::dc_pair_from_spheres as *const (),
+        ffi::dc_law_stable_timestep as *const (),
+        ffi::dc_status_name as *const (),
+        ffi::dc_calibrate as *const (),
+        ffi::dc_law_info as *const (),
+        ffi::dc_normal_model_count as *const (),
+        ffi::dc_normal_model_name as *const (),
+        ffi::dc_tangential_model_count as *const (),
+        ffi::dc_tangential_model_name as *const (),
+        ffi::dc_separation_count as *const (),
+        ffi::dc_separation_name as *const (),
+    ]);
+}
+
+/// Runs the host's C++ `main` (LAMMPS's or LIGGGHTS's, in the shim) with
+/// this process's arguments, as the C runtime would pass them, and exits
+/// with its status.
+pub fn run_c_main(main: unsafe extern "C" fn(c_int, *mut *mut c_char) -> c_int) -> ! {
+    keep_c_abi();
+    // the strings live until exit
+    let mut argv: Vec<*mut c_char> = c_args().into_iter().map(|a| a.into_raw()).collect();
+    let argc = argv.len() as c_int;
+    argv.push(std::ptr::null_mut());
+    // SAFETY: argv holds argc NUL-terminated strings and a final null, as a
+    // C main expects, and outlives the call.
+    let rc = unsafe { main(argc, argv.as_mut_ptr()) };
+    std::process::exit(rc)
 }
