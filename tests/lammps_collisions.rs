@@ -16,171 +16,35 @@
 //! - Bad keywords stop LAMMPS with the core's message naming the keyword.
 #![cfg(demcontact_host = "lammps")]
 
-#[path = "hosts/workspace.rs"]
-mod workspace;
+#[path = "lammps/harness.rs"]
+mod harness;
 
-use demcontact::collision::fixed_step::{self, FixedStep};
+#[path = "hosts/cases.rs"]
+mod cases;
+
+use cases::{contact_time, fixed_step, Case, FRICTION, POISSON, YOUNG};
+use demcontact::collision::fixed_step::{self as fixed, FixedStep};
 use demcontact::collision::Collision;
-use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
-use std::collections::HashMap;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use demcontact::{NormalModel, Pair, Separation};
+use harness::{result, run, run_deck, scratch, text, Host};
 
-const YOUNG: f64 = 5e6;
-const POISSON: f64 = 0.45;
-const FRICTION: f64 = 0.5;
-/// Linear spring stiffness used for `law linear` [N/m].
-const LINEAR_K: f64 = 2e4;
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Host {
-    Launcher,
-    MpiLauncher,
-    /// Stock `lmp` with the deck-level python registration.
-    StockPython,
+/// `pair_style demcontact` with the case's law and the Mindlin tangential
+/// spring.
+fn style(c: &Case) -> String {
+    format!("demcontact {}", law_keywords(c))
 }
 
-fn deck(name: &str) -> PathBuf {
-    workspace::root().join("tests/lammps").join(name)
+/// The law keywords of pair_style and the wall fix.
+fn law_keywords(c: &Case) -> String {
+    format!("{} tangential mindlin", c.law_keywords())
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("demcontact-lammps-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn run(host: Host, dir: &Path, vars: &[(&str, String)]) -> Output {
-    run_deck(host, dir, "two_spheres.in", vars)
-}
-
-fn run_deck(host: Host, dir: &Path, input: &str, vars: &[(&str, String)]) -> Output {
-    let launcher = env!("CARGO_BIN_EXE_demcontact-lammps");
-    let mut cmd = match host {
-        Host::Launcher => {
-            let mut c = Command::new(launcher);
-            c.arg("-var").arg("register").arg(deck("registered.in"));
-            c
-        }
-        Host::MpiLauncher => {
-            let mut c = Command::new("mpirun");
-            c.args(["-np", "2", "--oversubscribe"])
-                .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
-                .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-                .env("OMPI_MCA_btl_vader_single_copy_mechanism", "none")
-                .arg(launcher);
-            c.arg("-var").arg("register").arg(deck("registered.in"));
-            c
-        }
-        Host::StockPython => {
-            let lib = workspace::build().join("libdemcontact_lammps.so");
-            assert!(lib.exists(), "{} not found", lib.display());
-            let mut c = Command::new("lmp");
-            c.arg("-var").arg("demcontact_lib").arg(lib);
-            c.arg("-var").arg("register").arg(deck("register.in"));
-            c
-        }
-    };
-    cmd.current_dir(dir)
-        .arg("-in")
-        .arg(deck(input))
-        .args(["-echo", "none", "-log", "none", "-screen", "none"]);
-    for (k, v) in vars {
-        cmd.arg("-var").arg(k).arg(v);
-    }
-    // -screen none: LAMMPS's messages go to stdout only where they are
-    // errors; RESULT comes from `print`, which also honours -screen, so
-    // the deck's output is read from its log instead.
-    cmd.arg("-log").arg(dir.join("log.lammps"));
-    cmd.output().unwrap_or_else(|e| panic!("cannot start {host:?}: {e}"))
-}
-
-fn text(dir: &Path, out: &Output) -> String {
-    let log = std::fs::read_to_string(dir.join("log.lammps")).unwrap_or_default();
-    format!(
-        "{}{}{log}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    )
-}
-
-fn result(text: &str) -> HashMap<String, f64> {
-    let line = text
-        .lines()
-        .find(|l| l.starts_with("RESULT "))
-        .unwrap_or_else(|| panic!("no RESULT line in:\n{text}"));
-    let w: Vec<&str> = line.split_whitespace().skip(1).collect();
-    w.chunks(2).map(|c| (c[0].to_string(), c[1].parse().unwrap())).collect()
-}
-
-#[derive(Debug, Clone, Copy)]
-struct Case {
-    law: NormalModel,
-    separation: Separation,
-    e: f64,
-    v: f64,
-    r1: f64,
-    r2: f64,
-    rho1: f64,
-    rho2: f64,
-}
-
-impl Case {
-    fn style(&self) -> String {
-        format!("demcontact {}", self.law_keywords())
-    }
-
-    /// The law keywords of pair_style and the wall fix.
-    fn law_keywords(&self) -> String {
-        let mut s = format!(
-            "law {} separation {} tangential mindlin",
-            self.law.name(),
-            self.separation.name()
-        );
-        match self.law {
-            NormalModel::Linear => s += &format!(" stiffness {LINEAR_K:e}"),
-            NormalModel::Hertz | NormalModel::Viscoelastic => s += &format!(" reference_speed {:e}", self.v),
-            NormalModel::Tsuji => {}
-        }
-        s
-    }
-
-    fn law(&self) -> Law {
-        let mut c = LawConfig::new(self.law, self.separation, DampingSpec::Restitution(self.e))
-            .with_tangential(TangentialModel::Mindlin, 0.0);
-        match self.law {
-            NormalModel::Linear => c = c.with_stiffness(LINEAR_K),
-            NormalModel::Hertz | NormalModel::Viscoelastic => c = c.with_reference_speed(self.v),
-            NormalModel::Tsuji => {}
-        }
-        Law::new(&c).unwrap()
-    }
-
-    fn pair(&self) -> Pair {
-        Pair::from_bodies(
-            &Body::sphere(YOUNG, POISSON, self.r1, self.rho1),
-            &Body::sphere(YOUNG, POISSON, self.r2, self.rho2),
-            FRICTION,
-        )
-        .unwrap()
-    }
-
-    /// dt resolving the elastic contact by about 200 steps, and the number
-    /// of steps covering the approach and three contact times.
-    fn steps(&self, gap: f64) -> (f64, u64) {
-        let p = self.pair();
-        let m = p.effective_mass;
-        let tc = match self.law {
-            NormalModel::Linear => std::f64::consts::PI * (m / LINEAR_K).sqrt(),
-            _ => {
-                let k = 4.0 / 3.0 * p.effective_young * p.effective_radius.sqrt();
-                3.21807 * (m * self.v * self.v / k).powf(0.4) / self.v
-            }
-        };
-        let dt = tc / 200.0;
-        (dt, ((gap / self.v + 3.0 * tc) / dt).ceil() as u64 + 10)
-    }
+/// dt resolving the elastic contact by about 200 steps, and the number of
+/// steps covering the approach and three contact times.
+fn steps(c: &Case, gap: f64) -> (f64, u64) {
+    let tc = contact_time(&c.pair(), c.law, c.v);
+    let dt = tc / 200.0;
+    (dt, ((gap / c.v + 3.0 * tc) / dt).ceil() as u64 + 10)
 }
 
 struct Measured {
@@ -194,12 +58,12 @@ struct Measured {
 
 fn collide(host: Host, c: &Case, tag: &str) -> Measured {
     let dir = scratch(tag);
-    let gap = 0.37 * c.v * c.steps(0.0).0;
-    let (dt, steps) = c.steps(gap);
+    let gap = 0.37 * c.v * steps(c, 0.0).0;
+    let (dt, steps) = steps(c, gap);
     let px = if host == Host::MpiLauncher { 2 } else { 1 };
     let f = |x: f64| format!("{x:e}");
     let vars: Vec<(&str, String)> = vec![
-        ("style", c.style()),
+        ("style", style(c)),
         ("px", px.to_string()),
         ("r1", f(c.r1)),
         ("r2", f(c.r2)),
@@ -241,36 +105,17 @@ fn predicted(c: &Case, m: &Measured) -> (f64, bool) {
         effective_mass: m.m1 * m.m2 / (m.m1 + m.m2),
         ..c.pair()
     };
-    let (dt, _) = c.steps(0.0);
+    let (dt, _) = steps(c, 0.0);
     let gap = 0.37 * c.v * dt;
-    let col = Collision::new(c.law(), pair, c.v).unwrap();
-    let o = fixed_step::solve(&col, &FixedStep { dt, initial_gap: gap }).unwrap();
-    assert!(o.separated);
-    (o.restitution, o.attractive_duration > 0.0)
+    fixed_step(&c.law(), &pair, c.v, gap, dt)
 }
 
 fn cases() -> Vec<Case> {
-    let base = Case {
-        law: NormalModel::Tsuji,
-        separation: Separation::Force,
-        e: 0.5,
-        v: 1.0,
-        r1: 0.005,
-        r2: 0.005,
-        rho1: 2500.0,
-        rho2: 2500.0,
-    };
     let mut out = Vec::new();
     for &law in NormalModel::ALL {
         for separation in [Separation::Overlap, Separation::Force] {
             for (e, v) in [(0.1, 0.3), (0.5, 1.0), (0.9, 3.0)] {
-                out.push(Case {
-                    law,
-                    separation,
-                    e,
-                    v,
-                    ..base
-                });
+                out.push(Case::equal(law, separation, e, v));
             }
             out.push(Case {
                 law,
@@ -281,6 +126,7 @@ fn cases() -> Vec<Case> {
                 r2: 0.007,
                 rho1: 7800.0,
                 rho2: 2500.0,
+                v_ref: 0.7,
             });
         }
     }
@@ -327,12 +173,7 @@ fn restitution_equals_the_cores_fixed_step_prediction() {
 fn wall_cases(cylinder: Option<f64>) -> f64 {
     let mut worst: f64 = 0.0;
     for (k, c) in cases().iter().filter(|c| c.r1 == c.r2).enumerate() {
-        let plane = Pair::from_bodies(
-            &Body::sphere(YOUNG, POISSON, c.r1, c.rho1),
-            &Body::wall(YOUNG, POISSON),
-            FRICTION,
-        )
-        .unwrap();
+        let plane = c.wall_pair();
         let wall_pair = Pair {
             effective_radius: match cylinder {
                 None => c.r1,
@@ -343,13 +184,13 @@ fn wall_cases(cylinder: Option<f64>) -> f64 {
         // the two-sphere dt of this case (about 200 steps per contact of two
         // spheres; the wall contact, with twice the m*, lasts longer), and
         // steps for the approach and 6 two-sphere contact times
-        let (dt, _) = c.steps(0.0);
+        let (dt, _) = steps(c, 0.0);
         let gap = 0.61 * c.v * dt;
         let steps = ((gap / c.v) / dt).ceil() as u64 + 6 * 200 + 10;
         let dir = scratch(&format!("wall{k}-{}", cylinder.unwrap_or(0.0)));
         let f = |x: f64| format!("{x:e}");
         let mut vars: Vec<(&str, String)> = vec![
-            ("law", c.law_keywords()),
+            ("law", law_keywords(c)),
             ("r", f(c.r1)),
             ("rho", f(c.rho1)),
             ("young", f(YOUNG)),
@@ -381,7 +222,7 @@ fn wall_cases(cylinder: Option<f64>) -> f64 {
             ..wall_pair
         };
         let col = Collision::new(c.law(), pair, c.v).unwrap();
-        let o = fixed_step::solve(&col, &FixedStep { dt, initial_gap: gap }).unwrap();
+        let o = fixed::solve(&col, &FixedStep { dt, initial_gap: gap }).unwrap();
         assert!(o.separated);
         let rel = (e - o.restitution).abs() / o.restitution;
         worst = worst.max(rel);
@@ -432,6 +273,7 @@ fn mpi_and_the_stock_lmp_give_the_same_digits() {
         r2: 0.007,
         rho1: 7800.0,
         rho2: 2500.0,
+        v_ref: 1.0,
     };
     let serial = collide(Host::Launcher, &c, "serial");
     let mpi = collide(Host::MpiLauncher, &c, "mpi");
@@ -443,17 +285,8 @@ fn mpi_and_the_stock_lmp_give_the_same_digits() {
 
 #[test]
 fn bad_keywords_stop_with_messages_naming_them() {
-    let base = Case {
-        law: NormalModel::Tsuji,
-        separation: Separation::Force,
-        e: 0.5,
-        v: 1.0,
-        r1: 0.005,
-        r2: 0.005,
-        rho1: 2500.0,
-        rho2: 2500.0,
-    };
-    let (dt, _) = base.steps(0.0);
+    let base = Case::equal(NormalModel::Tsuji, Separation::Force, 0.5, 1.0);
+    let (dt, _) = steps(&base, 0.0);
     let bad: &[(&str, &str, &str)] = &[
         (
             "style",
@@ -489,7 +322,7 @@ fn bad_keywords_stop_with_messages_naming_them() {
     for (k, (var, value, expect)) in bad.iter().enumerate() {
         let dir = scratch(&format!("bad{k}"));
         let mut vars: Vec<(&str, String)> = vec![
-            ("style", base.style()),
+            ("style", style(&base)),
             ("px", "1".into()),
             ("r1", "0.005".into()),
             ("r2", "0.005".into()),

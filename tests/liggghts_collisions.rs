@@ -17,85 +17,19 @@
 #[path = "liggghts/harness.rs"]
 mod harness;
 
-use demcontact::collision::fixed_step::{self, FixedStep};
+#[path = "hosts/cases.rs"]
+mod cases;
+
+use cases::{contact_time, fixed_step, Case, FRICTION, POISSON, YOUNG};
+use demcontact::collision::fixed_step::{self as fixed, FixedStep};
 use demcontact::collision::{reference, Collision};
-use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
+use demcontact::{Law, NormalModel, Pair, Separation};
 use harness::{deck, run_ok, scratch, table, vars, Host};
 use std::collections::HashMap;
 
-const YOUNG: f64 = 5e6;
-const POISSON: f64 = 0.45;
-const FRICTION: f64 = 0.5;
-
-#[derive(Debug, Clone, Copy)]
-struct Case {
-    law: NormalModel,
-    separation: Separation,
-    e: f64,
-    /// Normal approach speed [m/s].
-    v: f64,
-    r1: f64,
-    r2: f64,
-    rho1: f64,
-    rho2: f64,
-    /// Hertz law: speed at which e is calibrated (`reference_speed`).
-    v_ref: f64,
-}
-
-fn law_name(m: NormalModel) -> &'static str {
-    match m {
-        NormalModel::Linear => "linear",
-        NormalModel::Hertz => "hertz",
-        NormalModel::Tsuji => "tsuji",
-        NormalModel::Viscoelastic => "viscoelastic",
-    }
-}
-
-fn sep_name(s: Separation) -> &'static str {
-    match s {
-        Separation::Force => "force",
-        Separation::Overlap => "overlap",
-    }
-}
-
-/// Linear spring stiffness used for `law linear` [N/m].
-const LINEAR_K: f64 = 2e4;
-
-impl Case {
-    /// The `model ...` arguments of pair_style gran / fix wall/gran.
-    fn model_args(&self) -> String {
-        let mut s = format!(
-            "demcontact tangential history law {} separation {}",
-            law_name(self.law),
-            sep_name(self.separation)
-        );
-        match self.law {
-            NormalModel::Linear => s += &format!(" stiffness {LINEAR_K:e}"),
-            NormalModel::Hertz | NormalModel::Viscoelastic => s += &format!(" reference_speed {:e}", self.v_ref),
-            NormalModel::Tsuji => {}
-        }
-        s
-    }
-
-    fn law(&self) -> Law {
-        let mut c = LawConfig::new(self.law, self.separation, DampingSpec::Restitution(self.e))
-            .with_tangential(TangentialModel::Mindlin, 0.0);
-        match self.law {
-            NormalModel::Linear => c = c.with_stiffness(LINEAR_K),
-            NormalModel::Hertz | NormalModel::Viscoelastic => c = c.with_reference_speed(self.v_ref),
-            NormalModel::Tsuji => {}
-        }
-        Law::new(&c).unwrap()
-    }
-}
-
-/// The core's fixed-step (host-identical) prediction: restitution and
-/// whether it has an attractive normal force.
-fn fixed_step(law: &Law, pair: &Pair, v0: f64, gap: f64, dt: f64) -> (f64, bool) {
-    let c = Collision::new(*law, *pair, v0).unwrap();
-    let o = fixed_step::solve(&c, &FixedStep { dt, initial_gap: gap }).unwrap();
-    assert!(o.separated);
-    (o.restitution, o.attractive_duration > 0.0)
+/// The `model ...` arguments of pair_style gran / fix wall/gran.
+fn model_args(c: &Case) -> String {
+    format!("demcontact tangential history {}", c.law_keywords())
 }
 
 /// The core's reference restitution and its fixed-step discretisation error
@@ -110,23 +44,11 @@ fn reference_and_error(law: &Law, pair: &Pair, v0: f64, gap: f64, dt: f64) -> (f
     let err = gaps
         .iter()
         .map(|&g| {
-            let o = fixed_step::solve(&c, &FixedStep { dt, initial_gap: g }).unwrap();
+            let o = fixed::solve(&c, &FixedStep { dt, initial_gap: g }).unwrap();
             (o.restitution - e_ref).abs()
         })
         .fold(0.0, f64::max);
     (e_ref, err)
-}
-
-/// Elastic contact time (linear: π sqrt(m*/k); Hertz: 3.21807 t0) [s].
-fn contact_time(pair: &Pair, law: NormalModel, v0: f64) -> f64 {
-    let m = pair.effective_mass;
-    match law {
-        NormalModel::Linear => std::f64::consts::PI * (m / LINEAR_K).sqrt(),
-        _ => {
-            let k = 4.0 / 3.0 * pair.effective_young * pair.effective_radius.sqrt();
-            3.21807 * (m * v0 * v0 / k).powf(0.4) / v0
-        }
-    }
 }
 
 /// Number of steps that covers the approach and the contact (3 elastic
@@ -146,12 +68,7 @@ struct Measured {
 /// Runs the two-sphere deck; returns LIGGGHTS's restitution and the pair.
 fn collide(host: Host, c: &Case, gap: f64, dt: f64, tag: &str) -> Measured {
     let dir = scratch(tag);
-    let pair0 = Pair::from_bodies(
-        &Body::sphere(YOUNG, POISSON, c.r1, c.rho1),
-        &Body::sphere(YOUNG, POISSON, c.r2, c.rho2),
-        FRICTION,
-    )
-    .unwrap();
+    let pair0 = c.pair();
     let px = match host {
         Host::MpiLauncher(n) | Host::MpiPreload(n) => n,
         _ => 1,
@@ -171,7 +88,7 @@ fn collide(host: Host, c: &Case, gap: f64, dt: f64, tag: &str) -> Measured {
         ("dt", dt),
         ("steps", steps(&pair0, c.law, c.v, gap, dt) as f64),
     ]);
-    v.push(("model", c.model_args()));
+    v.push(("model", model_args(c)));
     v.push(("out", "pair".into()));
     let (r, out) = run_ok(host, &dir, &deck("two_spheres.in"), &v);
     if px == 2 {
@@ -253,12 +170,7 @@ fn cases() -> Vec<Case> {
 
 /// dt: the elastic contact resolved by 400 steps.
 fn dt_for(c: &Case) -> f64 {
-    let pair = Pair::from_bodies(
-        &Body::sphere(YOUNG, POISSON, c.r1, c.rho1),
-        &Body::sphere(YOUNG, POISSON, c.r2, c.rho2),
-        FRICTION,
-    )
-    .unwrap();
+    let pair = c.pair();
     contact_time(&pair, c.law, c.v) / 400.0
 }
 
@@ -339,12 +251,7 @@ fn restitution_is_the_same_for_all_ways_of_loading_and_two_mpi_ranks() {
 /// Runs the sphere–wall deck (fix wall/gran with model demcontact).
 fn hit_wall(c: &Case, gap: f64, dt: f64, tag: &str) -> Measured {
     let dir = scratch(tag);
-    let pair0 = Pair::from_bodies(
-        &Body::sphere(YOUNG, POISSON, c.r1, c.rho1),
-        &Body::wall(YOUNG, POISSON),
-        FRICTION,
-    )
-    .unwrap();
+    let pair0 = c.wall_pair();
     let mut v = vars(&[
         ("r", c.r1),
         ("rho", c.rho1),
@@ -359,7 +266,7 @@ fn hit_wall(c: &Case, gap: f64, dt: f64, tag: &str) -> Measured {
     ]);
     // pair style and wall: the same model; the wall's model options follow
     // its primitive definition
-    let args = c.model_args();
+    let args = model_args(c);
     let (head, opts) = args.split_at(args.find(" law ").unwrap());
     v.push(("model", args.clone()));
     v.push(("wallmodel", head.to_string()));
@@ -385,12 +292,7 @@ fn hit_wall(c: &Case, gap: f64, dt: f64, tag: &str) -> Measured {
 fn sphere_wall_restitution_equals_the_core_fixed_step_prediction() {
     let mut report = Vec::new();
     for (i, c) in cases().iter().filter(|c| c.r1 == c.r2).enumerate() {
-        let pair = Pair::from_bodies(
-            &Body::sphere(YOUNG, POISSON, c.r1, c.rho1),
-            &Body::wall(YOUNG, POISSON),
-            FRICTION,
-        )
-        .unwrap();
+        let pair = c.wall_pair();
         let dt = contact_time(&pair, c.law, c.v) / 400.0;
         let gap = 13.9 * c.v * dt;
         let m = hit_wall(c, gap, dt, &format!("w{i}"));
@@ -485,12 +387,7 @@ fn tsuji_overlap_equals_liggghts_builtin_hertz() {
             // the same deck with LIGGGHTS's model hertz (no tangential
             // motion in a head-on collision)
             let dir = scratch(&format!("h{i}"));
-            let pair = Pair::from_bodies(
-                &Body::sphere(YOUNG, POISSON, c.r1, c.rho1),
-                &Body::sphere(YOUNG, POISSON, c.r2, c.rho2),
-                FRICTION,
-            )
-            .unwrap();
+            let pair = c.pair();
             let mut v = vars(&[
                 ("px", 1.0),
                 ("r1", c.r1),
