@@ -57,13 +57,18 @@ struct Measured {
 }
 
 fn collide(host: Host, c: &Case, tag: &str) -> Measured {
+    collide_with(host, c, tag, &[("style", style(c))])
+}
+
+/// The collision of `c` with `style` (and the deck's other variables)
+/// given by `with`.
+fn collide_with(host: Host, c: &Case, tag: &str, with: &[(&'static str, String)]) -> Measured {
     let dir = scratch(tag);
     let gap = 0.37 * c.v * steps(c, 0.0).0;
     let (dt, steps) = steps(c, gap);
     let px = if host == Host::MpiLauncher { 2 } else { 1 };
     let f = |x: f64| format!("{x:e}");
-    let vars: Vec<(&str, String)> = vec![
-        ("style", style(c)),
+    let mut vars: Vec<(&str, String)> = vec![
         ("px", px.to_string()),
         ("r1", f(c.r1)),
         ("r2", f(c.r2)),
@@ -79,6 +84,7 @@ fn collide(host: Host, c: &Case, tag: &str) -> Measured {
         ("steps", steps.to_string()),
         ("out", "pair".into()),
     ];
+    vars.extend_from_slice(with);
     let out = run(host, &dir, &vars);
     let t = text(&dir, &out);
     assert!(out.status.success() && !t.contains("ERROR"), "{host:?} failed:\n{t}");
@@ -260,6 +266,75 @@ fn sphere_inside_a_cylinder_uses_the_concave_contact_radius() {
         "sphere-cylinder: worst relative difference from the core {:e}",
         wall_cases(Some(0.05))
     );
+}
+
+/// LAMMPS's own `gran/hertz/history` is the core's viscoelastic Hertz law:
+/// its normal force sqrt(R* δ) (k_n δ − m* γ_n v_n) is k δ^{3/2} + c δ^{1/2} δ'
+/// with k = k_n sqrt(R*), k_n = 4/3 E*, and c = m* γ_n sqrt(R*) (Kuwabara &
+/// Kono; docs/physics.md). With γ_n = d k t0 / (m* sqrt(R*)) from the core's
+/// calibration d of `law viscoelastic` (d = c t0 sqrt(δ0) / m* = c / (k t0),
+/// src/model/viscoelastic.rs) it gives the same collision as `pair_style
+/// demcontact law viscoelastic`: under the overlap criterion without
+/// `limit_damping`, under the force criterion (F_n = max(0, F_s + F_d)) with
+/// it. Equal to 1e-9: the two evaluate equivalent formulas in a different
+/// order (rounding only; observed: equal in all 17 digits printed); this is
+/// the conversion of docs/lammps.md's gran/hertz/history rows.
+#[test]
+fn gran_hertz_history_is_the_viscoelastic_law() {
+    for (k, (e, separation)) in [
+        (0.3, Separation::Overlap),
+        (0.7, Separation::Overlap),
+        (0.3, Separation::Force),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let c = Case::equal(NormalModel::Viscoelastic, separation, e, 1.0);
+        let ours = collide(Host::Launcher, &c, &format!("visco{k}"));
+        let p = Pair {
+            effective_mass: ours.m1 * ours.m2 / (ours.m1 + ours.m2),
+            ..c.pair()
+        };
+        let d = demcontact::calibration::calibrate(c.law, separation, e).unwrap();
+        let kn = 4.0 / 3.0 * p.effective_young;
+        let spring = kn * p.effective_radius.sqrt();
+        let t0 = (p.effective_mass * c.v * c.v / spring).powf(0.4) / c.v;
+        let gamma_n = d * spring * t0 / (p.effective_mass * p.effective_radius.sqrt());
+        let limit = if separation == Separation::Force {
+            " limit_damping"
+        } else {
+            ""
+        };
+        let builtin = collide_with(
+            Host::Launcher,
+            &c,
+            &format!("hh{k}"),
+            &[
+                (
+                    "style",
+                    format!("gran/hertz/history {kn:e} NULL {gamma_n:e} NULL {FRICTION:e} 1{limit}"),
+                ),
+                ("builtin", "2".into()),
+            ],
+        );
+        let rel = (builtin.e - ours.e).abs() / ours.e;
+        assert!(
+            rel < 1e-9,
+            "e = {e} {separation:?}: gran/hertz/history {}, demcontact viscoelastic {} (rel {rel:e})",
+            builtin.e,
+            ours.e
+        );
+        eprintln!(
+            "e = {e} {separation:?}: gran/hertz/history {} (rel {rel:.1e})",
+            builtin.e
+        );
+        let pull = builtin.forces.iter().cloned().fold(f64::INFINITY, f64::min);
+        assert_eq!(
+            pull < 0.0,
+            separation == Separation::Overlap,
+            "{separation:?}: least force {pull}"
+        );
+    }
 }
 
 #[test]
