@@ -5,6 +5,9 @@
 #[path = "liggghts/harness.rs"]
 mod harness;
 
+#[path = "hosts/messages.rs"]
+mod messages;
+
 use harness::{run, scratch, text, Host};
 
 /// Two spheres about to touch; `{prelude}`, `{model}`, `{e}`, `{dt}`,
@@ -470,53 +473,17 @@ fn messages_name_a_parameter_sweep() {
             ..OK
         },
     ));
-    let (mut refused, mut unnamed, mut internal) = (0, Vec::new(), Vec::new());
+    let mut refused = Vec::new();
     for (i, (case, d)) in decks.iter().enumerate() {
         let (code, t) = outcome(d, &format!("sweep{i}"));
         assert!(code.is_some(), "{case}: ended by a signal:\n{t}");
-        let Some(line) = t
+        if let Some(line) = t
             .lines()
             .find(|l| l.starts_with("ERROR") && l.contains("model demcontact"))
-        else {
-            continue;
-        };
-        refused += 1;
-        if !names_a_parameter(line) {
-            unnamed.push(format!("{case}: {line}"));
-        }
-        if line.contains(" t = ") || line.contains("t = NaN") || line.contains("subdivision") {
-            internal.push(format!("{case}: {line}"));
+        {
+            refused.push((case.clone(), line.to_string()));
         }
     }
-    eprintln!(
-        "sweep: {} decks, {refused} refused by the model, {} naming no parameter, {} with internals",
-        decks.len(),
-        unnamed.len(),
-        internal.len()
-    );
+    let refused = messages::check_sweep(decks.len(), refused);
     assert!(refused > 10, "{refused}");
-    assert!(unnamed.is_empty(), "{unnamed:#?}");
-    assert!(internal.is_empty(), "{internal:#?}");
-}
-
-/// A message names a parameter: `name = value` with a name of letters,
-/// digits, `_`, `.` or `[k]` other than the time `t`, or a table entry
-/// `name i j = value`.
-fn names_a_parameter(msg: &str) -> bool {
-    msg.match_indices(" = ").any(|(at, _)| {
-        let mut head = &msg[..at];
-        while let Some(p) = head.rfind(' ') {
-            let index = &head[p + 1..];
-            if index.is_empty() || !index.chars().all(|c| c.is_ascii_digit()) {
-                break;
-            }
-            head = &head[..p];
-        }
-        let name: String = head
-            .chars()
-            .rev()
-            .take_while(|c| c.is_ascii_alphanumeric() || "_.[]".contains(*c))
-            .collect();
-        !name.is_empty() && name != "t" && name.chars().any(|c| c.is_ascii_alphabetic())
-    })
 }

@@ -7,6 +7,9 @@
 #[path = "yade/common.rs"]
 mod common;
 
+#[path = "hosts/messages.rs"]
+mod messages;
+
 use serde_json::Value;
 
 fn load(path: &std::path::Path) -> Value {
@@ -369,52 +372,15 @@ fn yade_messages_name_a_parameter_sweep() {
     common::run_yade(&dir, 1, "sweep.py", &[out.to_str().unwrap()]);
     let r = load(&out);
     let cases = r.as_array().unwrap();
-    let (mut refused, mut unnamed, mut internal) = (0, Vec::new(), Vec::new());
-    for c in cases {
-        let Some(msg) = c["message"].as_str() else {
-            continue;
-        };
-        refused += 1;
-        if !names_a_parameter(msg) {
-            unnamed.push(format!("{}: {msg}", c["case"]));
-        }
-        if msg.contains(" t = ") || msg.contains("t = NaN") || msg.contains("subdivision") {
-            internal.push(format!("{}: {msg}", c["case"]));
-        }
-    }
-    eprintln!(
-        "sweep: {} cases, {refused} refused, {} naming no parameter, {} with internals",
+    let refused = messages::check_sweep(
         cases.len(),
-        unnamed.len(),
-        internal.len()
+        cases
+            .iter()
+            .filter_map(|c| c["message"].as_str().map(|m| (c["case"].to_string(), m.to_string()))),
     );
     assert!(
         cases.len() > 200 && refused > 100,
         "{} cases, {refused} refused",
         cases.len()
     );
-    assert!(unnamed.is_empty(), "{unnamed:#?}");
-    assert!(internal.is_empty(), "{internal:#?}");
-}
-
-/// A message names a parameter: `name = value` with a name of letters,
-/// digits, `_`, `.` or `[k]` other than the time `t`, or a table entry
-/// `name i j = value`.
-fn names_a_parameter(msg: &str) -> bool {
-    msg.match_indices(" = ").any(|(at, _)| {
-        let mut head = &msg[..at];
-        while let Some(p) = head.rfind(' ') {
-            let index = &head[p + 1..];
-            if index.is_empty() || !index.chars().all(|c| c.is_ascii_digit()) {
-                break;
-            }
-            head = &head[..p];
-        }
-        let name: String = head
-            .chars()
-            .rev()
-            .take_while(|c| c.is_ascii_alphanumeric() || "_.[]".contains(*c))
-            .collect();
-        !name.is_empty() && name != "t" && name.chars().any(|c| c.is_ascii_alphabetic())
-    })
 }

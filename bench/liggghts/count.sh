@@ -28,36 +28,14 @@ if [ ! -f "$bed" ]; then
     { echo "writing the bed failed, see $out/bed.log" >&2; exit 1; }
 fi
 
-events=Ir,D1mr,D1mw,DLmr,DLmw,Bcm,Bim
 count() { # model: prints the inclusive event counts of the pair style
-  local f="$out/callgrind.$1.out"
-  valgrind --tool=callgrind --cache-sim=yes --branch-sim=yes --callgrind-out-file="$f" \
+  callgrind_count "$out/callgrind.$1" "PairGranProxy::compute_force" \
     "$exe" -in bench/liggghts/profile.in -var model "$1 tangential history" -var data "$bed" \
-    -var steps "$steps" -echo none -log none >"$out/callgrind.$1.log" 2>&1 ||
-    { echo "run failed, see $out/callgrind.$1.log" >&2; exit 1; }
-  # one line per function: the counts (with "(x%)" after non-zero ones, "." for none)
-  # (awk reads to the end: an early exit would kill the annotator with SIGPIPE)
-  callgrind_annotate --inclusive=yes --show="$events" "$f" | sed 's/([^)]*)//g' |
-    awk '/PairGranProxy::compute_force/ && !done {
-      for (k = 1; k <= 7; k++) { v = $k; gsub(",", "", v); if (v == ".") v = 0; printf "%s ", v }
-      print ""; done = 1 }'
+    -var steps "$steps" -echo none -log none
 }
 
 machine
 echo "# $exe -in bench/liggghts/profile.in -var data $bed -var steps $steps, under valgrind --tool=callgrind --cache-sim=yes --branch-sim=yes"
 h=$(count hertz)
 d=$(count demcontact)
-awk -v h="$h" -v d="$d" 'BEGIN {
-  split(h, a, " "); split(d, b, " ")
-  # a[1] Ir, a[2] D1mr, a[3] D1mw, a[4] DLmr, a[5] DLmw, a[6] Bcm, a[7] Bim
-  name[1] = "instructions"; name[2] = "L1 data misses"; name[3] = "last-level data misses"
-  name[4] = "mispredicted branches"; name[5] = "estimated cycles"
-  for (s = 1; s <= 2; s++) {
-    for (k = 1; k <= 7; k++) v[k] = (s == 1) ? a[k] : b[k]
-    c[s, 1] = v[1]; c[s, 2] = v[2] + v[3]; c[s, 3] = v[4] + v[5]; c[s, 4] = v[6] + v[7]
-    c[s, 5] = v[1] + 10 * (c[s, 2] + c[s, 4]) + 100 * c[s, 3]
-  }
-  printf "| pair style, inclusive | built-in hertz | demcontact | ratio |\n|---|---|---|---|\n"
-  for (k = 1; k <= 5; k++)
-    printf "| %s | %.3f M | %.3f M | %.3f |\n", name[k], c[1, k] / 1e6, c[2, k] / 1e6, (c[1, k] > 0 ? c[2, k] / c[1, k] : 0)
-}'
+callgrind_table "pair style, inclusive" "built-in hertz" "$h" "$d"
