@@ -78,27 +78,32 @@ fn vars(first: u32, second: u32, restart: u32, drift: f64) -> Vec<(&'static str,
 
 /// The uninterrupted run of `first` + `second` steps and the one continued
 /// by continue_data.in from the data file written after `first` steps (the
-/// pair style's `tangential` model), as RESULT lines; asserts that writing
-/// the data file did not change the run.
-fn data_continuation(tag: &str, first: u32, tangential: &str) -> (String, String) {
+/// pair style's `tangential` model; `write_data ... pair ij`, or `pair ii`
+/// if `per_type`), as RESULT lines; asserts that writing the data file did
+/// not change the run and that it holds the coefficients as pair_coeff words.
+fn data_continuation(tag: &str, first: u32, tangential: &str, per_type: bool) -> (String, String) {
     let dir = scratch(tag);
     let mut v = vars(first, 1000, 0, 0.0);
     v.push(("tangential", tangential.into()));
     let (whole, _) = run(1, &dir, "oblique.in", &v);
     v.push(("data", "1".into()));
+    v.push(("data_pair", if per_type { "ii" } else { "ij" }.into()));
     let (written, _) = run(1, &dir, "oblique.in", &v);
     assert_eq!(written, whole, "writing the data file changed the run");
     let data = std::fs::read_to_string(dir.join("state.data")).unwrap();
+    let (section, line) = if per_type {
+        ("Pair Coeffs", "1")
+    } else {
+        ("PairIJ Coeffs", "1 1")
+    };
     let coeffs = data
-        .split("PairIJ Coeffs")
+        .split(&format!("\n{section}"))
         .nth(1)
-        .unwrap_or_else(|| panic!("no PairIJ Coeffs in the data file:\n{data}"));
-    assert!(
-        coeffs.contains(
-            "1 1 youngs_modulus 5000000 poisson_ratio 0.45000000000000001 restitution 0.5 friction 0.29999999999999999"
-        ),
-        "{coeffs}"
+        .unwrap_or_else(|| panic!("no {section} in the data file:\n{data}"));
+    let words = format!(
+        "\n{line} youngs_modulus 5000000 poisson_ratio 0.45000000000000001 restitution 0.5 friction 0.29999999999999999\n"
     );
+    assert!(coeffs.contains(&words), "{coeffs}");
     let (continued, _) = run(
         1,
         &dir,
@@ -116,17 +121,21 @@ fn data_continuation(tag: &str, first: u32, tangential: &str) -> (String, String
 #[test]
 fn write_data_continues_bitwise_where_no_history_is_lost() {
     // before the contact (touch at about step 460), with friction and spin
-    let (whole, continued) = data_continuation("data-before", 300, "mindlin");
+    let (whole, continued) = data_continuation("data-before", 300, "mindlin", false);
     assert_eq!(continued, whole, "continued from write_data before the contact");
+    // the per-type coefficients (write_data's default, pair ii) are all a
+    // single type has
+    let (_, per_type) = data_continuation("data-ii", 300, "mindlin", true);
+    assert_eq!(per_type, whole, "continued from write_data ... pair ii");
     let spin: f64 = whole.split_whitespace().nth(3).unwrap().parse().unwrap();
     assert!((spin - 30.0).abs() > 1.0, "the tangential force did not act: {whole}");
     // mid-contact (step 700 of 460-1020), frictionless: the normal force
     // depends on the overlap and its rate only
-    let (whole, continued) = data_continuation("data-mid", 700, "none");
+    let (whole, continued) = data_continuation("data-mid", 700, "none", false);
     assert_eq!(continued, whole, "frictionless, continued from write_data mid-contact");
     // ... and with friction the tangential spring's state is lost there,
     // which the comparison sees (it could fail)
-    let (whole, continued) = data_continuation("data-mid-friction", 700, "mindlin");
+    let (whole, continued) = data_continuation("data-mid-friction", 700, "mindlin", false);
     assert_ne!(
         continued, whole,
         "continued mid-contact with friction equals the uninterrupted run: the check is blind"
