@@ -2,10 +2,10 @@
 // (and the place for the next host): everything a host plugin needs that is
 // not specific to one host.
 //
-//  - names: keyword tables of the normal models, tangential models and
-//    separation criteria, taken from the core (dc_*_count/_name/_from_name),
-//    so a model added to the core is usable from every host without a shim
-//    edit;
+//  - names: keyword tables of the normal models, tangential models,
+//    separation criteria and integration modes, taken from the core
+//    (dc_*_count/_name/_from_name), so a model added to the core is usable
+//    from every host without a shim edit;
 //  - config from keywords: a dc_law_config from the host's settings, with the
 //    parameter rules of the core (dc_law_new, dc_law_info) and messages that
 //    name the host's own parameters (a deck keyword, a script attribute);
@@ -53,6 +53,12 @@ inline Choices separations() {
   for (uint32_t k = 0; k < dc_separation_count(); ++k) c.push_back(std::make_pair(dc_separation_name(int(k)), int(k)));
   return c;
 }
+/// How a host step evaluates the law ("point", "step_average").
+inline Choices integrations() {
+  Choices c;
+  for (uint32_t k = 0; k < dc_integration_count(); ++k) c.push_back(std::make_pair(dc_integration_name(int(k)), int(k)));
+  return c;
+}
 
 /// "'a', 'b', 'c'"
 inline std::string quoted_list(const Choices &c) {
@@ -67,6 +73,10 @@ inline std::string normal_model_name(int model) {
 }
 inline std::string separation_name(int s) {
   const char *n = dc_separation_name(s);
+  return n ? n : "?";
+}
+inline std::string integration_name(int i) {
+  const char *n = dc_integration_name(i);
   return n ? n : "?";
 }
 
@@ -121,6 +131,7 @@ struct Settings {
   double reference_speed;   // 0 = not given
   double tangential_stiffness;
   double tangential_damping_ratio;
+  int integration;  // dc_integration
   Settings()
       : normal_model(DC_NORMAL_TSUJI),
         separation(DC_SEPARATION_FORCE),
@@ -129,7 +140,8 @@ struct Settings {
         normal_stiffness(0.0),
         reference_speed(0.0),
         tangential_stiffness(0.0),
-        tangential_damping_ratio(0.0) {}
+        tangential_damping_ratio(0.0),
+        integration(DC_INTEGRATION_POINT) {}
 };
 
 /// A core message with the core's parameter name at its start (e.g.
@@ -169,6 +181,20 @@ inline std::string rename_parameter(std::string core, const char *parameter, con
     at += host.size() + 3;
   }
   return core;
+}
+
+/// The integration mode named `name`, by the core (dc_integration_from_name):
+/// false with the core's message (naming the parameter and the allowed
+/// names) in `why`, its parameter written as the host's `host_name`.
+inline bool integration_from_name(const char *name, const std::string &host_name, int &out, std::string &why) {
+  dc_integration v = DC_INTEGRATION_POINT;
+  dc_error err;
+  if (dc_integration_from_name(name, &v, &err) == DC_OK) {
+    out = v;
+    return true;
+  }
+  why = rename_parameter(err.message, "integration", host_name);
+  return false;
 }
 
 inline std::string number(double v) {
@@ -231,6 +257,7 @@ inline dc_law *make_law(const Settings &s, const Names &n, std::string &why, dc_
   c.reference_speed = s.reference_speed;
   c.tangential_stiffness = s.tangential_stiffness;
   c.tangential_damping_ratio = s.tangential_damping_ratio;
+  c.integration = s.integration;
   dc_law *out = NULL;
   dc_error err;
   const dc_status st = dc_law_new(&c, &out, &err);

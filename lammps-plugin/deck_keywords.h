@@ -33,7 +33,7 @@ inline const demcontact::host::Names &names() {
 
 /// The law keywords, for "unknown keyword" messages.
 inline const char *law_keywords() {
-  return "law, separation, tangential, stiffness, reference_speed, tangential_stiffness, "
+  return "law, separation, tangential, integration, stiffness, reference_speed, tangential_stiffness, "
          "tangential_damping_ratio, max_impact_speed";
 }
 
@@ -67,6 +67,10 @@ inline bool law_keyword(LAMMPS_NS::Error *error, const char *who, const std::str
   if (key == "law") s.normal_model = choice(error, who, normal_models(), key, value);
   else if (key == "separation") s.separation = choice(error, who, separations(), key, value);
   else if (key == "tangential") s.tangential_model = choice(error, who, tangential_models(), key, value);
+  else if (key == "integration") {
+    std::string why;
+    if (!integration_from_name(value, key, s.integration, why)) error->all(FLERR, std::string(who) + ": " + why);
+  }
   else if (key == "stiffness") s.normal_stiffness = number(error, who, key, value);
   else if (key == "reference_speed") s.reference_speed = number(error, who, key, value);
   else if (key == "tangential_stiffness") s.tangential_stiffness = number(error, who, key, value);

@@ -1,7 +1,7 @@
 // pair_demcontact.cpp - see pair_demcontact.h for what this shim owns.
 //
 // Deck syntax (docs/lammps.md):
-//   pair_style demcontact [law L] [separation S] [tangential T] [stiffness k]
+//   pair_style demcontact [law L] [separation S] [tangential T] [integration I] [stiffness k]
 //                         [reference_speed v] [tangential_stiffness kt]
 //                         [tangential_damping_ratio r] [max_impact_speed v]
 //   pair_coeff I J [youngs_modulus E] [poisson_ratio nu] [restitution e] [friction mu]
@@ -26,6 +26,7 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -40,9 +41,22 @@ PairDemContact::PairDemContact(LAMMPS *lmp) : PairGranHookeHistory(lmp) {
   size_history = DC_CONTACT_STATE_DOUBLES;
   max_impact_speed_ = 10.0;
   restartinfo = 1;
-  // The state is the tangential spring force on i: it changes sign with the
-  // roles of i and j, which is LAMMPS's default transfer.
-  nondefault_history_transfer = 0;
+  // The state holds the tangential spring force on i, which changes sign
+  // with the roles of i and j, and the step average's last rate, force and
+  // reach, which do not: LAMMPS's default transfer negates every value, so
+  // the pair transfers its own (transfer_history).
+  nondefault_history_transfer = 1;
+}
+
+// The history of the pair seen from the other atom (FixNeighHistory, when it
+// re-stores a pair from j's side): the tangential force on i is minus that
+// on j, the rest of dc_contact_state is the same from either side.
+void PairDemContact::transfer_history(double *source, double *target) {
+  static_assert(sizeof(dc_contact_state) == DC_CONTACT_STATE_DOUBLES * sizeof(double),
+                "dc_contact_state is a plain array of DC_CONTACT_STATE_DOUBLES doubles");
+  const int ft = offsetof(dc_contact_state, tangential_force) / sizeof(double);
+  const int nft = sizeof(dc_contact_state::tangential_force) / sizeof(double);
+  for (int k = 0; k < size_history; k++) target[k] = k >= ft && k < ft + nft ? -source[k] : source[k];
 }
 
 PairDemContact::~PairDemContact() { free_laws(); }
@@ -379,25 +393,26 @@ double PairDemContact::single(int i, int j, int, int, double rsq, double, double
 // ---- restart: the deck's settings, so that read_restart continues the run --
 
 void PairDemContact::write_restart_settings(FILE *fp) {
-  const int ints[3] = {law_.normal_model, law_.separation, law_.tangential_model};
+  const int ints[4] = {law_.normal_model, law_.separation, law_.tangential_model, law_.integration};
   const double reals[5] = {law_.normal_stiffness, law_.reference_speed, law_.tangential_stiffness,
                            law_.tangential_damping_ratio, max_impact_speed_};
-  fwrite(ints, sizeof(int), 3, fp);
+  fwrite(ints, sizeof(int), 4, fp);
   fwrite(reals, sizeof(double), 5, fp);
 }
 
 void PairDemContact::read_restart_settings(FILE *fp) {
-  int ints[3];
+  int ints[4];
   double reals[5];
   if (comm->me == 0) {
-    utils::sfread(FLERR, ints, sizeof(int), 3, fp, nullptr, error);
+    utils::sfread(FLERR, ints, sizeof(int), 4, fp, nullptr, error);
     utils::sfread(FLERR, reals, sizeof(double), 5, fp, nullptr, error);
   }
-  MPI_Bcast(ints, 3, MPI_INT, 0, world);
+  MPI_Bcast(ints, 4, MPI_INT, 0, world);
   MPI_Bcast(reals, 5, MPI_DOUBLE, 0, world);
   law_.normal_model = ints[0];
   law_.separation = ints[1];
   law_.tangential_model = ints[2];
+  law_.integration = ints[3];
   law_.normal_stiffness = reals[0];
   law_.reference_speed = reals[1];
   law_.tangential_stiffness = reals[2];

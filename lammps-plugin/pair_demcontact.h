@@ -38,6 +38,7 @@ class PairDemContact : public PairGranHookeHistory {
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
+  void transfer_history(double *, double *) override;
 
  private:
   // global law settings (pair_style keywords)

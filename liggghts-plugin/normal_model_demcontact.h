@@ -46,6 +46,7 @@
 
 #include <climits>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -93,13 +94,32 @@ void register_enum_setting(Settings &settings, const char *name,
 static const double DEFAULT_MAX_IMPACT_SPEED = 10.0;
 
 /* Layout of the per-contact history this model registers. */
-static const int HISTORY_STATE = 0;  // dc_contact_state, DC_CONTACT_STATE_DOUBLES (3) doubles
+static const int HISTORY_STATE = 0;  // dc_contact_state, DC_CONTACT_STATE_DOUBLES doubles
 static const int HISTORY_LAST_STEP = DC_CONTACT_STATE_DOUBLES;  // step of the last update
 static const int HISTORY_DOUBLES = DC_CONTACT_STATE_DOUBLES + 1;
 
 // The state is evaluated in place in the history (an array of doubles).
 static_assert(sizeof(dc_contact_state) == DC_CONTACT_STATE_DOUBLES * sizeof(double),
               "dc_contact_state must be a plain array of DC_CONTACT_STATE_DOUBLES doubles");
+
+/* LIGGGHTS's names of the history values, one per double of
+   dc_contact_state (in its order) and the step stamp. */
+static const char *const HISTORY_NAMES[] = {
+    "demcontact_tangential_force_x",    "demcontact_tangential_force_y",
+    "demcontact_tangential_force_z",    "demcontact_previous_overlap_rate",
+    "demcontact_previous_normal_force", "demcontact_previous_reach",
+    "demcontact_last_step"};
+static_assert(sizeof(HISTORY_NAMES) / sizeof(HISTORY_NAMES[0]) == HISTORY_DOUBLES,
+              "one history name per double of dc_contact_state, and the step stamp");
+
+/* LIGGGHTS's newton flag of history value k: "1" (the value changes sign
+   when i and j swap) for the tangential spring force on i, "0" for the
+   rest (the step average's rate, force and reach are the same seen from
+   either body; the step stamp). */
+inline const char *history_newton_flag(int k) {
+  const size_t at = size_t(k) * sizeof(double), ft = offsetof(dc_contact_state, tangential_force);
+  return at >= ft && at < ft + sizeof(dc_contact_state::tangential_force) ? "1" : "0";
+}
 
 }  // namespace demcontact_liggghts
 
@@ -114,6 +134,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         cmb_(c),
         law_kind_(DC_NORMAL_TSUJI),
         separation_(DC_SEPARATION_FORCE),
+        integration_(DC_INTEGRATION_POINT),
         stiffness_(0.0),
         reference_speed_(0.0),
         max_impact_speed_(demcontact_liggghts::DEFAULT_MAX_IMPACT_SPEED),
@@ -141,6 +162,8 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
                                                dc_normal_model_name(DC_NORMAL_TSUJI), law_kind_);
     demcontact_liggghts::register_enum_setting(settings, "separation", demcontact::host::separations(),
                                                dc_separation_name(DC_SEPARATION_FORCE), separation_);
+    demcontact_liggghts::register_enum_setting(settings, "integration", demcontact::host::integrations(),
+                                               dc_integration_name(DC_INTEGRATION_POINT), integration_);
     settings.registerDoubleSetting("stiffness", stiffness_, 0.0);
     settings.registerDoubleSetting("reference_speed", reference_speed_, 0.0);
     settings.registerDoubleSetting("max_impact_speed", max_impact_speed_,
@@ -150,15 +173,15 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
 
   void postSettings(IContactHistorySetup *hsetup, ContactModelBase *cmb) {
     // Per-contact state: dc_contact_state (the tangential spring force on i,
-    // whose sign flips when i and j swap: newton flag "1") and the step of
-    // its last update (to recognise a contact that ended while the pair
+    // whose sign flips when i and j swap: newton flag "1"; the step
+    // average's last rate, force and reach, which do not: "0") and the step
+    // of its last update (to recognise a contact that ended while the pair
     // stayed in the neighbour list, see surfacesIntersect).
-    static const char *names[demcontact_liggghts::HISTORY_DOUBLES] = {
-        "demcontact_ft_x", "demcontact_ft_y", "demcontact_ft_z", "demcontact_last_step"};
-    static const char *newton[demcontact_liggghts::HISTORY_DOUBLES] = {"1", "1", "1", "0"};
-    history_offset_ = hsetup->add_history_value(names[0], newton[0]);
+    using demcontact_liggghts::HISTORY_NAMES;
+    using demcontact_liggghts::history_newton_flag;
+    history_offset_ = hsetup->add_history_value(HISTORY_NAMES[0], history_newton_flag(0));
     for (int k = 1; k < demcontact_liggghts::HISTORY_DOUBLES; ++k) {
-      const int off = hsetup->add_history_value(names[k], newton[k]);
+      const int off = hsetup->add_history_value(HISTORY_NAMES[k], history_newton_flag(k));
       if (off != history_offset_ + k)
         error->all(FLERR, "model demcontact: contact history values are not contiguous");
     }
@@ -363,6 +386,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         set.normal_stiffness = stiffness_;
         set.reference_speed = reference_speed_;
         set.tangential_damping_ratio = tangential_damping_ratio_;
+        set.integration = integration_;
         char restitution[64];
         snprintf(restitution, sizeof(restitution), "coefficientRestitution %d %d", i, j);
         std::string why;
@@ -518,6 +542,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
   ContactModelBase *cmb_;
   int law_kind_;
   int separation_;
+  int integration_;
   double stiffness_;
   double reference_speed_;
   double max_impact_speed_;

@@ -117,6 +117,7 @@ const dc_law* law_for(const dc_law_config& config, std::string& why) {
   s.reference_speed = config.reference_speed;
   s.tangential_stiffness = config.tangential_stiffness;
   s.tangential_damping_ratio = config.tangential_damping_ratio;
+  s.integration = config.integration;
   dc_law* made = demcontact::host::make_law(s, ip2_names(), why);
   if (!made) return nullptr;
   laws.emplace_back(config, std::shared_ptr<dc_law>(made, dc_law_free));
@@ -218,7 +219,7 @@ using namespace demcontact_yade;
 class DemContactPhys : public FrictPhys {
  public:
   dc_pair pair;              // effective constants (computed by the core)
-  dc_contact_state state;    // the core's per-contact history (3 doubles)
+  dc_contact_state state;    // the core's per-contact history (DC_CONTACT_STATE_DOUBLES doubles)
   dc_law_config config;      // the law of this interaction (to find it after O.load)
   const dc_law* law;         // shared, immutable, owned by law_for()
   Real fn;                   // signed normal force of the last step (repulsive > 0)
@@ -249,7 +250,7 @@ class DemContactPhys : public FrictPhys {
   void pyRegisterClass(py::object scope) override;
 
   template <class Archive>
-  void serialize(Archive& ar, const unsigned int) {
+  void serialize(Archive& ar, const unsigned int version) {
     boost::serialization::void_cast_register<DemContactPhys, IPhys>();
     ar& boost::serialization::make_nvp("kn", kn);
     serialize_vector(ar, "normalForce", normalForce);
@@ -275,6 +276,13 @@ class DemContactPhys : public FrictPhys {
     ar& boost::serialization::make_nvp("tangentialDampingRatio", config.tangential_damping_ratio);
     ar& boost::serialization::make_nvp("fn", fn);
     ar& boost::serialization::make_nvp("flags", flags);
+    if (version >= 1) {
+      // the step average's state and mode (version 0 archives: point, state 0)
+      ar& boost::serialization::make_nvp("integration", config.integration);
+      ar& boost::serialization::make_nvp("previousOverlapRate", state.previous_overlap_rate);
+      ar& boost::serialization::make_nvp("previousNormalForce", state.previous_normal_force);
+      ar& boost::serialization::make_nvp("previousReach", state.previous_reach);
+    }
     if (Archive::is_loading::value) callPostLoad();
   }
 };
@@ -340,6 +348,7 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
   struct Params {
     std::string law_name = "tsuji";
     std::string separation_name = "force";
+    std::string integration_name = "point";
     std::string tangential_name = "mindlin";
     Real en = 1.0;
     Real kn = 0.0;
@@ -385,6 +394,14 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
     name(dc_normal_model_from_name(prm.law_name.c_str(), &c.normal_model, &err), n.normal_model, prm.law_name);
     name(dc_separation_from_name(prm.separation_name.c_str(), &c.separation, &err), n.separation,
          prm.separation_name);
+    {
+      std::string why;
+      int mode = DC_INTEGRATION_POINT;
+      if (!demcontact::host::integration_from_name(prm.integration_name.c_str(), std::string(kIp2Name) + ".integration",
+                                                   mode, why))
+        throw std::invalid_argument(why);
+      c.integration = mode;
+    }
     name(dc_tangential_model_from_name(prm.tangential_name.c_str(), &c.tangential_model, &err), n.tangential_model,
          prm.tangential_name);
     // the core's rules for the parameters that a law may not read (0 = not
@@ -438,6 +455,7 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
     ar& boost::serialization::make_nvp("tangentialDamping", prm.tangentialDamping);
     ar& boost::serialization::make_nvp("referenceSpeed", prm.referenceSpeed);
     if (version >= 1) ar& boost::serialization::make_nvp("maxImpactSpeed", prm.maxImpactSpeed);
+    if (version >= 2) ar& boost::serialization::make_nvp("integration", prm.integration_name);
     if (Archive::is_loading::value) callPostLoad();
   }
 };
@@ -714,6 +732,9 @@ void DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
       throw std::invalid_argument(std::string(kPhysName) + "." + key + ": " + err.message);
     }
   } else if (key == "tangentialSpringForce") set_vec(state.tangential_force, v);
+  else if (key == "previousOverlapRate") state.previous_overlap_rate = py::extract<Real>(v);
+  else if (key == "previousNormalForce") state.previous_normal_force = py::extract<Real>(v);
+  else if (key == "previousReach") state.previous_reach = py::extract<Real>(v);
   else if (key == "fn") fn = py::extract<Real>(v);
   else FrictPhys::pySetAttr(key, v);
 }
@@ -726,6 +747,9 @@ py::dict DemContactPhys::pyDict() const {
   d["effectiveShear"] = pair.effective_shear;
   d["friction"] = pair.friction;
   d["tangentialSpringForce"] = vec(state.tangential_force);
+  d["previousOverlapRate"] = state.previous_overlap_rate;
+  d["previousNormalForce"] = state.previous_normal_force;
+  d["previousReach"] = state.previous_reach;
   d["fn"] = fn;
   d["flags"] = flags;
   return d;
@@ -734,6 +758,7 @@ py::dict DemContactPhys::pyDict() const {
 void Ip2_FrictMat_FrictMat_DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
   if (key == "law") prm.law_name = py::extract<std::string>(v);
   else if (key == "separation") prm.separation_name = py::extract<std::string>(v);
+  else if (key == "integration") prm.integration_name = py::extract<std::string>(v);
   else if (key == "tangential") prm.tangential_name = py::extract<std::string>(v);
   else if (key == "en") prm.en = py::extract<Real>(v);
   // checked with the core's rules by callPostLoad (after every set)
@@ -749,6 +774,7 @@ py::dict Ip2_FrictMat_FrictMat_DemContactPhys::pyDict() const {
   py::dict d = IPhysFunctor::pyDict();
   d["law"] = prm.law_name;
   d["separation"] = prm.separation_name;
+  d["integration"] = prm.integration_name;
   d["tangential"] = prm.tangential_name;
   d["en"] = prm.en;
   d["kn"] = prm.kn;
@@ -809,6 +835,10 @@ void DemContactPhys::pyRegisterClass(py::object scope) {
       {"effectiveShear", "effective shear modulus, 1/G* = (2-nu1)/G1 + (2-nu2)/G2 [Pa]"},
       {"friction", "Coulomb coefficient tan(min(frictionAngle1, frictionAngle2)) [-]"},
       {"tangentialSpringForce", "elastic tangential spring force on body 2 (the core's i), the core's history [N]"},
+      {"previousOverlapRate", "integration='step_average': overlap rate of the last step, the core's history [m/s]"},
+      {"previousNormalForce", "integration='step_average': normal force of the last step, the core's history [N]"},
+      {"previousReach", "integration='step_average': 0 for a fresh contact, else 1 + the part of the next step "
+                        "the last force covered, the core's history [steps]"},
       {"fn", "signed normal force of the last step, repulsive > 0 [N]"},
   };
   for (auto& a : attrs) {
@@ -867,6 +897,9 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
                        "needs referenceSpeed), 'tsuji' (Hertz with Tsuji damping; e independent of speed)");
   add_attr(cls, "separation", "contact end: 'force' (when the normal force returns to zero; never attractive, "
                               "Zhang & Whiten 1996) or 'overlap' (when the overlap returns to zero)");
+  add_attr(cls, "integration", "how a step evaluates the law: 'point' (the force at the step's overlap and "
+                               "half-step velocity, as YADE's own laws; default) or 'step_average' (the force "
+                               "averaged over the step: second order in O.dt, docs/physics.md)");
   add_attr(cls, "en", "requested normal coefficient of restitution, in (0, 1]");
   add_attr(cls, "kn", "normal stiffness of law='linear' [N/m] (> 0)");
   add_attr(cls, "tangential", "tangential model: 'mindlin' (k_t = 8 G* sqrt(R* delta)), 'linear' (k_t = ks) "
@@ -1145,8 +1178,10 @@ void self_check_or_throw() {
 }
 }  // namespace demcontact_yade
 
-// version 1: maxImpactSpeed
-BOOST_CLASS_VERSION(yade::Ip2_FrictMat_FrictMat_DemContactPhys, 1)
+// version 1: maxImpactSpeed; 2: integration
+BOOST_CLASS_VERSION(yade::Ip2_FrictMat_FrictMat_DemContactPhys, 2)
+// version 1: integration and the step average's state
+BOOST_CLASS_VERSION(yade::DemContactPhys, 1)
 BOOST_CLASS_EXPORT_GUID(yade::DemContactPhys, "yade::DemContactPhys")
 BOOST_CLASS_EXPORT_GUID(yade::DemContactMat, "yade::DemContactMat")
 BOOST_CLASS_EXPORT_GUID(yade::Ip2_FrictMat_FrictMat_DemContactPhys, "yade::Ip2_FrictMat_FrictMat_DemContactPhys")

@@ -6,7 +6,7 @@
 # cases.json: a list of dicts, one collision each:
 #   kind      'spheres' | 'fixedsphere' | 'wall' | 'facet'
 #   model     'demcontact' | 'viscel' | 'mindlin'   (default 'demcontact')
-#   law, separation, en, kn, referenceSpeed         (demcontact Ip2 attributes)
+#   law, separation, en, kn, referenceSpeed, integration (demcontact Ip2 attributes)
 #   young, poisson, density1, density2, r1, r2      (material, radii [m])
 #   speed     relative impact speed [m/s]; gap: initial surface gap [m]; dt [s]
 # results.json: per case the achieved restitution and force statistics.
@@ -57,6 +57,7 @@ for c in cases:
         kw = dict(law=c['law'], separation=c['separation'], en=c['en'], tangential=c.get('tangential', 'mindlin'))
         if 'kn' in c: kw['kn'] = c['kn']
         if 'referenceSpeed' in c: kw['referenceSpeed'] = c['referenceSpeed']
+        if 'integration' in c: kw['integration'] = c['integration']
         ip2, law2 = Ip2_FrictMat_FrictMat_DemContactPhys(**kw), Law2_ScGeom_DemContactPhys_DemContact()
     elif model == 'viscel':
         ip2, law2 = Ip2_ViscElMat_ViscElMat_ViscElPhys(), Law2_ScGeom_ViscElPhys_Basic()
