@@ -467,6 +467,11 @@ fn bad_keywords_stop_with_messages_naming_them() {
         ),
         (
             "style",
+            "demcontact integration midpoint",
+            "integration = \"midpoint\" is invalid: allowed names point, step_average",
+        ),
+        (
+            "style",
             "demcontact max_impact_speed 0",
             "max_impact_speed = 0 is invalid: allowed range (0, inf)",
         ),

@@ -3,8 +3,10 @@
 //! `write_restart`/`read_restart` in a new process, and under `mpirun -np 2`
 //! equals the serial run to the last digit while the pair moves from one
 //! rank to the other during the contact (LAMMPS carries each atom's
-//! neighbour history with it and negates the copy re-stored from the other
-//! atom, which is right for the state: the tangential force on i).
+//! neighbour history with it; the copy re-stored from the other atom is the
+//! pair's transfer_history: the tangential force on i negated, the step
+//! average's rate, force and reach kept). Both with `integration point`
+//! and `step_average`.
 #![cfg(demcontact_host = "lammps")]
 
 #[path = "hosts/workspace.rs"]
@@ -60,35 +62,46 @@ fn run(np: u32, dir: &Path, input: &str, vars: &[(&str, String)]) -> (String, St
     (line, t)
 }
 
-fn vars(first: u32, second: u32, restart: u32, drift: f64) -> Vec<(&'static str, String)> {
+fn vars(first: u32, second: u32, restart: u32, drift: f64, integration: &str) -> Vec<(&'static str, String)> {
     vec![
         ("first", first.to_string()),
         ("second", second.to_string()),
         ("restart", restart.to_string()),
         ("out", "state".into()),
         ("drift", drift.to_string()),
+        ("integration", integration.to_string()),
     ]
 }
 
+/// Both integrations: the step average's state (last rate, normal force
+/// and reach) must survive restarts and rank changes too, and keep its sign
+/// when LAMMPS re-stores a pair from the other atom (transfer_history).
+const INTEGRATIONS: [&str; 2] = ["point", "step_average"];
+
 #[test]
 fn restart_continues_bitwise_mid_contact() {
-    let dir = scratch("restart");
-    // the spheres touch at about step 460 and part at about 1020: stop in the middle
-    let (whole, _) = run(1, &dir, "oblique.in", &vars(700, 1000, 0, 0.0));
-    let (first, _) = run(1, &dir, "oblique.in", &vars(700, 1000, 1, 0.0));
-    assert_eq!(first, whole, "writing the restart changed the run");
-    let (continued, _) = run(
-        1,
-        &dir,
-        "continue.in",
-        &[("out", "state".into()), ("second", "1000".into())],
-    );
-    let _ = std::fs::remove_dir_all(&dir);
-    assert_eq!(continued, whole, "the run continued from the restart differs");
-    // the tangential force acted (the check is not vacuous): sphere 1's
-    // spin is no longer its initial 30 rad/s
-    let spin: f64 = whole.split_whitespace().nth(3).unwrap().parse().unwrap();
-    assert!((spin - 30.0).abs() > 1.0, "{whole}");
+    for integration in INTEGRATIONS {
+        let dir = scratch(&format!("restart-{integration}"));
+        // the spheres touch at about step 460 and part at about 1020: stop in the middle
+        let (whole, _) = run(1, &dir, "oblique.in", &vars(700, 1000, 0, 0.0, integration));
+        let (first, _) = run(1, &dir, "oblique.in", &vars(700, 1000, 1, 0.0, integration));
+        assert_eq!(first, whole, "{integration}: writing the restart changed the run");
+        let (continued, _) = run(
+            1,
+            &dir,
+            "continue.in",
+            &[("out", "state".into()), ("second", "1000".into())],
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+        assert_eq!(
+            continued, whole,
+            "{integration}: the run continued from the restart differs"
+        );
+        // the tangential force acted (the check is not vacuous): sphere 1's
+        // spin is no longer its initial 30 rad/s
+        let spin: f64 = whole.split_whitespace().nth(3).unwrap().parse().unwrap();
+        assert!((spin - 30.0).abs() > 1.0, "{whole}");
+    }
 }
 
 #[test]
@@ -97,24 +110,57 @@ fn mpi_equals_serial_while_the_pair_changes_rank() {
     // (0.5 + drift) of travel; the spheres touch at about step 460 (0.92 ms)
     // and part at about 1020 (2.04 ms): the pair changes rank before the
     // contact, in its middle, near its force-free end and after it.
-    for drift in [8.0, 3.1, 2.0, 1.6] {
-        let dir = scratch(&format!("mpi{drift}"));
-        let (serial, _) = run(1, &dir, "oblique.in", &vars(300, 1500, 0, drift));
-        let (mpi, out) = run(2, &dir, "oblique.in", &vars(300, 1500, 0, drift));
+    for integration in INTEGRATIONS {
+        for drift in [8.0, 3.1, 2.0, 1.6] {
+            let dir = scratch(&format!("mpi{drift}-{integration}"));
+            let (serial, _) = run(1, &dir, "oblique.in", &vars(300, 1500, 0, drift, integration));
+            let (mpi, out) = run(2, &dir, "oblique.in", &vars(300, 1500, 0, drift, integration));
+            let _ = std::fs::remove_dir_all(&dir);
+            assert_eq!(mpi, serial, "{integration}, drift {drift} m/s");
+            // both spheres end on one rank: the pair did change rank
+            let nlocal: Vec<&str> = out
+                .lines()
+                .rev()
+                .find(|l| l.starts_with("Nlocal:"))
+                .unwrap()
+                .split_whitespace()
+                .collect();
+            assert_eq!(
+                nlocal.get(3..7),
+                Some(&["2", "max", "0", "min"][..]),
+                "drift {drift}: {nlocal:?}"
+            );
+        }
+    }
+}
+
+/// Atom sorting re-stores a pair from the other atom: with sphere 2 below
+/// and to the right of sphere 1 (dy < 0), the spatial sort puts sphere 1
+/// first while both sit in one y bin and sphere 2 first otherwise, so a
+/// pair drifting in y through the 6 mm sort bins swaps its roles at the
+/// neighbour-list builds during the contact, and each swap takes its state
+/// from FixNeighHistory's copy stored for the other atom (transfer_history).
+/// The collision is the same, bit for bit, as without sorting: with the
+/// step average, the rate, force and reach must keep their sign in that
+/// copy (LAMMPS's default transfer negates them: measured, that run ends
+/// with sphere 1's vx -0.14451 instead of -0.14194 m/s, while the point
+/// law, whose state is only the tangential force, is unchanged).
+#[test]
+fn atom_sorting_mid_contact_keeps_the_state() {
+    for integration in INTEGRATIONS {
+        let dir = scratch(&format!("sort-{integration}"));
+        let with = |sort: &str| {
+            let mut v = vars(300, 1500, 0, 0.0, integration);
+            v.extend([
+                ("dy", "-0.004".to_string()),
+                ("ydrift", "5".to_string()),
+                ("sort", sort.to_string()),
+            ]);
+            v
+        };
+        let (unsorted, _) = run(1, &dir, "oblique.in", &with("0 0.0"));
+        let (sorted, _) = run(1, &dir, "oblique.in", &with("1 0.006"));
         let _ = std::fs::remove_dir_all(&dir);
-        assert_eq!(mpi, serial, "drift {drift} m/s");
-        // both spheres end on one rank: the pair did change rank
-        let nlocal: Vec<&str> = out
-            .lines()
-            .rev()
-            .find(|l| l.starts_with("Nlocal:"))
-            .unwrap()
-            .split_whitespace()
-            .collect();
-        assert_eq!(
-            nlocal.get(3..7),
-            Some(&["2", "max", "0", "min"][..]),
-            "drift {drift}: {nlocal:?}"
-        );
+        assert_eq!(sorted, unsorted, "{integration}: sorting changed the collision");
     }
 }

@@ -146,12 +146,16 @@ fn restitution_outside_zero_one_is_refused() {
 
 #[test]
 fn unknown_keywords_and_options_are_named() {
-    let cases: [(&str, &[&str]); 8] = [
+    let cases: [(&str, &[&str]); 9] = [
         ("demcontact tangential history lw tsuji", &["lw"]),
         ("demcontact tangential history law tsuij", &["law", "tsuij"]),
         (
             "demcontact tangential history separation never",
             &["separation", "never"],
+        ),
+        (
+            "demcontact tangential history integration midpoint",
+            &["integration", "midpoint"],
         ),
         ("demcontact tangential history law linear", &["law linear", "stiffness"]),
         (

@@ -5,7 +5,10 @@
 //! reference of what the host itself preserves. Neighbour-list rebuilds in
 //! the middle of a frictional contact (every step against only when needed)
 //! leave its result unchanged, and rank migration is covered by
-//! liggghts_collisions.rs (`oblique_collision_migrating_between_ranks_...`).
+//! liggghts_collisions.rs (`oblique_collision_migrating_between_ranks_...`)
+//! and liggghts_step_average.rs. Each with `integration point` (the
+//! default) and `step_average` (whose history also holds the last rate,
+//! normal force and reach).
 #![cfg(demcontact_host = "liggghts")]
 
 #[path = "liggghts/harness.rs"]
@@ -16,6 +19,8 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 const OURS: &str = "demcontact tangential history";
+/// The step average keeps the last rate, force and reach in the history too.
+const OURS_STEP_AVERAGE: &str = "demcontact tangential history integration step_average";
 const BUILTIN: &str = "hertz tangential history";
 /// Settling for 1500 steps (0.03 s: the lattice has fallen and the bed is
 /// in dense, frictional contact), then 1500 more.
@@ -44,6 +49,14 @@ fn final_state(dir: &Path) -> BTreeMap<u64, Vec<u64>> {
 fn common(model: &str, part: &str, between: &str) -> Vec<(&'static str, String)> {
     let mut v = vars(&[]);
     v.push(("model", model.to_string()));
+    // fix wall/gran takes the model's options after the primitive
+    match model.find(" integration ") {
+        Some(at) => {
+            v.push(("wallmodel", model[..at].to_string()));
+            v.push(("wallopts", model[at + 1..].to_string()));
+        }
+        None => v.push(("wallmodel", model.to_string())),
+    }
     v.push(("first", FIRST.into()));
     v.push(("second", SECOND.into()));
     v.push(("part", part.into()));
@@ -82,7 +95,7 @@ fn differing(a: &BTreeMap<u64, Vec<u64>>, b: &BTreeMap<u64, Vec<u64>>) -> usize 
 
 #[test]
 fn reset_timestep_keeps_every_contact_bitwise_as_the_builtin_model_does() {
-    for (model, tag) in [(BUILTIN, "hertz"), (OURS, "ours")] {
+    for (model, tag) in [(BUILTIN, "hertz"), (OURS, "ours"), (OURS_STEP_AVERAGE, "ours-sa")] {
         let straight = in_one_process(model, "print no_operation", &format!("straight-{tag}"));
         let reset = in_one_process(model, "reset_timestep 0", &format!("reset-{tag}"));
         let n = differing(&straight, &reset);
@@ -92,7 +105,7 @@ fn reset_timestep_keeps_every_contact_bitwise_as_the_builtin_model_does() {
 
 #[test]
 fn restart_keeps_every_contact_bitwise_as_the_builtin_model_does() {
-    for (model, tag) in [(BUILTIN, "hertz"), (OURS, "ours")] {
+    for (model, tag) in [(BUILTIN, "hertz"), (OURS, "ours"), (OURS_STEP_AVERAGE, "ours-sa")] {
         let straight = in_one_process(model, "print no_operation", &format!("rstraight-{tag}"));
         let restarted = through_a_restart(model, &format!("restart-{tag}"));
         let n = differing(&straight, &restarted);
@@ -112,45 +125,105 @@ fn restart_keeps_every_contact_bitwise_as_the_builtin_model_does() {
 /// first digits).
 #[test]
 fn neighbour_list_rebuilds_keep_the_contact_history() {
-    let run_with = |neigh: &str, tag: &str| {
-        let dir = scratch(tag);
-        let mut v = vars(&[
-            ("px", 1.0),
-            ("r1", 0.005),
-            ("r2", 0.005),
-            ("rho1", 2500.0),
-            ("rho2", 2500.0),
-            ("young", 5e6),
-            ("poisson", 0.45),
-            ("e", 0.5),
-            ("mu", 0.5),
-            ("v", 1.0),
-            ("gap", 1e-4),
-            ("dt", 1e-6),
-            ("steps", 3000.0),
-            ("dy", 0.004),
-            ("spin", 50.0),
-        ]);
-        v.push(("model", OURS.to_string()));
-        v.push(("out", "oblique".into()));
-        v.push(("neigh", neigh.into()));
-        let (r, out) = run_ok(Host::Launcher, &dir, &deck("two_spheres.in"), &v);
-        let _ = std::fs::remove_dir_all(&dir);
-        (r, out)
-    };
-    let (every, out_every) = run_with("delay 0 every 1 check no", "neigh-every");
-    let (needed, out_needed) = run_with("delay 0 every 1 check yes", "neigh-needed");
-    let builds = |out: &str| -> u64 {
-        out.lines()
-            .find_map(|l| l.strip_prefix("Neighbor list builds = "))
-            .and_then(|n| n.trim().parse().ok())
-            .unwrap_or_else(|| panic!("no neighbour-list count in:\n{out}"))
-    };
-    assert!(builds(&out_every) >= 3000, "{out_every}");
-    assert!(builds(&out_needed) <= 2, "{out_needed}");
-    // friction acted: the spins changed
-    assert!((every["wz1"] - 50.0).abs() > 1.0, "{every:?}");
-    for k in ["w1", "w2", "vy1", "vy2", "wz1", "wz2"] {
-        assert_eq!(every[k].to_bits(), needed[k].to_bits(), "{k}: {every:?} vs {needed:?}");
+    for (model, name) in [(OURS, "point"), (OURS_STEP_AVERAGE, "sa")] {
+        let run_with = |neigh: &str, tag: &str| {
+            let dir = scratch(tag);
+            let mut v = vars(&[
+                ("px", 1.0),
+                ("r1", 0.005),
+                ("r2", 0.005),
+                ("rho1", 2500.0),
+                ("rho2", 2500.0),
+                ("young", 5e6),
+                ("poisson", 0.45),
+                ("e", 0.5),
+                ("mu", 0.5),
+                ("v", 1.0),
+                ("gap", 1e-4),
+                ("dt", 1e-6),
+                ("steps", 3000.0),
+                ("dy", 0.004),
+                ("spin", 50.0),
+            ]);
+            v.push(("model", model.to_string()));
+            v.push(("out", "oblique".into()));
+            v.push(("neigh", neigh.into()));
+            let (r, out) = run_ok(Host::Launcher, &dir, &deck("two_spheres.in"), &v);
+            let _ = std::fs::remove_dir_all(&dir);
+            (r, out)
+        };
+        let (every, out_every) = run_with("delay 0 every 1 check no", &format!("neigh-every-{name}"));
+        let (needed, out_needed) = run_with("delay 0 every 1 check yes", &format!("neigh-needed-{name}"));
+        let builds = |out: &str| -> u64 {
+            out.lines()
+                .find_map(|l| l.strip_prefix("Neighbor list builds = "))
+                .and_then(|n| n.trim().parse().ok())
+                .unwrap_or_else(|| panic!("no neighbour-list count in:\n{out}"))
+        };
+        assert!(builds(&out_every) >= 3000, "{out_every}");
+        assert!(builds(&out_needed) <= 2, "{out_needed}");
+        // friction acted: the spins changed
+        assert!((every["wz1"] - 50.0).abs() > 1.0, "{every:?}");
+        for k in ["w1", "w2", "vy1", "vy2", "wz1", "wz2"] {
+            assert_eq!(
+                every[k].to_bits(),
+                needed[k].to_bits(),
+                "{model} {k}: {every:?} vs {needed:?}"
+            );
+        }
+    }
+}
+
+/// Atom sorting re-stores a pair from the other atom: with sphere 2 below
+/// and to the right of sphere 1 (dy < 0), LIGGGHTS's spatial sort puts
+/// sphere 1 first while both sit in one y bin and sphere 2 first otherwise,
+/// so the pair, drifting in y through the 6 mm sort bins, swaps its roles at
+/// the neighbour-list builds during the contact, and its history is then
+/// the copy made for the other atom (negated where the newton flag is 1).
+/// The collision is the same, bit for bit, as without sorting, for both
+/// integrations: the step average's rate, force and reach must have flag 0
+/// (measured with flag 1 for them: sphere 1 ends at vx -0.18561 instead of
+/// -0.18731 m/s; the point law is unchanged, since only its tangential
+/// force is in the history).
+#[test]
+fn atom_sorting_mid_contact_keeps_the_contact_history() {
+    for (model, name) in [(OURS, "point"), (OURS_STEP_AVERAGE, "sa")] {
+        let run_with = |sort: &str, tag: &str| {
+            let dir = scratch(tag);
+            let mut v = vars(&[
+                ("px", 1.0),
+                ("r1", 0.005),
+                ("r2", 0.005),
+                ("rho1", 2500.0),
+                ("rho2", 2500.0),
+                ("young", 5e6),
+                ("poisson", 0.45),
+                ("e", 0.5),
+                ("mu", 0.5),
+                ("v", 1.0),
+                ("gap", 1e-4),
+                ("dt", 2e-6),
+                ("steps", 1500.0),
+                ("dy", -0.004),
+                ("spin", 50.0),
+                ("ydrift", 10.0),
+            ]);
+            v.push(("model", model.to_string()));
+            v.push(("out", "sorted".into()));
+            v.push(("sort", sort.into()));
+            let (r, _) = run_ok(Host::Launcher, &dir, &deck("two_spheres.in"), &v);
+            let _ = std::fs::remove_dir_all(&dir);
+            r
+        };
+        let unsorted = run_with("0 0.0", &format!("unsorted-{name}"));
+        let sorted = run_with("1 0.006", &format!("sorted-{name}"));
+        assert!((unsorted["wz1"] - 50.0).abs() > 1.0, "{unsorted:?}");
+        for k in ["w1", "w2", "vy1", "vy2", "wz1", "wz2"] {
+            assert_eq!(
+                sorted[k].to_bits(),
+                unsorted[k].to_bits(),
+                "{model} {k}: sorted {sorted:?} vs unsorted {unsorted:?}"
+            );
+        }
     }
 }

@@ -183,3 +183,69 @@ fn two_spheres_and_wall_match_the_core_and_the_targets() {
         failures.join("\n")
     );
 }
+
+/// The step average's history under MPI: an oblique, frictional collision
+/// with spin whose pair drifts across the boundary between two ranks
+/// (sphere 1 migrates mid-contact, its history travelling with it, and the
+/// pair is evaluated from the other atom's side after it: the rate, force
+/// and reach keep their sign, the tangential force flips), and the stock
+/// binary with the plugin preloaded: velocities and spins after the
+/// collision equal the one-rank launcher's to rounding (1e-12 of their
+/// scale, as liggghts_collisions.rs's point-integration test).
+#[test]
+fn step_average_migrating_between_ranks_matches_one_rank() {
+    let run_with = |host: Host, px: f64, tag: &str| {
+        let dir = scratch(tag);
+        let mut v = vars(&[
+            ("px", px),
+            ("r1", 0.005),
+            ("r2", 0.005),
+            ("rho1", 2500.0),
+            ("rho2", 2500.0),
+            ("young", YOUNG),
+            ("poisson", POISSON),
+            ("e", E),
+            ("mu", FRICTION),
+            ("v", 1.0),
+            ("gap", 1e-4),
+            // about 40 steps per contact (t_c = 0.6 ms)
+            ("dt", 1.5e-5),
+            ("steps", 200.0),
+            // sphere 1 (centre at -5.05 mm) crosses x = 0 mid-contact
+            ("drift", 10.0),
+            ("dy", 0.004),
+            ("spin", 50.0),
+        ]);
+        v.push((
+            "model",
+            "demcontact tangential history integration step_average".to_string(),
+        ));
+        v.push(("out", "oblique".into()));
+        let (r, out) = run_ok(host, &dir, &deck("two_spheres.in"), &v);
+        let _ = std::fs::remove_dir_all(&dir);
+        (r, out)
+    };
+    let (one, _) = run_with(Host::Launcher, 1.0, "sa-obl1");
+    // frictional and damped: spins and the normal velocity changed
+    assert!((one["wz1"] - 50.0).abs() > 1.0 && one["wz2"].abs() > 1.0, "{one:?}");
+    assert!(one["w1"] < 0.0 && one["w2"] > 0.0, "{one:?}");
+    for host in [Host::MpiLauncher(2), Host::MpiPreload(2), Host::Preload] {
+        let px = if host == Host::Preload { 1.0 } else { 2.0 };
+        let (two, out) = run_with(host, px, &format!("sa-obl{host:?}").replace(['(', ')'], ""));
+        if px == 2.0 {
+            // both spheres end on one rank (they started on two)
+            let nlocal = out.lines().find(|l| l.starts_with("Nlocal:")).unwrap_or("");
+            let w: Vec<&str> = nlocal.split_whitespace().collect();
+            assert_eq!(w.get(1..7), Some(&["1", "ave", "2", "max", "0", "min"][..]), "{nlocal}");
+        }
+        for k in ["w1", "w2", "vy1", "vy2", "wz1", "wz2"] {
+            let scale = if k.starts_with('w') && k.len() == 3 { 50.0 } else { 1.0 };
+            assert!(
+                (two[k] - one[k]).abs() <= 1e-12 * scale,
+                "{host:?} {k}: {} vs one rank {}",
+                two[k],
+                one[k]
+            );
+        }
+    }
+}

@@ -27,6 +27,15 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
             &[".law", "foo", "allowed names linear, hertz, tsuji"],
         ),
         ("separation", "ValueError", &[".separation", "sometimes"]),
+        // the core's message, its parameter in the attribute's name
+        (
+            "integration",
+            "ValueError",
+            &[
+                "Ip2_FrictMat_FrictMat_DemContactPhys.integration = \"midpoint\" is invalid",
+                "allowed names point, step_average",
+            ],
+        ),
         ("tangential", "ValueError", &[".tangential", "sticky"]),
         ("en_zero", "ValueError", &[".en = 0", "(0, 1]"]),
         ("en_above_one", "ValueError", &[".en = 1.5", "(0, 1]"]),

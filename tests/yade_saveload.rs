@@ -1,7 +1,8 @@
 //! O.save / O.load with the demcontact classes in real YADE: the Ip2's
 //! attributes and an interaction's DemContactPhys (pair constants, contact
-//! history) survive XML and gzipped binary archives, and a collision
-//! continued after loading ends exactly (bitwise) as the uninterrupted one.
+//! history, and with integration='step_average' its last rate, force and
+//! reach) survive XML and gzipped binary archives, and a collision continued
+//! after loading ends exactly (bitwise) as the uninterrupted one.
 #![cfg(demcontact_host = "yade")]
 
 #[path = "yade/common.rs"]
@@ -9,12 +10,29 @@ mod common;
 
 #[test]
 fn yade_save_load_keeps_law_and_contact_state() {
-    let dir = common::scratch("saveload");
+    for integration in ["point", "step_average"] {
+        save_load(integration);
+    }
+}
+
+fn save_load(integration: &str) {
+    let dir = common::scratch(&format!("saveload-{integration}"));
     let out = dir.join("results.json");
-    common::run_yade(&dir, 1, "saveload.py", &[out.to_str().unwrap()]);
+    common::run_yade(&dir, 1, "saveload.py", &[out.to_str().unwrap(), integration]);
     let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out).unwrap()).unwrap();
     assert_eq!(r["nErrors"], 0);
+    assert_eq!(r["ip2"]["integration"], integration);
     let before = &r["before"];
+    // the step average's state, mid-contact: the last rate, force and reach
+    // (1 + the part of the step the last force covered); a point law keeps none
+    let rate = before["previousOverlapRate"].as_f64().unwrap();
+    let force = before["previousNormalForce"].as_f64().unwrap();
+    let reach = before["previousReach"].as_f64().unwrap();
+    if integration == "step_average" {
+        assert!(rate != 0.0 && force > 0.0 && (1.0..=1.5).contains(&reach), "{before}");
+    } else {
+        assert!(rate == 0.0 && force == 0.0 && reach == 0.0, "{before}");
+    }
     // mid-contact, engaged, with a tangential history: the state is not trivial
     assert_eq!(before["flags"], 1, "{before}");
     assert_eq!(r["material"]["cls"], "DemContactMat");

@@ -17,6 +17,7 @@ def attempt(name, fn):
 
 attempt('law', lambda: IP2(law='foo'))
 attempt('separation', lambda: IP2(separation='sometimes'))
+attempt('integration', lambda: IP2(integration='midpoint'))
 attempt('tangential', lambda: IP2(tangential='sticky'))
 attempt('en_zero', lambda: IP2(en=0.0))
 attempt('en_above_one', lambda: IP2(en=1.5))

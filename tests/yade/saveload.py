@@ -1,10 +1,11 @@
 # O.save / O.load of a scene using the demcontact classes, in the middle of a
 # collision (run by tests/yade_saveload.rs):
-#   demcontact-yade -n -x tests/yade/saveload.py results.json
+#   demcontact-yade -n -x tests/yade/saveload.py results.json [integration]
 # Attributes of the Ip2 and the interaction's DemContactPhys (pair constants,
 # contact history) must survive XML and binary archives, and the collision
 # continued after loading must end exactly as the uninterrupted one.
 import json, sys
+integration = sys.argv[2] if len(sys.argv) > 2 else 'point'
 from yade import *
 from yade import utils
 
@@ -20,7 +21,8 @@ def build():
         InsertionSortCollider([Bo1_Sphere_Aabb()]),
         InteractionLoop([Ig2_Sphere_Sphere_ScGeom()],
                         [Ip2_FrictMat_FrictMat_DemContactPhys(law='tsuji', separation='force', en=0.9,
-                                                              tangential='mindlin', tangentialDamping=0.1)],
+                                                              tangential='mindlin', tangentialDamping=0.1,
+                                                              integration=integration)],
                         [Law2_ScGeom_DemContactPhys_DemContact(label='dclaw')]),
         NewtonIntegrator(gravity=(0, 0, 0), damping=0.0),
     ]
