@@ -40,6 +40,7 @@ class PairDemContact : public PairGranHookeHistory {
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
+  void transfer_history(double *, double *) override;
 
  private:
   // global law settings (pair_style keywords)
