@@ -113,7 +113,7 @@ impl Integrator {
         };
         Ok(Collision {
             law: crate::law::Law::new(&c.law.config().with_integration(integration))?,
-            ..c.clone()
+            ..*c
         })
     }
 }

@@ -16,6 +16,7 @@ use nalgebra::Vector3;
 /// (x = y⁴, dx = 4y³ dy): the integrand 4 y^{4p+3} is a polynomial of degree
 /// at most 9 for p ∈ {1/4, 1/2, 3/2}, which the rule integrates exactly
 /// (degree ≤ 23), so the only error is round-off: an independent evaluation.
+#[allow(clippy::excessive_precision)] // the table's digits, as printed there
 fn quadrature_mean(p: f64, a: f64, b: f64) -> f64 {
     // nodes and weights on [−1, 1] (Abramowitz & Stegun, table 25.4)
     const X: [f64; 6] = [
