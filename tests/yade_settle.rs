@@ -4,7 +4,9 @@
 //! initial value by more than 1 % (leapfrog energy measured at half steps),
 //! the bed comes to rest, nothing falls through the floor; -j 1 and -j 2
 //! agree statistically (contact order differs between threads, so not
-//! bitwise: a dense packing amplifies rounding differences).
+//! bitwise: a dense packing amplifies rounding differences). The same with
+//! integration='step_average', compared with the point beds' run-to-run
+//! scatter over five seeds.
 #![cfg(demcontact_host = "yade")]
 
 #[path = "yade/common.rs"]
@@ -13,12 +15,22 @@ mod common;
 use serde_json::Value;
 
 fn settle(threads: usize) -> Value {
-    let dir = common::scratch(&format!("settle-j{threads}"));
+    settle_with(threads, "point", "15485863")
+}
+
+/// The bed of `seed` (radii and positions) with the Ip2's `integration`.
+fn settle_with(threads: usize, integration: &str, seed: &str) -> Value {
+    let dir = common::scratch(&format!("settle-j{threads}-{integration}-{seed}"));
     let out = dir.join("results.json");
     // 20000 steps of 18 us (0.36 s of settling): ~5 s with --release; the
     // unoptimised core is ~50x slower, so a debug build runs a shorter fall.
     let steps = if cfg!(debug_assertions) { "3000" } else { "20000" };
-    common::run_yade(&dir, threads, "settle.py", &[out.to_str().unwrap(), "300", steps]);
+    common::run_yade(
+        &dir,
+        threads,
+        "settle.py",
+        &[out.to_str().unwrap(), "300", steps, "demcontact", integration, seed],
+    );
     serde_json::from_str(&std::fs::read_to_string(out).unwrap()).unwrap()
 }
 
@@ -68,4 +80,49 @@ fn yade_dense_settling_is_bounded_with_one_and_two_threads() {
         (pa - pb).abs() < 0.02 * pa,
         "final potential energy -j1 {pa} vs -j2 {pb}"
     );
+}
+
+/// With integration='step_average' the bed settles by the same checks, to
+/// the same bed: over five seeds (radii and positions), the mean packing
+/// fraction and coordination number of the step-averaged beds differ from
+/// those of the point beds by no more than the point beds' run-to-run
+/// scatter (their range over the seeds). Measured: packing fraction
+/// 0.5037-0.5188 (point, mean 0.5140) and 0.5081-0.5148 (step average,
+/// mean 0.5104); coordination 3.993-4.060 (mean 4.029) and 3.913-4.047
+/// (mean 3.989). Seed by seed the step-averaged bed is the looser in four
+/// of five (packing fraction -0.0037 on average, sample deviation 0.0054:
+/// not significant with five seeds; with the first three alone the
+/// coordination number differed by 0.051 against a range of 0.027).
+#[test]
+fn yade_step_average_settles_the_bed_alike() {
+    if cfg!(debug_assertions) {
+        return; // the beds are not settled in the debug build's shorter fall
+    }
+    let seeds = ["15485863", "32452843", "49979687", "67867967", "86028121"];
+    let mut beds: Vec<Vec<(f64, f64)>> = Vec::new();
+    for integration in ["point", "step_average"] {
+        let mut got = Vec::new();
+        for seed in seeds {
+            let r = settle_with(1, integration, seed);
+            check(&r);
+            got.push((
+                r["packing_fraction"].as_f64().unwrap(),
+                r["coordination"].as_f64().unwrap(),
+            ));
+        }
+        beds.push(got);
+    }
+    for (name, k) in [("packing fraction", 0), ("coordination number", 1)] {
+        let pick = |v: &[(f64, f64)]| -> Vec<f64> { v.iter().map(|b| if k == 0 { b.0 } else { b.1 }).collect() };
+        let (p, a) = (pick(&beds[0]), pick(&beds[1]));
+        let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
+        let scatter = p.iter().cloned().fold(f64::MIN, f64::max) - p.iter().cloned().fold(f64::MAX, f64::min);
+        eprintln!("{name}: point {p:?} (range {scatter:.4}), step_average {a:?}");
+        assert!(
+            (mean(&a) - mean(&p)).abs() <= scatter,
+            "{name}: step_average {} vs point {}, run-to-run scatter {scatter}",
+            mean(&a),
+            mean(&p)
+        );
+    }
 }

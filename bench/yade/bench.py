@@ -15,6 +15,12 @@
 #    wall clock and by YADE's own per-engine timing (O.timingEnabled).
 #    Medians and minima over blocks are robust to other jobs on the machine;
 #    NewtonIntegrator does the same work in both scenes and shows the noise.
+#
+# BENCH_LAWS="a,b" compares two other laws: 'demcontact', 'mindlin',
+# 'demcontact_step_average' (integration='step_average'). BENCH_COUNT=law:
+# instead of 2., one scene of that law, warmed up, then `block` steps with
+# callgrind's counters zeroed just before them (bench/yade/count.sh runs this
+# under valgrind --tool=callgrind; the counts of the dump are those steps).
 import json, math, os, sys, time
 from yade import *
 from yade import utils, geom
@@ -30,8 +36,10 @@ warmup = 200
 rng = _random.Random(15485863)
 
 def laws(name):
-    if name == 'demcontact':
-        return (Ip2_FrictMat_FrictMat_DemContactPhys(law='tsuji', separation='force', en=0.5, tangential='mindlin'),
+    if name.startswith('demcontact'):
+        integration = 'step_average' if name == 'demcontact_step_average' else 'point'
+        return (Ip2_FrictMat_FrictMat_DemContactPhys(law='tsuji', separation='force', en=0.5, tangential='mindlin',
+                                                     integration=integration),
                 Law2_ScGeom_DemContactPhys_DemContact())
     return (Ip2_FrictMat_FrictMat_MindlinPhys(en=0.5, es=0.5), Law2_ScGeom_MindlinPhys_Mindlin())
 
@@ -75,9 +83,24 @@ if not os.path.exists(state):
 else:
     print('reusing the settled state', state)
 
+if os.environ.get('BENCH_COUNT'):
+    name = os.environ['BENCH_COUNT']
+    O.load(state)
+    O.interactions.clear()
+    O.engines = engines(name)
+    O.run(warmup, True)
+    contacts = sum(1 for i in O.interactions if i.isReal)
+    import subprocess
+    subprocess.call(['callgrind_control', '-z', str(os.getpid())], stdout=subprocess.DEVNULL)
+    O.run(block, True)
+    subprocess.call(['callgrind_control', '-d', str(os.getpid())], stdout=subprocess.DEVNULL)
+    print('COUNTED %s %d steps %d contacts' % (name, block, contacts))
+    sys.exit(0)
+LAWS = os.environ.get('BENCH_LAWS', 'demcontact,mindlin').split(',')
+
 # ---- 2. two scenes, alternating blocks ------------------------------------
 scenes = {}
-for name in ['demcontact', 'mindlin']:
+for name in LAWS:
     sid = O.addScene()
     O.switchToScene(sid)
     O.load(state)
@@ -90,7 +113,7 @@ for name in ['demcontact', 'mindlin']:
 O.timingEnabled = True
 runs = []
 for k in range(blocks):
-    for name in (['demcontact', 'mindlin'] if k % 2 == 0 else ['mindlin', 'demcontact']):
+    for name in (LAWS if k % 2 == 0 else LAWS[::-1]):
         O.switchToScene(scenes[name])
         for e in O.engines: e.execTime, e.execCount = 0, 0
         t0 = time.time()
@@ -106,7 +129,7 @@ def median(xs):
     return xs[m] if len(xs) % 2 else 0.5 * (xs[m - 1] + xs[m])
 
 summary = dict(n=n, block=block, blocks=blocks, threads=O.numThreads, laws={})
-for name in ['demcontact', 'mindlin']:
+for name in LAWS:
     O.switchToScene(scenes[name])
     rs = [r for r in runs if r['law'] == name]
     eng = {e: dict(median=median([r['engine_us_per_step'][e] for r in rs]),
@@ -115,7 +138,7 @@ for name in ['demcontact', 'mindlin']:
     summary['laws'][name] = dict(ms_per_step_median=median([r['ms_per_step'] for r in rs]),
                                  ms_per_step_min=min(r['ms_per_step'] for r in rs), contacts=contacts,
                                  potential_interactions=len(O.interactions), engines_us_per_step=eng)
-d, m = summary['laws']['demcontact'], summary['laws']['mindlin']
+d, m = summary['laws'][LAWS[0]], summary['laws'][LAWS[1]]
 summary['ratio_median'] = d['ms_per_step_median'] / m['ms_per_step_median']
 summary['ratio_min'] = d['ms_per_step_min'] / m['ms_per_step_min']
 il = lambda x, k: x['engines_us_per_step']['InteractionLoop'][k]
@@ -123,11 +146,11 @@ summary['ratio_interaction_loop_median'] = il(d, 'median') / il(m, 'median')
 summary['ratio_interaction_loop_min'] = il(d, 'min') / il(m, 'min')
 summary['runs'] = runs
 json.dump(summary, open(out_file, 'w'), indent=1)
-for name in ['demcontact', 'mindlin']:
+for name in LAWS:
     x = summary['laws'][name]
     print('%-10s %.2f ms/step median (min %.2f), %d contacts; engines median us/step: %s'
           % (name, x['ms_per_step_median'], x['ms_per_step_min'], x['contacts'],
              ', '.join('%s %.0f' % (e, v['median']) for e, v in x['engines_us_per_step'].items())))
-print('ratio demcontact/Mindlin, whole step: median %.3f, min %.3f; InteractionLoop: median %.3f, min %.3f (-j %d)'
-      % (summary['ratio_median'], summary['ratio_min'], summary['ratio_interaction_loop_median'],
+print('ratio %s/%s, whole step: median %.3f, min %.3f; InteractionLoop: median %.3f, min %.3f (-j %d)'
+      % (LAWS[0], LAWS[1], summary['ratio_median'], summary['ratio_min'], summary['ratio_interaction_loop_median'],
          summary['ratio_interaction_loop_min'], O.numThreads))
