@@ -67,8 +67,7 @@ fn settle_from(style: &str, steps: u32, seed: &str, height: &str) -> (Vec<Vec<f6
     // to H); coordination number 2 (contacts) / N
     let line = t
         .lines()
-        .filter(|l| l.starts_with("PACKING "))
-        .last()
+        .rfind(|l| l.starts_with("PACKING "))
         .unwrap_or_else(|| panic!("no PACKING line:\n{t}"));
     let w: Vec<f64> = line.split_whitespace().skip(2).map(|w| w.parse().unwrap()).collect();
     let (n, r, side) = (rows.last().unwrap()[5], 0.002, 0.041);

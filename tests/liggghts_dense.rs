@@ -80,8 +80,7 @@ fn a_sphere_squeezed_between_two_others() {
 fn packing(out: &str) -> (f64, f64) {
     let line = out
         .lines()
-        .filter(|l| l.starts_with("PACKING "))
-        .last()
+        .rfind(|l| l.starts_with("PACKING "))
         .unwrap_or_else(|| panic!("no PACKING line:\n{out}"));
     let w: Vec<f64> = line.split_whitespace().skip(2).map(|w| w.parse().unwrap()).collect();
     (w[0], w[1])

@@ -7,6 +7,8 @@
 //! ("Step-averaged force") is printed with `-- --nocapture`, with YADE's
 //! built-in MindlinPhys and ViscElPhys at the same steps.
 #![cfg(demcontact_host = "yade")]
+// `!(x <= t)` on purpose: NaN must fail every check.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 #[path = "yade/common.rs"]
 mod common;

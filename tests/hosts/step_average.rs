@@ -19,6 +19,8 @@
 //!   the worst of 16 touch phases of the same prediction (t_c/30: reported,
 //!   no target).
 #![allow(dead_code)]
+// `!(x <= t)` on purpose: NaN must fail every check.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use demcontact::collision::fixed_step::{self, FixedStep};
 use demcontact::collision::{reference, Collision, Outcome};
