@@ -226,8 +226,11 @@ void PairDemContact::report(int i, int j, const dc_pair &pair, const dc_contact 
 
 // The contact of i and j (touching: the caller checked; x_i - x_j = d, |d|^2
 // = rsq), into `out`; the state is advanced only when `advance`. `lever`:
-// the distances of the contact point from the centres of i and j.
-dc_status PairDemContact::evaluate(int i, int j, const double d[3], double rsq, double *state, bool advance,
+// the distances of the contact point from the centres of i and j. Inlined
+// into compute's loop, where the outputs stay in registers (out of line, the
+// lever arms cost a store and a load each per contact: +1 % of the pair
+// style's instructions, measured).
+__attribute__((always_inline)) inline dc_status PairDemContact::evaluate(int i, int j, const double d[3], double rsq, double *state, bool advance,
                                    dc_force &out, dc_pair &pair, dc_contact &c, double lever[2], dc_error *err) {
   double **v = atom->v, **omega = atom->omega;
   const double *radius = atom->radius, *rmass = atom->rmass;
@@ -301,6 +304,10 @@ void PairDemContact::compute(int eflag, int vflag) {
   int **firsttouch = fix_history->firstflag;
   double **firststate = fix_history->firstvalue;
   if (record_ && (neighbor->ago == 0 || record_stale_)) index_records();
+  // this step's record of the applied forces (null: none kept); a local, so
+  // that the loop tests a register, not a member reloaded after every call
+  dc_force *const records = record_ ? records_.data() : nullptr;
+  const int *const record_at = record_at_.data();
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -328,7 +335,7 @@ void PairDemContact::compute(int eflag, int vflag) {
       const double d[3] = {dx, dy, dz};
       if (evaluate(i, j, d, rsq, state, advance, out, pair, c, lever, &err) != DC_OK)
         report(i, j, pair, c, err.message);
-      if (record_) records_[record_at_[i] + jj] = out;
+      if (records) records[record_at[i] + jj] = out;
       double tor[3];
       demcontact::host::normal_cross_tangential(c.normal, out.tangential_force, tor);
       const double cri = lever[0], crj = lever[1];
