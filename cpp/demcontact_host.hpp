@@ -276,6 +276,22 @@ inline dc_law *make_law(const Settings &s, const Names &n, std::string &why, dc_
   return NULL;
 }
 
+/// Two configurations describe the same law: every field equal (the doubles
+/// bit for bit). Field by field, not memcmp: dc_law_config has padding after
+/// its last field, whose bytes are not set by dc_law_config_default.
+inline bool same_config(const dc_law_config &a, const dc_law_config &b) {
+  // a field added to dc_law_config must be compared here too
+  // (four enumerations, five doubles, the integration, four bytes of padding)
+  static_assert(sizeof(dc_law_config) == 64, "dc_law_config changed: update same_config");
+  const double da[5] = {a.damping_value, a.normal_stiffness, a.reference_speed, a.tangential_stiffness,
+                        a.tangential_damping_ratio};
+  const double db[5] = {b.damping_value, b.normal_stiffness, b.reference_speed, b.tangential_stiffness,
+                        b.tangential_damping_ratio};
+  return a.normal_model == b.normal_model && a.separation == b.separation && a.damping_kind == b.damping_kind &&
+         a.tangential_model == b.tangential_model && a.integration == b.integration &&
+         std::memcmp(da, db, sizeof da) == 0;
+}
+
 /// The core's rule for a requested coefficient of restitution (that of
 /// dc_law_new with DC_DAMPING_RESTITUTION), for a host parameter `name`
 /// that holds one outside a law (a material's restitution).

@@ -106,7 +106,7 @@ const dc_law* law_for(const dc_law_config& config, std::string& why) {
   static std::vector<std::pair<dc_law_config, std::shared_ptr<dc_law>>> laws;
   std::lock_guard<std::mutex> lock(mutex);
   for (const auto& l : laws) {
-    if (std::memcmp(&l.first, &config, sizeof config) == 0) return l.second.get();
+    if (demcontact::host::same_config(l.first, config)) return l.second.get();
   }
   demcontact::host::Settings s;
   s.normal_model = config.normal_model;
