@@ -116,6 +116,8 @@ fn main() {
                 reference_speed: 0.0,
                 tangential_stiffness: 0.0,
                 tangential_damping_ratio: 0.0,
+                contact_time: 0.0,
+                tangential_restitution: 0.0,
             };
             let mut h = std::ptr::null_mut();
             assert_eq!(unsafe { ffi::dc_law_new(&c_cfg, &mut h, std::ptr::null_mut()) }, 0);

@@ -91,6 +91,21 @@ typedef struct dc_law_config {
   /* tangential dashpot, as a ratio of critical damping: gamma_t = 2 ratio
      sqrt(m* k_t); 0 = none. */
   double tangential_damping_ratio;
+  /* DC_NORMAL_LINEAR: requested contact time t_c [s] (> 0; 0 = not given,
+     then normal_stiffness is the spring). Sets the spring per unit mass,
+     k = m* (tau(a)/t_c)^2, with tau the contact time (in units of sqrt(m* / k))
+     of the calibrated damping a under the separation criterion, so every
+     pair lasts t_c with the requested e (YADE's ViscElMat tc; docs/physics.md).
+     Exclusive with normal_stiffness and DC_DAMPING_COEFFICIENT; refused for
+     the other models. */
+  double contact_time;
+  /* tangential restitution e_t in (0, 1] (0 = not given); needs contact_time
+     and DC_TANGENTIAL_LINEAR with tangential_stiffness and
+     tangential_damping_ratio 0, which it sets: a damped oscillator of mass
+     (2/7) m* with half period t_c and velocity ratio e_t over it,
+     k_t = (2/7) m* (pi^2 + ln^2 e_t)/t_c^2, dashpot (4/7) m* |ln e_t|/t_c
+     (YADE's ViscElMat et). */
+  double tangential_restitution;
 } dc_law_config;
 
 /* Physical constants of one contacting pair (host computes them from its
@@ -251,6 +266,15 @@ dc_status dc_law_evaluate_batch(const dc_law *law, size_t n, const dc_pair *pair
    the caller. Stable is not accurate: accuracy of e needs far smaller steps. */
 dc_status dc_law_stable_timestep(const dc_law *law, const dc_pair *pair, double max_impact_speed,
                                  double *dt, dc_error *err);
+/* The two parts of the law's normal force at overlap [m] (>= 0) and
+   overlap_rate [m/s] (> 0 approaching, finite): *spring_force = F_s(overlap)
+   and *damping_force = F_d(overlap, overlap_rate), before the separation
+   criterion (F_n = max(0, F_s + F_d) under DC_SEPARATION_FORCE, F_s + F_d
+   under _OVERLAP), as dc_law_evaluate computes them (YADE's ViscElPhys Fn and
+   Fv). The pair is checked as by dc_pair_check. Not for the per-contact path
+   (hosts call it when a script reads the parts). */
+dc_status dc_law_normal_force_parts(const dc_law *law, const dc_pair *pair, double overlap, double overlap_rate,
+                                    double *spring_force, double *damping_force, dc_error *err);
 
 /* ---- calibration (normalised units) ------------------------------------ */
 /* Damping (a, alpha or b) that gives restitution e for model and separation. */
@@ -264,7 +288,8 @@ dc_status dc_restitution(dc_normal_model model, dc_separation separation, double
 /* What a host needs to know about a normal model. */
 typedef struct dc_model_info {
   double stress_strain_exponent; /* p of the elastic force F_s = k d^p           */
-  uint32_t uses_normal_stiffness; /* 1: reads dc_law_config.normal_stiffness     */
+  uint32_t uses_normal_stiffness; /* 1: reads dc_law_config.normal_stiffness
+                                     (or contact_time, its alternative)         */
   uint32_t uses_reference_speed;  /* 1: reads dc_law_config.reference_speed      */
 } dc_model_info;
 dc_status dc_law_info(dc_normal_model model, dc_model_info *info, dc_error *err);

@@ -6,7 +6,7 @@
 //!
 //! | function | how |
 //! |---|---|
-//! | `dc_law_new`, `dc_law_normalised_damping`, `dc_pair_check`, `dc_pair_from_spheres`, `dc_law_evaluate_batch`, `dc_law_stable_timestep`, `dc_calibrate`, `dc_restitution` | whole body in [`guard`] (`catch_unwind`): a panic becomes `DC_INTERNAL` and a message |
+//! | `dc_law_new`, `dc_law_normalised_damping`, `dc_pair_check`, `dc_pair_from_spheres`, `dc_law_evaluate_batch`, `dc_law_stable_timestep`, `dc_law_normal_force_parts`, `dc_calibrate`, `dc_restitution` | whole body in [`guard`] (`catch_unwind`): a panic becomes `DC_INTERNAL` and a message |
 //! | `dc_law_free` | the drop in `catch_unwind` |
 //! | `dc_law_evaluate` | the hot path cannot panic (see the function); its error path, which formats and allocates the message, runs in [`guard`] |
 //! | `dc_version`, `dc_version_number`, `dc_status_name`, `dc_law_config_default` | cannot panic: a constant, a match on the status, one struct store (the version number is computed at compile time) |
@@ -87,6 +87,8 @@ pub struct dc_law_config {
     pub reference_speed: f64,
     pub tangential_stiffness: f64,
     pub tangential_damping_ratio: f64,
+    pub contact_time: f64,
+    pub tangential_restitution: f64,
 }
 
 pub type dc_pair = Pair;
@@ -171,6 +173,8 @@ impl dc_law_config {
             reference_speed: self.reference_speed,
             tangential,
             tangential_damping_ratio: self.tangential_damping_ratio,
+            contact_time: self.contact_time,
+            tangential_restitution: self.tangential_restitution,
         })
     }
 }
@@ -200,6 +204,8 @@ impl From<&LawConfig> for dc_law_config {
             reference_speed: c.reference_speed,
             tangential_stiffness,
             tangential_damping_ratio: c.tangential_damping_ratio,
+            contact_time: c.contact_time,
+            tangential_restitution: c.tangential_restitution,
         }
     }
 }
@@ -272,8 +278,14 @@ fn naming(parameter: &'static str, value: f64) -> impl FnOnce(Error) -> Error {
             };
             Error::NoSolution(format!("{parameter} = {}: {why}", shown(value)))
         }
-        // The verified damping range (and the e it reaches), under the C name.
-        Error::OutOfRange { value, allowed, .. } => Error::OutOfRange {
+        // The verified damping range (and the e it reaches), under the C
+        // name; another parameter's range (e.g. normal_stiffness with
+        // contact_time) keeps its name.
+        Error::OutOfRange {
+            parameter: "damping" | "restitution",
+            value,
+            allowed,
+        } => Error::OutOfRange {
             parameter,
             value,
             allowed,
@@ -720,6 +732,42 @@ pub unsafe extern "C" fn dc_law_stable_timestep(
             )));
         }
         *out = limit;
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn dc_law_normal_force_parts(
+    law: *const dc_law,
+    pair: *const dc_pair,
+    overlap: f64,
+    overlap_rate: f64,
+    spring_force: *mut f64,
+    damping_force: *mut f64,
+    err: *mut dc_error,
+) -> dc_status {
+    guard(err, || {
+        let law = &non_null(law, "law")?.law;
+        let pair = non_null(pair, "pair")?;
+        let spring = non_null_mut(spring_force, "spring_force")?;
+        let damping = non_null_mut(damping_force, "damping_force")?;
+        if !(overlap.is_finite() && overlap >= 0.0) {
+            return Err(Error::invalid("overlap", overlap, "[0, inf)"));
+        }
+        if !overlap_rate.is_finite() {
+            return Err(Error::invalid("overlap_rate", overlap_rate, "finite"));
+        }
+        law.check_pair(pair)?;
+        let (fs, fd) = law.normal_force_parts(pair, overlap, overlap_rate);
+        if !(fs.is_finite() && fd.is_finite()) {
+            return Err(Error::NoSolution(format!(
+                "overlap = {}, overlap_rate = {}: the normal force overflows (not finite)",
+                shown(overlap),
+                shown(overlap_rate)
+            )));
+        }
+        *spring = fs;
+        *damping = fd;
         Ok(())
     })
 }

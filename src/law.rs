@@ -112,6 +112,19 @@ pub struct LawConfig {
     pub tangential: TangentialModel,
     /// Tangential dashpot as a ratio of critical damping.
     pub tangential_damping_ratio: f64,
+    /// Requested contact time t_c [s] of the linear model (0: not given):
+    /// sets its spring per unit mass, k = m* (τ(a)/t_c)², with τ the
+    /// contact time of the calibrated damping a under the separation
+    /// criterion (`crate::model::linear::contact_time`); exclusive with
+    /// `normal_stiffness`.
+    pub contact_time: f64,
+    /// Tangential restitution e_t in (0, 1] (0: not given; needs
+    /// `contact_time` and the linear tangential model without stiffness or
+    /// dashpot ratio): the tangential spring and dashpot of YADE's ViscElMat
+    /// (Pournin et al. 2001), a damped oscillator of the contact point's mass
+    /// (2/7) m* with half period t_c and velocity ratio e_t over it:
+    /// k_t = (2/7) m* (π² + ln² e_t)/t_c², dashpot (4/7) m* |ln e_t|/t_c.
+    pub tangential_restitution: f64,
 }
 
 impl Default for LawConfig {
@@ -125,6 +138,8 @@ impl Default for LawConfig {
             reference_speed: 0.0,
             tangential: TangentialModel::None,
             tangential_damping_ratio: 0.0,
+            contact_time: 0.0,
+            tangential_restitution: 0.0,
         }
     }
 }
@@ -149,6 +164,18 @@ impl LawConfig {
     pub fn with_tangential(mut self, t: TangentialModel, damping_ratio: f64) -> Self {
         self.tangential = t;
         self.tangential_damping_ratio = damping_ratio;
+        self
+    }
+    /// The linear spring from contact time `tc` ([`LawConfig::contact_time`]).
+    pub fn with_contact_time(mut self, tc: f64) -> Self {
+        self.contact_time = tc;
+        self
+    }
+    /// The linear tangential spring and dashpot from the contact time and
+    /// the tangential restitution `et` ([`LawConfig::tangential_restitution`]).
+    pub fn with_tangential_restitution(mut self, et: f64) -> Self {
+        self.tangential = TangentialModel::Linear { stiffness: 0.0 };
+        self.tangential_restitution = et;
         self
     }
 }
@@ -567,6 +594,61 @@ macro_rules! dispatch_law {
 }
 pub(crate) use dispatch_law as dispatch;
 
+/// The tangential spring and dashpot of a tangential restitution e_t
+/// ([`LawConfig::tangential_restitution`]; Pournin et al. 2001, with the
+/// factor 2 of the dashpot that YADE's ViscElMat corrects): the contact
+/// point of two solid spheres in sticking contact moves as a mass
+/// m_t = (2/7) m* (translation and rotation, Schäfer, Dippel & Wolf 1996);
+/// a damped oscillator of that mass whose half period is t_c and whose
+/// velocity ratio over it is e_t has ζ = −ln e_t/sqrt(π² + ln² e_t) and
+/// ω = sqrt(π² + ln² e_t)/t_c, so k_t = m_t ω² = (2/7) m* (π² + ln² e_t)/t_c²
+/// and γ_t = 2 ζ sqrt(m_t k_t), i.e. the ratio ζ sqrt(2/7) of the core's
+/// γ_t = 2 ratio sqrt(m* k_t).
+fn tangential_from_restitution(c: &LawConfig, stiffness: f64) -> Result<CoulombSpring> {
+    let et = c.tangential_restitution;
+    if !(et > 0.0 && et <= 1.0) {
+        return Err(Error::invalid("tangential_restitution", et, "(0, 1]"));
+    }
+    if c.contact_time == 0.0 {
+        return Err(Error::OutOfRange {
+            parameter: "tangential_restitution",
+            value: et,
+            allowed: "0 (not given) without contact_time (the tangential spring's half period is the contact time)"
+                .to_string(),
+        });
+    }
+    let tc = positive("contact_time", c.contact_time)?;
+    if stiffness != 0.0 {
+        return Err(Error::OutOfRange {
+            parameter: "tangential_stiffness",
+            value: stiffness,
+            allowed: "0 (not given) with tangential_restitution, which sets the tangential spring".to_string(),
+        });
+    }
+    if c.tangential_damping_ratio != 0.0 {
+        return Err(Error::OutOfRange {
+            parameter: "tangential_damping_ratio",
+            value: c.tangential_damping_ratio,
+            allowed: "0 (not given) with tangential_restitution, which sets the tangential dashpot".to_string(),
+        });
+    }
+    let (ln, pi2) = (et.ln(), std::f64::consts::PI * std::f64::consts::PI);
+    let per_mass = 2.0 / 7.0 * (pi2 + ln * ln) / (tc * tc);
+    if !(per_mass.is_finite() && per_mass > 0.0) {
+        return Err(Error::NoSolution(format!(
+            "contact_time = {}, tangential_restitution = {}: the tangential spring per unit mass {} is not finite \
+             and > 0",
+            crate::error::shown(tc),
+            crate::error::shown(et),
+            crate::error::shown(per_mass)
+        )));
+    }
+    Ok(CoulombSpring {
+        stiffness: TangentialStiffness::PerMass(per_mass),
+        damping_ratio: (2.0f64 / 7.0).sqrt() * -ln / (pi2 + ln * ln).sqrt(),
+    })
+}
+
 /// A validated, calibrated contact law. Immutable; share it between threads.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Law {
@@ -586,8 +668,21 @@ impl Law {
     pub fn new(config: &LawConfig) -> Result<Law> {
         let c = *config;
         non_negative("tangential_damping_ratio", c.tangential_damping_ratio)?;
+        if c.contact_time != 0.0 && c.normal.info().material_spring {
+            return Err(Error::OutOfRange {
+                parameter: "contact_time",
+                value: c.contact_time,
+                allowed: format!(
+                    "0 (not given) for the {} model (a contact time sets the spring of the linear model only)",
+                    c.normal.name()
+                ),
+            });
+        }
         let tangential = match c.tangential {
             TangentialModel::None => None,
+            TangentialModel::Linear { stiffness } if c.tangential_restitution != 0.0 => {
+                Some(tangential_from_restitution(&c, stiffness)?)
+            }
             TangentialModel::Linear { stiffness } => Some(CoulombSpring {
                 stiffness: TangentialStiffness::Linear(positive("tangential_stiffness", stiffness)?),
                 damping_ratio: c.tangential_damping_ratio,
@@ -597,6 +692,16 @@ impl Law {
                 damping_ratio: c.tangential_damping_ratio,
             }),
         };
+        if c.tangential_restitution != 0.0 && !matches!(c.tangential, TangentialModel::Linear { .. }) {
+            return Err(Error::OutOfRange {
+                parameter: "tangential_restitution",
+                value: c.tangential_restitution,
+                allowed: format!(
+                    "0 (not given) with tangential_model {} (it sets the linear tangential spring)",
+                    c.tangential.name()
+                ),
+            });
+        }
         // Normalised damping (None = physical coefficient or elastic).
         let damping = match c.damping {
             DampingSpec::None => NormalDamping::Elastic,
@@ -627,6 +732,7 @@ impl Law {
             separation: c.separation,
             normal_stiffness: c.normal_stiffness,
             reference_speed: c.reference_speed,
+            contact_time: c.contact_time,
         })?;
         Ok(Law {
             config: c,
@@ -664,6 +770,18 @@ impl Law {
     #[inline]
     pub fn normal_force(&self, pair: &Pair, x: f64, xdot: f64) -> f64 {
         dispatch!(self, l => l.normal_force(pair, x, xdot))
+    }
+
+    /// The two parts of the normal force at overlap `x` and rate `xdot`,
+    /// (F_s(x), F_d(x, xdot)), before the separation criterion: under the
+    /// force criterion F_n = max(0, F_s + F_d), under the overlap criterion
+    /// F_n = F_s + F_d (what [`Self::step`] applies for the same inputs).
+    pub fn normal_force_parts(&self, pair: &Pair, x: f64, xdot: f64) -> (f64, f64) {
+        dispatch_parts!(self, n, _t => {
+            let k = n.spring.constant(pair);
+            let at = n.spring.at(pair, x);
+            (at.force, n.damping.force_at(pair, k, &at, xdot))
+        })
     }
 
     /// Checks the pair fields this law reads; see [`ContactLaw::check_pair`].

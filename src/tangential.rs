@@ -91,6 +91,9 @@ pub enum TangentialStiffness {
     Linear(f64),
     /// Mindlin (1949) no-slip stiffness k_t = 8 G* sqrt(R* δ).
     Mindlin,
+    /// Per unit mass, k_t = κ m* [κ in 1/s²] (from a contact time and a
+    /// tangential restitution, `crate::law::LawConfig::tangential_restitution`).
+    PerMass(f64),
 }
 
 /// Incremental spring + optional dashpot + Coulomb slider |F_t| ≤ μ max(F_n, 0).
@@ -167,6 +170,7 @@ impl Tangential for CoulombSpring {
         match self.stiffness {
             TangentialStiffness::Linear(kt) => kt,
             TangentialStiffness::Mindlin => 8.0 * pair.effective_shear * contact_radius,
+            TangentialStiffness::PerMass(kappa) => kappa * pair.effective_mass,
         }
     }
 
@@ -174,7 +178,8 @@ impl Tangential for CoulombSpring {
         self.damping_ratio
     }
 
-    /// μ always; G* and R* for the Mindlin stiffness; m* for the dashpot.
+    /// μ always; G* and R* for the Mindlin stiffness; m* for the spring per
+    /// unit mass and for the dashpot.
     fn check_pair(&self, pair: &Pair) -> Result<()> {
         let mu = pair.friction;
         if !(mu.is_finite() && mu >= 0.0) {
@@ -184,6 +189,13 @@ impl Tangential for CoulombSpring {
             const WHY: &str = "(0, inf), for the Mindlin tangential stiffness";
             pair::require("effective_shear", pair.effective_shear, WHY)?;
             pair::require("effective_radius", pair.effective_radius, WHY)?;
+        }
+        if let TangentialStiffness::PerMass(_) = self.stiffness {
+            pair::require(
+                "effective_mass",
+                pair.effective_mass,
+                "(0, inf), for the tangential spring per unit mass",
+            )?;
         }
         if self.damping_ratio > 0.0 {
             pair::require(

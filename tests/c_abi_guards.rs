@@ -123,6 +123,8 @@ fn kinds() -> Vec<Kind> {
                                 reference_speed: if normal == DC_NORMAL_HERTZ { 1.0 } else { 0.0 },
                                 tangential_stiffness: if tangential == DC_TANGENTIAL_LINEAR { 1e3 } else { 0.0 },
                                 tangential_damping_ratio: ratio,
+                                contact_time: 0.0,
+                                tangential_restitution: 0.0,
                             },
                         });
                     }

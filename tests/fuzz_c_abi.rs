@@ -433,6 +433,8 @@ fn sane_config(r: &mut Rng) -> dc_law_config {
         reference_speed: r.decades(-2.0, 1.0),
         tangential_stiffness: r.decades(1.0, 7.0),
         tangential_damping_ratio: if r.chance(0.5) { 0.0 } else { r.range(0.0, 1.0) },
+        contact_time: 0.0,
+        tangential_restitution: 0.0,
     }
 }
 

@@ -184,6 +184,8 @@ fn beyond_the_range_every_layer_refuses_naming_damping() {
                 reference_speed: 1.0,
                 tangential_stiffness: 0.0,
                 tangential_damping_ratio: 0.0,
+                contact_time: 0.0,
+                tangential_restitution: 0.0,
             };
             // The largest damping: accepted everywhere.
             assert!(solve_normalised(model.normalised(max), sep, 0).is_ok());

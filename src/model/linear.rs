@@ -12,6 +12,17 @@
 //!   ξ' = −exp(−a τ_f), so e_f = exp(−2a arccos(a)/ω) (Schwager & Pöschel
 //!   2008); for a > 1, with W = sqrt(a² − 1), e_f = exp(−2a arccosh(a)/W);
 //!   at a = 1, e_f = e^{−2}. e_f falls monotonically from 1 (a = 0) to 0.
+//!
+//! Contact time in closed form (docs/physics.md, "The linear spring from a
+//! contact time"), in units of t0:
+//! - overlap criterion: τ_x = π/ω (paper eq. 10; a < 1);
+//! - force criterion: τ_f = 2 arccos(a)/ω for a < 1, 2 arccosh(a)/W for
+//!   a > 1, 2 at a = 1, i.e. τ_f = 2 h(a) with h below.
+//!
+//! So a contact time t_c requested with the restitution fixes the spring per
+//! unit mass: ω0² = k/m* = (τ(a)/t_c)², a calibrated from e for the same
+//! criterion ([`ContactTimeSpring`]; YADE's ViscElMat parameterisation, whose
+//! k = m* (π² + ln² e)/t_c² is the overlap case).
 
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -19,7 +30,7 @@
 use super::parts::{NoDamping, Spring, SpringAt, ViscousCoefficient, ViscousDamping};
 use super::{ModelInfo, NormalDamping, NormalLaw, NormalSpec, NormalisedForm, Separation};
 use crate::error::{non_negative, positive, restitution as check_e, Error, Result};
-use crate::pair::Pair;
+use crate::pair::{self, Pair};
 use std::f64::consts::PI;
 
 pub const INFO: ModelInfo = ModelInfo {
@@ -78,14 +89,122 @@ impl Spring for LinearSpring {
     }
 }
 
-/// The SI law: k from the config (`normal_stiffness`), a dashpot given as a
-/// or as q.
+/// Linear spring whose constant is set per unit mass, k = m* ω0², from a
+/// requested contact time t_c: ω0 = τ(a)/t_c with τ the contact time in
+/// units of t0 = sqrt(m*/k) under the law's separation criterion
+/// ([`contact_time`]), so every pair, whatever its m*, is in contact for
+/// t_c with the calibrated restitution (module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactTimeSpring {
+    /// ω0² = k/m* [1/s²]
+    pub omega2: f64,
+}
+
+impl Spring for ContactTimeSpring {
+    #[inline(always)]
+    fn at(&self, pair: &Pair, x: f64) -> SpringAt {
+        let k = self.constant(pair);
+        SpringAt {
+            overlap: x,
+            force: k * x,
+            secant_stiffness: k,
+            contact_radius: (pair.effective_radius * x).sqrt(),
+        }
+    }
+    #[inline(always)]
+    fn constant(&self, pair: &Pair) -> f64 {
+        self.omega2 * pair.effective_mass
+    }
+    #[inline(always)]
+    fn force(k: f64, x: f64) -> f64 {
+        k * x
+    }
+    #[inline(always)]
+    fn stiffness(k: f64, _x: f64) -> f64 {
+        k
+    }
+    fn elastic_max_overlap(k: f64, m: f64, v: f64) -> f64 {
+        v * (m / k).sqrt()
+    }
+    /// k = m* ω0²: the spring reads m*.
+    fn check_pair(&self, pair: &Pair) -> Result<()> {
+        pair::require(
+            "effective_mass",
+            pair.effective_mass,
+            "(0, inf), for the spring from the contact time",
+        )
+    }
+}
+
+/// Contact time τ in units of t0 = sqrt(m*/k) of the linear spring–dashpot
+/// with normalised damping `a` under `separation` (module docs): π/sqrt(1 −
+/// a²) (overlap, a < 1) or 2 h(a) (force). `None` under the overlap
+/// criterion for a ≥ 1, where the contact never ends.
+pub fn contact_time(separation: Separation, a: f64) -> Option<f64> {
+    match separation {
+        Separation::Overlap => (a < 1.0).then(|| PI / ((1.0 - a) * (1.0 + a)).sqrt()),
+        Separation::Force => Some(2.0 * h(a)),
+    }
+}
+
+/// ω0² = (τ(a)/t_c)² of the spring from the contact time `tc` (module
+/// docs); errors name `contact_time` or the damping.
+pub fn contact_time_omega2(separation: Separation, a: f64, tc: f64) -> Result<f64> {
+    let tc = positive("contact_time", tc)?;
+    let tau = contact_time(separation, a).ok_or_else(|| Error::OutOfRange {
+        parameter: "damping",
+        value: a,
+        allowed: "[0, 1) with contact_time under the overlap criterion (a >= 1 never ends the contact)".to_string(),
+    })?;
+    let w = tau / tc;
+    let omega2 = w * w;
+    if omega2.is_finite() && omega2 > 0.0 {
+        Ok(omega2)
+    } else {
+        Err(Error::NoSolution(format!(
+            "contact_time = {}: the spring constant per unit mass (tau/contact_time)^2 = {} is not finite and > 0",
+            crate::error::shown(tc),
+            crate::error::shown(omega2)
+        )))
+    }
+}
+
+/// The SI law: k from the config (`normal_stiffness`), or per unit mass from
+/// `contact_time` ([`ContactTimeSpring`]; the two are exclusive), a dashpot
+/// given as a or (with `normal_stiffness`) as q.
 pub fn compose(spec: &NormalSpec) -> Result<NormalLaw> {
     let coefficient = match spec.damping {
         NormalDamping::Elastic => None,
         NormalDamping::Normalised(a) => Some(ViscousCoefficient::LinearNormalised(a)),
         NormalDamping::Coefficient(q) => Some(ViscousCoefficient::Physical(non_negative("damping_coefficient", q)?)),
     };
+    if spec.contact_time != 0.0 {
+        if spec.normal_stiffness != 0.0 {
+            return Err(Error::OutOfRange {
+                parameter: "normal_stiffness",
+                value: spec.normal_stiffness,
+                allowed: "0 (not given) with contact_time, which sets the stiffness".to_string(),
+            });
+        }
+        let a = match coefficient {
+            None => 0.0,
+            Some(ViscousCoefficient::LinearNormalised(a)) => a,
+            Some(_) => {
+                return Err(Error::OutOfRange {
+                    parameter: "contact_time",
+                    value: spec.contact_time,
+                    allowed: "0 (not given) with a dashpot coefficient (request a restitution instead)".to_string(),
+                })
+            }
+        };
+        let spring = ContactTimeSpring {
+            omega2: contact_time_omega2(spec.separation, a, spec.contact_time)?,
+        };
+        return Ok(match coefficient {
+            None => NormalLaw::LinearTimedElastic(spec.compose(spring, NoDamping)),
+            Some(coefficient) => NormalLaw::LinearTimedDashpot(spec.compose(spring, ViscousDamping { coefficient })),
+        });
+    }
     let spring = LinearSpring {
         stiffness: positive("normal_stiffness", spec.normal_stiffness)?,
     };

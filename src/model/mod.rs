@@ -45,6 +45,9 @@ pub struct NormalSpec {
     /// Impact speed [m/s] a normalised damping refers to (models whose
     /// normalised damping depends on the impact speed).
     pub reference_speed: f64,
+    /// Requested contact time [s] of the linear spring (0: not given; the
+    /// linear model's alternative to `normal_stiffness`).
+    pub contact_time: f64,
 }
 
 impl NormalSpec {
@@ -390,6 +393,8 @@ registry! { $;
     Linear = 0, DC_NORMAL_LINEAR => linear, a, [
         LinearDashpot(linear::LinearSpring, ViscousDamping),
         LinearElastic(linear::LinearSpring, NoDamping),
+        LinearTimedDashpot(linear::ContactTimeSpring, ViscousDamping),
+        LinearTimedElastic(linear::ContactTimeSpring, NoDamping),
     ];
     /// F = k δ^{3/2} + q δ' (Hertz spring, constant dashpot).
     Hertz = 1, DC_NORMAL_HERTZ => hertz, b, [
