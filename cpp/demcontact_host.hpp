@@ -109,6 +109,10 @@ struct Names {
   /// keywords at once; a script sets attributes one by one, through states
   /// where such a value is only waiting for the model that reads it).
   bool refuse_unused;
+  /// dc_law_config.contact_time and .tangential_restitution (the linear
+  /// law from a contact time; YADE's tc and et). NULL: no such parameter.
+  const char *contact_time;
+  const char *tangential_restitution;
 };
 
 /// The settings of a host, in the core's terms.
@@ -121,6 +125,8 @@ struct Settings {
   double reference_speed;   // 0 = not given
   double tangential_stiffness;
   double tangential_damping_ratio;
+  double contact_time;            // 0 = not given
+  double tangential_restitution;  // 0 = not given
   Settings()
       : normal_model(DC_NORMAL_TSUJI),
         separation(DC_SEPARATION_FORCE),
@@ -129,7 +135,9 @@ struct Settings {
         normal_stiffness(0.0),
         reference_speed(0.0),
         tangential_stiffness(0.0),
-        tangential_damping_ratio(0.0) {}
+        tangential_damping_ratio(0.0),
+        contact_time(0.0),
+        tangential_restitution(0.0) {}
 };
 
 /// A core message with the core's parameter name at its start (e.g.
@@ -142,6 +150,8 @@ inline std::string host_message(const std::string &core, const Names &names) {
       std::make_pair("tangential_damping_ratio", names.tangential_damping_ratio),
       std::make_pair("restitution", names.restitution),
       std::make_pair("max_impact_speed", names.max_impact_speed),
+      std::make_pair("contact_time", names.contact_time),
+      std::make_pair("tangential_restitution", names.tangential_restitution),
       // dc_law_new's name for the requested restitution (make_law).
       std::make_pair("damping_value", names.restitution),
   };
@@ -231,6 +241,8 @@ inline dc_law *make_law(const Settings &s, const Names &n, std::string &why, dc_
   c.reference_speed = s.reference_speed;
   c.tangential_stiffness = s.tangential_stiffness;
   c.tangential_damping_ratio = s.tangential_damping_ratio;
+  c.contact_time = s.contact_time;
+  c.tangential_restitution = s.tangential_restitution;
   dc_law *out = NULL;
   dc_error err;
   const dc_status st = dc_law_new(&c, &out, &err);
@@ -257,7 +269,7 @@ inline bool check_restitution(double e, const char *name, std::string &why) {
   dc_error err;
   const dc_status st = dc_calibrate(DC_NORMAL_LINEAR, DC_SEPARATION_OVERLAP, e, &d, &err);
   if (st == DC_OK) return true;
-  Names n = {NULL, NULL, NULL, name, NULL, NULL, NULL, NULL, NULL, false, false};
+  Names n = {NULL, NULL, NULL, name, NULL, NULL, NULL, NULL, NULL, false, false, NULL, NULL};
   why = st == DC_NO_SOLUTION ? std::string(name) + " = " + number(e) +
                                    ": no damping gives this coefficient of restitution (DC_NO_SOLUTION)"
                              : host_message(err.message, n);
@@ -271,7 +283,9 @@ enum Parameter {
   REFERENCE_SPEED,           // dc_law_config.reference_speed
   TANGENTIAL_STIFFNESS,      // dc_law_config.tangential_stiffness
   TANGENTIAL_DAMPING_RATIO,  // dc_law_config.tangential_damping_ratio
-  MAX_IMPACT_SPEED           // max_impact_speed of dc_law_stable_timestep
+  MAX_IMPACT_SPEED,          // max_impact_speed of dc_law_stable_timestep
+  CONTACT_TIME,              // dc_law_config.contact_time (linear model)
+  TANGENTIAL_RESTITUTION     // dc_law_config.tangential_restitution
 };
 
 /// The core's rule and message for `value` of `p`, whatever law it will be
@@ -291,7 +305,8 @@ inline bool check_parameter(Parameter p, double value, const Names &n, std::stri
     dc_model_info info;
     if (!model_info(all[k].second, info)) continue;
     const bool stiffness = info.uses_normal_stiffness != 0, speed = info.uses_reference_speed != 0;
-    if (p == NORMAL_STIFFNESS ? stiffness : p == REFERENCE_SPEED ? speed : !stiffness && !speed) {
+    const bool spring = p == NORMAL_STIFFNESS || p == CONTACT_TIME || p == TANGENTIAL_RESTITUTION;
+    if (spring ? stiffness : p == REFERENCE_SPEED ? speed : !stiffness && !speed) {
       c.normal_model = all[k].second;
       if (stiffness) c.normal_stiffness = p == NORMAL_STIFFNESS ? value : 1.0;
       if (speed) c.reference_speed = p == REFERENCE_SPEED ? value : 1.0;
@@ -305,6 +320,15 @@ inline bool check_parameter(Parameter p, double value, const Names &n, std::stri
   if (p == TANGENTIAL_DAMPING_RATIO) {
     c.tangential_model = DC_TANGENTIAL_MINDLIN;
     c.tangential_damping_ratio = value;
+  }
+  if (p == CONTACT_TIME || p == TANGENTIAL_RESTITUTION) {
+    // the model that reads a contact time, instead of its stiffness
+    c.normal_stiffness = 0.0;
+    c.contact_time = p == CONTACT_TIME ? value : 1.0;
+    if (p == TANGENTIAL_RESTITUTION) {
+      c.tangential_model = DC_TANGENTIAL_LINEAR;
+      c.tangential_restitution = value;
+    }
   }
   dc_law *law = NULL;
   dc_error err;
@@ -350,6 +374,9 @@ inline bool material_pair(double young_i, double poisson_i, double young_j, doub
 /// Requested restitution of two materials that each carry one: the mean
 /// (YADE's DemContactMat; LIGGGHTS takes a per-type-pair table instead).
 inline double mixed_restitution(double e_i, double e_j) { return 0.5 * (e_i + e_j); }
+/// A contact time or restitution of two materials that each carry one: the
+/// mean, as YADE's Ip2_ViscElMat_ViscElMat_ViscElPhys for tc, en, et.
+inline double mixed_mean(double a_i, double a_j) { return 0.5 * (a_i + a_j); }
 /// Friction of two materials given by friction angles: tan of the smaller,
 /// as YADE's Ip2_FrictMat_FrictMat_FrictPhys.
 inline double mixed_friction(double angle_i, double angle_j) { return std::tan(angle_i < angle_j ? angle_i : angle_j); }

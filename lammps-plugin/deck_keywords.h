@@ -27,7 +27,9 @@ inline const demcontact::host::Names &names() {
                                             "tangential_damping_ratio",
                                             "max_impact_speed",
                                             false,
-                                            true};
+                                            true,
+                                            NULL,
+                                            NULL};
   return n;
 }
 

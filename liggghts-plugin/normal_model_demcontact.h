@@ -309,7 +309,8 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     const demcontact::host::Names n = {"law",       "separation",       "tangential",
                                        restitution, "stiffness",        "reference_speed",
                                        NULL,        "tangential_damping_ratio", "max_impact_speed",
-                                       false,       true};
+                                       false,       true,
+                                       NULL,        NULL};
     return n;
   }
 

@@ -92,10 +92,11 @@ const demcontact::host::Names& ip2_names() {
   static const std::string p = std::string(kIp2Name) + ".";
   static const std::string law = p + "law", sep = p + "separation", tan = p + "tangential", en = p + "en",
                            kn = p + "kn", v = p + "referenceSpeed", ks = p + "ks", td = p + "tangentialDamping",
-                           vmax = p + "maxImpactSpeed";
+                           vmax = p + "maxImpactSpeed", tc = p + "tc", et = p + "et";
   static const demcontact::host::Names names = {law.c_str(), sep.c_str(), tan.c_str(), en.c_str(),
                                                 kn.c_str(),  v.c_str(),   ks.c_str(),  td.c_str(),
-                                                vmax.c_str(), true,       false};
+                                                vmax.c_str(), true,       false,      tc.c_str(),
+                                                et.c_str()};
   return names;
 }
 
@@ -117,11 +118,23 @@ const dc_law* law_for(const dc_law_config& config, std::string& why) {
   s.reference_speed = config.reference_speed;
   s.tangential_stiffness = config.tangential_stiffness;
   s.tangential_damping_ratio = config.tangential_damping_ratio;
+  s.contact_time = config.contact_time;
+  s.tangential_restitution = config.tangential_restitution;
   dc_law* made = demcontact::host::make_law(s, ip2_names(), why);
   if (!made) return nullptr;
   laws.emplace_back(config, std::shared_ptr<dc_law>(made, dc_law_free));
   return made;
 }
+
+// The GIL for Python calls made where it may not be held (O.load of a
+// MatchMaker attribute); PyGILState_Ensure is re-entrant.
+struct Gil {
+  PyGILState_STATE state;
+  Gil() : state(PyGILState_Ensure()) {}
+  ~Gil() { PyGILState_Release(state); }
+  Gil(const Gil&) = delete;
+  Gil& operator=(const Gil&) = delete;
+};
 
 // ---- errors found inside the (OpenMP) interaction loop ----------------------
 // They cannot be thrown there (an exception leaving an OpenMP region
@@ -213,6 +226,74 @@ namespace yade {
 using namespace demcontact_yade;
 
 // ===========================================================================
+// Per-pair parameters of the Ip2: a number, a MatchMaker or (some) not given,
+// as YADE's own Ip2 functors take them (Ip2_FrictMat_FrictMat_MindlinPhys
+// en/es/frictAngle, Ip2_ViscElMat_ViscElMat_ViscElPhys tc/en/et/frictAngle).
+// A MatchMaker gives its match for the two materials' ids, else its algo on
+// the two materials' own values of the parameter (DemContactMat.en,
+// ViscElMat.en/tc/et, FrictMat.frictionAngle; NaN where a material has
+// none). YADE's MatchMaker::operator() is const and read-only (YADE calls it
+// from the OpenMP loop); the shared_ptr came from Python and is copied only
+// with the GIL held (attribute set and get).
+struct PairValue {
+  enum Kind { UNSET = 0, NUMBER = 1, MATCH = 2 };
+  int kind = NUMBER;
+  Real number = 0.0;
+  boost::shared_ptr<MatchMaker> match;
+  static PairValue of(Real v) {
+    PairValue p;
+    p.number = v;
+    return p;
+  }
+  static PairValue none() {
+    PairValue p;
+    p.kind = UNSET;
+    return p;
+  }
+  bool given() const { return kind != UNSET; }
+  // The value for materials id1, id2 with their own values own1, own2;
+  // `attr` names the attribute if the MatchMaker refuses (no match, no
+  // values for its algo).
+  Real at(const char* attr, int id1, int id2, Real own1, Real own2) const {
+    if (kind != MATCH) return number;
+    try {
+      return (*match)(id1, id2, own1, own2);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(std::string(attr) + " (a MatchMaker): " + e.what());
+    }
+  }
+};
+
+// A MatchMaker's attributes, read and written through Python (its layout is
+// not declared here).
+struct MatchContent {
+  std::vector<Vector3r> matches;
+  std::string algo = "avg";
+  Real val = std::numeric_limits<Real>::quiet_NaN();
+};
+MatchContent match_content(const boost::shared_ptr<MatchMaker>& m) {
+  Gil gil;
+  py::object o(m);
+  MatchContent c;
+  py::object ms = o.attr("matches");
+  for (long k = 0; k < py::len(ms); ++k) c.matches.push_back(py::extract<Vector3r>(ms[k]));
+  c.algo = py::extract<std::string>(o.attr("algo"));
+  c.val = py::extract<Real>(o.attr("val"));
+  return c;
+}
+boost::shared_ptr<MatchMaker> make_match(const MatchContent& c) {
+  Gil gil;
+  py::list matches;
+  for (const Vector3r& m : c.matches) matches.append(m);
+  py::dict kw;
+  kw["matches"] = matches;
+  kw["algo"] = c.algo;
+  kw["val"] = c.val;
+  py::object mm = py::import("yade.wrapper").attr("MatchMaker")(*py::tuple(), **kw);
+  return py::extract<boost::shared_ptr<MatchMaker>>(mm);
+}
+
+// ===========================================================================
 // DemContactPhys: FrictPhys (so kn/ks/normalForce/shearForce and YADE's
 // utilities that read FrictPhys keep working) + the core's per-pair data.
 class DemContactPhys : public FrictPhys {
@@ -225,6 +306,8 @@ class DemContactPhys : public FrictPhys {
   unsigned int flags;        // DC_FLAG_* of the last step
   bool evaluated = false;    // seen by our Law2 (a foreign Law2 leaves it false)
   long made_at = -1;         // iteration the Ip2 made it (-1: loaded or made from Python)
+  Real overlap = 0;          // of the last step, for Fn and Fv (read from Python)
+  Real overlap_rate = 0;     // of the last step (> 0 approaching)
 
   DemContactPhys() : FrictPhys(), law(nullptr), fn(0), flags(0) {
     std::memset(&pair, 0, sizeof pair);
@@ -239,6 +322,14 @@ class DemContactPhys : public FrictPhys {
 
   void pySetAttr(const std::string& key, const py::object& v) override;
   py::dict pyDict() const override;
+  // (F_s, F_d) of the last step, YADE's ViscElPhys Fn and Fv (the core's
+  // dc_law_normal_force_parts on the stored overlap and rate); 0 without a law.
+  std::pair<Real, Real> force_parts() const {
+    double fs = 0, fd = 0;
+    dc_error err;
+    if (law && dc_law_normal_force_parts(law, &pair, overlap, overlap_rate, &fs, &fd, &err) != DC_OK) fs = fd = 0;
+    return {fs, fd};
+  }
   void callPostLoad() override {
     // After O.load: find the (identical) law again; an invalid stored
     // configuration is an error of the archive.
@@ -249,7 +340,7 @@ class DemContactPhys : public FrictPhys {
   void pyRegisterClass(py::object scope) override;
 
   template <class Archive>
-  void serialize(Archive& ar, const unsigned int) {
+  void serialize(Archive& ar, const unsigned int version) {
     boost::serialization::void_cast_register<DemContactPhys, IPhys>();
     ar& boost::serialization::make_nvp("kn", kn);
     serialize_vector(ar, "normalForce", normalForce);
@@ -275,6 +366,12 @@ class DemContactPhys : public FrictPhys {
     ar& boost::serialization::make_nvp("tangentialDampingRatio", config.tangential_damping_ratio);
     ar& boost::serialization::make_nvp("fn", fn);
     ar& boost::serialization::make_nvp("flags", flags);
+    if (version >= 1) {  // the linear law from a contact time; Fn, Fv
+      ar& boost::serialization::make_nvp("contactTime", config.contact_time);
+      ar& boost::serialization::make_nvp("tangentialRestitution", config.tangential_restitution);
+      ar& boost::serialization::make_nvp("overlap", overlap);
+      ar& boost::serialization::make_nvp("overlapRate", overlap_rate);
+    }
     if (Archive::is_loading::value) callPostLoad();
   }
 };
@@ -335,21 +432,98 @@ class DemContactMat : public FrictMat {
 };
 
 // ===========================================================================
+// What one pair of materials gives: its law and friction, or why not.
+struct PairLaw {
+  const dc_law* law = nullptr;  // shared, owned by law_for(); NULL: refused (`error`)
+  dc_law_config config;
+  Real mu = 0;
+  std::string error;
+};
+
+// The PairLaw of each pair of materials, made once (under the mutex) and read
+// without a lock afterwards: the table of material-id pairs is immutable
+// once published (an acquire load per new interaction); a miss makes the
+// entry and publishes a new table. Materials without an id (not in
+// O.materials) are looked up by address under the mutex. Cleared when an
+// attribute of the Ip2 changes (from Python, outside the loop).
+class PairCache {
+  struct Table {
+    int n;
+    std::vector<const PairLaw*> at;
+  };
+  std::atomic<const Table*> table_{nullptr};
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<const Table>> tables_;
+  std::vector<std::unique_ptr<const PairLaw>> laws_;
+  std::vector<std::pair<std::pair<const void*, const void*>, const PairLaw*>> unindexed_;
+
+ public:
+  template <class Make>
+  const PairLaw& get(const Material* m1, const Material* m2, Make make) {
+    const int a = std::min(m1->id, m2->id), b = std::max(m1->id, m2->id);
+    if (a >= 0) {
+      const Table* t = table_.load(std::memory_order_acquire);
+      if (t && b < t->n && t->at[std::size_t(a) * t->n + b]) return *t->at[std::size_t(a) * t->n + b];
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (a < 0) {
+      const std::pair<const void*, const void*> key(std::min<const void*>(m1, m2), std::max<const void*>(m1, m2));
+      for (const auto& u : unindexed_)
+        if (u.first == key) return *u.second;
+      laws_.emplace_back(new PairLaw(make()));
+      unindexed_.emplace_back(key, laws_.back().get());
+      return *laws_.back();
+    }
+    const Table* t = table_.load(std::memory_order_relaxed);
+    if (t && b < t->n && t->at[std::size_t(a) * t->n + b]) return *t->at[std::size_t(a) * t->n + b];
+    laws_.emplace_back(new PairLaw(make()));
+    const int n = std::max(b + 1, t ? t->n : 0);
+    std::unique_ptr<Table> next(new Table{n, std::vector<const PairLaw*>(std::size_t(n) * n, nullptr)});
+    if (t)
+      for (int i = 0; i < t->n; ++i)
+        for (int j = 0; j < t->n; ++j) next->at[std::size_t(i) * n + j] = t->at[std::size_t(i) * t->n + j];
+    next->at[std::size_t(a) * n + b] = laws_.back().get();
+    table_.store(next.get(), std::memory_order_release);
+    tables_.push_back(std::move(next));
+    return *laws_.back();
+  }
+  void clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    table_.store(nullptr, std::memory_order_release);
+    unindexed_.clear();
+    tables_.clear();
+    laws_.clear();
+  }
+};
+
 class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
  public:
   struct Params {
     std::string law_name = "tsuji";
     std::string separation_name = "force";
     std::string tangential_name = "mindlin";
-    Real en = 1.0;
-    Real kn = 0.0;
-    Real ks = 0.0;
-    Real tangentialDamping = 0.0;
-    Real referenceSpeed = 0.0;
+    // set explicitly (a contact time or a tangential restitution implies
+    // law='linear' or tangential='linear' only where they are not)
+    bool law_given = false;
+    bool tangential_given = false;
+    // per pair: a number or a MatchMaker (kn, ks, referenceSpeed: 0 = not
+    // given; frictAngle, tc, et: None = not given)
+    PairValue en = PairValue::of(1.0);
+    PairValue kn = PairValue::of(0.0);
+    PairValue ks = PairValue::of(0.0);
+    PairValue tangentialDamping = PairValue::of(0.0);
+    PairValue referenceSpeed = PairValue::of(0.0);
+    PairValue frictAngle = PairValue::none();
+    PairValue tc = PairValue::none();
+    PairValue et = PairValue::none();
     Real maxImpactSpeed = 10.0;  // as LIGGGHTS's max_impact_speed
   } prm;
+  // The law of the attributes alone (every number as given, a MatchMaker's
+  // values checked one by one): validates the attributes when they are set.
   dc_law_config config;
   const dc_law* law = nullptr;
+  // The law and friction of each pair of materials (go).
+  PairCache pairs;
   // A DemContactPhys handled by another Law2 (it is a FrictPhys, so e.g.
   // Law2_ScGeom_FrictPhys_CundallStrack takes it and, with kn = ks = 0,
   // applies no force): InteractionLoop calls this Ip2 on every step for
@@ -372,48 +546,11 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
 
   // Translates the names to a dc_law_config and builds (calibrates) the law;
   // throws std::invalid_argument (Python ValueError) naming the parameter.
-  void callPostLoad() override {
-    dc_law_config c;
-    dc_law_config_default(&c);
-    const demcontact::host::Names& n = ip2_names();
-    dc_error err;
-    // the core's names (every model it has) and its message for an unknown one,
-    // under the attribute that gave the name
-    auto name = [&](dc_status status, const char* attr, const std::string& value) {
-      if (status != DC_OK) throw std::invalid_argument(std::string(attr) + " = '" + value + "': " + err.message);
-    };
-    name(dc_normal_model_from_name(prm.law_name.c_str(), &c.normal_model, &err), n.normal_model, prm.law_name);
-    name(dc_separation_from_name(prm.separation_name.c_str(), &c.separation, &err), n.separation,
-         prm.separation_name);
-    name(dc_tangential_model_from_name(prm.tangential_name.c_str(), &c.tangential_model, &err), n.tangential_model,
-         prm.tangential_name);
-    // the core's rules for the parameters that a law may not read (0 = not
-    // given for kn, ks, referenceSpeed), in the attributes' names
-    const struct {
-      demcontact::host::Parameter p;
-      Real value;
-      bool given;
-    } own[] = {{demcontact::host::NORMAL_STIFFNESS, prm.kn, prm.kn != 0},
-               {demcontact::host::TANGENTIAL_STIFFNESS, prm.ks, prm.ks != 0},
-               {demcontact::host::REFERENCE_SPEED, prm.referenceSpeed, prm.referenceSpeed != 0},
-               {demcontact::host::TANGENTIAL_DAMPING_RATIO, prm.tangentialDamping, true},
-               {demcontact::host::MAX_IMPACT_SPEED, prm.maxImpactSpeed, true}};
-    for (const auto& o : own) {
-      std::string why;
-      if (o.given && !demcontact::host::check_parameter(o.p, o.value, n, why)) throw std::invalid_argument(why);
-    }
-    c.damping_kind = DC_DAMPING_RESTITUTION;
-    c.damping_value = prm.en;
-    c.normal_stiffness = prm.kn;
-    c.reference_speed = prm.referenceSpeed;
-    c.tangential_stiffness = prm.ks;
-    c.tangential_damping_ratio = prm.tangentialDamping;
-    std::string why;
-    const dc_law* made = law_for(c, why);
-    if (!made) throw std::invalid_argument(why);
-    law = made;
-    config = c;
-  }
+  void callPostLoad() override;
+  // The config of a pair of materials (its law's), with the friction; throws
+  // std::invalid_argument naming the attribute or material at fault.
+  dc_law_config pair_config(const FrictMat* f1, const FrictMat* f2, Real& mu) const;
+  PairLaw resolve(const FrictMat* f1, const FrictMat* f2) const;
 
   void go(const boost::shared_ptr<Material>& m1, const boost::shared_ptr<Material>& m2,
           const boost::shared_ptr<Interaction>& I) override;
@@ -425,6 +562,19 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
   py::dict pyDict() const override;
   void pyRegisterClass(py::object scope) override;
 
+  // The per-pair attributes, by name (serialization, Python).
+  template <class F>
+  void for_each_pair_value(F f) {
+    f("en", prm.en);
+    f("kn", prm.kn);
+    f("ks", prm.ks);
+    f("tangentialDamping", prm.tangentialDamping);
+    f("referenceSpeed", prm.referenceSpeed);
+    f("frictAngle", prm.frictAngle);
+    f("tc", prm.tc);
+    f("et", prm.et);
+  }
+
   template <class Archive>
   void serialize(Archive& ar, const unsigned int version) {
     boost::serialization::void_cast_register<Ip2_FrictMat_FrictMat_DemContactPhys, IPhysFunctor>();
@@ -432,12 +582,36 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
     ar& boost::serialization::make_nvp("law", prm.law_name);
     ar& boost::serialization::make_nvp("separation", prm.separation_name);
     ar& boost::serialization::make_nvp("tangential", prm.tangential_name);
-    ar& boost::serialization::make_nvp("en", prm.en);
-    ar& boost::serialization::make_nvp("kn", prm.kn);
-    ar& boost::serialization::make_nvp("ks", prm.ks);
-    ar& boost::serialization::make_nvp("tangentialDamping", prm.tangentialDamping);
-    ar& boost::serialization::make_nvp("referenceSpeed", prm.referenceSpeed);
-    if (version >= 1) ar& boost::serialization::make_nvp("maxImpactSpeed", prm.maxImpactSpeed);
+    if (version < 2) {  // numbers only
+      ar& boost::serialization::make_nvp("en", prm.en.number);
+      ar& boost::serialization::make_nvp("kn", prm.kn.number);
+      ar& boost::serialization::make_nvp("ks", prm.ks.number);
+      ar& boost::serialization::make_nvp("tangentialDamping", prm.tangentialDamping.number);
+      ar& boost::serialization::make_nvp("referenceSpeed", prm.referenceSpeed.number);
+      if (version >= 1) ar& boost::serialization::make_nvp("maxImpactSpeed", prm.maxImpactSpeed);
+    } else {
+      ar& boost::serialization::make_nvp("lawGiven", prm.law_given);
+      ar& boost::serialization::make_nvp("tangentialGiven", prm.tangential_given);
+      ar& boost::serialization::make_nvp("maxImpactSpeed", prm.maxImpactSpeed);
+      // a MatchMaker as plain fields (its attributes, through Python): a
+      // shared_ptr<MatchMaker> would go through our private copy of boost's
+      // serializers (see serialize_vector above)
+      for_each_pair_value([&ar](const char* name, PairValue& v) {
+        const std::string n = name;
+        ar& boost::serialization::make_nvp((n + "Kind").c_str(), v.kind);
+        ar& boost::serialization::make_nvp(name, v.number);
+        if (v.kind != PairValue::MATCH) return;
+        MatchContent c;
+        if (!Archive::is_loading::value) c = match_content(v.match);
+        std::size_t count = c.matches.size();
+        ar& boost::serialization::make_nvp((n + "Algo").c_str(), c.algo);
+        ar& boost::serialization::make_nvp((n + "Val").c_str(), c.val);
+        ar& boost::serialization::make_nvp((n + "Matches").c_str(), count);
+        c.matches.resize(count);
+        for (std::size_t k = 0; k < count; ++k) serialize_vector(ar, (n + "Match" + std::to_string(k)).c_str(), c.matches[k]);
+        if (Archive::is_loading::value) v.match = make_match(c);
+      });
+    }
     if (Archive::is_loading::value) callPostLoad();
   }
 };
@@ -483,6 +657,215 @@ void body_radius_mass(const Body* b, Real& radius, Real& mass) {
 }
 }  // namespace
 
+// ---- Ip2: attributes to laws ------------------------------------------------
+namespace {
+// The core's rule for one value of a per-pair attribute (a number, or each
+// value a MatchMaker can give), in the attribute's name; false with the
+// message in `why`.
+bool check_pair_value(const std::string& key, Real v, std::string& why) {
+  namespace h = demcontact::host;
+  const h::Names& n = ip2_names();
+  const std::string name = std::string(kIp2Name) + "." + key;
+  if (key == "en") return h::check_restitution(v, name.c_str(), why);
+  if (key == "frictAngle") {
+    dc_pair pair;
+    if (h::material_pair(1.0, 0.3, 1.0, 0.3, std::tan(v), pair, why)) return true;
+    why = name + " = " + h::number(v) + " (friction tan(" + h::number(v) + ")): " + why;
+    return false;
+  }
+  const struct {
+    const char* key;
+    h::Parameter p;
+    bool zero_is_unset;
+  } rules[] = {{"kn", h::NORMAL_STIFFNESS, true},
+               {"ks", h::TANGENTIAL_STIFFNESS, true},
+               {"referenceSpeed", h::REFERENCE_SPEED, true},
+               {"tangentialDamping", h::TANGENTIAL_DAMPING_RATIO, false},
+               {"tc", h::CONTACT_TIME, false},
+               {"et", h::TANGENTIAL_RESTITUTION, false}};
+  for (const auto& r : rules)
+    if (key == r.key) return (r.zero_is_unset && v == 0) || h::check_parameter(r.p, v, n, why);
+  return true;
+}
+
+// Every value a MatchMaker can give without the materials' own values (its
+// matches; its val for algo 'val', 0 for 'zero'), checked by the core's rule.
+void check_match(const std::string& key, const boost::shared_ptr<MatchMaker>& m) {
+  const MatchContent c = match_content(m);
+  std::string why;
+  for (const Vector3r& t : c.matches) {
+    if (!check_pair_value(key, t[2], why)) {
+      std::ostringstream s;
+      s << kIp2Name << "." << key << ": MatchMaker match (" << t[0] << ", " << t[1] << ", " << t[2] << "): " << why;
+      throw std::invalid_argument(s.str());
+    }
+  }
+  const bool val = c.algo == "val", zero = c.algo == "zero";
+  if ((val || zero) && !check_pair_value(key, val ? c.val : 0.0, why))
+    throw std::invalid_argument(std::string(kIp2Name) + "." + key + ": MatchMaker algo = '" + c.algo + "': " + why);
+}
+
+Real own_or_nan(bool has, Real v) { return has && std::isfinite(v) ? v : std::numeric_limits<Real>::quiet_NaN(); }
+}  // namespace
+
+void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
+  dc_law_config c;
+  dc_law_config_default(&c);
+  const demcontact::host::Names& n = ip2_names();
+  dc_error err;
+  // the core's names (every model it has) and its message for an unknown one,
+  // under the attribute that gave the name
+  auto name = [&](dc_status status, const char* attr, const std::string& value) {
+    if (status != DC_OK) throw std::invalid_argument(std::string(attr) + " = '" + value + "': " + err.message);
+  };
+  name(dc_normal_model_from_name(prm.law_name.c_str(), &c.normal_model, &err), n.normal_model, prm.law_name);
+  name(dc_separation_from_name(prm.separation_name.c_str(), &c.separation, &err), n.separation,
+       prm.separation_name);
+  name(dc_tangential_model_from_name(prm.tangential_name.c_str(), &c.tangential_model, &err), n.tangential_model,
+       prm.tangential_name);
+  // each per-pair value with the core's rule (a number even where the law
+  // does not read it; 0 = not given for kn, ks, referenceSpeed), a
+  // MatchMaker value by value
+  for_each_pair_value([](const char* key, const PairValue& v) {
+    std::string why;
+    if (v.kind == PairValue::NUMBER && !check_pair_value(key, v.number, why)) throw std::invalid_argument(why);
+    if (v.kind == PairValue::MATCH) check_match(key, v.match);
+  });
+  {
+    std::string why;
+    if (!demcontact::host::check_parameter(demcontact::host::MAX_IMPACT_SPEED, prm.maxImpactSpeed, n, why))
+      throw std::invalid_argument(why);
+  }
+  // The law of the numbers (a MatchMaker's place taken by a value it was
+  // checked with: 1 for en, tc, et; kn 1 for a linear law without tc).
+  auto number = [](const PairValue& v, Real placeholder) { return v.kind == PairValue::NUMBER ? v.number : placeholder; };
+  c.damping_kind = DC_DAMPING_RESTITUTION;
+  c.damping_value = number(prm.en, 1.0);
+  c.reference_speed = number(prm.referenceSpeed, 1.0);
+  c.tangential_stiffness = number(prm.ks, 1.0);
+  c.tangential_damping_ratio = number(prm.tangentialDamping, 0.0);
+  if (prm.tc.given()) {
+    if (prm.law_given && c.normal_model != DC_NORMAL_LINEAR)
+      throw std::invalid_argument(std::string(n.contact_time) + " is the contact time of the linear law: it needs " +
+                                  n.normal_model + " = 'linear', not '" + prm.law_name + "'");
+    c.normal_model = DC_NORMAL_LINEAR;
+    c.contact_time = number(prm.tc, 1.0);
+    c.normal_stiffness = number(prm.kn, 0.0);
+  } else {
+    c.normal_stiffness = number(prm.kn, 1.0);
+  }
+  if (prm.et.given()) {
+    if (prm.tangential_given && c.tangential_model != DC_TANGENTIAL_LINEAR)
+      throw std::invalid_argument(std::string(n.tangential_restitution) +
+                                  " sets the linear tangential spring: it needs " + n.tangential_model +
+                                  " = 'linear', not '" + prm.tangential_name + "'");
+    c.tangential_model = DC_TANGENTIAL_LINEAR;
+    c.tangential_restitution = number(prm.et, 1.0);
+    c.tangential_stiffness = number(prm.ks, 0.0);
+  }
+  // a contact time given to materials only (ViscElMat) is checked per pair
+  std::string why;
+  const dc_law* made = law_for(c, why);
+  if (!made) throw std::invalid_argument(why);
+  law = made;
+  config = c;
+  pairs.clear();
+}
+
+// The config of a pair of materials: the attributes with the materials' own
+// values (module header: a MatchMaker's match for the two ids, else its
+// algo on the materials' values; a number, where a material has no value of
+// its own), and YADE's rules for ViscElMat (tc, en, et: the mean of the two
+// materials', a contact time making the law linear).
+dc_law_config Ip2_FrictMat_FrictMat_DemContactPhys::pair_config(const FrictMat* f1, const FrictMat* f2,
+                                                                 Real& mu) const {
+  const demcontact::host::Names& n = ip2_names();
+  const Real nan = std::numeric_limits<Real>::quiet_NaN();
+  const DemContactMat* d1 = dynamic_cast<const DemContactMat*>(f1);
+  const DemContactMat* d2 = dynamic_cast<const DemContactMat*>(f2);
+  const ViscElMat* v1 = dynamic_cast<const ViscElMat*>(f1);
+  const ViscElMat* v2 = dynamic_cast<const ViscElMat*>(f2);
+  const int i1 = f1->id, i2 = f2->id;
+  dc_law_config c;
+  dc_law_config_default(&c);
+  c.normal_model = config.normal_model;
+  c.separation = config.separation;
+  c.tangential_model = config.tangential_model;
+  c.damping_kind = DC_DAMPING_RESTITUTION;
+  // en: a DemContactMat's or a ViscElMat's own, else the Ip2's
+  const Real e1 = d1 ? d1->en : own_or_nan(v1, v1 ? v1->en : nan);
+  const Real e2 = d2 ? d2->en : own_or_nan(v2, v2 ? v2->en : nan);
+  c.damping_value = prm.en.kind == PairValue::MATCH
+                        ? prm.en.at(n.restitution, i1, i2, e1, e2)
+                        : demcontact::host::mixed_restitution(std::isnan(e1) ? prm.en.number : e1,
+                                                              std::isnan(e2) ? prm.en.number : e2);
+  c.normal_stiffness = prm.kn.at(n.normal_stiffness, i1, i2, nan, nan);
+  c.tangential_stiffness = prm.ks.at(n.tangential_stiffness, i1, i2, nan, nan);
+  c.tangential_damping_ratio = prm.tangentialDamping.at(n.tangential_damping_ratio, i1, i2, nan, nan);
+  c.reference_speed = prm.referenceSpeed.at(n.reference_speed, i1, i2, nan, nan);
+  // tc, et: the Ip2's, else the two ViscElMat's mean (YADE's rule), else none
+  auto viscel = [&](const PairValue& v, const char* attr, const char* key, Real own1, Real own2) -> Real {
+    if (v.given()) return v.at(attr, i1, i2, own1, own2);
+    if (std::isnan(own1) && std::isnan(own2)) return 0.0;  // not given
+    if (std::isnan(own1) || std::isnan(own2)) {
+      std::ostringstream s;
+      s << "O.materials[" << (std::isnan(own1) ? i2 : i1) << "] (ViscElMat) gives " << key << " = "
+        << (std::isnan(own1) ? own2 : own1) << " and O.materials[" << (std::isnan(own1) ? i1 : i2)
+        << "] none: give " << key << " to both materials, or set " << attr;
+      throw std::invalid_argument(s.str());
+    }
+    return demcontact::host::mixed_mean(own1, own2);
+  };
+  const Real tc = viscel(prm.tc, n.contact_time, "tc", own_or_nan(v1, v1 ? v1->tc : nan),
+                         own_or_nan(v2, v2 ? v2->tc : nan));
+  const Real et = viscel(prm.et, n.tangential_restitution, "et", own_or_nan(v1, v1 ? v1->et : nan),
+                         own_or_nan(v2, v2 ? v2->et : nan));
+  if (tc != 0.0) {
+    if (prm.law_given && c.normal_model != DC_NORMAL_LINEAR) {
+      std::ostringstream s;
+      s << "the contact time tc = " << tc << " is that of the linear law: it needs " << n.normal_model
+        << " = 'linear', not '" << prm.law_name << "'";
+      throw std::invalid_argument(s.str());
+    }
+    c.normal_model = DC_NORMAL_LINEAR;
+    c.contact_time = tc;
+  }
+  if (et != 0.0) {
+    if (prm.tangential_given && c.tangential_model != DC_TANGENTIAL_LINEAR) {
+      std::ostringstream s;
+      s << "the tangential restitution et = " << et << " sets the linear tangential spring: it needs "
+        << n.tangential_model << " = 'linear', not '" << prm.tangential_name << "'";
+      throw std::invalid_argument(s.str());
+    }
+    c.tangential_model = DC_TANGENTIAL_LINEAR;
+    c.tangential_restitution = et;
+  }
+  // friction: YADE's tan(min angle), or tan of the Ip2's frictAngle
+  mu = prm.frictAngle.given()
+           ? std::tan(prm.frictAngle.at((std::string(kIp2Name) + ".frictAngle").c_str(), i1, i2, f1->frictionAngle,
+                                        f2->frictionAngle))
+           : demcontact::host::mixed_friction(f1->frictionAngle, f2->frictionAngle);
+  return c;
+}
+
+PairLaw Ip2_FrictMat_FrictMat_DemContactPhys::resolve(const FrictMat* f1, const FrictMat* f2) const {
+  PairLaw out;
+  dc_law_config_default(&out.config);
+  try {
+    out.config = pair_config(f1, f2, out.mu);
+    // the pair's law: the Ip2's when nothing differs, else one per distinct
+    // configuration (calibrated once, under law_for's lock)
+    if (law && std::memcmp(&out.config, &config, sizeof config) == 0)
+      out.law = law;
+    else if (!(out.law = law_for(out.config, out.error)) && out.error.empty())
+      out.error = "no law";
+  } catch (const std::exception& e) {
+    out.law = nullptr;
+    out.error = e.what();
+  }
+  return out;
+}
+
 void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>& m1,
                                              const boost::shared_ptr<Material>& m2,
                                              const boost::shared_ptr<Interaction>& I) {
@@ -501,45 +884,33 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>&
   Real r1, ms1, r2, ms2;
   body_radius_mass(Body::byId(id1, scene).get(), r1, ms1);
   body_radius_mass(Body::byId(id2, scene).get(), r2, ms2);
-  // Friction as in YADE's Ip2_FrictMat_FrictMat_FrictPhys: tan(min angle).
-  const Real mu = demcontact::host::mixed_friction(f1->frictionAngle, f2->frictionAngle);
   if (std::isinf(ms1) && std::isinf(ms2)) {  // two bodies YADE does not move: no force needed
     p->law = nullptr;
     p->config = config;
+    p->tangensOfFrictionAngle = demcontact::host::mixed_friction(f1->frictionAngle, f2->frictionAngle);
     phys = p;
     return;
   }
-  // per-material restitution: the mean of the bodies' en (DemContactMat) or
-  // the Ip2's en (plain FrictMat); one law per distinct e (built once, under
-  // law_for's lock: only when an interaction is created)
-  const dc_law* pair_law = law;
-  dc_law_config pair_config = config;
-  const DemContactMat* d1 = dynamic_cast<const DemContactMat*>(f1);
-  const DemContactMat* d2 = dynamic_cast<const DemContactMat*>(f2);
-  if (law && (d1 || d2)) {
-    pair_config.damping_value = demcontact::host::mixed_restitution(d1 ? d1->en : prm.en, d2 ? d2->en : prm.en);
-    std::string why;
-    pair_law = law_for(pair_config, why);
-    if (!pair_law) {
-      std::ostringstream where;
-      where << kIp2Name << " (materials " << f1->id << ", " << f2->id << ": the mean of their en)";
-      errors().record(where.str(), why);
-    }
-  }
+  // the law and friction of this pair of materials (made at the pair's first
+  // interaction, then read without a lock)
+  const PairLaw& pl = pairs.get(f1, f2, [&] { return resolve(f1, f2); });
   dc_error err;
-  dc_status s = dc_pair_from_spheres(f2->young, f2->poisson, r2, ms2, f1->young, f1->poisson, r1, ms1, mu, &p->pair, &err);
-  if (s == DC_OK && pair_law) s = dc_pair_check(pair_law, &p->pair, &err);
-  if (s != DC_OK || !pair_law) {
+  dc_status s = DC_OK;
+  if (pl.law) {
+    s = dc_pair_from_spheres(f2->young, f2->poisson, r2, ms2, f1->young, f1->poisson, r1, ms1, pl.mu, &p->pair, &err);
+    if (s == DC_OK) s = dc_pair_check(pl.law, &p->pair, &err);
+  }
+  if (s != DC_OK || !pl.law) {
     std::ostringstream where;
     where << kIp2Name << " (bodies " << id1 << ", " << id2 << "; materials " << f1->id << ", " << f2->id << ")";
-    if (s != DC_OK || !law) errors().record(where.str(), s != DC_OK ? err.message : "no law configured");
+    errors().record(where.str(), s != DC_OK ? err.message : pl.error);
     p->law = nullptr;
   } else {
-    p->law = pair_law;
+    p->law = pl.law;
     check_timestep(*p, id1, id2);
   }
-  p->config = pair_config;
-  p->tangensOfFrictionAngle = mu;
+  p->config = pl.config;
+  p->tangensOfFrictionAngle = pl.mu;
   p->made_at = abi::at<long>(scene, abi::scene_iter);
   phys = p;
   if (!warned_impact.load(std::memory_order_relaxed)) check_impact_speed(I.get(), id1, id2);
@@ -661,6 +1032,8 @@ bool Law2_ScGeom_DemContactPhys_DemContact::go(boost::shared_ptr<IGeom>& ig, boo
     c.relative_velocity[k] = v[k];
   }
   c.dt = dt;
+  phys->overlap = delta;
+  phys->overlap_rate = -v.dot(geom->normal);
   dc_force f;
   dc_error err;
   dc_status s = dc_law_evaluate(phys->law, &phys->pair, &c, &phys->state, &f, &err);
@@ -720,6 +1093,12 @@ void DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
 
 py::dict DemContactPhys::pyDict() const {
   py::dict d = FrictPhys::pyDict();
+  const std::pair<Real, Real> parts = force_parts();
+  d["Fn"] = parts.first;
+  d["Fv"] = parts.second;
+  d["en"] = config.damping_value;
+  d["tc"] = config.contact_time;
+  d["et"] = config.tangential_restitution;
   d["effectiveMass"] = pair.effective_mass;
   d["effectiveRadius"] = pair.effective_radius;
   d["effectiveYoung"] = pair.effective_young;
@@ -731,18 +1110,64 @@ py::dict DemContactPhys::pyDict() const {
   return d;
 }
 
+namespace {
+// A number or a MatchMaker (or None where `none_ok`): YADE's own Ip2
+// functors take a MatchMaker, to which YADE converts a number; ours keep a
+// number as a number (a DemContactMat's or ViscElMat's own value then wins
+// over it). Anything else: TypeError naming the attribute and what it takes.
+PairValue parse_pair_value(const std::string& key, const py::object& v, bool none_ok) {
+  if (none_ok && v.is_none()) return PairValue::none();
+  py::extract<Real> x(v);
+  if (x.check()) return PairValue::of(x());
+  // (an isinstance test first: YADE's number-to-MatchMaker converter prints
+  // "Not convertible to MatchMaker" for anything else)
+  // (kept, not destroyed: no Python call after the interpreter's exit)
+  static const py::object* cls = new py::object(py::import("yade.wrapper").attr("MatchMaker"));
+  py::extract<boost::shared_ptr<MatchMaker>> m(v);
+  if (PyObject_IsInstance(v.ptr(), cls->ptr()) == 1 && m.check()) {
+    PairValue p;
+    p.kind = PairValue::MATCH;
+    p.number = std::numeric_limits<Real>::quiet_NaN();
+    p.match = m();
+    return p;
+  }
+  const std::string type = py::extract<std::string>(v.attr("__class__").attr("__name__"));
+  const std::string what = std::string(kIp2Name) + "." + key + ": got a " + type +
+                           "; it takes a number or a MatchMaker (per pair of material ids, e.g. " + key +
+                           "=MatchMaker(matches=((0, 1, value), (1, 1, value))))" + (none_ok ? " or None (not given)" : "");
+  PyErr_SetString(PyExc_TypeError, what.c_str());
+  py::throw_error_already_set();
+  return PairValue::none();
+}
+py::object pair_value_object(const PairValue& v) {
+  if (v.kind == PairValue::MATCH) return py::object(v.match);
+  if (v.kind == PairValue::NUMBER) return py::object(v.number);
+  return py::object();
+}
+}  // namespace
+
 void Ip2_FrictMat_FrictMat_DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
-  if (key == "law") prm.law_name = py::extract<std::string>(v);
-  else if (key == "separation") prm.separation_name = py::extract<std::string>(v);
-  else if (key == "tangential") prm.tangential_name = py::extract<std::string>(v);
-  else if (key == "en") prm.en = py::extract<Real>(v);
-  // checked with the core's rules by callPostLoad (after every set)
-  else if (key == "kn") prm.kn = py::extract<Real>(v);
-  else if (key == "ks") prm.ks = py::extract<Real>(v);
-  else if (key == "tangentialDamping") prm.tangentialDamping = py::extract<Real>(v);
-  else if (key == "referenceSpeed") prm.referenceSpeed = py::extract<Real>(v);
-  else if (key == "maxImpactSpeed") prm.maxImpactSpeed = py::extract<Real>(v);
-  else IPhysFunctor::pySetAttr(key, v);
+  if (key == "law") {
+    prm.law_name = py::extract<std::string>(v);
+    prm.law_given = true;
+  } else if (key == "separation") {
+    prm.separation_name = py::extract<std::string>(v);
+  } else if (key == "tangential") {
+    prm.tangential_name = py::extract<std::string>(v);
+    prm.tangential_given = true;
+  } else if (key == "maxImpactSpeed") {
+    prm.maxImpactSpeed = py::extract<Real>(v);
+  } else {
+    // checked with the core's rules by callPostLoad (after every set)
+    bool found = false;
+    for_each_pair_value([&](const char* name, PairValue& pv) {
+      if (key != name) return;
+      const bool none_ok = key == "frictAngle" || key == "tc" || key == "et";
+      pv = parse_pair_value(key, v, none_ok);
+      found = true;
+    });
+    if (!found) IPhysFunctor::pySetAttr(key, v);
+  }
 }
 
 py::dict Ip2_FrictMat_FrictMat_DemContactPhys::pyDict() const {
@@ -750,12 +1175,9 @@ py::dict Ip2_FrictMat_FrictMat_DemContactPhys::pyDict() const {
   d["law"] = prm.law_name;
   d["separation"] = prm.separation_name;
   d["tangential"] = prm.tangential_name;
-  d["en"] = prm.en;
-  d["kn"] = prm.kn;
-  d["ks"] = prm.ks;
-  d["tangentialDamping"] = prm.tangentialDamping;
-  d["referenceSpeed"] = prm.referenceSpeed;
   d["maxImpactSpeed"] = prm.maxImpactSpeed;
+  const_cast<Ip2_FrictMat_FrictMat_DemContactPhys*>(this)->for_each_pair_value(
+      [&d](const char* name, const PairValue& v) { d[name] = pair_value_object(v); });
   return d;
 }
 
@@ -826,6 +1248,24 @@ void DemContactPhys::pyRegisterClass(py::object scope) {
                                               py::default_call_policies(),
                                               boost::mpl::vector2<unsigned int, DemContactPhys&>()),
                    "DC_FLAG_* of the last step: 1 engaged, 2 sliding, 4 force-released (read-only)");
+  const char* read_only[][2] = {
+      {"Fn", "elastic part F_s(delta) of the normal force of the last step [N] (as ViscElPhys.Fn; repulsive > 0; "
+             "read-only)"},
+      {"Fv", "damping part F_d(delta, delta') of the normal force of the last step [N] (as ViscElPhys.Fv; "
+             "Fn + Fv is the normal force before the separation criterion; read-only)"},
+      {"en", "requested normal coefficient of restitution of this interaction's law (read-only)"},
+      {"tc", "contact time of this interaction's linear law [s], 0 if its spring is not from a contact time "
+             "(read-only)"},
+      {"et", "tangential restitution of this interaction's law, 0 if not given (read-only)"},
+  };
+  for (auto& a : read_only) {
+    std::string key = a[0];
+    cls.add_property(a[0],
+                     py::make_function([key](DemContactPhys& s) { return s.pyDict()[key]; },
+                                       py::default_call_policies(),
+                                       boost::mpl::vector2<py::object, DemContactPhys&>()),
+                     a[1]);
+  }
 }
 
 void DemContactMat::pyRegisterClass(py::object scope) {
@@ -867,13 +1307,27 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
                        "needs referenceSpeed), 'tsuji' (Hertz with Tsuji damping; e independent of speed)");
   add_attr(cls, "separation", "contact end: 'force' (when the normal force returns to zero; never attractive, "
                               "Zhang & Whiten 1996) or 'overlap' (when the overlap returns to zero)");
-  add_attr(cls, "en", "requested normal coefficient of restitution, in (0, 1]");
-  add_attr(cls, "kn", "normal stiffness of law='linear' [N/m] (> 0)");
+  add_attr(cls, "en", "requested normal coefficient of restitution, in (0, 1]: a number (the e of a pair whose "
+                      "materials have none of their own: DemContactMat and ViscElMat have) or a MatchMaker (per pair "
+                      "of material ids; no match: its algo on the materials' own en)");
+  add_attr(cls, "frictAngle", "friction angle of the pair [rad]: None (default: tan of the smaller of the two "
+                              "materials' frictionAngle, as YADE's Ip2 functors), a number or a MatchMaker (no match: "
+                              "its algo on the two frictionAngle)");
+  add_attr(cls, "tc", "contact time [s] (> 0) of the linear law whose stiffness it sets, per pair k = m* (tau/tc)^2 "
+                      "calibrated with en for the separation criterion (YADE's ViscElMat tc): None (default: the "
+                      "mean of two ViscElMat's tc, if they have one), a number or a MatchMaker; implies law='linear'");
+  add_attr(cls, "et", "tangential restitution in (0, 1] (with tc): the linear tangential spring and dashpot of "
+                      "YADE's ViscElMat et, k_t = (2/7) m* (pi^2 + ln^2 et)/tc^2: None (default: the mean of two "
+                      "ViscElMat's et, if they have one), a number or a MatchMaker; implies tangential='linear'");
+  add_attr(cls, "kn", "normal stiffness of law='linear' [N/m] (> 0; 0: not given), a number or a MatchMaker");
   add_attr(cls, "tangential", "tangential model: 'mindlin' (k_t = 8 G* sqrt(R* delta)), 'linear' (k_t = ks) "
                               "or 'none' (frictionless)");
-  add_attr(cls, "ks", "tangential stiffness of tangential='linear' [N/m] (> 0)");
-  add_attr(cls, "tangentialDamping", "tangential dashpot as a ratio of critical damping (>= 0)");
-  add_attr(cls, "referenceSpeed", "law='hertz': impact speed at which en is met exactly [m/s] (> 0)");
+  add_attr(cls, "ks", "tangential stiffness of tangential='linear' [N/m] (> 0; 0: not given), a number or a "
+                      "MatchMaker");
+  add_attr(cls, "tangentialDamping", "tangential dashpot as a ratio of critical damping (>= 0), a number or a "
+                                     "MatchMaker");
+  add_attr(cls, "referenceSpeed", "law='hertz': impact speed at which en is met exactly [m/s] (> 0; 0: not given), "
+                                  "a number or a MatchMaker");
   add_attr(cls, "maxImpactSpeed", "largest normal impact speed the time-step check assumes [m/s] (> 0; default 10): "
                                   "an interaction made while O.dt exceeds the stable step of its pair at this speed "
                                   "is refused (counted in nErrors, no force), as LIGGGHTS's max_impact_speed");
@@ -882,12 +1336,13 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
                        [](T& s) {
                          double d = 0;
                          dc_error err;
-                         if (!s.law) return std::numeric_limits<double>::quiet_NaN();
+                         if (!s.law || s.prm.en.kind == PairValue::MATCH) return std::numeric_limits<double>::quiet_NaN();
                          demcontact::check(dc_law_normalised_damping(s.law, &d, &err), err);
                          return d;
                        },
                        py::default_call_policies(), boost::mpl::vector2<double, T&>()),
-                   "damping the core calibrated for en: a (linear), alpha (tsuji, m* convention), b (hertz)");
+                   "damping the core calibrated for en: a (linear), alpha (tsuji, m* convention), b (hertz); NaN "
+                   "when en is a MatchMaker (one per pair)");
 }
 
 py::dict self_check_report();
@@ -998,6 +1453,38 @@ py::dict self_check_report() {
   p.expect("FrictMat", mp && mp->young == 1.25e7 && mp->poisson == 0.3125 && mp->frictionAngle == 0.4375 &&
                            mp->density == 2750.5,
            "young/poisson/frictionAngle/density not where declared");
+  // ViscElMat's tc, en, et (read by the Ip2 for YADE's tc parameterisation)
+  py::object vm = w.attr("ViscElMat")();
+  vm.attr("tc") = 1.5e-4;
+  vm.attr("en") = 0.375;
+  vm.attr("et") = 0.625;
+  vm.attr("frictionAngle") = 0.3125;
+  const ViscElMat* vp = dynamic_cast<const ViscElMat*>(static_cast<Material*>(py::extract<Material*>(vm)));
+  p.expect("ViscElMat", vp && vp->tc == 1.5e-4 && vp->en == 0.375 && vp->et == 0.625 && vp->frictionAngle == 0.3125,
+           "tc/en/et not at 0x68/0x70/0x78 (or not a ViscElMat to dynamic_cast)");
+  // MatchMaker: YADE's operator() called from C++ on one made in Python
+  {
+    py::dict kw;
+    kw["matches"] = py::make_tuple(py::make_tuple(1, 2, 0.25));
+    kw["algo"] = "max";
+    py::object mm = w.attr("MatchMaker")(*py::tuple(), **kw);
+    py::extract<boost::shared_ptr<MatchMaker>> mx(mm);
+    const Real nan = std::numeric_limits<Real>::quiet_NaN();
+    bool ok = mx.check();
+    if (ok) {
+      boost::shared_ptr<MatchMaker> m = mx();
+      const Real fallback = py::extract<Real>(mm(0, 3, 0.5, 0.75));
+      ok = (*m)(2, 1, nan, nan) == 0.25 && (*m)(0, 3, 0.5, 0.75) == 0.75 && fallback == 0.75;
+      bool threw = false;
+      try {
+        (*m)(0, 3, nan, nan);
+      } catch (const std::exception&) {
+        threw = true;
+      }
+      ok = ok && threw;
+    }
+    p.expect("MatchMaker", ok, "MatchMaker::operator() from C++ differs from Python's call");
+  }
   // State
   py::object s = w.attr("State")();
   s.attr("pos") = Vector3r(1.5, -2.25, 3.125);
@@ -1114,6 +1601,26 @@ void check_materials() {
         << ", frictionAngle = " << fm->frictionAngle << "): " << err.message;
       throw std::invalid_argument(s.str());
     }
+    // A ViscElMat's tc, en, et (NaN: not given) with the core's rules.
+    if (const yade::ViscElMat* v = dynamic_cast<const yade::ViscElMat*>(fm)) {
+      namespace h = demcontact::host;
+      const struct {
+        const char* name;
+        Real value;
+      } own[] = {{"tc", v->tc}, {"en", v->en}, {"et", v->et}};
+      for (const auto& o : own) {
+        if (std::isnan(o.value)) continue;
+        const std::string name = where.str() + "." + o.name;
+        h::Names n = ip2_names();
+        n.contact_time = n.restitution = n.tangential_restitution = name.c_str();
+        std::string why;
+        const bool ok = std::string(o.name) == "en" ? h::check_restitution(o.value, name.c_str(), why)
+                        : std::string(o.name) == "tc"
+                            ? h::check_parameter(h::CONTACT_TIME, o.value, n, why)
+                            : h::check_parameter(h::TANGENTIAL_RESTITUTION, o.value, n, why);
+        if (!ok) throw std::invalid_argument(why);
+      }
+    }
   }
 }
 
@@ -1145,8 +1652,11 @@ void self_check_or_throw() {
 }
 }  // namespace demcontact_yade
 
-// version 1: maxImpactSpeed
-BOOST_CLASS_VERSION(yade::Ip2_FrictMat_FrictMat_DemContactPhys, 1)
+// Ip2 version 1: maxImpactSpeed; 2: the per-pair parameters as a number or a
+// MatchMaker, frictAngle, tc, et. DemContactPhys version 1: contact time,
+// tangential restitution, the last overlap and rate.
+BOOST_CLASS_VERSION(yade::Ip2_FrictMat_FrictMat_DemContactPhys, 2)
+BOOST_CLASS_VERSION(yade::DemContactPhys, 1)
 BOOST_CLASS_EXPORT_GUID(yade::DemContactPhys, "yade::DemContactPhys")
 BOOST_CLASS_EXPORT_GUID(yade::DemContactMat, "yade::DemContactMat")
 BOOST_CLASS_EXPORT_GUID(yade::Ip2_FrictMat_FrictMat_DemContactPhys, "yade::Ip2_FrictMat_FrictMat_DemContactPhys")

@@ -324,6 +324,40 @@ class FrictMat : public ElastMat {
   Real frictionAngle;  // [rad]
 };
 
+// ViscElMat (libpkg_dem; YADE's linear viscoelastic material): its own
+// attributes follow FrictMat's, in declaration order, as
+// ViscElMat::ViscElMat() initialises them: tc, en, et, kn, cn, ks, cs (NaN)
+// at 0x68..0x98, mR (0) at 0xa0, lubrication (false) at 0xa8, viscoDyn and
+// roughnessScale (1e-3) at 0xb0, 0xb8, mRtype (1) at 0xc0; operator
+// new(0xc8) in CreateViscElMat. Only tc, en, et are read (dynamic_cast
+// through YADE's exported typeinfo; never constructed here).
+class ViscElMat : public FrictMat {
+ public:
+  ~ViscElMat() override;
+  DCY_INDEXABLE_DECL
+  Real tc;  // contact time [s] (NaN: not given)
+  Real en;  // normal restitution (NaN: not given)
+  Real et;  // tangential restitution (NaN: not given)
+  Real kn, cn, ks, cs, mR;
+  bool lubrication;
+  Real viscoDyn, roughnessScale;
+  unsigned int mRtype;
+};
+
+// MatchMaker (libpkg_common): a per-material-pair value. Only called here
+// (and held through the shared_ptr Python gave); its attributes are read
+// and written through Python.
+class MatchMaker : public Serializable {
+ public:
+  ~MatchMaker() override;
+  // exported (T): the value of its `matches` for material ids id1, id2 (in
+  // either order), else `algo` on val1, val2; throws std::invalid_argument
+  // (Python's ValueError) when there is no match and algo needs the values
+  // but one is NaN. Const and read-only: YADE's Ip2 functors call it from
+  // the OpenMP interaction loop.
+  Real operator()(int id1, int id2, Real val1, Real val2) const;
+};
+
 // ---- bodies: opaque, accessed through pinned offsets -----------------------
 class Shape : public Serializable, public Indexable {
  public:
@@ -435,6 +469,11 @@ static_assert(offsetof(ElastMat, young) == 0x50, "ElastMat::young");
 static_assert(offsetof(ElastMat, poisson) == 0x58, "ElastMat::poisson");
 static_assert(offsetof(FrictMat, frictionAngle) == 0x60, "FrictMat::frictionAngle");
 static_assert(sizeof(FrictMat) == 0x68, "FrictMat size (operator new(0x68) in CreateFrictMat)");
+static_assert(offsetof(ViscElMat, tc) == 0x68, "ViscElMat::tc");
+static_assert(offsetof(ViscElMat, en) == 0x70, "ViscElMat::en");
+static_assert(offsetof(ViscElMat, et) == 0x78, "ViscElMat::et");
+static_assert(offsetof(ViscElMat, mRtype) == 0xc0, "ViscElMat::mRtype");
+static_assert(sizeof(ViscElMat) == 0xc8, "ViscElMat size (operator new(0xc8) in CreateViscElMat)");
 #pragma GCC diagnostic pop
 
 }  // namespace yade
