@@ -155,12 +155,37 @@ inline std::string host_message(const std::string &core, const Names &names) {
       // dc_law_new's name for the requested restitution (make_law).
       std::make_pair("damping_value", names.restitution),
   };
+  std::string out = core;
   for (size_t k = 0; k < sizeof(map) / sizeof(map[0]); ++k) {
     const std::string field = std::string(map[k].first) + " = ";
-    if (map[k].second && core.compare(0, field.size(), field) == 0)
-      return std::string(map[k].second) + " = " + core.substr(field.size());
+    if (map[k].second && core.compare(0, field.size(), field) == 0) {
+      out = std::string(map[k].second) + " = " + core.substr(field.size());
+      break;
+    }
   }
-  return core;
+  // The contact time and the tangential restitution are also named inside
+  // the allowed range of other parameters ("0 (not given) with
+  // contact_time"): whole identifiers there too.
+  const std::pair<const char *, const char *> inner[] = {
+      std::make_pair("contact_time", names.contact_time),
+      std::make_pair("tangential_restitution", names.tangential_restitution)};
+  for (size_t k = 0; k < sizeof(inner) / sizeof(inner[0]); ++k) {
+    if (!inner[k].second) continue;
+    const std::string word = inner[k].first, host = inner[k].second;
+    for (size_t at = out.find(word); at != std::string::npos; at = out.find(word, at)) {
+      const size_t end = at + word.size();
+      const bool starts = at == 0 || !(std::isalnum(static_cast<unsigned char>(out[at - 1])) || out[at - 1] == '_' ||
+                                       out[at - 1] == '.');
+      const bool ends = end == out.size() || !(std::isalnum(static_cast<unsigned char>(out[end])) || out[end] == '_');
+      if (starts && ends) {
+        out.replace(at, word.size(), host);
+        at += host.size();
+      } else {
+        at = end;
+      }
+    }
+  }
+  return out;
 }
 
 /// `core` with every "<parameter> = " of the core's parameter name (as a
@@ -294,6 +319,16 @@ enum Parameter {
 /// host holds no range of its own. False with the message, in the host's
 /// names `n`, in `why`.
 inline bool check_parameter(Parameter p, double value, const Names &n, std::string &why) {
+  if ((p == CONTACT_TIME || p == TANGENTIAL_RESTITUTION) && value == 0.0) {
+    // 0 is "not given" in dc_law_config; a host with a "not given" of its
+    // own (YADE's None or NaN) has a 0 that is a value: the core's range,
+    // shown with that value
+    if (check_parameter(p, -1.0, n, why)) return true;
+    const std::string minus = " = -1 ";
+    const size_t at = why.find(minus);
+    if (at != std::string::npos) why.replace(at, minus.size(), " = 0 ");
+    return false;
+  }
   dc_law_config c;
   dc_law_config_default(&c);
   c.damping_kind = DC_DAMPING_RESTITUTION;

@@ -87,10 +87,10 @@ impl Tangential for Frictionless {
 /// Tangential spring stiffness law.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum TangentialStiffness {
-    /// Constant k_t [N/m].
-    Linear(f64),
     /// Mindlin (1949) no-slip stiffness k_t = 8 G* sqrt(R* δ).
     Mindlin,
+    /// Constant k_t [N/m].
+    Linear(f64),
     /// Per unit mass, k_t = κ m* [κ in 1/s²] (from a contact time and a
     /// tangential restitution, `crate::law::LawConfig::tangential_restitution`).
     PerMass(f64),
@@ -168,8 +168,8 @@ impl Tangential for CoulombSpring {
     #[inline(always)]
     fn stiffness(&self, pair: &Pair, contact_radius: f64) -> f64 {
         match self.stiffness {
-            TangentialStiffness::Linear(kt) => kt,
             TangentialStiffness::Mindlin => 8.0 * pair.effective_shear * contact_radius,
+            TangentialStiffness::Linear(kt) => kt,
             TangentialStiffness::PerMass(kappa) => kappa * pair.effective_mass,
         }
     }

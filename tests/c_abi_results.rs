@@ -23,6 +23,8 @@ fn law(normal: dc_normal_model, separation: dc_separation, tangential: dc_tangen
         reference_speed: 1.0,
         tangential_stiffness: 1e3,
         tangential_damping_ratio: 0.0,
+        contact_time: 0.0,
+        tangential_restitution: 0.0,
     };
     Handle::new(&config, "law")
 }
@@ -214,6 +216,8 @@ fn stable_timestep_is_finite_and_positive_or_an_error() {
         reference_speed: 0.0,
         tangential_stiffness: 0.0,
         tangential_damping_ratio: 0.0,
+        contact_time: 0.0,
+        tangential_restitution: 0.0,
     };
     let mut h = null_mut();
     assert_eq!(unsafe { dc_law_new(&config, &mut h, null_mut()) }, DC_OK);
@@ -277,6 +281,8 @@ fn calibration_of_a_tiny_restitution_is_finite_or_refused_by_name() {
                     reference_speed: 1.0,
                     tangential_stiffness: 0.0,
                     tangential_damping_ratio: 0.0,
+                    contact_time: 0.0,
+                    tangential_restitution: 0.0,
                 };
                 let mut h = null_mut();
                 let mut err = error();

@@ -48,11 +48,36 @@ fn f(c: &Value, k: &str) -> f64 {
     c[k].as_f64().unwrap_or_else(|| panic!("case has no {k}: {c}"))
 }
 
-/// The requested e of a case's pair: the mean of the two bodies' en, where
-/// a DemContactMat has its own (`matEn1`/`matEn2`) and a FrictMat the Ip2's.
+/// The value of a MatchMaker's matches for the case's two materials (ids 0
+/// and 1), as YADE's MatchMaker gives it (either order).
+fn matched(c: &Value, key: &str) -> Option<f64> {
+    c[key].as_array().map(|ms| {
+        let m = ms
+            .iter()
+            .find(|m| {
+                let ids = (m[0].as_f64().unwrap(), m[1].as_f64().unwrap());
+                ids == (0.0, 1.0) || ids == (1.0, 0.0)
+            })
+            .unwrap_or_else(|| panic!("{key} has no match for materials 0, 1 in {c}"));
+        m[2].as_f64().unwrap()
+    })
+}
+
+/// The requested e of a case's pair: the Ip2's MatchMaker (`enMatch`), else
+/// the mean of the two bodies' en, where a DemContactMat (`matEn1`/`matEn2`)
+/// or a ViscElMat (`vEn`) has its own and a FrictMat the Ip2's.
 fn pair_en(c: &Value) -> f64 {
-    let en = f(c, "en");
+    if let Some(e) = matched(c, "enMatch") {
+        return e;
+    }
+    let en = c["vEn"].as_f64().unwrap_or(f(c, "en"));
     0.5 * (c["matEn1"].as_f64().unwrap_or(en) + c["matEn2"].as_f64().unwrap_or(en))
+}
+
+/// The pair's friction: tan of the Ip2's frictAngle MatchMaker (`frictMatch`),
+/// else of the materials' common friction angle.
+fn pair_friction(c: &Value) -> f64 {
+    matched(c, "frictMatch").unwrap_or(FRICTION_ANGLE).tan()
 }
 
 /// The law and pair of one case, built by the core alone.
@@ -68,6 +93,12 @@ fn law_and_pair(c: &Value) -> (Law, Pair) {
     if let Some(v) = c["referenceSpeed"].as_f64() {
         cfg = cfg.with_reference_speed(v);
     }
+    if let Some(tc) = c["tc"].as_f64() {
+        cfg = cfg.with_contact_time(tc);
+    }
+    if let Some(et) = c["et"].as_f64() {
+        cfg = cfg.with_tangential_restitution(et);
+    }
     let law = Law::new(&cfg).unwrap();
     let r2 = f(c, "r2");
     let rho2 = c["density2"].as_f64().unwrap_or(2500.0);
@@ -82,7 +113,7 @@ fn law_and_pair(c: &Value) -> (Law, Pair) {
         _ => Body::wall(YOUNG, POISSON),
     };
     // i = body 2, j = body 1 (YADE's normal points from 1 to 2)
-    let pair = Pair::from_bodies(&b2, &b1, FRICTION_ANGLE.tan()).unwrap();
+    let pair = Pair::from_bodies(&b2, &b1, pair_friction(c)).unwrap();
     (law, pair)
 }
 
@@ -162,6 +193,31 @@ fn cases() -> Vec<Value> {
         "kind": "wall", "law": "tsuji", "separation": "force", "en": 0.9, "matEn2": 0.5,
         "speed": 0.8, "r1": 5e-3, "r2": 4e-3, "gap": 2.07e-5, "dt": 1e-6, "tangential": "mindlin",
     }));
+    // per-pair values as MatchMakers, the DEM2020 benchmark's table (ids 0,
+    // 1 for M1, M2; a steel wall 0 for a sphere 1): M1-M2 e 0.45, friction
+    // 0.2; M1-steel e 0.4, friction 0.2
+    let (f2, f3) = (0.2f64.atan(), 0.3f64.atan());
+    v.push(json!({
+        "kind": "spheres", "law": "tsuji", "separation": "force", "en": 0.9, "speed": 1.2, "r1": 5e-3, "r2": 4e-3,
+        "gap": 2e-5, "dt": 1e-6, "tangential": "mindlin",
+        "enMatch": [[0, 1, 0.45], [0, 0, 0.5], [1, 1, 0.4]], "frictMatch": [[0, 1, f2], [0, 0, f3], [1, 1, 0.4f64.atan()]],
+    }));
+    v.push(json!({
+        "kind": "wall", "law": "tsuji", "separation": "overlap", "en": 0.9, "speed": 0.8, "r1": 5e-3, "r2": 4e-3,
+        "gap": 2.07e-5, "dt": 1e-6, "tangential": "mindlin", "enMatch": [[1, 0, 0.4]], "frictMatch": [[0, 1, f2]],
+    }));
+    // YADE's ViscElMat parameterisation: both materials ViscElMat(tc, en, et);
+    // the linear law with k from tc for the criterion (t_c = 1 ms: 1000 steps)
+    for (kind, sep, en) in [
+        ("spheres", "force", 0.3),
+        ("spheres", "overlap", 0.6),
+        ("wall", "force", 0.05),
+    ] {
+        v.push(json!({
+            "kind": kind, "law": "linear", "separation": sep, "en": 0.9, "vEn": en, "tc": 1e-3, "et": 0.5,
+            "speed": 0.7, "r1": 5e-3, "r2": 4e-3, "gap": 2.07e-5, "dt": 1e-6, "tangential": "linear",
+        }));
+    }
     v
 }
 
@@ -185,6 +241,22 @@ fn yade_restitution_matches_core_prediction_and_request() {
         // pair constants: the shim's (from YADE's bodies) against the core's
         let (_, pair) = law_and_pair(c);
         let p = &r["pair"];
+        // the interaction's per-pair values: en exactly the MatchMaker's or
+        // the materials', friction tan of the MatchMaker's angle (as YADE's
+        // own Ip2), tc and et the ViscElMat's
+        assert_eq!(f(p, "en"), pair_en(c), "en of the interaction in {c}");
+        assert_eq!(f(p, "tangensOfFrictionAngle"), pair.friction, "friction in {c}");
+        assert_eq!(f(p, "tc"), c["tc"].as_f64().unwrap_or(0.0), "tc in {c}");
+        assert_eq!(f(p, "et"), c["et"].as_f64().unwrap_or(0.0), "et in {c}");
+        if let Some(tc) = c["tc"].as_f64() {
+            // the contact lasts tc: steps with force within one step of tc/dt
+            // (the touch and the release each fall inside a step)
+            let steps = r["force_steps"].as_f64().unwrap();
+            assert!(
+                (steps * dt - tc).abs() <= 1.0 * dt + 1e-9 * tc,
+                "{steps} steps of {dt} s for tc = {tc} in {c}"
+            );
+        }
         for (name, want) in [
             ("effectiveMass", pair.effective_mass),
             ("effectiveRadius", pair.effective_radius),

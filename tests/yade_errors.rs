@@ -38,6 +38,79 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         ("positional", "ValueError", &["keyword"]),
         ("material_en", "ValueError", &["DemContactMat.en = 1.5", "(0, 1]"]),
         ("unknown_attribute", "AttributeError", &["colour"]),
+        (
+            "en_string",
+            "TypeError",
+            &[".en: got a str", "a number or a MatchMaker"],
+        ),
+        (
+            "en_match_bad",
+            "ValueError",
+            &[".en: MatchMaker match (1, 1, 1.5)", ".en = 1.5", "(0, 1]"],
+        ),
+        (
+            "en_match_zero",
+            "ValueError",
+            &[".en: MatchMaker algo = 'zero'", ".en = 0", "(0, 1]"],
+        ),
+        (
+            "frict_match_bad",
+            "ValueError",
+            &[
+                ".frictAngle: MatchMaker match (0, 0, -0.3)",
+                "friction = -0.309",
+                "[0, inf)",
+            ],
+        ),
+        (
+            "kn_match_bad",
+            "ValueError",
+            &[".kn: MatchMaker match (0, 0, -5)", ".kn = -5", "(0, inf)"],
+        ),
+        ("tc_negative", "ValueError", &[".tc = -1", "(0, inf)"]),
+        ("tc_nan", "ValueError", &[".tc = NaN"]),
+        (
+            "tc_with_tsuji",
+            "ValueError",
+            &[".tc is the contact time of the linear law", ".law = 'linear'"],
+        ),
+        (
+            "tc_with_kn",
+            "ValueError",
+            &[
+                ".kn = 10000",
+                "0 (not given) with Ip2_FrictMat_FrictMat_DemContactPhys.tc",
+            ],
+        ),
+        ("et_above_one", "ValueError", &[".et = 1.5", "(0, 1]"]),
+        (
+            "et_with_mindlin",
+            "ValueError",
+            &[".et sets the linear tangential spring", ".tangential = 'linear'"],
+        ),
+        (
+            "et_with_ks",
+            "ValueError",
+            &[
+                ".ks = 100",
+                "0 (not given) with Ip2_FrictMat_FrictMat_DemContactPhys.et",
+            ],
+        ),
+        (
+            "viscel_tc_negative",
+            "ValueError",
+            &["O.materials[0] (ViscElMat).tc = -0.001", "(0, inf)"],
+        ),
+        (
+            "viscel_en_above_one",
+            "ValueError",
+            &["O.materials[0] (ViscElMat).en = 1.2", "(0, 1]"],
+        ),
+        (
+            "viscel_et_zero",
+            "ValueError",
+            &["O.materials[0] (ViscElMat).et = 0", "(0, 1]"],
+        ),
         ("set_en", "ValueError", &[".en = 2"]),
         ("set_law", "ValueError", &[".law", "hooke"]),
         ("material_young_negative", "ValueError", &["O.materials[0]", "young"]),
@@ -98,6 +171,23 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         }
     }
     assert!(r["valid"]["raised"].is_null(), "a valid Ip2 raised: {}", r["valid"]);
+    for valid in ["en_match_valid", "tc_valid"] {
+        assert!(r[valid]["raised"].is_null(), "{valid} raised: {}", r[valid]);
+    }
+    // ViscElMat's tc: the time-step check of the linear law from the contact time
+    let big = &r["viscel_dt_too_large"];
+    assert_eq!(big["newErrors"], 1, "{big}");
+    assert!(
+        big["lastError"]
+            .as_str()
+            .unwrap()
+            .contains("O.dt = 0.0006 s is too large"),
+        "{big}"
+    );
+    assert_eq!(big["force"], serde_json::json!([0.0, 0.0, 0.0]), "{big}");
+    let fine = &r["viscel_dt_fine"];
+    assert_eq!(fine["newErrors"], 0, "{fine}");
+    assert!(fine["force"][0].as_f64().unwrap() > 0.0, "{fine}");
     assert_eq!(r["en_after_failed_set"], 0.5, "a failed set changed en");
     assert_eq!(r["law_after_failed_set"], "tsuji", "a failed set changed law");
     let l = &r["in_loop"];

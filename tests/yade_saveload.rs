@@ -19,6 +19,9 @@ fn yade_save_load_keeps_law_and_contact_state() {
     assert_eq!(before["flags"], 1, "{before}");
     assert_eq!(r["material"]["cls"], "DemContactMat");
     assert_eq!(r["material"]["en"], 0.4);
+    assert_eq!(r["ip2"]["en"]["algo"], "min", "{}", r["ip2"]);
+    assert_eq!(before["en"], 0.4, "the MatchMaker's e: {before}");
+    assert_eq!(before["tangensOfFrictionAngle"], 0.46f64.tan(), "{before}");
     assert!(before["fn"].as_f64().unwrap() > 0.0);
     assert!(
         before["tangentialSpringForce"][1].as_f64().unwrap().abs() > 1e-7,

@@ -759,11 +759,14 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
       throw std::invalid_argument(std::string(n.tangential_restitution) +
                                   " sets the linear tangential spring: it needs " + n.tangential_model +
                                   " = 'linear', not '" + prm.tangential_name + "'");
-    c.tangential_model = DC_TANGENTIAL_LINEAR;
-    c.tangential_restitution = number(prm.et, 1.0);
-    c.tangential_stiffness = number(prm.ks, 0.0);
+    // with a contact time of the Ip2's; one that the materials give
+    // (ViscElMat tc) is the pairs' (pair_config), checked per pair
+    if (prm.tc.given()) {
+      c.tangential_model = DC_TANGENTIAL_LINEAR;
+      c.tangential_restitution = number(prm.et, 1.0);
+      c.tangential_stiffness = number(prm.ks, 0.0);
+    }
   }
-  // a contact time given to materials only (ViscElMat) is checked per pair
   std::string why;
   const dc_law* made = law_for(c, why);
   if (!made) throw std::invalid_argument(why);
@@ -1002,7 +1005,10 @@ bool Law2_ScGeom_DemContactPhys_DemContact::go(boost::shared_ptr<IGeom>& ig, boo
   const Real delta = geom->penetrationDepth;
   // Contact over when the surfaces no longer overlap: YADE erases the
   // interaction (a new one, with a fresh state, is made on the next touch).
-  if (!(delta > 0)) return false;
+  // At exactly zero overlap it is kept, as by YADE's own Law2 functors
+  // (scripts that start spheres touching read I.phys after the first step);
+  // the core gives no force there.
+  if (!(delta >= 0)) return false;
   if (!phys->law) return true;  // error recorded by the Ip2
   const int id1 = abi::at<int>(I, abi::interaction_id1);
   const int id2 = abi::at<int>(I, abi::interaction_id2);

@@ -7,6 +7,8 @@
 #   kind      'spheres' | 'fixedsphere' | 'wall' | 'facet'
 #   model     'demcontact' | 'viscel' | 'mindlin'   (default 'demcontact')
 #   law, separation, en, kn, referenceSpeed         (demcontact Ip2 attributes)
+#   enMatch, frictMatch: [[id1, id2, value], ...]   (the Ip2's en, frictAngle as MatchMakers)
+#   tc, vEn, et: both materials ViscElMat(tc, en=vEn, et) (YADE's contact-time parameterisation)
 #   young, poisson, density1, density2, r1, r2      (material, radii [m])
 #   speed     relative impact speed [m/s]; gap: initial surface gap [m]; dt [s]
 # results.json: per case the achieved restitution and force statistics.
@@ -27,6 +29,9 @@ for c in cases:
     kind = c.get('kind', 'spheres')
     if model == 'viscel':
         mk = lambda rho: ViscElMat(young=E, poisson=nu, frictionAngle=fa, density=rho, en=c['en'], et=1.0)
+    elif 'tc' in c:  # YADE's ViscElMat parameterisation (tc, en, et) with the demcontact law
+        mk = lambda rho: ViscElMat(young=E, poisson=nu, frictionAngle=fa, density=rho, tc=c['tc'], en=c['vEn'],
+                                   et=c.get('et', float('nan')))
     else:
         mk = lambda rho: FrictMat(young=E, poisson=nu, frictionAngle=fa, density=rho)
     # per-material restitution (DemContactMat): 'matEn1' / 'matEn2'
@@ -55,8 +60,13 @@ for c in cases:
         O.bodies[b].state.vel = (-speed, 0, 0)
     if model == 'demcontact':
         kw = dict(law=c['law'], separation=c['separation'], en=c['en'], tangential=c.get('tangential', 'mindlin'))
+        if 'tc' in c:  # as a ViscElMat script: the materials' tc and et imply the linear law and spring
+            del kw['law'], kw['tangential']
         if 'kn' in c: kw['kn'] = c['kn']
         if 'referenceSpeed' in c: kw['referenceSpeed'] = c['referenceSpeed']
+        # per-pair values by material id (ids 0 and 1: body 1's and body 2's)
+        if 'enMatch' in c: kw['en'] = MatchMaker(matches=[tuple(m) for m in c['enMatch']])
+        if 'frictMatch' in c: kw['frictAngle'] = MatchMaker(matches=[tuple(m) for m in c['frictMatch']])
         ip2, law2 = Ip2_FrictMat_FrictMat_DemContactPhys(**kw), Law2_ScGeom_DemContactPhys_DemContact()
     elif model == 'viscel':
         ip2, law2 = Ip2_ViscElMat_ViscElMat_ViscElPhys(), Law2_ScGeom_ViscElPhys_Basic()
@@ -90,7 +100,8 @@ for c in cases:
             if model == 'demcontact' and pair is None:
                 p = I.phys
                 pair = dict(effectiveMass=p.effectiveMass, effectiveRadius=p.effectiveRadius,
-                            effectiveYoung=p.effectiveYoung, effectiveShear=p.effectiveShear, friction=p.friction)
+                            effectiveYoung=p.effectiveYoung, effectiveShear=p.effectiveShear, friction=p.friction,
+                            tangensOfFrictionAngle=p.tangensOfFrictionAngle, en=p.en, tc=p.tc, et=p.et)
         elif first is not None and vrel() > 0:
             break
     v_after = vrel()
@@ -101,7 +112,8 @@ for c in cases:
                x1=O.bodies[a].state.pos[0], x2=O.bodies[b].state.pos[0])
     if model == 'demcontact':
         res['nErrors'] = Law2_ScGeom_DemContactPhys_DemContact.nErrors
-        res['normalisedDamping'] = ip2.normalisedDamping
+        d = ip2.normalisedDamping  # NaN when en is a MatchMaker (one per pair): null in JSON
+        res['normalisedDamping'] = d if d == d else None
     out.append(res)
 
 json.dump(out, open(sys.argv[2], 'w'), indent=1)

@@ -36,6 +36,21 @@ attempt('rule_reference_speed_unused', lambda: IP2(referenceSpeed=float('inf')))
 attempt('rule_tangential_damping', lambda: IP2(tangentialDamping=-0.5))
 attempt('rule_max_impact_speed_nan', lambda: IP2(maxImpactSpeed=float('nan')))
 attempt('unknown_attribute', lambda: IP2(colour='red'))
+# per-pair attributes: a number or a MatchMaker (issue 14), each value by the core's rule
+attempt('en_string', lambda: IP2(en='abc'))
+attempt('en_match_bad', lambda: IP2(en=MatchMaker(matches=((0, 1, 0.4), (1, 1, 1.5)))))
+attempt('en_match_zero', lambda: IP2(en=MatchMaker(algo='zero')))
+attempt('frict_match_bad', lambda: IP2(frictAngle=MatchMaker(matches=((0, 0, -0.3),))))
+attempt('kn_match_bad', lambda: IP2(law='linear', kn=MatchMaker(matches=((0, 0, -5.0),)), en=0.5))
+attempt('en_match_valid', lambda: IP2(en=MatchMaker(matches=((0, 1, 0.4), (1, 1, 0.5))), frictAngle=0.3))
+attempt('tc_negative', lambda: IP2(tc=-1.0))
+attempt('tc_nan', lambda: IP2(tc=float('nan')))
+attempt('tc_with_tsuji', lambda: IP2(law='tsuji', tc=1e-3))
+attempt('tc_with_kn', lambda: IP2(tc=1e-3, kn=1e4, en=0.5))
+attempt('et_above_one', lambda: IP2(tc=1e-3, et=1.5))
+attempt('et_with_mindlin', lambda: IP2(tc=1e-3, et=0.5, tangential='mindlin'))
+attempt('et_with_ks', lambda: IP2(tc=1e-3, et=0.5, ks=100.0))
+attempt('tc_valid', lambda: IP2(tc=1e-3, et=0.5, en=0.3))
 attempt('valid', lambda: IP2(law='tsuji', separation='force', en=0.5))
 attempt('material_en', lambda: DemContactMat(en=1.5))
 # setting an attribute later validates too, and leaves the old value on error
@@ -53,6 +68,12 @@ for name, mat in [('young_negative', dict(young=-5e6)), ('young_nan', dict(young
     kw.update(mat)
     O.materials.append(FrictMat(**kw))
     attempt('material_' + name, lambda: IP2(en=0.5))
+# a ViscElMat's own tc, en, et (YADE's parameterisation) by the core's rules
+for name, mat in [('tc_negative', dict(tc=-1e-3, en=0.5)), ('en_above_one', dict(tc=1e-3, en=1.2)),
+                  ('et_zero', dict(tc=1e-3, en=0.5, et=0.0))]:
+    O.reset()
+    O.materials.append(ViscElMat(young=5e6, poisson=0.45, frictionAngle=0.46, density=2500, **mat))
+    attempt('viscel_' + name, lambda: IP2())
 # a material added after the engines: the error is found inside the loop,
 # where it cannot raise; it is counted and no force is applied
 O.reset()
@@ -118,6 +139,26 @@ def dt_case(dt, **ip2):
     return {'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
             'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
             'force': list(O.forces.f(b))}
+# YADE's ViscElMat parameterisation: the linear law's stable step from tc
+# (tc = 1 ms, en = 0.5, et = 0.5: the limit is about 0.5 tc, the tangential
+# spring's); the hourglass example's 0.05 tc passes, 0.6 tc is refused
+def viscel_dt_case(dt):
+    O.reset()
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [IP2()], [Law2_ScGeom_DemContactPhys_DemContact()]),
+                 NewtonIntegrator(gravity=(0, 0, 0), damping=0)]
+    m = O.materials.append(ViscElMat(young=5e6, poisson=0.45, frictionAngle=0.46, density=2500, tc=1e-3, en=0.5,
+                                     et=0.5))
+    a = O.bodies.append(utils.sphere((0, 0, 0), 5e-3, material=m))
+    b = O.bodies.append(utils.sphere((9.9e-3, 0, 0), 5e-3, material=m))
+    before = Law2_ScGeom_DemContactPhys_DemContact.nErrors
+    O.dt = dt
+    O.run(1, True)
+    return {'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
+            'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
+            'force': list(O.forces.f(b))}
+out['viscel_dt_too_large'] = viscel_dt_case(6e-4)
+out['viscel_dt_fine'] = viscel_dt_case(5e-5)
 out['dt_too_large'] = dt_case(1e-3)
 out['dt_fine'] = dt_case(1e-6)
 out['dt_slow_impacts'] = dt_case(3e-4, maxImpactSpeed=0.1)

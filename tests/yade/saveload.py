@@ -19,7 +19,11 @@ def build():
         ForceResetter(),
         InsertionSortCollider([Bo1_Sphere_Aabb()]),
         InteractionLoop([Ig2_Sphere_Sphere_ScGeom()],
-                        [Ip2_FrictMat_FrictMat_DemContactPhys(law='tsuji', separation='force', en=0.9,
+                        # per-pair values as MatchMakers (saved as plain fields): the pair's e and
+                        # friction angle as the material's (0.4, 0.46)
+                        [Ip2_FrictMat_FrictMat_DemContactPhys(law='tsuji', separation='force',
+                                                              en=MatchMaker(matches=((0, 0, 0.4),), algo='min'),
+                                                              frictAngle=MatchMaker(matches=((0, 0, 0.46),)),
                                                               tangential='mindlin', tangentialDamping=0.1)],
                         [Law2_ScGeom_DemContactPhys_DemContact(label='dclaw')]),
         NewtonIntegrator(gravity=(0, 0, 0), damping=0.0),
@@ -31,6 +35,12 @@ def phys_state():
     d = I.phys.dict()
     return {k: (list(v) if hasattr(v, '__len__') and not isinstance(v, str) else v) for k, v in d.items()}
 
+def ip2_state():
+    # a MatchMaker attribute as its own attributes
+    d = O.engines[2].physDispatcher.functors[0].dict()
+    plain = lambda m: {'matches': [list(v) for v in m.matches], 'algo': m.algo, 'val': str(m.val)}
+    return {k: (plain(v) if isinstance(v, MatchMaker) else v) for k, v in d.items()}
+
 def finish():
     O.run(4000, True)
     return [list(O.bodies[i].state.vel) for i in (0, 1)] + [list(O.bodies[i].state.angVel) for i in (0, 1)]
@@ -39,7 +49,7 @@ out = {}
 build()
 O.run(500, True)            # in contact, engaged
 before = phys_state()
-ip2 = O.engines[2].physDispatcher.functors[0].dict()
+ip2 = ip2_state()
 out['before'] = before
 out['ip2'] = ip2
 out['material'] = dict(O.materials[0].dict(), cls=O.materials[0].__class__.__name__)
@@ -48,7 +58,7 @@ O.save('scene.yade.gz')
 out['reference'] = finish()
 for f in ['scene.xml', 'scene.yade.gz']:
     O.load(f)
-    r = {'phys': phys_state(), 'ip2': O.engines[2].physDispatcher.functors[0].dict(),
+    r = {'phys': phys_state(), 'ip2': ip2_state(),
          'ip2_class': O.engines[2].physDispatcher.functors[0].__class__.__name__,
          'law_class': O.engines[2].lawDispatcher.functors[0].__class__.__name__,
          'phys_class': O.interactions[0, 1].phys.__class__.__name__,
