@@ -140,11 +140,13 @@ fn yade_examples_read_fn_fv_and_take_matchmakers() {
         assert_eq!(f(p, "et"), value, "et of {key}");
         assert_eq!(f(p, "tc"), 1e-3, "tc of {key}");
     }
+    // tan of the MatchMaker's angle (YADE's C++ tan and Rust's may differ in
+    // the last bit; the run's own check compares with the built-in Ip2 exactly)
     for (key, angle) in [("0-1", 0.1f64), ("2-3", 0.2), ("4-5", 0.3)] {
-        assert_eq!(
-            f(&pairs[key], "tangensOfFrictionAngle"),
-            angle.tan(),
-            "friction of {key}"
+        let mu = f(&pairs[key], "tangensOfFrictionAngle");
+        assert!(
+            (mu - angle.tan()).abs() <= 4.0 * f64::EPSILON * mu,
+            "friction of {key}: {mu}"
         );
     }
 }
