@@ -122,6 +122,8 @@ fn main() {
                 reference_speed: 0.0,
                 tangential_stiffness: 0.0,
                 tangential_damping_ratio: 0.0,
+                contact_time: 0.0,
+                tangential_restitution: 0.0,
                 integration: integration as i32,
             };
             let mut h = std::ptr::null_mut();

@@ -120,6 +120,10 @@ struct Names {
   /// keywords at once; a script sets attributes one by one, through states
   /// where such a value is only waiting for the model that reads it).
   bool refuse_unused;
+  /// dc_law_config.contact_time and .tangential_restitution (the linear
+  /// law from a contact time; YADE's tc and et). NULL: no such parameter.
+  const char *contact_time;
+  const char *tangential_restitution;
 };
 
 /// The settings of a host, in the core's terms.
@@ -132,6 +136,8 @@ struct Settings {
   double reference_speed;   // 0 = not given
   double tangential_stiffness;
   double tangential_damping_ratio;
+  double contact_time;            // 0 = not given
+  double tangential_restitution;  // 0 = not given
   int integration;  // dc_integration
   Settings()
       : normal_model(DC_NORMAL_TSUJI),
@@ -142,6 +148,8 @@ struct Settings {
         reference_speed(0.0),
         tangential_stiffness(0.0),
         tangential_damping_ratio(0.0),
+        contact_time(0.0),
+        tangential_restitution(0.0),
         integration(DC_INTEGRATION_POINT) {}
 };
 
@@ -155,15 +163,42 @@ inline std::string host_message(const std::string &core, const Names &names) {
       std::make_pair("tangential_damping_ratio", names.tangential_damping_ratio),
       std::make_pair("restitution", names.restitution),
       std::make_pair("max_impact_speed", names.max_impact_speed),
+      std::make_pair("contact_time", names.contact_time),
+      std::make_pair("tangential_restitution", names.tangential_restitution),
       // dc_law_new's name for the requested restitution (make_law).
       std::make_pair("damping_value", names.restitution),
   };
+  std::string out = core;
   for (size_t k = 0; k < sizeof(map) / sizeof(map[0]); ++k) {
     const std::string field = std::string(map[k].first) + " = ";
-    if (map[k].second && core.compare(0, field.size(), field) == 0)
-      return std::string(map[k].second) + " = " + core.substr(field.size());
+    if (map[k].second && core.compare(0, field.size(), field) == 0) {
+      out = std::string(map[k].second) + " = " + core.substr(field.size());
+      break;
+    }
   }
-  return core;
+  // The contact time and the tangential restitution are also named inside
+  // the allowed range of other parameters ("0 (not given) with
+  // contact_time"): whole identifiers there too.
+  const std::pair<const char *, const char *> inner[] = {
+      std::make_pair("contact_time", names.contact_time),
+      std::make_pair("tangential_restitution", names.tangential_restitution)};
+  for (size_t k = 0; k < sizeof(inner) / sizeof(inner[0]); ++k) {
+    if (!inner[k].second) continue;
+    const std::string word = inner[k].first, host = inner[k].second;
+    for (size_t at = out.find(word); at != std::string::npos; at = out.find(word, at)) {
+      const size_t end = at + word.size();
+      const bool starts = at == 0 || !(std::isalnum(static_cast<unsigned char>(out[at - 1])) || out[at - 1] == '_' ||
+                                       out[at - 1] == '.');
+      const bool ends = end == out.size() || !(std::isalnum(static_cast<unsigned char>(out[end])) || out[end] == '_');
+      if (starts && ends) {
+        out.replace(at, word.size(), host);
+        at += host.size();
+      } else {
+        at = end;
+      }
+    }
+  }
+  return out;
 }
 
 /// `core` with every "<parameter> = " of the core's parameter name (as a
@@ -258,6 +293,8 @@ inline dc_law *make_law(const Settings &s, const Names &n, std::string &why, dc_
   c.reference_speed = s.reference_speed;
   c.tangential_stiffness = s.tangential_stiffness;
   c.tangential_damping_ratio = s.tangential_damping_ratio;
+  c.contact_time = s.contact_time;
+  c.tangential_restitution = s.tangential_restitution;
   c.integration = s.integration;
   dc_law *out = NULL;
   dc_error err;
@@ -282,12 +319,14 @@ inline dc_law *make_law(const Settings &s, const Names &n, std::string &why, dc_
 /// its last field, whose bytes are not set by dc_law_config_default.
 inline bool same_config(const dc_law_config &a, const dc_law_config &b) {
   // a field added to dc_law_config must be compared here too
-  // (four enumerations, five doubles, the integration, four bytes of padding)
-  static_assert(sizeof(dc_law_config) == 64, "dc_law_config changed: update same_config");
-  const double da[5] = {a.damping_value, a.normal_stiffness, a.reference_speed, a.tangential_stiffness,
-                        a.tangential_damping_ratio};
-  const double db[5] = {b.damping_value, b.normal_stiffness, b.reference_speed, b.tangential_stiffness,
-                        b.tangential_damping_ratio};
+  // (four enumerations, seven doubles, the integration, four bytes of padding)
+  static_assert(sizeof(dc_law_config) == 80, "dc_law_config changed: update same_config");
+  const double da[7] = {a.damping_value,        a.normal_stiffness,        a.reference_speed,
+                        a.tangential_stiffness, a.tangential_damping_ratio, a.contact_time,
+                        a.tangential_restitution};
+  const double db[7] = {b.damping_value,        b.normal_stiffness,        b.reference_speed,
+                        b.tangential_stiffness, b.tangential_damping_ratio, b.contact_time,
+                        b.tangential_restitution};
   return a.normal_model == b.normal_model && a.separation == b.separation && a.damping_kind == b.damping_kind &&
          a.tangential_model == b.tangential_model && a.integration == b.integration &&
          std::memcmp(da, db, sizeof da) == 0;
@@ -301,7 +340,7 @@ inline bool check_restitution(double e, const char *name, std::string &why) {
   dc_error err;
   const dc_status st = dc_calibrate(DC_NORMAL_LINEAR, DC_SEPARATION_OVERLAP, e, &d, &err);
   if (st == DC_OK) return true;
-  Names n = {NULL, NULL, NULL, name, NULL, NULL, NULL, NULL, NULL, false, false};
+  Names n = {NULL, NULL, NULL, name, NULL, NULL, NULL, NULL, NULL, false, false, NULL, NULL};
   why = st == DC_NO_SOLUTION ? std::string(name) + " = " + number(e) +
                                    ": no damping gives this coefficient of restitution (DC_NO_SOLUTION)"
                              : host_message(err.message, n);
@@ -315,7 +354,9 @@ enum Parameter {
   REFERENCE_SPEED,           // dc_law_config.reference_speed
   TANGENTIAL_STIFFNESS,      // dc_law_config.tangential_stiffness
   TANGENTIAL_DAMPING_RATIO,  // dc_law_config.tangential_damping_ratio
-  MAX_IMPACT_SPEED           // max_impact_speed of dc_law_stable_timestep
+  MAX_IMPACT_SPEED,          // max_impact_speed of dc_law_stable_timestep
+  CONTACT_TIME,              // dc_law_config.contact_time (linear model)
+  TANGENTIAL_RESTITUTION     // dc_law_config.tangential_restitution
 };
 
 /// The core's rule and message for `value` of `p`, whatever law it will be
@@ -324,6 +365,16 @@ enum Parameter {
 /// host holds no range of its own. False with the message, in the host's
 /// names `n`, in `why`.
 inline bool check_parameter(Parameter p, double value, const Names &n, std::string &why) {
+  if ((p == CONTACT_TIME || p == TANGENTIAL_RESTITUTION) && value == 0.0) {
+    // 0 is "not given" in dc_law_config; a host with a "not given" of its
+    // own (YADE's None or NaN) has a 0 that is a value: the core's range,
+    // shown with that value
+    if (check_parameter(p, -1.0, n, why)) return true;
+    const std::string minus = " = -1 ";
+    const size_t at = why.find(minus);
+    if (at != std::string::npos) why.replace(at, minus.size(), " = 0 ");
+    return false;
+  }
   dc_law_config c;
   dc_law_config_default(&c);
   c.damping_kind = DC_DAMPING_RESTITUTION;
@@ -335,7 +386,8 @@ inline bool check_parameter(Parameter p, double value, const Names &n, std::stri
     dc_model_info info;
     if (!model_info(all[k].second, info)) continue;
     const bool stiffness = info.uses_normal_stiffness != 0, speed = info.uses_reference_speed != 0;
-    if (p == NORMAL_STIFFNESS ? stiffness : p == REFERENCE_SPEED ? speed : !stiffness && !speed) {
+    const bool spring = p == NORMAL_STIFFNESS || p == CONTACT_TIME || p == TANGENTIAL_RESTITUTION;
+    if (spring ? stiffness : p == REFERENCE_SPEED ? speed : !stiffness && !speed) {
       c.normal_model = all[k].second;
       if (stiffness) c.normal_stiffness = p == NORMAL_STIFFNESS ? value : 1.0;
       if (speed) c.reference_speed = p == REFERENCE_SPEED ? value : 1.0;
@@ -349,6 +401,15 @@ inline bool check_parameter(Parameter p, double value, const Names &n, std::stri
   if (p == TANGENTIAL_DAMPING_RATIO) {
     c.tangential_model = DC_TANGENTIAL_MINDLIN;
     c.tangential_damping_ratio = value;
+  }
+  if (p == CONTACT_TIME || p == TANGENTIAL_RESTITUTION) {
+    // the model that reads a contact time, instead of its stiffness
+    c.normal_stiffness = 0.0;
+    c.contact_time = p == CONTACT_TIME ? value : 1.0;
+    if (p == TANGENTIAL_RESTITUTION) {
+      c.tangential_model = DC_TANGENTIAL_LINEAR;
+      c.tangential_restitution = value;
+    }
   }
   dc_law *law = NULL;
   dc_error err;
@@ -447,6 +508,9 @@ inline bool material_pair(double young_i, double poisson_i, double young_j, doub
 /// Requested restitution of two materials that each carry one: the mean
 /// (YADE's DemContactMat; LIGGGHTS takes a per-type-pair table instead).
 inline double mixed_restitution(double e_i, double e_j) { return 0.5 * (e_i + e_j); }
+/// A contact time or restitution of two materials that each carry one: the
+/// mean, as YADE's Ip2_ViscElMat_ViscElMat_ViscElPhys for tc, en, et.
+inline double mixed_mean(double a_i, double a_j) { return 0.5 * (a_i + a_j); }
 /// Friction of two materials given by friction angles: tan of the smaller,
 /// as YADE's Ip2_FrictMat_FrictMat_FrictPhys.
 inline double mixed_friction(double angle_i, double angle_j) { return std::tan(angle_i < angle_j ? angle_i : angle_j); }

@@ -1,27 +1,38 @@
 #!/usr/bin/env bash
-# The hosts' own shipped examples as a regression suite: each example,
-# shortened, with the host's built-in law and with the one-line change to
-# demcontact, checking a macroscopic observable against the built-in law's
-# within its run-to-run scatter. docs/liggghts.md, "The shipped tutorials".
+# The hosts' own shipped examples as a regression suite (issue 14): each
+# example, modified at run time from the installed file with the smallest
+# change a user makes (the contact law's names) and shortened, runs with the
+# host's built-in law and with demcontact, and a macroscopic observable of
+# the two runs is compared with the built-in law's within a stated tolerance
+# (docs/liggghts.md, "The shipped tutorials"; docs/yade.md, "The shipped
+# examples").
 #
 #   bash scripts/host-examples.sh liggghts [--only packing,cohesion] [--table FILE]
+#   bash scripts/host-examples.sh yade [--only case1,case3,...] [--table docs/yade.md] [--scatter]
 #
-# Needs the host's build (cargo build --release -p demcontact-liggghts, or set
+# liggghts: tests/examples/liggghts/examples.py; needs the host's build
+# (cargo build --release -p demcontact-liggghts, or set
 # DEMCONTACT_LIGGGHTS=path/to/demcontact-liggghts) and its examples package
 # (liggghts-doc; scripts/install-deps.sh installs it).
+# yade: tests/examples/yade/run.py (results in target/host-examples/yade).
+# The test suite runs a short subset of each (tests/liggghts_examples.rs,
+# tests/yade_examples.rs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-
-liggghts() {
-    exec python3 tests/examples/liggghts/examples.py "$@"
-}
 
 host=${1:-}
 [ $# -gt 0 ] && shift
 case "$host" in
-    liggghts) liggghts "$@" ;;
+    liggghts)
+        exec python3 tests/examples/liggghts/examples.py "$@"
+        ;;
+    yade)
+        cargo build --release -p demcontact-yade
+        python3 tests/examples/yade/run.py target/release/demcontact-yade target/host-examples/yade \
+            --json target/host-examples/yade/results.json "$@"
+        ;;
     *)
-        echo "usage: bash scripts/host-examples.sh liggghts [options] (hosts: liggghts)" >&2
+        echo "usage: bash scripts/host-examples.sh liggghts|yade [options] (liggghts: of tests/examples/liggghts/examples.py; yade: of tests/examples/yade/run.py)" >&2
         exit 2
         ;;
 esac
