@@ -548,7 +548,7 @@ fn squeezed_sphere_carries_its_load() {
     // At rest: F_lower − F_upper = W, to 1e-13 (settle) of W plus the
     // rounding of two forces of about 2W: 1e-12 of the larger force; the
     // overlaps solve the equilibrium F_s(δ_1) − F_s(2δ_p − δ_1) = W, to a
-    // few ulp of the positions (z up to 8 mm).
+    // few ulp of the positions (z up to 8 mm) and the creep `settle` allows.
     let b = bead();
     let pp = bead_pair();
     let w = b.mass * G;
@@ -566,17 +566,28 @@ fn squeezed_sphere_carries_its_load() {
         let dt = 2.0 * PI / (2.0 * k / b.mass).sqrt() / 100.0;
         let steps = settle(&mut col, dt, w, 1_000_000);
         let (lower, upper) = (col.contacts[0].normal_force, col.contacts[1].normal_force);
-        let what = format!("{model:?} {sep:?} after {steps} steps");
+        let what = format!("{model:?} {sep:?} {:?} after {steps} steps", l.config().integration);
         assert!(
             (lower - upper - w).abs() <= 1e-12 * lower,
             "{what}: {lower} − {upper} vs {w}"
         );
         let want = squeezed_equilibrium(model, &pp, dp, w);
         let z_top = col.members[2].z;
-        for (got, want) in [(col.overlap(0), want), (col.overlap(1), 2.0 * dp - want)] {
+        // At rest by `settle` the middle sphere may still creep by up to
+        // 4 eps z per step, its two dashpots (viscosity c_v, exact: F_d is
+        // linear in the rate) then holding a spring imbalance of up to
+        // (c_v1 + c_v2) 4 eps z / dt, which displaces it from the equilibrium
+        // by that over k1 + k2 (measured with the step average on Hertz: a
+        // creep of 3 ulp per step, 1.8e-17 m).
+        let (d1, d2) = (col.overlap(0), col.overlap(1));
+        let viscosity = |x: f64| l.normal_force(&pp, x, 1.0) - l.normal_force(&pp, x, 0.0);
+        let creep = 4.0 * f64::EPSILON * col.members[1].z / dt;
+        let held =
+            (viscosity(d1) + viscosity(d2)) * creep / (tangent_stiffness(&l, &pp, d1) + tangent_stiffness(&l, &pp, d2));
+        for (got, want) in [(d1, want), (d2, 2.0 * dp - want)] {
             assert!(
-                (got - want).abs() <= 8.0 * f64::EPSILON * z_top,
-                "{what}: overlap {got:e} vs {want:e}"
+                (got - want).abs() <= 8.0 * f64::EPSILON * z_top + held,
+                "{what}: overlap {got:e} vs {want:e} (creep bound {held:e})"
             );
         }
     }
