@@ -14,7 +14,8 @@
 # (cargo build --release -p demcontact-liggghts, or set
 # DEMCONTACT_LIGGGHTS=path/to/demcontact-liggghts) and its examples package
 # (liggghts-doc; scripts/install-deps.sh installs it).
-# yade: tests/examples/yade/run.py (results in target/host-examples/yade).
+# yade: tests/examples/yade/run.py (results in target/host-examples/yade); its
+# build as above, or DEMCONTACT_YADE=path/to/demcontact-yade.
 # The test suite runs a short subset of each (tests/liggghts_examples.rs,
 # tests/yade_examples.rs).
 set -euo pipefail
@@ -27,8 +28,12 @@ case "$host" in
         exec python3 tests/examples/liggghts/examples.py "$@"
         ;;
     yade)
-        cargo build --release -p demcontact-yade
-        python3 tests/examples/yade/run.py target/release/demcontact-yade target/host-examples/yade \
+        launcher=${DEMCONTACT_YADE:-}
+        if [ -z "$launcher" ]; then
+            cargo build --release -p demcontact-yade
+            launcher=${CARGO_TARGET_DIR:-target}/release/demcontact-yade
+        fi
+        python3 tests/examples/yade/run.py "$launcher" target/host-examples/yade \
             --json target/host-examples/yade/results.json "$@"
         ;;
     *)
