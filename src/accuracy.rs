@@ -97,6 +97,8 @@ pub enum Integrator {
 }
 
 impl Integrator {
+    /// Every integrator, in the order a study runs them.
+    pub const ALL: [Integrator; 3] = [Integrator::Verlet, Integrator::StepAverage, Integrator::Rk4];
     pub fn name(&self) -> &'static str {
         match self {
             Integrator::Verlet => "verlet",
@@ -377,7 +379,7 @@ pub fn study(e: f64, points: usize, phases: usize) -> Result<Vec<Convergence>> {
     for &model in NormalModel::ALL {
         for sep in [Separation::Overlap, Separation::Force] {
             let d = crate::calibration::calibrate(model, sep, e)?;
-            for integ in [Integrator::Verlet, Integrator::StepAverage, Integrator::Rk4] {
+            for integ in Integrator::ALL {
                 let dts = dt_grid(0.1, 2f64.sqrt(), points);
                 out.push(convergence(model, sep, d, integ, &dts, phases)?);
             }

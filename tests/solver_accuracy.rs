@@ -90,8 +90,11 @@ fn dt_advisor_meets_the_tolerance_at_any_touch_phase() {
 #[test]
 fn study_covers_every_model_and_criterion_and_serialises() {
     let s = study(0.5, 3, 2).unwrap();
-    // every model of the registry × 2 criteria × 2 integrators
-    assert_eq!(s.len(), NormalModel::ALL.len() * 2 * 2);
+    // every model of the registry × 2 criteria × every integrator
+    assert_eq!(s.len(), NormalModel::ALL.len() * 2 * Integrator::ALL.len());
+    for integ in Integrator::ALL {
+        assert!(s.iter().any(|c| c.integrator == integ), "{integ:?} missing");
+    }
     for c in &s {
         assert!(c
             .points

@@ -16,7 +16,7 @@ pub fn integrators(choice: IntegratorChoice) -> Vec<Integrator> {
         IntegratorChoice::Rk4 => vec![Integrator::Rk4],
         IntegratorChoice::StepAverage => vec![Integrator::StepAverage],
         IntegratorChoice::Both => vec![Integrator::Verlet, Integrator::Rk4],
-        IntegratorChoice::All => vec![Integrator::Verlet, Integrator::StepAverage, Integrator::Rk4],
+        IntegratorChoice::All => Integrator::ALL.to_vec(),
     }
 }
 

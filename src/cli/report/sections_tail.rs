@@ -14,7 +14,7 @@ type R = Result<(), String>;
 
 const MODELS: &[NormalModel] = NormalModel::ALL;
 const SEPARATIONS: [Separation; 2] = [Separation::Overlap, Separation::Force];
-const INTEGRATORS: [Integrator; 3] = [Integrator::Verlet, Integrator::StepAverage, Integrator::Rk4];
+const INTEGRATORS: [Integrator; 3] = Integrator::ALL;
 /// Restitution of the accuracy study (damping calibrated per model and criterion).
 const E_STUDY: f64 = 0.5;
 /// Tolerances of the dt advisor table.
