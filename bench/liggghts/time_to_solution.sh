@@ -19,18 +19,23 @@
 # mean |e - 0.5| over the pairs. Then, per law, the CPU time each mode needs for
 # worst |e - 0.5| <= 1e-3 and 1e-4 (tts.py), the SVG plot (gnuplot), and the
 # core's fixed-step prediction (bench/liggghts/host_prediction.rs) for pairs 1
-# and TTS_PAIRS/2 of every run, against the host's e.
+# and TTS_PAIRS/2 of every run, against the host's e. A count phase gives the
+# cost that the machine's load does not blur: the instructions of the timed loop
+# under callgrind at a few N, both modes; the summary derives the instructions each
+# mode needs for the targets from them (and the N needed, from the sweep's errors).
 #
 #   bash bench/liggghts/time_to_solution.sh
 #
 # Environment: TTS_LAWS (default "tsuji linear hertz"), TTS_STEPS (steps per
-# contact, default "10 14 20 28 40 56 80 110 160 220 320 450 640 900 1280 1800 2560 3600 5120",
+# contact, default "5 7 10 14 20 28 40 56 80 110 160 220 320 450 640 900 1280 1800 2560 3600 5120",
 # about sqrt(2) apart),
 # TTS_PAIRS (a cube, default 4096 = 16^3), TTS_REPEATS (runs of each mode and
 # dt, alternating the modes, default 3: the table takes the least CPU time, the
 # spread is reported; the e of the pairs must not change), CARGO_TARGET_DIR (the build with the
 # plugin, default target), BENCH_OUT (default bench/liggghts/results), TTS_NICE
-# (default 10). Runs one LIGGGHTS job at a time (one core).
+# (default 10), TTS_COUNT_STEPS (the N of the count phase, default "10 40 160 1280"),
+# TTS_PHASES (default "sweep count summary": the sweep writes tts.dat, the count
+# phase counts.dat, the summary reads both). Runs one LIGGGHTS job at a time (one core).
 # Needs: cargo build --release -p demcontact-liggghts (the launcher), cargo build
 # --release (the demcontact CLI) and cargo build --release --example
 # host_prediction (both in target/), gnuplot for the SVG.
@@ -38,9 +43,11 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 . bench/liggghts/common.sh
 laws=${TTS_LAWS:-tsuji linear hertz}
-sweep=${TTS_STEPS:-10 14 20 28 40 56 80 110 160 220 320 450 640 900 1280 1800 2560 3600 5120}
+sweep=${TTS_STEPS:-5 7 10 14 20 28 40 56 80 110 160 220 320 450 640 900 1280 1800 2560 3600 5120}
 pairs=${TTS_PAIRS:-4096}
 repeats=${TTS_REPEATS:-3}
+count_steps=${TTS_COUNT_STEPS:-10 40 160 1280}
+phases=${TTS_PHASES:-sweep count summary}
 nice_level=${TTS_NICE:-10}
 cli=target/release/demcontact
 predict=target/release/examples/host_prediction
@@ -96,32 +103,44 @@ write_data() { # file dt: the pairs' data file (atom_style granular: id type dia
 }
 
 table="$dir/tts.dat"
+counts="$dir/counts.dat"
+checks="$dir/prediction.txt"
+
+run_deck() { # law integration n data dt steps tag [command prefix...]: one run of pairs.in
+  local law=$1 integration=$2 n=$3 data=$4 dt=$5 steps=$6 tag=$7
+  shift 7
+  rm -f "$tag.cpu" "$tag.dump"
+  nice -n "$nice_level" "$@" "$exe" -in bench/liggghts/pairs.in \
+    -var model "demcontact tangential history $(law_opts "$law" "$integration")" \
+    -var data "$data" -var young "$young" -var poisson "$poisson" -var e "$e" -var mu "$mu" \
+    -var dt "$dt" -var steps "$steps" -var out "$tag" -echo none -screen none -log "$tag.log" ||
+    { echo "run failed, see $tag.log" >&2; exit 1; }
+}
+
+dt_of() { awk -v t="$1" -v n="$2" 'BEGIN { printf "%.17g", t / n }'; }
+steps_of() { awk -v n="$1" 'BEGIN { print int(4 + 1.5 * n + 10) + 1 }'; }
+
+if [[ " $phases " == *" sweep "* ]]; then
 {
   machine ", load at start $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "# $exe -in bench/liggghts/pairs.in, $pairs pairs ($((2 * pairs)) atoms), E $young nu $poisson R $radius rho $density v $speed e $e"
   echo "# law integration N dt steps repeat cpu_s ticks_s loop_wall_s worst mean e_1 e_mid t_c load1"
 } >"$table"
-checks="$dir/prediction.txt"
 : >"$checks"
 for law in $laws; do
   tc=$(contact_time "$law")
   echo "# $law: t_c = $tc s" | tee -a "$table"
   for n in $sweep; do
-    dt=$(awk -v t="$tc" -v n="$n" 'BEGIN { printf "%.17g", t / n }')
-    steps=$(awk -v t="$tc" -v n="$n" 'BEGIN { s = 4 + 1.5 * n + 10; print int(s) + 1 }')
+    dt=$(dt_of "$tc" "$n")
+    steps=$(steps_of "$n")
     data="$dir/pairs.$law.$n.data"
     write_data "$data" "$dt"
     # repeats alternate the modes, so both see the same minutes of the shared machine
     for rep in $(seq 1 "$repeats"); do
       for integration in point step_average; do
         tag="$dir/$law.$integration.$n"
-        rm -f "$tag.cpu" "$tag.dump"
         load1=$(cut -d' ' -f1 /proc/loadavg)
-        nice -n "$nice_level" "$exe" -in bench/liggghts/pairs.in \
-          -var model "demcontact tangential history $(law_opts "$law" "$integration")" \
-          -var data "$data" -var young "$young" -var poisson "$poisson" -var e "$e" -var mu "$mu" \
-          -var dt "$dt" -var steps "$steps" -var out "$tag" -echo none -screen none -log "$tag.log" ||
-          { echo "run failed, see $tag.log" >&2; exit 1; }
+        run_deck "$law" "$integration" "$n" "$data" "$dt" "$steps" "$tag"
         wall=$(awk '/^Loop time/ { w = $4 } END { print w }' "$tag.log")
         row=$(python3 bench/liggghts/tts.py errors "$tag.dump" "$tag.cpu" "$radius" "$e") ||
           { echo "analysis failed for $tag" >&2; exit 1; }
@@ -145,8 +164,45 @@ for law in $laws; do
   done
 done
 echo "# load at end $(cut -d' ' -f1-3 /proc/loadavg)" | tee -a "$table"
-python3 bench/liggghts/tts.py summary "$table" | tee "$dir/summary.md"
-if command -v gnuplot >/dev/null; then
-  python3 bench/liggghts/tts.py plot "$table" "$dir/time_to_solution.svg" >"$dir/plot.gp"
-  gnuplot "$dir/plot.gp" && echo "# plot: $dir/time_to_solution.svg"
+fi
+
+# Counts: the instructions of the timed loop (LIGGGHTS's Verlet::run, inclusive)
+# under callgrind (instructions only, no cache simulation) at a few of the
+# sweep's N, both modes: the cost that does not depend on the machine's load.
+if [[ " $phases " == *" count "* ]]; then
+  command -v valgrind >/dev/null || { echo "the count phase needs valgrind: apt-get install -y valgrind" >&2; exit 1; }
+  {
+    machine
+    echo "# valgrind --tool=callgrind $exe -in bench/liggghts/pairs.in ..., $pairs pairs: instructions of Verlet::run (inclusive)"
+    echo "# law integration N steps instructions"
+  } >"$counts"
+  for law in $laws; do
+    tc=$(contact_time "$law")
+    for n in $count_steps; do
+      dt=$(dt_of "$tc" "$n")
+      steps=$(steps_of "$n")
+      data="$dir/pairs.$law.$n.data"
+      write_data "$data" "$dt"
+      for integration in point step_average; do
+        tag="$dir/count.$law.$integration.$n"
+        # (stderr: hwloc's note that it cannot read the CPU under valgrind)
+        run_deck "$law" "$integration" "$n" "$data" "$dt" "$steps" "$tag" \
+          valgrind --tool=callgrind --callgrind-out-file="$tag.out" --log-file="$tag.vg" 2>"$tag.err"
+        ir=$(callgrind_annotate --inclusive=yes "$tag.out" | sed 's/([^)]*)//g' |
+          awk 'index($0, "Verlet::run") && !done { v = $1; gsub(",", "", v); print v; done = 1 }')
+        [ -n "$ir" ] || { echo "no Verlet::run in $tag.out" >&2; exit 1; }
+        echo "$law $integration $n $steps $ir" | tee -a "$counts"
+        rm -f "$tag.out" "$tag.dump"
+      done
+      rm -f "$data"
+    done
+  done
+fi
+
+if [[ " $phases " == *" summary "* ]]; then
+  python3 bench/liggghts/tts.py summary "$table" "$counts" | tee "$dir/summary.md"
+  if command -v gnuplot >/dev/null; then
+    python3 bench/liggghts/tts.py plot "$table" "$dir/time_to_solution.svg" >"$dir/plot.gp"
+    gnuplot "$dir/plot.gp" && echo "# plot: $dir/time_to_solution.svg"
+  fi
 fi

@@ -5,8 +5,9 @@
       atoms 2p-1, 2p, which approached at u1 - u2 = SPEED: e = (w2 - w1)/SPEED)
       and the CPU marks of cpu_mark.sh; fails if a pair has not separated
       (surfaces not apart, or not receding).
-  tts.py summary TABLE              markdown table and the CPU time each mode needs
-      for worst |e - E| <= 1e-3 and 1e-4 (log-log interpolation).
+  tts.py summary TABLE [COUNTS]     markdown tables, and what each mode needs for
+      worst |e - E| <= 1e-3 and 1e-4: steps per contact N, CPU time, and (with the
+      count phase's COUNTS) instructions (log-log interpolation).
   tts.py plot TABLE SVG             gnuplot script: worst |e - E| against CPU time.
 """
 import math
@@ -76,11 +77,11 @@ def read_table(path):
     return list(runs.values())
 
 
-def cpu_for(points, target):
-    """CPU time at which worst |e - E| reaches `target` for good: points (cpu,
-    worst) sorted by cpu; the cheapest run from which on every dearer run is
-    within the target, interpolated log-log with the run before it. None if no
-    run reaches it; (cpu, False) if already the cheapest run is within it."""
+def reach(points, target):
+    """Where worst |e - E| reaches `target` for good: points (x, worst) sorted by
+    x (CPU time, or steps per contact N); the cheapest point from which on every
+    dearer one is within the target, interpolated log-log with the point before
+    it. None if no point reaches it; (x, False) if already the cheapest is within."""
     pts = sorted(points)
     k = len(pts)
     while k > 0 and pts[k - 1][1] <= target:
@@ -94,12 +95,53 @@ def cpu_for(points, target):
     return (math.exp(math.log(c0) + s * (math.log(c1) - math.log(c0))), True)
 
 
-def summary(path):
+def read_counts(path):
+    """{(law, mode): [(N, steps, instructions)]} of the count phase."""
+    counts = {}
+    try:
+        lines = open(path).readlines()
+    except OSError:
+        return counts
+    for line in lines:
+        if line.startswith("#"):
+            continue
+        w = line.split()
+        counts.setdefault((w[0], w[1]), []).append((int(w[2]), int(w[3]), float(w[4])))
+    for v in counts.values():
+        v.sort()
+    return counts
+
+
+def instructions_at(points, n):
+    """Instructions of the loop at N steps per contact: log-log interpolation of
+    the counted (N, steps, instructions), extrapolated from the nearest two counts
+    outside them (the loop's cost grows about linearly with N)."""
+    if len(points) < 2:
+        return None
+    k = 1
+    while k < len(points) - 1 and points[k][0] < n:
+        k += 1
+    (n0, _, i0), (n1, _, i1) = points[k - 1], points[k]
+    s = (math.log(n) - math.log(n0)) / (math.log(n1) - math.log(n0))
+    return math.exp(math.log(i0) + s * (math.log(i1) - math.log(i0)))
+
+
+def describe(c, unit, fmt):
+    if c is None:
+        return "not reached in the sweep"
+    v = f"{c[0]:{fmt}}{unit}"
+    return v if c[1] else f"<= {v} (the cheapest run already)"
+
+
+def summary(path, counts_path=None):
     runs = read_table(path)
+    counts = read_counts(counts_path) if counts_path else {}
     laws = list(dict.fromkeys(r["law"] for r in runs))
+    modes = ("point", "step_average")
     for law in laws:
         rs = [r for r in runs if r["law"] == law]
-        print(f"\n{law}, force criterion, e = 0.5; t_c = {rs[0]['tc']:.6e} s\n")
+        reps = min(r["repeats"] for r in rs)
+        print(f"\n{law}, force criterion, e = 0.5; t_c = {rs[0]['tc']:.6e} s; CPU s = least of {reps} runs (largest)\n")
         print("| dt | steps | point: CPU s (max) | loop wall s | worst abs(de) | mean abs(de) "
               "| step_average: CPU s (max) | loop wall s | worst abs(de) | mean abs(de) | CPU ratio |")
         print("|---|---|---|---|---|---|---|---|---|---|---|")
@@ -108,27 +150,39 @@ def summary(path):
             s = next(r for r in rs if r["n"] == n and r["mode"] == "step_average")
             print(f"| t_c/{n} | {p['steps']} | {p['cpu']:.4g} ({p['cpu_max']:.4g}) | {p['wall']:.4g} | {p['worst']:.2e} | {p['mean']:.2e} "
                   f"| {s['cpu']:.4g} ({s['cpu_max']:.4g}) | {s['wall']:.4g} | {s['worst']:.2e} | {s['mean']:.2e} | {s['cpu'] / p['cpu']:.2f} |")
+        cs = {m: counts.get((law, m), []) for m in modes}
+        if cs["point"] and cs["step_average"]:
+            print("\n| N (counted) | steps | point: instructions | per step | step_average: instructions | per step | ratio |")
+            print("|---|---|---|---|---|---|---|")
+            for (n, st, ip), (n2, _, isa) in zip(cs["point"], cs["step_average"]):
+                if n == n2:
+                    print(f"| {n} | {st} | {ip / 1e6:.1f} M | {ip / st / 1e3:.0f} k | {isa / 1e6:.1f} M | {isa / st / 1e3:.0f} k | {isa / ip:.3f} |")
         print()
-        need = {}
-        for mode in ("point", "step_average"):
-            pts = [(r["cpu"], r["worst"]) for r in rs if r["mode"] == mode]
-            need[mode] = {t: cpu_for(pts, t) for t in TARGETS}
         for t in TARGETS:
+            got = {}
+            for m in modes:
+                mr = [r for r in rs if r["mode"] == m]
+                n_need = reach([(r["n"], r["worst"]) for r in mr], t)
+                cpu_need = reach([(r["cpu"], r["worst"]) for r in mr], t)
+                ir_need = None
+                if n_need and cs[m]:
+                    ir = instructions_at(cs[m], n_need[0])
+                    ir_need = (ir, n_need[1]) if ir else None
+                got[m] = (n_need, cpu_need, ir_need)
             words = []
-            for mode in ("point", "step_average"):
-                c = need[mode][t]
-                if c is None:
-                    words.append(f"{mode}: not reached in the sweep")
-                elif not c[1]:
-                    words.append(f"{mode}: <= {c[0]:.4g} s (the cheapest run already)")
-                else:
-                    words.append(f"{mode}: {c[0]:.4g} s")
-            p, s = need["point"][t], need["step_average"][t]
-            ratio = ""
-            if p and s:
-                bound = "" if (p[1] and s[1]) else " (bound)"
-                ratio = f"; point / step_average = {p[0] / s[0]:.1f}{bound}"
-            print(f"- worst abs(de) <= {t:.0e}: " + ", ".join(words) + ratio)
+            for m in modes:
+                n_need, cpu_need, ir_need = got[m]
+                w = f"{m}: N {describe(n_need, '', '.0f')}, CPU {describe(cpu_need, ' s', '.4g')}"
+                if ir_need:
+                    w += f", {describe((ir_need[0] / 1e6, ir_need[1]), ' M instructions', '.0f')}"
+                words.append(w)
+            ratios = []
+            for k, what in ((1, "CPU"), (2, "instructions")):
+                p, s = got["point"][k], got["step_average"][k]
+                if p and s:
+                    bound = "" if (p[1] and s[1]) else " (a bound)"
+                    ratios.append(f"{what} point / step_average = {p[0] / s[0]:.1f}{bound}")
+            print(f"- worst abs(de) <= {t:.0e}: " + "; ".join(words) + (". " + ", ".join(ratios) if ratios else ""))
 
 
 def plot(path, svg):
@@ -170,8 +224,8 @@ if __name__ == "__main__":
     cmd = sys.argv[1] if len(sys.argv) > 1 else ""
     if cmd == "errors" and len(sys.argv) == 6:
         errors(*sys.argv[2:])
-    elif cmd == "summary" and len(sys.argv) == 3:
-        summary(sys.argv[2])
+    elif cmd == "summary" and len(sys.argv) in (3, 4):
+        summary(*sys.argv[2:])
     elif cmd == "plot" and len(sys.argv) == 4:
         plot(*sys.argv[2:])
     else:
