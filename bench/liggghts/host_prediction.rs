@@ -28,7 +28,8 @@ fn main() {
 
 fn number(args: &[String], i: usize, name: &str) -> Result<f64, String> {
     let s = args.get(i).ok_or(format!("missing {name}"))?;
-    s.parse::<f64>().map_err(|_| format!("{name} must be a number, got {s:?}"))
+    s.parse::<f64>()
+        .map_err(|_| format!("{name} must be a number, got {s:?}"))
 }
 
 fn run() -> Result<(), String> {
@@ -37,10 +38,10 @@ fn run() -> Result<(), String> {
     if args.len() < 10 {
         return Err(usage.into());
     }
-    let law = *NormalModel::ALL
-        .iter()
-        .find(|m| m.name() == args[0])
-        .ok_or(format!("LAW must be one of {:?}", NormalModel::ALL.iter().map(|m| m.name()).collect::<Vec<_>>()))?;
+    let law = *NormalModel::ALL.iter().find(|m| m.name() == args[0]).ok_or(format!(
+        "LAW must be one of {:?}",
+        NormalModel::ALL.iter().map(|m| m.name()).collect::<Vec<_>>()
+    ))?;
     let integration = *Integration::ALL
         .iter()
         .find(|i| i.name() == args[1])
