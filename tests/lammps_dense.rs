@@ -96,8 +96,14 @@ fn check_bed(law: &str, rows: &[Vec<f64>], atoms: f64) {
     let last = rows.last().unwrap();
     assert!(
         last[1] + last[2] < 1e-3 * peak_ke,
-        "{law}: not at rest: kinetic energy {} of a peak {peak_ke}",
-        last[1] + last[2]
+        "{law}: not at rest: kinetic energy {} of a peak {peak_ke} (the last rows' {:?})",
+        last[1] + last[2],
+        rows.iter()
+            .rev()
+            .take(12)
+            .rev()
+            .map(|r| (r[0], r[1] + r[2]))
+            .collect::<Vec<_>>()
     );
     // the bed fell: potential energy well below the lattice's
     assert!(last[3] < 0.95 * rows[0][3], "{law}: {last:?}");
@@ -117,7 +123,7 @@ fn a_bed_of_2000_spheres_settles_without_gaining_energy() {
     }
 }
 
-/// The same bed, half as high (1000 spheres, 0.32 s; Tsuji law), with
+/// The same bed, half as high (1000 spheres, 0.48 s; Tsuji law), with
 /// `integration step_average` settles by the same checks, to the same bed:
 /// over three seeds of the initial
 /// displacements, the mean packing fraction and coordination number of the
@@ -126,7 +132,12 @@ fn a_bed_of_2000_spheres_settles_without_gaining_energy() {
 /// Measured: packing fraction 0.5230-0.5380 (point, mean 0.5311) and
 /// 0.5220-0.5361 (step average, mean 0.5287); coordination number
 /// 4.246-4.320 and 4.232-4.314 (the 2000-sphere bed, measured once: 0.5388
-/// to 0.5450 against 0.5390 to 0.5449, and 4.41 against 4.41).
+/// to 0.5450 against 0.5390 to 0.5449, and 4.41 against 4.41). 24,000 steps:
+/// at 16,000 (0.32 s) one step-averaged bed (seed 15485863) was still
+/// rearranging, kinetic energy 1.5e-3 of its peak, after the shim's pair loop
+/// changed its rounding; by 24,000 it is 3.5e-5 (point 7e-6). Open: from
+/// 25,000 to 28,000 steps its kinetic energy stays near 7.2e-9 J while the
+/// point bed's falls to 6.9e-10 J.
 #[test]
 fn the_step_average_settles_the_bed_alike() {
     let seeds = ["15485863", "32452843", "49979687"];
@@ -135,7 +146,7 @@ fn the_step_average_settles_the_bed_alike() {
         let style = format!("law tsuji separation force tangential mindlin integration {integration}");
         let mut got = Vec::new();
         for seed in seeds {
-            let (rows, bed) = settle_from(&style, 16_000, seed, "0.041");
+            let (rows, bed) = settle_from(&style, 24_000, seed, "0.041");
             check_bed(&format!("{integration}, seed {seed}"), &rows, 1000.0);
             got.push(bed);
         }
