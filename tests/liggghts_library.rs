@@ -44,10 +44,13 @@ fn the_library_exports_the_c_abi_and_the_registration_only() {
 /// compiled by clang as LLVM bitcode; docs/liggghts.md, *Speed*) exists to
 /// inline the core into the shim's per-contact function: check that the
 /// launcher and the library have no call to `dc_law_evaluate` left there.
+/// The per-contact code is `NormalModel<42>::intersect<cohesion>` (one
+/// instance with and one without LIGGGHTS's cohesion on top; their
+/// `surfacesIntersect` only jumps to one of them).
 #[cfg(demcontact_lto)]
 #[test]
 fn the_lto_build_inlines_the_core_into_the_shim() {
-    const SHIM: &str = "<LIGGGHTS::ContactModels::NormalModel<42>::surfacesIntersect(";
+    const SHIM: &str = "<void LIGGGHTS::ContactModels::NormalModel<42>::intersect<";
     for exe in [launcher(), cdylib()] {
         let out = Command::new("objdump")
             .args(["-d", "-C", "--no-show-raw-insn"])
@@ -55,19 +58,23 @@ fn the_lto_build_inlines_the_core_into_the_shim() {
             .output()
             .expect("objdump not found");
         let text = String::from_utf8_lossy(&out.stdout);
-        // the function runs from its label line to the next blank line
-        let body: Vec<&str> = text
-            .lines()
-            .skip_while(|l| !(l.contains(SHIM) && l.ends_with(">:")))
-            .take_while(|l| !l.is_empty())
-            .collect();
+        // each instance runs from its label line to the next blank line
+        let mut bodies: Vec<Vec<&str>> = Vec::new();
+        let mut lines = text.lines();
+        while let Some(l) = lines.next() {
+            if l.contains(SHIM) && l.ends_with(">:") {
+                bodies.push(lines.by_ref().take_while(|l| !l.is_empty()).collect());
+            }
+        }
         assert!(
-            body.len() > 100,
-            "{}: the shim's surfacesIntersect was not found",
-            exe.display()
+            bodies.len() == 2 && bodies.iter().all(|b| b.len() > 100),
+            "{}: the shim's two intersect instances were not found ({} found)",
+            exe.display(),
+            bodies.len()
         );
-        let calls: Vec<&&str> = body
+        let calls: Vec<&&str> = bodies
             .iter()
+            .flatten()
             .filter(|l| l.contains("call") && l.contains("<dc_law_evaluate"))
             .collect();
         assert!(
