@@ -215,21 +215,5 @@ fn lammps_collisions_match_the_core_and_the_targets() {
             }
         }
     }
-    eprintln!("{}", report.join("\n"));
-    eprintln!(
-        "{}",
-        step_average::table(
-            &format!(
-                "LAMMPS, two equal spheres R = 5 mm, 2500 kg/m^3, E = 5 MPa, nu = 0.45, 1 m/s, \
-                 requested e = {E}, force criterion; t_c = the collision's contact time"
-            ),
-            &rows
-        )
-    );
-    assert!(
-        failures.is_empty(),
-        "{} failures:\n{}",
-        failures.len(),
-        failures.join("\n")
-    );
+    step_average::conclude("LAMMPS", &report, &rows, &failures);
 }

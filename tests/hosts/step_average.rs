@@ -207,6 +207,28 @@ impl Check<'_> {
     }
 }
 
+/// The end of a host's step-average test: prints its report and its docs
+/// table (`table`), then fails with every failure it collected.
+pub fn conclude(host: &str, report: &[String], rows: &[(String, f64, f64)], failures: &[String]) {
+    eprintln!("{}", report.join("\n"));
+    eprintln!(
+        "{}",
+        table(
+            &format!(
+                "{host}, two equal spheres R = 5 mm, 2500 kg/m^3, E = 5 MPa, nu = 0.45, 1 m/s, \
+                 requested e = {E}, force criterion; t_c = the collision's contact time"
+            ),
+            rows
+        )
+    );
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
 /// The host table of docs (requested e against achieved e at t_c/30 and
 /// t_c/100): rows of (label, e at t_c/30, e at t_c/100).
 pub fn table(title: &str, rows: &[(String, f64, f64)]) -> String {
