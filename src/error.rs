@@ -1,6 +1,7 @@
 //! Errors of the core. Every error names the parameter and the allowed range,
 //! so hosts can pass the message on to the user unchanged.
 
+use crate::parameter::table::{RuleError, Shown};
 use std::fmt;
 
 /// Result alias of the core.
@@ -49,6 +50,19 @@ pub enum Error {
     Unstable { dt: f64, limit: f64, reason: String },
     /// An error of one contact of a batch.
     AtContact { index: usize, error: Box<Error> },
+    /// A parameter rule broken (a value out of its range, a parameter
+    /// missing, not read by the law, or given with its alternative), as data
+    /// (`crate::parameter`), with its message in the core's words.
+    Rule { error: RuleError, message: String },
+    /// A host's time step above the stable step of a contact: `dt` against
+    /// `limit` for the pair's R* and m* hit at up to `max_impact_speed`.
+    TimeStep {
+        dt: f64,
+        limit: f64,
+        effective_radius: f64,
+        effective_mass: f64,
+        max_impact_speed: f64,
+    },
 }
 
 impl Error {
@@ -61,26 +75,9 @@ impl Error {
     }
 }
 
-/// A value in a message: plain decimals in [1e-4, 1e16) (and 0, NaN, inf),
-/// else scientific notation, so that a tiny or huge value does not push the
-/// allowed range out of a host's fixed-size message buffer (f64's `Display`
-/// writes 2.2e-308 with 300 digits).
-struct Value(f64);
-
-/// `x` as the messages write it (see [`Value`]).
+/// `x` as the messages write it ([`Shown`]: short for tiny and huge values).
 pub(crate) fn shown(x: f64) -> impl fmt::Display {
-    Value(x)
-}
-
-impl fmt::Display for Value {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let a = self.0.abs();
-        if a == 0.0 || !a.is_finite() || (1e-4..1e16).contains(&a) {
-            write!(f, "{}", self.0)
-        } else {
-            write!(f, "{:e}", self.0)
-        }
-    }
+    Shown(x)
 }
 
 impl fmt::Display for Error {
@@ -90,12 +87,12 @@ impl fmt::Display for Error {
                 parameter,
                 value,
                 allowed,
-            } => write!(f, "{parameter} = {} is invalid: allowed range {allowed}", Value(*value)),
+            } => write!(f, "{parameter} = {} is invalid: allowed range {allowed}", Shown(*value)),
             Error::OutOfRange {
                 parameter,
                 value,
                 allowed,
-            } => write!(f, "{parameter} = {} is invalid: allowed range {allowed}", Value(*value)),
+            } => write!(f, "{parameter} = {} is invalid: allowed range {allowed}", Shown(*value)),
             Error::InvalidChoice {
                 parameter,
                 value,
@@ -109,6 +106,23 @@ impl fmt::Display for Error {
             Error::NullPointer { parameter } => write!(f, "{parameter} is a NULL pointer"),
             Error::NoSolution(msg) => write!(f, "no solution: {msg}"),
             Error::AtContact { index, error } => write!(f, "contact {index}: {error}"),
+            Error::Rule { message, .. } => f.write_str(message),
+            Error::TimeStep {
+                dt,
+                limit,
+                effective_radius,
+                effective_mass,
+                max_impact_speed,
+            } => write!(
+                f,
+                "dt = {} s is too large for a stable integration (R* = {} m, m* = {} kg, impacts up to \
+                 max_impact_speed = {} m/s): the limit is {} s",
+                Shown(*dt),
+                Shown(*effective_radius),
+                Shown(*effective_mass),
+                Shown(*max_impact_speed),
+                Shown(*limit)
+            ),
             Error::Unstable { dt, limit, reason } => {
                 if dt < limit {
                     write!(

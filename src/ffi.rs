@@ -234,7 +234,9 @@ fn status_of(e: &Error) -> dc_status {
         Error::InvalidParameter { .. }
         | Error::OutOfRange { .. }
         | Error::InvalidChoice { .. }
-        | Error::UnknownName { .. } => DC_INVALID_ARGUMENT,
+        | Error::UnknownName { .. }
+        | Error::Rule { .. } => DC_INVALID_ARGUMENT,
+        Error::TimeStep { .. } => DC_UNSTABLE,
         Error::NullPointer { .. } => DC_NULL_POINTER,
         Error::NoSolution(_) => DC_NO_SOLUTION,
         Error::Unstable { .. } => DC_UNSTABLE,

@@ -36,7 +36,8 @@ use crate::model::integration::{step_average, StepInput};
 use crate::model::{Damping, NormalDamping, NormalLaw, NormalSpec, Spring};
 pub use crate::model::{Integration, NormalModel, Separation};
 use crate::pair::Pair;
-use crate::tangential::{CoulombSpring, Tangential, TangentialInput, TangentialStiffness};
+use crate::parameter::{id, Values, LAW_SCOPES};
+use crate::tangential::{CoulombSpring, Tangential, TangentialInput, TangentialKind, TangentialStiffness};
 use nalgebra::Vector3;
 
 /// How the normal damping is specified.
@@ -70,13 +71,21 @@ pub enum TangentialModel {
 
 impl TangentialModel {
     /// Every tangential model's name, in C ABI order (`dc_tangential_model`).
-    pub const NAMES: &'static [&'static str] = &["none", "linear", "mindlin"];
+    pub const NAMES: &'static [&'static str] = TangentialKind::NAMES;
     /// The names NUL-terminated, for the C ABI (`dc_tangential_model_name`).
     pub const C_NAMES: &'static [&'static [u8]] = &[
         &crate::model::nul_terminated::<{ TangentialModel::NAMES[0].len() + 1 }>(TangentialModel::NAMES[0]),
         &crate::model::nul_terminated::<{ TangentialModel::NAMES[1].len() + 1 }>(TangentialModel::NAMES[1]),
         &crate::model::nul_terminated::<{ TangentialModel::NAMES[2].len() + 1 }>(TangentialModel::NAMES[2]),
     ];
+    /// The model without its stiffness.
+    pub fn kind(&self) -> TangentialKind {
+        match self {
+            TangentialModel::None => TangentialKind::None,
+            TangentialModel::Linear { .. } => TangentialKind::Linear,
+            TangentialModel::Mindlin => TangentialKind::Mindlin,
+        }
+    }
     /// The name ("none", "linear", "mindlin").
     pub fn name(&self) -> &'static str {
         Self::NAMES[self.index()]
@@ -190,6 +199,68 @@ impl LawConfig {
     pub fn with_integration(mut self, integration: Integration) -> Self {
         self.integration = integration;
         self
+    }
+
+    /// The parameter values this configuration gives (`crate::parameter`):
+    /// the choices, the damping as the parameter of its kind (an elastic law
+    /// as e = 1), and each optional number that is not 0 (the config's "not
+    /// given").
+    pub fn values(&self) -> Values {
+        let mut v = Values::new();
+        v.set(id::NORMAL_MODEL, self.normal.index() as f64)
+            .set(id::SEPARATION, self.separation.index() as f64)
+            .set(id::INTEGRATION, self.integration.index() as f64)
+            .set(id::TANGENTIAL_MODEL, self.tangential.kind().index() as f64);
+        match self.damping {
+            DampingSpec::None => v.set(id::RESTITUTION, 1.0),
+            DampingSpec::Restitution(e) => v.set(id::RESTITUTION, e),
+            DampingSpec::Normalised(d) => v.set(id::NORMALISED_DAMPING, d),
+            DampingSpec::Coefficient(q) => v.set(id::DAMPING_COEFFICIENT, q),
+        };
+        let mut given = |p, x: f64| {
+            if x != 0.0 {
+                v.set(p, x);
+            }
+        };
+        given(id::NORMAL_STIFFNESS, self.normal_stiffness);
+        given(id::REFERENCE_SPEED, self.reference_speed);
+        if let TangentialModel::Linear { stiffness } = self.tangential {
+            given(id::TANGENTIAL_STIFFNESS, stiffness);
+        }
+        given(id::TANGENTIAL_DAMPING_RATIO, self.tangential_damping_ratio);
+        given(id::CONTACT_TIME, self.contact_time);
+        given(id::TANGENTIAL_RESTITUTION, self.tangential_restitution);
+        v
+    }
+
+    /// The configuration of resolved parameter values (every rule checked).
+    fn from_resolved(r: &crate::parameter::Resolved) -> LawConfig {
+        let v = |p| r.value(p).unwrap_or(0.0);
+        let damping = if let Some(q) = r.value(id::DAMPING_COEFFICIENT) {
+            DampingSpec::Coefficient(q)
+        } else if let Some(d) = r.value(id::NORMALISED_DAMPING) {
+            DampingSpec::Normalised(d)
+        } else {
+            DampingSpec::Restitution(v(id::RESTITUTION))
+        };
+        LawConfig {
+            normal: r.composition.normal,
+            separation: r.separation,
+            damping,
+            normal_stiffness: v(id::NORMAL_STIFFNESS),
+            reference_speed: v(id::REFERENCE_SPEED),
+            tangential: match r.composition.tangential {
+                TangentialKind::None => TangentialModel::None,
+                TangentialKind::Linear => TangentialModel::Linear {
+                    stiffness: v(id::TANGENTIAL_STIFFNESS),
+                },
+                TangentialKind::Mindlin => TangentialModel::Mindlin,
+            },
+            tangential_damping_ratio: v(id::TANGENTIAL_DAMPING_RATIO),
+            contact_time: v(id::CONTACT_TIME),
+            tangential_restitution: v(id::TANGENTIAL_RESTITUTION),
+            integration: r.integration,
+        }
     }
 }
 
@@ -772,13 +843,50 @@ pub struct Law {
     /// The tangential spring, if the law has friction.
     pub(crate) tangential: Option<CoulombSpring>,
     pub(crate) separation: Separation,
+    /// The largest normal impact speed the time-step check assumes [m/s].
+    max_impact_speed: f64,
+    /// The friction coefficient of the law's values (a law from a pair's
+    /// values; `None` from a [`LawConfig`], whose pairs carry it).
+    friction: Option<f64>,
 }
 
 impl Law {
-    /// Validates `config`, calibrates the damping if a restitution is
+    /// Validates `config` by the parameter rules (`crate::parameter`: a
+    /// parameter the law reads and that is missing, one it does not read,
+    /// two alternatives given), calibrates the damping if a restitution is
     /// requested, and composes the law.
     pub fn new(config: &LawConfig) -> Result<Law> {
-        let c = *config;
+        crate::parameter::resolve(&config.values(), LAW_SCOPES)?;
+        Law::build(config, crate::parameter::default_value(id::MAX_IMPACT_SPEED))
+    }
+
+    /// The law of parameter values (`crate::parameter`), every rule
+    /// checked: the parameters of the law and of a pair of materials (the
+    /// restitution, the friction); a body's (E, ν) are read by
+    /// [`Law::pair`]. A friction of 0 drops the tangential part (it could
+    /// carry no force): the law costs what a frictionless one does.
+    pub fn from_values(values: &Values) -> Result<Law> {
+        let r = crate::parameter::resolve(values, LAW_SCOPES)?;
+        let mut config = LawConfig::from_resolved(&r);
+        if values.get(id::FRICTION) == Some(0.0) {
+            config.tangential = TangentialModel::None;
+            config.tangential_damping_ratio = 0.0;
+            config.tangential_restitution = 0.0;
+        }
+        let mut law = Law::build(&config, r.value(id::MAX_IMPACT_SPEED)
+            .unwrap_or_else(|| crate::parameter::default_value(id::MAX_IMPACT_SPEED)))?;
+        law.friction = values.get(id::FRICTION);
+        Ok(law)
+    }
+
+    /// The law of a checked configuration.
+    fn build(config: &LawConfig, max_impact_speed: f64) -> Result<Law> {
+        let mut c = *config;
+        // e = 1 is the elastic law (no damping to calibrate, and nothing it
+        // refers to: no reference speed)
+        if c.damping == DampingSpec::Restitution(1.0) {
+            c.damping = DampingSpec::None;
+        }
         non_negative("tangential_damping_ratio", c.tangential_damping_ratio)?;
         if c.contact_time != 0.0 && c.normal.info().material_spring {
             return Err(Error::OutOfRange {
@@ -857,6 +965,46 @@ impl Law {
             normal,
             tangential,
             separation: c.separation,
+            max_impact_speed,
+            friction: None,
+        })
+    }
+
+    /// The largest normal impact speed the time-step check assumes [m/s]
+    /// (`max_impact_speed`; 10 unless the law's values give it).
+    pub fn max_impact_speed(&self) -> f64 {
+        self.max_impact_speed
+    }
+
+    /// The friction coefficient the law's values gave, if they did.
+    pub fn friction(&self) -> Option<f64> {
+        self.friction
+    }
+
+    /// A host's time step `dt` checked against the stable step of this
+    /// law's contacts of `pair` (R* and m* of the stiffest such contact)
+    /// hit at up to [`Law::max_impact_speed`]: `dt` finite, > 0 and not
+    /// above the limit, else [`Error::TimeStep`] with the numbers.
+    pub fn check_timestep(&self, pair: &Pair, dt: f64) -> Result<()> {
+        positive("dt", dt)?;
+        let limit = self.stable_timestep(pair, self.max_impact_speed)?;
+        if !(limit.is_finite() && limit > 0.0) {
+            return Err(Error::NoSolution(format!(
+                "max_impact_speed = {}, effective_mass = {}: the stable time step is {limit:e} s, not finite and > 0 \
+                 (a speed or pair constants out of the range the law resolves)",
+                shown(self.max_impact_speed),
+                shown(pair.effective_mass)
+            )));
+        }
+        if dt <= limit {
+            return Ok(());
+        }
+        Err(Error::TimeStep {
+            dt,
+            limit,
+            effective_radius: pair.effective_radius,
+            effective_mass: pair.effective_mass,
+            max_impact_speed: self.max_impact_speed,
         })
     }
 

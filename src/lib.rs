@@ -21,6 +21,7 @@ pub mod ffi;
 pub mod law;
 pub mod model;
 pub mod pair;
+pub mod parameter;
 pub mod scene;
 pub mod stability;
 pub mod tangential;

@@ -13,7 +13,57 @@
 
 use crate::error::{Error, Result};
 use crate::pair::{self, Pair};
+use crate::parameter::table::{id, Read};
 use nalgebra::Vector3;
+
+/// The tangential models by name (C ABI order, `dc_tangential_model`), with
+/// the parameters each reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum TangentialKind {
+    /// Frictionless.
+    None = 0,
+    /// A constant k_t (given, or from a tangential restitution).
+    Linear = 1,
+    /// Mindlin's k_t = 8 G* sqrt(R* δ).
+    Mindlin = 2,
+}
+
+impl TangentialKind {
+    pub const ALL: &'static [TangentialKind] = &[TangentialKind::None, TangentialKind::Linear, TangentialKind::Mindlin];
+    pub const NAMES: &'static [&'static str] = &["none", "linear", "mindlin"];
+    pub fn name(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
+    pub fn index(self) -> usize {
+        self as usize
+    }
+    /// The parameters the model reads (`crate::parameter`): the friction
+    /// (the pair's Coulomb limit), the dashpot ratio, and the stiffness's
+    /// own inputs.
+    pub fn reads(self) -> &'static [Read] {
+        const LINEAR: &[Read] = &[
+            Read::optional(id::FRICTION),
+            Read::optional(id::TANGENTIAL_DAMPING_RATIO),
+            Read::one_of(id::TANGENTIAL_STIFFNESS, &[id::TANGENTIAL_RESTITUTION]),
+            // e_t sets the spring and the dashpot over the contact time
+            Read::one_of(id::TANGENTIAL_RESTITUTION, &[id::TANGENTIAL_STIFFNESS])
+                .excluding(&[id::TANGENTIAL_DAMPING_RATIO])
+                .requiring(id::CONTACT_TIME),
+        ];
+        const MINDLIN: &[Read] = &[
+            Read::optional(id::FRICTION),
+            Read::optional(id::TANGENTIAL_DAMPING_RATIO),
+            // G* from the bodies' E and ν
+            Read::always(id::YOUNG),
+            Read::always(id::POISSON),
+        ];
+        match self {
+            TangentialKind::None => &[],
+            TangentialKind::Linear => LINEAR,
+            TangentialKind::Mindlin => MINDLIN,
+        }
+    }
+}
 
 /// What a tangential model returns for one step.
 #[derive(Debug, Clone, Copy, PartialEq)]

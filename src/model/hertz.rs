@@ -17,6 +17,7 @@
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use crate::parameter::table::{id, Read};
 use super::parts::{NoDamping, Spring, SpringAt, ViscousCoefficient, ViscousDamping};
 use super::{ModelInfo, NormalDamping, NormalLaw, NormalSpec, NormalisedForm, Separation};
 use crate::error::{non_negative, positive, Result};
@@ -35,6 +36,13 @@ pub const INFO: ModelInfo = ModelInfo {
     damping_speed_exponent: -0.2,
     first_order_restitution: None,
     published_restitution: &[],
+    reads: &[
+        Read::always(id::YOUNG),
+        Read::always(id::POISSON),
+        // the normalised damping b refers to an impact speed
+        Read::damped(id::REFERENCE_SPEED),
+        Read::one_of(id::DAMPING_COEFFICIENT, &[id::RESTITUTION, id::NORMALISED_DAMPING]),
+    ],
     // [overlap, force]: e0 = b^{-5/2} = 3.2e-13 at b = 1e5 (docs/physics.md,
     // "The overdamped limit").
     max_damping: [1e5, 1e5],

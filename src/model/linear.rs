@@ -27,6 +27,7 @@
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use crate::parameter::table::{id, Read};
 use super::parts::{NoDamping, Spring, SpringAt, ViscousCoefficient, ViscousDamping};
 use super::{ModelInfo, NormalDamping, NormalLaw, NormalSpec, NormalisedForm, Separation};
 use crate::error::{non_negative, positive, restitution as check_e, Error, Result};
@@ -46,6 +47,12 @@ pub const INFO: ModelInfo = ModelInfo {
     damping_speed_exponent: 0.0,
     first_order_restitution: None,
     published_restitution: &[],
+    reads: &[
+        Read::one_of(id::NORMAL_STIFFNESS, &[id::CONTACT_TIME]),
+        // a contact time sets the spring per unit mass with a calibrated e
+        Read::one_of(id::CONTACT_TIME, &[id::NORMAL_STIFFNESS]).excluding(&[id::DAMPING_COEFFICIENT]),
+        Read::one_of(id::DAMPING_COEFFICIENT, &[id::RESTITUTION, id::NORMALISED_DAMPING]),
+    ],
     // [overlap, force]: e0 = 1/(4a²) = 2.5e-13 at a = 1e6 (docs/physics.md,
     // "The overdamped limit").
     max_damping: [1e6, 1e6],

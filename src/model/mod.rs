@@ -211,6 +211,9 @@ pub struct ModelInfo {
     /// its accuracy (tests/solver_range.rs); every layer refuses a larger one
     /// (docs/physics.md, "The overdamped limit").
     pub max_damping: [f64; 2],
+    /// The parameters the model reads and how (`crate::parameter`): its
+    /// spring's and damper's inputs beyond the pair's m* and R*.
+    pub reads: &'static [crate::parameter::table::Read],
 }
 
 /// The registry: one row per normal model. A row names the variant, its C

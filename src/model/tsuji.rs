@@ -15,6 +15,7 @@
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use crate::parameter::table::{id, Read};
 use super::hertz::{self, HertzSpring};
 use super::linear::{linear_damping, linear_restitution};
 use super::parts::{Damping, HertzPowerDamper, SpringAt};
@@ -35,6 +36,7 @@ pub const INFO: ModelInfo = ModelInfo {
     damping_speed_exponent: 0.0,
     first_order_restitution: None,
     published_restitution: &[],
+    reads: &[Read::always(id::YOUNG), Read::always(id::POISSON)],
     // [overlap, force]: e0 = 5/(4α²) = 1.25e-12 at α = 1e6 (docs/physics.md,
     // "The overdamped limit").
     max_damping: [1e6, 1e6],

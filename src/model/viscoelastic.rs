@@ -38,6 +38,7 @@
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use crate::parameter::table::{id, Read};
 use super::hertz::{self, HertzSpring};
 use super::parts::{Damping, HertzPowerDamper, SpringAt};
 use super::{ModelInfo, NormalDamping, NormalLaw, NormalSpec, NormalisedForm, PublishedRestitution, Separation};
@@ -61,6 +62,13 @@ pub const INFO: ModelInfo = ModelInfo {
     // the elastic trajectory.
     first_order_restitution: Some(1.153_448_858_095_288),
     published_restitution: PUBLISHED,
+    reads: &[
+        Read::always(id::YOUNG),
+        Read::always(id::POISSON),
+        // the normalised damping d refers to an impact speed
+        Read::damped(id::REFERENCE_SPEED),
+        Read::one_of(id::DAMPING_COEFFICIENT, &[id::RESTITUTION, id::NORMALISED_DAMPING]),
+    ],
     // [overlap, force]: force e0 = (3/2)^{2/3} d^{-5/3} = 6.1e-14 at d = 1e8;
     // overlap: the creep's cost grows like d^{5/3}, e(100) = 5.2e-10
     // (docs/physics.md, "The overdamped limit").

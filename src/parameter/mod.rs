@@ -1,0 +1,398 @@
+//! The parameters of a law, as data, and their rules.
+//!
+//! [`table`] holds one row per parameter; the parts of a law state which
+//! parameters they read (each normal model file in `ModelInfo::reads`, each
+//! tangential model in `TangentialKind::reads`). From these two sources
+//! alone the core answers "what does this law need" ([`need`]), refuses a
+//! missing, unused or conflicting parameter with a structured error
+//! ([`RuleError`]) and words it in each host's names ([`words`]): a
+//! parameter added to a model is its row and its model file's read, and
+//! every host offers it and words its messages with no other edit.
+//!
+//! Values are given in a [`Values`] set (a value per parameter and a mask of
+//! the given ones: there is no "not given" sentinel value), checked by
+//! [`resolve`] into a [`Resolved`] law description.
+
+// Negated comparisons are deliberate: NaN must fail every check.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+pub mod table;
+pub mod words;
+
+pub use table::{
+    id, Choices, Fallback, Host, Need, Parameter, ParameterInfo, Quantity, Range, Read, Rule, RuleError, Scope, Values,
+    When, CAPACITY, COUNT, TABLE,
+};
+
+use crate::error::Error;
+use crate::model::{Integration, NormalModel, Separation};
+use crate::tangential::TangentialKind;
+
+/// The names a [`Quantity::Name`] parameter chooses from, in C ABI order.
+pub fn choices(c: Choices) -> &'static [&'static str] {
+    match c {
+        Choices::None => &[],
+        Choices::NormalModel => NormalModel::NAMES,
+        Choices::Separation => Separation::NAMES,
+        Choices::TangentialModel => TangentialKind::NAMES,
+        Choices::Integration => Integration::NAMES,
+    }
+}
+
+/// The default of a number parameter that has one (NaN for any other).
+pub fn default_value(p: Parameter) -> f64 {
+    match p.info().default {
+        Fallback::Value(x) => x,
+        _ => f64::NAN,
+    }
+}
+
+/// Gives the name parameter `p` the choice named `name`, or an error
+/// listing the allowed names.
+pub fn set_name<'v>(values: &'v mut Values, p: Parameter, name: &str) -> Result<&'v mut Values, Error> {
+    let info = p.info();
+    let names = choices(info.choices);
+    if names.is_empty() {
+        return Err(RuleError::new(p, Rule::NotAName, f64::NAN).into());
+    }
+    match names.iter().position(|c| *c == name) {
+        Some(i) => Ok(values.set(p, i as f64)),
+        None => Err(crate::model::unknown_name(info.name, name, &names.join(", "))),
+    }
+}
+
+/// What every law reads, whatever its parts: the choices of the parts, the
+/// damping (a restitution, or the C API's alternatives), the friction (it
+/// decides the tangential default) and the time-step check's speed.
+pub static LAW_READS: &[Read] = &[
+    Read::optional(id::NORMAL_MODEL),
+    Read::optional(id::SEPARATION),
+    Read::optional(id::TANGENTIAL_MODEL),
+    Read::optional(id::INTEGRATION),
+    Read::one_of(id::RESTITUTION, &[id::NORMALISED_DAMPING, id::DAMPING_COEFFICIENT]),
+    Read::one_of(id::NORMALISED_DAMPING, &[id::RESTITUTION, id::DAMPING_COEFFICIENT]),
+    Read::optional(id::MAX_IMPACT_SPEED),
+];
+
+/// The chosen normal and tangential models (for "law linear with
+/// tangential mindlin needs ...").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Composition {
+    pub normal: NormalModel,
+    pub tangential: TangentialKind,
+}
+
+impl Composition {
+    fn on(self, e: RuleError) -> RuleError {
+        e.with_composition(self.normal.index(), self.tangential.index())
+    }
+}
+
+impl From<RuleError> for Error {
+    fn from(e: RuleError) -> Error {
+        Error::Rule {
+            message: words::Dialect::CORE.rule(&e),
+            error: e,
+        }
+    }
+}
+/// A law as the values describe it, every rule checked: the parts and the
+/// value of every parameter the composition reads (given or defaulted).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Resolved {
+    pub composition: Composition,
+    pub separation: Separation,
+    pub integration: Integration,
+    /// Every read parameter's value, given or defaulted (others unset).
+    pub values: Values,
+}
+
+impl Resolved {
+    pub fn value(&self, p: Parameter) -> Option<f64> {
+        self.values.get(p)
+    }
+}
+
+/// The choice index of name parameter `p`: given, else its default.
+fn choice(values: &Values, p: Parameter) -> usize {
+    match values.get(p) {
+        Some(x) => x as usize,
+        None => match p.info().default {
+            Fallback::Name(n) => choices(p.info().choices).iter().position(|c| *c == n).unwrap_or(0),
+            _ => 0,
+        },
+    }
+}
+
+/// The value of every given parameter of `scopes` within its range (names:
+/// an index of their list); the first that is not, as a [`Rule::Range`].
+pub fn check_ranges(values: &Values, scopes: &[Scope]) -> Result<(), RuleError> {
+    for p in values.given() {
+        let info = p.info();
+        if !scopes.contains(&info.scope) {
+            continue;
+        }
+        let x = values.value[p.index()];
+        let ok = if info.quantity == Quantity::Name {
+            x.fract() == 0.0 && x >= 0.0 && (x as usize) < choices(info.choices).len()
+        } else {
+            x.is_finite() && info.range.contains(x)
+        };
+        if !ok {
+            return Err(RuleError::new(p, Rule::Range, x));
+        }
+    }
+    Ok(())
+}
+
+/// The composition the values choose, with the tangential default: `mindlin`
+/// when a friction > 0 is given and no tangential model is named, else
+/// `none` (a given friction always acts). A friction > 0 given to a law whose
+/// tangential model is named `none` is refused ([`Rule::FrictionIgnored`]).
+pub fn composition(values: &Values) -> Result<Composition, RuleError> {
+    let normal = NormalModel::ALL[choice(values, id::NORMAL_MODEL)];
+    let friction = values.get(id::FRICTION);
+    let tangential = match values.get(id::TANGENTIAL_MODEL) {
+        Some(t) => TangentialKind::ALL[t as usize],
+        None if friction.is_some_and(|mu| mu > 0.0) => TangentialKind::Mindlin,
+        None => TangentialKind::None,
+    };
+    let c = Composition { normal, tangential };
+    if tangential == TangentialKind::None {
+        if let Some(mu) = friction.filter(|mu| *mu > 0.0) {
+            return Err(c.on(RuleError::new(id::FRICTION, Rule::FrictionIgnored, mu).with_other(id::TANGENTIAL_MODEL)));
+        }
+    }
+    Ok(c)
+}
+
+/// Every read of a composition: the law's own, the normal model's and the
+/// tangential model's.
+pub fn reads(c: &Composition) -> impl Iterator<Item = &'static Read> {
+    LAW_READS
+        .iter()
+        .chain(c.normal.info().reads.iter())
+        .chain(c.tangential.reads().iter())
+}
+
+/// Whether the damping the values give is a normalised one (a requested
+/// e < 1 or a normalised damping > 0), elastic, or a coefficient.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum DampingGiven {
+    Normalised,
+    Elastic,
+    Coefficient,
+}
+
+fn damping_given(values: &Values) -> DampingGiven {
+    if values.has(id::DAMPING_COEFFICIENT) {
+        DampingGiven::Coefficient
+    } else if values.get(id::RESTITUTION).is_some_and(|e| e < 1.0)
+        || values.get(id::NORMALISED_DAMPING).is_some_and(|d| d > 0.0)
+    {
+        DampingGiven::Normalised
+    } else {
+        DampingGiven::Elastic
+    }
+}
+
+/// How the composition chosen by `values` reads `p` (`dc_law_needs`):
+/// the strongest need over its reads.
+pub fn need(values: &Values, c: &Composition, p: Parameter) -> Need {
+    let damping = damping_given(values);
+    let mut need = Need::Unused;
+    for r in reads(c).filter(|r| r.parameter == p) {
+        let n = match r.when {
+            When::Always => Need::Required,
+            When::Optional => Need::Optional,
+            When::Damped => match damping {
+                DampingGiven::Normalised => Need::Required,
+                DampingGiven::Elastic => Need::Optional,
+                DampingGiven::Coefficient => Need::Unused,
+            },
+            When::OneOf(others) => {
+                if others.iter().any(|o| values.has(*o)) {
+                    Need::Optional
+                } else {
+                    Need::Required
+                }
+            }
+        };
+        need = need.max(n);
+    }
+    // A default makes a required parameter optional.
+    if need == Need::Required && !matches!(p.info().default, Fallback::None) {
+        need = Need::Optional;
+    }
+    need
+}
+
+/// The values checked against every rule for the parameters of `scopes`:
+/// ranges first, then the composition (with the friction rule), then, in
+/// table order, what is missing, given but not read, given with an
+/// alternative or without what it requires. The parameters of other scopes
+/// are neither checked nor resolved (a law's values may carry a body's).
+pub fn resolve(values: &Values, scopes: &[Scope]) -> Result<Resolved, RuleError> {
+    check_ranges(values, scopes)?;
+    let c = composition(values)?;
+    let mut out = Values::new();
+    for p in Parameter::all().filter(|p| scopes.contains(&p.info().scope)) {
+        let need = need(values, &c, p);
+        let given = values.get(p);
+        match (need, given) {
+            (Need::Required, None) => {
+                let mut e = c.on(RuleError::new(p, Rule::Missing, f64::NAN));
+                // the first alternative, for "needs X (or Y)"
+                if let Some(When::OneOf(others)) = reads(&c).find(|r| r.parameter == p).map(|r| r.when) {
+                    if let Some(o) = others.first() {
+                        e = e.with_other(*o);
+                    }
+                }
+                return Err(e);
+            }
+            (Need::Unused, Some(x)) => {
+                // The friction's own rule (composition) covers a friction
+                // given to a frictionless law; 0 is no friction.
+                if p == id::FRICTION && x == 0.0 {
+                    continue;
+                }
+                return Err(c.on(RuleError::new(p, Rule::NotUsed, x)));
+            }
+            (_, Some(x)) => {
+                out.set(p, x);
+            }
+            (Need::Optional, None) => {
+                if let Fallback::Value(d) = p.info().default {
+                    out.set(p, d);
+                }
+            }
+            (Need::Unused, None) => {}
+        }
+    }
+    for r in reads(&c) {
+        let Some(x) = values.get(r.parameter) else { continue };
+        if !scopes.contains(&r.parameter.info().scope) {
+            continue;
+        }
+        if let When::OneOf(others) = r.when {
+            if let Some(o) = others.iter().find(|o| values.has(**o)) {
+                return Err(c.on(RuleError::new(r.parameter, Rule::Conflict, x).with_other(*o)));
+            }
+        }
+        if let Some(o) = r.excludes.iter().find(|o| values.get(**o).is_some_and(|v| v != 0.0)) {
+            return Err(c.on(RuleError::new(*o, Rule::Conflict, values.value[o.index()]).with_other(r.parameter)));
+        }
+        if let Some(req) = r.requires {
+            if !values.has(req) {
+                return Err(c.on(RuleError::new(r.parameter, Rule::Requires, x).with_other(req)));
+            }
+        }
+    }
+    if scopes.contains(&Scope::Law) {
+        out.set(id::NORMAL_MODEL, c.normal.index() as f64);
+        out.set(id::TANGENTIAL_MODEL, c.tangential.index() as f64);
+    }
+    Ok(Resolved {
+        composition: c,
+        separation: Separation::ALL[choice(values, id::SEPARATION)],
+        integration: Integration::ALL[choice(values, id::INTEGRATION)],
+        values: out,
+    })
+}
+
+/// The law's scopes: what [`crate::Law::from_values`] checks.
+pub const LAW_SCOPES: &[Scope] = &[Scope::Law, Scope::Pair];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_is_consistent() {
+        assert_eq!(TABLE.len(), COUNT);
+        for (i, row) in TABLE.iter().enumerate() {
+            assert_eq!(Parameter::from_name(row.name), Some(Parameter(i as u8)));
+            for h in Host::ALL {
+                if let Some(n) = row.host_name(h) {
+                    // a host's name names one parameter
+                    assert_eq!(Parameter::from_host_name(h, n), Some(Parameter(i as u8)), "{} of {}", h.name(), n);
+                }
+            }
+            assert_eq!(row.quantity == Quantity::Name, !choices(row.choices).is_empty(), "{}", row.name);
+        }
+    }
+
+    #[test]
+    fn an_omitted_stiffness_is_missing_not_zero() {
+        let mut v = Values::new();
+        set_name(&mut v, id::NORMAL_MODEL, "linear").unwrap();
+        v.set(id::RESTITUTION, 0.5);
+        let e = resolve(&v, LAW_SCOPES).unwrap_err();
+        assert_eq!((e.parameter, e.rule, e.other), (id::NORMAL_STIFFNESS, Rule::Missing, Some(id::CONTACT_TIME)));
+        assert!(e.value.is_nan());
+    }
+
+    #[test]
+    fn an_elastic_hertz_law_needs_no_reference_speed() {
+        let mut v = Values::new();
+        set_name(&mut v, id::NORMAL_MODEL, "hertz").unwrap();
+        v.set(id::RESTITUTION, 1.0);
+        let r = resolve(&v, LAW_SCOPES).unwrap();
+        assert_eq!(r.value(id::REFERENCE_SPEED), None);
+        v.set(id::RESTITUTION, 0.9);
+        let e = resolve(&v, LAW_SCOPES).unwrap_err();
+        assert_eq!((e.parameter, e.rule), (id::REFERENCE_SPEED, Rule::Missing));
+    }
+
+    #[test]
+    fn a_given_friction_switches_the_mindlin_spring_on_or_is_refused() {
+            let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5).set(id::FRICTION, 0.5);
+        assert_eq!(resolve(&v, LAW_SCOPES).unwrap().composition.tangential, TangentialKind::Mindlin);
+        set_name(&mut v, id::TANGENTIAL_MODEL, "none").unwrap();
+        let e = resolve(&v, LAW_SCOPES).unwrap_err();
+        assert_eq!((e.parameter, e.rule), (id::FRICTION, Rule::FrictionIgnored));
+        v.set(id::FRICTION, 0.0);
+        assert_eq!(resolve(&v, LAW_SCOPES).unwrap().composition.tangential, TangentialKind::None);
+    }
+
+    #[test]
+    fn a_parameter_the_law_does_not_read_is_refused() {
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5).set(id::NORMAL_STIFFNESS, 1e5);
+        let e = resolve(&v, LAW_SCOPES).unwrap_err();
+        assert_eq!((e.parameter, e.rule), (id::NORMAL_STIFFNESS, Rule::NotUsed));
+        // the linear tangential spring needs no elastic constants
+        let mut v = Values::new();
+        set_name(&mut v, id::NORMAL_MODEL, "linear").unwrap();
+        set_name(&mut v, id::TANGENTIAL_MODEL, "linear").unwrap();
+        v.set(id::RESTITUTION, 0.5)
+            .set(id::NORMAL_STIFFNESS, 1e5)
+            .set(id::TANGENTIAL_STIFFNESS, 3e4);
+        let r = resolve(&v, &[Scope::Law, Scope::Pair, Scope::Body]).unwrap();
+        assert_eq!(need(&v, &r.composition, id::YOUNG), Need::Unused);
+        assert_eq!(need(&v, &r.composition, id::POISSON), Need::Unused);
+    }
+
+    #[test]
+    fn alternatives_conflict() {
+        let mut v = Values::new();
+        set_name(&mut v, id::NORMAL_MODEL, "linear").unwrap();
+        v.set(id::RESTITUTION, 0.5)
+            .set(id::NORMAL_STIFFNESS, 1e5)
+            .set(id::CONTACT_TIME, 1e-3);
+        let e = resolve(&v, LAW_SCOPES).unwrap_err();
+        assert_eq!(e.rule, Rule::Conflict);
+    }
+
+    #[test]
+    fn ranges_are_the_rows() {
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.0);
+        let e = resolve(&v, LAW_SCOPES).unwrap_err();
+        assert_eq!((e.parameter, e.rule, e.value), (id::RESTITUTION, Rule::Range, 0.0));
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5).set(id::NORMAL_MODEL, 99.0);
+        assert_eq!(resolve(&v, LAW_SCOPES).unwrap_err().rule, Rule::Range);
+    }
+}

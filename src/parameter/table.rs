@@ -1,0 +1,627 @@
+//! The parameter table: one row per parameter of a law (data only, the
+//! lowest layer of the core: every other layer may name a parameter).
+//!
+//! A row ([`ParameterInfo`]) gives the parameter's name, meaning, quantity
+//! (hosts word its unit from it), scope (per law, per pair of materials or
+//! per body), allowed range, default and the name each host gives it (a deck
+//! keyword, a script attribute). Which parameters a composition reads is
+//! stated by its parts ([`Read`]: each normal model file lists its reads,
+//! and so does each tangential model); `crate::parameter` applies them.
+
+// Negated comparisons are deliberate: NaN must fail every check.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use std::fmt;
+
+/// The list a [`Quantity::Name`] parameter chooses from (its names are the
+/// registries': `crate::parameter::choices`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Choices {
+    /// A number, not a name.
+    None,
+    NormalModel,
+    Separation,
+    TangentialModel,
+    Integration,
+}
+
+/// A value in a message: plain decimals in [1e-4, 1e16) (and 0, NaN, inf),
+/// else scientific notation, so that a tiny or huge value does not push the
+/// rest out of a host's fixed-size message buffer (f64's `Display` writes
+/// 2.2e-308 with 300 digits).
+pub struct Shown(pub f64);
+
+impl fmt::Display for Shown {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-4..1e16).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
+
+/// A parameter: its index in [`TABLE`] (the C ABI's `dc_parameter`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Parameter(pub u8);
+
+impl Parameter {
+    /// The row of this parameter.
+    pub fn info(self) -> &'static ParameterInfo {
+        &TABLE[self.0 as usize]
+    }
+    /// The core's name ("normal_stiffness").
+    pub fn name(self) -> &'static str {
+        self.info().name
+    }
+    /// The parameter of index `i`, if there is one.
+    pub fn from_index(i: usize) -> Option<Parameter> {
+        (i < TABLE.len()).then_some(Parameter(i as u8))
+    }
+    /// The parameter whose core name is `name`.
+    pub fn from_name(name: &str) -> Option<Parameter> {
+        TABLE.iter().position(|r| r.name == name).map(|i| Parameter(i as u8))
+    }
+    /// The parameter that `host` names `name`.
+    pub fn from_host_name(host: Host, name: &str) -> Option<Parameter> {
+        TABLE
+            .iter()
+            .position(|r| r.host_name(host) == Some(name))
+            .map(|i| Parameter(i as u8))
+    }
+    /// Index in the C ABI.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+    /// Every parameter, in table order.
+    pub fn all() -> impl Iterator<Item = Parameter> {
+        (0..TABLE.len()).map(|i| Parameter(i as u8))
+    }
+}
+
+impl fmt::Display for Parameter {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// What a parameter measures: hosts word its unit from this, in their unit
+/// system ([`words::Units`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Quantity {
+    /// One of a list of names (a model, a criterion); the value is its index.
+    Name = 0,
+    /// A pure number (a ratio, a restitution, a friction coefficient).
+    Number = 1,
+    /// Force per length.
+    Stiffness = 2,
+    /// Length per time.
+    Speed = 3,
+    /// Time.
+    Time = 4,
+    /// Force per area (a modulus).
+    Pressure = 5,
+    /// Force per speed (a dashpot; A [s] for the viscoelastic model, which
+    /// the table states in the parameter's meaning).
+    DampingCoefficient = 6,
+}
+
+impl Quantity {
+    pub const COUNT: usize = 7;
+    /// Index in the C ABI (`dc_quantity`).
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// Where a host takes a parameter: once for the law, per pair of materials
+/// (a type pair, a pair of material ids), or per body (a material, a type).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Scope {
+    Law = 0,
+    Pair = 1,
+    Body = 2,
+}
+
+impl Scope {
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// The hosts whose names the table carries (the C ABI's `dc_host`); `Core`
+/// is the core's own name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Host {
+    Core = 0,
+    Liggghts = 1,
+    Yade = 2,
+    Lammps = 3,
+}
+
+impl Host {
+    pub const ALL: [Host; 4] = [Host::Core, Host::Liggghts, Host::Yade, Host::Lammps];
+    pub fn from_index(i: usize) -> Option<Host> {
+        Self::ALL.get(i).copied()
+    }
+    pub fn index(self) -> usize {
+        self as usize
+    }
+    pub fn name(self) -> &'static str {
+        ["core", "liggghts", "yade", "lammps"][self as usize]
+    }
+}
+
+/// An interval of allowed values, each end open or closed (infinite ends
+/// are open).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    pub low: f64,
+    pub high: f64,
+    pub low_closed: bool,
+    pub high_closed: bool,
+}
+
+impl Range {
+    /// (0, inf)
+    pub const POSITIVE: Range = Range::open(0.0, f64::INFINITY);
+    /// [0, inf)
+    pub const NON_NEGATIVE: Range = Range {
+        low: 0.0,
+        high: f64::INFINITY,
+        low_closed: true,
+        high_closed: false,
+    };
+    /// (0, 1]
+    pub const RESTITUTION: Range = Range {
+        low: 0.0,
+        high: 1.0,
+        low_closed: false,
+        high_closed: true,
+    };
+    /// (-1, 0.5]: a Poisson's ratio of an isotropic elastic solid.
+    pub const POISSON: Range = Range {
+        low: -1.0,
+        high: 0.5,
+        low_closed: false,
+        high_closed: true,
+    };
+    pub const fn open(low: f64, high: f64) -> Range {
+        Range {
+            low,
+            high,
+            low_closed: false,
+            high_closed: false,
+        }
+    }
+    /// The indices 0 ..= n − 1 of a list of n names.
+    pub const fn indices(n: usize) -> Range {
+        Range {
+            low: 0.0,
+            high: n as f64 - 1.0,
+            low_closed: true,
+            high_closed: true,
+        }
+    }
+    /// `x` lies in the range (NaN never does).
+    pub fn contains(&self, x: f64) -> bool {
+        let above = if self.low_closed { x >= self.low } else { x > self.low };
+        let below = if self.high_closed { x <= self.high } else { x < self.high };
+        above && below
+    }
+}
+
+impl fmt::Display for Range {
+    /// "(0, inf)", "(-1, 0.5]".
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}{}, {}{}",
+            if self.low_closed { "[" } else { "(" },
+            Shown(self.low),
+            Shown(self.high),
+            if self.high_closed { "]" } else { ")" }
+        )
+    }
+}
+
+/// The value a parameter takes when it is read but not given.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Fallback {
+    /// None: required wherever it is read (a read may still make it
+    /// optional, e.g. [`When::Damped`] for an elastic law).
+    None,
+    /// This value.
+    Value(f64),
+    /// The index of this name (for [`Quantity::Name`]).
+    Name(&'static str),
+    /// Depends on other values: [`resolve`] states the rule (the tangential
+    /// model: `mindlin` when a friction > 0 is given, else `none`).
+    Rule(&'static str),
+}
+
+/// One row of the parameter table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParameterInfo {
+    /// The core's name.
+    pub name: &'static str,
+    /// What it is, for messages and docs ("the spring's stiffness").
+    pub meaning: &'static str,
+    pub quantity: Quantity,
+    pub scope: Scope,
+    /// Allowed values (for a name: the indices of `choices`).
+    pub range: Range,
+    pub default: Fallback,
+    /// The value's stand-in in a message's hint ("stiffness K").
+    pub placeholder: &'static str,
+    /// The list of names of a [`Quantity::Name`] parameter.
+    pub choices: Choices,
+    /// The name each host gives it (index [`Host`]; `None`: the host does not
+    /// offer it). The core's own name is `name`.
+    pub hosts: [Option<&'static str>; 3],
+}
+
+impl ParameterInfo {
+    /// The name `host` gives it (the core's name for [`Host::Core`]).
+    pub fn host_name(&self, host: Host) -> Option<&'static str> {
+        match host {
+            Host::Core => Some(self.name),
+            h => self.hosts[h as usize - 1],
+        }
+    }
+}
+
+/// The table: one row per parameter, generating the parameter constants
+/// (module [`id`]) and the C ABI's `DC_PARAMETER_*` (module [`c_constants`]).
+macro_rules! table {
+    ($( $(#[$doc:meta])* $Const:ident = $index:literal, $cname:ident => $row:expr );+ $(;)?) => {
+        /// The parameters by name (constants of [`Parameter`]).
+        pub mod id {
+            use super::Parameter;
+            $( $(#[$doc])* pub const $Const: Parameter = Parameter($index); )+
+        }
+        /// The C ABI's `DC_PARAMETER_*` constants (`dc_parameter`).
+        pub mod c_constants {
+            $( $(#[$doc])* pub const $cname: i32 = $index; )+
+        }
+        /// The rows, in index order.
+        pub static TABLE: &[ParameterInfo] = &[$($row),+];
+        /// The number of rows.
+        pub const COUNT: usize = 0 $(+ { let _ = $index; 1 })+;
+        const _: () = { let mut k = 0; $( assert!($index == k, "rows in index order"); k += 1; )+ let _ = k; };
+    };
+}
+
+const LAW: Scope = Scope::Law;
+const PAIR: Scope = Scope::Pair;
+const BODY: Scope = Scope::Body;
+/// Names that every host spells the same way.
+const fn same(n: &'static str) -> [Option<&'static str>; 3] {
+    [Some(n), Some(n), Some(n)]
+}
+const fn number(
+    name: &'static str,
+    meaning: &'static str,
+    quantity: Quantity,
+    scope: Scope,
+    range: Range,
+    default: Fallback,
+    placeholder: &'static str,
+    hosts: [Option<&'static str>; 3],
+) -> ParameterInfo {
+    ParameterInfo {
+        name,
+        meaning,
+        quantity,
+        scope,
+        range,
+        default,
+        placeholder,
+        choices: Choices::None,
+        hosts,
+    }
+}
+const fn name(
+    name: &'static str,
+    meaning: &'static str,
+    choices: Choices,
+    default: Fallback,
+    hosts: [Option<&'static str>; 3],
+) -> ParameterInfo {
+    ParameterInfo {
+        name,
+        meaning,
+        quantity: Quantity::Name,
+        scope: LAW,
+        // the indices of the list (checked by `crate::parameter`)
+        range: Range::open(f64::NEG_INFINITY, f64::INFINITY),
+        default,
+        placeholder: "NAME",
+        choices,
+        hosts,
+    }
+}
+
+table! {
+    /// The normal model (the registry's names).
+    NORMAL_MODEL = 0, DC_PARAMETER_NORMAL_MODEL => name(
+        "normal_model", "the normal force model", Choices::NormalModel, Fallback::Name("tsuji"), same("law"));
+    /// When a contact ends.
+    SEPARATION = 1, DC_PARAMETER_SEPARATION => name(
+        "separation", "when a contact ends: the normal force or the overlap returning to zero",
+        Choices::Separation, Fallback::Name("force"), same("separation"));
+    /// The tangential model.
+    TANGENTIAL_MODEL = 2, DC_PARAMETER_TANGENTIAL_MODEL => name(
+        "tangential_model", "the tangential spring with its Coulomb slider",
+        Choices::TangentialModel,
+        Fallback::Rule("mindlin when a friction > 0 is given, else none"),
+        [Some("tangential"), Some("tangential"), Some("tangential")]);
+    /// How a host step evaluates the law.
+    INTEGRATION = 3, DC_PARAMETER_INTEGRATION => name(
+        "integration", "how a host step evaluates the force: at the step's overlap and half-step rate, or averaged over the step",
+        Choices::Integration, Fallback::Name("point"), same("integration"));
+    /// The requested coefficient of restitution.
+    RESTITUTION = 4, DC_PARAMETER_RESTITUTION => number(
+        "restitution", "the requested normal coefficient of restitution (the damping is calibrated to it exactly)",
+        Quantity::Number, PAIR, Range::RESTITUTION, Fallback::None, "E",
+        [Some("coefficientRestitution"), Some("en"), Some("restitution")]);
+    /// The model's dimensionless damping, instead of a restitution.
+    NORMALISED_DAMPING = 5, DC_PARAMETER_NORMALISED_DAMPING => number(
+        "normalised_damping", "the model's dimensionless damping (a, alpha, b or d), instead of a restitution",
+        Quantity::Number, PAIR, Range::NON_NEGATIVE, Fallback::None, "D", [None, None, None]);
+    /// A physical dashpot coefficient, instead of a restitution.
+    DAMPING_COEFFICIENT = 6, DC_PARAMETER_DAMPING_COEFFICIENT => number(
+        "damping_coefficient", "a physical dashpot coefficient q (A in time units for the viscoelastic model), instead of a restitution",
+        Quantity::DampingCoefficient, PAIR, Range::NON_NEGATIVE, Fallback::None, "Q", [None, None, None]);
+    /// The linear spring's stiffness.
+    NORMAL_STIFFNESS = 7, DC_PARAMETER_NORMAL_STIFFNESS => number(
+        "normal_stiffness", "the spring's stiffness", Quantity::Stiffness, LAW, Range::POSITIVE, Fallback::None, "K",
+        [Some("stiffness"), Some("kn"), Some("stiffness")]);
+    /// A contact time that sets the linear spring per unit mass.
+    CONTACT_TIME = 8, DC_PARAMETER_CONTACT_TIME => number(
+        "contact_time", "the contact time, which sets the linear spring per unit mass",
+        Quantity::Time, PAIR, Range::POSITIVE, Fallback::None, "T", [None, Some("tc"), None]);
+    /// The impact speed at which a requested e holds.
+    REFERENCE_SPEED = 9, DC_PARAMETER_REFERENCE_SPEED => number(
+        "reference_speed", "the impact speed at which the requested restitution holds (this law's e depends on the speed)",
+        Quantity::Speed, LAW, Range::POSITIVE, Fallback::None, "V",
+        [Some("reference_speed"), Some("referenceSpeed"), Some("reference_speed")]);
+    /// The linear tangential spring's stiffness.
+    TANGENTIAL_STIFFNESS = 10, DC_PARAMETER_TANGENTIAL_STIFFNESS => number(
+        "tangential_stiffness", "the tangential spring's stiffness", Quantity::Stiffness, LAW, Range::POSITIVE,
+        Fallback::None, "KT", [None, Some("ks"), Some("tangential_stiffness")]);
+    /// The tangential dashpot as a ratio of critical damping.
+    TANGENTIAL_DAMPING_RATIO = 11, DC_PARAMETER_TANGENTIAL_DAMPING_RATIO => number(
+        "tangential_damping_ratio", "the tangential dashpot as a ratio of critical damping",
+        Quantity::Number, LAW, Range::NON_NEGATIVE, Fallback::Value(0.0), "R",
+        [Some("tangential_damping_ratio"), Some("tangentialDamping"), Some("tangential_damping_ratio")]);
+    /// The tangential restitution of the linear tangential spring.
+    TANGENTIAL_RESTITUTION = 12, DC_PARAMETER_TANGENTIAL_RESTITUTION => number(
+        "tangential_restitution", "the tangential restitution over the contact time, which sets the linear tangential spring and dashpot",
+        Quantity::Number, PAIR, Range::RESTITUTION, Fallback::None, "ET", [None, Some("et"), None]);
+    /// The Coulomb friction coefficient.
+    FRICTION = 13, DC_PARAMETER_FRICTION => number(
+        "friction", "the Coulomb friction coefficient", Quantity::Number, PAIR, Range::NON_NEGATIVE,
+        Fallback::Value(0.0), "MU", [Some("coefficientFriction"), None, Some("friction")]);
+    /// The largest impact speed the time-step check assumes.
+    MAX_IMPACT_SPEED = 14, DC_PARAMETER_MAX_IMPACT_SPEED => number(
+        "max_impact_speed", "the largest normal impact speed the time-step check assumes",
+        Quantity::Speed, LAW, Range::POSITIVE, Fallback::Value(10.0), "V",
+        [Some("max_impact_speed"), Some("maxImpactSpeed"), Some("max_impact_speed")]);
+    /// A body's Young's modulus.
+    YOUNG = 15, DC_PARAMETER_YOUNG => number(
+        "young", "the Young's modulus", Quantity::Pressure, BODY, Range::POSITIVE, Fallback::None, "E",
+        [Some("youngsModulus"), Some("young"), Some("youngs_modulus")]);
+    /// A body's Poisson's ratio.
+    POISSON = 16, DC_PARAMETER_POISSON => number(
+        "poisson", "the Poisson's ratio", Quantity::Number, BODY, Range::POISSON, Fallback::None, "NU",
+        [Some("poissonsRatio"), Some("poisson"), Some("poisson_ratio")]);
+}
+
+/// How many parameters a [`Values`] set can hold (the C ABI's
+/// `DC_VALUES_CAPACITY`; the table is checked against it).
+pub const CAPACITY: usize = 64;
+const _: () = assert!(COUNT <= CAPACITY);
+
+/// A set of parameter values: one slot per parameter and a mask of the
+/// given ones (layout of `dc_values`). Zero-filled is the empty set.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Values {
+    pub value: [f64; CAPACITY],
+    /// Bit k: parameter k is given.
+    pub given: u64,
+}
+
+impl Default for Values {
+    fn default() -> Self {
+        Values {
+            value: [0.0; CAPACITY],
+            given: 0,
+        }
+    }
+}
+
+impl Values {
+    pub fn new() -> Values {
+        Values::default()
+    }
+    /// `p` is given.
+    pub fn has(&self, p: Parameter) -> bool {
+        self.given & (1u64 << p.0) != 0
+    }
+    /// The value of `p`, if given.
+    pub fn get(&self, p: Parameter) -> Option<f64> {
+        self.has(p).then(|| self.value[p.index()])
+    }
+    /// Gives `p` the value `x` (unchecked: [`resolve`] checks every value).
+    pub fn set(&mut self, p: Parameter, x: f64) -> &mut Values {
+        self.value[p.index()] = x;
+        self.given |= 1u64 << p.0;
+        self
+    }
+    /// `p` no longer given.
+    pub fn clear(&mut self, p: Parameter) -> &mut Values {
+        self.given &= !(1u64 << p.0);
+        self.value[p.index()] = 0.0;
+        self
+    }
+    /// The given parameters.
+    pub fn given(&self) -> impl Iterator<Item = Parameter> + '_ {
+        Parameter::all().filter(|p| self.has(*p))
+    }
+    /// Every parameter of `other` that is given, over this set's.
+    pub fn merge(&mut self, other: &Values) -> &mut Values {
+        for p in other.given() {
+            self.set(p, other.value[p.index()]);
+        }
+        self
+    }
+}
+
+/// How a part of a law reads a parameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum When {
+    /// Required.
+    Always,
+    /// Read if given, else its default.
+    Optional,
+    /// Required when the damping is a normalised one (a requested e < 1, or
+    /// a normalised damping > 0); optional for an elastic law; not read with
+    /// a damping coefficient.
+    Damped,
+    /// One of alternatives: required unless one of the others is given,
+    /// refused together with one of them.
+    OneOf(&'static [Parameter]),
+}
+
+/// One parameter a part of a law reads, and how; with the parameters it
+/// excludes (refused together with it when they are given and not 0) and
+/// one it requires.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Read {
+    pub parameter: Parameter,
+    pub when: When,
+    pub excludes: &'static [Parameter],
+    pub requires: Option<Parameter>,
+}
+
+impl Read {
+    pub const fn always(parameter: Parameter) -> Read {
+        Read {
+            parameter,
+            when: When::Always,
+            excludes: &[],
+            requires: None,
+        }
+    }
+    pub const fn optional(parameter: Parameter) -> Read {
+        Read {
+            parameter,
+            when: When::Optional,
+            excludes: &[],
+            requires: None,
+        }
+    }
+    pub const fn damped(parameter: Parameter) -> Read {
+        Read {
+            parameter,
+            when: When::Damped,
+            excludes: &[],
+            requires: None,
+        }
+    }
+    pub const fn one_of(parameter: Parameter, others: &'static [Parameter]) -> Read {
+        Read {
+            parameter,
+            when: When::OneOf(others),
+            excludes: &[],
+            requires: None,
+        }
+    }
+    pub const fn excluding(mut self, excludes: &'static [Parameter]) -> Read {
+        self.excludes = excludes;
+        self
+    }
+    pub const fn requiring(mut self, p: Parameter) -> Read {
+        self.requires = Some(p);
+        self
+    }
+}
+
+/// Whether a composition reads a parameter (`dc_need`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Need {
+    /// Not read: giving it is refused.
+    Unused = 0,
+    /// Read if given, else its default.
+    Optional = 1,
+    /// Read and not defaulted: it must be given.
+    Required = 2,
+}
+
+/// A rule a parameter's value broke (the C ABI's `dc_rule`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Rule {
+    /// The value lies outside the parameter's range (or is not finite).
+    Range = 1,
+    /// The composition reads it and it was not given.
+    Missing = 2,
+    /// Given, but the composition does not read it.
+    NotUsed = 3,
+    /// Given together with `other`, its alternative.
+    Conflict = 4,
+    /// Given without `other`, which it needs.
+    Requires = 5,
+    /// A name that is not one of the parameter's choices.
+    UnknownName = 6,
+    /// A name given to a parameter that is a number.
+    NotAName = 7,
+    /// A friction > 0 given to a law whose tangential model was named none:
+    /// the friction would not act.
+    FrictionIgnored = 8,
+}
+
+impl Rule {
+    pub fn index(self) -> i32 {
+        self as i32
+    }
+}
+
+/// A broken parameter rule, as data: hosts word it in their names
+/// (`crate::parameter::words`); its `Display` words it in the core's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RuleError {
+    pub parameter: Parameter,
+    pub rule: Rule,
+    /// The given value (NaN when the rule is about a value not given).
+    pub value: f64,
+    /// The other parameter of the rule (the alternative, the required one,
+    /// the tangential model of [`Rule::FrictionIgnored`]).
+    pub other: Option<Parameter>,
+    /// The composition the rule was checked for, where there is one: the
+    /// indices of the normal and the tangential model.
+    pub composition: Option<(u8, u8)>,
+}
+
+impl RuleError {
+    pub fn new(parameter: Parameter, rule: Rule, value: f64) -> RuleError {
+        RuleError {
+            parameter,
+            rule,
+            value,
+            other: None,
+            composition: None,
+        }
+    }
+    pub fn with_other(mut self, other: Parameter) -> RuleError {
+        self.other = Some(other);
+        self
+    }
+    pub fn with_composition(mut self, normal: usize, tangential: usize) -> RuleError {
+        self.composition = Some((normal as u8, tangential as u8));
+        self
+    }
+}
+

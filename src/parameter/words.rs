@@ -1,0 +1,445 @@
+//! Messages in a host's words: the core's errors rendered with the names a
+//! host gives the parameters (the table's host columns), its way of writing
+//! a value (a deck keyword `law linear`, a script attribute `law='linear'`),
+//! the line a parameter is written on, and the host's units.
+//!
+//! Every host renders through here (the C ABI's `dc_error_render`), so every
+//! host says the same thing in its own names; no host rewrites a message.
+
+use super::table::{id, Fallback, Host, Parameter, Quantity, Rule, RuleError, Scope, Shown};
+use super::{choices, LAW_READS};
+use crate::error::Error;
+use crate::model::NormalModel;
+use crate::tangential::TangentialKind;
+
+/// A host's unit system: what unit a quantity is written in. `None`: the
+/// host's units have no names (LAMMPS's `lj`), values go without one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Units {
+    /// kg, m, s (and N, Pa).
+    Si = 0,
+    /// g, cm, s (dyne, dyne/cm²).
+    Cgs = 1,
+    /// LAMMPS `micro`: picogram, micrometre, microsecond.
+    Micro = 2,
+    /// LAMMPS `nano`: attogram, nanometre, nanosecond.
+    Nano = 3,
+    /// No unit names (reduced units).
+    None = 4,
+}
+
+impl Units {
+    pub const ALL: &'static [Units] = &[Units::Si, Units::Cgs, Units::Micro, Units::Nano, Units::None];
+    /// The LAMMPS `units` style (or another host's unit system) of each,
+    /// C ABI order.
+    pub const NAMES: &'static [&'static str] = &["si", "cgs", "micro", "nano", "lj"];
+    pub fn from_index(i: usize) -> Option<Units> {
+        Self::ALL.get(i).copied()
+    }
+    /// The unit system a host names `name` (LAMMPS's `units` styles; every
+    /// style without SI-like names, e.g. `lj`, `real`, `metal`, is `None`:
+    /// values then go without unit names).
+    pub fn from_name(name: &str) -> Units {
+        match name {
+            "si" => Units::Si,
+            "cgs" => Units::Cgs,
+            "micro" => Units::Micro,
+            "nano" => Units::Nano,
+            _ => Units::None,
+        }
+    }
+    /// The unit of `q`, "" for none.
+    pub fn of(self, q: Quantity) -> &'static str {
+        use Quantity::*;
+        let row: [&'static str; 7] = match self {
+            Units::Si => ["", "", "N/m", "m/s", "s", "Pa", "N s/m"],
+            Units::Cgs => ["", "", "dyne/cm", "cm/s", "s", "dyne/cm^2", "dyne s/cm"],
+            Units::Micro => ["", "", "pg/us^2", "um/us", "us", "pg/(um us^2)", "pg/us"],
+            Units::Nano => ["", "", "ag/ns^2", "nm/ns", "ns", "ag/(nm ns^2)", "ag/ns"],
+            Units::None => [""; 7],
+        };
+        row[match q {
+            Name => 0,
+            Number => 1,
+            Stiffness => 2,
+            Speed => 3,
+            Time => 4,
+            Pressure => 5,
+            DampingCoefficient => 6,
+        }]
+    }
+    /// The units of length and mass (for R* and m*).
+    fn length_mass(self) -> (&'static str, &'static str) {
+        match self {
+            Units::Si => ("m", "kg"),
+            Units::Cgs => ("cm", "g"),
+            Units::Micro => ("um", "pg"),
+            Units::Nano => ("nm", "ag"),
+            Units::None => ("", ""),
+        }
+    }
+}
+
+/// How a host writes parameters and where ([`Dialect::CORE`]: the core's
+/// own names, as the Rust API and the CLI use them).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dialect<'a> {
+    pub host: Host,
+    pub units: Units,
+    /// Values as script values (`law='linear'`, `kn=...`) rather than as deck
+    /// keywords (`law linear`, `stiffness ...`).
+    pub quoted: bool,
+    /// Written before every parameter name in `name = value`
+    /// ("Ip2_FrictMat_FrictMat_DemContactPhys.").
+    pub prefix: &'a str,
+    /// Where a parameter of each scope (law, pair, body) is written, for the
+    /// hint of a missing one: "pair_style demcontact", "pair_coeff I J",
+    /// "pair_coeff I I". A `{name}` in it is replaced by the parameter's
+    /// name and `{value}` by its stand-in; without them, " ... NAME VALUE"
+    /// (or "(NAME=VALUE)" quoted) follows. Empty: no hint.
+    pub lines: [&'a str; 3],
+    /// The host's name of its time step ("timestep", "O.dt").
+    pub time_step: &'a str,
+}
+
+impl Dialect<'static> {
+    /// The core's own names (SI, no hints).
+    pub const CORE: Dialect<'static> = Dialect {
+        host: Host::Core,
+        units: Units::Si,
+        quoted: false,
+        prefix: "",
+        lines: ["", "", ""],
+        time_step: "dt",
+    };
+}
+
+impl Dialect<'_> {
+    /// The host's name of `p` (its core name where the host has none).
+    pub fn name(&self, p: Parameter) -> String {
+        let n = p.info().host_name(self.host).unwrap_or(p.info().name);
+        format!("{}{n}", self.prefix)
+    }
+
+    /// `p`'s unit in this dialect (" N/m"; empty for a number).
+    fn unit(&self, p: Parameter) -> String {
+        let u = self.units.of(p.info().quantity);
+        if u.is_empty() {
+            String::new()
+        } else {
+            format!(" {u}")
+        }
+    }
+
+    /// A value of `p` as the host writes it: the choice's name for a name
+    /// parameter (quoted in a script), else the number.
+    fn value(&self, p: Parameter, x: f64) -> String {
+        let names = choices(p.info().choices);
+        if !names.is_empty() && x.fract() == 0.0 && x >= 0.0 && (x as usize) < names.len() {
+            let n = names[x as usize];
+            if self.quoted {
+                format!("'{n}'")
+            } else {
+                n.to_string()
+            }
+        } else {
+            format!("{}", Shown(x))
+        }
+    }
+
+    /// "law linear", "law='linear'": `p` set to value `x`.
+    fn setting(&self, p: Parameter, x: f64) -> String {
+        if self.quoted {
+            format!("{}={}", self.name(p), self.value(p, x))
+        } else {
+            format!("{} {}", self.name(p), self.value(p, x))
+        }
+    }
+
+    /// "law linear", or "law linear with tangential mindlin" when the
+    /// tangential model reads `p` too (or is what the rule is about).
+    fn composition(&self, e: &RuleError) -> String {
+        let Some((n, t)) = e.composition else {
+            return String::new();
+        };
+        let normal = self.setting(id::NORMAL_MODEL, f64::from(n));
+        let kind = TangentialKind::ALL[t as usize];
+        let tangential_reads = kind.reads().iter().any(|r| r.parameter == e.parameter);
+        let normal_reads = NormalModel::ALL[n as usize].info().reads.iter().any(|r| r.parameter == e.parameter)
+            || LAW_READS.iter().any(|r| r.parameter == e.parameter);
+        if tangential_reads && !normal_reads {
+            self.setting(id::TANGENTIAL_MODEL, f64::from(t))
+        } else if kind != TangentialKind::None && (tangential_reads || e.rule == Rule::NotUsed) {
+            format!("{normal} with {}", self.setting(id::TANGENTIAL_MODEL, f64::from(t)))
+        } else {
+            normal
+        }
+    }
+
+    /// The hint of where `p` is written: "(pair_style demcontact ...
+    /// stiffness K)"; empty without a line for its scope.
+    fn hint(&self, p: Parameter) -> String {
+        let line = self.lines[p.info().scope.index()];
+        if line.is_empty() {
+            return String::new();
+        }
+        let name = p.info().host_name(self.host).unwrap_or(p.info().name);
+        let stand_in = p.info().placeholder;
+        let text = if line.contains("{name}") {
+            line.replace("{name}", name).replace("{value}", stand_in)
+        } else if self.quoted {
+            format!("{line}({name}={stand_in})")
+        } else {
+            format!("{line} ... {name} {stand_in}")
+        };
+        format!(" ({text})")
+    }
+
+    /// The range of `p` with its unit: "(0, inf) N/m", or the names of a
+    /// name parameter.
+    fn range(&self, p: Parameter) -> String {
+        let names = choices(p.info().choices);
+        if !names.is_empty() {
+            let list: Vec<String> = names.iter().map(|n| if self.quoted { format!("'{n}'") } else { n.to_string() }).collect();
+            return format!("allowed names {}", list.join(", "));
+        }
+        format!("allowed range {}{}", p.info().range, self.unit(p))
+    }
+
+    /// Who reads `p`, for "it applies to law linear": the normal and the
+    /// tangential models whose reads name it.
+    fn readers(&self, p: Parameter) -> String {
+        let mut who: Vec<String> = NormalModel::ALL
+            .iter()
+            .filter(|m| m.info().reads.iter().any(|r| r.parameter == p))
+            .map(|m| self.setting(id::NORMAL_MODEL, m.index() as f64))
+            .collect();
+        who.extend(
+            TangentialKind::ALL
+                .iter()
+                .filter(|t| t.reads().iter().any(|r| r.parameter == p))
+                .map(|t| self.setting(id::TANGENTIAL_MODEL, t.index() as f64)),
+        );
+        who.join(", ")
+    }
+
+    /// `p` offered by this host (a name in its column, or the core).
+    fn offers(&self, p: Parameter) -> bool {
+        p.info().host_name(self.host).is_some()
+    }
+
+    /// One broken rule in this dialect.
+    pub fn rule(&self, e: &RuleError) -> String {
+        let p = e.parameter;
+        let name = self.name(p);
+        let info = p.info();
+        let given = || format!("{name} = {}", self.value(p, e.value));
+        match e.rule {
+            Rule::Range => format!("{} is invalid: {}", given(), self.range(p)),
+            Rule::Missing => {
+                let what = self.composition(e);
+                let or = match e.other.filter(|o| self.offers(*o)) {
+                    Some(o) => format!(" (or {})", self.name(o)),
+                    None => String::new(),
+                };
+                let unit = self.unit(p);
+                let range = if info.quantity == Quantity::Name {
+                    String::new()
+                } else {
+                    format!(", {}{unit}", info.range)
+                };
+                format!("{what} needs {name}{or}: {}{range}{}", info.meaning, self.hint(p))
+            }
+            Rule::NotUsed => {
+                let readers = self.readers(p);
+                let tail = if readers.is_empty() {
+                    String::new()
+                } else {
+                    format!(" (it applies to {readers})")
+                };
+                format!("{} is not used by {}{tail}", given(), self.composition(e))
+            }
+            Rule::Conflict => {
+                let o = e.other.map(|o| self.name(o)).unwrap_or_default();
+                format!("{} cannot be given with {o}: they are alternatives, give one of them", given())
+            }
+            Rule::Requires => {
+                let o = e.other.map(|o| self.name(o)).unwrap_or_default();
+                let hint = e.other.map(|o| self.hint(o)).unwrap_or_default();
+                format!("{} needs {o}{hint}", given())
+            }
+            Rule::UnknownName => format!("{} is invalid: {}", given(), self.range(p)),
+            Rule::NotAName => format!("{name} takes a number, not a name"),
+            Rule::FrictionIgnored => {
+                let t = self.name(id::TANGENTIAL_MODEL);
+                let none = self.setting(id::TANGENTIAL_MODEL, TangentialKind::None.index() as f64);
+                let mindlin = self.setting(id::TANGENTIAL_MODEL, TangentialKind::Mindlin.index() as f64);
+                format!(
+                    "{} is given but {none} makes the contacts frictionless: name a tangential model ({mindlin}, \
+                     or another {t}) for the friction to act, or give {name} 0",
+                    given()
+                )
+            }
+        }
+    }
+
+    /// Any core error in this dialect: a rule or a time step in the host's
+    /// names and units; an out-of-range parameter that the table has, in
+    /// the host's name; anything else in the core's words.
+    pub fn error(&self, e: &Error, subject: &str) -> String {
+        match e {
+            Error::Rule { error, .. } => self.rule(error),
+            Error::TimeStep {
+                dt,
+                limit,
+                effective_radius,
+                effective_mass,
+                max_impact_speed,
+            } => {
+                let t = self.units.of(Quantity::Time);
+                let (l, m) = self.units.length_mass();
+                let v = self.units.of(Quantity::Speed);
+                let u = |x: f64, unit: &str| {
+                    if unit.is_empty() {
+                        format!("{}", Shown(x))
+                    } else {
+                        format!("{} {unit}", Shown(x))
+                    }
+                };
+                let of = if subject.is_empty() {
+                    String::new()
+                } else {
+                    format!(" of {subject}")
+                };
+                format!(
+                    "{} = {} is too large for a stable integration{of} (R* = {}, m* = {}, impacts up to {} = {}): \
+                     the limit is {}",
+                    self.time_step,
+                    u(*dt, t),
+                    u(*effective_radius, l),
+                    u(*effective_mass, m),
+                    self.name(id::MAX_IMPACT_SPEED),
+                    u(*max_impact_speed, v),
+                    u(*limit, t)
+                )
+            }
+            Error::InvalidParameter { parameter, value, .. } | Error::OutOfRange { parameter, value, .. }
+                if Parameter::from_name(parameter).is_some() && self.host != Host::Core =>
+            {
+                // the core's words with the host's name (and its unit)
+                let p = Parameter::from_name(parameter).unwrap_or(id::NORMAL_MODEL);
+                let core = e.to_string();
+                let rest = core.split_once(" is invalid: ").map(|(_, r)| r).unwrap_or("");
+                format!("{} = {} is invalid: {rest}", self.name(p), self.value(p, *value))
+            }
+            Error::UnknownName { parameter, value, .. } => match Parameter::from_name(parameter) {
+                Some(p) if self.host != Host::Core => {
+                    let shown = if self.quoted {
+                        format!("'{value}'")
+                    } else {
+                        value.clone()
+                    };
+                    format!("{} = {shown} is invalid: {}", self.name(p), self.range(p))
+                }
+                _ => e.to_string(),
+            },
+            _ => e.to_string(),
+        }
+    }
+
+    /// A host's table of its parameters (name, meaning, unit, range,
+    /// default, who reads it), in Markdown: the parameter tables of the
+    /// host docs are this output.
+    pub fn markdown_table(&self, scopes: &[Scope]) -> String {
+        let mut s = String::from("| parameter | meaning | unit | allowed | default | read by |\n|---|---|---|---|---|---|\n");
+        for p in Parameter::all().filter(|p| self.offers(*p) && scopes.contains(&p.info().scope)) {
+            let info = p.info();
+            let default = match info.default {
+                Fallback::None => "—".to_string(),
+                Fallback::Value(x) => format!("{}", Shown(x)),
+                Fallback::Name(n) => n.to_string(),
+                Fallback::Rule(r) => r.to_string(),
+            };
+            let allowed = if info.quantity == Quantity::Name {
+                choices(info.choices).join(", ")
+            } else {
+                info.range.to_string()
+            };
+            let readers = if LAW_READS.iter().any(|r| r.parameter == p) {
+                "every law".to_string()
+            } else {
+                self.readers(p)
+            };
+            s += &format!(
+                "| `{}` | {} | {} | {} | {} | {} |\n",
+                info.host_name(self.host).unwrap_or(info.name),
+                info.meaning,
+                self.units.of(info.quantity),
+                allowed,
+                default,
+                readers
+            );
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::parameter::{resolve, set_name, Values, LAW_SCOPES};
+
+    const LAMMPS: Dialect<'static> = Dialect {
+        host: Host::Lammps,
+        units: Units::Si,
+        quoted: false,
+        prefix: "",
+        lines: ["pair_style demcontact", "pair_coeff I J", "pair_coeff I I"],
+        time_step: "timestep",
+    };
+
+    #[test]
+    fn an_omitted_stiffness_is_named_as_omitted() {
+        let mut v = Values::new();
+        set_name(&mut v, id::NORMAL_MODEL, "linear").unwrap();
+        v.set(id::RESTITUTION, 0.5);
+        let e = resolve(&v, LAW_SCOPES).unwrap_err();
+        let m = LAMMPS.rule(&e);
+        assert_eq!(
+            m,
+            "law linear needs stiffness: the spring's stiffness, (0, inf) N/m (pair_style demcontact ... stiffness K)"
+        );
+        let yade = Dialect {
+            host: Host::Yade,
+            quoted: true,
+            prefix: "Ip2_FrictMat_FrictMat_DemContactPhys.",
+            lines: ["Ip2_FrictMat_FrictMat_DemContactPhys"; 3],
+            time_step: "O.dt",
+            ..LAMMPS
+        };
+        let m = yade.rule(&e);
+        assert!(m.starts_with("Ip2_FrictMat_FrictMat_DemContactPhys.law='linear' needs Ip2_FrictMat_FrictMat_DemContactPhys.kn (or Ip2_FrictMat_FrictMat_DemContactPhys.tc)"), "{m}");
+    }
+
+    #[test]
+    fn units_follow_the_host() {
+        let e = Error::TimeStep {
+            dt: 0.02,
+            limit: 0.01,
+            effective_radius: 0.25,
+            effective_mass: 0.26,
+            max_impact_speed: 10.0,
+        };
+        let lj = Dialect {
+            units: Units::None,
+            ..LAMMPS
+        };
+        let m = lj.error(&e, "contacts between atom types 1 and 2");
+        assert_eq!(
+            m,
+            "timestep = 0.02 is too large for a stable integration of contacts between atom types 1 and 2 (R* = 0.25, \
+             m* = 0.26, impacts up to max_impact_speed = 10): the limit is 0.01"
+        );
+        assert!(LAMMPS.error(&e, "").contains("timestep = 0.02 s"));
+    }
+}
