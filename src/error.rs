@@ -50,6 +50,8 @@ pub enum Error {
     Unstable { dt: f64, limit: f64, reason: String },
     /// An error of one contact of a batch.
     AtContact { index: usize, error: Box<Error> },
+    /// An error of one body's values (0: body i, 1: body j).
+    AtBody { body: usize, error: Box<Error> },
     /// A parameter rule broken (a value out of its range, a parameter
     /// missing, not read by the law, or given with its alternative), as data
     /// (`crate::parameter`), with its message in the core's words.
@@ -106,6 +108,7 @@ impl fmt::Display for Error {
             Error::NullPointer { parameter } => write!(f, "{parameter} is a NULL pointer"),
             Error::NoSolution(msg) => write!(f, "no solution: {msg}"),
             Error::AtContact { index, error } => write!(f, "contact {index}: {error}"),
+            Error::AtBody { body, error } => write!(f, "body {}: {error}", if *body == 0 { "i" } else { "j" }),
             Error::Rule { message, .. } => f.write_str(message),
             Error::TimeStep {
                 dt,

@@ -204,7 +204,7 @@ impl LawConfig {
     /// The parameter values this configuration gives (`crate::parameter`):
     /// the choices, the damping as the parameter of its kind (an elastic law
     /// as e = 1), and each optional number that is not 0 (the config's "not
-    /// given").
+    /// given") and that the composition reads.
     pub fn values(&self) -> Values {
         let mut v = Values::new();
         v.set(id::NORMAL_MODEL, self.normal.index() as f64)
@@ -217,8 +217,15 @@ impl LawConfig {
             DampingSpec::Normalised(d) => v.set(id::NORMALISED_DAMPING, d),
             DampingSpec::Coefficient(q) => v.set(id::DAMPING_COEFFICIENT, q),
         };
-        let mut given = |p, x: f64| {
-            if x != 0.0 {
+        // A number the composition does not read is ignored, as the C
+        // ABI's dc_law_config documents (the contact time and the
+        // tangential restitution excepted: Law::build refuses them where
+        // they would be wrong).
+        let c = crate::parameter::composition(&v).ok();
+        let reads = v;
+        let mut given = |p: crate::parameter::Parameter, x: f64| {
+            let read = c.is_some_and(|c| crate::parameter::need(&reads, &c, p) != crate::parameter::Need::Unused);
+            if x != 0.0 && (read || p == id::CONTACT_TIME || p == id::TANGENTIAL_RESTITUTION) {
                 v.set(p, x);
             }
         };
@@ -968,6 +975,42 @@ impl Law {
             max_impact_speed,
             friction: None,
         })
+    }
+
+    /// The composition of the law (its normal and tangential models).
+    pub fn composition(&self) -> crate::parameter::Composition {
+        crate::parameter::Composition {
+            normal: self.config.normal,
+            tangential: if self.tangential.is_some() {
+                self.config.tangential.kind()
+            } else {
+                TangentialKind::None
+            },
+        }
+    }
+
+    /// The material part of this law's pairs (E*, G*, μ) from two bodies'
+    /// values (E, ν: checked where the law reads them, `crate::parameter::
+    /// resolve_body`) and the law's friction; m* and R* are a contact's
+    /// ([`Pair::set_bodies`]). An error names the body (0 for i, 1 for j).
+    pub fn pair(&self, bodies: [&Values; 2]) -> std::result::Result<Pair, (usize, Error)> {
+        let c = self.composition();
+        let mut young = [0.0; 2];
+        let mut poisson = [0.0; 2];
+        for (k, b) in bodies.iter().enumerate() {
+            let v = crate::parameter::resolve_body(b, &c).map_err(|e| (k, Error::from(e)))?;
+            young[k] = v.get(id::YOUNG).unwrap_or(0.0);
+            poisson[k] = v.get(id::POISSON).unwrap_or(0.0);
+        }
+        let elastic = crate::parameter::reads(&c).any(|r| r.parameter == id::YOUNG);
+        let pair = Pair::of_materials(young, poisson, self.friction.unwrap_or(0.0), elastic);
+        if elastic && !(pair.effective_young.is_finite() && pair.effective_young > 0.0) {
+            return Err((
+                0,
+                Error::invalid("effective_young", pair.effective_young, "(0, inf): E* of the two bodies' E and nu"),
+            ));
+        }
+        Ok(pair)
     }
 
     /// The largest normal impact speed the time-step check assumes [m/s]

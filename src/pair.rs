@@ -73,11 +73,39 @@ impl Body {
     }
 }
 
-/// 1/(1/a + 1/b): effective value of two quantities "in series" (infinite
-/// values allowed for a wall).
+/// 1/(1/a + 1/b): effective value of two moduli "in series" (infinite
+/// values allowed for a rigid body).
 #[inline]
 fn series(a: f64, b: f64) -> f64 {
     1.0 / (1.0 / a + 1.0 / b)
+}
+
+/// R* = R_i R_j/(R_i + R_j) of two bodies in contact: a flat wall is
+/// `radius_j = inf` (R* = R_i exactly), the inside of a cylinder or sphere
+/// of radius R is `radius_j = −R` (a concave surface, R* = R_i R/(R − R_i)).
+/// The C ABI's `dc_pair_set_bodies` (include/demcontact.h) is the same
+/// formula, checked against this one bit for bit (tests/c_abi.rs).
+#[inline]
+pub fn effective_radius(radius_i: f64, radius_j: f64) -> f64 {
+    if radius_j.is_infinite() {
+        radius_i
+    } else if radius_i.is_infinite() {
+        radius_j
+    } else {
+        radius_i * radius_j / (radius_i + radius_j)
+    }
+}
+
+/// m* = m_i m_j/(m_i + m_j); an immovable body (mass inf) leaves the other's.
+#[inline]
+pub fn effective_mass(mass_i: f64, mass_j: f64) -> f64 {
+    if mass_j.is_infinite() {
+        mass_i
+    } else if mass_i.is_infinite() {
+        mass_j
+    } else {
+        mass_i * mass_j / (mass_i + mass_j)
+    }
 }
 
 impl Pair {
@@ -97,8 +125,8 @@ impl Pair {
         }
         let shear = |b: &Body| b.young / (2.0 * (1.0 + b.poisson));
         let pair = Pair {
-            effective_mass: series(i.mass, j.mass),
-            effective_radius: series(i.radius, j.radius),
+            effective_mass: effective_mass(i.mass, j.mass),
+            effective_radius: effective_radius(i.radius, j.radius),
             effective_young: series(
                 i.young / (1.0 - i.poisson * i.poisson),
                 j.young / (1.0 - j.poisson * j.poisson),
@@ -108,6 +136,35 @@ impl Pair {
         };
         pair.check()?;
         Ok(pair)
+    }
+
+    /// The pair's R* and m* for a contact of bodies of these radii and masses
+    /// ([`effective_radius`], [`effective_mass`]).
+    #[inline]
+    pub fn set_bodies(&mut self, radius_i: f64, mass_i: f64, radius_j: f64, mass_j: f64) {
+        self.effective_radius = effective_radius(radius_i, radius_j);
+        self.effective_mass = effective_mass(mass_i, mass_j);
+    }
+
+    /// The material part of a pair (E*, G*) of two bodies' elastic constants
+    /// (E_i, ν_i, E_j, ν_j) and the friction μ, each only where `reads`
+    /// says the law reads it (else 0: not read); m* and R* NaN (a contact's,
+    /// [`Pair::set_bodies`]).
+    pub fn of_materials(young: [f64; 2], poisson: [f64; 2], friction: f64, elastic: bool) -> Pair {
+        let (mut e, mut g) = (0.0, 0.0);
+        if elastic {
+            let modulus = |k: usize| young[k] / (1.0 - poisson[k] * poisson[k]);
+            let shear = |k: usize| young[k] / (2.0 * (1.0 + poisson[k])) / (2.0 - poisson[k]);
+            e = series(modulus(0), modulus(1));
+            g = series(shear(0), shear(1));
+        }
+        Pair {
+            effective_mass: f64::NAN,
+            effective_radius: f64::NAN,
+            effective_young: e,
+            effective_shear: g,
+            friction,
+        }
     }
 
     /// Checks every field: all finite and positive, friction ≥ 0. (What a

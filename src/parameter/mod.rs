@@ -300,6 +300,27 @@ pub fn resolve(values: &Values, scopes: &[Scope]) -> Result<Resolved, RuleError>
     })
 }
 
+/// A body's values checked for a law of composition `c`: each body
+/// parameter the composition reads must be given (a Young's modulus for a
+/// Hertz spring or a Mindlin tangential spring) and within its range; one it
+/// does not read is ignored (a host's material may carry constants that
+/// other laws read). Returns the values read.
+pub fn resolve_body(body: &Values, c: &Composition) -> Result<Values, RuleError> {
+    check_ranges(body, &[Scope::Body])?;
+    let mut out = Values::new();
+    for p in Parameter::all().filter(|p| p.info().scope == Scope::Body) {
+        match (need(body, c, p), body.get(p)) {
+            (Need::Required, None) => return Err(c.on(RuleError::new(p, Rule::Missing, f64::NAN))),
+            (Need::Unused, _) => {}
+            (_, Some(x)) => {
+                out.set(p, x);
+            }
+            (_, None) => {}
+        }
+    }
+    Ok(out)
+}
+
 /// The law's scopes: what [`crate::Law::from_values`] checks.
 pub const LAW_SCOPES: &[Scope] = &[Scope::Law, Scope::Pair];
 

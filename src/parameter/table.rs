@@ -300,6 +300,7 @@ const BODY: Scope = Scope::Body;
 const fn same(n: &'static str) -> [Option<&'static str>; 3] {
     [Some(n), Some(n), Some(n)]
 }
+#[allow(clippy::too_many_arguments)]
 const fn number(
     name: &'static str,
     meaning: &'static str,

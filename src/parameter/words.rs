@@ -230,12 +230,23 @@ impl Dialect<'_> {
 
     /// One broken rule in this dialect.
     pub fn rule(&self, e: &RuleError) -> String {
+        self.rule_about(e, "")
+    }
+
+    /// One broken rule in this dialect, about `subject` ("atom type 2"; ""
+    /// for none).
+    pub fn rule_about(&self, e: &RuleError, subject: &str) -> String {
         let p = e.parameter;
         let name = self.name(p);
+        let of = if subject.is_empty() {
+            String::new()
+        } else {
+            format!(" for {subject}")
+        };
         let info = p.info();
         let given = || format!("{name} = {}", self.value(p, e.value));
         match e.rule {
-            Rule::Range => format!("{} is invalid: {}", given(), self.range(p)),
+            Rule::Range => format!("{}{of} is invalid: {}", given(), self.range(p)),
             Rule::Missing => {
                 let what = self.composition(e);
                 let or = match e.other.filter(|o| self.offers(*o)) {
@@ -248,7 +259,7 @@ impl Dialect<'_> {
                 } else {
                     format!(", {}{unit}", info.range)
                 };
-                format!("{what} needs {name}{or}: {}{range}{}", info.meaning, self.hint(p))
+                format!("{what} needs {name}{or}{of}: {}{range}{}", info.meaning, self.hint(p))
             }
             Rule::NotUsed => {
                 let readers = self.readers(p);
@@ -286,9 +297,9 @@ impl Dialect<'_> {
     /// Any core error in this dialect: a rule or a time step in the host's
     /// names and units; an out-of-range parameter that the table has, in
     /// the host's name; anything else in the core's words.
-    pub fn error(&self, e: &Error, subject: &str) -> String {
+    pub fn error_about(&self, e: &Error, subject: &str) -> String {
         match e {
-            Error::Rule { error, .. } => self.rule(error),
+            Error::Rule { error, .. } => self.rule_about(error, subject),
             Error::TimeStep {
                 dt,
                 limit,
@@ -434,12 +445,12 @@ mod tests {
             units: Units::None,
             ..LAMMPS
         };
-        let m = lj.error(&e, "contacts between atom types 1 and 2");
+        let m = lj.error_about(&e, "contacts between atom types 1 and 2");
         assert_eq!(
             m,
             "timestep = 0.02 is too large for a stable integration of contacts between atom types 1 and 2 (R* = 0.25, \
              m* = 0.26, impacts up to max_impact_speed = 10): the limit is 0.01"
         );
-        assert!(LAMMPS.error(&e, "").contains("timestep = 0.02 s"));
+        assert!(LAMMPS.error_about(&e, "").contains("timestep = 0.02 s"));
     }
 }
