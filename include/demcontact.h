@@ -21,6 +21,7 @@
 #ifndef DEMCONTACT_H
 #define DEMCONTACT_H
 
+#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -29,7 +30,7 @@ extern "C" {
 #endif
 
 #define DC_VERSION_MAJOR 0
-#define DC_VERSION_MINOR 1
+#define DC_VERSION_MINOR 2
 #define DC_VERSION_PATCH 0
 
 /* ---- status codes ------------------------------------------------------ */
@@ -41,9 +42,46 @@ typedef int32_t dc_status;
 #define DC_UNSTABLE 4         /* time step too large for a stable integration */
 #define DC_INTERNAL 5         /* a bug: an internal panic was caught         */
 
+/* An interval of allowed values (infinite ends are open). */
+typedef struct dc_range {
+  double low, high;
+  uint32_t low_closed, high_closed; /* 1: the end belongs to the range */
+} dc_range;
+
+/* What an error is about, as data (dc_error.rule). */
+typedef int32_t dc_rule;
+#define DC_RULE_NONE 0             /* the message alone describes it         */
+#define DC_RULE_RANGE 1            /* value outside the allowed range         */
+#define DC_RULE_MISSING 2          /* the law reads it and it was not given   */
+#define DC_RULE_NOT_USED 3         /* given, but the law does not read it     */
+#define DC_RULE_CONFLICT 4         /* given with `other`, its alternative     */
+#define DC_RULE_REQUIRES 5         /* given without `other`, which it needs   */
+#define DC_RULE_UNKNOWN_NAME 6     /* a name that is not one of the choices   */
+#define DC_RULE_NOT_A_NAME 7       /* a name given to a number parameter      */
+#define DC_RULE_FRICTION_IGNORED 8 /* friction > 0 with tangential none       */
+#define DC_RULE_TIME_STEP 9        /* time step above the stable step         */
+
 #define DC_ERROR_MESSAGE_CAPACITY 256
+#define DC_NAME_CAPACITY 48
+/* An error: the message in the core's words, and the error as data, from
+   which dc_error_render words it in a host's names and units. Fields that
+   do not apply: -1 (indices), NaN (numbers), "" (name). */
 typedef struct dc_error {
-  char message[DC_ERROR_MESSAGE_CAPACITY]; /* NUL-terminated, UTF-8 */
+  char message[DC_ERROR_MESSAGE_CAPACITY]; /* NUL-terminated, UTF-8        */
+  char name[DC_NAME_CAPACITY]; /* the core's name of what is at fault ("dt",
+                                  "normal_stiffness", "effective_mass")    */
+  dc_rule rule;
+  int32_t parameter;        /* the parameter at fault (dc_parameter), or -1 */
+  int32_t other;            /* the rule's other parameter, or -1            */
+  int32_t normal_model;     /* the composition the rule was checked for:    */
+  int32_t tangential_model; /* dc_normal_model, dc_tangential_model or -1   */
+  int32_t body;             /* dc_pair_from_values: 1 body i, 2 body j; 0   */
+  double value;             /* the value given (NaN: none was)              */
+  dc_range range;           /* its allowed range (NaN ends: not known)      */
+  double limit;             /* DC_RULE_TIME_STEP: the stable step [s], and  */
+  double effective_radius;  /* the contact's R* [m], m* [kg] and the impact */
+  double effective_mass;    /* speed assumed [m/s]                          */
+  double max_impact_speed;
 } dc_error;
 
 /* ---- model selection --------------------------------------------------- */
@@ -198,8 +236,134 @@ uint32_t dc_integration_count(void);
 const char *dc_integration_name(dc_integration integration);
 dc_status dc_integration_from_name(const char *name, dc_integration *integration, dc_error *err);
 
+/* ---- parameters (the core's table) ---------------------------------------
+   One row per parameter of a law: its name, meaning, quantity, scope,
+   range, default and the name each host gives it. Hosts build their keyword
+   tables, messages and docs from it; a law is built from a value set. */
+typedef int32_t dc_parameter;
+#define DC_PARAMETER_NORMAL_MODEL 0             /* name: dc_normal_model_name  */
+#define DC_PARAMETER_SEPARATION 1               /* name: dc_separation_name    */
+#define DC_PARAMETER_TANGENTIAL_MODEL 2         /* name; default: mindlin when a
+                                                   friction > 0 is given       */
+#define DC_PARAMETER_INTEGRATION 3              /* name: dc_integration_name   */
+#define DC_PARAMETER_RESTITUTION 4              /* requested e, (0, 1]         */
+#define DC_PARAMETER_NORMALISED_DAMPING 5       /* a, alpha, b or d            */
+#define DC_PARAMETER_DAMPING_COEFFICIENT 6      /* q [N s/m] (A [s] viscoel.)  */
+#define DC_PARAMETER_NORMAL_STIFFNESS 7         /* k [N/m], linear             */
+#define DC_PARAMETER_CONTACT_TIME 8             /* t_c [s], linear             */
+#define DC_PARAMETER_REFERENCE_SPEED 9          /* [m/s], hertz, viscoelastic  */
+#define DC_PARAMETER_TANGENTIAL_STIFFNESS 10    /* k_t [N/m], tangential linear*/
+#define DC_PARAMETER_TANGENTIAL_DAMPING_RATIO 11 /* ratio of critical damping  */
+#define DC_PARAMETER_TANGENTIAL_RESTITUTION 12  /* e_t, tangential linear      */
+#define DC_PARAMETER_FRICTION 13                /* Coulomb mu >= 0             */
+#define DC_PARAMETER_MAX_IMPACT_SPEED 14        /* [m/s], the time-step check  */
+#define DC_PARAMETER_YOUNG 15                   /* a body's E [Pa]             */
+#define DC_PARAMETER_POISSON 16                 /* a body's nu, (-1, 0.5]      */
+
+typedef int32_t dc_quantity; /* what a parameter measures (its unit)        */
+#define DC_QUANTITY_NAME 0   /* one of a list of names (value: its index)   */
+#define DC_QUANTITY_NUMBER 1
+#define DC_QUANTITY_STIFFNESS 2
+#define DC_QUANTITY_SPEED 3
+#define DC_QUANTITY_TIME 4
+#define DC_QUANTITY_PRESSURE 5
+#define DC_QUANTITY_DAMPING_COEFFICIENT 6
+
+typedef int32_t dc_scope; /* where a host takes it                          */
+#define DC_SCOPE_LAW 0    /* once for the law                               */
+#define DC_SCOPE_PAIR 1   /* per pair of materials (a type pair)            */
+#define DC_SCOPE_BODY 2   /* per body (a material, an atom type)            */
+
+typedef int32_t dc_host; /* whose names                                     */
+#define DC_HOST_CORE 0
+#define DC_HOST_LIGGGHTS 1
+#define DC_HOST_YADE 2
+#define DC_HOST_LAMMPS 3
+
+typedef int32_t dc_need; /* how a law reads a parameter                     */
+#define DC_NEED_UNUSED 0   /* not read: giving it is refused                */
+#define DC_NEED_OPTIONAL 1 /* read if given, else its default               */
+#define DC_NEED_REQUIRED 2 /* read, no default: it must be given            */
+
+#define DC_TEXT_CAPACITY 256
+typedef struct dc_parameter_info {
+  char name[DC_NAME_CAPACITY];         /* the core's name                   */
+  char host_name[DC_NAME_CAPACITY];    /* the host's name, "": not offered  */
+  char meaning[DC_TEXT_CAPACITY];
+  char default_text[DC_NAME_CAPACITY]; /* how the default reads, "": none   */
+  char placeholder[16];                /* the value's stand-in in a hint    */
+  dc_quantity quantity;
+  dc_scope scope;
+  dc_range range;                      /* a name: 0 .. choice_count - 1     */
+  uint32_t has_default;
+  uint32_t choice_count;               /* names of a DC_QUANTITY_NAME       */
+  double default_value;                /* a name: the default's index       */
+} dc_parameter_info;
+
+uint32_t dc_parameter_count(void); /* valid dc_parameter: 0 .. count-1      */
+dc_status dc_parameter_describe(dc_parameter parameter, dc_host host, dc_parameter_info *info, dc_error *err);
+/* Choice k of a name parameter (static storage); NULL for a number or k out
+   of range. */
+const char *dc_parameter_choice_name(dc_parameter parameter, uint32_t k);
+/* The parameter `host` names `name`; an unknown name: DC_INVALID_ARGUMENT
+   listing the host's names. */
+dc_status dc_parameter_from_name(dc_host host, const char *name, dc_parameter *parameter, dc_error *err);
+
+/* A set of parameter values: a value per parameter and a mask of the given
+   ones (bit k: parameter k given); zero-filled is the empty set. */
+#define DC_VALUES_CAPACITY 64
+typedef struct dc_values {
+  double value[DC_VALUES_CAPACITY];
+  uint64_t given;
+} dc_values;
+void dc_values_clear(dc_values *values);
+/* x checked against the parameter's range (DC_INVALID_ARGUMENT, rule
+   DC_RULE_RANGE, the set unchanged); a name parameter takes its index. */
+dc_status dc_values_set(dc_values *values, dc_parameter parameter, double x, dc_error *err);
+dc_status dc_values_set_name(dc_values *values, dc_parameter parameter, const char *name, dc_error *err);
+void dc_values_unset(dc_values *values, dc_parameter parameter);
+/* How the composition the values choose reads `parameter`. */
+dc_status dc_law_needs(const dc_values *values, dc_parameter parameter, dc_need *need, dc_error *err);
+
+/* ---- messages in a host's words ------------------------------------------ */
+typedef int32_t dc_units;
+#define DC_UNITS_SI 0    /* kg, m, s                                         */
+#define DC_UNITS_CGS 1   /* g, cm, s                                         */
+#define DC_UNITS_MICRO 2 /* pg, um, us (LAMMPS micro)                        */
+#define DC_UNITS_NANO 3  /* ag, nm, ns (LAMMPS nano)                         */
+#define DC_UNITS_NONE 4  /* no unit names (LAMMPS lj and other styles)       */
+/* The unit system of a host's units style (LAMMPS's `units` names). */
+dc_status dc_units_from_name(const char *name, dc_units *units, dc_error *err);
+
+/* How a host writes parameters, and where (for the hint of a missing one).
+   NULL strings are "". */
+typedef struct dc_dialect {
+  dc_host host;        /* whose names                                        */
+  dc_units units;
+  uint32_t quoted;     /* 1: script values (law='linear'), 0: deck keywords  */
+  uint32_t reserved;
+  const char *prefix;  /* before every parameter name ("Ip2_...Phys.")       */
+  const char *lines[3]; /* where a law, pair or body parameter is written
+                          ("pair_style demcontact", "pair_coeff I J"); a
+                          {name} in it is the parameter's name, {value} its
+                          stand-in                                          */
+  const char *time_step; /* the host's name of its time step ("timestep")   */
+} dc_dialect;
+/* The message of `err` in the dialect, about `subject` (NULL: none; e.g.
+   "contacts between atom types 1 and 2"), NUL-terminated into out[capacity]
+   (truncated on a UTF-8 boundary). */
+dc_status dc_error_render(const dc_error *err, const dc_dialect *dialect, const char *subject, char *out,
+                          size_t capacity, dc_error *status);
+
 /* ---- laws -------------------------------------------------------------- */
 dc_status dc_law_new(const dc_law_config *config, dc_law **law, dc_error *err);
+/* The law of a value set (law and pair parameters; a body's are read by
+   dc_pair_from_values), every rule of the table checked: a parameter the
+   law reads and that is missing (DC_RULE_MISSING), one it does not read
+   (DC_RULE_NOT_USED), alternatives together (DC_RULE_CONFLICT), a
+   friction > 0 with tangential none (DC_RULE_FRICTION_IGNORED). A friction
+   of 0 gives the frictionless law (no tangential part, no cost). */
+dc_status dc_law_from_values(const dc_values *values, dc_law **law, dc_error *err);
 void dc_law_free(dc_law *law); /* NULL is accepted */
 /* The normalised damping the law uses (a, alpha or b, see dc_damping_kind). */
 dc_status dc_law_normalised_damping(const dc_law *law, double *damping, dc_error *err);
@@ -218,6 +382,28 @@ dc_status dc_law_normalised_damping(const dc_law *law, double *damping, dc_error
    "effective_young = -1 is invalid: allowed range (0, inf), for the Hertz
    spring". dc_law_stable_timestep also needs effective_mass > 0. */
 dc_status dc_pair_check(const dc_law *law, const dc_pair *pair, dc_error *err);
+/* The material part of law's pairs (E*, G* where the law reads them, mu
+   the law's friction, 0 if its values gave none) from two bodies' values
+   (DC_PARAMETER_YOUNG, _POISSON: required where the law reads them, else
+   ignored); effective_mass and effective_radius are NaN: a contact's, set
+   with dc_pair_set_bodies. An error names the body in err->body. */
+dc_status dc_pair_from_values(const dc_law *law, const dc_values *body_i, const dc_values *body_j, dc_pair *pair,
+                              dc_error *err);
+/* A contact's R* and m* into pair: R* = R_i R_j / (R_i + R_j) and
+   m* = m_i m_j / (m_i + m_j); a flat wall is radius_j = INFINITY (R* = R_i),
+   the inside of a cylinder or sphere of radius R is radius_j = -R (concave:
+   R* = R_i R / (R - R_i)); an immovable body is mass INFINITY. The core's own
+   formula (src/pair.rs), checked bit for bit against it by the tests. */
+static inline void dc_pair_set_bodies(dc_pair *pair, double radius_i, double mass_i, double radius_j,
+                                      double mass_j) {
+  pair->effective_radius = isinf(radius_j)   ? radius_i
+                           : isinf(radius_i) ? radius_j
+                                             : radius_i * radius_j / (radius_i + radius_j);
+  pair->effective_mass = isinf(mass_j)   ? mass_i
+                         : isinf(mass_i) ? mass_j
+                                         : mass_i * mass_j / (mass_i + mass_j);
+}
+
 /* Effective pair constants of two spheres (E, nu, radius, mass each; mu).
    A wall is radius_j = INFINITY and mass_j = INFINITY. Refuses (naming the
    parameter and its range; *pair is then not written): E <= 0 or not
@@ -285,6 +471,15 @@ dc_status dc_law_evaluate_batch(const dc_law *law, size_t n, const dc_pair *pair
    the caller. Stable is not accurate: accuracy of e needs far smaller steps. */
 dc_status dc_law_stable_timestep(const dc_law *law, const dc_pair *pair, double max_impact_speed,
                                  double *dt, dc_error *err);
+/* A host's time step dt against the stable step of law's contacts of pair
+   (R* and m* of the stiffest such contact) hit at up to the law's
+   max_impact_speed: DC_OK, or DC_UNSTABLE with rule DC_RULE_TIME_STEP and
+   the numbers (dt, limit, R*, m*, speed) in err; dt not finite and > 0:
+   DC_INVALID_ARGUMENT. */
+dc_status dc_law_check_timestep(const dc_law *law, const dc_pair *pair, double dt, dc_error *err);
+/* The impact speed the law's time-step check assumes (its value of
+   DC_PARAMETER_MAX_IMPACT_SPEED, default 10; NaN for a NULL law). */
+double dc_law_max_impact_speed(const dc_law *law);
 /* The two parts of the law's normal force at overlap [m] (>= 0) and
    overlap_rate [m/s] (> 0 approaching, finite): *spring_force = F_s(overlap)
    and *damping_force = F_d(overlap, overlap_rate), before the separation

@@ -880,8 +880,11 @@ impl Law {
             config.tangential_damping_ratio = 0.0;
             config.tangential_restitution = 0.0;
         }
-        let mut law = Law::build(&config, r.value(id::MAX_IMPACT_SPEED)
-            .unwrap_or_else(|| crate::parameter::default_value(id::MAX_IMPACT_SPEED)))?;
+        let mut law = Law::build(
+            &config,
+            r.value(id::MAX_IMPACT_SPEED)
+                .unwrap_or_else(|| crate::parameter::default_value(id::MAX_IMPACT_SPEED)),
+        )?;
         law.friction = values.get(id::FRICTION);
         Ok(law)
     }
@@ -1007,7 +1010,11 @@ impl Law {
         if elastic && !(pair.effective_young.is_finite() && pair.effective_young > 0.0) {
             return Err((
                 0,
-                Error::invalid("effective_young", pair.effective_young, "(0, inf): E* of the two bodies' E and nu"),
+                Error::invalid(
+                    "effective_young",
+                    pair.effective_young,
+                    "(0, inf): E* of the two bodies' E and nu",
+                ),
             ));
         }
         Ok(pair)

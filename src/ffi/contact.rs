@@ -80,7 +80,10 @@ pub(crate) type EvaluateFn = unsafe extern "C" fn(
 ) -> dc_status;
 
 /// The entry point of the law whose parts are `_n` and `_t` (types only).
-pub(crate) fn entry_point<S: Spring, D: Damping, T: Tangential + HeldByOption>(_n: &Composed<S, D>, _t: &T) -> EvaluateFn
+pub(crate) fn entry_point<S: Spring, D: Damping, T: Tangential + HeldByOption>(
+    _n: &Composed<S, D>,
+    _t: &T,
+) -> EvaluateFn
 where
     Composed<S, D>: HeldBy,
 {
@@ -243,4 +246,3 @@ export! {
         }
     }
 }
-

@@ -342,11 +342,14 @@ pub struct dc_dialect {
 }
 
 pub(crate) fn host_of(h: dc_host) -> Result<Host, Error> {
-    usize::try_from(h).ok().and_then(Host::from_index).ok_or(Error::InvalidChoice {
-        parameter: "host",
-        value: i64::from(h),
-        allowed: "DC_HOST_CORE (0), _LIGGGHTS (1), _YADE (2), _LAMMPS (3)",
-    })
+    usize::try_from(h)
+        .ok()
+        .and_then(Host::from_index)
+        .ok_or(Error::InvalidChoice {
+            parameter: "host",
+            value: i64::from(h),
+            allowed: "DC_HOST_CORE (0), _LIGGGHTS (1), _YADE (2), _LAMMPS (3)",
+        })
 }
 
 /// A C string of the dialect, "" for NULL.
@@ -460,7 +463,10 @@ mod tests {
     #[test]
     fn leading_intervals_are_read() {
         let r = leading_interval("(0, inf), for the Hertz spring").unwrap();
-        assert_eq!((r.low, r.high, r.low_closed, r.high_closed), (0.0, f64::INFINITY, false, false));
+        assert_eq!(
+            (r.low, r.high, r.low_closed, r.high_closed),
+            (0.0, f64::INFINITY, false, false)
+        );
         let r = leading_interval("(-1, 0.5]").unwrap();
         assert_eq!((r.low, r.high, r.low_closed, r.high_closed), (-1.0, 0.5, false, true));
         assert!(leading_interval("finite").is_none());

@@ -107,7 +107,10 @@ pub(crate) fn non_null_mut<'a, T>(p: *mut T, parameter: &'static str) -> Result<
 
 /// Reads the C string `s` (invalid UTF-8 is replaced, so it matches no name
 /// and an error shows it).
-pub(crate) unsafe fn string_arg<'a>(s: *const c_char, parameter: &'static str) -> Result<std::borrow::Cow<'a, str>, Error> {
+pub(crate) unsafe fn string_arg<'a>(
+    s: *const c_char,
+    parameter: &'static str,
+) -> Result<std::borrow::Cow<'a, str>, Error> {
     let s = non_null(s, parameter)?;
     Ok(std::ffi::CStr::from_ptr(s).to_string_lossy())
 }

@@ -57,11 +57,14 @@ pub struct dc_parameter_info {
 }
 
 pub(crate) fn parameter_of(p: dc_parameter) -> Result<Parameter, Error> {
-    usize::try_from(p).ok().and_then(Parameter::from_index).ok_or(Error::InvalidChoice {
-        parameter: "parameter",
-        value: i64::from(p),
-        allowed: "0 to dc_parameter_count() - 1 (the DC_PARAMETER_* constants)",
-    })
+    usize::try_from(p)
+        .ok()
+        .and_then(Parameter::from_index)
+        .ok_or(Error::InvalidChoice {
+            parameter: "parameter",
+            value: i64::from(p),
+            allowed: "0 to dc_parameter_count() - 1 (the DC_PARAMETER_* constants)",
+        })
 }
 
 /// The NUL-terminated names of a name parameter's choices.

@@ -17,11 +17,11 @@
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use crate::parameter::table::{id, Read};
 use super::parts::{NoDamping, Spring, SpringAt, ViscousCoefficient, ViscousDamping};
 use super::{ModelInfo, NormalDamping, NormalLaw, NormalSpec, NormalisedForm, Separation};
 use crate::error::{non_negative, positive, Result};
 use crate::pair::{self, Pair};
+use crate::parameter::table::{id, Read};
 
 pub const INFO: ModelInfo = ModelInfo {
     name: "hertz",

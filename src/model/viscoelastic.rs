@@ -38,12 +38,12 @@
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use crate::parameter::table::{id, Read};
 use super::hertz::{self, HertzSpring};
 use super::parts::{Damping, HertzPowerDamper, SpringAt};
 use super::{ModelInfo, NormalDamping, NormalLaw, NormalSpec, NormalisedForm, PublishedRestitution, Separation};
 use crate::error::{non_negative, positive, Result};
 use crate::pair::{self, Pair};
+use crate::parameter::table::{id, Read};
 
 pub const INFO: ModelInfo = ModelInfo {
     name: "viscoelastic",

@@ -336,10 +336,21 @@ mod tests {
             for h in Host::ALL {
                 if let Some(n) = row.host_name(h) {
                     // a host's name names one parameter
-                    assert_eq!(Parameter::from_host_name(h, n), Some(Parameter(i as u8)), "{} of {}", h.name(), n);
+                    assert_eq!(
+                        Parameter::from_host_name(h, n),
+                        Some(Parameter(i as u8)),
+                        "{} of {}",
+                        h.name(),
+                        n
+                    );
                 }
             }
-            assert_eq!(row.quantity == Quantity::Name, !choices(row.choices).is_empty(), "{}", row.name);
+            assert_eq!(
+                row.quantity == Quantity::Name,
+                !choices(row.choices).is_empty(),
+                "{}",
+                row.name
+            );
         }
     }
 
@@ -349,7 +360,10 @@ mod tests {
         set_name(&mut v, id::NORMAL_MODEL, "linear").unwrap();
         v.set(id::RESTITUTION, 0.5);
         let e = resolve(&v, LAW_SCOPES).unwrap_err();
-        assert_eq!((e.parameter, e.rule, e.other), (id::NORMAL_STIFFNESS, Rule::Missing, Some(id::CONTACT_TIME)));
+        assert_eq!(
+            (e.parameter, e.rule, e.other),
+            (id::NORMAL_STIFFNESS, Rule::Missing, Some(id::CONTACT_TIME))
+        );
         assert!(e.value.is_nan());
     }
 
@@ -367,14 +381,20 @@ mod tests {
 
     #[test]
     fn a_given_friction_switches_the_mindlin_spring_on_or_is_refused() {
-            let mut v = Values::new();
+        let mut v = Values::new();
         v.set(id::RESTITUTION, 0.5).set(id::FRICTION, 0.5);
-        assert_eq!(resolve(&v, LAW_SCOPES).unwrap().composition.tangential, TangentialKind::Mindlin);
+        assert_eq!(
+            resolve(&v, LAW_SCOPES).unwrap().composition.tangential,
+            TangentialKind::Mindlin
+        );
         set_name(&mut v, id::TANGENTIAL_MODEL, "none").unwrap();
         let e = resolve(&v, LAW_SCOPES).unwrap_err();
         assert_eq!((e.parameter, e.rule), (id::FRICTION, Rule::FrictionIgnored));
         v.set(id::FRICTION, 0.0);
-        assert_eq!(resolve(&v, LAW_SCOPES).unwrap().composition.tangential, TangentialKind::None);
+        assert_eq!(
+            resolve(&v, LAW_SCOPES).unwrap().composition.tangential,
+            TangentialKind::None
+        );
     }
 
     #[test]

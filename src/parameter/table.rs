@@ -207,7 +207,11 @@ impl Range {
     /// `x` lies in the range (NaN never does).
     pub fn contains(&self, x: f64) -> bool {
         let above = if self.low_closed { x >= self.low } else { x > self.low };
-        let below = if self.high_closed { x <= self.high } else { x < self.high };
+        let below = if self.high_closed {
+            x <= self.high
+        } else {
+            x < self.high
+        };
         above && below
     }
 }
@@ -625,4 +629,3 @@ impl RuleError {
         self
     }
 }
-

@@ -165,7 +165,11 @@ impl Dialect<'_> {
         let normal = self.setting(id::NORMAL_MODEL, f64::from(n));
         let kind = TangentialKind::ALL[t as usize];
         let tangential_reads = kind.reads().iter().any(|r| r.parameter == e.parameter);
-        let normal_reads = NormalModel::ALL[n as usize].info().reads.iter().any(|r| r.parameter == e.parameter)
+        let normal_reads = NormalModel::ALL[n as usize]
+            .info()
+            .reads
+            .iter()
+            .any(|r| r.parameter == e.parameter)
             || LAW_READS.iter().any(|r| r.parameter == e.parameter);
         if tangential_reads && !normal_reads {
             self.setting(id::TANGENTIAL_MODEL, f64::from(t))
@@ -200,7 +204,10 @@ impl Dialect<'_> {
     fn range(&self, p: Parameter) -> String {
         let names = choices(p.info().choices);
         if !names.is_empty() {
-            let list: Vec<String> = names.iter().map(|n| if self.quoted { format!("'{n}'") } else { n.to_string() }).collect();
+            let list: Vec<String> = names
+                .iter()
+                .map(|n| if self.quoted { format!("'{n}'") } else { n.to_string() })
+                .collect();
             return format!("allowed names {}", list.join(", "));
         }
         format!("allowed range {}{}", p.info().range, self.unit(p))
@@ -272,7 +279,10 @@ impl Dialect<'_> {
             }
             Rule::Conflict => {
                 let o = e.other.map(|o| self.name(o)).unwrap_or_default();
-                format!("{} cannot be given with {o}: they are alternatives, give one of them", given())
+                format!(
+                    "{} cannot be given with {o}: they are alternatives, give one of them",
+                    given()
+                )
             }
             Rule::Requires => {
                 let o = e.other.map(|o| self.name(o)).unwrap_or_default();
@@ -362,7 +372,8 @@ impl Dialect<'_> {
     /// default, who reads it), in Markdown: the parameter tables of the
     /// host docs are this output.
     pub fn markdown_table(&self, scopes: &[Scope]) -> String {
-        let mut s = String::from("| parameter | meaning | unit | allowed | default | read by |\n|---|---|---|---|---|---|\n");
+        let mut s =
+            String::from("| parameter | meaning | unit | allowed | default | read by |\n|---|---|---|---|---|---|\n");
         for p in Parameter::all().filter(|p| self.offers(*p) && scopes.contains(&p.info().scope)) {
             let info = p.info();
             let default = match info.default {
