@@ -124,14 +124,38 @@ struct Names {
   /// law from a contact time; YADE's tc and et). NULL: no such parameter.
   const char *contact_time;
   const char *tangential_restitution;
+  /// How the core words its messages for this host (dc_error_render): the
+  /// host's parameter names from the core's table, its units, where a
+  /// missing parameter is written. Zero-filled: the core's own words.
+  dc_dialect dialect;
 };
+
+/// The message of `err` in the host's words (dc_error_render with the
+/// dialect of `n`), about `subject` ("contacts between atom types 1 and 2";
+/// empty: none).
+inline std::string render(const dc_error &err, const Names &n, const std::string &subject = "") {
+  char out[1024];
+  dc_error status;
+  if (dc_error_render(&err, &n.dialect, subject.empty() ? NULL : subject.c_str(), out, sizeof out, &status) != DC_OK)
+    return err.message;
+  return out;
+}
+
+/// The unit system of a host's units style name (LAMMPS's `units`), for
+/// the dialect; a style without unit names gives DC_UNITS_NONE.
+inline dc_units units_of(const char *style) {
+  dc_units u = DC_UNITS_NONE;
+  dc_error err;
+  if (dc_units_from_name(style, &u, &err) != DC_OK) u = DC_UNITS_NONE;
+  return u;
+}
 
 /// The settings of a host, in the core's terms.
 struct Settings {
   int normal_model;
   int separation;
   int tangential_model;
-  double restitution;
+  double restitution;       // NaN = not given
   double normal_stiffness;  // 0 = not given
   double reference_speed;   // 0 = not given
   double tangential_stiffness;
@@ -139,6 +163,14 @@ struct Settings {
   double contact_time;            // 0 = not given
   double tangential_restitution;  // 0 = not given
   int integration;  // dc_integration
+  /// The tangential model was named (a deck keyword, a script attribute).
+  /// Not named, the core's rule chooses: Mindlin when a friction > 0 is
+  /// given, else none; named `none` with a friction > 0 is refused.
+  bool tangential_named;
+  /// The pair's Coulomb friction; NaN: none given.
+  double friction;
+  /// The time-step check's largest impact speed; 0: the core's default.
+  double max_impact_speed;
   Settings()
       : normal_model(DC_NORMAL_TSUJI),
         separation(DC_SEPARATION_FORCE),
@@ -150,7 +182,10 @@ struct Settings {
         tangential_damping_ratio(0.0),
         contact_time(0.0),
         tangential_restitution(0.0),
-        integration(DC_INTEGRATION_POINT) {}
+        integration(DC_INTEGRATION_POINT),
+        tangential_named(false),
+        friction(std::numeric_limits<double>::quiet_NaN()),
+        max_impact_speed(0.0) {}
 };
 
 /// A core message with the core's parameter name at its start (e.g.
@@ -239,77 +274,83 @@ inline std::string number(double v) {
   return b;
 }
 
-/// Names of the normal models for which `uses` holds ("'linear'").
-template <class Uses>
-std::string models_where(Uses uses) {
-  Choices all = normal_models(), some;
-  for (size_t k = 0; k < all.size(); ++k) {
-    dc_model_info info;
-    if (model_info(all[k].second, info) && uses(info)) some.push_back(all[k]);
+/// The parameter values of `s` (dc_values): what was given, and nothing
+/// else, so the core can say what is missing rather than see a zero. A
+/// host without a "not given" of its own (`refuse_unused` false: a script's
+/// attributes that wait for the model that reads them) leaves out the
+/// values its law does not read.
+inline dc_values values_of(const Settings &s, const Names &n) {
+  dc_values v;
+  dc_values_clear(&v);
+  dc_error err;
+  dc_values_set(&v, DC_PARAMETER_NORMAL_MODEL, s.normal_model, &err);
+  dc_values_set(&v, DC_PARAMETER_SEPARATION, s.separation, &err);
+  if (s.tangential_named) dc_values_set(&v, DC_PARAMETER_TANGENTIAL_MODEL, s.tangential_model, &err);
+  dc_values_set(&v, DC_PARAMETER_INTEGRATION, s.integration, &err);
+  // set unchecked here: dc_law_from_values checks every value, and its
+  // message then names the composition
+  const std::pair<dc_parameter, double> numbers[] = {
+      std::make_pair(DC_PARAMETER_NORMAL_STIFFNESS, s.normal_stiffness),
+      std::make_pair(DC_PARAMETER_REFERENCE_SPEED, s.reference_speed),
+      std::make_pair(DC_PARAMETER_TANGENTIAL_STIFFNESS, s.tangential_stiffness),
+      std::make_pair(DC_PARAMETER_TANGENTIAL_DAMPING_RATIO, s.tangential_damping_ratio),
+      std::make_pair(DC_PARAMETER_CONTACT_TIME, s.contact_time),
+      std::make_pair(DC_PARAMETER_TANGENTIAL_RESTITUTION, s.tangential_restitution),
+      std::make_pair(DC_PARAMETER_MAX_IMPACT_SPEED, s.max_impact_speed)};
+  for (size_t k = 0; k < sizeof numbers / sizeof numbers[0]; ++k)
+    if (numbers[k].second != 0.0) {
+      v.value[numbers[k].first] = numbers[k].second;
+      v.given |= uint64_t(1) << numbers[k].first;
+    }
+  if (!std::isnan(s.restitution)) {
+    v.value[DC_PARAMETER_RESTITUTION] = s.restitution;
+    v.given |= uint64_t(1) << DC_PARAMETER_RESTITUTION;
   }
-  return quoted_list(some);
+  if (!std::isnan(s.friction)) {
+    v.value[DC_PARAMETER_FRICTION] = s.friction;
+    v.given |= uint64_t(1) << DC_PARAMETER_FRICTION;
+  }
+  if (!n.refuse_unused) {
+    for (size_t k = 0; k < sizeof numbers / sizeof numbers[0]; ++k) {
+      dc_need need = DC_NEED_OPTIONAL;
+      if (dc_law_needs(&v, numbers[k].first, &need, &err) == DC_OK && need == DC_NEED_UNUSED)
+        dc_values_unset(&v, numbers[k].first);
+    }
+  }
+  return v;
 }
-struct UsesStiffness {
-  bool operator()(const dc_model_info &i) const { return i.uses_normal_stiffness != 0; }
-};
-struct UsesReferenceSpeed {
-  bool operator()(const dc_model_info &i) const { return i.uses_reference_speed != 0; }
-};
 
-/// The dc_law_config of `s` (damping calibrated from the restitution), with
-/// the rules of the core: a parameter the chosen model does not read is
-/// refused (dc_law_info), everything else is checked by dc_law_new, and the
-/// law is built. Returns the law (owned by the caller, dc_law_free) or NULL
-/// with the message in `why`, naming the host's parameters.
+/// The law of `s`, by the core's parameter table (dc_law_from_values): a
+/// parameter the composition reads and that is missing, one it does not
+/// read, alternatives together, a friction that would not act, each
+/// refused with the core's message in the host's words (`n.dialect`);
+/// damping calibrated from the restitution. Returns the law (owned by the
+/// caller, dc_law_free) or NULL with the message in `why`; `used`, if
+/// given, receives the configuration the law was composed from.
 inline dc_law *make_law(const Settings &s, const Names &n, std::string &why, dc_law_config *used = NULL) {
-  dc_model_info info;
-  std::string core;
-  if (!model_info(s.normal_model, info, &core)) {
-    why = std::string(n.normal_model) + ": " + core;
-    return NULL;
-  }
-  const std::string law = std::string(n.normal_model) + (n.quoted ? " = '" : " ") +
-                          normal_model_name(s.normal_model) + (n.quoted ? "'" : "");
-  const std::string sep = std::string(n.separation) + (n.quoted ? " = '" : " ") +
-                          separation_name(s.separation) + (n.quoted ? "'" : "");
-  if (n.refuse_unused && !info.uses_normal_stiffness && s.normal_stiffness != 0.0 && n.normal_stiffness) {
-    why = std::string(n.normal_stiffness) + " = " + number(s.normal_stiffness) + " is not a parameter of " + law +
-          " (it applies to " + n.normal_model + " " + models_where(UsesStiffness()) + " only)";
-    return NULL;
-  }
-  if (n.refuse_unused && !info.uses_reference_speed && s.reference_speed != 0.0 && n.reference_speed) {
-    why = std::string(n.reference_speed) + " = " + number(s.reference_speed) + " is not a parameter of " + law +
-          " (it applies to " + n.normal_model + " " + models_where(UsesReferenceSpeed()) + " only)";
-    return NULL;
-  }
-  dc_law_config c;
-  dc_law_config_default(&c);
-  c.normal_model = s.normal_model;
-  c.separation = s.separation;
-  c.tangential_model = s.tangential_model;
-  c.damping_kind = DC_DAMPING_RESTITUTION;
-  c.damping_value = s.restitution;
-  c.normal_stiffness = s.normal_stiffness;
-  c.reference_speed = s.reference_speed;
-  c.tangential_stiffness = s.tangential_stiffness;
-  c.tangential_damping_ratio = s.tangential_damping_ratio;
-  c.contact_time = s.contact_time;
-  c.tangential_restitution = s.tangential_restitution;
-  c.integration = s.integration;
+  const dc_values v = values_of(s, n);
   dc_law *out = NULL;
   dc_error err;
-  const dc_status st = dc_law_new(&c, &out, &err);
+  const dc_status st = dc_law_from_values(&v, &out, &err);
   if (st == DC_OK) {
-    if (used) *used = c;
+    if (used && dc_law_get_config(out, used, &err) != DC_OK) {
+      dc_law_free(out);
+      why = render(err, n);
+      return NULL;
+    }
     return out;
   }
   if (st == DC_NO_SOLUTION) {
     // The calibration found no damping: say which request, in the host's
     // terms (the core's message describes its root finder).
+    const std::string law = std::string(n.normal_model) + (n.quoted ? " = '" : " ") +
+                            normal_model_name(s.normal_model) + (n.quoted ? "'" : "");
+    const std::string sep = std::string(n.separation) + (n.quoted ? " = '" : " ") +
+                            separation_name(s.separation) + (n.quoted ? "'" : "");
     why = std::string(n.restitution) + " = " + number(s.restitution) + ": no damping of " + law + ", " + sep +
           " gives this coefficient of restitution (DC_NO_SOLUTION)";
   } else {
-    why = law + ": " + host_message(err.message, n) + " (" + dc_status_name(st) + ")";
+    why = render(err, n) + " (" + dc_status_name(st) + ")";
   }
   return NULL;
 }
@@ -332,99 +373,49 @@ inline bool same_config(const dc_law_config &a, const dc_law_config &b) {
          std::memcmp(da, db, sizeof da) == 0;
 }
 
-/// The core's rule for a requested coefficient of restitution (that of
-/// dc_law_new with DC_DAMPING_RESTITUTION), for a host parameter `name`
-/// that holds one outside a law (a material's restitution).
-inline bool check_restitution(double e, const char *name, std::string &why) {
-  double d;
+/// A law parameter a host sets on its own (a script attribute, a deck
+/// keyword outside the law's keywords), as the core's table names it.
+enum Parameter {
+  NORMAL_STIFFNESS = DC_PARAMETER_NORMAL_STIFFNESS,
+  REFERENCE_SPEED = DC_PARAMETER_REFERENCE_SPEED,
+  TANGENTIAL_STIFFNESS = DC_PARAMETER_TANGENTIAL_STIFFNESS,
+  TANGENTIAL_DAMPING_RATIO = DC_PARAMETER_TANGENTIAL_DAMPING_RATIO,
+  MAX_IMPACT_SPEED = DC_PARAMETER_MAX_IMPACT_SPEED,
+  CONTACT_TIME = DC_PARAMETER_CONTACT_TIME,
+  TANGENTIAL_RESTITUTION = DC_PARAMETER_TANGENTIAL_RESTITUTION,
+  RESTITUTION = DC_PARAMETER_RESTITUTION,
+  FRICTION = DC_PARAMETER_FRICTION,
+  YOUNG = DC_PARAMETER_YOUNG,
+  POISSON = DC_PARAMETER_POISSON
+};
+
+/// `value` of `p` against the range of its row in the core's table
+/// (dc_values_set), whatever law it will be used with, so a host holds no
+/// range of its own. False with the message, in the host's words `n`, in
+/// `why`.
+inline bool check_parameter(Parameter p, double value, const Names &n, std::string &why) {
+  dc_values v;
+  dc_values_clear(&v);
   dc_error err;
-  const dc_status st = dc_calibrate(DC_NORMAL_LINEAR, DC_SEPARATION_OVERLAP, e, &d, &err);
+  const dc_status st = dc_values_set(&v, p, value, &err);
   if (st == DC_OK) return true;
-  Names n = {NULL, NULL, NULL, name, NULL, NULL, NULL, NULL, NULL, false, false, NULL, NULL};
-  why = st == DC_NO_SOLUTION ? std::string(name) + " = " + number(e) +
-                                   ": no damping gives this coefficient of restitution (DC_NO_SOLUTION)"
-                             : host_message(err.message, n);
+  why = render(err, n) + " (" + dc_status_name(st) + ")";
   return false;
 }
 
-/// A law parameter a host sets on its own (a script attribute, a deck
-/// keyword outside the law's keywords).
-enum Parameter {
-  NORMAL_STIFFNESS,          // dc_law_config.normal_stiffness
-  REFERENCE_SPEED,           // dc_law_config.reference_speed
-  TANGENTIAL_STIFFNESS,      // dc_law_config.tangential_stiffness
-  TANGENTIAL_DAMPING_RATIO,  // dc_law_config.tangential_damping_ratio
-  MAX_IMPACT_SPEED,          // max_impact_speed of dc_law_stable_timestep
-  CONTACT_TIME,              // dc_law_config.contact_time (linear model)
-  TANGENTIAL_RESTITUTION     // dc_law_config.tangential_restitution
-};
-
-/// The core's rule and message for `value` of `p`, whatever law it will be
-/// used with: checked by the core function that reads it (dc_law_new on a
-/// law whose model reads it, dc_law_stable_timestep on a unit pair), so a
-/// host holds no range of its own. False with the message, in the host's
-/// names `n`, in `why`.
-inline bool check_parameter(Parameter p, double value, const Names &n, std::string &why) {
-  if ((p == CONTACT_TIME || p == TANGENTIAL_RESTITUTION) && value == 0.0) {
-    // 0 is "not given" in dc_law_config; a host with a "not given" of its
-    // own (YADE's None or NaN) has a 0 that is a value: the core's range,
-    // shown with that value
-    if (check_parameter(p, -1.0, n, why)) return true;
-    const std::string minus = " = -1 ";
-    const size_t at = why.find(minus);
-    if (at != std::string::npos) why.replace(at, minus.size(), " = 0 ");
-    return false;
-  }
-  dc_law_config c;
-  dc_law_config_default(&c);
-  c.damping_kind = DC_DAMPING_RESTITUTION;
-  c.damping_value = 1.0;  // elastic: no calibration to run
-  // a model that reads the parameter (dc_law_info) for the two that only
-  // some models read, else one that needs neither; what else it reads is 1
-  Choices all = normal_models();
-  for (size_t k = 0; k < all.size(); ++k) {
-    dc_model_info info;
-    if (!model_info(all[k].second, info)) continue;
-    const bool stiffness = info.uses_normal_stiffness != 0, speed = info.uses_reference_speed != 0;
-    const bool spring = p == NORMAL_STIFFNESS || p == CONTACT_TIME || p == TANGENTIAL_RESTITUTION;
-    if (spring ? stiffness : p == REFERENCE_SPEED ? speed : !stiffness && !speed) {
-      c.normal_model = all[k].second;
-      if (stiffness) c.normal_stiffness = p == NORMAL_STIFFNESS ? value : 1.0;
-      if (speed) c.reference_speed = p == REFERENCE_SPEED ? value : 1.0;
-      break;
-    }
-  }
-  if (p == TANGENTIAL_STIFFNESS) {
-    c.tangential_model = DC_TANGENTIAL_LINEAR;
-    c.tangential_stiffness = value;
-  }
-  if (p == TANGENTIAL_DAMPING_RATIO) {
-    c.tangential_model = DC_TANGENTIAL_MINDLIN;
-    c.tangential_damping_ratio = value;
-  }
-  if (p == CONTACT_TIME || p == TANGENTIAL_RESTITUTION) {
-    // the model that reads a contact time, instead of its stiffness
-    c.normal_stiffness = 0.0;
-    c.contact_time = p == CONTACT_TIME ? value : 1.0;
-    if (p == TANGENTIAL_RESTITUTION) {
-      c.tangential_model = DC_TANGENTIAL_LINEAR;
-      c.tangential_restitution = value;
-    }
-  }
-  dc_law *law = NULL;
+/// The core's rule for a requested coefficient of restitution, for a host
+/// parameter `name` that holds one outside a law (a material's restitution).
+inline bool check_restitution(double e, const char *name, std::string &why) {
+  Names n;
+  std::memset(&n, 0, sizeof n);
+  n.restitution = name;
+  dc_values v;
+  dc_values_clear(&v);
   dc_error err;
-  dc_status st = dc_law_new(&c, &law, &err);
-  if (st == DC_OK && p == MAX_IMPACT_SPEED) {
-    // on a unit pair: the speed's own range; a speed too small for the
-    // step of a given pair (DC_NO_SOLUTION) is that pair's time-step check's
-    const dc_pair unit = {1.0, 1.0, 1.0, 1.0, 0.0};
-    double dt = 0.0;
-    st = dc_law_stable_timestep(law, &unit, value, &dt, &err);
-    if (st == DC_NO_SOLUTION) st = DC_OK;
-  }
-  dc_law_free(law);
-  if (st == DC_OK) return true;
-  why = host_message(err.message, n) + " (" + dc_status_name(st) + ")";
+  if (dc_values_set(&v, DC_PARAMETER_RESTITUTION, e, &err) == DC_OK) return true;
+  // the core's words, with the host's name for this parameter
+  const std::string core = render(err, n), head = "restitution = ";
+  why = core.compare(0, head.size(), head) == 0 ? std::string(name) + " = " + core.substr(head.size()) : core;
   return false;
 }
 
@@ -448,36 +439,24 @@ inline std::string not_supported(const std::string &kind, const std::string &giv
 /// finite and > 0, else false with the message in `why`.
 inline bool check_time_step_value(double dt, const char *dt_name, std::string &why) {
   if (dt > 0.0 && std::isfinite(dt)) return true;
-  why = std::string(dt_name) + " = " + number(dt) + " s: the time step must be finite and > 0";
+  why = std::string(dt_name) + " = " + number(dt) + ": the time step must be finite and > 0";
   return false;
 }
 
 /// The time-step check of every host, for one kind of contact: the host's
 /// step `dt` (named `dt_name`) against the core's stable step of `law` for
 /// `pair` (R* and m* of the stiffest such contact: the smallest bodies)
-/// hit at up to `max_impact_speed` (dc_law_stable_timestep). True if dt is
-/// finite, > 0 and not above that step; else false with the message in
-/// `why`, naming the contact as `contact` ("contacts between atom types 1
-/// and 2") and the parameters by the host's names `n`.
+/// hit at up to `max_impact_speed` (dc_law_check_timestep). True if
+/// dt is finite, > 0 and not above that step; else false with the core's
+/// message in the host's words and units (`n.dialect`) in `why`, naming
+/// the contact as `contact` ("contacts between atom types 1 and 2").
 inline bool check_timestep(const dc_law *law, const dc_pair &pair, double max_impact_speed, double dt,
                            const char *dt_name, const std::string &contact, const Names &n, std::string &why) {
   if (!check_time_step_value(dt, dt_name, why)) return false;
-  double dt_max = 0.0;
   dc_error err;
-  const dc_status st = dc_law_stable_timestep(law, &pair, max_impact_speed, &dt_max, &err);
-  // DC_OK: a finite limit > 0 (the core refuses a speed it cannot give one
-  // for, naming it)
-  if (st != DC_OK) {
-    why = "stable time step for " + contact + ": " +
-          rename_parameter(host_message(err.message, n), "max_impact_speed", n.max_impact_speed) + " (" +
-          dc_status_name(st) + ")";
-    return false;
-  }
-  if (dt <= dt_max) return true;
-  why = std::string(dt_name) + " = " + number(dt) + " s is too large for a stable integration of " + contact +
-        " (R* = " + number(pair.effective_radius) + " m, m* = " + number(pair.effective_mass) +
-        " kg, impacts up to " + n.max_impact_speed + " = " + number(max_impact_speed) + " m/s): the limit is " +
-        number(dt_max) + " s";
+  const dc_status st = dc_law_check_timestep(law, &pair, dt, max_impact_speed, &err);
+  if (st == DC_OK) return true;
+  why = render(err, n, contact);
   return false;
 }
 
@@ -489,6 +468,35 @@ inline double effective_radius(double radius_i, double radius_j) {
 /// m* of two bodies; an immovable body (mass inf) leaves the other's mass.
 inline double effective_mass(double mass_i, double mass_j) {
   return std::isinf(mass_j) ? mass_i : std::isinf(mass_i) ? mass_j : mass_i * mass_j / (mass_i + mass_j);
+}
+
+/// A body's values for the law (dc_pair_from_values): its Young's modulus
+/// and Poisson's ratio, each NaN where the host was given none.
+inline dc_values body_values(double young, double poisson) {
+  dc_values v;
+  dc_values_clear(&v);
+  if (!std::isnan(young)) {
+    v.value[DC_PARAMETER_YOUNG] = young;
+    v.given |= uint64_t(1) << DC_PARAMETER_YOUNG;
+  }
+  if (!std::isnan(poisson)) {
+    v.value[DC_PARAMETER_POISSON] = poisson;
+    v.given |= uint64_t(1) << DC_PARAMETER_POISSON;
+  }
+  return v;
+}
+
+/// The material part of `law`'s pairs of two bodies (E*, G* where the law
+/// reads them, mu of the law's values) from the bodies' values, by the
+/// core's table: a value the law reads and that is missing or out of range
+/// is refused, naming it and the body, in the host's words, about
+/// `subject` ("atom types 1 and 2"). False with the message in `why`.
+inline bool pair_of_bodies(const dc_law *law, const dc_values &body_i, const dc_values &body_j, dc_pair &pair,
+                           const Names &n, const std::string &subject, std::string &why) {
+  dc_error err;
+  if (dc_pair_from_values(law, &body_i, &body_j, &pair, &err) == DC_OK) return true;
+  why = render(err, n, subject);
+  return false;
 }
 
 /// The material constants (E*, G*, mu) of two materials, through the core

@@ -365,6 +365,9 @@ dc_status dc_law_new(const dc_law_config *config, dc_law **law, dc_error *err);
    of 0 gives the frictionless law (no tangential part, no cost). */
 dc_status dc_law_from_values(const dc_values *values, dc_law **law, dc_error *err);
 void dc_law_free(dc_law *law); /* NULL is accepted */
+/* The configuration `law` was composed from, after the parameter rules (the
+   tangential model a given friction switched on; e = 1 as the elastic law). */
+dc_status dc_law_get_config(const dc_law *law, dc_law_config *config, dc_error *err);
 /* The normalised damping the law uses (a, alpha or b, see dc_damping_kind). */
 dc_status dc_law_normalised_damping(const dc_law *law, double *damping, dc_error *err);
 /* Validates a pair against the law: the fields this law reads, and only
@@ -472,11 +475,12 @@ dc_status dc_law_evaluate_batch(const dc_law *law, size_t n, const dc_pair *pair
 dc_status dc_law_stable_timestep(const dc_law *law, const dc_pair *pair, double max_impact_speed,
                                  double *dt, dc_error *err);
 /* A host's time step dt against the stable step of law's contacts of pair
-   (R* and m* of the stiffest such contact) hit at up to the law's
-   max_impact_speed: DC_OK, or DC_UNSTABLE with rule DC_RULE_TIME_STEP and
+   (R* and m* of the stiffest such contact) hit at up to max_impact_speed
+   (0: the law's own): DC_OK, or DC_UNSTABLE with rule DC_RULE_TIME_STEP and
    the numbers (dt, limit, R*, m*, speed) in err; dt not finite and > 0:
    DC_INVALID_ARGUMENT. */
-dc_status dc_law_check_timestep(const dc_law *law, const dc_pair *pair, double dt, dc_error *err);
+dc_status dc_law_check_timestep(const dc_law *law, const dc_pair *pair, double dt, double max_impact_speed,
+                                dc_error *err);
 /* The impact speed the law's time-step check assumes (its value of
    DC_PARAMETER_MAX_IMPACT_SPEED, default 10; NaN for a NULL law). */
 double dc_law_max_impact_speed(const dc_law *law);

@@ -15,9 +15,10 @@
 
 namespace demcontact_lammps {
 
-/// The deck's names of the law's parameters (messages use them).
-inline const demcontact::host::Names &names() {
-  static const demcontact::host::Names n = {"law",
+/// The deck's names of the law's parameters (messages use them), and the
+/// core's dialect for LAMMPS in the deck's `units` style (`unit_style`).
+inline demcontact::host::Names names(const char *unit_style = "si") {
+  demcontact::host::Names n = {"law",
                                             "separation",
                                             "tangential",
                                             "restitution",
@@ -29,7 +30,16 @@ inline const demcontact::host::Names &names() {
                                             false,
                                             true,
                                             NULL,
-                                            NULL};
+                                            NULL,
+                                            dc_dialect()};
+  n.dialect.host = DC_HOST_LAMMPS;
+  n.dialect.units = demcontact::host::units_of(unit_style);
+  n.dialect.quoted = 0;
+  n.dialect.prefix = "";
+  n.dialect.lines[0] = "pair_style demcontact";
+  n.dialect.lines[1] = "pair_coeff I J";
+  n.dialect.lines[2] = "pair_coeff I I";
+  n.dialect.time_step = "timestep";
   return n;
 }
 
@@ -68,7 +78,10 @@ inline bool law_keyword(LAMMPS_NS::Error *error, const char *who, const std::str
   using namespace demcontact::host;
   if (key == "law") s.normal_model = choice(error, who, normal_models(), key, value);
   else if (key == "separation") s.separation = choice(error, who, separations(), key, value);
-  else if (key == "tangential") s.tangential_model = choice(error, who, tangential_models(), key, value);
+  else if (key == "tangential") {
+    s.tangential_model = choice(error, who, tangential_models(), key, value);
+    s.tangential_named = true;
+  }
   else if (key == "integration") {
     std::string why;
     if (!integration_from_name(value, key, s.integration, why)) error->all(FLERR, std::string(who) + ": " + why);
@@ -89,18 +102,11 @@ inline void check_law(LAMMPS_NS::Error *error, const char *who, const demcontact
   std::string why;
   if (!demcontact::host::check_parameter(demcontact::host::MAX_IMPACT_SPEED, max_impact_speed, names(), why))
     error->all(FLERR, std::string(who) + ": " + why);
-  dc_law *probe = demcontact::host::make_law(s, names(), why);
+  demcontact::host::Settings probe_settings = s;
+  probe_settings.max_impact_speed = max_impact_speed;
+  dc_law *probe = demcontact::host::make_law(probe_settings, names(), why);
   if (!probe) error->all(FLERR, std::string(who) + ": " + why);
   dc_law_free(probe);
-}
-
-/// The core's message for a bad material, in the deck's names.
-inline std::string material_message(const std::string &core) {
-  using demcontact::host::rename_parameter;
-  std::string m = rename_parameter(core, "young_i", "youngs_modulus");
-  m = rename_parameter(m, "young_j", "youngs_modulus");
-  m = rename_parameter(m, "poisson_i", "poisson_ratio");
-  return rename_parameter(m, "poisson_j", "poisson_ratio");
 }
 
 }  // namespace demcontact_lammps

@@ -51,8 +51,8 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
       vshear_(0.0),
       time_origin_(update->ntimestep),
       max_impact_speed_(10.0),
-      young_(0.0),
-      poisson_(-2.0),
+      young_(NAN),  // NaN: not given
+      poisson_(NAN),
       law_(nullptr),
       state_(nullptr),
       state_doubles_(0),
@@ -62,7 +62,7 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
   if (!atom->sphere_flag) error->all(FLERR, std::string(WHO) + " requires atom style sphere");
   restart_peratom = 1;
   create_attribute = 1;
-  double e = 0.0, mu = 0.0;
+  double e = NAN, mu = NAN;
   int k = 3;
   bool have_wall = false;
   while (k < narg && !have_wall) {
@@ -137,15 +137,19 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
   if (wiggle_ && shear_) error->all(FLERR, std::string(WHO) + ": wiggle and shear together");
 
   demcontact_lammps::check_law(error, WHO, law_settings_, max_impact_speed_);
-  if (young_ == 0.0 || poisson_ == -2.0)
-    error->all(FLERR, std::string(WHO) + ": needs youngs_modulus and poisson_ratio");
   std::string why;
-  if (!demcontact::host::check_restitution(e, "restitution", why)) error->all(FLERR, std::string(WHO) + ": " + why);
-  if (!demcontact::host::material_pair(young_, poisson_, young_, poisson_, mu, material_, why))
-    error->all(FLERR, std::string(WHO) + ": " + demcontact_lammps::material_message(why));
+  const demcontact::host::Names names = demcontact_lammps::names(update->unit_style);
+  if (!std::isnan(e) && !demcontact::host::check_restitution(e, "restitution", why))
+    error->all(FLERR, std::string(WHO) + ": " + why);
   law_settings_.restitution = e;
-  law_ = demcontact::host::make_law(law_settings_, demcontact_lammps::names(), why);
+  law_settings_.friction = mu;
+  law_settings_.max_impact_speed = max_impact_speed_;
+  law_ = demcontact::host::make_law(law_settings_, names, why);
   if (!law_) error->all(FLERR, std::string(WHO) + ": " + why);
+  // the wall's Young's modulus and Poisson's ratio where the law reads them
+  const dc_values body = demcontact::host::body_values(young_, poisson_);
+  if (!demcontact::host::pair_of_bodies(law_, body, body, material_, names, "the wall", why))
+    error->all(FLERR, std::string(WHO) + ": " + why);
 
   nwalls_ = style_ == ZCYLINDER ? 1 : (has_lo_ ? 1 : 0) + (has_hi_ ? 1 : 0);
   state_doubles_ = nwalls_ * DC_CONTACT_STATE_DOUBLES;
@@ -196,7 +200,8 @@ void FixWallGranDemContact::check_timestep() {
   p.effective_mass = all[1];
   std::string why;
   if (!demcontact::host::check_timestep(law_, p, max_impact_speed_, update->dt, "timestep",
-                                        "the wall contact of the smallest atom", demcontact_lammps::names(), why))
+                                        "the wall contact of the smallest atom",
+                                        demcontact_lammps::names(update->unit_style), why))
     error->all(FLERR, std::string(WHO) + ": " + why);
 }
 

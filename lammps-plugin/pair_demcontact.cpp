@@ -77,8 +77,8 @@ void PairDemContact::grow(int ntypes) {
   free_laws();
   ntypes_ = ntypes;
   const size_t n = static_cast<size_t>(ntypes + 1);
-  young_.assign(n, 0.0);
-  poisson_.assign(n, -2.0);  // not given
+  young_.assign(n, NAN);  // NaN: not given
+  poisson_.assign(n, NAN);
   restitution_.assign(n * n, 0.0);
   friction_.assign(n * n, 0.0);
   pair_given_.assign(n * n, 0);
@@ -108,7 +108,7 @@ void PairDemContact::coeff(int narg, char **arg) {
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-  double young = 0.0, poisson = -2.0, e = 0.0, mu = -1.0;
+  double young = NAN, poisson = NAN, e = 0.0, mu = -1.0;
   for (int k = 2; k < narg; k += 2) {
     const std::string key = arg[k];
     if (k + 1 >= narg) error->all(FLERR, std::string(WHO) + ": pair_coeff keyword " + key + " needs a value");
@@ -124,20 +124,19 @@ void PairDemContact::coeff(int narg, char **arg) {
   std::string why;
   if (e != 0.0 && !demcontact::host::check_restitution(e, "restitution", why))
     error->all(FLERR, std::string(WHO) + ": pair_coeff " + why);
-  if (young != 0.0 || poisson != -2.0 || mu != -1.0) {
-    // the core's rules for a material and a friction coefficient: through
-    // dc_pair_from_spheres (a value not given is one the core accepts)
-    dc_pair p;
-    const double E = young != 0.0 ? young : 1.0, nu = poisson != -2.0 ? poisson : 0.0;
-    if (!demcontact::host::material_pair(E, nu, E, nu, mu != -1.0 ? mu : 0.0, p, why))
-      error->all(FLERR, std::string(WHO) + ": pair_coeff " + demcontact_lammps::material_message(why));
-  }
+  // each value against its range in the core's table, at its own line
+  const std::pair<demcontact::host::Parameter, double> given[] = {
+      std::make_pair(demcontact::host::YOUNG, young), std::make_pair(demcontact::host::POISSON, poisson),
+      std::make_pair(demcontact::host::FRICTION, mu == -1.0 ? NAN : mu)};
+  for (const auto &g : given)
+    if (!std::isnan(g.second) && !demcontact::host::check_parameter(g.first, g.second, names(), why))
+      error->all(FLERR, std::string(WHO) + ": pair_coeff " + why);
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
     for (int j = MAX(jlo, i); j <= jhi; j++) {
       for (int t : {i, j}) {
-        if (young != 0.0) young_[t] = young;
-        if (poisson != -2.0) poisson_[t] = poisson;
+        if (!std::isnan(young)) young_[t] = young;
+        if (!std::isnan(poisson)) poisson_[t] = poisson;
       }
       if (e != 0.0) restitution_[index(i, j)] = restitution_[index(j, i)] = e;
       if (mu != -1.0) friction_[index(i, j)] = friction_[index(j, i)] = mu + 0.0;
@@ -165,10 +164,6 @@ void PairDemContact::init_style() {
 }
 
 void PairDemContact::build_law(int i, int j) {
-  if (young_[i] == 0.0 || young_[j] == 0.0 || poisson_[i] == -2.0 || poisson_[j] == -2.0)
-    error->all(FLERR, fmt::format("{}: atom types {} and {} need youngs_modulus and poisson_ratio "
-                                  "(pair_coeff {} {} youngs_modulus E poisson_ratio nu)",
-                                  WHO, i, j, i, i));
   double e = restitution_[index(i, j)], mu = friction_[index(i, j)];
   if (!pair_given_[index(i, j)] || e == 0.0) {
     const double ei = restitution_[index(i, i)], ej = restitution_[index(j, j)];
@@ -180,11 +175,18 @@ void PairDemContact::build_law(int i, int j) {
   if (!pair_given_[index(i, j)]) mu = MIN(friction_[index(i, i)], friction_[index(j, j)]);
   demcontact::host::Settings s = law_;
   s.restitution = e;
+  s.friction = mu;
+  s.max_impact_speed = max_impact_speed_;
   std::string why;
-  dc_law *law = demcontact::host::make_law(s, names(), why);
+  const demcontact::host::Names n = names(update->unit_style);
+  dc_law *law = demcontact::host::make_law(s, n, why);
   if (!law) error->all(FLERR, fmt::format("{}: atom types {} {}: {}", WHO, i, j, why));
+  // Young's modulus and Poisson's ratio where the law reads them (the
+  // Hertz-family springs, the Mindlin tangential spring)
   dc_pair p;
-  if (!demcontact::host::material_pair(young_[i], poisson_[i], young_[j], poisson_[j], mu, p, why)) {
+  if (!demcontact::host::pair_of_bodies(law, demcontact::host::body_values(young_[i], poisson_[i]),
+                                        demcontact::host::body_values(young_[j], poisson_[j]), p, n,
+                                        fmt::format("atom types {} and {}", i, j), why)) {
     dc_law_free(law);
     error->all(FLERR, fmt::format("{}: atom types {} {}: {}", WHO, i, j, why));
   }
@@ -225,8 +227,8 @@ void PairDemContact::check_timestep() {
       p.friction = tp.friction;
       std::string why;
       if (!demcontact::host::check_timestep(tp.law, p, max_impact_speed_, update->dt, "timestep",
-                                            fmt::format("contacts between atom types {} and {}", i, j), names(),
-                                            why))
+                                            fmt::format("contacts between atom types {} and {}", i, j),
+                                            names(update->unit_style), why))
         error->all(FLERR, std::string(WHO) + ": " + why);
     }
   }
@@ -440,8 +442,8 @@ double PairDemContact::single(int i, int j, int, int, double rsq, double, double
 std::string PairDemContact::coeff_words(int i, int j) const {
   std::string w;
   const auto add = [&w](const char *key, double v) { w += fmt::format(" {} {:.17g}", key, v); };
-  if (i == j && young_[i] != 0.0) add("youngs_modulus", young_[i]);
-  if (i == j && poisson_[i] != -2.0) add("poisson_ratio", poisson_[i]);
+  if (i == j && !std::isnan(young_[i])) add("youngs_modulus", young_[i]);
+  if (i == j && !std::isnan(poisson_[i])) add("poisson_ratio", poisson_[i]);
   if (pair_given_[index(i, j)]) {
     if (restitution_[index(i, j)] != 0.0) add("restitution", restitution_[index(i, j)]);
     add("friction", friction_[index(i, j)]);
@@ -464,7 +466,9 @@ void PairDemContact::write_data_all(FILE *fp) {
 // ---- restart: the deck's settings, so that read_restart continues the run --
 
 void PairDemContact::write_restart_settings(FILE *fp) {
-  const int ints[4] = {law_.normal_model, law_.separation, law_.tangential_model, law_.integration};
+  // a tangential model the deck did not name: -1 (the core's rule chooses)
+  const int ints[4] = {law_.normal_model, law_.separation, law_.tangential_named ? law_.tangential_model : -1,
+                       law_.integration};
   const double reals[5] = {law_.normal_stiffness, law_.reference_speed, law_.tangential_stiffness,
                            law_.tangential_damping_ratio, max_impact_speed_};
   fwrite(ints, sizeof(int), 4, fp);
@@ -482,7 +486,8 @@ void PairDemContact::read_restart_settings(FILE *fp) {
   MPI_Bcast(reals, 5, MPI_DOUBLE, 0, world);
   law_.normal_model = ints[0];
   law_.separation = ints[1];
-  law_.tangential_model = ints[2];
+  law_.tangential_named = ints[2] >= 0;
+  law_.tangential_model = ints[2] >= 0 ? ints[2] : DC_TANGENTIAL_NONE;
   law_.integration = ints[3];
   law_.normal_stiffness = reals[0];
   law_.reference_speed = reals[1];

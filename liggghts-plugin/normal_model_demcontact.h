@@ -351,12 +351,21 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
   }
 
   /* The deck's names of the law's parameters, for the core's messages. */
-  static demcontact::host::Names names(const char *restitution) {
-    const demcontact::host::Names n = {"law",       "separation",       "tangential",
-                                       restitution, "stiffness",        "reference_speed",
-                                       NULL,        "tangential_damping_ratio", "max_impact_speed",
-                                       false,       true,
-                                       NULL,        NULL};
+  demcontact::host::Names names(const char *restitution) const {
+    demcontact::host::Names n = {"law",       "separation",       "tangential",
+                                 restitution, "stiffness",        "reference_speed",
+                                 NULL,        "tangential_damping_ratio", "max_impact_speed",
+                                 false,       true,
+                                 NULL,        NULL,
+                                 dc_dialect()};
+    n.dialect.host = DC_HOST_LIGGGHTS;
+    n.dialect.units = DC_UNITS_SI;  // LIGGGHTS granular decks run in SI
+    n.dialect.prefix = "";
+    n.dialect.lines[0] = cmb_ && cmb_->is_wall() ? "fix ID all wall/gran model demcontact"
+                                                 : "pair_style gran model demcontact";
+    n.dialect.lines[1] = "fix ID all property/global {name} peratomtypepair N {value} ...";
+    n.dialect.lines[2] = "fix ID all property/global {name} peratomtype {value} ...";
+    n.dialect.time_step = "timestep";
     return n;
   }
 
@@ -405,7 +414,12 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         demcontact::host::Settings set;
         set.normal_model = law_kind_;
         set.separation = separation_;
+        // `tangential history` is the deck's Mindlin spring, with its
+        // coefficientFriction; `tangential off` is none
         set.tangential_model = friction_ ? DC_TANGENTIAL_MINDLIN : DC_TANGENTIAL_NONE;
+        set.tangential_named = true;
+        if (friction_) set.friction = mu;
+        set.max_impact_speed = max_impact_speed_;
         set.restitution = restitution_[i][j];
         set.normal_stiffness = stiffness_;
         set.reference_speed = reference_speed_;

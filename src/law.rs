@@ -1036,13 +1036,19 @@ impl Law {
     /// hit at up to [`Law::max_impact_speed`]: `dt` finite, > 0 and not
     /// above the limit, else [`Error::TimeStep`] with the numbers.
     pub fn check_timestep(&self, pair: &Pair, dt: f64) -> Result<()> {
+        self.check_timestep_at(pair, dt, self.max_impact_speed)
+    }
+
+    /// [`Law::check_timestep`] for impacts up to `max_impact_speed` (a host
+    /// that shares one law between settings of different speeds).
+    pub fn check_timestep_at(&self, pair: &Pair, dt: f64, max_impact_speed: f64) -> Result<()> {
         positive("dt", dt)?;
-        let limit = self.stable_timestep(pair, self.max_impact_speed)?;
+        let limit = self.stable_timestep(pair, max_impact_speed)?;
         if !(limit.is_finite() && limit > 0.0) {
             return Err(Error::NoSolution(format!(
                 "max_impact_speed = {}, effective_mass = {}: the stable time step is {limit:e} s, not finite and > 0 \
                  (a speed or pair constants out of the range the law resolves)",
-                shown(self.max_impact_speed),
+                shown(max_impact_speed),
                 shown(pair.effective_mass)
             )));
         }
@@ -1054,7 +1060,7 @@ impl Law {
             limit,
             effective_radius: pair.effective_radius,
             effective_mass: pair.effective_mass,
-            max_impact_speed: self.max_impact_speed,
+            max_impact_speed,
         })
     }
 

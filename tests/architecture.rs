@@ -234,3 +234,41 @@ fn every_name_on_the_path_of_a_contact_exists() {
     }
     assert!(checked >= 25, "only {checked} file:name citations found");
 }
+
+/// Every export of the C ABI goes through the one boundary macro
+/// (`export!` in src/ffi/mod.rs, with its panic guard): no file of src/
+/// other than the macro's writes `#[no_mangle]`, and every `export!` item
+/// has one of the macro's arms (guarded, total, hot).
+#[test]
+fn every_c_export_passes_the_boundary_macro() {
+    let mut files = Vec::new();
+    library_files(&Path::new(ROOT).join("src"), &mut files);
+    let mut exports = 0;
+    for f in &files {
+        let text = strip_comments(&fs::read_to_string(f).unwrap());
+        let rel = f.strip_prefix(ROOT).unwrap().display().to_string();
+        if rel != "src/ffi/mod.rs" {
+            assert!(
+                !text.contains("no_mangle"),
+                "{rel}: #[no_mangle] outside export! (src/ffi/mod.rs)"
+            );
+            assert!(
+                !text.contains("pub unsafe extern \"C\" fn") && !text.contains("pub extern \"C\" fn"),
+                "{rel}: a public extern \"C\" fn outside export!"
+            );
+        }
+        for (at, _) in text.match_indices("export! {") {
+            let item = text[at + 9..].trim_start();
+            // attributes (doc comments are stripped) before the arm's word
+            let word = item.split_whitespace().next().unwrap_or("");
+            assert!(
+                ["guarded", "total", "hot"].contains(&word),
+                "{rel}: an export! item starts with {word:?}, not an arm of the macro"
+            );
+            exports += 1;
+        }
+    }
+    // the header check (tests/header.rs) matches the exports with the
+    // header; here: the items written out are many, not none found
+    assert!(exports > 20, "{exports} export! items found");
+}

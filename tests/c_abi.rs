@@ -102,8 +102,8 @@ fn c_program_calibrates_evaluates_and_gets_errors() {
 }
 
 /// What `dc_law_evaluate` can reach in the built library's machine code
-/// (src/ffi.rs, *Panics*): from the entry point through every direct call,
-/// jump and GOT call, not into `demcontact::ffi::fail` (the cold error path,
+/// (src/ffi/, *Panics*): from the entry point through every direct call,
+/// jump and GOT call, not into `demcontact::ffi::errors::fail` (the cold error path,
 /// which runs inside `catch_unwind`). Nothing reached may panic, unwind,
 /// allocate or lock; `core::panicking::panic_cannot_unwind` is allowed: it
 /// is the abort that Rust (>= 1.81) puts on the unwinding path of an
@@ -176,13 +176,13 @@ fn the_per_contact_path_cannot_panic_allocate_or_lock() {
         "dc_tangential_model_name",
         "dc_separation_name",
     ];
-    const COLD: &str = "demcontact::ffi::fail";
+    const COLD: &str = "demcontact::ffi::errors::fail";
     const ABORT_ON_UNWIND: &str = "core::panicking::panic_cannot_unwind";
     let mut todo: Vec<u64> = roots.iter().flat_map(|r| by_name(r)).collect();
     assert_eq!(todo.len(), roots.len(), "an export is missing from the disassembly");
     // `dc_law_evaluate` jumps through the law's entry point (one per
     // composed law), which a disassembly cannot follow: they are roots.
-    const ENTRY: &str = "demcontact::ffi::evaluate_entry";
+    const ENTRY: &str = "demcontact::ffi::contact::evaluate_entry";
     let entries = by_name(ENTRY);
     assert!(entries.len() >= 12, "{} per-law entry points found", entries.len());
     todo.extend(&entries);
@@ -292,4 +292,55 @@ fn cpp_program_uses_the_wrapper_from_threads() {
         assert!((e - 0.6).abs() < 2e-3, "{key}: {e}");
     }
     assert!((num(&out, "threads_restitution") - 0.3).abs() < 2e-3);
+}
+
+/// The header's inline `dc_pair_set_bodies` (what C and C++ hosts call per
+/// contact) and the core's `pair::effective_radius`/`effective_mass` give
+/// the same bits on a grid of radii and masses: walls (inf), concave walls
+/// (negative radius), subnormal and huge values.
+#[test]
+fn the_headers_pair_formula_is_the_cores_bit_for_bit() {
+    let exe_dir = std::env::temp_dir().join(format!("demcontact-abi-bodies-{}", std::process::id()));
+    std::fs::create_dir_all(&exe_dir).unwrap();
+    let exe = exe_dir.join("pair_bodies");
+    let status = Command::new("cc")
+        .args(["-O2", "-std=c99", "-Wall", "-Wextra", "-Werror"])
+        .arg(root().join("tests/c/pair_bodies.c"))
+        .arg(format!("-I{}", root().join("include").display()))
+        .arg("-lm")
+        .arg("-o")
+        .arg(&exe)
+        .status()
+        .expect("cc not found");
+    assert!(status.success(), "cc failed on tests/c/pair_bodies.c");
+    let out = Command::new(&exe).output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let mut lines = 0;
+    for line in text.lines() {
+        let x: Vec<f64> = line
+            .split(' ')
+            .map(|h| f64::from_bits(u64::from_str_radix(h, 16).unwrap()))
+            .collect();
+        let r = demcontact::pair::effective_radius(x[0], x[2]);
+        let m = demcontact::pair::effective_mass(x[1], x[3]);
+        assert_eq!(
+            x[4].to_bits(),
+            r.to_bits(),
+            "R* of {} and {}: C {} core {r}",
+            x[0],
+            x[2],
+            x[4]
+        );
+        assert_eq!(
+            x[5].to_bits(),
+            m.to_bits(),
+            "m* of {} and {}: C {} core {m}",
+            x[1],
+            x[3],
+            x[5]
+        );
+        lines += 1;
+    }
+    assert_eq!(lines, 17 * 17 - 1, "every grid point printed");
 }

@@ -278,9 +278,9 @@ fn names(f: Fun) -> Vec<&'static str> {
 /// A message buffer filled with 0x55, to see whether and what a call writes
 /// (common::c_abi::error is empty).
 fn error() -> dc_error {
-    dc_error {
-        message: [0x55; DC_ERROR_MESSAGE_CAPACITY],
-    }
+    let mut e = dc_error::EMPTY;
+    e.message = [0x55; DC_ERROR_MESSAGE_CAPACITY];
+    e
 }
 
 /// The message, if it is NUL-terminated UTF-8 within the buffer.

@@ -1,8 +1,8 @@
-//! include/demcontact.h against src/ffi.rs: every function's signature, every
+//! include/demcontact.h against src/ffi/: every function's signature, every
 //! struct's layout and every constant (bindgen reads the header in build.rs;
 //! run with `--features header-check`). The header is the one list: build.rs
 //! generates the lists walked here from it (`header_items.rs`), and the
-//! reverse checks read src/ffi.rs, so an item added on either side alone
+//! reverse checks read src/ffi/, so an item added on either side alone
 //! fails a test.
 #![cfg(feature = "header-check")]
 #![allow(
@@ -56,19 +56,48 @@ fn names_after<'a>(text: &'a str, prefix: &str) -> Vec<&'a str> {
     names
 }
 
-const FFI_RS: &str = include_str!("../src/ffi.rs");
+/// The C ABI's source: every file of src/ffi/.
+const FFI_RS: &str = concat!(
+    include_str!("../src/ffi/mod.rs"),
+    include_str!("../src/ffi/args.rs"),
+    include_str!("../src/ffi/errors.rs"),
+    include_str!("../src/ffi/names.rs"),
+    include_str!("../src/ffi/parameters.rs"),
+    include_str!("../src/ffi/law.rs"),
+    include_str!("../src/ffi/pair.rs"),
+    include_str!("../src/ffi/contact.rs"),
+);
+
+/// The exported functions of src/ffi/: the items of `export!` (its arms
+/// `guarded fn`, `total fn`, `total unsafe fn`, `hot fn`) and the three
+/// exports per enumeration that `names!` generates from its rows.
+fn exported_functions() -> Vec<&'static str> {
+    let mut out = Vec::new();
+    for arm in ["guarded fn ", "total fn ", "total unsafe fn ", "hot fn "] {
+        out.extend(names_after(FFI_RS, arm).into_iter().filter(|n| n.starts_with("dc_")));
+    }
+    let rows = FFI_RS.split("\nnames! {").nth(1).expect("the names! invocation");
+    let rows = &rows[..rows.find("\n}").unwrap()];
+    for word in rows.split(|c: char| !(c.is_alphanumeric() || c == '_')) {
+        if word.starts_with("dc_") && ["_count", "_name", "_from_name"].iter().any(|s| word.ends_with(s)) {
+            out.push(word);
+        }
+    }
+    out.sort();
+    out.dedup();
+    out
+}
 
 #[test]
 fn every_header_function_has_the_rust_signature() {
     let mut header: Vec<&str> = for_each_function!(signature).to_vec();
     header.sort();
     assert!(header.len() >= 20, "bindgen found only {header:?} in the header");
-    // ... and every exported function of src/ffi.rs is in the header.
-    let mut rust = names_after(FFI_RS, "extern \"C\" fn ");
-    rust.retain(|n| n.starts_with("dc_"));
+    // ... and every exported function of src/ffi/ is in the header.
+    let rust = exported_functions();
     assert_eq!(
         rust, header,
-        "extern \"C\" functions of src/ffi.rs vs declarations of the header"
+        "exported functions of src/ffi/ vs declarations of the header"
     );
 }
 
@@ -105,7 +134,7 @@ fn structs_have_the_rust_layout() {
         checked.contains(&"dc_contact") && checked.contains(&"dc_law_config"),
         "{checked:?}"
     );
-    // Every C type of src/ffi.rs (a struct or an alias of one) is declared
+    // Every C type of src/ffi/ (a struct or an alias of one) is declared
     // in the header; the structs among them were checked above.
     let header = include_str!("../include/demcontact.h");
     let mut rust = names_after(FFI_RS, "pub struct ");
@@ -113,7 +142,7 @@ fn structs_have_the_rust_layout() {
     for name in rust.iter().filter(|n| n.starts_with("dc_")) {
         assert!(
             header.contains(&format!("}} {name};")) || header.contains(&format!(" {name};")),
-            "{name} of src/ffi.rs is not declared in include/demcontact.h"
+            "{name} of src/ffi/ is not declared in include/demcontact.h"
         );
     }
 }
@@ -133,16 +162,16 @@ fn constants_agree() {
         constants.len()
     );
     for (c, rust, name) in constants {
-        assert_eq!(c, rust, "{name}: header vs src/ffi.rs");
+        assert_eq!(c, rust, "{name}: header vs src/ffi/");
     }
-    // Every constant src/ffi.rs defines by hand is in the header (the
+    // Every constant src/ffi/ defines by hand is in the header (the
     // DC_NORMAL_* of the model registry: tests/model_registry.rs).
     let header: Vec<&str> = constants.iter().map(|(_, _, n)| *n).collect();
     for name in names_after(FFI_RS, "pub const ") {
         if name.starts_with("DC_") {
             assert!(
                 header.contains(&name),
-                "{name} of src/ffi.rs is not #defined in include/demcontact.h"
+                "{name} of src/ffi/ is not #defined in include/demcontact.h"
             );
         }
     }

@@ -19,8 +19,8 @@
 
 use demcontact::ffi::{
     dc_contact, dc_error, dc_law, dc_law_config, dc_law_config_default, dc_law_evaluate, dc_law_free, dc_law_new,
-    dc_pair, dc_pair_from_spheres, DC_DAMPING_RESTITUTION, DC_ERROR_MESSAGE_CAPACITY, DC_FLAG_RELEASED,
-    DC_NORMAL_LINEAR, DC_NORMAL_TSUJI, DC_OK, DC_SEPARATION_FORCE, DC_SEPARATION_OVERLAP,
+    dc_pair, dc_pair_from_spheres, DC_DAMPING_RESTITUTION, DC_FLAG_RELEASED, DC_NORMAL_LINEAR, DC_NORMAL_TSUJI, DC_OK,
+    DC_SEPARATION_FORCE, DC_SEPARATION_OVERLAP,
 };
 use demcontact::scene::{
     cyclic_load_on_wall, kicked_prestress, static_overlap, tangent_stiffness, Column, CyclicLoad, CyclicResult, Load,
@@ -280,9 +280,7 @@ fn linear_overlap_criterion_is_the_leapfrogs_exact_steady_state() {
 /// how many steps the contact was force-released.
 fn ratchet_through_c_abi(cfg: &dc_law_config, load: &CyclicLoad, core: &CyclicResult) -> (Vec<f64>, usize) {
     let b = bead();
-    let mut err = dc_error {
-        message: [0; DC_ERROR_MESSAGE_CAPACITY],
-    };
+    let mut err = dc_error::EMPTY;
     let mut pair = dc_pair {
         effective_mass: 0.0,
         effective_radius: 0.0,

@@ -25,9 +25,7 @@ fn message(err: &dc_error) -> String {
 }
 
 fn new_error() -> dc_error {
-    dc_error {
-        message: [0; DC_ERROR_MESSAGE_CAPACITY],
-    }
+    dc_error::EMPTY
 }
 
 /// The law's exponents and damper scale: spring ξ^p, damper D ξ^q ξ' with

@@ -93,10 +93,18 @@ const demcontact::host::Names& ip2_names() {
   static const std::string law = p + "law", sep = p + "separation", tan = p + "tangential", en = p + "en",
                            kn = p + "kn", v = p + "referenceSpeed", ks = p + "ks", td = p + "tangentialDamping",
                            vmax = p + "maxImpactSpeed", tc = p + "tc", et = p + "et";
-  static const demcontact::host::Names names = {law.c_str(), sep.c_str(), tan.c_str(), en.c_str(),
-                                                kn.c_str(),  v.c_str(),   ks.c_str(),  td.c_str(),
-                                                vmax.c_str(), true,       false,      tc.c_str(),
-                                                et.c_str()};
+  static const demcontact::host::Names names = [&] {
+    demcontact::host::Names n = {law.c_str(),  sep.c_str(), tan.c_str(), en.c_str(), kn.c_str(),
+                                 v.c_str(),    ks.c_str(),  td.c_str(),  vmax.c_str(), true,
+                                 false,        tc.c_str(),  et.c_str(),  dc_dialect()};
+    n.dialect.host = DC_HOST_YADE;
+    n.dialect.units = DC_UNITS_SI;
+    n.dialect.quoted = 1;
+    n.dialect.prefix = p.c_str();
+    for (const char*& line : n.dialect.lines) line = kIp2Name;
+    n.dialect.time_step = "O.dt";
+    return n;
+  }();
   return names;
 }
 
@@ -113,6 +121,7 @@ const dc_law* law_for(const dc_law_config& config, std::string& why) {
   s.normal_model = config.normal_model;
   s.separation = config.separation;
   s.tangential_model = config.tangential_model;
+  s.tangential_named = true;  // the Ip2's tangential (default 'mindlin')
   s.restitution = config.damping_value;
   s.normal_stiffness = config.normal_stiffness;
   s.reference_speed = config.reference_speed;

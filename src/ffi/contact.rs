@@ -1,14 +1,28 @@
 //! The per-contact call: `dc_law_evaluate` (the hot path) and its batch
 //! form.
 
+use super::args::{non_null, non_null_mut};
 use super::errors::{dc_error, dc_status, fail, DC_OK};
-use super::law::dc_law;
-use super::{dc_contact, dc_contact_state, dc_force, dc_pair, non_null, non_null_mut};
+use super::{dc_contact, dc_contact_state, dc_force, dc_pair};
 use crate::error::Error;
-use crate::law::{Contact, ContactForce, ContactLaw};
+use crate::law::{Contact, ContactForce, ContactLaw, Law};
 use crate::model::{Composed, Damping, HeldBy, Spring};
 use crate::pair::Pair;
 use crate::tangential::{HeldByOption, Tangential};
+
+/// `dc_law`: the opaque handle.
+pub struct dc_law {
+    pub(crate) law: Law,
+    /// Entry point of `dc_law_evaluate` for this law's parts.
+    pub(crate) evaluate: EvaluateFn,
+}
+
+impl dc_law {
+    pub(crate) fn new(law: Law) -> dc_law {
+        let evaluate = crate::law::dispatch_parts!(&law, n, t => entry_point(n, t));
+        dc_law { law, evaluate }
+    }
+}
 
 export! {
     /// Per-contact entry point. Kept lean: pointer checks, then a tail call

@@ -2,7 +2,7 @@
 //! boundary's [`guard`], and messages in a host's words
 //! (`dc_error_render`, from the error's data and the host's `dc_dialect`).
 
-use super::{copy_text, non_null, non_null_mut, string_arg};
+use super::args::{copy_text, non_null, non_null_mut, string_arg};
 use crate::error::Error;
 use crate::parameter::words::{Dialect, Units};
 use crate::parameter::{Host, Parameter, Range, Rule, RuleError};

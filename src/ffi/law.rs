@@ -2,11 +2,13 @@
 //! built from, the opaque `dc_law`, its calibration, time step and
 //! properties.
 
+use super::args::{non_null, non_null_mut};
+pub use super::contact::dc_law;
 use super::errors::dc_error;
 use super::names::{dc_integration, dc_normal_model, dc_separation, dc_tangential_model};
 use super::names::{DC_TANGENTIAL_LINEAR, DC_TANGENTIAL_MINDLIN, DC_TANGENTIAL_NONE};
 use super::parameters::dc_values;
-use super::{dc_pair, dc_stiffness, non_null, non_null_mut};
+use super::{dc_pair, dc_stiffness};
 use crate::error::{shown, Error};
 use crate::law::{DampingSpec, Integration, Law, LawConfig, NormalModel, Separation, TangentialModel};
 
@@ -32,20 +34,6 @@ pub struct dc_law_config {
     pub contact_time: f64,
     pub tangential_restitution: f64,
     pub integration: dc_integration,
-}
-
-/// `dc_law`: the opaque handle.
-pub struct dc_law {
-    pub(crate) law: Law,
-    /// Entry point of `dc_law_evaluate` for this law's parts.
-    pub(crate) evaluate: super::contact::EvaluateFn,
-}
-
-impl dc_law {
-    pub(crate) fn new(law: Law) -> dc_law {
-        let evaluate = crate::law::dispatch_parts!(&law, n, t => super::contact::entry_point(n, t));
-        dc_law { law, evaluate }
-    }
 }
 
 pub(crate) fn normal_model(v: dc_normal_model) -> Result<NormalModel, Error> {
@@ -242,6 +230,17 @@ export! {
 }
 
 export! {
+    /// The configuration a law was composed from (after the parameter
+    /// rules: the tangential model a friction switched on, the elastic form
+    /// of e = 1), e.g. for a host to recognise a law it has already built.
+    guarded fn dc_law_get_config(law: *const dc_law, config: *mut dc_law_config, err: *mut dc_error) [err] {
+        let law = &non_null(law, "law")?.law;
+        *non_null_mut(config, "config")? = dc_law_config::from(law.config());
+        Ok(())
+    }
+}
+
+export! {
     total unsafe fn dc_law_free(law: *mut dc_law) -> () [or ()] {
         if !law.is_null() {
             drop(Box::from_raw(law));
@@ -312,10 +311,22 @@ export! {
 export! {
     /// `dc_law_check_timestep`: a host's time step against the stable step
     /// of the law's contacts of `pair` at the law's `max_impact_speed`
-    /// ([`Law::check_timestep`]): `DC_UNSTABLE` with the numbers as data.
-    guarded fn dc_law_check_timestep(law: *const dc_law, pair: *const dc_pair, dt: f64, err: *mut dc_error) [err] {
+    /// ([`Law::check_timestep`]), or at `max_impact_speed` if it is not 0:
+    /// `DC_UNSTABLE` with the numbers as data.
+    guarded fn dc_law_check_timestep(
+        law: *const dc_law,
+        pair: *const dc_pair,
+        dt: f64,
+        max_impact_speed: f64,
+        err: *mut dc_error
+    ) [err] {
         let law = &non_null(law, "law")?.law;
-        law.check_timestep(non_null(pair, "pair")?, dt)
+        let pair = non_null(pair, "pair")?;
+        if max_impact_speed == 0.0 {
+            law.check_timestep(pair, dt)
+        } else {
+            law.check_timestep_at(pair, dt, max_impact_speed)
+        }
     }
 }
 

@@ -1,10 +1,11 @@
 //! Pair constants: from two spheres, from two bodies' parameter values, and
 //! checked against a law.
 
+use super::args::{non_null, non_null_mut};
+use super::dc_pair;
 use super::errors::dc_error;
 use super::law::dc_law;
 use super::parameters::dc_values;
-use super::{dc_pair, non_null, non_null_mut};
 use crate::error::Error;
 use crate::pair::{Body, Pair};
 

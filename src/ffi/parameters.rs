@@ -2,9 +2,9 @@
 //! host reads to build its keyword tables, its messages and its docs, and
 //! the values it gives a law.
 
+use super::args::{copy_text, non_null, non_null_mut, string_arg};
 use super::errors::{dc_error, dc_host, dc_range, host_of};
 use super::names::name_of;
-use super::{copy_text, non_null, non_null_mut, string_arg};
 use crate::error::Error;
 use crate::law::TangentialModel;
 use crate::model::{Integration, NormalModel, Separation};

@@ -282,7 +282,7 @@ macro_rules! table {
     ($( $(#[$doc:meta])* $Const:ident = $index:literal, $cname:ident => $row:expr );+ $(;)?) => {
         /// The parameters by name (constants of [`Parameter`]).
         pub mod id {
-            use super::Parameter;
+            use crate::parameter::table::Parameter;
             $( $(#[$doc])* pub const $Const: Parameter = Parameter($index); )+
         }
         /// The C ABI's `DC_PARAMETER_*` constants (`dc_parameter`).

@@ -9,9 +9,7 @@ use std::ptr::null_mut;
 
 /// An empty message buffer.
 pub fn error() -> dc_error {
-    dc_error {
-        message: [0; DC_ERROR_MESSAGE_CAPACITY],
-    }
+    dc_error::EMPTY
 }
 
 /// The NUL-terminated message in `e`.

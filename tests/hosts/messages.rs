@@ -8,22 +8,31 @@
 /// digits, `_`, `.` or `[k]` other than the time `t`, or a table entry
 /// `name i j = value`.
 pub fn names_a_parameter(msg: &str) -> bool {
-    msg.match_indices(" = ").any(|(at, _)| {
-        let mut head = &msg[..at];
-        while let Some(p) = head.rfind(' ') {
-            let index = &head[p + 1..];
-            if index.is_empty() || !index.chars().all(|c| c.is_ascii_digit()) {
-                break;
-            }
-            head = &head[..p];
-        }
-        let name: String = head
+    // "law linear needs stiffness: ...": a missing parameter, by its name
+    let needs = msg.match_indices(" needs ").any(|(at, w)| {
+        let name: String = msg[at + w.len()..]
             .chars()
-            .rev()
-            .take_while(|c| c.is_ascii_alphanumeric() || "_.[]".contains(*c))
+            .take_while(|c| c.is_ascii_alphanumeric() || "_.".contains(*c))
             .collect();
-        !name.is_empty() && name != "t" && name.chars().any(|c| c.is_ascii_alphabetic())
-    })
+        name.chars().any(|c| c.is_ascii_alphabetic())
+    });
+    needs
+        || msg.match_indices(" = ").any(|(at, _)| {
+            let mut head = &msg[..at];
+            while let Some(p) = head.rfind(' ') {
+                let index = &head[p + 1..];
+                if index.is_empty() || !index.chars().all(|c| c.is_ascii_digit()) {
+                    break;
+                }
+                head = &head[..p];
+            }
+            let name: String = head
+                .chars()
+                .rev()
+                .take_while(|c| c.is_ascii_alphanumeric() || "_.[]".contains(*c))
+                .collect();
+            !name.is_empty() && name != "t" && name.chars().any(|c| c.is_ascii_alphabetic())
+        })
 }
 
 /// A solver's internals in a message: its time variable or its step control.
