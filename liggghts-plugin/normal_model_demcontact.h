@@ -61,8 +61,10 @@
 #include "comm.h"
 #include "contact_models.h"
 #include "error.h"
+#include "fix_property_global.h"
 #include "force.h"
 #include "global_properties.h"
+#include "modify.h"
 #include "neighbor.h"
 #include "settings.h"
 #include "surface_model_default.h"
@@ -206,8 +208,32 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     registry.connect("poissonsRatio", poisson_, caller);
     registry.connect("coefficientRestitution", restitution_, caller);
     if (friction_) registry.connect("coefficientFriction", friction_coeff_, caller);
+    else refuse_unused_friction(registry.max_type(), caller);
     build_laws(registry.max_type());
     check_timestep();
+  }
+
+  /* `tangential off` beside a coefficientFriction > 0 of the deck: that
+     friction would not act, which is refused (every host's rule: a given
+     friction is never ignored), naming the keyword that switches it on. */
+  void refuse_unused_friction(int ntypes, const char *caller) {
+    Fix *f = modify->find_fix_property("coefficientFriction", "property/global", "peratomtypepair", ntypes, ntypes,
+                                       caller, false);
+    if (!f) return;
+    FixPropertyGlobal *g = static_cast<FixPropertyGlobal *>(f);
+    for (int i = 0; i < ntypes; ++i)
+      for (int j = 0; j < ntypes; ++j) {
+        const double mu = g->compute_array(i, j);
+        if (mu > 0.0) {
+          char buf[512];
+          snprintf(buf, sizeof(buf),
+                   "%s: coefficientFriction = %g (atom types %d and %d) is given but tangential off makes the "
+                   "contacts frictionless: use tangential history for the friction to act, or set "
+                   "coefficientFriction to 0",
+                   caller, mu, i + 1, j + 1);
+          error->all(FLERR, buf);
+        }
+      }
   }
 
   double stressStrainExponent() { return demcontact::host::stress_strain_exponent(law_kind_); }

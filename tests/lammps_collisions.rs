@@ -383,15 +383,20 @@ fn bad_keywords_stop_with_messages_naming_them() {
             "demcontact max_impact_speed 0",
             "max_impact_speed = 0 is invalid: allowed range (0, inf)",
         ),
-        ("style", "demcontact law linear", "stiffness = 0 is invalid"),
+        ("style", "demcontact law linear", "law linear needs stiffness"),
         (
             "style",
             "demcontact stiffness 5",
-            "stiffness = 5 is not a parameter of law tsuji",
+            "stiffness = 5 is not used by law tsuji",
         ),
         ("style", "demcontact colour red", "unknown keyword colour"),
         ("e", "1.5", "restitution = 1.5 is invalid: allowed range (0, 1]"),
-        ("poisson", "0.7", "poisson_ratio"),
+        ("poisson", "0.7", "poisson_ratio = 0.7 is invalid"),
+        (
+            "style",
+            "demcontact tangential none",
+            "friction = 0.5 is given but tangential none makes the contacts frictionless",
+        ),
         ("mu", "-0.5", "friction = -0.5 is invalid"),
         (
             "dt",
@@ -457,7 +462,7 @@ fn bad_wall_keywords_stop_with_messages_naming_them() {
             "1e-4,5e8",
             "timestep = 0.0001 s is too large for a stable integration of the wall contact",
         ),
-        ("dt", "0", "timestep = 0 s: the time step must be finite and > 0"),
+        ("dt", "0", "timestep = 0: the time step must be finite and > 0"),
     ];
     for (k, (var, value, expect)) in bad.iter().enumerate() {
         let dir = scratch(&format!("badwall{k}"));

@@ -90,11 +90,13 @@ fn a_sphere_on_a_vibrated_floor() {
         ("tsuji", NormalModel::Tsuji),
         ("viscoelastic reference_speed 0.1", NormalModel::Viscoelastic),
     ] {
+        // frictionless: a given friction with tangential none is refused
         let keywords = format!("law {name} separation force tangential none");
         let f = |x: f64| format!("{x:e}");
         let run = vibrate(
             &keywords,
             &[
+                ("mu", "0".into()),
                 ("r", f(r)),
                 ("rho", f(rho)),
                 ("young", f(young)),

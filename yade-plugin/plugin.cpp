@@ -735,8 +735,8 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
   dc_error err;
   // the core's names (every model it has) and its message for an unknown one,
   // under the attribute that gave the name
-  auto name = [&](dc_status status, const char* attr, const std::string& value) {
-    if (status != DC_OK) throw std::invalid_argument(std::string(attr) + " = '" + value + "': " + err.message);
+  auto name = [&](dc_status status, const char*, const std::string&) {
+    if (status != DC_OK) throw std::invalid_argument(demcontact::host::render(err, n));
   };
   name(dc_normal_model_from_name(prm.law_name.c_str(), &c.normal_model, &err), n.normal_model, prm.law_name);
   name(dc_separation_from_name(prm.separation_name.c_str(), &c.separation, &err), n.separation,
@@ -877,6 +877,15 @@ dc_law_config Ip2_FrictMat_FrictMat_DemContactPhys::pair_config(const FrictMat* 
            ? std::tan(prm.frictAngle.at((std::string(kIp2Name) + ".frictAngle").c_str(), i1, i2, f1->frictionAngle,
                                         f2->frictionAngle))
            : demcontact::host::mixed_friction(f1->frictionAngle, f2->frictionAngle);
+  // a given friction is never ignored (the rule of every host)
+  if (c.tangential_model == DC_TANGENTIAL_NONE && mu > 0.0) {
+    std::ostringstream s;
+    s << n.tangential_model << " = 'none' makes the contacts frictionless, but the friction of this pair of "
+      << "materials is tan(frictionAngle) = " << mu << ": set " << n.tangential_model
+      << " = 'mindlin' (or 'linear') for the friction to act, or give the materials frictionAngle = 0 (or "
+      << kIp2Name << ".frictAngle = 0)";
+    throw std::invalid_argument(s.str());
+  }
   return c;
 }
 

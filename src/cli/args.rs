@@ -28,6 +28,9 @@ pub enum Command {
     Stability(StabilityArgs),
     /// Everything in one folder: report.md with tables and SVG plots.
     Report(ReportArgs),
+    /// The parameter table in a host's names, as Markdown (the host docs'
+    /// parameter tables are this output).
+    Parameters(ParametersArgs),
 }
 
 /// The `--model` values: the registry's names (src/model/mod.rs), each with
@@ -397,4 +400,11 @@ mod tests {
         let r = Cli::try_parse_from(["demcontact", "collide", "--model", "linear", "--separation", "force"]);
         assert!(r.is_err());
     }
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct ParametersArgs {
+    /// Whose names: core, liggghts, yade or lammps
+    #[arg(long, value_name = "HOST", default_value = "core", value_parser = ["core", "liggghts", "yade", "lammps"])]
+    pub host: String,
 }

@@ -8,6 +8,7 @@ pub mod args;
 pub mod calibrate;
 pub mod collide;
 pub mod error;
+pub mod parameters;
 pub mod report;
 pub mod stability;
 pub mod table;
@@ -23,5 +24,6 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
         Command::Accuracy(a) => accuracy::run(a),
         Command::Stability(a) => stability::run(a),
         Command::Report(a) => report::run(a),
+        Command::Parameters(a) => Ok(parameters::run(a)),
     }
 }

@@ -114,6 +114,18 @@ impl Dialect<'static> {
     };
 }
 
+impl Dialect<'static> {
+    /// The names of `host` (its own units aside: SI), as its doc's parameter
+    /// table shows them ([`Dialect::markdown_table`]).
+    pub fn of_host(host: Host) -> Dialect<'static> {
+        Dialect {
+            host,
+            quoted: host == Host::Yade,
+            ..Dialect::CORE
+        }
+    }
+}
+
 impl Dialect<'_> {
     /// The host's name of `p` (its core name where the host has none).
     pub fn name(&self, p: Parameter) -> String {
