@@ -23,6 +23,10 @@ const HEADERS: &[&str] = &[
     "../support/mpi_paths.rs",
     "../support/plugin_link.rs",
     "pair_demcontact.h",
+    "fix_wall_gran_demcontact.h",
+    "deck_keywords.h",
+    "run_warnings.h",
+    "../cpp/demcontact_validity.hpp",
     "../include/demcontact.h",
     "../cpp/demcontact_host.hpp",
 ];

@@ -10,6 +10,11 @@
 // and the particles for this contact, as in LAMMPS's fix wall/gran
 // hertz/material; R* is the particle radius for a plane and r R/(R - r) for
 // the inside of a cylinder of radius R (a concave Hertz contact).
+// A wall acts on one side only: a plane on the side between lo and hi, the
+// zcylinder on its inside (post_force). At the end of every run the fix
+// warns of contacts whose overlap reached R*; at the first impact faster
+// than max_impact_speed, and at init when the pair style is not demcontact
+// (the particles then follow another law than the walls), it warns once.
 
 #include "fix_wall_gran_demcontact.h"
 
@@ -17,13 +22,16 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
 
 #include "deck_keywords.h"
+#include "run_warnings.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -58,10 +66,16 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
       state_doubles_(0),
       fix_rigid_(nullptr),
       mass_rigid_(nullptr),
-      nmax_rigid_(0) {
+      nmax_rigid_(0),
+      warned_impact_(false),
+      warned_pair_(false) {
   if (!atom->sphere_flag) error->all(FLERR, std::string(WHO) + " requires atom style sphere");
   restart_peratom = 1;
   create_attribute = 1;
+  // the contact states as a per-atom array (f_ID[k] in variables, dumps and
+  // computes): DC_CONTACT_STATE_DOUBLES columns per wall
+  peratom_flag = 1;
+  peratom_freq = 1;
   double e = 0.0, mu = 0.0;
   int k = 3;
   bool have_wall = false;
@@ -149,6 +163,7 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
 
   nwalls_ = style_ == ZCYLINDER ? 1 : (has_lo_ ? 1 : 0) + (has_hi_ ? 1 : 0);
   state_doubles_ = nwalls_ * DC_CONTACT_STATE_DOUBLES;
+  size_peratom_cols = state_doubles_;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -176,9 +191,26 @@ void FixWallGranDemContact::init() {
       break;
     }
   check_timestep();
+  // the particles' contacts with each other follow the pair style's law:
+  // another one than the walls' unless it is demcontact
+  if (!warned_pair_ && force->pair && !force->pair_match("demcontact", 1)) {
+    warned_pair_ = true;
+    if (comm->me == 0)
+      error->warning(FLERR, demcontact_lammps::two_laws_message(
+                                std::string(WHO) + " " + id,
+                                std::string("pair_style ") + force->pair_style +
+                                    " computes the contacts between the particles with its own law",
+                                "pair_style demcontact with the same law keywords"));
+  }
+  deep_.reset();
 }
 
 void FixWallGranDemContact::setup(int vflag) { post_force(vflag); }
+
+// Once per run: the contacts whose overlap reached R* (every rank's).
+void FixWallGranDemContact::post_run() {
+  demcontact_lammps::warn_deep_overlaps(lmp, deep_, std::string(WHO) + " " + id);
+}
 
 // The stable step of the smallest atom of the group against the wall at
 // max_impact_speed (the wall is immovable: m* = m; R* that of contact()).
@@ -221,6 +253,17 @@ void FixWallGranDemContact::contact(int i, int wall, double delta, const double 
   if (fix_rigid_ && mass_rigid_ && mass_rigid_[i] > 0.0) m = mass_rigid_[i];
   p.effective_mass = m;
   p.effective_radius = R;
+  deep_.see(delta, R);
+  if (!warned_impact_) {
+    // the normal speed of the contact (largest at the impact on a wall at rest)
+    const double vn = std::fabs(c.relative_velocity[0] * n[0] + c.relative_velocity[1] * n[1] +
+                                c.relative_velocity[2] * n[2]);
+    if (vn > max_impact_speed_) {
+      warned_impact_ = true;
+      demcontact_lammps::warn_impact(lmp, WHO, vn, fmt::format("atom {} with wall {}", atom->tag[i], wall),
+                                     max_impact_speed_);
+    }
+  }
   dc_force out;
   dc_error err;
   dc_status st;
@@ -271,17 +314,22 @@ void FixWallGranDemContact::post_force(int) {
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double r = radius[i];
+    // A wall acts on one side: a plane on the side between lo and hi (gap
+    // >= 0, the distance of the centre from the plane), the zcylinder on its
+    // inside. A sphere whose centre is beyond the wall is not in contact
+    // with it and keeps no contact state; one on the wall's side touches it
+    // when the gap is below r, with the overlap r - gap (at most r).
     if (style_ == ZCYLINDER) {
       double *s = state_[i];
       const double rxy = std::sqrt(x[i][0] * x[i][0] + x[i][1] * x[i][1]);
-      const double delta = r - (cylinder_radius_ - rxy);
-      if (!(delta > 0.0) || rxy == 0.0) {
+      const double gap = cylinder_radius_ - rxy;
+      if (!(gap >= 0.0 && gap < r) || rxy == 0.0) {
         std::memset(s, 0, sizeof(double) * DC_CONTACT_STATE_DOUBLES);
         continue;
       }
       // the wall pushes the atom towards the axis
       const double n[3] = {-x[i][0] / rxy, -x[i][1] / rxy, 0.0};
-      contact(i, 0, delta, n, vwall, cylinder_contact_radius(r), advance, s);
+      contact(i, 0, r - gap, n, vwall, cylinder_contact_radius(r), advance, s);
       continue;
     }
     const int a = static_cast<int>(style_);
@@ -291,13 +339,12 @@ void FixWallGranDemContact::post_force(int) {
       double *s = state_[i] + w * DC_CONTACT_STATE_DOUBLES;
       const double wall = (side == 0 ? lo_ : hi_) + offset;
       const double gap = side == 0 ? x[i][a] - wall : wall - x[i][a];
-      const double delta = r - gap;
-      if (!(delta > 0.0)) {
+      if (!(gap >= 0.0 && gap < r)) {
         std::memset(s, 0, sizeof(double) * DC_CONTACT_STATE_DOUBLES);
       } else {
         double n[3] = {0.0, 0.0, 0.0};
         n[a] = side == 0 ? 1.0 : -1.0;
-        contact(i, w, delta, n, vwall, r, advance, s);
+        contact(i, w, r - gap, n, vwall, r, advance, s);
       }
       w++;
     }
@@ -308,7 +355,10 @@ void FixWallGranDemContact::post_force(int) {
 
 double FixWallGranDemContact::memory_usage() { return static_cast<double>(atom->nmax) * state_doubles_ * sizeof(double); }
 
-void FixWallGranDemContact::grow_arrays(int nmax) { memory->grow(state_, nmax, state_doubles_, "wall/gran/demcontact:state"); }
+void FixWallGranDemContact::grow_arrays(int nmax) {
+  memory->grow(state_, nmax, state_doubles_, "wall/gran/demcontact:state");
+  array_atom = state_;
+}
 
 void FixWallGranDemContact::copy_arrays(int i, int j, int) {
   for (int m = 0; m < state_doubles_; m++) state_[j][m] = state_[i][m];

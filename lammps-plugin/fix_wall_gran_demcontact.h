@@ -4,7 +4,8 @@
 // own).
 //
 // What this shim owns: LAMMPS's fix syntax, the wall geometry and motion
-// (xplane/yplane/zplane with lo and hi, zcylinder; wiggle and shear), the
+// (xplane/yplane/zplane with lo and hi, zcylinder; wiggle and shear; the
+// side a wall acts on), the
 // per-atom contact state (grown, exchanged with migrating atoms and saved in
 // restart files with the atom) and the force and torque on the atom. The
 // law, its parameter rules and messages are the core's (cpp/demcontact_host.hpp).
@@ -17,6 +18,7 @@
 #include "fix.h"
 
 #include "../cpp/demcontact_host.hpp"
+#include "../cpp/demcontact_validity.hpp"
 
 namespace LAMMPS_NS {
 
@@ -28,6 +30,7 @@ class FixWallGranDemContact : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void post_run() override;
   double memory_usage() override;
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -65,6 +68,11 @@ class FixWallGranDemContact : public Fix {
   class Fix *fix_rigid_;
   double *mass_rigid_;
   int nmax_rigid_;
+
+  // contacts of this run whose overlap reached R* (warned at its end); the
+  // impact and pair style warnings are given once
+  demcontact::host::DeepOverlaps deep_;
+  bool warned_impact_, warned_pair_;
 
   void check_timestep();
   // R* of an atom of radius r inside the zcylinder: r R/(R - r) (a concave

@@ -8,10 +8,14 @@
 // E and nu belong to the atom types (every type in I and J gets them); e and
 // mu belong to the type pair, and a pair without its own takes the mean e and
 // the smaller mu of the two types' own pairs (I I and J J).
+// Warnings: at the end of every run, of the contacts whose overlap reached
+// R*; once, of the first impact faster than max_impact_speed, and at init of
+// a LAMMPS granular wall fix beside it (its walls follow another law).
 
 #include "pair_demcontact.h"
 
 #include "deck_keywords.h"
+#include "run_warnings.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -63,7 +67,39 @@ void PairDemContact::transfer_history(double *source, double *target) {
   for (int k = 0; k < size_history; k++) target[k] = k >= ft && k < ft + nft ? -source[k] : source[k];
 }
 
-PairDemContact::~PairDemContact() { free_laws(); }
+namespace {
+const char *const RUN_FIX = "DEMCONTACT_PAIR_RUN";
+}  // namespace
+
+PairDemContact::~PairDemContact() {
+  free_laws();
+  if (!copymode && modify->find_fix(RUN_FIX) >= 0) modify->delete_fix(RUN_FIX);
+}
+
+void FixDemContactPairRun::post_run() {
+  Pair *pair = force->pair_match("demcontact", 1);
+  if (pair) static_cast<PairDemContact *>(pair)->end_of_run();
+}
+
+// Once per run, collective (post_run is called on every rank).
+void PairDemContact::end_of_run() { demcontact_lammps::warn_deep_overlaps(lmp, deep_, WHO); }
+
+// A pair computed on two ranks (newton off, j a ghost) is counted by the
+// rank of the smaller tag only.
+void PairDemContact::deep_contact(int i, int j, double overlap, double effective_radius) {
+  if (force->newton_pair || j < atom->nlocal || atom->tag[i] < atom->tag[j])
+    deep_.record(overlap / effective_radius);
+}
+
+// A new contact: its normal speed is the impact speed.
+void PairDemContact::check_impact(int i, int j, const dc_contact &c) {
+  const double vn = std::fabs(c.relative_velocity[0] * c.normal[0] + c.relative_velocity[1] * c.normal[1] +
+                              c.relative_velocity[2] * c.normal[2]);
+  if (!(vn > max_impact_speed_)) return;
+  warned_impact_ = true;
+  demcontact_lammps::warn_impact(lmp, WHO, vn, fmt::format("atoms {} and {}", atom->tag[i], atom->tag[j]),
+                                 max_impact_speed_);
+}
 
 void PairDemContact::free_laws() {
   for (auto &p : pairs_) {
@@ -162,6 +198,24 @@ void PairDemContact::init_style() {
   for (int k = 0; k < modify->ncompute; k++)
     if (std::strcmp(modify->compute[k]->style, "pair/local") == 0) record_ = true;
   record_stale_ = true;
+  // LAMMPS's own granular wall fixes compute their contacts with their
+  // built-in models, not this law
+  if (!warned_walls_) {
+    for (int k = 0; k < modify->nfix; k++) {
+      const char *style = modify->fix[k]->style;
+      if (std::strcmp(style, "wall/gran") != 0 && std::strcmp(style, "wall/gran/region") != 0) continue;
+      warned_walls_ = true;
+      if (comm->me == 0)
+        error->warning(FLERR, demcontact_lammps::two_laws_message(
+                                  WHO,
+                                  fmt::format("fix {} ({}) computes its wall contacts with LAMMPS's own granular "
+                                              "model",
+                                              modify->fix[k]->id, style),
+                                  "fix wall/gran/demcontact for the walls"));
+    }
+  }
+  deep_.reset();
+  if (modify->find_fix(RUN_FIX) < 0) modify->add_fix(fmt::format("{} all {}", RUN_FIX, RUN_FIX));
 }
 
 void PairDemContact::build_law(int i, int j) {
@@ -340,6 +394,7 @@ void PairDemContact::compute(int eflag, int vflag) {
         for (int k = 0; k < size_history; k++) state[k] = 0.0;
         continue;
       }
+      const bool fresh = !touch[jj];
       touch[jj] = 1;
       dc_force out;
       dc_pair pair;
@@ -349,6 +404,9 @@ void PairDemContact::compute(int eflag, int vflag) {
       const double d[3] = {dx, dy, dz};
       if (evaluate(i, j, d, rsq, state, advance, out, pair, c, lever, &err) != DC_OK)
         report(i, j, pair, c, err.message);
+      if (__builtin_expect(c.overlap >= pair.effective_radius, 0))
+        deep_contact(i, j, c.overlap, pair.effective_radius);
+      if (__builtin_expect(fresh && !warned_impact_, 0)) check_impact(i, j, c);
       if (records) records[record_at[i] + jj] = out;
       double tor[3];
       demcontact::host::normal_cross_tangential(c.normal, out.tangential_force, tor);

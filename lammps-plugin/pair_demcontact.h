@@ -15,12 +15,14 @@
 #ifndef DEMCONTACT_PAIR_DEMCONTACT_H
 #define DEMCONTACT_PAIR_DEMCONTACT_H
 
+#include "fix.h"
 #include "pair_gran_hooke_history.h"
 
 #include <string>
 #include <vector>
 
 #include "../cpp/demcontact_host.hpp"
+#include "../cpp/demcontact_validity.hpp"
 
 namespace LAMMPS_NS {
 
@@ -41,6 +43,9 @@ class PairDemContact : public PairGranHookeHistory {
   void write_data_all(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
   void transfer_history(double *, double *) override;
+  /// The end of a run (FixDemContactPairRun): the warning of its contacts
+  /// whose overlap reached R*.
+  void end_of_run();
 
  private:
   // global law settings (pair_style keywords)
@@ -71,6 +76,13 @@ class PairDemContact : public PairGranHookeHistory {
   void index_records();
   std::string coeff_words(int i, int j) const;
 
+  // contacts of this run whose overlap reached R* (end_of_run); the impact
+  // and wall warnings are given once
+  demcontact::host::DeepOverlaps deep_;
+  bool warned_impact_ = false, warned_walls_ = false;
+  __attribute__((noinline, cold)) void deep_contact(int i, int j, double overlap, double effective_radius);
+  __attribute__((noinline, cold)) void check_impact(int i, int j, const dc_contact &contact);
+
   int ntypes_ = 0;
   int index(int i, int j) const { return i * (ntypes_ + 1) + j; }
   void grow(int ntypes);
@@ -80,6 +92,16 @@ class PairDemContact : public PairGranHookeHistory {
   void report(int i, int j, const dc_pair &pair, const dc_contact &contact, const char *message);
   dc_status evaluate(int i, int j, const double d[3], double rsq, double *state, bool advance, dc_force &out,
                      dc_pair &pair, dc_contact &contact, double lever[2], dc_error *err);
+};
+
+/// The pair style's hook at the end of every run (a pair style has none of
+/// its own): `fix DEMCONTACT_PAIR_RUN all DEMCONTACT_PAIR_RUN`, added by
+/// PairDemContact::init_style, calls end_of_run from post_run.
+class FixDemContactPairRun : public Fix {
+ public:
+  FixDemContactPairRun(class LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {}
+  int setmask() override { return 0; }
+  void post_run() override;
 };
 
 }  // namespace LAMMPS_NS

@@ -23,6 +23,7 @@ using namespace LAMMPS_NS;
 namespace {
 Pair *create_pair(LAMMPS *lmp) { return new PairDemContact(lmp); }
 Fix *create_wall(LAMMPS *lmp, int narg, char **arg) { return new FixWallGranDemContact(lmp, narg, arg); }
+Fix *create_pair_run(LAMMPS *lmp, int narg, char **arg) { return new FixDemContactPairRun(lmp, narg, arg); }
 }  // namespace
 
 /// 0 on success; otherwise a message in `why` (size `n`).
@@ -41,6 +42,7 @@ extern "C" int demcontact_lammps_register_impl(void *handle, char *why, size_t n
   }
   (*lmp->force->pair_map)["demcontact"] = &create_pair;
   (*lmp->modify->fix_map)["wall/gran/demcontact"] = &create_wall;
+  (*lmp->modify->fix_map)["DEMCONTACT_PAIR_RUN"] = &create_pair_run;
   return 0;
 }
 
@@ -66,5 +68,10 @@ extern "C" void lammpsplugin_init_impl(void *lmp, void *handle, void *regfunc) {
   plugin.name = "wall/gran/demcontact";
   plugin.info = "flat and cylindrical walls with the demcontact contact law";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &create_wall;
+  (*(lammpsplugin_regfunc) regfunc)(&plugin, lmp);
+  // the pair style's end-of-run hook (pair_demcontact.h)
+  plugin.name = "DEMCONTACT_PAIR_RUN";
+  plugin.info = "end-of-run warnings of pair_style demcontact (added by the pair style)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &create_pair_run;
   (*(lammpsplugin_regfunc) regfunc)(&plugin, lmp);
 }
