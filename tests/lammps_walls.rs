@@ -64,7 +64,6 @@ struct Outcome {
     v: [f64; 3],
     w: [f64; 3],
     state: Vec<f64>,
-    text: String,
 }
 
 #[derive(Clone, Copy, PartialEq, Debug)]
@@ -131,7 +130,6 @@ fn run_scene(style: Style, s: &Scene, tag: &str) -> Outcome {
         v: g(["vx", "vy", "vz"]),
         w: g(["wx", "wy", "wz"]),
         state,
-        text: t,
     }
 }
 
@@ -321,7 +319,7 @@ fn a_sphere_straddling_a_wall_from_beyond_is_not_in_contact() {
                 p.iter().map(|c| c.abs()).fold(0.0, f64::max)
             }
         };
-        if !(away(theirs.x) > away(s.x)) {
+        if away(theirs.x).partial_cmp(&away(s.x)) != Some(std::cmp::Ordering::Greater) {
             failures.push(format!(
                 "{wall}: LAMMPS's own wall did not push the sphere at {x:?} outwards: x {:?}",
                 theirs.x
@@ -337,6 +335,9 @@ fn a_sphere_straddling_a_wall_from_beyond_is_not_in_contact() {
     );
 }
 
+/// (wall, state columns, the sphere's start, its velocity, where it is moved)
+type MovedCase = (&'static str, usize, [f64; 3], [f64; 3], [f64; 3]);
+
 /// A sphere in a frictional contact with a wall (a tangential spring in its
 /// state), moved beyond the wall (its centre 0.2 m < r past it): one step
 /// later its wall state is zero, for
@@ -345,7 +346,7 @@ fn a_sphere_straddling_a_wall_from_beyond_is_not_in_contact() {
 fn a_sphere_moved_beyond_a_wall_has_no_wall_state() {
     let mut failures = Vec::new();
     // (wall, columns, the sphere's start, its velocity, where it is moved)
-    let cases: Vec<(&str, usize, [f64; 3], [f64; 3], [f64; 3])> = vec![
+    let cases: Vec<MovedCase> = vec![
         (
             "zplane 0.0 NULL",
             6,
