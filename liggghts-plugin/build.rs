@@ -21,7 +21,12 @@ use std::process::Command;
 const LIGGGHTS_INCLUDE: &str = "/usr/include/liggghts";
 
 // Paths relative to this package (cargo runs the build script there).
-const SOURCES: &[&str] = &["registration.cpp", "settings_access.cpp", "launcher.cpp"];
+const SOURCES: &[&str] = &[
+    "registration.cpp",
+    "settings_access.cpp",
+    "run_report.cpp",
+    "launcher.cpp",
+];
 
 const HEADERS: &[&str] = &[
     "normal_model_demcontact.h",
@@ -30,6 +35,7 @@ const HEADERS: &[&str] = &[
     "../include/demcontact.h",
     "../cpp/demcontact.hpp",
     "../cpp/demcontact_host.hpp",
+    "../cpp/demcontact_validity.hpp",
 ];
 
 /// Model kinds of LIGGGHTS's granular model system: file prefix and macro.

@@ -61,15 +61,20 @@
 #include "comm.h"
 #include "contact_models.h"
 #include "error.h"
+#include "fix_property_global.h"
+#include "fix_wall_gran.h"
 #include "force.h"
 #include "global_properties.h"
+#include "modify.h"
 #include "neighbor.h"
+#include "properties.h"
 #include "settings.h"
 #include "surface_model_default.h"
 #include "update.h"
 
 #include "demcontact.h"
 #include "demcontact_host.hpp"
+#include "demcontact_validity.hpp"
 
 namespace LIGGGHTS {
 namespace ContactModels {
@@ -92,6 +97,21 @@ namespace demcontact_liggghts {
 void register_enum_setting(Settings &settings, const char *name,
                            const std::vector<std::pair<std::string, int> > &options,
                            const char *default_option, int &target);
+
+/* The tally of contacts whose overlap reached R* of the model `who`, kept
+   by the fix `id` (style demcontact/run_report, created on the first call)
+   that warns once at the end of every run with the count over all ranks
+   and the largest overlap / R*, and starts the next run's tally at zero
+   (run_report.cpp). */
+demcontact::host::DeepOverlaps *run_tally(LAMMPS_NS::LAMMPS *lmp, const std::string &id,
+                                          const std::string &who);
+
+/* LIGGGHTS refuses a youngsModulus above this value [Pa] in SI units
+   (1e10 in CGS units, in its unit) unless the deck says `hard_particles
+   yes` (MODEL_PARAMS::createYoungsModulus, its message "youngsModulus <=
+   1e9 required for SI units"). */
+static const double LIGGGHTS_MAX_YOUNG_SI = 1e9;
+static const double LIGGGHTS_MAX_YOUNG_CGS = 1e10;
 
 /* Default of `max_impact_speed` [m/s]: the largest normal impact speed the
    time-step check at init assumes (docs/liggghts.md). */
@@ -136,6 +156,8 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
       : NormalModelBase(lmp, hsetup, c),
         cmb_(c),
+        hsetup_(hsetup),
+        deep_(NULL),
         law_kind_(DC_NORMAL_TSUJI),
         separation_(DC_SEPARATION_FORCE),
         integration_(DC_INTEGRATION_POINT),
@@ -196,6 +218,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
   void connectToProperties(PropertyRegistry &registry) {
     const char *caller = cmb_->is_wall() ? "fix wall/gran model demcontact"
                                          : "pair_style gran model demcontact";
+    check_hard_particles(registry.max_type());
     registry.registerProperty("youngsModulus", &MODEL_PARAMS::createYoungsModulus);
     registry.registerProperty("poissonsRatio", &MODEL_PARAMS::createPoissonsRatio);
     // No LIGGGHTS sanity check on e (it demands e > 0.05): the core checks
@@ -208,6 +231,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     if (friction_) registry.connect("coefficientFriction", friction_coeff_, caller);
     build_laws(registry.max_type());
     check_timestep();
+    deep_ = demcontact_liggghts::run_tally(lmp, run_report_id(), run_report_who());
   }
 
   double stressStrainExponent() { return demcontact::host::stress_strain_exponent(law_kind_); }
@@ -276,6 +300,9 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
       hist[demcontact_liggghts::HISTORY_LAST_STEP] = now;
       status = dc_law_evaluate(tp.law, &pair, &contact, reinterpret_cast<dc_contact_state *>(hist),
                                &out, NULL);
+      // outside every law's validity: counted, warned at the run's end
+      if (__builtin_expect(contact.overlap >= pair.effective_radius, 0))
+        count_deep(sidata, contact.overlap, pair.effective_radius);
     } else {
       // force only (setup, compute pair/gran/local): the state is not
       // advanced; a contact continues if the latest pass updated it
@@ -348,6 +375,64 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
 
   const char *who() const {
     return cmb_->is_wall() ? "fix wall/gran model demcontact" : "pair_style gran model demcontact";
+  }
+
+  /* The id of the wall fix (the model's contact-history owner is the fix
+     wall/gran), or "" for the pair style. */
+  std::string wall_id() const {
+    return cmb_->is_wall() ? std::string(static_cast<LAMMPS_NS::FixWallGran *>(hsetup_)->id) : std::string();
+  }
+  std::string run_report_id() const {
+    return cmb_->is_wall() ? "demcontact_run_report_wall_" + wall_id()
+                           : std::string("demcontact_run_report_pair");
+  }
+  std::string run_report_who() const {
+    return cmb_->is_wall() ? "fix " + wall_id() + " wall/gran model demcontact" : std::string(who());
+  }
+
+  /* A contact step whose overlap reached R*, counted once: a pair whose j
+     is a ghost atom is evaluated on both ranks (newton off), and counted by
+     the one holding the smaller atom id. */
+  __attribute__((noinline, cold)) void count_deep(const SurfacesIntersectData &sidata, double overlap,
+                                                  double effective_radius) {
+    if (!deep_) return;
+    if (!sidata.is_wall && sidata.j >= atom->nlocal && atom->tag[sidata.i] > atom->tag[sidata.j]) return;
+    deep_->see(overlap, effective_radius);
+  }
+
+  /* LIGGGHTS's own check refuses a youngsModulus above 1e9 Pa (SI) unless
+     the deck says `hard_particles yes`, with a message that names neither
+     the type nor the value; the shim reads the same fix property/global
+     before LIGGGHTS does and names them, the limit and the keyword. */
+  void check_hard_particles(int ntypes) {
+    if (atom->get_properties()->allow_hard_particles() || ntypes < 1) return;
+    double limit;
+    const char *units;
+    if (std::strcmp(update->unit_style, "si") == 0) {
+      limit = demcontact_liggghts::LIGGGHTS_MAX_YOUNG_SI;
+      units = "SI units (Pa)";
+    } else if (std::strcmp(update->unit_style, "cgs") == 0) {
+      limit = demcontact_liggghts::LIGGGHTS_MAX_YOUNG_CGS;
+      units = "CGS units (Ba)";
+    } else {
+      return;
+    }
+    // no such fix, or another length: LIGGGHTS's own message follows
+    LAMMPS_NS::Fix *fix =
+        modify->find_fix_property("youngsModulus", "property/global", "peratomtype", ntypes, 0, who(), false);
+    if (!fix) return;
+    LAMMPS_NS::FixPropertyGlobal *values = static_cast<LAMMPS_NS::FixPropertyGlobal *>(fix);
+    for (int t = 1; t <= ntypes; ++t) {
+      const double young = values->compute_vector(t - 1);
+      if (!(young > limit)) continue;
+      char buf[640];
+      snprintf(buf, sizeof(buf),
+               "%s: youngsModulus of atom type %d = %g is above %g, the largest LIGGGHTS accepts in %s "
+               "without the command 'hard_particles yes'; add the line 'hard_particles yes' to the deck "
+               "(before the first run) for stiff materials such as glass or steel",
+               who(), t, young, limit, units);
+      error->all(FLERR, buf);
+    }
   }
 
   /* The deck's names of the law's parameters, for the core's messages. */
@@ -590,6 +675,8 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
   }
 
   ContactModelBase *cmb_;
+  IContactHistorySetup *hsetup_;
+  demcontact::host::DeepOverlaps *deep_;  // this run's tally, kept by the run-report fix
   int law_kind_;
   int separation_;
   int integration_;
