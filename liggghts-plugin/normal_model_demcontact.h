@@ -657,6 +657,19 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
       bad_atom(int(atom->tag[k]), atom->type[k], atom->radius[k],
                atom->rmass ? atom->rmass[k] : atom->mass[atom->type[k]], false);
     }
+    if (sidata.is_wall &&
+        !(std::isfinite(sidata.en[0]) && std::isfinite(sidata.en[1]) && std::isfinite(sidata.en[2]))) {
+      // LIGGGHTS's wall distance is unsigned: its contact normal is the
+      // distance vector over its length, 0/0 for a centre on the surface
+      // (the one place a wall contact's overlap reaches R* = R)
+      char buf[512];
+      snprintf(buf, sizeof(buf),
+               "%s: atom %d (type %d) has its centre on the surface of wall type %d at step " BIGINT_FORMAT
+               " (overlap %g m = its radius): the contact normal is undefined there (LIGGGHTS's distance "
+               "vector to the wall is zero)",
+               who(), int(atom->tag[sidata.i]), sidata.itype, sidata.jtype, update->ntimestep, contact.overlap);
+      error->one(FLERR, buf);
+    }
     dc_contact_state scratch;
     std::memset(&scratch, 0, sizeof(scratch));
     dc_force out;

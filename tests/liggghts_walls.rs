@@ -537,3 +537,84 @@ fn a_steel_deck_needs_hard_particles_and_the_message_says_so() {
     assert!((r["vz"] - 0.5).abs() < 2e-3, "steel on steel: e = {}", r["vz"]);
     assert!(!Path::new(&dir).exists());
 }
+
+/// LIGGGHTS's wall distance is unsigned, so a wall contact's overlap is at
+/// most the sphere's radius R = R* and reaches it only with the centre on
+/// the wall's surface, where LIGGGHTS's contact normal is the zero distance
+/// vector over its length, 0/0. There hertz (the control) turns the sphere's
+/// position into NaN without a word on a primitive wall; demcontact stops
+/// with a message naming the atom, the wall and the cause (error->one: the
+/// text is read unbuffered, as MPI_Abort drops buffered output). On a mesh
+/// hertz stops with LIGGGHTS's "Internal error" (tri_mesh_I.h), demcontact
+/// with its message.
+#[test]
+fn a_centre_on_the_wall_surface_is_named_not_turned_into_nan() {
+    for wall in WALLS {
+        for model in [HERTZ, DEMCONTACT] {
+            let dir = scratch(&format!("centre-{wall:?}-{}", &model[..5]));
+            let on = wall.surface();
+            let (x, y, z) = match wall {
+                Wall::Mesh => (MESH_MID, MESH_MID, 0.0),
+                Wall::XPlane | Wall::ZCylinder => (on, 0.0, 0.0),
+                Wall::ZPlane => (0.0, 0.0, 0.0),
+            };
+            let mut v = vars(&[
+                ("mesh", if matches!(wall, Wall::Mesh) { 1.0 } else { 0.0 }),
+                ("young", 5e6),
+                ("r", R),
+                ("x", x),
+                ("y", y),
+                ("z", z),
+                ("vx", 0.0),
+                ("vy", 0.0),
+                ("vz", 0.0),
+                ("dt", DT),
+                ("steps", 10.0),
+            ]);
+            v.push(("prelude", String::new()));
+            v.push(("model", model.to_string()));
+            v.push(("wall", wall.definition().to_string()));
+            v.push(("axis", wall.axis().to_string()));
+            v.push(("floor", root().join("tests/liggghts/floor.stl").display().to_string()));
+            v.push(("out", dir.join("run").display().to_string()));
+            let mut cmd = std::process::Command::new("stdbuf");
+            cmd.current_dir(&dir)
+                .args(["-o0", "-e0"])
+                .arg(harness::launcher())
+                .arg("-in")
+                .arg(deck("far_side.in"))
+                .args(["-echo", "none", "-log", "none"]);
+            for (k, val) in &v {
+                cmd.arg("-var").arg(k).arg(val);
+            }
+            let out = cmd.output().unwrap();
+            let t = text(&out);
+            let _ = std::fs::remove_dir_all(&dir);
+            if matches!(wall, Wall::Mesh) && model == HERTZ {
+                assert!(
+                    !out.status.success() && t.contains("ERROR on proc 0: Internal error"),
+                    "{t}"
+                );
+            } else if model == HERTZ {
+                assert!(out.status.success(), "{wall:?} hertz:\n{t}");
+                let r = harness::result(&t);
+                let p = if wall.axis() == "x" { r["x"] } else { r["z"] };
+                assert!(p.is_nan(), "{wall:?}: LIGGGHTS's hertz gave {p}");
+            } else {
+                assert!(!out.status.success(), "{wall:?}: {t}");
+                let line = t
+                    .lines()
+                    .find(|l| l.starts_with("ERROR"))
+                    .unwrap_or_else(|| panic!("{t}"));
+                for w in [
+                    "fix wall/gran model demcontact",
+                    "atom 1",
+                    "centre on the surface of wall type 1",
+                ] {
+                    assert!(line.contains(w), "'{w}' missing in: {line}");
+                }
+                assert!(!line.contains("NaN"), "{line}");
+            }
+        }
+    }
+}
