@@ -368,6 +368,7 @@ run 8000
             let w = warnings(&t, "exceeds max_impact_speed");
             assert_eq!(w.len(), expected, "{wall:?} {limit}:\n{t}");
             if expected == 1 {
+                println!("{wall:?}: {}", w[0]);
                 assert!(
                     w[0].contains("fix wall/gran model demcontact")
                         && w[0].contains("impact at 2 m/s")
