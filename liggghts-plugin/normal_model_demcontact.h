@@ -12,7 +12,10 @@
  * material pair, torque): LIGGGHTS's model interface (settings, history
  * layout, property fixes, the per-contact data structs), the per-type-pair
  * law table, the time-step check at init over LIGGGHTS's atoms and MPI
- * ranks, and the LIGGGHTS error/warning calls.
+ * ranks, the count of contacts whose overlap reached R* with its report at
+ * the end of each run (run_report.cpp), the reading of youngsModulus ahead
+ * of LIGGGHTS's `hard_particles` rule, and the LIGGGHTS error/warning
+ * calls.
  *
  * This shim only moves data. For every contact it
  *   - takes LIGGGHTS's own contact kinematics (SurfaceModel<SURFACE_DEFAULT>:
@@ -391,8 +394,8 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
   }
 
   /* A contact step whose overlap reached R*, counted once: a pair whose j
-     is a ghost atom is evaluated on both ranks (newton off), and counted by
-     the one holding the smaller atom id. */
+     is a ghost atom is evaluated on both ranks (newton off) and counted on
+     the rank where i has the smaller atom id. */
   __attribute__((noinline, cold)) void count_deep(const SurfacesIntersectData &sidata, double overlap,
                                                   double effective_radius) {
     if (!deep_) return;
