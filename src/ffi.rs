@@ -193,6 +193,8 @@ impl dc_law_config {
             contact_time: self.contact_time,
             tangential_restitution: self.tangential_restitution,
             integration: integration(self.integration)?,
+            // not a C ABI choice: the first-order increment
+            tangential_increment: crate::law::TangentialIncrement::EndPoint,
         })
     }
 }

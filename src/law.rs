@@ -36,6 +36,7 @@ use crate::model::integration::{step_average, StepInput};
 use crate::model::{Damping, NormalDamping, NormalLaw, NormalSpec, Spring};
 pub use crate::model::{Integration, NormalModel, Separation};
 use crate::pair::Pair;
+pub use crate::tangential::TangentialIncrement;
 use crate::tangential::{CoulombSpring, Tangential, TangentialInput, TangentialStiffness};
 use nalgebra::Vector3;
 
@@ -133,6 +134,10 @@ pub struct LawConfig {
     pub tangential_restitution: f64,
     /// How a host step evaluates the force.
     pub integration: Integration,
+    /// The tangential spring's loading increment ([`TangentialIncrement`]):
+    /// the end-point stiffness (first order in dt) or the mean over the
+    /// host's drift (second order).
+    pub tangential_increment: TangentialIncrement,
 }
 
 impl Default for LawConfig {
@@ -149,6 +154,7 @@ impl Default for LawConfig {
             contact_time: 0.0,
             tangential_restitution: 0.0,
             integration: Integration::Point,
+            tangential_increment: TangentialIncrement::EndPoint,
         }
     }
 }
@@ -189,6 +195,11 @@ impl LawConfig {
     }
     pub fn with_integration(mut self, integration: Integration) -> Self {
         self.integration = integration;
+        self
+    }
+    /// The tangential spring's loading increment ([`LawConfig::tangential_increment`]).
+    pub fn with_tangential_increment(mut self, increment: TangentialIncrement) -> Self {
+        self.tangential_increment = increment;
         self
     }
 }
@@ -758,6 +769,7 @@ fn tangential_from_restitution(c: &LawConfig, stiffness: f64) -> Result<CoulombS
     Ok(CoulombSpring {
         stiffness: TangentialStiffness::PerMass(per_mass),
         damping_ratio: (2.0f64 / 7.0).sqrt() * -ln / (pi2 + ln * ln).sqrt(),
+        increment: c.tangential_increment,
     })
 }
 
@@ -798,10 +810,12 @@ impl Law {
             TangentialModel::Linear { stiffness } => Some(CoulombSpring {
                 stiffness: TangentialStiffness::Linear(positive("tangential_stiffness", stiffness)?),
                 damping_ratio: c.tangential_damping_ratio,
+                increment: c.tangential_increment,
             }),
             TangentialModel::Mindlin => Some(CoulombSpring {
                 stiffness: TangentialStiffness::Mindlin,
                 damping_ratio: c.tangential_damping_ratio,
+                increment: c.tangential_increment,
             }),
         };
         if c.tangential_restitution != 0.0 && !matches!(c.tangential, TangentialModel::Linear { .. }) {

@@ -28,6 +28,6 @@ pub mod tangential;
 pub use error::{Error, Result};
 pub use law::{
     Contact, ContactForce, ContactLaw, ContactState, ContactStiffness, DampingSpec, Integration, Law, LawConfig,
-    NormalModel, Separation, TangentialModel,
+    NormalModel, Separation, TangentialIncrement, TangentialModel,
 };
 pub use pair::{Body, Pair};

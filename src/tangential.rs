@@ -96,12 +96,28 @@ pub enum TangentialStiffness {
     PerMass(f64),
 }
 
+/// The stiffness of the spring's loading increment ΔF_s = −k v_t dt
+/// (docs/physics.md, "Tangential spring", "Order in dt").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TangentialIncrement {
+    /// k = k_t(δ), the stiffness at the end of the host's drift: first order
+    /// in dt while a contact sticks during loading.
+    #[default]
+    EndPoint,
+    /// While loading (δ' > 0), k is the exact mean of k_t over the drift from
+    /// δ − δ' dt to δ, and only its part inside the contact counts (on the
+    /// touch step, a fraction δ/(δ' dt)): second order in dt.
+    DriftMean,
+}
+
 /// Incremental spring + optional dashpot + Coulomb slider |F_t| ≤ μ max(F_n, 0).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CoulombSpring {
     pub stiffness: TangentialStiffness,
     /// γ_t = 2 ratio sqrt(m* k_t); 0 = undamped.
     pub damping_ratio: f64,
+    /// The loading increment's stiffness.
+    pub increment: TangentialIncrement,
 }
 
 impl Tangential for CoulombSpring {
@@ -130,6 +146,9 @@ impl Tangential for CoulombSpring {
             }
         }
         let kt = self.stiffness(input.pair, input.contact_radius);
+        if self.increment == TangentialIncrement::DriftMean {
+            return self.drift_mean(input, spring, kt);
+        }
         // Unloading (δ' < 0) at an overlap-dependent k_t: F_s scales with
         // k_t(δ)/k_t(δ_prev), δ_prev = δ − δ' dt the overlap of the previous
         // step (docs/physics.md, "Tangential spring"). For Mindlin the ratio
@@ -141,28 +160,8 @@ impl Tangential for CoulombSpring {
             let previous = input.overlap - input.overlap_rate.min(0.0) * input.dt;
             *spring *= (input.overlap / previous).sqrt();
         }
-        let vt = input.tangential_velocity;
-        *spring -= vt * (kt * input.dt);
-        let gamma = if self.damping_ratio > 0.0 {
-            2.0 * self.damping_ratio * (input.pair.effective_mass * kt).sqrt()
-        } else {
-            0.0
-        };
-        let mut force = *spring - vt * gamma;
-        let limit = input.pair.friction * input.normal_force.max(0.0);
-        let f2 = force.norm_squared();
-        let sliding = f2 > limit * limit;
-        if sliding {
-            // Slide: cap |F_t| at the Coulomb limit and keep the spring at the
-            // force that, with the dashpot, gives the capped force.
-            force *= if f2 > 0.0 { limit / f2.sqrt() } else { 0.0 };
-            *spring = force + vt * gamma;
-        }
-        TangentialResult {
-            force,
-            sliding,
-            stiffness: kt,
-        }
+        *spring -= input.tangential_velocity * (kt * input.dt);
+        self.dashpot_and_slider(input, spring, kt)
     }
 
     #[inline(always)]
@@ -205,6 +204,81 @@ impl Tangential for CoulombSpring {
             )?;
         }
         Ok(())
+    }
+}
+
+impl CoulombSpring {
+    /// Steps 3 and 4 of the increment (docs/physics.md, "Tangential
+    /// spring"): the dashpot and the Coulomb slider on the advanced spring
+    /// force `spring`, with k_t = `kt` of this step.
+    #[inline(always)]
+    fn dashpot_and_slider(&self, input: &TangentialInput<'_>, spring: &mut Vector3<f64>, kt: f64) -> TangentialResult {
+        let vt = input.tangential_velocity;
+        let gamma = if self.damping_ratio > 0.0 {
+            2.0 * self.damping_ratio * (input.pair.effective_mass * kt).sqrt()
+        } else {
+            0.0
+        };
+        let mut force = *spring - vt * gamma;
+        let limit = input.pair.friction * input.normal_force.max(0.0);
+        let f2 = force.norm_squared();
+        let sliding = f2 > limit * limit;
+        if sliding {
+            // Slide: cap |F_t| at the Coulomb limit and keep the spring at the
+            // force that, with the dashpot, gives the capped force.
+            force *= if f2 > 0.0 { limit / f2.sqrt() } else { 0.0 };
+            *spring = force + vt * gamma;
+        }
+        TangentialResult {
+            force,
+            sliding,
+            stiffness: kt,
+        }
+    }
+
+    /// The spring's update along the host's drift
+    /// ([`TangentialIncrement::DriftMean`]; docs/physics.md, "Order in dt"),
+    /// after the frame rotation. The host's drift moved δ linearly from
+    /// δ_p = δ − δ' dt to δ at the slip velocity v_t, so the continuous law
+    /// dF_s/dt = −k_t(δ) v_t (loading) gives exactly
+    /// ΔF_s = −v_t ∫ k_t(δ(s)) ds over the part of the drift with δ(s) > 0:
+    /// - constant k_t: k_t dt f, f = min(1, δ/(δ' dt)) the part of the
+    ///   drift inside the contact (1 except on the touch step);
+    /// - Mindlin, k_t = 8 G* a, a = sqrt(R* δ): the mean of a over the drift,
+    ///   (2/3)(a³ − a_p³)/(a² − a_p²) = (2/3)(a² + a a_p + a_p²)/(a + a_p),
+    ///   a_p = sqrt(R* max(δ_p, 0)), times f.
+    ///
+    /// While unloading (δ' < 0), d(F_s/k_t)/dt = −v_t is integrated exactly
+    /// along the drift as in the first-order form: F_s scales with
+    /// k_t(δ)/k_t(δ_p) (= a/a_p), then ΔF_s = −k_t(δ) v_t dt. At rest
+    /// (δ' = 0) both reduce to k_t(δ). The square root of a_p replaces the
+    /// one of the first-order form's scaling.
+    #[inline(always)]
+    fn drift_mean(&self, input: &TangentialInput<'_>, spring: &mut Vector3<f64>, kt: f64) -> TangentialResult {
+        let (delta, rate, dt) = (input.overlap, input.overlap_rate, input.dt);
+        let step = rate * dt;
+        let k = if let TangentialStiffness::Mindlin = self.stiffness {
+            let a = input.contact_radius;
+            let ap = (input.pair.effective_radius * (delta - step).max(0.0)).sqrt();
+            if rate < 0.0 {
+                *spring *= a / ap;
+                kt
+            } else {
+                let mean = 2.0 / 3.0 * (a * a + a * ap + ap * ap) / (a + ap);
+                let k = 8.0 * input.pair.effective_shear * mean;
+                if step > delta {
+                    k * (delta / step)
+                } else {
+                    k
+                }
+            }
+        } else if step > delta {
+            kt * (delta / step)
+        } else {
+            kt
+        };
+        *spring -= input.tangential_velocity * (k * dt);
+        self.dashpot_and_slider(input, spring, kt)
     }
 }
 
@@ -272,6 +346,7 @@ mod tests {
         let law = CoulombSpring {
             stiffness: TangentialStiffness::Linear(1000.0),
             damping_ratio: 0.0,
+            increment: TangentialIncrement::EndPoint,
         };
         let mut xi = Vector3::zeros();
         let r = law.force(&input(&p, 10.0, Vector3::x()), &mut xi);
@@ -293,6 +368,7 @@ mod tests {
         let law = CoulombSpring {
             stiffness: TangentialStiffness::Mindlin,
             damping_ratio: 0.0,
+            increment: TangentialIncrement::EndPoint,
         };
         let mut xi = Vector3::new(1e-6, 0.0, 1e-6); // partly along the normal
         let len = xi.norm();
@@ -309,6 +385,7 @@ mod tests {
         let law = CoulombSpring {
             stiffness: TangentialStiffness::Linear(1000.0),
             damping_ratio: 0.0,
+            increment: TangentialIncrement::EndPoint,
         };
         // ε = (ξ·n)²/|ξ|² below, at and above the rescale threshold 1e-10.
         for tilt in [1e-7, 1e-5 * (1.0 + 1e-9), 1e-3] {
@@ -331,6 +408,7 @@ mod tests {
         let law = CoulombSpring {
             stiffness: TangentialStiffness::Mindlin,
             damping_ratio: 0.0,
+            increment: TangentialIncrement::EndPoint,
         };
         let f0 = Vector3::new(-2.0, 0.0, 0.0);
         // loading (δ' > 0): the stored force is kept as k_t grows
@@ -352,6 +430,7 @@ mod tests {
         let law = CoulombSpring {
             stiffness: TangentialStiffness::Linear(1000.0),
             damping_ratio: 0.2,
+            increment: TangentialIncrement::EndPoint,
         };
         let mut xi = Vector3::new(1e-3, 0.0, 0.0);
         let r = law.force(&input(&p, -1.0, Vector3::x()), &mut xi);

@@ -32,6 +32,7 @@ pub mod fixed_step;
 pub mod leapfrog;
 pub mod mbf;
 pub mod oblique;
+pub mod oblique_reference;
 pub mod reference;
 pub mod rk4;
 

@@ -267,6 +267,176 @@ where
     }
 }
 
+/// Two free solid spheres i and j meeting obliquely, with spins: the
+/// relative motion of [`solve_pair`] (host scheme) and of
+/// [`super::oblique_reference::SpheresReference`]. The contact point lies in
+/// the middle of the overlap, at the arms r_i = −(R_i − δ/2) n from i's
+/// centre and r_j = (R_j − δ/2) n from j's (n from j to i), used both in the
+/// contact velocity v_c = v_i + ω_i × r_i − v_j − ω_j × r_j and in the
+/// torques, so that the contact's power on the pair is F·v_c. The normal
+/// turns during the contact (the centres' relative tangential motion
+/// rotates the line of centres).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpherePair {
+    pub law: Law,
+    /// m*, R* of the two spheres (from [`Pair::from_bodies`]).
+    pub pair: Pair,
+    pub mass_i: f64,
+    pub radius_i: f64,
+    pub mass_j: f64,
+    pub radius_j: f64,
+    /// Unit normal (from j to i) at the touch.
+    pub normal: Vector3<f64>,
+    /// v_i − v_j of the centres before the contact \[m/s\]; its component
+    /// along `normal` is the approach, −v_n < 0.
+    pub relative_velocity: Vector3<f64>,
+    pub spin_i: Vector3<f64>,
+    pub spin_j: Vector3<f64>,
+}
+
+/// Result of a two-sphere impact (SI).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PairOutcome {
+    /// v_i − v_j after the contact.
+    pub relative_velocity: Vector3<f64>,
+    pub spin_i: Vector3<f64>,
+    pub spin_j: Vector3<f64>,
+    /// Kinetic energy in the centre-of-mass frame before and after \[J\].
+    pub energy_before: f64,
+    pub energy_after: f64,
+    pub engaged_steps: u64,
+    pub sliding_steps: u64,
+}
+
+impl SpherePair {
+    /// Spheres `i` and `j` ([`Body::sphere`](crate::pair::Body::sphere))
+    /// with friction μ, touching along `normal` with centre velocity
+    /// difference `relative_velocity` and spins `spins` (ω_i, ω_j).
+    pub fn new(
+        law: Law,
+        (i, j): (&crate::pair::Body, &crate::pair::Body),
+        friction: f64,
+        normal: Vector3<f64>,
+        relative_velocity: Vector3<f64>,
+        (spin_i, spin_j): (Vector3<f64>, Vector3<f64>),
+    ) -> Result<Self> {
+        let pair = Pair::from_bodies(i, j, friction)?;
+        if !(i.radius.is_finite() && j.radius.is_finite() && i.mass.is_finite() && j.mass.is_finite()) {
+            return Err(Error::invalid("radius_j", j.radius, "(0, inf): two spheres"));
+        }
+        let len = normal.norm();
+        if !(len > 0.0 && len.is_finite()) {
+            return Err(Error::invalid("normal", len, "a finite non-zero vector"));
+        }
+        let n = normal / len;
+        let all = relative_velocity.iter().chain(spin_i.iter()).chain(spin_j.iter());
+        if !all.into_iter().all(|x| x.is_finite()) {
+            return Err(Error::invalid(
+                "relative_velocity",
+                relative_velocity.norm(),
+                "finite components",
+            ));
+        }
+        positive("normal_speed", -relative_velocity.dot(&n))?;
+        Ok(SpherePair {
+            law,
+            pair,
+            mass_i: i.mass,
+            radius_i: i.radius,
+            mass_j: j.mass,
+            radius_j: j.radius,
+            normal: n,
+            relative_velocity,
+            spin_i,
+            spin_j,
+        })
+    }
+
+    /// Kinetic energy in the centre-of-mass frame, ½ m* |V|² + ½ I_i |ω_i|² + ½ I_j |ω_j|².
+    pub fn kinetic_energy(&self, v: &Vector3<f64>, wi: &Vector3<f64>, wj: &Vector3<f64>) -> f64 {
+        let (ii, ij) = (
+            SOLID_SPHERE * self.mass_i * self.radius_i.powi(2),
+            SOLID_SPHERE * self.mass_j * self.radius_j.powi(2),
+        );
+        0.5 * (self.pair.effective_mass * v.norm_squared() + ii * wi.norm_squared() + ij * wj.norm_squared())
+    }
+}
+
+/// The host scheme ([`SpherePair`]; module docs, "The host scheme") for two
+/// spheres, through [`Law::evaluate`] with a fresh state: the relative
+/// position d = x_i − x_j and velocity V, and both spins, stepped by the
+/// leapfrog with the force from d_k and the half-step velocities. The touch
+/// happens along `normal` at t = g0/v_n (g0 = `initial_gap`): the spheres
+/// start at d = (R_i + R_j) n − V g0/v_n.
+pub fn solve_pair(s: &SpherePair, step: &FixedStep) -> Result<PairOutcome> {
+    let dt = positive("dt", step.dt)?;
+    non_negative("initial_gap", step.initial_gap)?;
+    let vn = positive("normal_speed", -s.relative_velocity.dot(&s.normal))?;
+    let limit = s.law.stable_timestep(&s.pair, vn)?;
+    if !(dt < limit) {
+        return Err(Error::Unstable {
+            dt,
+            limit,
+            reason: "leapfrog with the force from x_n and v_{n-1/2}: normal and tangential (2/7 m*) limits".into(),
+        });
+    }
+    let (mi, ri, mj, rj) = (s.mass_i, s.radius_i, s.mass_j, s.radius_j);
+    let (ii, ij) = (SOLID_SPHERE * mi * ri * ri, SOLID_SPHERE * mj * rj * rj);
+    let m = s.pair.effective_mass;
+    let mut d = s.normal * (ri + rj) - s.relative_velocity * (step.initial_gap / vn);
+    let (mut v, mut wi, mut wj) = (s.relative_velocity, s.spin_i, s.spin_j);
+    let mut state = ContactState::default();
+    let mut out = PairOutcome {
+        relative_velocity: v,
+        spin_i: wi,
+        spin_j: wj,
+        energy_before: s.kinetic_energy(&v, &wi, &wj),
+        energy_after: f64::NAN,
+        engaged_steps: 0,
+        sliding_steps: 0,
+    };
+    let mut touched = false;
+    let mut steps = 0u64;
+    loop {
+        let dist = d.norm();
+        let delta = ri + rj - dist;
+        if delta > 0.0 {
+            touched = true;
+            let n = d / dist;
+            let (ai, aj) = (n * -(ri - 0.5 * delta), n * (rj - 0.5 * delta));
+            let contact = Contact {
+                overlap: delta,
+                normal: n,
+                relative_velocity: v + wi.cross(&ai) - wj.cross(&aj),
+                dt,
+            };
+            let f = s.law.evaluate(&s.pair, &contact, &mut state)?;
+            if f.flags & FLAG_ENGAGED != 0 {
+                out.engaged_steps += 1;
+                if f.flags & FLAG_SLIDING != 0 {
+                    out.sliding_steps += 1;
+                }
+            }
+            v += f.force * (dt / m);
+            wi += ai.cross(&f.force) * (dt / ii);
+            wj -= aj.cross(&f.force) * (dt / ij);
+        } else if touched {
+            out.relative_velocity = v;
+            out.spin_i = wi;
+            out.spin_j = wj;
+            out.energy_after = s.kinetic_energy(&v, &wi, &wj);
+            return Ok(out);
+        }
+        d += v * dt;
+        steps += 1;
+        if steps > MAX_STEPS {
+            return Err(Error::NoSolution(format!(
+                "two-sphere impact (dt = {dt:e} s) did not end within {MAX_STEPS} steps"
+            )));
+        }
+    }
+}
+
 /// Maw, Barber & Fawcett's normalisation of a sphere–wall pair (module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mbf {
