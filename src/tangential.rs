@@ -436,4 +436,132 @@ mod tests {
         let r = law.force(&input(&p, -1.0, Vector3::x()), &mut xi);
         assert_eq!(r.force.norm(), 0.0);
     }
+
+    fn spring(stiffness: TangentialStiffness, increment: TangentialIncrement) -> CoulombSpring {
+        CoulombSpring {
+            stiffness,
+            damping_ratio: 0.0,
+            increment,
+        }
+    }
+
+    /// A sticking contact loaded at a constant rate from the touch, sheared
+    /// at a constant speed, as the host's drift moves it: the first force
+    /// evaluation at δ_1 = s δ' dt (s ∈ (0, 1], the touch phase), then
+    /// δ_k = δ_1 + (k − 1) δ' dt. Returns F_s after `steps` steps and δ.
+    fn load(law: &CoulombSpring, p: &Pair, phase: f64, dt: f64, steps: usize) -> (f64, f64) {
+        let (rate, vt) = (0.05, 0.01);
+        let mut xi = Vector3::zeros();
+        let mut delta = phase * rate * dt;
+        for _ in 0..steps {
+            let mut i = input(p, 1e6, Vector3::new(vt, 0.0, 0.0));
+            i.overlap = delta;
+            i.contact_radius = (p.effective_radius * delta).sqrt();
+            i.overlap_rate = rate;
+            i.dt = dt;
+            law.force(&i, &mut xi);
+            delta += rate * dt;
+        }
+        (xi.x, delta - rate * dt)
+    }
+
+    #[test]
+    fn drift_mean_loading_is_exact_along_the_drift() {
+        // dF_s/dt = −k_t v_t along δ(t) = δ' t: F_s = −v_t ∫ k_t dt, for
+        // Mindlin −v_t 8 G* sqrt(R*) (2/3) δ^{3/2}/δ', for a constant k_t
+        // −k_t v_t δ/δ', whatever dt and the touch phase.
+        let p = pair();
+        let (rate, vt) = (0.05, 0.01);
+        for phase in [1.0, 0.5, 0.1] {
+            for (dt, steps) in [(1e-5, 7), (1e-6, 70), (1e-7, 700)] {
+                let law = spring(TangentialStiffness::Mindlin, TangentialIncrement::DriftMean);
+                let (fs, delta) = load(&law, &p, phase, dt, steps);
+                let exact =
+                    -vt * 8.0 * p.effective_shear * p.effective_radius.sqrt() * (2.0 / 3.0) * delta.powf(1.5) / rate;
+                assert_relative_eq!(fs, exact, max_relative = 1e-12);
+                let law = spring(TangentialStiffness::Linear(1000.0), TangentialIncrement::DriftMean);
+                let (fs, delta) = load(&law, &p, phase, dt, steps);
+                assert_relative_eq!(fs, -1000.0 * vt * delta / rate, max_relative = 1e-12);
+            }
+        }
+        // The end-point stiffness is off by O(dt), about 3/(4N) after N
+        // steps from a touch at the step's end: 9 % after 7, 1 % after 70.
+        let law = spring(TangentialStiffness::Mindlin, TangentialIncrement::EndPoint);
+        let exact = |delta: f64| {
+            -vt * 8.0 * p.effective_shear * p.effective_radius.sqrt() * (2.0 / 3.0) * delta.powf(1.5) / rate
+        };
+        let (fs, delta) = load(&law, &p, 1.0, 1e-5, 7);
+        assert!(fs / exact(delta) - 1.0 > 0.08, "{}", fs / exact(delta));
+        let (fs, delta) = load(&law, &p, 1.0, 1e-6, 70);
+        assert!(fs / exact(delta) - 1.0 > 0.009, "{}", fs / exact(delta));
+    }
+
+    #[test]
+    fn drift_mean_unloading_and_rest_match_the_end_point_form() {
+        let p = pair();
+        let (a, b) = (
+            spring(TangentialStiffness::Mindlin, TangentialIncrement::EndPoint),
+            spring(TangentialStiffness::Mindlin, TangentialIncrement::DriftMean),
+        );
+        for rate in [-0.05, -1e-3, 0.0] {
+            let mut i = input(&p, 1e6, Vector3::new(0.01, -0.02, 0.0));
+            i.overlap_rate = rate;
+            let (mut x, mut y) = (Vector3::new(-2.0, 1.0, 0.0), Vector3::new(-2.0, 1.0, 0.0));
+            let (ra, rb) = (a.force(&i, &mut x), b.force(&i, &mut y));
+            assert_relative_eq!(x, y, max_relative = 4e-16);
+            assert_relative_eq!(ra.force, rb.force, max_relative = 4e-16);
+            assert_eq!(ra.stiffness, rb.stiffness);
+        }
+    }
+
+    #[test]
+    fn drift_mean_closed_paths_return_no_energy() {
+        // Polygons in (δ, ξ), traversed both ways with 50 steps per edge,
+        // sticking: the work Σ F_t·v_t dt done on the particles is ≤ 0 (the
+        // contact never gives back more than it took).
+        let p = pair();
+        let (d1, d2, s) = (5e-5, 2e-4, 2e-6);
+        let polygons: [&[(f64, f64)]; 4] = [
+            &[(d1, 0.0), (d1, s), (d2, s), (d2, 0.0)],
+            &[(d1, 0.0), (d2, s), (d1, s)],
+            &[(d1, 0.0), (d2, s), (d2, -s), (d1, 0.0)],
+            &[(d1, 0.0), (d2, 0.0), (d2, s), (d1, s), (d1, -s), (d2, -s)],
+        ];
+        for increment in [TangentialIncrement::EndPoint, TangentialIncrement::DriftMean] {
+            let law = spring(TangentialStiffness::Mindlin, increment);
+            for poly in polygons {
+                for reverse in [false, true] {
+                    let mut pts: Vec<(f64, f64)> = poly.to_vec();
+                    if reverse {
+                        pts.reverse();
+                    }
+                    pts.push(pts[0]);
+                    let (dt, n) = (1e-4, 50);
+                    let mut xi = Vector3::zeros();
+                    let mut work = 0.0;
+                    let mut scale = 0.0f64;
+                    for w in pts.windows(2) {
+                        let ((da, sa), (db, sb)) = (w[0], w[1]);
+                        let (rate, vt) = ((db - da) / (n as f64 * dt), (sb - sa) / (n as f64 * dt));
+                        for k in 1..=n {
+                            let delta = da + (db - da) * k as f64 / n as f64;
+                            let mut i = input(&p, 1e6, Vector3::new(vt, 0.0, 0.0));
+                            i.overlap = delta;
+                            i.contact_radius = (p.effective_radius * delta).sqrt();
+                            i.overlap_rate = rate;
+                            i.dt = dt;
+                            let r = law.force(&i, &mut xi);
+                            assert!(!r.sliding);
+                            work += r.force.x * vt * dt;
+                            scale = scale.max(r.force.x.abs() * s);
+                        }
+                    }
+                    assert!(
+                        work <= 1e-12 * scale,
+                        "{increment:?} {poly:?} reverse {reverse}: {work:e} of {scale:e}"
+                    );
+                }
+            }
+        }
+    }
 }
