@@ -2,7 +2,8 @@
 //! precision ([`reference`](mod@reference)) and the fixed-step scheme DEM hosts use
 //! ([`fixed_step`]), both reporting an [`Outcome`]. Oblique impacts of a
 //! sphere on a wall with rotation, in the same host scheme: [`oblique`], with
-//! Maw, Barber & Fawcett's theory and the no-slip limits in [`mbf`].
+//! Maw, Barber & Fawcett's theory and the no-slip limits in [`mbf`], and the
+//! continuous oblique impact without the host scheme in [`oblique_reference`].
 //!
 //! # Setting
 //! Two bodies approach head-on with normal relative speed v0 > 0 (for a

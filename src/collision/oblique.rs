@@ -268,8 +268,7 @@ where
 }
 
 /// Two free solid spheres i and j meeting obliquely, with spins: the
-/// relative motion of [`solve_pair`] (host scheme) and of
-/// [`super::oblique_reference::SpheresReference`]. The contact point lies in
+/// relative motion of [`solve_pair`] (host scheme). The contact point lies in
 /// the middle of the overlap, at the arms r_i = −(R_i − δ/2) n from i's
 /// centre and r_j = (R_j − δ/2) n from j's (n from j to i), used both in the
 /// contact velocity v_c = v_i + ω_i × r_i − v_j − ω_j × r_j and in the
