@@ -11,6 +11,7 @@
 //!   gross sliding throughout, where rigid-body theory holds exactly:
 //!   e_t = 1 − λ μ (1 + e_n)/tan θ and ω = (5/2) μ (1 + e_n) v_n/R
 //!   (λ = 7/2, a solid sphere).
+//!
 //! The order in dt and the errors against the continuous law are in
 //! tests/tangential_order.rs.
 

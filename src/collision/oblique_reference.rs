@@ -75,6 +75,8 @@ fn rk4<const N: usize>(f: &dyn Fn(f64, &[f64; N]) -> [f64; N], x: f64, y: &[f64;
 
 /// An event function: the event fires when it falls through zero.
 type EventFn<'a, const N: usize> = &'a dyn Fn(f64, &[f64; N]) -> f64;
+/// An owned event function of the wall's state.
+type WallEvent<'a> = Box<dyn Fn(f64, &[f64; 5]) -> f64 + 'a>;
 
 /// Where [`run`] stopped: at `x_end`, or at event `event`.
 struct Stop<const N: usize> {
@@ -116,7 +118,7 @@ fn run<const N: usize>(
             // event function is 0, or 0/0 for those with a 1/δ rate: that is
             // the contact's end, not an event (on the last step only g1 < 0
             // fires).
-            let fires = !(g1 > 0.0) && !(last && !(g1 < 0.0));
+            let fires = !(g1 > 0.0) && (!last || g1 < 0.0);
             if armed[i] && fires {
                 let (theta, ym) = locate(f, g, x, &y, step, g(x, &y), g1);
                 if first.as_ref().map_or(true, |(t, _, _)| theta < *t) {
@@ -400,12 +402,12 @@ impl WallReference {
         let mut exiting = false;
         loop {
             let f = rhs(var, slider, unloading);
-            let slider_event: Box<dyn Fn(f64, &Y) -> f64> = match slider {
+            let slider_event: WallEvent<'_> = match slider {
                 Slider::Stick => Box::new(slip(var, unloading)),
                 Slider::Slide(s) => Box::new(grip(var, s, unloading)),
             };
             let delta_sw = sigma_sw.powi(4);
-            let phase_event: Box<dyn Fn(f64, &Y) -> f64> = match (var, unloading) {
+            let phase_event: WallEvent<'_> = match (var, unloading) {
                 (Var::Time, false) => Box::new(|_: f64, y: &Y| y[2]),
                 (Var::Time, true) => Box::new(move |_: f64, y: &Y| y[1] - delta_sw),
                 _ => Box::new(|_: f64, _: &Y| 1.0),
