@@ -116,6 +116,94 @@ fn reference_is_converged() {
             (tangential_restitution(&o, &a.velocity, &a.spin) - tangential_restitution(&o, &b.velocity, &b.spin)).abs();
         assert!(spin < 1e-10 && et < 1e-10, "θ = {theta}°: spin {spin:e}, e_t {et:e}");
     }
+    // Sliding throughout (Ψ1 ≥ 4χ − 2/3, θ ≥ 30°), the reference meets the
+    // closed forms of an elastic impact: e_t = 1 − λ μ 2/tan θ (λ = 7/2),
+    // ω = (5/2) μ 2 v_n/R.
+    let p = alumina();
+    for theta in [45.0f64, 60.0, 80.0] {
+        let o = test4(law(TangentialIncrement::EndPoint, Integration::Point, 0.0), theta);
+        let r = WallReference::solve(&o, 2000).unwrap();
+        let et = tangential_restitution(&o, &r.velocity, &r.spin);
+        let vn = o.normal_speed();
+        assert!(
+            (et - (1.0 - 7.0 * p.friction * vn / o.velocity.x)).abs() < 1e-12,
+            "θ = {theta}°: {et}"
+        );
+        let spin = 5.0 * p.friction * vn / p.effective_radius;
+        assert!(
+            (r.spin.y / spin - 1.0).abs() < 1e-12,
+            "θ = {theta}°: {} vs {spin}",
+            r.spin.y
+        );
+        assert_eq!(r.transitions, 0);
+    }
+}
+
+/// The energy check of the end-point form (tests/tangential_energy.rs) for
+/// the drift mean: elastic wall impacts gain no more energy than the
+/// leapfrog's own error (ω dt)²/2, ω = 2/dt_stable, and the tangential part
+/// (against the frictionless twin) none beyond it either; the largest gain
+/// falls at least 4× when dt falls 4×.
+#[test]
+fn drift_mean_impacts_create_no_energy_beyond_the_integrator_error() {
+    let glass = |nu: f64, mu: f64| {
+        let bead = Body::sphere(5e6, nu, 0.002, 2500.0);
+        Pair::from_bodies(&bead, &Body::wall(5e6, nu), mu).unwrap()
+    };
+    let pairs = [glass(0.22, 0.3), glass(0.45, 3.0), alumina()];
+    for tangential in [TangentialModel::Mindlin, TangentialModel::Linear { stiffness: 300.0 }] {
+        let config = |t: TangentialModel| {
+            LawConfig::new(NormalModel::Hertz, Separation::Force, DampingSpec::None)
+                .with_tangential(t, 0.0)
+                .with_tangential_increment(TangentialIncrement::DriftMean)
+        };
+        let l = Law::new(&config(tangential)).unwrap();
+        let frictionless = Law::new(&config(TangentialModel::None)).unwrap();
+        let mut worst = [f64::NEG_INFINITY; 3];
+        for p in pairs {
+            if tangential != TangentialModel::Mindlin && p == alumina() {
+                continue; // 300 N/m is far below the alumina's normal stiffness
+            }
+            let tc = WallReference::solve(&Oblique::new(l, p, 1.0, Vector3::x(), Vector3::zeros()).unwrap(), 200)
+                .unwrap()
+                .contact_time;
+            for (k, n) in [200.0, 400.0, 800.0].into_iter().enumerate() {
+                let dt = tc / n;
+                let w = 2.0 / l.stable_timestep(&p, 1.0).unwrap();
+                let tol = 0.5 * (w * dt).powi(2);
+                for theta in [0.0f64, 3.0, 5.0, 10.0, 15.0, 30.0, 45.0, 60.0, 85.0] {
+                    for sy in [-2.0, -0.5, 0.0, 0.5, 1.0, 2.0] {
+                        for sx in [0.0, 1.0] {
+                            for phase in [0.0, 0.5] {
+                                let vt = Vector3::new(theta.to_radians().tan(), 0.0, 0.0);
+                                let spin = Vector3::new(sx, sy, 0.3) / p.effective_radius;
+                                let o = Oblique::new(l, p, 1.0, vt, spin).unwrap();
+                                let step = FixedStep {
+                                    dt,
+                                    initial_gap: phase * dt,
+                                };
+                                let out = oblique::solve(&o, &step).unwrap();
+                                let gain = out.energy_after / out.energy_before - 1.0;
+                                assert!(
+                                    gain <= tol,
+                                    "{tangential:?} θ {theta} spin ({sx}, {sy}) t_c/{n}: {gain:e} > {tol:e}"
+                                );
+                                let twin = oblique::solve(&Oblique { law: frictionless, ..o }, &step).unwrap();
+                                let tangential_gain = (out.energy_after - twin.energy_after) / out.energy_before;
+                                assert!(tangential_gain <= tol, "tangential part: {tangential_gain:e} > {tol:e}");
+                                worst[k] = worst[k].max(gain);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        println!(
+            "{tangential:?}: largest energy gain at t_c/200, /400, /800: {:.3e} {:.3e} {:.3e}",
+            worst[0], worst[1], worst[2]
+        );
+        assert!(worst[2] <= 0.25 * worst[0].max(0.0) + 1e-15, "{worst:?}");
+    }
 }
 
 /// The drift-mean increment: second order at every angle of Test 4, in both
