@@ -37,6 +37,7 @@ use crate::model::{Damping, NormalDamping, NormalLaw, NormalSpec, Spring};
 pub use crate::model::{Integration, NormalModel, Separation};
 use crate::pair::Pair;
 use crate::parameter::{id, Values, LAW_SCOPES};
+pub use crate::tangential::TangentialIncrement;
 use crate::tangential::{CoulombSpring, Tangential, TangentialInput, TangentialKind, TangentialStiffness};
 use nalgebra::Vector3;
 
@@ -142,6 +143,10 @@ pub struct LawConfig {
     pub tangential_restitution: f64,
     /// How a host step evaluates the force.
     pub integration: Integration,
+    /// The tangential spring's loading increment ([`TangentialIncrement`]):
+    /// the end-point stiffness (first order in dt) or the mean over the
+    /// host's drift (second order).
+    pub tangential_increment: TangentialIncrement,
 }
 
 impl Default for LawConfig {
@@ -158,6 +163,7 @@ impl Default for LawConfig {
             contact_time: 0.0,
             tangential_restitution: 0.0,
             integration: Integration::Point,
+            tangential_increment: TangentialIncrement::EndPoint,
         }
     }
 }
@@ -267,7 +273,14 @@ impl LawConfig {
             contact_time: v(id::CONTACT_TIME),
             tangential_restitution: v(id::TANGENTIAL_RESTITUTION),
             integration: r.integration,
+            tangential_increment: TangentialIncrement::EndPoint,
         }
+    }
+
+    /// The tangential spring's loading increment ([`LawConfig::tangential_increment`]).
+    pub fn with_tangential_increment(mut self, increment: TangentialIncrement) -> Self {
+        self.tangential_increment = increment;
+        self
     }
 }
 
@@ -836,6 +849,7 @@ fn tangential_from_restitution(c: &LawConfig, stiffness: f64) -> Result<CoulombS
     Ok(CoulombSpring {
         stiffness: TangentialStiffness::PerMass(per_mass),
         damping_ratio: (2.0f64 / 7.0).sqrt() * -ln / (pi2 + ln * ln).sqrt(),
+        increment: c.tangential_increment,
     })
 }
 
@@ -916,10 +930,12 @@ impl Law {
             TangentialModel::Linear { stiffness } => Some(CoulombSpring {
                 stiffness: TangentialStiffness::Linear(positive("tangential_stiffness", stiffness)?),
                 damping_ratio: c.tangential_damping_ratio,
+                increment: c.tangential_increment,
             }),
             TangentialModel::Mindlin => Some(CoulombSpring {
                 stiffness: TangentialStiffness::Mindlin,
                 damping_ratio: c.tangential_damping_ratio,
+                increment: c.tangential_increment,
             }),
         };
         if c.tangential_restitution != 0.0 && !matches!(c.tangential, TangentialModel::Linear { .. }) {

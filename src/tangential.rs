@@ -146,12 +146,28 @@ pub enum TangentialStiffness {
     PerMass(f64),
 }
 
+/// The stiffness of the spring's loading increment ΔF_s = −k v_t dt
+/// (docs/physics.md, "Tangential spring", "Order in dt").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TangentialIncrement {
+    /// k = k_t(δ), the stiffness at the end of the host's drift: first order
+    /// in dt while a contact sticks during loading.
+    #[default]
+    EndPoint,
+    /// While loading (δ' > 0), k is the exact mean of k_t over the drift from
+    /// δ − δ' dt to δ, and only its part inside the contact counts (on the
+    /// touch step, a fraction δ/(δ' dt)): second order in dt.
+    DriftMean,
+}
+
 /// Incremental spring + optional dashpot + Coulomb slider |F_t| ≤ μ max(F_n, 0).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CoulombSpring {
     pub stiffness: TangentialStiffness,
     /// γ_t = 2 ratio sqrt(m* k_t); 0 = undamped.
     pub damping_ratio: f64,
+    /// The loading increment's stiffness.
+    pub increment: TangentialIncrement,
 }
 
 impl Tangential for CoulombSpring {
@@ -180,6 +196,9 @@ impl Tangential for CoulombSpring {
             }
         }
         let kt = self.stiffness(input.pair, input.contact_radius);
+        if self.increment == TangentialIncrement::DriftMean {
+            return self.drift_mean(input, spring, kt);
+        }
         // Unloading (δ' < 0) at an overlap-dependent k_t: F_s scales with
         // k_t(δ)/k_t(δ_prev), δ_prev = δ − δ' dt the overlap of the previous
         // step (docs/physics.md, "Tangential spring"). For Mindlin the ratio
@@ -191,28 +210,8 @@ impl Tangential for CoulombSpring {
             let previous = input.overlap - input.overlap_rate.min(0.0) * input.dt;
             *spring *= (input.overlap / previous).sqrt();
         }
-        let vt = input.tangential_velocity;
-        *spring -= vt * (kt * input.dt);
-        let gamma = if self.damping_ratio > 0.0 {
-            2.0 * self.damping_ratio * (input.pair.effective_mass * kt).sqrt()
-        } else {
-            0.0
-        };
-        let mut force = *spring - vt * gamma;
-        let limit = input.pair.friction * input.normal_force.max(0.0);
-        let f2 = force.norm_squared();
-        let sliding = f2 > limit * limit;
-        if sliding {
-            // Slide: cap |F_t| at the Coulomb limit and keep the spring at the
-            // force that, with the dashpot, gives the capped force.
-            force *= if f2 > 0.0 { limit / f2.sqrt() } else { 0.0 };
-            *spring = force + vt * gamma;
-        }
-        TangentialResult {
-            force,
-            sliding,
-            stiffness: kt,
-        }
+        *spring -= input.tangential_velocity * (kt * input.dt);
+        self.dashpot_and_slider(input, spring, kt)
     }
 
     #[inline(always)]
@@ -255,6 +254,81 @@ impl Tangential for CoulombSpring {
             )?;
         }
         Ok(())
+    }
+}
+
+impl CoulombSpring {
+    /// Steps 3 and 4 of the increment (docs/physics.md, "Tangential
+    /// spring"): the dashpot and the Coulomb slider on the advanced spring
+    /// force `spring`, with k_t = `kt` of this step.
+    #[inline(always)]
+    fn dashpot_and_slider(&self, input: &TangentialInput<'_>, spring: &mut Vector3<f64>, kt: f64) -> TangentialResult {
+        let vt = input.tangential_velocity;
+        let gamma = if self.damping_ratio > 0.0 {
+            2.0 * self.damping_ratio * (input.pair.effective_mass * kt).sqrt()
+        } else {
+            0.0
+        };
+        let mut force = *spring - vt * gamma;
+        let limit = input.pair.friction * input.normal_force.max(0.0);
+        let f2 = force.norm_squared();
+        let sliding = f2 > limit * limit;
+        if sliding {
+            // Slide: cap |F_t| at the Coulomb limit and keep the spring at the
+            // force that, with the dashpot, gives the capped force.
+            force *= if f2 > 0.0 { limit / f2.sqrt() } else { 0.0 };
+            *spring = force + vt * gamma;
+        }
+        TangentialResult {
+            force,
+            sliding,
+            stiffness: kt,
+        }
+    }
+
+    /// The spring's update along the host's drift
+    /// ([`TangentialIncrement::DriftMean`]; docs/physics.md, "Order in dt"),
+    /// after the frame rotation. The host's drift moved δ linearly from
+    /// δ_p = δ − δ' dt to δ at the slip velocity v_t, so the continuous law
+    /// dF_s/dt = −k_t(δ) v_t (loading) gives exactly
+    /// ΔF_s = −v_t ∫ k_t(δ(s)) ds over the part of the drift with δ(s) > 0:
+    /// - constant k_t: k_t dt f, f = min(1, δ/(δ' dt)) the part of the
+    ///   drift inside the contact (1 except on the touch step);
+    /// - Mindlin, k_t = 8 G* a, a = sqrt(R* δ): the mean of a over the drift,
+    ///   (2/3)(a³ − a_p³)/(a² − a_p²) = (2/3)(a² + a a_p + a_p²)/(a + a_p),
+    ///   a_p = sqrt(R* max(δ_p, 0)), times f.
+    ///
+    /// While unloading (δ' < 0), d(F_s/k_t)/dt = −v_t is integrated exactly
+    /// along the drift as in the first-order form: F_s scales with
+    /// k_t(δ)/k_t(δ_p) (= a/a_p), then ΔF_s = −k_t(δ) v_t dt. At rest
+    /// (δ' = 0) both reduce to k_t(δ). The square root of a_p replaces the
+    /// one of the first-order form's scaling.
+    #[inline(always)]
+    fn drift_mean(&self, input: &TangentialInput<'_>, spring: &mut Vector3<f64>, kt: f64) -> TangentialResult {
+        let (delta, rate, dt) = (input.overlap, input.overlap_rate, input.dt);
+        let step = rate * dt;
+        let k = if let TangentialStiffness::Mindlin = self.stiffness {
+            let a = input.contact_radius;
+            let ap = (input.pair.effective_radius * (delta - step).max(0.0)).sqrt();
+            if rate < 0.0 {
+                *spring *= a / ap;
+                kt
+            } else {
+                let mean = 2.0 / 3.0 * (a * a + a * ap + ap * ap) / (a + ap);
+                let k = 8.0 * input.pair.effective_shear * mean;
+                if step > delta {
+                    k * (delta / step)
+                } else {
+                    k
+                }
+            }
+        } else if step > delta {
+            kt * (delta / step)
+        } else {
+            kt
+        };
+        *spring -= input.tangential_velocity * (k * dt);
+        self.dashpot_and_slider(input, spring, kt)
     }
 }
 
@@ -322,6 +396,7 @@ mod tests {
         let law = CoulombSpring {
             stiffness: TangentialStiffness::Linear(1000.0),
             damping_ratio: 0.0,
+            increment: TangentialIncrement::EndPoint,
         };
         let mut xi = Vector3::zeros();
         let r = law.force(&input(&p, 10.0, Vector3::x()), &mut xi);
@@ -343,6 +418,7 @@ mod tests {
         let law = CoulombSpring {
             stiffness: TangentialStiffness::Mindlin,
             damping_ratio: 0.0,
+            increment: TangentialIncrement::EndPoint,
         };
         let mut xi = Vector3::new(1e-6, 0.0, 1e-6); // partly along the normal
         let len = xi.norm();
@@ -359,6 +435,7 @@ mod tests {
         let law = CoulombSpring {
             stiffness: TangentialStiffness::Linear(1000.0),
             damping_ratio: 0.0,
+            increment: TangentialIncrement::EndPoint,
         };
         // ε = (ξ·n)²/|ξ|² below, at and above the rescale threshold 1e-10.
         for tilt in [1e-7, 1e-5 * (1.0 + 1e-9), 1e-3] {
@@ -381,6 +458,7 @@ mod tests {
         let law = CoulombSpring {
             stiffness: TangentialStiffness::Mindlin,
             damping_ratio: 0.0,
+            increment: TangentialIncrement::EndPoint,
         };
         let f0 = Vector3::new(-2.0, 0.0, 0.0);
         // loading (δ' > 0): the stored force is kept as k_t grows
@@ -402,9 +480,138 @@ mod tests {
         let law = CoulombSpring {
             stiffness: TangentialStiffness::Linear(1000.0),
             damping_ratio: 0.2,
+            increment: TangentialIncrement::EndPoint,
         };
         let mut xi = Vector3::new(1e-3, 0.0, 0.0);
         let r = law.force(&input(&p, -1.0, Vector3::x()), &mut xi);
         assert_eq!(r.force.norm(), 0.0);
+    }
+
+    fn spring(stiffness: TangentialStiffness, increment: TangentialIncrement) -> CoulombSpring {
+        CoulombSpring {
+            stiffness,
+            damping_ratio: 0.0,
+            increment,
+        }
+    }
+
+    /// A sticking contact loaded at a constant rate from the touch, sheared
+    /// at a constant speed, as the host's drift moves it: the first force
+    /// evaluation at δ_1 = s δ' dt (s ∈ (0, 1], the touch phase), then
+    /// δ_k = δ_1 + (k − 1) δ' dt. Returns F_s after `steps` steps and δ.
+    fn load(law: &CoulombSpring, p: &Pair, phase: f64, dt: f64, steps: usize) -> (f64, f64) {
+        let (rate, vt) = (0.05, 0.01);
+        let mut xi = Vector3::zeros();
+        let mut delta = phase * rate * dt;
+        for _ in 0..steps {
+            let mut i = input(p, 1e6, Vector3::new(vt, 0.0, 0.0));
+            i.overlap = delta;
+            i.contact_radius = (p.effective_radius * delta).sqrt();
+            i.overlap_rate = rate;
+            i.dt = dt;
+            law.force(&i, &mut xi);
+            delta += rate * dt;
+        }
+        (xi.x, delta - rate * dt)
+    }
+
+    #[test]
+    fn drift_mean_loading_is_exact_along_the_drift() {
+        // dF_s/dt = −k_t v_t along δ(t) = δ' t: F_s = −v_t ∫ k_t dt, for
+        // Mindlin −v_t 8 G* sqrt(R*) (2/3) δ^{3/2}/δ', for a constant k_t
+        // −k_t v_t δ/δ', whatever dt and the touch phase.
+        let p = pair();
+        let (rate, vt) = (0.05, 0.01);
+        for phase in [1.0, 0.5, 0.1] {
+            for (dt, steps) in [(1e-5, 7), (1e-6, 70), (1e-7, 700)] {
+                let law = spring(TangentialStiffness::Mindlin, TangentialIncrement::DriftMean);
+                let (fs, delta) = load(&law, &p, phase, dt, steps);
+                let exact =
+                    -vt * 8.0 * p.effective_shear * p.effective_radius.sqrt() * (2.0 / 3.0) * delta.powf(1.5) / rate;
+                assert_relative_eq!(fs, exact, max_relative = 1e-12);
+                let law = spring(TangentialStiffness::Linear(1000.0), TangentialIncrement::DriftMean);
+                let (fs, delta) = load(&law, &p, phase, dt, steps);
+                assert_relative_eq!(fs, -1000.0 * vt * delta / rate, max_relative = 1e-12);
+            }
+        }
+        // The end-point stiffness is off by O(dt), about 3/(4N) after N
+        // steps from a touch at the step's end: 9 % after 7, 1 % after 70.
+        let law = spring(TangentialStiffness::Mindlin, TangentialIncrement::EndPoint);
+        let exact = |delta: f64| {
+            -vt * 8.0 * p.effective_shear * p.effective_radius.sqrt() * (2.0 / 3.0) * delta.powf(1.5) / rate
+        };
+        let (fs, delta) = load(&law, &p, 1.0, 1e-5, 7);
+        assert!(fs / exact(delta) - 1.0 > 0.08, "{}", fs / exact(delta));
+        let (fs, delta) = load(&law, &p, 1.0, 1e-6, 70);
+        assert!(fs / exact(delta) - 1.0 > 0.009, "{}", fs / exact(delta));
+    }
+
+    #[test]
+    fn drift_mean_unloading_and_rest_match_the_end_point_form() {
+        let p = pair();
+        let (a, b) = (
+            spring(TangentialStiffness::Mindlin, TangentialIncrement::EndPoint),
+            spring(TangentialStiffness::Mindlin, TangentialIncrement::DriftMean),
+        );
+        for rate in [-0.05, -1e-3, 0.0] {
+            let mut i = input(&p, 1e6, Vector3::new(0.01, -0.02, 0.0));
+            i.overlap_rate = rate;
+            let (mut x, mut y) = (Vector3::new(-2.0, 1.0, 0.0), Vector3::new(-2.0, 1.0, 0.0));
+            let (ra, rb) = (a.force(&i, &mut x), b.force(&i, &mut y));
+            assert_relative_eq!(x, y, max_relative = 4e-16);
+            assert_relative_eq!(ra.force, rb.force, max_relative = 4e-16);
+            assert_eq!(ra.stiffness, rb.stiffness);
+        }
+    }
+
+    #[test]
+    fn drift_mean_closed_paths_return_no_energy() {
+        // Polygons in (δ, ξ), traversed both ways with 50 steps per edge,
+        // sticking: the work Σ F_t·v_t dt done on the particles is ≤ 0 (the
+        // contact never gives back more than it took).
+        let p = pair();
+        let (d1, d2, s) = (5e-5, 2e-4, 2e-6);
+        let polygons: [&[(f64, f64)]; 4] = [
+            &[(d1, 0.0), (d1, s), (d2, s), (d2, 0.0)],
+            &[(d1, 0.0), (d2, s), (d1, s)],
+            &[(d1, 0.0), (d2, s), (d2, -s), (d1, 0.0)],
+            &[(d1, 0.0), (d2, 0.0), (d2, s), (d1, s), (d1, -s), (d2, -s)],
+        ];
+        for increment in [TangentialIncrement::EndPoint, TangentialIncrement::DriftMean] {
+            let law = spring(TangentialStiffness::Mindlin, increment);
+            for poly in polygons {
+                for reverse in [false, true] {
+                    let mut pts: Vec<(f64, f64)> = poly.to_vec();
+                    if reverse {
+                        pts.reverse();
+                    }
+                    pts.push(pts[0]);
+                    let (dt, n) = (1e-4, 50);
+                    let mut xi = Vector3::zeros();
+                    let mut work = 0.0;
+                    let mut scale = 0.0f64;
+                    for w in pts.windows(2) {
+                        let ((da, sa), (db, sb)) = (w[0], w[1]);
+                        let (rate, vt) = ((db - da) / (n as f64 * dt), (sb - sa) / (n as f64 * dt));
+                        for k in 1..=n {
+                            let delta = da + (db - da) * k as f64 / n as f64;
+                            let mut i = input(&p, 1e6, Vector3::new(vt, 0.0, 0.0));
+                            i.overlap = delta;
+                            i.contact_radius = (p.effective_radius * delta).sqrt();
+                            i.overlap_rate = rate;
+                            i.dt = dt;
+                            let r = law.force(&i, &mut xi);
+                            assert!(!r.sliding);
+                            work += r.force.x * vt * dt;
+                            scale = scale.max(r.force.x.abs() * s);
+                        }
+                    }
+                    assert!(
+                        work <= 1e-12 * scale,
+                        "{increment:?} {poly:?} reverse {reverse}: {work:e} of {scale:e}"
+                    );
+                }
+            }
+        }
     }
 }

@@ -8,7 +8,9 @@ use demcontact::{NormalModel, Separation};
 /// The `DC_<PREFIX>_*` constants the enumerators of `enum class <name>` take.
 fn enumerators(name: &str, prefix: &str) -> Vec<String> {
     let hpp = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/cpp/demcontact.hpp")).unwrap();
-    let start = hpp.find(&format!("enum class {name} ")).unwrap_or_else(|| panic!("enum class {name}"));
+    let start = hpp
+        .find(&format!("enum class {name} "))
+        .unwrap_or_else(|| panic!("enum class {name}"));
     let body = &hpp[start..start + hpp[start..].find("};").unwrap()];
     let mut out: Vec<String> = body
         .split(|c: char| !(c.is_alphanumeric() || c == '_'))

@@ -25,10 +25,18 @@ fn in_doc(doc: &str, host: &str) -> String {
 
 #[test]
 fn every_host_doc_carries_the_cores_parameter_table() {
-    for (doc, host) in [("lammps.md", "lammps"), ("liggghts.md", "liggghts"), ("yade.md", "yade")] {
+    for (doc, host) in [
+        ("lammps.md", "lammps"),
+        ("liggghts.md", "liggghts"),
+        ("yade.md", "yade"),
+    ] {
         let table = generated(host);
         assert!(table.lines().count() > 5, "{host}: {table}");
-        assert_eq!(in_doc(doc, host).trim(), table.trim(), "docs/{doc} vs demcontact parameters --host {host}");
+        assert_eq!(
+            in_doc(doc, host).trim(),
+            table.trim(),
+            "docs/{doc} vs demcontact parameters --host {host}"
+        );
     }
 }
 
@@ -37,9 +45,15 @@ fn every_host_doc_carries_the_cores_parameter_table() {
 #[test]
 fn the_tables_use_each_hosts_names() {
     let lammps = generated("lammps");
-    assert!(lammps.contains("| `stiffness` |") && lammps.contains("| `youngs_modulus` |"), "{lammps}");
+    assert!(
+        lammps.contains("| `stiffness` |") && lammps.contains("| `youngs_modulus` |"),
+        "{lammps}"
+    );
     let yade = generated("yade");
     assert!(yade.contains("| `kn` |") && yade.contains("| `tc` |"), "{yade}");
     let liggghts = generated("liggghts");
-    assert!(liggghts.contains("| `coefficientRestitution` |") && liggghts.contains("| `youngsModulus` |"), "{liggghts}");
+    assert!(
+        liggghts.contains("| `coefficientRestitution` |") && liggghts.contains("| `youngsModulus` |"),
+        "{liggghts}"
+    );
 }

@@ -16,11 +16,7 @@ const G: f64 = 9.81;
 /// the LAMMPS output.
 fn slide(tag: &str, law: &str, mu: f64, extra: &[(&'static str, String)]) -> (bool, String) {
     let dir = scratch(tag);
-    let mut vars: Vec<(&str, String)> = vec![
-        ("law", law.to_string()),
-        ("mu", format!("{mu}")),
-        ("dt", "1e-6".into()),
-    ];
+    let mut vars: Vec<(&str, String)> = vec![("law", law.to_string()), ("mu", format!("{mu}")), ("dt", "1e-6".into())];
     vars.extend_from_slice(extra);
     let out = run_deck(Host::Launcher, &dir, "slide.in", &vars);
     let t = text(&dir, &out);
@@ -46,9 +42,16 @@ fn a_given_friction_acts_without_a_tangential_keyword() {
     let (ok, named) = slide("named", "law tsuji separation force tangential mindlin", 0.5, &[]);
     assert!(ok, "{named}");
     let (vx, vx_named) = (result(&plain)["vx"], result(&named)["vx"]);
-    assert_eq!(vx.to_bits(), vx_named.to_bits(), "no keyword: vx = {vx}, tangential mindlin: {vx_named}");
+    assert_eq!(
+        vx.to_bits(),
+        vx_named.to_bits(),
+        "no keyword: vx = {vx}, tangential mindlin: {vx_named}"
+    );
     let coulomb = 1.0 - 0.5 * G * 0.05;
-    assert!((vx - coulomb).abs() < 2e-3, "vx = {vx}, Coulomb sliding gives {coulomb}");
+    assert!(
+        (vx - coulomb).abs() < 2e-3,
+        "vx = {vx}, Coulomb sliding gives {coulomb}"
+    );
     // friction 0: frictionless, the sphere keeps its speed
     let (ok, free) = slide("free", "law tsuji separation force", 0.0, &[]);
     assert!(ok, "{free}");
@@ -113,11 +116,17 @@ fn an_omitted_parameter_is_named_and_only_what_the_law_reads_is_needed() {
     let (ok, t) = slide("nov", "law hertz separation force tangential mindlin", 0.5, &[]);
     assert!(!ok, "accepted:\n{t}");
     let line = error_line(&t);
-    assert!(line.contains("needs reference_speed") && !line.contains("= 0"), "{line}");
+    assert!(
+        line.contains("needs reference_speed") && !line.contains("= 0"),
+        "{line}"
+    );
     // a parameter the law does not read is refused
     let (ok, t) = slide("unused", "law tsuji separation force reference_speed 1", 0.5, &[]);
     assert!(!ok, "accepted:\n{t}");
-    assert!(error_line(&t).contains("reference_speed = 1 is not used by law tsuji"), "{t}");
+    assert!(
+        error_line(&t).contains("reference_speed = 1 is not used by law tsuji"),
+        "{t}"
+    );
     // law linear with tangential linear reads no Young's modulus nor
     // Poisson's ratio: a deck without them runs (the slide deck gives them;
     // the check is that a linear law accepts a pair without them)
