@@ -47,14 +47,12 @@ struct DeepOverlaps {
   /// when no contact left the range.
   std::string message(const std::string &who) const {
     if (count == 0) return std::string();
-    char b[320];
-    std::snprintf(b, sizeof b,
-                  "%s: %llu contact step%s had an overlap of at least the effective radius R* (largest "
-                  "overlap/R* = %.4g): outside the validity of every contact law (small overlaps, delta << R*); "
-                  "the forces there are the law's formula, not physics (check the time step, the stiffness "
-                  "and the initial packing)",
-                  who.c_str(), count, count == 1 ? "" : "s", worst_ratio);
-    return b;
+    char numbers[160];
+    std::snprintf(numbers, sizeof numbers, "%llu contact step%s had an overlap of at least the effective radius R* "
+                  "(largest overlap/R* = %.4g)", count, count == 1 ? "" : "s", worst_ratio);
+    return who + ": " + numbers +
+           ": outside the validity of every contact law (small overlaps, delta << R*); the forces there are the "
+           "law's formula, not physics (check the time step, the stiffness and the initial packing)";
   }
 };
 

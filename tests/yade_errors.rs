@@ -1,6 +1,7 @@
 //! Bad input in real YADE: every bad parameter raises a Python exception
 //! naming it (YADE keeps running), errors found inside the interaction loop
-//! are counted instead of crashing, and the ABI self-check refuses to run
+//! stop the run and are raised when it returns (never crashing YADE; more
+//! in tests/yade_loop.rs), and the ABI self-check refuses to run
 //! (RuntimeError saying why) when a probe does not match.
 #![cfg(demcontact_host = "yade")]
 
@@ -189,6 +190,11 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
     // ViscElMat's tc: the time-step check of the linear law from the contact time
     let big = &r["viscel_dt_too_large"];
     assert_eq!(big["newErrors"], 1, "{big}");
+    assert_eq!(big["raised"], "ValueError", "{big}");
+    assert_eq!(
+        big["message"],
+        big["lastError"].as_str().unwrap().to_string() + " (the run stops after iteration 0)"
+    );
     assert!(
         big["lastError"]
             .as_str()
@@ -199,11 +205,14 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
     assert_eq!(big["force"], serde_json::json!([0.0, 0.0, 0.0]), "{big}");
     let fine = &r["viscel_dt_fine"];
     assert_eq!(fine["newErrors"], 0, "{fine}");
+    assert!(fine["raised"].is_null(), "{fine}");
     assert!(fine["force"][0].as_f64().unwrap() > 0.0, "{fine}");
     assert_eq!(r["en_after_failed_set"], 0.5, "a failed set changed en");
     assert_eq!(r["law_after_failed_set"], "tsuji", "a failed set changed law");
     let l = &r["in_loop"];
     assert!(l["nErrors"].as_i64().unwrap() >= 1, "{l}");
+    assert_eq!(l["raised"], "ValueError", "{l}");
+    assert_eq!(l["iter"], 1, "the run was not stopped: {l}");
     assert!(l["lastError"].as_str().unwrap().contains("young"), "{l}");
     assert_eq!(
         l["force"],
@@ -213,6 +222,8 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
     // a negative friction coefficient met by the Ip2 inside the loop
     let l = &r["in_loop_friction"];
     assert!(l["newErrors"].as_i64().unwrap() >= 1, "{l}");
+    assert_eq!(l["raised"], "ValueError", "{l}");
+    assert_eq!(l["iter"], 1, "the run was not stopped: {l}");
     let msg = l["lastError"].as_str().unwrap();
     assert!(
         msg.contains("Ip2_FrictMat_FrictMat_DemContactPhys")
@@ -239,6 +250,8 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
     // R = 5 mm, E = 5 MPa: the stable step at 10 m/s is about 2e-4 s
     let big = &r["dt_too_large"];
     assert_eq!(big["newErrors"], 1, "{big}");
+    assert_eq!(big["raised"], "ValueError", "{big}");
+    assert_eq!(big["iter"], 1, "{big}");
     let msg = big["lastError"].as_str().unwrap();
     for w in [
         "O.dt = 0.001",
@@ -251,10 +264,12 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
     assert_eq!(big["force"], serde_json::json!([0.0, 0.0, 0.0]), "{big}");
     for ok in ["dt_fine", "dt_slow_impacts"] {
         assert_eq!(r[ok]["newErrors"], 0, "{ok}: {}", r[ok]);
+        assert!(r[ok]["raised"].is_null(), "{ok}: {}", r[ok]);
         assert!(r[ok]["force"][0].as_f64().unwrap() != 0.0, "{ok}: no force: {}", r[ok]);
     }
     let tiny = &r["dt_tiny_speed"];
     assert_eq!(tiny["newErrors"], 1, "{tiny}");
+    assert_eq!(tiny["raised"], "ValueError", "{tiny}");
     assert!(
         tiny["lastError"].as_str().unwrap().contains("maxImpactSpeed = 1e-300"),
         "{tiny}"
@@ -280,11 +295,14 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         assert!(!msg.contains("NaN") && !msg.contains("t = "), "{case}: {msg}");
     }
     // a foreign Law2 on a one-contact scene: refused the step after the
-    // interaction was made (iteration 0), the run stopped after iteration 1
+    // interaction was made (iteration 0), the run stopped after iteration 1,
+    // RuntimeError (no input of the Ip2 is at fault)
     let foreign = &r["foreign_law2"];
     assert_eq!(foreign["newErrors"], 1, "{foreign}");
+    assert_eq!(foreign["raised"], "RuntimeError", "{foreign}");
     assert_eq!(foreign["iter"], 2, "the run was not stopped: {foreign}");
-    let msg = foreign["lastError"].as_str().unwrap();
+    let msg = foreign["message"].as_str().unwrap();
+    assert!(msg.starts_with(foreign["lastError"].as_str().unwrap()), "{foreign}");
     for w in [
         "DemContactPhys (bodies 0, 1)",
         "Law2_ScGeom_DemContactPhys_DemContact",
@@ -300,6 +318,7 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
     parameter_messages_are_the_cores(&r);
     let own = &r["own_law2"];
     assert_eq!(own["newErrors"], 0, "{own}");
+    assert!(own["raised"].is_null(), "{own}");
     assert_eq!(own["iter"], 400, "{own}");
     // an impact beyond maxImpactSpeed: one warning with the speed, between
     // the markers of its scene; none for the default 10 m/s

@@ -19,7 +19,12 @@ fn main() {
     for f in ["plugin.cpp", "yade_abi.hpp", "build.rs"] {
         println!("cargo:rerun-if-changed={}", plugin.join(f).display());
     }
-    for f in ["cpp/demcontact.hpp", "cpp/demcontact_host.hpp", "include/demcontact.h"] {
+    for f in [
+        "cpp/demcontact.hpp",
+        "cpp/demcontact_host.hpp",
+        "cpp/demcontact_validity.hpp",
+        "include/demcontact.h",
+    ] {
         println!("cargo:rerun-if-changed={}", root.join(f).display());
     }
     // The host tests of tests/ are this package's: `#![cfg(demcontact_host

@@ -27,6 +27,7 @@
 
 #include "demcontact.hpp"
 #include "demcontact_host.hpp"
+#include "demcontact_validity.hpp"
 
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
@@ -46,9 +47,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <typeinfo>
 
 namespace py = boost::python;
 
@@ -127,6 +130,16 @@ const dc_law* law_for(const dc_law_config& config, std::string& why) {
   return made;
 }
 
+// p of the spring F_s = k delta^p of a normal model (the core's
+// dc_law_info): the tangent normal stiffness dF_s/ddelta is p F_s/delta, p
+// times the secant stiffness dc_law_stiffness gives (Hertz: 3/2).
+double spring_exponent(dc_normal_model model) {
+  dc_model_info info;
+  dc_error err;
+  if (dc_law_info(model, &info, &err) != DC_OK) return std::numeric_limits<double>::quiet_NaN();
+  return info.stress_strain_exponent;
+}
+
 // The GIL for Python calls made where it may not be held (O.load of a
 // MatchMaker attribute); PyGILState_Ensure is re-entrant.
 struct Gil {
@@ -138,19 +151,49 @@ struct Gil {
 };
 
 // ---- errors found inside the (OpenMP) interaction loop ----------------------
-// They cannot be thrown there (an exception leaving an OpenMP region
-// terminates YADE): they are counted, the first one is printed, the last kept.
+// An error that leaves a contact without its force stops the run: nothing
+// can be thrown inside the loop (an exception leaving an OpenMP region
+// terminates YADE), so the first such error of a run is kept under the
+// mutex and printed, the run is stopped after the step that found it
+// (Scene::stopAtIter, written under the mutex by the loop's threads and read
+// by YADE's main loop after the OpenMP region has joined), and the Python
+// exception is raised in Python's thread when the run returns to Python:
+// O.run(n, True), O.wait() and O.step() are wrapped (install_run_hooks), and
+// an error of a run nobody waited for is raised by the next of them.
 struct ErrorLog {
   std::atomic<long> count{0};
   std::mutex mutex;
   std::string last;
-  // `always`: printed even if it is not the first (an error that stops the run)
-  void record(const std::string& where, const std::string& what, bool always = false) {
-    long n = count.fetch_add(1);
+  bool pending = false;       // an error not yet raised (under the mutex)
+  bool pending_value = true;  // ValueError (an input out of its range), else RuntimeError
+  std::string pending_message;
+  // Called from any thread of the loop; `value_error`: the input is at fault.
+  void refuse(yade::Scene* scene, const std::string& where, const std::string& what, bool value_error = true) {
+    count.fetch_add(1, std::memory_order_relaxed);
     std::lock_guard<std::mutex> lock(mutex);
     last = where + ": " + what;
-    if (n == 0 || always)
-      std::fprintf(stderr, "demcontact: %s (further errors are counted in nErrors)\n", last.c_str());
+    const long iter = abi::at<long>(scene, abi::scene_iter);
+    abi::at<long>(scene, abi::scene_stop_at_iter) = iter + 1;
+    if (pending) return;  // the first of the run is the one raised
+    pending = true;
+    pending_value = value_error;
+    pending_message = last + " (the run stops after iteration " + std::to_string(iter) + ")";
+    std::fprintf(stderr, "demcontact: %s\n", pending_message.c_str());
+  }
+  // The pending error, as the Python exception (Python's thread, no step
+  // running); cleared, so the next run starts.
+  void raise_pending() {
+    std::string message;
+    bool value = true;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!pending) return;
+      pending = false;
+      message.swap(pending_message);
+      value = pending_value;
+    }
+    if (value) throw std::invalid_argument(message);
+    throw std::runtime_error(message);
   }
 };
 ErrorLog& errors() {
@@ -158,13 +201,63 @@ ErrorLog& errors() {
   return log;
 }
 
+// ---- contacts outside every law's validity (overlap >= R*) -------------------
+// One DeepOverlaps tally per thread of the loop (cpp/demcontact_validity.hpp;
+// written only by its thread, on the cold path of a deep contact), merged
+// and reset in Python's thread when a run has returned to Python (no step
+// running): the warning is printed then, once per run, with the run's count
+// and largest overlap/R*; `total` keeps every reported run's.
+class DeepTally {
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<demcontact::host::DeepOverlaps>> threads_;
+  demcontact::host::DeepOverlaps total_;
+
+ public:
+  demcontact::host::DeepOverlaps& mine() {
+    thread_local demcontact::host::DeepOverlaps* t = nullptr;
+    if (!t) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      threads_.emplace_back(new demcontact::host::DeepOverlaps);
+      t = threads_.back().get();
+    }
+    return *t;
+  }
+  // The run's tally, merged from the threads' and reset (no step running).
+  demcontact::host::DeepOverlaps take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    demcontact::host::DeepOverlaps run;
+    for (auto& t : threads_) {
+      run.merge(t->count, t->worst_ratio);
+      t->reset();
+    }
+    total_.merge(run.count, run.worst_ratio);
+    return run;
+  }
+  demcontact::host::DeepOverlaps total() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return total_;
+  }
+};
+DeepTally& deep_overlaps() {
+  static DeepTally* tally = new DeepTally;  // (kept: read by the exit hook)
+  return *tally;
+}
+// A contact step whose overlap reached R* (cold).
+__attribute__((noinline, cold)) void record_deep(double overlap, double effective_radius) {
+  deep_overlaps().mine().record(overlap / effective_radius);
+}
+
 void self_check_or_throw();  // below
 
 // Checks every FrictMat already in O.materials with the core's own pair
-// validation (young, poisson, friction) and density > 0; throws ValueError
-// naming the material and the parameter. Materials added later are checked
-// when their first interaction is made (errors counted, see ErrorLog).
+// validation (young, poisson, friction) and a finite density >= 0; throws
+// ValueError naming the material and the parameter. Materials added later
+// are checked when their first interaction is made (the run stops with the
+// error, see ErrorLog).
 void check_materials();
+// One material's check (throws std::invalid_argument naming it).
+void check_material(const yade::FrictMat* fm);
+std::string material_name(const yade::Material* mp);
 
 // ---- raw constructor: keyword attributes like YADE's own classes -----------
 template <class T>
@@ -309,6 +402,10 @@ class DemContactPhys : public FrictPhys {
   long made_at = -1;         // iteration the Ip2 made it (-1: loaded or made from Python)
   Real overlap = 0;          // of the last step, for Fn and Fv (read from Python)
   Real overlap_rate = 0;     // of the last step (> 0 approaching)
+  // p of the law's spring F_s = k delta^p: kn = p times the core's secant
+  // stiffness is the tangent dF_s/ddelta (set with `law`)
+  Real spring_exponent = 1;
+  bool refused = false;      // made without a law by an error (raised): erased by the Law2
 
   DemContactPhys() : FrictPhys(), law(nullptr), fn(0), flags(0) {
     std::memset(&pair, 0, sizeof pair);
@@ -337,6 +434,7 @@ class DemContactPhys : public FrictPhys {
     std::string why;
     law = law_for(config, why);
     if (!law) throw std::invalid_argument(std::string(kPhysName) + " (loaded): " + why);
+    spring_exponent = demcontact_yade::spring_exponent(config.normal_model);
   }
   void pyRegisterClass(py::object scope) override;
 
@@ -564,6 +662,9 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
   void go(const boost::shared_ptr<Material>& m1, const boost::shared_ptr<Material>& m2,
           const boost::shared_ptr<Interaction>& I) override;
   void check_timestep(DemContactPhys& p, int id1, int id2) const;
+  void refuse(DemContactPhys& p, const std::string& where, const std::string& what) const;
+  std::string pair_error(const FrictMat* f1, const FrictMat* f2, int id1, Real ms1, int id2, Real ms2,
+                         const std::string& core) const;
   void check_law(const IPhys& p, const Interaction* I);
   void check_impact_speed(const Interaction* I, int id1, int id2);
 
@@ -652,6 +753,33 @@ class Law2_ScGeom_DemContactPhys_DemContact : public LawFunctor {
     ar& boost::serialization::make_nvp("label", label);
   }
 };
+
+namespace {
+// v_i - v_j = v_2 - v_1 of the material points at the contact point, lever
+// arms to YADE's contact point: ScGeom::getIncidentVel without
+// avoidGranularRatcheting (with it YADE scales the translational part by
+// (R1+R2)/(R1+R2-delta), which would change the normal rate and hence the
+// normal damping; measured in the head-on tests). In a periodic cell body 2
+// is its image in the period cellDist: at x2 + hSize cellDist, moving with
+// the cell's extra velocity _vGradTimesPrevH cellDist, as in YADE's own laws
+// (ScGeom::getIncidentVel_py's shift2 and shiftVel). `x2` gets body 2's
+// centre (its image's), the lever arm of its torque.
+inline Vector3r incident_velocity(const Scene* scene, const Interaction* I, const ScGeom* geom, const State* s1,
+                                  const State* s2, Vector3r& x2) {
+  const Vector3r& cp = geom->contactPoint;
+  const Vector3r& x1 = abi::at<Vector3r>(s1, abi::state_pos);
+  x2 = abi::at<Vector3r>(s2, abi::state_pos);
+  Vector3r shift_vel = Vector3r::Zero();
+  if (abi::at<bool>(scene, abi::scene_is_periodic)) {
+    const Cell* cell = abi::at<boost::shared_ptr<Cell>>(scene, abi::scene_cell).get();
+    const Vector3r period = abi::at<Vector3i>(I, abi::interaction_cell_dist).cast<Real>();
+    x2 += abi::at<Matrix3r>(cell, abi::cell_hsize) * period;
+    shift_vel = abi::at<Matrix3r>(cell, abi::cell_vgrad_prev_hsize) * period;
+  }
+  return (abi::at<Vector3r>(s2, abi::state_vel) + abi::at<Vector3r>(s2, abi::state_angvel).cross(cp - x2)) -
+         (abi::at<Vector3r>(s1, abi::state_vel) + abi::at<Vector3r>(s1, abi::state_angvel).cross(cp - x1)) + shift_vel;
+}
+}  // namespace
 
 // ---- Ip2::go ------------------------------------------------------------------
 namespace {
@@ -923,20 +1051,60 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>&
     s = dc_pair_from_spheres(f2->young, f2->poisson, r2, ms2, f1->young, f1->poisson, r1, ms1, pl.mu, &p->pair, &err);
     if (s == DC_OK) s = dc_pair_check(pl.law, &p->pair, &err);
   }
-  if (s != DC_OK || !pl.law) {
-    std::ostringstream where;
-    where << kIp2Name << " (bodies " << id1 << ", " << id2 << "; materials " << f1->id << ", " << f2->id << ")";
-    errors().record(where.str(), s != DC_OK ? err.message : pl.error);
-    p->law = nullptr;
-  } else {
-    p->law = pl.law;
-    check_timestep(*p, id1, id2);
-  }
   p->config = pl.config;
   p->tangensOfFrictionAngle = pl.mu;
   p->made_at = abi::at<long>(scene, abi::scene_iter);
+  if (s != DC_OK || !pl.law) {
+    std::ostringstream where;
+    where << kIp2Name << " (bodies " << id1 << ", " << id2 << "; materials " << f1->id << ", " << f2->id << ")";
+    refuse(*p, where.str(), s != DC_OK ? pair_error(f1, f2, id1, ms1, id2, ms2, err.message) : pl.error);
+  } else {
+    p->law = pl.law;
+    p->spring_exponent = spring_exponent(pl.config.normal_model);
+    check_timestep(*p, id1, id2);
+  }
   phys = p;
   if (!warned_impact.load(std::memory_order_relaxed)) check_impact_speed(I.get(), id1, id2);
+}
+
+// No law for this interaction: no force can be applied, the run stops with
+// the error (ErrorLog); the Law2 erases the interaction, so that the next
+// step makes it again and checks it again (after O.dt or a material was
+// corrected).
+void Ip2_FrictMat_FrictMat_DemContactPhys::refuse(DemContactPhys& p, const std::string& where,
+                                                  const std::string& what) const {
+  p.law = nullptr;
+  p.refused = true;
+  errors().refuse(scene, where, what + " (no force applied)");
+}
+
+// Why dc_pair_from_spheres refused two bodies, in YADE's names: a material
+// out of its range (named by O.materials[k]), a moving body without a
+// finite mass > 0, else the core's message.
+std::string Ip2_FrictMat_FrictMat_DemContactPhys::pair_error(const FrictMat* f1, const FrictMat* f2, int id1, Real ms1,
+                                                             int id2, Real ms2, const std::string& core) const {
+  for (const FrictMat* f : {f1, f2}) {
+    try {
+      check_material(f);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  }
+  const struct {
+    int id;
+    Real mass;
+    const FrictMat* material;
+  } bodies[] = {{id1, ms1, f1}, {id2, ms2, f2}};
+  for (const auto& b : bodies) {
+    if (b.mass > 0 && !std::isnan(b.mass)) continue;
+    std::ostringstream m;
+    m << "O.bodies[" << b.id << "] (" << material_name(b.material) << ", density = " << b.material->density
+      << "): state.mass = " << b.mass
+      << " must be finite and > 0: the body moves and its mass enters the effective mass m* (a body YADE does "
+         "not move, all DOFs blocked as by fixed=True, may have density 0)";
+    return m.str();
+  }
+  return core;
 }
 
 // An interaction made in an earlier step that our Law2 did not evaluate is
@@ -952,16 +1120,14 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_law(const IPhys& phys, const In
   const long iter = abi::at<long>(scene, abi::scene_iter);
   if (p->made_at < 0 || p->made_at >= iter) return;  // loaded, or made in this step
   if (law_checked.exchange(true)) return;             // one report
-  abi::at<long>(scene, abi::scene_stop_at_iter) = iter + 1;
   std::ostringstream where;
   where << kPhysName << " (bodies " << abi::at<int>(I, abi::interaction_id1) << ", "
         << abi::at<int>(I, abi::interaction_id2) << ")";
-  errors().record(where.str(),
+  errors().refuse(scene, where.str(),
                   std::string("made by ") + kIp2Name + ", but not evaluated by " + kLawName +
                       ": another Law2 functor of the InteractionLoop takes DemContactPhys (it is a FrictPhys, e.g. "
-                      "Law2_ScGeom_FrictPhys_CundallStrack, which sees kn = ks = 0), so no demcontact force is "
-                      "applied; use " + kLawName + " (the run stops after iteration " + std::to_string(iter) + ")",
-                  true);
+                      "Law2_ScGeom_FrictPhys_CundallStrack), so no demcontact force is applied; use " + kLawName,
+                  false);
 }
 
 // The speed of an impact at the step its interaction is made (the normal
@@ -972,12 +1138,8 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_impact_speed(const Interaction*
   if (!geom) return;
   const State* s1 = abi::at<boost::shared_ptr<State>>(Body::byId(id1, scene).get(), abi::body_state).get();
   const State* s2 = abi::at<boost::shared_ptr<State>>(Body::byId(id2, scene).get(), abi::body_state).get();
-  const Vector3r& cp = geom->contactPoint;
-  const Vector3r v =
-      (abi::at<Vector3r>(s2, abi::state_vel) +
-       abi::at<Vector3r>(s2, abi::state_angvel).cross(cp - abi::at<Vector3r>(s2, abi::state_pos))) -
-      (abi::at<Vector3r>(s1, abi::state_vel) +
-       abi::at<Vector3r>(s1, abi::state_angvel).cross(cp - abi::at<Vector3r>(s1, abi::state_pos)));
+  Vector3r x2;
+  const Vector3r v = incident_velocity(scene, I, geom, s1, s2, x2);
   const Real speed = std::fabs(v.dot(geom->normal));
   if (!(speed > prm.maxImpactSpeed) || warned_impact.exchange(true)) return;
   std::fprintf(stderr,
@@ -1000,8 +1162,7 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_timestep(DemContactPhys& p, int
     return;
   std::ostringstream where;
   where << kIp2Name << " (bodies " << id1 << ", " << id2 << ")";
-  errors().record(where.str(), why + " (no force applied)");
-  p.law = nullptr;
+  refuse(p, where.str(), why);
 }
 
 // ---- Law2::go -------------------------------------------------------------------
@@ -1017,28 +1178,21 @@ bool Law2_ScGeom_DemContactPhys_DemContact::go(boost::shared_ptr<IGeom>& ig, boo
   // (scripts that start spheres touching read I.phys after the first step);
   // the core gives no force there.
   if (!(delta >= 0)) return false;
-  if (!phys->law) return true;  // error recorded by the Ip2
+  // No law: two bodies YADE does not move (kept, no force needed), or refused
+  // by the Ip2 (the error stops the run; erased, so that the next step makes
+  // and checks it again).
+  if (!phys->law) return !phys->refused;
   const int id1 = abi::at<int>(I, abi::interaction_id1);
   const int id2 = abi::at<int>(I, abi::interaction_id2);
-  if (abi::at<bool>(scene, abi::scene_is_periodic)) {
-    errors().record(kLawName, "periodic cells are not supported (no force applied)");
-    return true;
-  }
   const Body* b1 = Body::byId(id1, scene).get();
   const Body* b2 = Body::byId(id2, scene).get();
   const State* s1 = abi::at<boost::shared_ptr<State>>(b1, abi::body_state).get();
   const State* s2 = abi::at<boost::shared_ptr<State>>(b2, abi::body_state).get();
   const Real dt = abi::at<Real>(scene, abi::scene_dt);
-  // v_i - v_j = v_2 - v_1 of the material points at the contact point,
-  // lever arms to YADE's contact point. (Not ScGeom::getIncidentVel: with
-  // avoidGranularRatcheting it scales the translational part by
-  // (R1+R2)/(R1+R2-delta), which would change the normal rate and hence the
-  // normal damping; measured in the head-on tests.)
+  Vector3r x2;
+  const Vector3r v = incident_velocity(scene, I, geom, s1, s2, x2);
   const Vector3r& cp = geom->contactPoint;
   const Vector3r& x1 = abi::at<Vector3r>(s1, abi::state_pos);
-  const Vector3r& x2 = abi::at<Vector3r>(s2, abi::state_pos);
-  const Vector3r v = (abi::at<Vector3r>(s2, abi::state_vel) + abi::at<Vector3r>(s2, abi::state_angvel).cross(cp - x2)) -
-                     (abi::at<Vector3r>(s1, abi::state_vel) + abi::at<Vector3r>(s1, abi::state_angvel).cross(cp - x1));
   dc_contact c;
   c.overlap = delta;
   for (int k = 0; k < 3; ++k) {
@@ -1048,13 +1202,17 @@ bool Law2_ScGeom_DemContactPhys_DemContact::go(boost::shared_ptr<IGeom>& ig, boo
   c.dt = dt;
   phys->overlap = delta;
   phys->overlap_rate = -v.dot(geom->normal);
+  if (__builtin_expect(delta >= phys->pair.effective_radius, 0)) record_deep(delta, phys->pair.effective_radius);
   dc_force f;
   dc_error err;
   dc_status s = dc_law_evaluate(phys->law, &phys->pair, &c, &phys->state, &f, &err);
   if (s != DC_OK) {
     std::ostringstream where;
     where << kLawName << " (bodies " << id1 << ", " << id2 << ")";
-    errors().record(where.str(), err.message);
+    errors().refuse(scene, where.str(), std::string(err.message) + " (no force applied)");
+    phys->fn = 0;
+    phys->kn = phys->ks = 0;
+    phys->normalForce = phys->shearForce = Vector3r::Zero();
     return true;
   }
   phys->fn = f.normal_force;
@@ -1064,11 +1222,25 @@ bool Law2_ScGeom_DemContactPhys_DemContact::go(boost::shared_ptr<IGeom>& ig, boo
   phys->shearForce = Ft;
   phys->normalForce = F - Ft;
   if (f.flags & DC_FLAG_ENGAGED) {
+    // The contact's tangent stiffnesses, where YADE's time steppers and
+    // stress controllers read them (FrictPhys kn, ks): dF_n/ddelta = p times
+    // the spring's secant stiffness (the leapfrog's stability of small
+    // oscillations about the loaded state is set by the tangent, as in
+    // YADE's own Law2_ScGeom_MindlinPhys_Mindlin), and k_t. A force-released
+    // contact carries no force and has no stiffness (F_n = max(0, F) is
+    // flat there): 0.
+    dc_stiffness k;
+    if (dc_law_stiffness(phys->law, &phys->pair, delta, &k, &err) == DC_OK) {
+      phys->kn = phys->spring_exponent * k.normal;
+      phys->ks = k.tangential;
+    }
     ForceContainer& forces = abi::at<ForceContainer>(scene, abi::scene_forces);
     forces.addForce(id2, F);
     forces.addForce(id1, -F);
     forces.addTorque(id2, (cp - x2).cross(F));
     forces.addTorque(id1, (cp - x1).cross(-F));
+  } else {
+    phys->kn = phys->ks = 0;
   }
   return true;
 }
@@ -1244,7 +1416,8 @@ void DemContactPhys::pyRegisterClass(py::object scope) {
       "Interaction physics of the demcontact law (created by :yref:`Ip2_FrictMat_FrictMat_DemContactPhys`). "
       "Holds the pair constants and the per-contact history computed and updated by the demcontact core. "
       "normalForce/shearForce (inherited from FrictPhys) are the forces on body 2 of the last step; "
-      "kn and ks are not used (0).",
+      "kn and ks are the contact's tangent stiffnesses of the last step, dF_n/d(overlap) (3/2 of the secant "
+      "stiffness for a Hertz spring) and k_t, 0 while it carries no force (read by YADE's time steppers).",
       py::no_init);
   cls.def("__init__", raw_constructor(construct<DemContactPhys>));
   const char* attrs[][2] = {
@@ -1378,6 +1551,54 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
 
 py::dict self_check_report();
 
+namespace {
+// When a run has returned to Python (no step running): the run's deep
+// contacts are reported (one warning per run) and an error that stopped it
+// is raised (ErrorLog).
+void settle_run(bool running) {
+  if (running) return;
+  const demcontact::host::DeepOverlaps run = deep_overlaps().take();
+  if (run.count) std::fprintf(stderr, "WARNING: demcontact: %s\n", run.message(kLawName).c_str());
+  errors().raise_pending();
+}
+// At exit: the deep contacts of a run nobody waited for (nothing raised).
+void settle_at_exit(bool running) {
+  if (running) return;
+  const demcontact::host::DeepOverlaps run = deep_overlaps().take();
+  if (run.count) std::fprintf(stderr, "WARNING: demcontact: %s\n", run.message(kLawName).c_str());
+}
+
+// O.run, O.wait and O.step settle the run before and after YADE's own call:
+// O.run(n, True), O.wait() and O.step() raise the error that stopped their
+// run; an error of a run started without waiting is raised by the next of
+// them (and stops the run, which YADE prints). Installed once, at boot.
+void install_run_hooks(py::object scope) {
+  py::dict ns;
+  ns["wrapper"] = scope;
+  ns["settle"] = py::make_function(&settle_run);
+  ns["settle_at_exit"] = py::make_function(&settle_at_exit);
+  py::exec(
+      "import atexit\n"
+      "def _install(wrapper, settle, settle_at_exit):\n"
+      "    Omega = wrapper.Omega\n"
+      "    def hook(name):\n"
+      "        call = getattr(Omega, name)\n"
+      "        def settled(self, *args, **kwargs):\n"
+      "            settle(self.running)\n"
+      "            result = call(self, *args, **kwargs)\n"
+      "            settle(self.running)\n"
+      "            return result\n"
+      "        settled.__name__ = name\n"
+      "        settled.__doc__ = call.__doc__\n"
+      "        setattr(Omega, name, settled)\n"
+      "    for name in ('run', 'wait', 'step'):\n"
+      "        hook(name)\n"
+      "    atexit.register(lambda: settle_at_exit(Omega().running))\n"
+      "_install(wrapper, settle, settle_at_exit)\n",
+      ns, ns);
+}
+}  // namespace
+
 void Law2_ScGeom_DemContactPhys_DemContact::pyRegisterClass(py::object scope) {
   checkPyClassRegistersItself(kLawName);
   py::scope here(scope);
@@ -1387,9 +1608,12 @@ void Law2_ScGeom_DemContactPhys_DemContact::pyRegisterClass(py::object scope) {
       kLawName,
       "The demcontact contact law (Rust core, C ABI) on ScGeom + DemContactPhys: normal force of the "
       "chosen law with its separation criterion, Mindlin/linear tangential spring with Coulomb slider. "
-      "The interaction is erased when the overlap is <= 0. Errors found inside the (parallel) "
-      "interaction loop cannot raise there: they are printed once and counted in nErrors/lastError. "
-      "Periodic cells are not supported.",
+      "The interaction is erased when the overlap is < 0. An error found inside the (parallel) interaction "
+      "loop that leaves a contact without its force stops the run after its step and is raised (ValueError "
+      "naming the parameter) when the run returns to Python: by O.run(n, True), O.wait() or O.step(), or the "
+      "next of them after a run nobody waited for; nErrors/lastError count and keep them. Periodic cells: body "
+      "2's image moves with the cell (Cell.velGrad), as in YADE's own laws. kn and ks are the contact's tangent "
+      "stiffnesses (GlobalStiffnessTimeStepper reads them).",
       py::no_init);
   cls.def("__init__", raw_constructor(construct<T>));
   cls.add_static_property("nErrors", py::make_function([]() { return errors().count.load(); },
@@ -1400,6 +1624,18 @@ void Law2_ScGeom_DemContactPhys_DemContact::pyRegisterClass(py::object scope) {
                                              return errors().last;
                                            },
                                            py::default_call_policies(), boost::mpl::vector1<std::string>()));
+  cls.add_static_property(
+      "deepOverlaps",
+      py::make_function([]() { return deep_overlaps().total().count; }, py::default_call_policies(),
+                        boost::mpl::vector1<unsigned long long>()),
+      "contact steps whose overlap reached the effective radius R* (outside the validity of every contact law), "
+      "in the runs that have returned to Python so far (a warning with the run's count is printed then)");
+  cls.add_static_property(
+      "deepOverlapWorst",
+      py::make_function([]() { return deep_overlaps().total().worst_ratio; }, py::default_call_policies(),
+                        boost::mpl::vector1<double>()),
+      "largest overlap/R* among deepOverlaps (0: none)");
+  install_run_hooks(scope);
   py::def("demcontactSelfCheck", &self_check_report,
           "Runs the ABI self-check of the demcontact YADE plugin; returns a dict of probes (name -> 'ok' or "
           "the mismatch). Constructing any demcontact class raises RuntimeError if a probe fails.");
@@ -1459,6 +1695,7 @@ struct Probe {
 };
 bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool same(const Vector3r& a, const Vector3r& b) { return same(a[0], b[0]) && same(a[1], b[1]) && same(a[2], b[2]); }
+bool same(const Matrix3r& a, const Matrix3r& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 9) == 0; }
 }  // namespace
 
 py::dict self_check_report() {
@@ -1574,6 +1811,30 @@ py::dict self_check_report() {
                               abi::at<boost::shared_ptr<IPhys>>(ip, abi::interaction_phys).get() == dp.get() &&
                               abi::at<int>(ip, abi::interaction_id1) == i1 && abi::at<int>(ip, abi::interaction_id2) == i2,
            "id1/id2/geom/phys not at 0x58/0x5c/0x70/0x80");
+  // the period of body 2's image
+  it.attr("cellDist") = Vector3i(3, -2, 5);
+  p.expect("Interaction.cellDist", abi::at<Vector3i>(ip, abi::interaction_cell_dist) == Vector3i(3, -2, 5),
+           "cellDist not at 0x90");
+  // Cell: hSize and velGrad given to the constructor (its postLoad runs
+  // integrateAndUpdate(0): prevHSize = hSize, _vGradTimesPrevH = velGrad
+  // prevHSize, the matrix YADE's laws take the image's velocity from)
+  {
+    Matrix3r h, l;
+    h << 0.5, 0.125, 0.0, 0.0, 0.75, 0.0625, 0.25, 0.0, 1.5;
+    l << 0.0, 2.0, 0.5, -0.25, 0.0, 0.0, 0.0, 1.0, -0.75;
+    py::dict kw;
+    kw["hSize"] = h;
+    kw["velGrad"] = l;
+    py::object cell = w.attr("Cell")(*py::tuple(), **kw);
+    const Cell* cp = py::extract<Cell*>(cell);
+    const Matrix3r lh = l * h;
+    bool ok = cp && abi::at<Matrix3r>(cp, abi::cell_hsize) == h && abi::at<Matrix3r>(cp, abi::cell_prev_hsize) == h &&
+              abi::at<Matrix3r>(cp, abi::cell_vel_grad) == l;
+    for (int r = 0; r < 3 && ok; ++r)
+      for (int c = 0; c < 3; ++c) ok = ok && same(abi::at<Matrix3r>(cp, abi::cell_vgrad_prev_hsize)(r, c), lh(r, c));
+    ok = ok && same(py::extract<Matrix3r>(cell.attr("hSize"))(), h) && same(py::extract<Matrix3r>(cell.attr("velGrad"))(), l);
+    p.expect("Cell", ok, "hSize/prevHSize/velGrad/_vGradTimesPrevH not at 0x2e0/0x328/0x370/0xa8");
+  }
   p.expect("ScGeom", sg && same(sg->normal, py::extract<Vector3r>(g.attr("normal"))) &&
                          same(sg->contactPoint, py::extract<Vector3r>(g.attr("contactPoint"))) &&
                          same(sg->penetrationDepth, py::extract<double>(g.attr("penetrationDepth"))) &&
@@ -1593,9 +1854,15 @@ py::dict self_check_report() {
   O.attr("stopAtIter") = 987654321L;
   const long stop_seen = abi::at<long>(scp, abi::scene_stop_at_iter);
   O.attr("stopAtIter") = stop_before;
+  // Scene::cell: a Cell (YADE's Scene always has one), the one Python's
+  // O.cell gives in a periodic scene (None otherwise)
+  const Cell* scene_cell = abi::at<boost::shared_ptr<Cell>>(scp, abi::scene_cell).get();
+  py::object py_cell = O.attr("cell");
+  const bool cell_ok = scene_cell && typeid(*scene_cell) == typeid(Cell) &&
+                       (py_cell.is_none() || py::extract<Cell*>(py_cell)() == scene_cell);
   p.expect("Scene", same(abi::at<Real>(scp, abi::scene_dt), dt) && abi::at<long>(scp, abi::scene_iter) == iter &&
-                        abi::at<bool>(scp, abi::scene_is_periodic) == periodic && stop_seen == 987654321L,
-           "dt/iter/stopAtIter/isPeriodic not at 0x1b8/0x1c0/0x1e0/0x1f0");
+                        abi::at<bool>(scp, abi::scene_is_periodic) == periodic && stop_seen == 987654321L && cell_ok,
+           "dt/iter/stopAtIter/isPeriodic/cell not at 0x1b8/0x1c0/0x1e0/0x1f0/0x2b0");
   p.report["ok"] = p.ok;
   return p.report;
 }
@@ -1603,6 +1870,59 @@ py::dict self_check_report() {
 }  // namespace yade
 
 namespace demcontact_yade {
+// "O.materials[k] (FrictMat 'label')"
+std::string material_name(const yade::Material* mp) {
+  std::ostringstream where;
+  where << "O.materials[" << mp->id << "] (" << mp->getClassName() << (mp->label.empty() ? "" : " '" + mp->label + "'")
+        << ")";
+  return where.str();
+}
+
+void check_material(const yade::FrictMat* fm) {
+  const std::string where = material_name(fm);
+  // A body YADE does not move (fixed walls) may have density 0, as YADE's
+  // scripts give them: its mass never enters a contact. A moving body's
+  // mass is checked when its first interaction is made (Ip2::go).
+  if (!(fm->density >= 0) || !std::isfinite(fm->density)) {
+    std::ostringstream s;
+    s << where << ": density = " << fm->density
+      << " must be finite and >= 0 (0 only for bodies YADE does not move, e.g. fixed walls)";
+    throw std::invalid_argument(s.str());
+  }
+  dc_pair pair;
+  dc_error err;
+  // A unit sphere against a wall of the same material: validates young,
+  // poisson and the friction coefficient tan(frictionAngle) in the core.
+  if (dc_pair_from_spheres(fm->young, fm->poisson, 1.0, 1.0, fm->young, fm->poisson,
+                           std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                           std::tan(fm->frictionAngle), &pair, &err) != DC_OK) {
+    std::ostringstream s;
+    s << where << " (young = " << fm->young << ", poisson = " << fm->poisson
+      << ", frictionAngle = " << fm->frictionAngle << "): " << err.message;
+    throw std::invalid_argument(s.str());
+  }
+  // A ViscElMat's tc, en, et (NaN: not given) with the core's rules.
+  if (const yade::ViscElMat* v = dynamic_cast<const yade::ViscElMat*>(fm)) {
+    namespace h = demcontact::host;
+    const struct {
+      const char* name;
+      Real value;
+    } own[] = {{"tc", v->tc}, {"en", v->en}, {"et", v->et}};
+    for (const auto& o : own) {
+      if (std::isnan(o.value)) continue;
+      const std::string name = where + "." + o.name;
+      h::Names n = ip2_names();
+      n.contact_time = n.restitution = n.tangential_restitution = name.c_str();
+      std::string why;
+      const bool ok = std::string(o.name) == "en" ? h::check_restitution(o.value, name.c_str(), why)
+                      : std::string(o.name) == "tc"
+                          ? h::check_parameter(h::CONTACT_TIME, o.value, n, why)
+                          : h::check_parameter(h::TANGENTIAL_RESTITUTION, o.value, n, why);
+      if (!ok) throw std::invalid_argument(why);
+    }
+  }
+}
+
 void check_materials() {
   py::object O = py::import("yade.wrapper").attr("Omega")();
   py::object mats = O.attr("materials");
@@ -1610,48 +1930,7 @@ void check_materials() {
   for (long k = 0; k < n; ++k) {
     py::object m = mats[k];
     yade::Material* mp = py::extract<yade::Material*>(m);
-    const yade::FrictMat* fm = dynamic_cast<const yade::FrictMat*>(mp);
-    if (!fm) continue;
-    std::ostringstream where;
-    where << "O.materials[" << k << "] (" << mp->getClassName() << (mp->label.empty() ? "" : " '" + mp->label + "'")
-          << ")";
-    if (!(mp->density > 0) || !std::isfinite(mp->density)) {
-      std::ostringstream s;
-      s << where.str() << ": density = " << mp->density << " must be finite and > 0";
-      throw std::invalid_argument(s.str());
-    }
-    dc_pair pair;
-    dc_error err;
-    // A unit sphere against a wall of the same material: validates young,
-    // poisson and the friction coefficient tan(frictionAngle) in the core.
-    if (dc_pair_from_spheres(fm->young, fm->poisson, 1.0, 1.0, fm->young, fm->poisson,
-                             std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                             std::tan(fm->frictionAngle), &pair, &err) != DC_OK) {
-      std::ostringstream s;
-      s << where.str() << " (young = " << fm->young << ", poisson = " << fm->poisson
-        << ", frictionAngle = " << fm->frictionAngle << "): " << err.message;
-      throw std::invalid_argument(s.str());
-    }
-    // A ViscElMat's tc, en, et (NaN: not given) with the core's rules.
-    if (const yade::ViscElMat* v = dynamic_cast<const yade::ViscElMat*>(fm)) {
-      namespace h = demcontact::host;
-      const struct {
-        const char* name;
-        Real value;
-      } own[] = {{"tc", v->tc}, {"en", v->en}, {"et", v->et}};
-      for (const auto& o : own) {
-        if (std::isnan(o.value)) continue;
-        const std::string name = where.str() + "." + o.name;
-        h::Names n = ip2_names();
-        n.contact_time = n.restitution = n.tangential_restitution = name.c_str();
-        std::string why;
-        const bool ok = std::string(o.name) == "en" ? h::check_restitution(o.value, name.c_str(), why)
-                        : std::string(o.name) == "tc"
-                            ? h::check_parameter(h::CONTACT_TIME, o.value, n, why)
-                            : h::check_parameter(h::TANGENTIAL_RESTITUTION, o.value, n, why);
-        if (!ok) throw std::invalid_argument(why);
-      }
-    }
+    if (const yade::FrictMat* fm = dynamic_cast<const yade::FrictMat*>(mp)) check_material(fm);
   }
 }
 

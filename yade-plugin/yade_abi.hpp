@@ -46,7 +46,9 @@ using Real = double;
 using Vector3r = Eigen::Matrix<double, 3, 1>;
 using Vector3i = Eigen::Matrix<int, 3, 1>;
 using Quaternionr = Eigen::Quaternion<double>;
+using Matrix3r = Eigen::Matrix<double, 3, 3>;  // column-major, as YADE's
 static_assert(sizeof(Vector3r) == 24, "unaligned Eigen Vector3r");
+static_assert(sizeof(Matrix3r) == 72, "unaligned Eigen Matrix3r");
 static_assert(sizeof(Quaternionr) == 32, "unaligned Eigen Quaternion");
 
 class Scene;
@@ -413,6 +415,12 @@ class Scene : public Serializable {
   ~Scene() override;
 };
 
+// The periodic cell (Scene::cell): opaque, accessed through pinned offsets.
+class Cell : public Serializable {
+ public:
+  ~Cell() override;
+};
+
 class ClassFactory {
  public:
   bool registerFactorable(std::string name, Factorable* (*create)(), boost::shared_ptr<Factorable> (*createShared)(),
@@ -425,6 +433,9 @@ namespace abi {
 // Interaction (Law2_ScGeom_FrictPhys_CundallStrack::go, Ip2_..._FrictPhys::go)
 constexpr std::size_t interaction_id1 = 0x58, interaction_id2 = 0x5c;
 constexpr std::size_t interaction_geom = 0x70, interaction_phys = 0x80;
+// Interaction::cellDist (Vector3i: the period of body 2's image; ScGeom::
+// getIncidentVel_py converts the ints at 0x90, 0x94, 0x98)
+constexpr std::size_t interaction_cell_dist = 0x90;
 // Body (Body::Body, CundallStrack::go)
 constexpr std::size_t body_id = 0x18, body_material = 0x28, body_state = 0x38, body_shape = 0x48;
 // State (CundallStrack::go reads se3.position at 0x58)
@@ -436,6 +447,16 @@ constexpr std::size_t scene_forces = 0x20, scene_dt = 0x1b8, scene_iter = 0x1c0,
 // Scene::stopAtIter (SimulationFlow::singleAction: after moveToNextTimeStep,
 // stopAtIter > 0 && iter == stopAtIter ends the run)
 constexpr std::size_t scene_stop_at_iter = 0x1e0;
+// Scene::cell (shared_ptr<Cell>; getIncidentVel_py loads it at 0x2b0 when
+// isPeriodic)
+constexpr std::size_t scene_cell = 0x2b0;
+// Cell (getIncidentVel_py, inlined intrShiftPos/intrShiftVel): the shift of
+// body 2's image hSize * cellDist (hSize at 0x2e0) and its velocity
+// _vGradTimesPrevH * cellDist (the private velGrad * prevHSize of the last
+// Cell::integrateAndUpdate, at 0xa8, after _invTrsf 0x18 and _trsfInc 0x60);
+// prevHSize and velGrad follow hSize in declaration order (0x328, 0x370).
+constexpr std::size_t cell_vgrad_prev_hsize = 0xa8, cell_hsize = 0x2e0, cell_prev_hsize = 0x328,
+                      cell_vel_grad = 0x370;
 
 template <class T>
 inline T& at(const void* base, std::size_t offset) {

@@ -8,6 +8,15 @@ from yade import utils
 IP2 = Ip2_FrictMat_FrictMat_DemContactPhys
 out = {}
 
+def run_caught(n):
+    """O.run(n, True): an error found inside the loop stops the run and is
+    raised when it returns; {'raised': type or None, 'message', 'iter'}."""
+    try:
+        O.run(n, True)
+        return {'raised': None, 'iter': O.iter}
+    except Exception as e:
+        return {'raised': type(e).__name__, 'message': str(e), 'iter': O.iter}
+
 def attempt(name, fn):
     try:
         fn()
@@ -76,7 +85,8 @@ for name, mat in [('tc_negative', dict(tc=-1e-3, en=0.5)), ('en_above_one', dict
     O.materials.append(ViscElMat(young=5e6, poisson=0.45, frictionAngle=0.46, density=2500, **mat))
     attempt('viscel_' + name, lambda: IP2())
 # a material added after the engines: the error is found inside the loop,
-# where it cannot raise; it is counted and no force is applied
+# where it cannot raise: no force is applied, the run stops after the step
+# and O.run raises
 O.reset()
 O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
              InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [IP2(en=0.5)], [Law2_ScGeom_DemContactPhys_DemContact()]),
@@ -85,10 +95,10 @@ m = O.materials.append(FrictMat(young=-5e6, poisson=0.45, frictionAngle=0.46, de
 a = O.bodies.append(utils.sphere((0, 0, 0), 5e-3, material=m))
 b = O.bodies.append(utils.sphere((9.9e-3, 0, 0), 5e-3, material=m))
 O.dt = 1e-6
-O.run(10, True)
-out['in_loop'] = {'nErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors,
-                  'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
-                  'force': list(O.forces.f(b))}
+out['in_loop'] = run_caught(10)
+out['in_loop'].update({'nErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors,
+                       'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
+                       'force': list(O.forces.f(b))})
 
 def two_spheres(**material):
     O.reset()
@@ -101,19 +111,19 @@ def two_spheres(**material):
     a = O.bodies.append(utils.sphere((0, 0, 0), 5e-3, material=m))
     b = O.bodies.append(utils.sphere((9.9e-3, 0, 0), 5e-3, material=m))
     O.dt = 1e-6
-    O.run(10, True)
-    return a, b
+    return a, b, run_caught(10)
 
 # a negative friction coefficient (frictionAngle < 0) found inside the loop:
 # refused by the core when the Ip2 builds the pair, no force
 before = Law2_ScGeom_DemContactPhys_DemContact.nErrors
-a, b = two_spheres(frictionAngle=-0.3)
-out['in_loop_friction'] = {'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
-                           'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
-                           'force': list(O.forces.f(b))}
+a, b, run = two_spheres(frictionAngle=-0.3)
+out['in_loop_friction'] = run
+run.update({'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
+            'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
+            'force': list(O.forces.f(b))})
 # a pair changed from Python is checked against the interaction's law, and
 # the old value kept on error
-a, b = two_spheres()
+a, b, _ = two_spheres()
 phys = O.interactions[a, b].phys
 out['phys_friction_before'] = phys.friction
 attempt('phys_friction_negative', lambda: setattr(phys, 'friction', -0.5))
@@ -136,10 +146,11 @@ def dt_case(dt, **ip2):
     b = O.bodies.append(utils.sphere((9.9e-3, 0, 0), 5e-3, material=m))
     before = Law2_ScGeom_DemContactPhys_DemContact.nErrors
     O.dt = dt
-    O.run(1, True)
-    return {'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
-            'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
-            'force': list(O.forces.f(b))}
+    r = run_caught(1)
+    r.update({'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
+              'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
+              'force': list(O.forces.f(b))})
+    return r
 # YADE's ViscElMat parameterisation: the linear law's stable step from tc
 # (tc = 1 ms, en = 0.5, et = 0.5: the limit is about 0.5 tc, the tangential
 # spring's); the hourglass example's 0.05 tc passes, 0.6 tc is refused
@@ -154,10 +165,11 @@ def viscel_dt_case(dt):
     b = O.bodies.append(utils.sphere((9.9e-3, 0, 0), 5e-3, material=m))
     before = Law2_ScGeom_DemContactPhys_DemContact.nErrors
     O.dt = dt
-    O.run(1, True)
-    return {'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
-            'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
-            'force': list(O.forces.f(b))}
+    r = run_caught(1)
+    r.update({'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
+              'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
+              'force': list(O.forces.f(b))})
+    return r
 out['viscel_dt_too_large'] = viscel_dt_case(6e-4)
 out['viscel_dt_fine'] = viscel_dt_case(5e-5)
 out['dt_too_large'] = dt_case(1e-3)
@@ -183,7 +195,7 @@ attempt('en_no_solution', lambda: IP2(law='hertz', separation='overlap', referen
 attempt('en_no_solution_tsuji', lambda: IP2(en=1e-300))
 # DemContactPhys with a foreign Law2 (CundallStrack takes FrictPhys): refused
 # from the first interaction (one contact): the error is counted, printed,
-# and the run stops after the step that found it
+# the run stops after the step that found it and O.run raises RuntimeError
 def one_contact(law2):
     O.reset()
     O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
@@ -194,11 +206,11 @@ def one_contact(law2):
     O.bodies.append(utils.sphere((9.9e-3, 0, 0), 5e-3, material=m))
     before = Law2_ScGeom_DemContactPhys_DemContact.nErrors
     O.dt = 1e-6
-    O.run(400, True)
-    return {'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
-            'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
-            'iter': O.iter,
-            'interactions': len([i for i in O.interactions if i.isReal])}
+    r = run_caught(400)
+    r.update({'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
+              'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
+              'interactions': len([i for i in O.interactions if i.isReal])})
+    return r
 out['foreign_law2'] = one_contact(Law2_ScGeom_FrictPhys_CundallStrack())
 out['own_law2'] = one_contact(Law2_ScGeom_DemContactPhys_DemContact())
 # an impact faster than maxImpactSpeed: one warning on stderr with its speed
