@@ -22,7 +22,9 @@
 // parameter rules with messages, mixing rules): YADE's class machinery
 // (declarations, factory registration, Python attributes, serialization),
 // the per-configuration law cache, the reading of YADE's bodies, geometry
-// and forces, errors counted inside the OpenMP loop, and the ABI self-check.
+// and forces (a periodic cell's image shift), errors found inside the OpenMP
+// loop (the run stopped, the error raised in Python), the count of deep
+// overlaps, and the ABI self-check.
 #include "yade_abi.hpp"
 
 #include "demcontact.hpp"
@@ -1152,9 +1154,8 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_impact_speed(const Interaction*
 
 // The time-step check of LIGGGHTS's shim, per new interaction (YADE has no
 // init pass over the pairs): O.dt must be finite, > 0 and below the stable
-// step of this pair for impacts up to maxImpactSpeed. In the loop nothing
-// can raise: a refused interaction is counted (nErrors, first one printed)
-// and gets no force.
+// step of this pair for impacts up to maxImpactSpeed. A refused interaction
+// gets no force and stops the run (ErrorLog: raised when it returns).
 void Ip2_FrictMat_FrictMat_DemContactPhys::check_timestep(DemContactPhys& p, int id1, int id2) const {
   std::string why;
   if (demcontact::host::check_timestep(p.law, p.pair, prm.maxImpactSpeed, abi::at<Real>(scene, abi::scene_dt), "O.dt",
@@ -1534,7 +1535,8 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
                                   "a number or a MatchMaker");
   add_attr(cls, "maxImpactSpeed", "largest normal impact speed the time-step check assumes [m/s] (> 0; default 10): "
                                   "an interaction made while O.dt exceeds the stable step of its pair at this speed "
-                                  "is refused (counted in nErrors, no force), as LIGGGHTS's max_impact_speed");
+                                  "is refused (no force; the run stops and O.run raises ValueError), as LIGGGHTS's "
+                                  "max_impact_speed");
   cls.add_property("normalisedDamping",
                    py::make_function(
                        [](T& s) {
@@ -1568,10 +1570,11 @@ void settle_at_exit(bool running) {
   if (run.count) std::fprintf(stderr, "WARNING: demcontact: %s\n", run.message(kLawName).c_str());
 }
 
-// O.run, O.wait and O.step settle the run before and after YADE's own call:
-// O.run(n, True), O.wait() and O.step() raise the error that stopped their
-// run; an error of a run started without waiting is raised by the next of
-// them (and stops the run, which YADE prints). Installed once, at boot.
+// O.run, O.wait and O.step settle the run before YADE's own call, and after
+// it unless it was O.run without waiting (whose run may or may not have
+// ended when it returns): O.run(n, True), O.wait() and O.step() raise the
+// error that stopped their run; an error of a run started without waiting
+// is raised by the next of them. Installed once, at boot.
 void install_run_hooks(py::object scope) {
   py::dict ns;
   ns["wrapper"] = scope;
@@ -1586,7 +1589,8 @@ void install_run_hooks(py::object scope) {
       "        def settled(self, *args, **kwargs):\n"
       "            settle(self.running)\n"
       "            result = call(self, *args, **kwargs)\n"
-      "            settle(self.running)\n"
+      "            if name != 'run' or (args[1] if len(args) > 1 else kwargs.get('wait', False)):\n"
+      "                settle(self.running)\n"
       "            return result\n"
       "        settled.__name__ = name\n"
       "        settled.__doc__ = call.__doc__\n"

@@ -287,5 +287,59 @@ def deep_pair():
 
 out['deep_pair'] = deep_pair()
 
+
+
+# ---- contact counts: a head-on collision with the force criterion (e =
+# 0.3): after the force is released the contact is kept with no force while
+# the spheres still overlap, and is gone (not real) from the step whose
+# geometry has a negative overlap on (the law asks YADE to erase it)
+def release():
+    O.reset()
+    O.materials.append(FrictMat(young=5e6, poisson=0.45, frictionAngle=0.46, density=2500))
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [IP2(en=0.3)], [LAW2()]),
+                 NewtonIntegrator(damping=0.0, gravity=(0, 0, 0))]
+    a = O.bodies.append(utils.sphere((0, 0, 0), R))
+    b = O.bodies.append(utils.sphere((2 * R + 1e-6, 0, 0), R))
+    O.bodies[b].state.vel = (-1, 0, 0)
+    O.dt = 1e-6
+    rec = []
+    for k in range(6000):
+        O.run(1, True)
+        real = O.interactions.has(a, b) and O.interactions[a, b].isReal
+        i = O.interactions[a, b] if real else None
+        # (the overlap the law saw in this step, and its force)
+        rec.append([real, i.geom.penetrationDepth if real else None, i.phys.fn if real else None])
+        if k > 10 and not real:
+            break
+    return rec
+
+
+out['release'] = release()
+
+
+# ViscElMat (tc = 1 ms, en = 0.3): with the overlap criterion demcontact's
+# spring is YADE's own (Law2_ScGeom_ViscElPhys_Basic: Pournin et al. 2001),
+# with the force criterion softer (same tc with an earlier end)
+def viscel_kn(law, separation='force'):
+    O.reset()
+    O.materials.append(ViscElMat(density=2400, frictionAngle=0.6, tc=1e-3, en=0.3, et=0.3))
+    if law == 'demcontact':
+        ip2, law2 = IP2(separation=separation), LAW2()
+    else:
+        ip2, law2 = Ip2_ViscElMat_ViscElMat_ViscElPhys(), Law2_ScGeom_ViscElPhys_Basic()
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [ip2], [law2]),
+                 NewtonIntegrator(damping=0.0, gravity=(0, 0, 0))]
+    a = O.bodies.append(utils.sphere((0, 0, 0), 0.2))
+    b = O.bodies.append(utils.sphere((0.3999, 0, 0), 0.2))
+    O.dt = 2e-4
+    O.run(1, True)
+    return O.interactions[a, b].phys.kn
+
+
+out['viscel_kn'] = {'force': viscel_kn('demcontact'), 'overlap': viscel_kn('demcontact', 'overlap'),
+                    'control': viscel_kn('control')}
+
 json.dump(out, open(sys.argv[1], 'w'), indent=1)
 print('loop.py done')
