@@ -9,6 +9,7 @@
 #
 #   bash scripts/host-examples.sh liggghts [--only packing,cohesion] [--table FILE]
 #   bash scripts/host-examples.sh yade [--only case1,case3,...] [--table docs/yade.md] [--scatter]
+#   bash scripts/host-examples.sh lammps [--only pour,box,...] [--controls 4] [--jobs 2] [--table docs/lammps.md]
 #
 # liggghts: tests/examples/liggghts/examples.py; needs the host's build
 # (cargo build --release -p demcontact-liggghts, or set
@@ -16,8 +17,13 @@
 # (liggghts-doc; scripts/install-deps.sh installs it).
 # yade: tests/examples/yade/run.py (results in target/host-examples/yade); its
 # build as above, or DEMCONTACT_YADE=path/to/demcontact-yade.
+# lammps: tests/examples/lammps/run.py (results in target/host-examples/lammps);
+# every granular deck of Debian's lammps-examples, with LAMMPS's own law run
+# with several seeds as the control; the build of
+# cargo build --release -p demcontact-lammps --target-dir target/hosts, or
+# DEMCONTACT_LAMMPS=path/to/demcontact-lammps.
 # The test suite runs a short subset of each (tests/liggghts_examples.rs,
-# tests/yade_examples.rs).
+# tests/yade_examples.rs, tests/lammps_examples.rs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -36,8 +42,17 @@ case "$host" in
         python3 tests/examples/yade/run.py "$launcher" target/host-examples/yade \
             --json target/host-examples/yade/results.json "$@"
         ;;
+    lammps)
+        launcher=${DEMCONTACT_LAMMPS:-}
+        if [ -z "$launcher" ]; then
+            cargo build --release -p demcontact-lammps --target-dir target/hosts
+            launcher=target/hosts/release/demcontact-lammps
+        fi
+        exec python3 tests/examples/lammps/run.py --launcher "$launcher" \
+            --json target/host-examples/lammps/results.json "$@"
+        ;;
     *)
-        echo "usage: bash scripts/host-examples.sh liggghts|yade [options] (liggghts: of tests/examples/liggghts/examples.py; yade: of tests/examples/yade/run.py)" >&2
+        echo "usage: bash scripts/host-examples.sh liggghts|yade|lammps [options] (liggghts: of tests/examples/liggghts/examples.py; yade: of tests/examples/yade/run.py; lammps: of tests/examples/lammps/run.py)" >&2
         exit 2
         ;;
 esac

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs what the whole test suite needs on a fresh Debian bookworm machine:
 # the three DEM hosts with their development files, a C/C++ toolchain and
-# libclang (bindgen header check), and liggghts-doc (its tutorials are the
-# regression decks of scripts/host-examples.sh). Only missing packages are installed.
+# libclang (bindgen header check), liggghts-doc and lammps-examples (their
+# tutorials and examples are the regression decks of scripts/host-examples.sh). Only missing packages are installed.
 set -euo pipefail
 
 packages=(
@@ -10,7 +10,7 @@ packages=(
   liggghts libliggghts-dev libopenmpi-dev openmpi-bin
   liggghts-doc
   yade libboost-python1.74-dev libboost-serialization1.74-dev libeigen3-dev
-  lammps liblammps-dev
+  lammps liblammps-dev lammps-examples
   python3-dev libpython3.11-dev
 )
 
