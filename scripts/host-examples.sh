@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The hosts' own shipped examples as a regression suite (issue 14): each
+# The hosts' own shipped examples as a regression suite: each
 # example, modified at run time from the installed file with the smallest
 # change a user makes (the contact law's names) and shortened, runs with the
 # host's built-in law and with demcontact, and a macroscopic observable of

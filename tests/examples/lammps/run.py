@@ -37,7 +37,7 @@ registered; LAMMPS's own styles unchanged). Checks, per deck:
     with N = 4, about 96 % two-sided).
 
 usage: run.py [--launcher PATH] [--only a,b] [--controls N] [--jobs J]
-              [--scratch DIR] [--json FILE] [--table FILE]
+              [--scratch DIR] [--json FILE] [--table FILE] [--from-json A,B]
   --table FILE replaces the block between <!-- lammps-examples:begin --> and
   <!-- lammps-examples:end --> of FILE (docs/lammps.md).
 Exit status 0 when every check passes.
@@ -730,6 +730,27 @@ def evaluate(ex, conv, runs, ncontrols):
     return res
 
 
+def merge(a):
+    results, wall, controls, jobs = [], 0.0, None, None
+    for path in a.from_json.split(","):
+        d = json.load(open(path))
+        results += d["results"]
+        wall += d["wall"]
+        if controls not in (None, d["controls"]):
+            raise SystemExit(f"{path}: {d['controls']} controls, the others {controls}")
+        controls, jobs = d["controls"], d["jobs"]
+    order = {e["key"]: n for n, e in enumerate(EXAMPLES)}
+    results.sort(key=lambda r: order[r["key"]])
+    if a.json:
+        json.dump(dict(results=results, wall=wall, controls=controls, jobs=jobs), open(a.json, "w"), indent=1)
+    if a.table:
+        import tables
+        tables.write(a.table, results, wall, controls, jobs, BEGIN, END)
+    failed = sum(1 for r in results if r["failures"])
+    print(f"{len(results) - failed} decks passed, {failed} failed")
+    return 1 if failed else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--launcher", default=os.environ.get(
@@ -742,7 +763,11 @@ def main():
     ap.add_argument("--json")
     ap.add_argument("--table")
     ap.add_argument("--convert-only", action="store_true", help="print the conversions, run nothing but the probes")
+    ap.add_argument("--from-json", help="run nothing: the results of earlier runs (their --json files, comma "
+                    "separated) go, in the order of the decks, to --json and --table")
     a = ap.parse_args()
+    if a.from_json:
+        return merge(a)
     if a.controls < 2 or a.controls > len(SEEDS) + 1:
         raise SystemExit(f"--controls {a.controls}: allowed 2 to {len(SEEDS) + 1}")
     launcher = os.path.abspath(a.launcher)
@@ -754,6 +779,8 @@ def main():
     for k in keys:
         if k not in known:
             raise SystemExit(f"unknown deck '{k}' (have: {', '.join(known)})")
+    if a.json:
+        os.makedirs(os.path.dirname(os.path.abspath(a.json)), exist_ok=True)
     started = time.time()
     convs, jobs, results = {}, {}, []
     for k in keys:
@@ -813,6 +840,9 @@ def main():
                 flush=True)
             for f in res["failures"]:
                 print("     " + f.replace("\n", "\n     "), flush=True)
+            if a.json:  # after every deck: a long run is readable while it goes on
+                json.dump(dict(results=results, wall=time.time() - started, controls=a.controls, jobs=a.jobs),
+                          open(a.json, "w"), indent=1)
     wall = time.time() - started
     failed = sum(1 for r in results if r["failures"])
     print(f"{len(results) - failed} decks passed, {failed} failed; wall time {wall:.0f} s with --jobs {a.jobs}")
