@@ -97,6 +97,14 @@ def g_scale(g, d):
     return math.sqrt(g * d)
 
 
+# Keys of a deck: key (the --only name), deck (under EXAMPLES_DIR), files (its
+# data files), shorten (Edits of every variant), shortened (how, for the
+# table), typical (the m*, R*, speed the conversion calibrates at), seeds
+# (patterns of the seed commands), seed_count, perturb (for a deck without a
+# seed), setup (commands before the observables), marks (observables at a
+# run of the deck), observe, checks, atoms ("observable": the count is not
+# checked), why (where a failing deck's demcontact run differs from
+# LAMMPS's, measured: shown in the table with the failure).
 EXAMPLES = [
     dict(
         key="pour", deck="pour/in.pour",
@@ -142,6 +150,9 @@ EXAMPLES = [
         observe={"zcm1": "xcm(dc_t1,z)", "zcm2": "xcm(dc_t2,z)", "ke": "ke(all)"},
         checks=[("zcm1", "height of type 1's heap (centre of mass z)"),
                 ("zcm2", "height of type 2's heap")],
+        why="the 1-2 pair: LAMMPS's `pair_coeff 1 *` gives it type 1's coefficients (E* = 549), demcontact "
+            "mixes the two types' E and nu (E* = 236, a 2.3 x softer contact); one tangential damping ratio "
+            "for both types (type 2's own would be 0.081, the style's is 0.109)",
     ),
     dict(
         key="drum", deck="granular/in.pour.drum",
@@ -209,6 +220,10 @@ EXAMPLES = [
         perturb=(r"^read_data data\.powerlaw$", "displace_atoms all random 1e-6 1e-6 0 {seed} units box"),
         observe={"press": "press", "pxy": "pxy", "ke": "ke(all)"},
         checks=[("press", "pressure at the end"), ("pxy", "shear stress pxy at the end")],
+        why="the dashpot: LAMMPS's mass_velocity damping is eta m* at every pair, demcontact's linear law is "
+            "calibrated to one restitution (q = 2a sqrt(m* k)), here at the median m* of one type with diameters "
+            "1 to 164; the temperature at the end is 4.93e-4 against 3.82e-4 with LAMMPS's law. A deterministic "
+            "1000-step deck: its controls scatter by 1e-7 of the pressure, the laws' difference is 8e-4",
     ),
     dict(
         key="rigid", deck="rigid/in.rigid.gravity", files=["molecule.data"],
@@ -730,6 +745,15 @@ def evaluate(ex, conv, runs, ncontrols):
     return res
 
 
+def explain(res):
+    """The deck's `why` (what a failure of it was traced to, measured) on a
+    failing result."""
+    why = next(e for e in EXAMPLES if e["key"] == res["key"]).get("why")
+    res.pop("why", None)
+    if res["failures"] and why:
+        res["why"] = why
+
+
 def merge(a):
     results, wall, controls, jobs = [], 0.0, None, None
     for path in a.from_json.split(","):
@@ -741,6 +765,8 @@ def merge(a):
         controls, jobs = d["controls"], d["jobs"]
     order = {e["key"]: n for n, e in enumerate(EXAMPLES)}
     results.sort(key=lambda r: order[r["key"]])
+    for r in results:
+        explain(r)
     if a.json:
         json.dump(dict(results=results, wall=wall, controls=controls, jobs=jobs), open(a.json, "w"), indent=1)
     if a.table:
@@ -826,6 +852,7 @@ def main():
                 continue
             runs = {(v, i): f.result() for (kk, v, i), f in jobs.items() if kk == k}
             res = evaluate(ex, conv, runs, a.controls)
+            explain(res)
             res["conversion"] = dict(notes=conv["notes"], pairs=conv["pairs"], walls=conv["walls"],
                                      commands=[dict(lammps=conv["lammps"][i], demcontact=conv["demcontact"].get(i),
                                                     ablated=conv["ablated"].get(i),

@@ -36,6 +36,9 @@ def results_table(results, controls):
             lines.append(
                 f"| {head if k == 0 else ''} | {c['what']} | {num(cm)} ± {num(csd)} | {ref} | {num(c['demcontact'])} "
                 f"| {num(c['bound'])} | {atoms if k == 0 else ''} | {verdict} | {cpu} |")
+    why = [f"- `{r['deck']}`: {r['why']}" for r in results if r.get("why")]
+    if why:
+        lines += ["", "Where the failing decks' demcontact runs differ from LAMMPS's (measured):", ""] + why
     return "\n".join(lines)
 
 
