@@ -18,8 +18,9 @@
 //!
 //! The script checks atoms, NaN, every word of the converted commands and the
 //! observables within the LAMMPS runs' scatter, and exits non-zero on a
-//! failure; this test also checks what the conversion recorded. About 50 s of
-//! CPU (two runs at a time).
+//! failure; this test also checks what the conversion recorded. About 20 s of
+//! CPU for the 24 LAMMPS runs (measured 19.7 s; 67 s of wall time, two runs at
+//! a time on a loaded 2-core machine).
 #![cfg(demcontact_host = "lammps")]
 
 #[path = "hosts/workspace.rs"]
