@@ -1,29 +1,47 @@
 #!/usr/bin/env python3
 """The YADE examples that Debian's yade ships, as a regression suite of the
-demcontact law (issue 14; `scripts/host-examples.sh yade` runs it).
+demcontact law (`scripts/host-examples.sh yade` runs it; the examples and
+their checks are in examples.py).
 
 For each example the installed script (/usr/share/doc/yade/examples/...) is
-read and written, at run time, to a scratch directory twice:
+read and written, at run time, to a scratch directory:
   - builtin: the script with its own law, shortened (fewer steps or a
     shorter simulated time, fewer particles where it makes them) and made
-    headless (no qt; no plot files inside the loop);
+    headless (no qt; no plot or VTK files inside the loop);
   - demcontact: the same, with the smallest change a user makes, the two
-    functors of the InteractionLoop (Ip2_..._MindlinPhys or
-    Ip2_ViscElMat_ViscElMat_ViscElPhys -> Ip2_FrictMat_FrictMat_DemContactPhys,
-    keeping their MatchMaker arguments; the Law2 -> Law2_ScGeom_DemContactPhys_DemContact).
-A few lines appended to both write the example's observables as JSON. Both
-run in the same YADE (the demcontact-yade launcher, -n -j 1). Each check
-compares an observable of the demcontact run with the built-in run's, within
-a stated tolerance (the reasons are in docs/yade.md, "The shipped examples").
-Every edit must match the installed file as expected, else the example fails
-(a changed example is noticed, not silently run unmodified).
+    functors of the InteractionLoop (examples.SWAP: the Ip2 ->
+    Ip2_FrictMat_FrictMat_DemContactPhys, keeping its MatchMaker arguments;
+    the Law2 -> Law2_ScGeom_DemContactPhys_DemContact).
+probe.py is inserted into both (the loop timed, O.dt and the contacts
+sampled, the record written as JSON). Every edit must match the installed
+file as expected, else the example fails (a changed example is noticed, not
+silently run unmodified).
 
-usage: run.py LAUNCHER OUTDIR [--only NAME[,NAME...]] [--json FILE] [--table FILE] [--scatter]
-  --scatter: also run the built-in law with -j 2 (another order of the
-  contacts: round-off that a granular flow amplifies) and report how far
-  its observables move, the scatter the tolerances are set against.
-  --table FILE: replace the block between <!-- yade-examples --> and
-  <!-- /yade-examples --> of FILE (docs/yade.md) with the results table.
+Runs per example: both laws with -j 1 (the compared pair), both with -j 2
+(wall time; the built-in one is also a scatter sample: another order of the
+contacts), and --scatter N more runs of the built-in law with a perturbed
+start (probe.py: another seed of the script's random packing, or every body
+moved by 1e-4 of the mean radius). The scatter of an observable is the
+largest distance of those runs from the compared built-in run.
+
+Checks of every example (`generic_checks`), besides its own observables:
+  - the demcontact run ran all its steps without an error of the law;
+  - forces: every kind of contact (sphere-sphere, sphere-facet, -wall,
+    -box) that carries force in the built-in run carries force in the
+    demcontact run, as many within a factor COUNT_RATIO (mean over the
+    samples);
+  - interactions: the demcontact run keeps as many interactions as the
+    built-in one within COUNT_RATIO;
+  - time step: a fixed O.dt the same; a time stepper's mean step within
+    DT_RATIO of the built-in run's.
+
+usage: run.py LAUNCHER OUTDIR [--only NAME[,NAME...]] [--json FILE] [--table FILE]
+              [--scatter N] [--threads 1|1,2]
+  --scatter N: N perturbed runs of the built-in law (default 0)
+  --threads: the thread counts run (default 1,2; the checks use -j 1)
+  --table FILE: replace the blocks between <!-- yade-examples --> and
+  <!-- /yade-examples --> and <!-- yade-examples-contacts --> ... of FILE
+  (docs/yade.md) with the results tables.
 Exit status 0 when every check passes.
 """
 import json
@@ -36,212 +54,43 @@ import subprocess
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import inputs  # noqa: E402
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import examples  # noqa: E402
 
 EXAMPLES_DIR = os.environ.get('DEMCONTACT_YADE_EXAMPLES', '/usr/share/doc/yade/examples')
 
-# The two functors, per family of built-in law (regex, replacement, count).
-SWAP = {
-    'mindlin': [
-        (r'Ip2_FrictMat_FrictMat_MindlinPhys\(', 'Ip2_FrictMat_FrictMat_DemContactPhys(', 1),
-        # Mindlin's own keywords (preventGranularRatcheting) go; a label stays
-        (r"Law2_ScGeom_MindlinPhys_Mindlin\((?:preventGranularRatcheting=False|label='contactLaw')?\)",
-         lambda m: 'Law2_ScGeom_DemContactPhys_DemContact(%s)' % ("label='contactLaw'" if 'label' in m.group(0) else ''),
-         1),
-    ],
-    'viscel': [
-        (r'Ip2_ViscElMat_ViscElMat_ViscElPhys\(', 'Ip2_FrictMat_FrictMat_DemContactPhys(', 1),
-        (r'Law2_ScGeom_ViscElPhys_Basic\(\)', 'Law2_ScGeom_DemContactPhys_DemContact()', 1),
-    ],
-}
+# Bounds of the generic checks. Interaction and contact counts: within 25 %
+# of the built-in law's (the built-in runs' own scatter of the counts is
+# reported next to them; both laws are elastic with the same moduli, or the
+# same t_c and e for ViscElMat, so the number of touching pairs of a scene
+# is a property of the scene, not of the law, to this accuracy). A time
+# stepper's step: within a factor 1.5 (the same stepper on springs of the
+# same moduli: the stiffness at the overlaps of these scenes differs
+# between the Hertz and linear springs by less than 1.5^2).
+COUNT_RATIO = 1.25
+DT_RATIO = 1.5
+# below this mean number of contacts, counts are not compared (only that
+# force is there at all)
+MIN_COUNT = 20
 
-# Appended to every script: the observables, and demcontact's error count.
+PROLOGUE = ("import sys as _dc_sys\n_dc_sys.path.insert(0, %r)\nimport probe as _dc_probe  "
+            "# inserted by tests/examples/yade/run.py\n")
+
 EPILOGUE = r'''
 # ---- appended by tests/examples/yade/run.py: the observables ----
-import json as _json, os as _os
 def _spheres():
     return [b for b in O.bodies if b is not None and isinstance(b.shape, Sphere)]
 _obs = {}
 %s
 _obs['iter'] = O.iter
 _obs['time'] = O.time
-try:
-    _obs['demcontactErrors'] = Law2_ScGeom_DemContactPhys_DemContact.nErrors
-    _obs['demcontactLastError'] = Law2_ScGeom_DemContactPhys_DemContact.lastError
-except NameError:
-    pass
-_json.dump(_obs, open(_os.environ['DEMCONTACT_EXAMPLE_OUT'], 'w'), indent=1)
+_dc_probe.finish(_obs)
 '''
 
-KINETIC = "sum(0.5 * b.state.mass * b.state.vel.squaredNorm() for b in _spheres())"
 
-
-class Check:
-    """|demcontact - reference| <= rel |reference| + abs for one observable,
-    the reference being the built-in law's run, or a `target` (a closed form
-    of the request, where the built-in law is known to miss it: docs/yade.md)."""
-
-    def __init__(self, key, rel, abs_=0.0, what='', target=None):
-        self.key, self.rel, self.abs, self.what, self.target = key, rel, abs_, what, target
-
-    def reference(self, builtin):
-        return builtin if self.target is None else self.target
-
-    def bound(self, builtin):
-        extra = self.abs(builtin) if callable(self.abs) else self.abs
-        return self.rel * abs(self.reference(builtin)) + extra
-
-
-EXAMPLES = [
-    dict(
-        name='DEM2020 Case1 silo flow',
-        short='case1',
-        script='DEM2020Benchmark/Case1_SiloFlow.py',
-        family='mindlin',
-        args=['small', 'M1', '0.05'],
-        prepare=lambda d: inputs.case1_silo(d, 'small'),
-        edits=[
-            # headless, no files in the loop
-            (r"^\tplot\.plot\(noShow=True\)\.savefig\([^\n]*\)\n", '', 1),
-            (r"^\tplot\.saveDataTxt\([^\n]*\)\n", '', 1),
-        ],
-        observe="_obs['discharged'] = numErased\n_obs['retained'] = numSpheres - numErased\n"
-        "_obs['kineticEnergy'] = " + KINETIC,
-        # a discharge through an orifice of 5.5 particle diameters is
-        # intermittent: counts in a window scatter by about their square root
-        checks=[Check('discharged', 0.0, lambda n: 2.0 * math.sqrt(max(n, 1.0)),
-                      'particles discharged through the orifice in 0.05 s (bound 2 sqrt(n))')],
-        shortened='0.05 s of discharge (the benchmark: 5 s); about 1000 particles (122k)',
-    ),
-    dict(
-        name='DEM2020 Case2 rotating drum',
-        short='case2',
-        script='DEM2020Benchmark/Case2_rotating_drum_openmp.py',
-        family='mindlin',
-        args=['0.04'],
-        prepare=lambda d: inputs.case2_drum(d),
-        edits=[
-            (r"while O\.time < 5:", "while O.time < simulatedTime - 0.5 * O.dt:", 1),
-            (r"^\tplot\.plot\(noShow=True\)\.savefig\([^\n]*\)\n", '', 1),
-            (r"^\tplot\.saveDataTxt\([^\n]*\)\n", '', 1),
-            (r"^\t\tplot\.saveDataTxt\([^\n]*\)\n\t\tplot\.plot\(noShow=True\)\.savefig\([^\n]*\)\n", '\t\tpass\n', 1),
-        ],
-        observe="_s = _spheres()\n_obs['kineticEnergy'] = " + KINETIC + "\n"
-        "_obs['meanZ'] = sum(b.state.pos[2] for b in _s) / len(_s)\n"
-        "_obs['meanX_M1'] = sum(b.state.pos[0] for b in _s if b.material.label == 'M1') / "
-        "max(1, sum(1 for b in _s if b.material.label == 'M1'))\n"
-        "_obs['zones'] = list(getNumParticlesInQuadrants())",
-        checks=[Check('meanZ', 0.0, 1.5e-3, 'mean height of the particles [m] (drum radius 30 mm)'),
-                Check('meanX_M1', 0.0, 1.5e-3, 'mean x of the M1 particles [m]')],
-        shortened='0.04 s of rotation (5 s); about 500 particles',
-    ),
-    dict(
-        name='DEM2020 Case3 penetration',
-        short='case3',
-        script='DEM2020Benchmark/Case3_PenetrationTest.py',
-        family='mindlin',
-        args=None,  # [N, simulated time]: N from the prepared input
-        time='0.005',
-        prepare=lambda d: inputs.case3_penetration(d),
-        edits=[],
-        # the script's own record: the steel sphere's height every 0.5 ms
-        observe="_obs['lowestZ'] = min(plot.data['z'])\n_obs['sphereZ'] = bSphere.state.pos[2]\n"
-        "_obs['sphereVz'] = bSphere.state.vel[2]\n_obs['kineticEnergy'] = " + KINETIC,
-        checks=[Check('lowestZ', 0.0, 1e-3, 'lowest height of the steel sphere, sampled every 0.5 ms [m]'),
-                Check('sphereVz', 0.0, 0.5, 'its vertical velocity at the end [m/s] (impact at 5 m/s)')],
-        shortened='0.005 s (0.1 s); 864 particles (25000)',
-    ),
-    dict(
-        name='spheresFactory',
-        short='factory',
-        script='spheresFactory.py',
-        family='mindlin',
-        args=[],
-        edits=[(r"^O\.run\(\)\s*$", 'O.run(9000, True)', 1)],
-        observe="_s = _spheres()\n_obs['inserted'] = factory.numParticles\n_obs['inDomain'] = len(_s)\n"
-        "_obs['kineticEnergy'] = " + KINETIC + "\n_obs['meanZ'] = sum(b.state.pos[2] for b in _s) / max(1, len(_s))",
-        checks=[Check('inserted', 0.02, 5, 'particles the BoxFactory inserted'),
-                Check('kineticEnergy', 0.10, 0.0, 'kinetic energy of the particles at the end [J]')],
-        shortened='9000 steps (until 10000 particles + 8000 steps)',
-    ),
-    dict(
-        name='hourglass (ViscElMat tc, en, et)',
-        short='hourglass',
-        script='hourglass/hourglass.py',
-        family='viscel',
-        args=[],
-        files=['hourglass/hourglass.mesh'],
-        edits=[
-            (r"maxParticles=1500,", 'maxParticles=400,', 1),
-            # VTKRecorder segfaults in this Debian build when headless
-            (r"        VTKRecorder\(\n(?:.*\n)*?        \),\n        VTKRecorder\([^\n]*\),\n", '', 1),
-            (r"\nfrom yade import qt\nqt\.View\(\)\nr = qt\.Renderer\(\)\n?", '\nO.run(7000, True)\n', 1),
-        ],
-        observe="_s = _spheres()\n_obs['generated'] = factorySpheres.numParticles\n"
-        "_obs['meanZ'] = sum(b.state.pos[2] for b in _s) / max(1, len(_s))\n"
-        "_obs['below'] = sum(1 for b in _s if b.state.pos[2] < 0)\n_obs['kineticEnergy'] = " + KINETIC,
-        checks=[Check('generated', 0.0, 0, 'particles generated (400 asked)'),
-                Check('meanZ', 0.0, 1.5e-3, 'mean height of the particles [m] (particle radius 0.25 mm)')],
-        shortened='7000 steps (before the first turn at 13000), 400 particles (1500)',
-    ),
-    # The two below are the test suite's subset (tests/yade_examples.rs).
-    dict(
-        name='simple-scene/2SpheresNormVisc (ViscElMat; plots Fn, Fv)',
-        short='2spheres',
-        script='simple-scene/2SpheresNormVisc.py',
-        family='viscel',
-        args=[],
-        edits=[
-            (r"^from yade import utils, plot, qt$", 'from yade import utils, plot', 1),
-            (r"^o\.dt = 0\.000002 \* tc$", 'o.dt = 0.0002 * tc', 1),
-            (r"^plot\.plot\(\)\n", '', 1),
-            (r"^O\.run\(1\)\nqt\.View\(\)$", 'O.run(7000, True)', 1),
-        ],
-        # the script's plot data (what its plot shows), and what the test
-        # needs to check Fn and Fv against the closed form
-        observe="_obs['plot'] = {k: list(v) for k, v in plot.data.items()}\n"
-        "_obs['samples'] = sum(1 for x in plot.data.get('Fn', []) if x > 0)\n"
-        "_obs['e'] = O.bodies[id2].state.vel[2] / -1.0\n_obs['mass'] = O.bodies[id2].state.mass\n"
-        "_obs['dt'] = O.dt\n_obs['tc'] = tc\n_obs['en'] = en\n_obs['radius'] = Rad",
-        # e of the request: gravity changes the rebound speed by less than
-        # g (t_c + 4 t_c/10) = 1.4e-3 m/s (of 1 m/s) by the end
-        checks=[Check('e', 0.0, 1.4e-3, 'rebound speed / impact speed at the end (en = 0.7)', target=-0.7)],
-        shortened='7000 steps of dt = 2e-4 tc (the script: dt = 2e-6 tc, run from the GUI)',
-    ),
-    dict(
-        name='ViscElMatchMaker (MatchMaker en, et, frictAngle on ViscElMat)',
-        short='viscelmm',
-        script='ViscElMatchMaker.py',
-        family='viscel',
-        args=[],
-        edits=[
-            (r"^plot\.plot\(\)\n", '', 1),
-            (r"^from yade import qt\nqt\.View\(\)\n", '', 1),
-            # the per-pair values of the three interactions, after the script's first step
-            (r"^O\.run\(100000, True\)$",
-             "_pairs = {}\nfor _a, _b in ((id11, id12), (id21, id22), (id31, id32)):\n"
-             "    _p = O.interactions[_a, _b].phys\n"
-             "    _pairs['%d-%d' % (_a, _b)] = dict(tangensOfFrictionAngle=_p.tangensOfFrictionAngle,\n"
-             "        en=getattr(_p, 'en', None), et=getattr(_p, 'et', None), tc=getattr(_p, 'tc', None))\n"
-             "O.run(1000, True)", 1),
-        ],
-        observe="_obs['pairs'] = _pairs\n"
-        "for _k, _i in (('vz12', id12), ('vz22', id22), ('vz32', id32)): _obs[_k] = O.bodies[_i].state.vel[2]\n"
-        "_obs['frict12'] = _pairs['%d-%d' % (id11, id12)]['tangensOfFrictionAngle']\n"
-        "_obs['frict22'] = _pairs['%d-%d' % (id21, id22)]['tangensOfFrictionAngle']\n"
-        "_obs['frict32'] = _pairs['%d-%d' % (id31, id32)]['tangensOfFrictionAngle']\n"
-        "_obs['dt'] = O.dt\n_obs['tc'] = tc",
-        # the rebound of each pair at 2 ms: en v0 - g (2 ms - tc), within the
-        # impulse of gravity during the contact, g tc = 9.8e-3 m/s
-        checks=[Check('frict12', 0.0, 0.0, 'friction of the pair mat1-mat2 (MatchMaker frictAngle 0.1)'),
-                Check('frict22', 0.0, 0.0, 'friction of mat1-mat3 (0.2)'),
-                Check('frict32', 0.0, 0.0, 'friction of mat2-mat3 (0.3)')]
-        + [Check(k, 0.0, 9.81e-3, 'vertical speed at 2 ms, pair of en = %g [m/s] (impact 0.5 m/s)' % e,
-                 target=e * 0.5 - 9.81 * (2e-3 - 1e-3)) for k, e in (('vz12', 0.9), ('vz22', 0.5), ('vz32', 0.1))],
-        shortened='1000 steps (100000)',
-    ),
-]
+Check = examples.Check
+EXAMPLES = examples.EXAMPLES
 
 
 def edit(text, edits, name):
@@ -253,8 +102,22 @@ def edit(text, edits, name):
     return text
 
 
-def run_variant(ex, variant, launcher, outdir, threads=1):
-    d = os.path.join(outdir, ex['short'], variant + ('' if threads == 1 else '-j%d' % threads))
+def insert_prologue(text):
+    """After the script's `from __future__` imports, which must come first."""
+    lines = text.split('\n')
+    at = 0
+    for k, line in enumerate(lines):
+        if line.startswith('from __future__'):
+            at = k + 1
+    return '\n'.join(lines[:at] + [PROLOGUE % HERE] + lines[at:])
+
+
+def variant_dir(ex, variant, threads, seed):
+    return variant + ('' if threads == 1 else '-j%d' % threads) + ('' if seed == 0 else '-s%d' % seed)
+
+
+def run_variant(ex, variant, launcher, outdir, threads=1, seed=0):
+    d = os.path.join(outdir, ex['short'], variant_dir(ex, variant, threads, seed))
     shutil.rmtree(d, ignore_errors=True)
     os.makedirs(d)
     for f in ex.get('files', []):
@@ -263,13 +126,17 @@ def run_variant(ex, variant, launcher, outdir, threads=1):
     src = open(os.path.join(EXAMPLES_DIR, ex['script'])).read()
     text = edit(src, ex['edits'], ex['name'])
     if variant == 'demcontact':
-        text = edit(text, SWAP[ex['family']], ex['name'])
-    text += EPILOGUE % ex['observe']
+        text = edit(text, ex.get('swap', examples.SWAP[ex['family']]), ex['name'])
+    elif variant == 'hertz':
+        text = edit(text, examples.HERTZ[ex['family']], ex['name'])
+    text = insert_prologue(text) + EPILOGUE % ex['observe']
     script = os.path.join(d, os.path.basename(ex['script']))
     open(script, 'w').write(text)
     args = ex['args'] if ex['args'] is not None else [str(prepared), ex['time']]
     out = os.path.join(d, 'observables.json')
-    env = dict(os.environ, DEMCONTACT_EXAMPLE_OUT=out, OMP_NUM_THREADS=str(threads))
+    env = dict(os.environ, DEMCONTACT_EXAMPLE_OUT=out, OMP_NUM_THREADS=str(threads),
+               DEMCONTACT_EXAMPLE_SEED=str(seed),
+               DEMCONTACT_EXAMPLE_PERTURB='1' if ex.get('scatter', 'perturb') == 'perturb' else '0')
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.time()
     p = subprocess.run([launcher, '-n', '-j', str(threads), '-x', script] + args, cwd=d, env=env, stdout=subprocess.PIPE,
@@ -277,13 +144,14 @@ def run_variant(ex, variant, launcher, outdir, threads=1):
     wall = time.time() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     open(os.path.join(d, 'yade.log'), 'w').write(p.stdout)
-    if p.returncode != 0 or not os.path.exists(out):
+    stopped = os.path.exists(out) and 'stopped' in json.load(open(out)).get('probe', {})
+    if (p.returncode != 0 and not stopped) or not os.path.exists(out):
         raise RuntimeError('%s (%s): yade exited with %d; log %s:\n%s' % (ex['name'], variant, p.returncode,
                                                                           os.path.join(d, 'yade.log'), p.stdout[-3000:]))
     obs = json.load(open(out))
     obs['cpu'] = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     obs['wall'] = wall
-    obs['warnings'] = [l for l in p.stdout.splitlines() if 'demcontact' in l and ('WARNING' in l or 'error' in l)]
+    obs['warnings'] = [line for line in p.stdout.splitlines() if 'demcontact' in line and ('WARNING' in line or 'rror' in line)]
     return obs
 
 
@@ -293,6 +161,94 @@ def fmt(x):
     return str(x)
 
 
+# ---- contact statistics of a run (probe.py's samples) ----
+
+def mean_counts(obs, column):
+    """Mean over the samples after the start of each kind's count in
+    `column` (0 interactions, 1 zero overlap, 2 overlap without force,
+    3 with force)."""
+    samples = obs['probe']['samples'][1:] or obs['probe']['samples']
+    kinds = set(k for s in samples for k in s['contacts'])
+    return {k: sum(s['contacts'].get(k, [0] * 5)[column] for s in samples) / len(samples) for k in kinds}
+
+
+def total(counts):
+    return sum(counts.values())
+
+
+def dts(obs):
+    return [s['dt'] for s in obs['probe']['samples']]
+
+
+def generic_checks(ex, m, ref, hertz):
+    """The checks every example gets (module docstring), as (key, what,
+    control, demcontact, bound text, passed), against the control run
+    `ref` (YADE's Hertz-Mindlin for a linear-spring script: `hertz`)."""
+    out = []
+    law = ' (control: YADE\'s Hertz-Mindlin)' if hertz else ''
+    out.append(('errors', 'in-loop errors of the demcontact law (last: %s)' % (m.get('demcontactLastError') or '-'), 0,
+                m.get('demcontactErrors', 0), '0', m.get('demcontactErrors', 0) == 0))
+    out.append(('steps', 'steps run', ref['iter'], m['iter'], 'equal', ref['iter'] == m['iter']))
+    bf, mf = mean_counts(ref, 3), mean_counts(m, 3)
+    for k in sorted(bf):
+        if bf[k] <= 0:
+            continue
+        if bf[k] < MIN_COUNT:
+            # a few contacts (a bouncing sphere): their number at the samples
+            # is the law's contact time; present is what is checked
+            seen = any(s['contacts'].get(k, [0] * 5)[3] > 0 for s in m['probe']['samples'])
+            out.append(('force:' + k, 'contacts with force, %s (mean over the samples; few: present at a sample)%s' %
+                        (k, law), bf[k], mf.get(k, 0.0), 'present', seen))
+            continue
+        r = mf.get(k, 0.0) / bf[k]
+        out.append(('force:' + k, 'contacts with force, %s (mean over the samples)%s' % (k, law), bf[k], mf.get(k, 0.0),
+                    'ratio in [1/%g, %g]' % (COUNT_RATIO, COUNT_RATIO), 1 / COUNT_RATIO <= r <= COUNT_RATIO))
+    bi, mi = total(mean_counts(ref, 0)), total(mean_counts(m, 0))
+    if bi >= MIN_COUNT:
+        r = mi / bi
+        out.append(('interactions', 'interactions (mean over the samples)' + law, bi, mi,
+                    'ratio in [1/%g, %g]' % (COUNT_RATIO, COUNT_RATIO), 1 / COUNT_RATIO <= r <= COUNT_RATIO))
+    bd, md = dts(ref), dts(m)
+    if max(bd) == min(bd):
+        same = len(bd) == len(md) and all(abs(x - y) <= 1e-12 * abs(x) for x, y in zip(bd, md))
+        out.append(('dt', 'O.dt (fixed)', bd[-1], md[-1], 'equal', same))
+    else:
+        r = m['probe']['meanDt'] / ref['probe']['meanDt']
+        out.append(('dt', 'mean O.dt of the time stepper' + law, ref['probe']['meanDt'], m['probe']['meanDt'],
+                    'ratio in [1/%g, %g]' % (DT_RATIO, DT_RATIO), 1 / DT_RATIO <= r <= DT_RATIO))
+    return out
+
+
+def quantiles(xs, qs=(0.1, 0.5, 0.9)):
+    xs = sorted(xs)
+    if not xs:
+        return [None] * len(qs)
+    return [xs[min(len(xs) - 1, int(q * len(xs)))] for q in qs]
+
+
+def breakdown(r):
+    """The last sample of the runs, per class: interactions, zero overlap,
+    overlap without force (force-released), with force; and the overlap /
+    R* quantiles (10, 50, 90 %) of the contacts with force."""
+    def classes(obs):
+        c = [0, 0, 0, 0]
+        for v in obs['probe']['contacts'].values():
+            for k in range(4):
+                c[k] += v[k]
+        return c
+
+    def overlaps(obs, cls):
+        return [x for k in obs['probe']['overlaps'].values() for x in k.get(cls, [])]
+
+    out = {}
+    for v in ('builtin', 'hertz', 'demcontact'):
+        if v in r and 'probe' in r[v]:
+            out[v] = classes(r[v])
+            out[v + 'Overlap'] = quantiles(overlaps(r[v], 'force'))
+            out[v + 'Released'] = quantiles(overlaps(r[v], 'released'))
+    return out
+
+
 def main(argv):
     if len(argv) < 3:
         print(__doc__)
@@ -300,7 +256,9 @@ def main(argv):
     launcher, outdir = os.path.abspath(argv[1]), os.path.abspath(argv[2])
     only = None
     json_out = table = None
-    scatter = False
+    scatter = 0
+    threads = [1, 2]
+    only_variants = None
     rest = argv[3:]
     while rest:
         k = rest.pop(0)
@@ -311,43 +269,35 @@ def main(argv):
         elif k == '--table':
             table = rest.pop(0)
         elif k == '--scatter':
-            scatter = True
+            scatter = int(rest.pop(0))
+        elif k == '--threads':
+            threads = [int(x) for x in rest.pop(0).split(',')]
+        elif k == '--variants':  # to look at a scene: these runs only, no checks
+            only_variants = rest.pop(0).split(',')
         else:
             raise SystemExit('unknown option ' + k)
+    if only:
+        unknown = set(only) - set(ex['short'] for ex in EXAMPLES)
+        if unknown:
+            raise SystemExit('unknown example(s) %s; known: %s' % (','.join(sorted(unknown)), ','.join(
+                ex['short'] for ex in EXAMPLES)))
     results, failed = [], 0
     for ex in EXAMPLES:
         if only and ex['short'] not in only:
             continue
-        r = dict(name=ex['name'], short=ex['short'], script=ex['script'], shortened=ex['shortened'], checks=[])
-        try:
-            r['builtin'] = run_variant(ex, 'builtin', launcher, outdir)
-            r['demcontact'] = run_variant(ex, 'demcontact', launcher, outdir)
-            if scatter:
-                r['builtin-j2'] = run_variant(ex, 'builtin', launcher, outdir, threads=2)
-        except RuntimeError as e:
-            r['error'] = str(e)
-            failed += 1
-            print('FAIL', ex['name'], ':', e)
-            results.append(r)
+        if only_variants:
+            for v in only_variants:
+                o = run_variant(ex, v, launcher, outdir)
+                print(ex['short'], v, json.dumps({k: x for k, x in o.items() if k not in ('probe', 'plot')})[:2000])
+                print('  loop %.2f s (CPU %.2f) for %d steps, dt %g, end contacts %s' % (
+                    o['probe']['loop'], o['probe']['loopCpu'], o['probe']['loopSteps'], o['probe']['meanDt'],
+                    o['probe']['contacts']))
             continue
-        ok = r['demcontact'].get('demcontactErrors', 0) == 0
-        if not ok:
-            print('FAIL', ex['name'], ': demcontact errors:', r['demcontact'].get('demcontactLastError'))
-        for c in ex['checks']:
-            b, m = r['builtin'][c.key], r['demcontact'][c.key]
-            passed = abs(m - c.reference(b)) <= c.bound(b)
-            r['checks'].append(dict(key=c.key, what=c.what, builtin=b, demcontact=m, target=c.target, bound=c.bound(b),
-                                    passed=passed))
-            if 'builtin-j2' in r:
-                r['checks'][-1]['scatter'] = abs(r['builtin-j2'][c.key] - b)
-                print('     scatter of the built-in law (-j 2): %s' % fmt(r['checks'][-1]['scatter']))
-            ok = ok and passed
-            print('%s %s: %s builtin %s demcontact %s %s(|diff| %s, bound %s)' % (
-                'ok  ' if passed else 'FAIL', ex['name'], c.key, fmt(b), fmt(m),
-                '' if c.target is None else 'target %s ' % fmt(c.target), fmt(abs(m - c.reference(b))), fmt(c.bound(b))))
-        r['passed'] = ok
-        failed += 0 if ok else 1
+        r = run_example(ex, launcher, outdir, threads, scatter)
+        failed += 0 if r['passed'] else 1
         results.append(r)
+        if json_out:  # after every example: a long run is readable while it goes on
+            json.dump(results, open(json_out, 'w'), indent=1)
     if json_out:
         json.dump(results, open(json_out, 'w'), indent=1)
     if table:
@@ -355,24 +305,141 @@ def main(argv):
     return 1 if failed else 0
 
 
+def control_variant(ex):
+    """The run the checks compare with: the script's own law, or for a
+    linear-spring script YADE's Hertz-Mindlin (module docstring)."""
+    return 'hertz' if ex['family'] in examples.HERTZ else 'builtin'
+
+
+def run_example(ex, launcher, outdir, threads, scatter):
+    ctrl = control_variant(ex)
+    r = dict(name=ex['name'], short=ex['short'], script=ex['script'], shortened=ex['shortened'], control=ctrl,
+             checks=[], generic=[], scatterRuns=[], passed=False)
+    try:
+        variants = ['builtin'] + (['hertz'] if ctrl == 'hertz' else []) + ['demcontact']
+        for v in variants:
+            r[v] = run_variant(ex, v, launcher, outdir)
+        for t in threads:
+            if t != 1:
+                for v in variants:
+                    r['%s-j%d' % (v, t)] = run_variant(ex, v, launcher, outdir, threads=t)
+                r['scatterRuns'].append('%s-j%d' % (ctrl, t))
+        for k in range(1, scatter + 1):
+            r['%s-s%d' % (ctrl, k)] = run_variant(ex, ctrl, launcher, outdir, seed=k)
+            r['scatterRuns'].append('%s-s%d' % (ctrl, k))
+    except RuntimeError as e:
+        r['error'] = str(e)
+        print('FAIL', ex['name'], ':', e)
+        return r
+    for v in [ctrl] + r['scatterRuns']:
+        if 'stopped' in r[v]['probe']:
+            r['error'] = '%s: the built-in law stopped (%s): %s' % (ex['name'], v, r[v]['probe']['stopped'])
+            print('FAIL', r['error'])
+            return r
+    c, m = r[ctrl], r['demcontact']
+    stopped = m['probe'].get('stopped')
+    if 'refuse' in ex:
+        # the law must refuse this script, with a message naming the parameter
+        passed = bool(stopped) and re.search(ex['refuse'], stopped) is not None
+        r['generic'].append(dict(key='refused', what='the demcontact run stops with an error matching %r' % ex['refuse'],
+                                 control='runs', demcontact=stopped or 'ran on (%d in-loop errors: %s)' %
+                                 (m.get('demcontactErrors', 0), m.get('demcontactLastError')), bound='stopped',
+                                 passed=passed))
+        print('%s %s: refused: %s' % ('ok  ' if passed else 'FAIL', ex['short'], r['generic'][-1]['demcontact']))
+        r['passed'] = passed
+        r['breakdown'] = None if stopped else breakdown(r)
+        return r
+    if stopped:
+        r['generic'].append(dict(key='stopped', what='the demcontact run stopped', control='runs', demcontact=stopped,
+                                 bound='runs', passed=False))
+        print('FAIL %s: the demcontact run stopped: %s' % (ex['short'], stopped))
+        r['breakdown'] = None
+        return r
+    ok = True
+    for chk in ex['checks']:
+        cv, mv = c[chk.key], m[chk.key]
+        ref, bound = chk.reference(c, m), chk.bound(c, m)
+        passed = abs(mv - ref) <= bound
+        entry = dict(key=chk.key, what=chk.what, builtin=r['builtin'][chk.key], control=cv, demcontact=mv,
+                     target=None if chk.target_key is None and chk.target is None else ref, bound=bound, passed=passed)
+        if r['scatterRuns']:
+            entry['scatter'] = max(abs(r[v][chk.key] - cv) for v in r['scatterRuns'])
+        r['checks'].append(entry)
+        ok = ok and passed
+        print('%s %s: %s %s %s demcontact %s %s(|diff| %s, bound %s%s)' % (
+            'ok  ' if passed else 'FAIL', ex['short'], chk.key, ctrl, fmt(cv), fmt(mv),
+            '' if entry['target'] is None else 'target %s ' % fmt(ref), fmt(abs(mv - ref)), fmt(bound),
+            '' if 'scatter' not in entry else ', scatter %s' % fmt(entry['scatter'])))
+    for key, what, cv, mv, bound, passed in generic_checks(ex, m, c, ctrl == 'hertz'):
+        entry = dict(key=key, what=what, control=cv, demcontact=mv, bound=bound, passed=passed)
+        if key.startswith('force:') or key == 'interactions':
+            col = 0 if key == 'interactions' else 3
+            kind = key[6:] if key.startswith('force:') else None
+            vals = [(mean_counts(r[v], col).get(kind, 0.0) if kind else total(mean_counts(r[v], col)))
+                    for v in r['scatterRuns']]
+            if vals:
+                entry['scatter'] = max(abs(x - cv) for x in vals)
+        r['generic'].append(entry)
+        ok = ok and passed
+        print('%s %s: %s %s demcontact %s (%s%s)' % ('ok  ' if passed else 'FAIL', ex['short'], key, fmt(cv), fmt(mv),
+                                                     bound, '' if 'scatter' not in entry else
+                                                     ', scatter %s' % fmt(entry['scatter'])))
+    r['breakdown'] = breakdown(r)
+    r['passed'] = ok
+    return r
+
+
+def loop_time(r, variant):
+    v = r.get(variant)
+    if v is None:
+        return ''
+    return '%.1f' % v['probe']['loop']
+
+
 def write_table(path, results):
-    lines = ['| example (shortened) | observable | built-in law | demcontact | checked against | CPU s (built-in / '
-             'demcontact) |', '|---|---|---|---|---|---|']
+    lines = ['| example (shortened) | observable | built-in law | demcontact | checked against | scatter of the built-in law |',
+             '|---|---|---|---|---|---|']
     for r in results:
         if 'error' in r:
-            lines.append('| %s | run failed | | | | |' % r['name'])
+            lines.append('| %s (%s) | run failed: %s | | | | |' % (r['name'], r['shortened'],
+                                                                 r['error'].split('\n')[0].replace('|', '/')))
             continue
-        for k, c in enumerate(r['checks']):
-            ref = 'built-in' if c['target'] is None else fmt(c['target'])
-            lines.append('| %s | %s | %s | %s | %s ± %s%s%s | %s |' % (
-                '%s (%s)' % (r['name'], r['shortened']) if k == 0 else '', c['what'], fmt(c['builtin']),
-                fmt(c['demcontact']), ref, fmt(c['bound']),
-                '' if 'scatter' not in c else ' (-j 2 scatter %s)' % fmt(c['scatter']), '' if c['passed'] else ' **failed**',
-                '%.0f / %.0f' % (r['builtin']['cpu'], r['demcontact']['cpu']) if k == 0 else ''))
-    block = '\n'.join(lines) + '\n\nWritten by `tests/examples/yade/run.py` (`bash scripts/host-examples.sh yade`).\n'
+        rows = r['checks'] + r['generic']
+        for k, c in enumerate(rows):
+            if 'target' in c:
+                ref = '%s ± %s' % ('built-in' if c['target'] is None else fmt(c['target']), fmt(c['bound']))
+            else:
+                ref = c['bound']
+            lines.append('| %s | %s | %s | %s | %s%s | %s |' % (
+                '%s (%s)' % (r['name'], r['shortened']) if k == 0 else '', c['what'].replace('|', '/'), fmt(c['builtin']),
+                fmt(c['demcontact']), ref, '' if c['passed'] else ' **failed**', fmt(c['scatter']) if 'scatter' in c else ''))
+    runs = ['| example | interactions (zero overlap / overlap, no force / force), built-in | demcontact | '
+            'overlap / R* of the contacts with force, 10/50/90 %, built-in | demcontact | O.dt built-in / demcontact | '
+            'loop wall s -j 1, built-in / demcontact | -j 2 |', '|---|---|---|---|---|---|---|---|']
+    for r in results:
+        if 'error' in r:
+            continue
+        bd = r['breakdown']
+
+        def cls(c):
+            return '%d (%d / %d / %d)' % tuple(c)
+
+        def q(x):
+            return ' / '.join('-' if v is None else '%.2g' % v for v in x)
+
+        b, m = r['builtin'], r['demcontact']
+        dtb = '%.3g' % b['probe']['meanDt']
+        dtm = '%.3g' % m['probe']['meanDt']
+        runs.append('| %s | %s | %s | %s | %s | %s / %s | %s / %s | %s / %s |' % (
+            r['short'], cls(bd['builtin']), cls(bd['demcontact']), q(bd['builtinOverlap']), q(bd['demcontactOverlap']),
+            dtb, dtm, loop_time(r, 'builtin'), loop_time(r, 'demcontact'), loop_time(r, 'builtin-j2'),
+            loop_time(r, 'demcontact-j2')))
+    block = ('\n'.join(lines) + '\n\nRuns (the last sample: interactions of the end state by class; mean O.dt of the '
+             'run; wall time of the simulation loop alone):\n\n' + '\n'.join(runs) +
+             '\n\nWritten by `tests/examples/yade/run.py` (`bash scripts/host-examples.sh yade --table docs/yade.md`).\n')
     text = open(path).read()
-    a, b = '<!-- yade-examples -->\n', '<!-- /yade-examples -->'
-    i, j = text.index(a) + len(a), text.index(b)
+    a, z = '<!-- yade-examples -->\n', '<!-- /yade-examples -->'
+    i, j = text.index(a) + len(a), text.index(z)
     open(path, 'w').write(text[:i] + block + text[j:])
 
 
