@@ -269,7 +269,7 @@ EXAMPLES = [
                       'sqrt(0.9/1.1) = 0.9045 for any spring)'),
                 Check('hertzError', 0.0, 1e-9, 'largest |F - 4/3 E* sqrt(R*) delta^1.5| / peak force of the contact '
                       'steps (Hertz with the script\'s moduli)', target=0.0)],
-        shortened='not (the script: 20000 steps)',
+        shortened='as shipped: 20000 steps',
     ),
     dict(
         name='test/mindlin.py (two spheres pressed by gravity, MindlinPhys; poisson = 0.6)',
@@ -286,7 +286,7 @@ EXAMPLES = [
         # Poisson's ratio 0.6 is outside the isotropic range (-1, 0.5]: the
         # core refuses the pair, and the run must stop saying so
         refuse='poisson',
-        shortened='not (100 steps)',
+        shortened='as shipped: 100 steps',
     ),
     dict(
         name='funnel (spheres through a GTS funnel of facets, FrictPhys)',
@@ -308,7 +308,7 @@ EXAMPLES = [
         observe="_s = _spheres()\n_obs['n'] = len(_s)\n_obs['meanZ'] = " + mean_of('b.state.pos[2]') + "\n"
         "_obs['below20'] = sum(1 for b in _s if b.state.pos[2] < 20)\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[],
-        shortened='not (8500 steps)',
+        shortened='as shipped: 8500 steps',
     ),
     dict(
         name='mill (a rotating mill of facets, FrictPhys)',
@@ -355,7 +355,7 @@ EXAMPLES = [
         observe="_obs['meanX'] = " + mean_of('b.state.pos[0]') + "\n_obs['meanZ'] = " + mean_of('b.state.pos[2]') +
         "\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[],
-        shortened='not (2000 steps)',
+        shortened='as shipped: 2000 steps',
     ),
     dict(
         name='packs (packings, clumps, a helix, a bunker, a BoxFactory, FrictPhys)',
@@ -455,6 +455,6 @@ EXAMPLES = [
         observe="_obs['phase'] = phase\n_s = getStress()\n_obs['sxx'] = _s[0, 0]\n_obs['syy'] = _s[1, 1]\n"
         "_obs['sxy'] = _s[0, 1]\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[],
-        shortened='4000 steps',
+        shortened='12000 steps: the compression to its goal, then shear (the script pauses there for the GUI)',
     ),
 ]

@@ -36,12 +36,16 @@ Checks of every example (`generic_checks`), besides its own observables:
     DT_RATIO of the built-in run's.
 
 usage: run.py LAUNCHER OUTDIR [--only NAME[,NAME...]] [--json FILE] [--table FILE]
-              [--scatter N] [--threads 1|1,2]
+              [--scatter N] [--threads 1|1,2] [--from-json FILES]
   --scatter N: N perturbed runs of the built-in law (default 0)
   --threads: the thread counts run (default 1,2; the checks use -j 1)
-  --table FILE: replace the blocks between <!-- yade-examples --> and
-  <!-- /yade-examples --> and <!-- yade-examples-contacts --> ... of FILE
-  (docs/yade.md) with the results tables.
+  --table FILE: replace the block between <!-- yade-examples --> and
+  <!-- /yade-examples --> of FILE (docs/yade.md) with the results tables.
+  --from-json A.json[,B.json...]: run nothing; the results of earlier runs
+  (their --json files, in the order of EXAMPLES) go to --json and --table.
+An example's `known` (examples.py) names checks that fail for a known
+limitation of the law's YADE layer, with the reason: reported as known
+failures in the output and the table, not counted as failed.
 Exit status 0 when every check passes.
 """
 import json
@@ -180,11 +184,20 @@ def dts(obs):
     return [s['dt'] for s in obs['probe']['samples']]
 
 
-def generic_checks(ex, m, ref, hertz):
+def generic_checks(ex, m, ref, hertz, own=None):
     """The checks every example gets (module docstring), as (key, what,
     control, demcontact, bound text, passed), against the control run
-    `ref` (YADE's Hertz-Mindlin for a linear-spring script: `hertz`)."""
+    `ref` (YADE's Hertz-Mindlin for a linear-spring script: `hertz`; then
+    also: force at every kind of contact where the script's own law, `own`,
+    has force)."""
     out = []
+    if hertz and own is not None:
+        of = mean_counts(own, 3)
+        for k in sorted(of):
+            if of[k] > 0:
+                seen = any(s['contacts'].get(k, [0] * 5)[3] > 0 for s in m['probe']['samples'])
+                out.append(('force-own:' + k, 'contacts with force, %s (the script\'s own law; present at a sample)' % k,
+                            of[k], mean_counts(m, 3).get(k, 0.0), 'present', seen))
     law = ' (control: YADE\'s Hertz-Mindlin)' if hertz else ''
     out.append(('errors', 'in-loop errors of the demcontact law (last: %s)' % (m.get('demcontactLastError') or '-'), 0,
                 m.get('demcontactErrors', 0), '0', m.get('demcontactErrors', 0) == 0))
@@ -259,6 +272,7 @@ def main(argv):
     scatter = 0
     threads = [1, 2]
     only_variants = None
+    from_json = None
     rest = argv[3:]
     while rest:
         k = rest.pop(0)
@@ -272,10 +286,23 @@ def main(argv):
             scatter = int(rest.pop(0))
         elif k == '--threads':
             threads = [int(x) for x in rest.pop(0).split(',')]
+        elif k == '--from-json':
+            from_json = rest.pop(0).split(',')
         elif k == '--variants':  # to look at a scene: these runs only, no checks
             only_variants = rest.pop(0).split(',')
         else:
             raise SystemExit('unknown option ' + k)
+    if from_json:
+        merged = []
+        for f in from_json:
+            merged += json.load(open(f))
+        order = {ex['short']: n for n, ex in enumerate(EXAMPLES)}
+        merged.sort(key=lambda r: order[r['short']])
+        if json_out:
+            json.dump(merged, open(json_out, 'w'), indent=1)
+        if table:
+            write_table(table, merged)
+        return 0 if all(r['passed'] for r in merged) else 1
     if only:
         unknown = set(only) - set(ex['short'] for ex in EXAMPLES)
         if unknown:
@@ -345,15 +372,18 @@ def run_example(ex, launcher, outdir, threads, scatter):
                                  control='runs', demcontact=stopped or 'ran on (%d in-loop errors: %s)' %
                                  (m.get('demcontactErrors', 0), m.get('demcontactLastError')), bound='stopped',
                                  passed=passed))
-        print('%s %s: refused: %s' % ('ok  ' if passed else 'FAIL', ex['short'], r['generic'][-1]['demcontact']))
-        r['passed'] = passed
+        v = verdict(ex, r['generic'][-1])
+        print('%s %s: refused: %s%s' % (v, ex['short'], r['generic'][-1]['demcontact'], known_note(r['generic'][-1])))
+        r['passed'] = counts(v)
         r['breakdown'] = None if stopped else breakdown(r)
         return r
     if stopped:
         r['generic'].append(dict(key='stopped', what='the demcontact run stopped', control='runs', demcontact=stopped,
                                  bound='runs', passed=False))
-        print('FAIL %s: the demcontact run stopped: %s' % (ex['short'], stopped))
+        v = verdict(ex, r['generic'][-1])
+        print('%s %s: the demcontact run stopped: %s%s' % (v, ex['short'], stopped, known_note(r['generic'][-1])))
         r['breakdown'] = None
+        r['passed'] = counts(v)
         return r
     ok = True
     for chk in ex['checks']:
@@ -365,12 +395,13 @@ def run_example(ex, launcher, outdir, threads, scatter):
         if r['scatterRuns']:
             entry['scatter'] = max(abs(r[v][chk.key] - cv) for v in r['scatterRuns'])
         r['checks'].append(entry)
-        ok = ok and passed
-        print('%s %s: %s %s %s demcontact %s %s(|diff| %s, bound %s%s)' % (
-            'ok  ' if passed else 'FAIL', ex['short'], chk.key, ctrl, fmt(cv), fmt(mv),
+        v = verdict(ex, entry)
+        ok = ok and counts(v)
+        print('%s %s: %s %s %s demcontact %s %s(|diff| %s, bound %s%s)%s' % (
+            v, ex['short'], chk.key, ctrl, fmt(cv), fmt(mv),
             '' if entry['target'] is None else 'target %s ' % fmt(ref), fmt(abs(mv - ref)), fmt(bound),
-            '' if 'scatter' not in entry else ', scatter %s' % fmt(entry['scatter'])))
-    for key, what, cv, mv, bound, passed in generic_checks(ex, m, c, ctrl == 'hertz'):
+            '' if 'scatter' not in entry else ', scatter %s' % fmt(entry['scatter']), known_note(entry)))
+    for key, what, cv, mv, bound, passed in generic_checks(ex, m, c, ctrl == 'hertz', r['builtin']):
         entry = dict(key=key, what=what, control=cv, demcontact=mv, bound=bound, passed=passed)
         if key.startswith('force:') or key == 'interactions':
             col = 0 if key == 'interactions' else 3
@@ -380,13 +411,38 @@ def run_example(ex, launcher, outdir, threads, scatter):
             if vals:
                 entry['scatter'] = max(abs(x - cv) for x in vals)
         r['generic'].append(entry)
-        ok = ok and passed
-        print('%s %s: %s %s demcontact %s (%s%s)' % ('ok  ' if passed else 'FAIL', ex['short'], key, fmt(cv), fmt(mv),
-                                                     bound, '' if 'scatter' not in entry else
-                                                     ', scatter %s' % fmt(entry['scatter'])))
+        v = verdict(ex, entry)
+        ok = ok and counts(v)
+        print('%s %s: %s %s demcontact %s (%s%s)%s' % (v, ex['short'], key, fmt(cv), fmt(mv), bound,
+                                                       '' if 'scatter' not in entry else
+                                                       ', scatter %s' % fmt(entry['scatter']), known_note(entry)))
     r['breakdown'] = breakdown(r)
     r['passed'] = ok
     return r
+
+
+def verdict(ex, entry):
+    """'ok', 'FAIL', or for a check the example's `known` names (a known
+    limitation of the law's YADE layer, with its reason) 'known' when it
+    fails and 'KNOWN-OK' when it passes: an example is passed when each of
+    its checks is ok or known."""
+    reason = ex.get('known', {}).get(entry['key'])
+    if reason is not None:
+        entry['known'] = reason
+        return 'KNOWN-OK' if entry['passed'] else 'known'
+    return 'ok  ' if entry['passed'] else 'FAIL'
+
+
+def counts(v):
+    return v in ('ok  ', 'known', 'KNOWN-OK')
+
+
+def known_note(entry):
+    if 'known' not in entry:
+        return ''
+    if entry['passed']:
+        return ' [listed as a known failure (%s), passes now]' % entry['known']
+    return ' [known: %s]' % entry['known']
 
 
 def loop_time(r, variant):
@@ -396,30 +452,44 @@ def loop_time(r, variant):
     return '%.1f' % v['probe']['loop']
 
 
+def status(c):
+    if 'known' in c:
+        return ' **known failure**: %s' % c['known'] if not c['passed'] else ' (listed as known: %s; passes)' % c['known']
+    return '' if c['passed'] else ' **failed**'
+
+
+def control_name(r):
+    return "YADE's Hertz-Mindlin" if r['control'] == 'hertz' else "the script's own law"
+
+
 def write_table(path, results):
-    lines = ['| example (shortened) | observable | built-in law | demcontact | checked against | scatter of the built-in law |',
+    lines = ['| example (shortened) | observable | control | demcontact | checked against | scatter of the control |',
              '|---|---|---|---|---|---|']
     for r in results:
         if 'error' in r:
-            lines.append('| %s (%s) | run failed: %s | | | | |' % (r['name'], r['shortened'],
-                                                                 r['error'].split('\n')[0].replace('|', '/')))
+            lines.append('| %s (%s) | run failed: %s | | | **failed** | |' % (r['name'], r['shortened'],
+                                                                             r['error'].split('\n')[0].replace('|', '/')))
             continue
         rows = r['checks'] + r['generic']
         for k, c in enumerate(rows):
             if 'target' in c:
-                ref = '%s ± %s' % ('built-in' if c['target'] is None else fmt(c['target']), fmt(c['bound']))
+                ref = '%s ± %s' % ('control' if c['target'] is None else fmt(c['target']), fmt(c['bound']))
             else:
                 ref = c['bound']
             lines.append('| %s | %s | %s | %s | %s%s | %s |' % (
-                '%s (%s)' % (r['name'], r['shortened']) if k == 0 else '', c['what'].replace('|', '/'), fmt(c['builtin']),
-                fmt(c['demcontact']), ref, '' if c['passed'] else ' **failed**', fmt(c['scatter']) if 'scatter' in c else ''))
-    runs = ['| example | interactions (zero overlap / overlap, no force / force), built-in | demcontact | '
-            'overlap / R* of the contacts with force, 10/50/90 %, built-in | demcontact | O.dt built-in / demcontact | '
-            'loop wall s -j 1, built-in / demcontact | -j 2 |', '|---|---|---|---|---|---|---|---|']
+                '%s (%s; control: %s)' % (r['name'], r['shortened'], control_name(r)) if k == 0 else '',
+                c['what'].replace('|', '/'), fmt(c['control']).replace('|', '/'),
+                fmt(c['demcontact']).replace('|', '/'), ref, status(c), fmt(c['scatter']) if 'scatter' in c else ''))
+    runs = ['| example | control | interactions, mean over the samples: control / demcontact (ratio) | '
+            'with force: control / demcontact | end state, interactions (zero overlap / overlap, no force / force): '
+            'control | demcontact | overlap / R* with force, 10/50/90 %: control | demcontact | '
+            'mean O.dt control / demcontact | loop wall s, control / demcontact |',
+            '|---|---|---|---|---|---|---|---|---|---|']
     for r in results:
-        if 'error' in r:
+        if 'error' in r or r.get('breakdown') is None:
             continue
         bd = r['breakdown']
+        ctrl = r['control']
 
         def cls(c):
             return '%d (%d / %d / %d)' % tuple(c)
@@ -427,15 +497,18 @@ def write_table(path, results):
         def q(x):
             return ' / '.join('-' if v is None else '%.2g' % v for v in x)
 
-        b, m = r['builtin'], r['demcontact']
-        dtb = '%.3g' % b['probe']['meanDt']
-        dtm = '%.3g' % m['probe']['meanDt']
-        runs.append('| %s | %s | %s | %s | %s | %s / %s | %s / %s | %s / %s |' % (
-            r['short'], cls(bd['builtin']), cls(bd['demcontact']), q(bd['builtinOverlap']), q(bd['demcontactOverlap']),
-            dtb, dtm, loop_time(r, 'builtin'), loop_time(r, 'demcontact'), loop_time(r, 'builtin-j2'),
-            loop_time(r, 'demcontact-j2')))
-    block = ('\n'.join(lines) + '\n\nRuns (the last sample: interactions of the end state by class; mean O.dt of the '
-             'run; wall time of the simulation loop alone):\n\n' + '\n'.join(runs) +
+        c, m = r[ctrl], r['demcontact']
+        ci, mi = total(mean_counts(c, 0)), total(mean_counts(m, 0))
+        cf, mf = total(mean_counts(c, 3)), total(mean_counts(m, 3))
+        ratio = '%.2f' % (mi / ci) if ci > 0 else '-'
+        runs.append('| %s | %s | %.1f / %.1f (%s) | %.1f / %.1f | %s | %s | %s | %s | %.3g / %.3g | %s / %s |' % (
+            r['short'], control_name(r), ci, mi, ratio, cf, mf, cls(bd[ctrl]), cls(bd['demcontact']),
+            q(bd[ctrl + 'Overlap']), q(bd['demcontactOverlap']), c['probe']['meanDt'], m['probe']['meanDt'],
+            loop_time(r, ctrl), loop_time(r, 'demcontact')))
+    block = ('\n'.join(lines) + '\n\nContacts of the runs (interactions and those carrying force, mean over the '
+             'samples the probe takes during the run; the end state by class; the overlap quantiles of the contacts '
+             'with force at the end; mean O.dt of the run; wall time of the simulation loop alone, -j 1):\n\n' +
+             '\n'.join(runs) +
              '\n\nWritten by `tests/examples/yade/run.py` (`bash scripts/host-examples.sh yade --table docs/yade.md`).\n')
     text = open(path).read()
     a, z = '<!-- yade-examples -->\n', '<!-- /yade-examples -->'
