@@ -11,7 +11,10 @@ replacement, count: on both variants), observe (Python appended to the
 script: fills `_obs`), checks, shortened (how it was shortened), scatter
 ('perturb': the scatter runs move the bodies; 'seed': the edits pass
 _dc_probe.seed() to the script's random packing), refuse (a regex: the
-demcontact run must stop with an error whose message matches it).
+demcontact run must stop with an error whose message matches it), known
+(check key -> reason: a check that fails for a known limitation of the YADE
+layer, reported as a known failure with the reason; the run says so when it
+passes).
 """
 import math
 
@@ -286,6 +289,8 @@ EXAMPLES = [
         # Poisson's ratio 0.6 is outside the isotropic range (-1, 0.5]: the
         # core refuses the pair, and the run must stop saying so
         refuse='poisson',
+        known={'refused': 'an error of the law inside the InteractionLoop is counted (nErrors, lastError) and '
+               'leaves that contact without force; the run goes on instead of stopping'},
         shortened='as shipped: 100 steps',
     ),
     dict(

@@ -41,8 +41,9 @@ usage: run.py LAUNCHER OUTDIR [--only NAME[,NAME...]] [--json FILE] [--table FIL
   --threads: the thread counts run (default 1,2; the checks use -j 1)
   --table FILE: replace the block between <!-- yade-examples --> and
   <!-- /yade-examples --> of FILE (docs/yade.md) with the results tables.
-  --from-json A.json[,B.json...]: run nothing; the results of earlier runs
-  (their --json files, in the order of EXAMPLES) go to --json and --table.
+  --from-json A.json[,B.json...]: run nothing; the runs of earlier results
+  (their --json files) are checked again with the checks of examples.py
+  and go to --json and --table.
 An example's `known` (examples.py) names checks that fail for a known
 limitation of the law's YADE layer, with the reason: reported as known
 failures in the output and the table, not counted as failed.
@@ -298,6 +299,9 @@ def main(argv):
             merged += json.load(open(f))
         order = {ex['short']: n for n, ex in enumerate(EXAMPLES)}
         merged.sort(key=lambda r: order[r['short']])
+        for r in merged:
+            if 'error' not in r:
+                evaluate(EXAMPLES[order[r['short']]], r)
         if json_out:
             json.dump(merged, open(json_out, 'w'), indent=1)
         if table:
@@ -358,6 +362,14 @@ def run_example(ex, launcher, outdir, threads, scatter):
         r['error'] = str(e)
         print('FAIL', ex['name'], ':', e)
         return r
+    return evaluate(ex, r)
+
+
+def evaluate(ex, r):
+    """The checks of one example from its runs (also of a stored result:
+    --from-json)."""
+    ctrl = r['control']
+    r.update(name=ex['name'], shortened=ex['shortened'], checks=[], generic=[], passed=False)
     for v in [ctrl] + r['scatterRuns']:
         if 'stopped' in r[v]['probe']:
             r['error'] = '%s: the built-in law stopped (%s): %s' % (ex['name'], v, r[v]['probe']['stopped'])
