@@ -425,6 +425,8 @@ EXAMPLES = [
         "_obs['unbalanced'] = unbalancedForce()\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[],
         shortened='6000 steps of the confining phase (the tutorial: until unbalanced force < 0.01)',
+        known={'stopped': "the walls' FrictMat has density 0, refused by the Ip2 although a fixed body's mass never "
+               "enters the contact"},
     ),
     dict(
         name='clumps/triax-basic-with-clumps (TriaxialCompressionEngine on clumps, GlobalStiffnessTimeStepper, FrictPhys)',

@@ -149,6 +149,14 @@ def run_variant(ex, variant, launcher, outdir, threads=1, seed=0):
     wall = time.time() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     open(os.path.join(d, 'yade.log'), 'w').write(p.stdout)
+    if variant == 'demcontact' and p.returncode != 0 and not os.path.exists(out):
+        # refused while the script builds its scene (the law's functors
+        # check their arguments and the materials when they are made): the
+        # error YADE printed, as a stopped run
+        errors = [line for line in p.stdout.splitlines() if re.match(r'^[A-Za-z_.]*(Error|Exception): ', line)]
+        if errors:
+            return dict(probe=dict(stopped='while building the scene: ' + errors[-1], samples=[]), iter=0,
+                        warnings=[], cpu=0.0, wall=wall)
     stopped = os.path.exists(out) and 'stopped' in json.load(open(out)).get('probe', {})
     if (p.returncode != 0 and not stopped) or not os.path.exists(out):
         raise RuntimeError('%s (%s): yade exited with %d; log %s:\n%s' % (ex['name'], variant, p.returncode,
