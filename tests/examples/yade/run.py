@@ -501,10 +501,11 @@ def write_table(path, results):
                 c['what'].replace('|', '/'), fmt(c['control']).replace('|', '/'),
                 fmt(c['demcontact']).replace('|', '/'), ref, status(c), fmt(c['scatter']) if 'scatter' in c else ''))
     runs = ['| example | control | interactions, mean over the samples: control / demcontact (ratio) | '
-            'with force: control / demcontact | end state, interactions (zero overlap / overlap, no force / force): '
+            'mean over the samples, zero overlap / overlap, no force / force: control | demcontact | '
+            'end state, interactions (zero overlap / overlap, no force / force): '
             'control | demcontact | overlap / R* with force, 10/50/90 %: control | demcontact | '
             'mean O.dt control / demcontact | loop wall s, control / demcontact |',
-            '|---|---|---|---|---|---|---|---|---|---|']
+            '|---|---|---|---|---|---|---|---|---|---|---|']
     for r in results:
         if 'error' in r or r.get('breakdown') is None:
             continue
@@ -519,10 +520,13 @@ def write_table(path, results):
 
         c, m = r[ctrl], r['demcontact']
         ci, mi = total(mean_counts(c, 0)), total(mean_counts(m, 0))
-        cf, mf = total(mean_counts(c, 3)), total(mean_counts(m, 3))
         ratio = '%.2f' % (mi / ci) if ci > 0 else '-'
-        runs.append('| %s | %s | %.1f / %.1f (%s) | %.1f / %.1f | %s | %s | %s | %s | %.3g / %.3g | %s / %s |' % (
-            r['short'], control_name(r), ci, mi, ratio, cf, mf, cls(bd[ctrl]), cls(bd['demcontact']),
+
+        def means(v):
+            return ' / '.join('%.1f' % total(mean_counts(v, k)) for k in (1, 2, 3))
+
+        runs.append('| %s | %s | %.1f / %.1f (%s) | %s | %s | %s | %s | %s | %s | %.3g / %.3g | %s / %s |' % (
+            r['short'], control_name(r), ci, mi, ratio, means(c), means(m), cls(bd[ctrl]), cls(bd['demcontact']),
             q(bd[ctrl + 'Overlap']), q(bd['demcontactOverlap']), c['probe']['meanDt'], m['probe']['meanDt'],
             loop_time(r, ctrl), loop_time(r, 'demcontact')))
     block = ('\n'.join(lines) + '\n\nContacts of the runs (interactions and those carrying force, mean over the '
