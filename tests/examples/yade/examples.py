@@ -14,7 +14,8 @@ _dc_probe.seed() to the script's random packing), refuse (a regex: the
 demcontact run must stop with an error whose message matches it), known
 (check key -> reason: a check that fails for a known limitation of the YADE
 layer, reported as a known failure with the reason; the run says so when it
-passes).
+passes), control ((variant, reason): the run the checks compare with, where
+run.py's rule would pick another).
 """
 import math
 
@@ -427,6 +428,9 @@ EXAMPLES = [
         shortened='6000 steps of the confining phase (the tutorial: until unbalanced force < 0.01)',
         known={'stopped': "the walls' FrictMat has density 0, refused by the Ip2 although a fixed body's mass never "
                "enters the contact"},
+        control=('builtin', "YADE's Hertz-Mindlin under this script's GlobalStiffnessTimeStepper is no control: in "
+                 "triax-basic-with-clumps it took O.dt = 68 s from the first step and the packing flew apart "
+                 "(porosity 1)"),
     ),
     dict(
         name='clumps/triax-basic-with-clumps (TriaxialCompressionEngine on clumps, GlobalStiffnessTimeStepper, FrictPhys)',
@@ -445,6 +449,11 @@ EXAMPLES = [
         "_obs['unbalanced'] = unbalancedForce()\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[],
         shortened='4000 steps; 5 x 5 x 5 clumps (8 x 8 x 8)',
+        control=('builtin', "YADE's Hertz-Mindlin under this script's GlobalStiffnessTimeStepper is no control: in "
+                 "triax-basic-with-clumps it took O.dt = 68 s from the first step and the packing flew apart "
+                 "(porosity 1)"),
+        known={'dt': "GlobalStiffnessTimeStepper reads kn and ks from the interactions' physics, which the "
+                     "demcontact physics leaves 0: the stepper keeps its first step (O.dt 1.876e-3 at every sample)"},
     ),
     dict(
         name='PeriodicBoundaries/periodic-simple-shear (PeriTriaxController, then shear, FrictPhys)',

@@ -230,14 +230,17 @@ def generic_checks(ex, m, ref, hertz, own=None):
         r = mi / bi
         out.append(('interactions', 'interactions (mean over the samples)' + law, bi, mi,
                     'ratio in [1/%g, %g]' % (COUNT_RATIO, COUNT_RATIO), 1 / COUNT_RATIO <= r <= COUNT_RATIO))
-    bd, md = dts(ref), dts(m)
+    # the time step against the script's own law: its behaviour is what the
+    # script was written for
+    dref = own if own is not None else ref
+    bd, md = dts(dref), dts(m)
     if max(bd) == min(bd):
         same = len(bd) == len(md) and all(abs(x - y) <= 1e-12 * abs(x) for x, y in zip(bd, md))
         out.append(('dt', 'O.dt (fixed)', bd[-1], md[-1], 'equal', same))
     else:
-        r = m['probe']['meanDt'] / ref['probe']['meanDt']
-        out.append(('dt', 'mean O.dt of the time stepper' + law, ref['probe']['meanDt'], m['probe']['meanDt'],
-                    'ratio in [1/%g, %g]' % (DT_RATIO, DT_RATIO), 1 / DT_RATIO <= r <= DT_RATIO))
+        r = m['probe']['meanDt'] / dref['probe']['meanDt']
+        out.append(('dt', "mean O.dt of the time stepper (against the script's own law)", dref['probe']['meanDt'],
+                    m['probe']['meanDt'], 'ratio in [1/%g, %g]' % (DT_RATIO, DT_RATIO), 1 / DT_RATIO <= r <= DT_RATIO))
     return out
 
 
@@ -346,7 +349,10 @@ def main(argv):
 
 def control_variant(ex):
     """The run the checks compare with: the script's own law, or for a
-    linear-spring script YADE's Hertz-Mindlin (module docstring)."""
+    linear-spring script YADE's Hertz-Mindlin (module docstring), unless
+    the example names its control (examples.py: `control`)."""
+    if 'control' in ex:
+        return ex['control'][0]
     return 'hertz' if ex['family'] in examples.HERTZ else 'builtin'
 
 
@@ -376,8 +382,10 @@ def run_example(ex, launcher, outdir, threads, scatter):
 def evaluate(ex, r):
     """The checks of one example from its runs (also of a stored result:
     --from-json)."""
-    ctrl = r['control']
+    ctrl = r['control'] = control_variant(ex)
     r.update(name=ex['name'], shortened=ex['shortened'], checks=[], generic=[], passed=False)
+    if 'control' in ex:
+        r['controlWhy'] = ex['control'][1]
     for v in [ctrl] + r['scatterRuns']:
         if 'stopped' in r[v]['probe']:
             r['error'] = '%s: the built-in law stopped (%s): %s' % (ex['name'], v, r[v]['probe']['stopped'])
