@@ -428,9 +428,6 @@ EXAMPLES = [
         shortened='6000 steps of the confining phase (the tutorial: until unbalanced force < 0.01)',
         known={'stopped': "the walls' FrictMat has density 0, refused by the Ip2 although a fixed body's mass never "
                "enters the contact"},
-        control=('builtin', "YADE's Hertz-Mindlin under this script's GlobalStiffnessTimeStepper is no control: in "
-                 "triax-basic-with-clumps it took O.dt = 68 s from the first step and the packing flew apart "
-                 "(porosity 1)"),
     ),
     dict(
         name='clumps/triax-basic-with-clumps (TriaxialCompressionEngine on clumps, GlobalStiffnessTimeStepper, FrictPhys)',
@@ -449,9 +446,8 @@ EXAMPLES = [
         "_obs['unbalanced'] = unbalancedForce()\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[],
         shortened='4000 steps; 5 x 5 x 5 clumps (8 x 8 x 8)',
-        control=('builtin', "YADE's Hertz-Mindlin under this script's GlobalStiffnessTimeStepper is no control: in "
-                 "triax-basic-with-clumps it took O.dt = 68 s from the first step and the packing flew apart "
-                 "(porosity 1)"),
+        control=('builtin', "YADE's Hertz-Mindlin under this script's GlobalStiffnessTimeStepper is no control: it "
+                 "took O.dt = 68 s from the first step and the packing flew apart (porosity 1)"),
         known={'dt': "GlobalStiffnessTimeStepper reads kn and ks from the interactions' physics, which the "
                      "demcontact physics leaves 0: the stepper keeps its first step (O.dt 1.876e-3 at every sample)"},
     ),
@@ -472,5 +468,8 @@ EXAMPLES = [
         "_obs['sxy'] = _s[0, 1]\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[],
         shortened='12000 steps: the compression to its goal, then shear (the script pauses there for the GUI)',
+        known={k: "periodic cells are not supported: the law counts an error at every contact ('periodic cells are "
+                  "not supported (no force applied)', 6.7 million in 12000 steps) and no contact carries force; the "
+                  "stress stays 0 (the control: sxx = -1.0e4, sxy = 4.0e3)" for k in ('errors', 'force:sphere-sphere', 'force-own:sphere-sphere')},
     ),
 ]
