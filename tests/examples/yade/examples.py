@@ -101,6 +101,9 @@ EXAMPLES = [
             (r"^\tplot\.plot\(noShow=True\)\.savefig\([^\n]*\)\n", '', 1),
             (r"^\tplot\.saveDataTxt\([^\n]*\)\n", '', 1),
             (r"^\t\tO\.run\(substeps, True\)$", '\t\t_dc_probe.run(substeps, 1)', 1),
+            # this YADE has MPI, so the script takes its mpirun branch (which
+            # with one thread is O.run(substeps, True))
+            (r"^\t\tmp\.mpirun\(substeps, numThreads, withMerge=True\)", '\t\t_dc_probe.run(substeps, 1)', 1),
         ],
         observe="_obs['discharged'] = numErased\n_obs['retained'] = numSpheres - numErased\n"
         "_obs['kineticEnergy'] = " + KINETIC,

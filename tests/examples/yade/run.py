@@ -200,6 +200,12 @@ def generic_checks(ex, m, ref, hertz, own=None):
     also: force at every kind of contact where the script's own law, `own`,
     has force)."""
     out = []
+    ns = (len(ref['probe']['samples']), len(m['probe']['samples']))
+    if min(ns) == 0:
+        # the script's loop did not go through the probe's run(): nothing to compare
+        out.append(('samples', 'samples of the contacts and O.dt (the runs went through the probe)', ns[0], ns[1],
+                    '> 0', False))
+        return out
     if hertz and own is not None:
         of = mean_counts(own, 3)
         for k in sorted(of):
