@@ -42,8 +42,8 @@ usage: run.py LAUNCHER OUTDIR [--only NAME[,NAME...]] [--json FILE] [--table FIL
   --table FILE: replace the block between <!-- yade-examples --> and
   <!-- /yade-examples --> of FILE (docs/yade.md) with the results tables.
   --from-json A.json[,B.json...]: run nothing; the runs of earlier results
-  (their --json files) are checked again with the checks of examples.py
-  and go to --json and --table.
+  (their --json files; of an example run twice, the later file's) are
+  checked again with the checks of examples.py and go to --json and --table.
 An example's `known` (examples.py) names checks that fail for a known
 limitation of the law's YADE layer, with the reason: reported as known
 failures in the output and the table, not counted as failed.
@@ -311,9 +311,11 @@ def main(argv):
         else:
             raise SystemExit('unknown option ' + k)
     if from_json:
-        merged = []
-        for f in from_json:
-            merged += json.load(open(f))
+        by_name = {}
+        for f in from_json:  # a later file's result of an example replaces an earlier one's
+            for r in json.load(open(f)):
+                by_name[r['short']] = r
+        merged = list(by_name.values())
         order = {ex['short']: n for n, ex in enumerate(EXAMPLES)}
         merged.sort(key=lambda r: order[r['short']])
         for r in merged:
