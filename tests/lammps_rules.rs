@@ -65,13 +65,14 @@ fn a_friction_with_tangential_none_is_refused_naming_the_keyword() {
     let (ok, t) = slide("none", "law tsuji separation force tangential none", 0.5, &[]);
     assert!(!ok, "accepted:\n{t}");
     let line = error_line(&t);
+    // the wall fix, made at its line, speaks first
     assert!(
-        line.contains("pair_style demcontact")
+        (line.contains("pair_style demcontact") || line.contains("fix wall/gran/demcontact"))
             && line.contains("friction = 0.5 is given but tangential none makes the contacts frictionless")
             && line.contains("tangential mindlin"),
         "{line}"
     );
-    // the wall alone: the pair style frictionless by a friction of 0 there
+    // the wall fix on its own deck (sphere_wall.in): refused at its line
     let dir = scratch("wallnone");
     let out = run_deck(
         Host::Launcher,
@@ -152,22 +153,22 @@ fn an_omitted_parameter_is_named_and_only_what_the_law_reads_is_needed() {
 /// LJ deck gets numbers only.
 #[test]
 fn messages_speak_the_decks_units() {
-    let (ok, si) = slide("si", "law tsuji separation force", 0.5, &[("dt", "1e-3".into())]);
+    let (ok, si) = slide("si", "law tsuji separation force", 0.5, &[("dt", "1e-2".into())]);
     assert!(!ok, "accepted:\n{si}");
     let line = error_line(&si);
     assert!(
-        line.contains("timestep = 0.001 s is too large") && line.contains(" kg") && line.contains(" m/s"),
+        line.contains("timestep = 0.01 s is too large") && line.contains(" kg") && line.contains(" m/s"),
         "{line}"
     );
     let (ok, lj) = slide(
         "lj",
         "law tsuji separation force",
         0.5,
-        &[("dt", "1e-3".into()), ("units", "lj".into())],
+        &[("dt", "1e-2".into()), ("units", "lj".into())],
     );
     assert!(!ok, "accepted:\n{lj}");
     let line = error_line(&lj);
-    assert!(line.contains("timestep = 0.001 is too large"), "{line}");
+    assert!(line.contains("timestep = 0.01 is too large"), "{line}");
     for unit in [" s ", " s)", " m,", " kg", " m/s"] {
         assert!(!line.contains(unit), "an LJ deck told {unit:?}: {line}");
     }
