@@ -17,7 +17,12 @@ const G: f64 = 9.81;
 fn slide(tag: &str, law: &str, mu: f64, extra: &[(&'static str, String)]) -> (bool, String) {
     let dir = scratch(tag);
     let mut vars: Vec<(&str, String)> = vec![("law", law.to_string()), ("mu", format!("{mu}")), ("dt", "1e-6".into())];
-    vars.extend_from_slice(extra);
+    for (k, v) in extra {
+        match vars.iter_mut().find(|x| x.0 == *k) {
+            Some(x) => x.1 = v.clone(),
+            None => vars.push((k, v.clone())),
+        }
+    }
     let out = run_deck(Host::Launcher, &dir, "slide.in", &vars);
     let t = text(&dir, &out);
     let _ = std::fs::remove_dir_all(&dir);

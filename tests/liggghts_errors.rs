@@ -291,7 +291,7 @@ fn negative_friction_or_youngs_modulus_is_refused_with_the_cores_message() {
 /// would pass any step, are refused naming the deck parameter.
 #[test]
 fn nonsense_time_steps_and_impact_speeds_are_refused() {
-    for (i, (dt, printed)) in [("0", "timestep = 0 s"), ("-1e-6", "timestep = -1e-06 s")]
+    for (i, (dt, printed)) in [("0", "timestep = 0:"), ("-1e-6", "timestep = -1e-06:")]
         .into_iter()
         .enumerate()
     {
@@ -498,3 +498,50 @@ fn messages_name_a_parameter_sweep() {
     let refused = messages::check_sweep(decks.len(), refused);
     assert!(refused > 10, "{refused}");
 }
+
+/// A given friction is never ignored (every host's rule): `tangential off`
+/// (the default) beside a coefficientFriction > 0 is refused, naming the
+/// keyword that switches the friction on, in the pair style and in a wall;
+/// a friction of 0 there runs.
+#[test]
+fn a_friction_with_tangential_off_is_refused_naming_tangential_history() {
+    fails_naming(
+        &Deck { model: "demcontact", ..OK },
+        "friction-off",
+        &[
+            "pair_style gran model demcontact",
+            "coefficientFriction = 0.5",
+            "tangential off makes the contacts frictionless",
+            "tangential history",
+        ],
+    );
+    let (code, t) = outcome(&Deck { model: "demcontact", mu: "0", ..OK }, "friction-off-zero");
+    assert_eq!(code, Some(0), "{t}");
+    fails_naming(
+        &Deck {
+            wall: "fix w all wall/gran model demcontact primitive type 1 zplane -0.02",
+            ..OK
+        },
+        "friction-off-wall",
+        &["fix wall/gran model demcontact", "coefficientFriction = 0.5", "tangential history"],
+    );
+}
+
+/// An omitted parameter is named as omitted, with where it is written,
+/// never shown as a zero the deck did not write.
+#[test]
+fn an_omitted_parameter_is_named_as_omitted() {
+    let d = Deck {
+        model: "demcontact law linear tangential history",
+        ..OK
+    };
+    fails_naming(&d, "no-stiffness", &["law linear needs stiffness", "pair_style gran model demcontact ... stiffness K"]);
+    let (_, t) = outcome(&d, "no-stiffness-text");
+    assert!(!t.contains("stiffness = 0"), "{t}");
+    let d = Deck {
+        model: "demcontact law hertz tangential history",
+        ..OK
+    };
+    fails_naming(&d, "no-reference-speed", &["law hertz needs reference_speed"]);
+}
+

@@ -474,3 +474,25 @@ fn yade_viscel_spring_by_criterion() {
         "{k}: closed form {ratio}"
     );
 }
+
+/// A given friction is never ignored (every host's rule): the Ip2's
+/// tangential='none' beside materials with frictionAngle > 0 stops the run
+/// with a ValueError naming the attribute to change; frictionAngle 0 runs.
+#[test]
+fn yade_tangential_none_with_a_friction_raises() {
+    let (r, _) = loop_results();
+    let c = &r["tangential_none_friction"];
+    assert_raised(
+        c,
+        "ValueError",
+        &[
+            "Ip2_FrictMat_FrictMat_DemContactPhys.tangential = 'none' makes the contacts frictionless",
+            "tan(frictionAngle) = 0.546",
+            "'mindlin'",
+        ],
+    );
+    let ok = &r["tangential_none_frictionless"];
+    assert!(ok["raised"].is_null(), "{ok}");
+    assert_eq!(ok["iter"], 10, "{ok}");
+}
+

@@ -341,5 +341,25 @@ def viscel_kn(law, separation='force'):
 out['viscel_kn'] = {'force': viscel_kn('demcontact'), 'overlap': viscel_kn('demcontact', 'overlap'),
                     'control': viscel_kn('control')}
 
+
+# ---- a given friction is never ignored: tangential='none' beside materials
+# with frictionAngle > 0 stops the run naming what to change; frictionAngle 0
+# runs frictionless
+def frictionless_pair(angle):
+    O.reset()
+    O.materials.append(FrictMat(young=1e7, poisson=0.3, density=2600, frictionAngle=angle))
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [IP2(tangential='none', en=0.5)], [LAW2()]),
+                 NewtonIntegrator(damping=0.0, gravity=(0, 0, 0))]
+    a = O.bodies.append(utils.sphere((0, 0, 0), 0.01))
+    b = O.bodies.append(utils.sphere((0.0199, 0, 0), 0.01))
+    O.bodies[a].state.vel = (0.1, 0.05, 0)
+    O.dt = 0.1 * utils.PWaveTimeStep()
+    return run_caught(10)
+
+
+out['tangential_none_friction'] = frictionless_pair(0.5)
+out['tangential_none_frictionless'] = frictionless_pair(0.0)
+
 json.dump(out, open(sys.argv[1], 'w'), indent=1)
 print('loop.py done')
