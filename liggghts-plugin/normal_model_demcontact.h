@@ -542,7 +542,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         std::string why;
         tp.law = demcontact::host::make_law(set, names(restitution), why);
         if (!tp.law) {
-          snprintf(buf, sizeof(buf), "%s: %s", who(), why.c_str());
+          snprintf(buf, sizeof(buf), "%s: atom types %d and %d: %s", who(), i, j, why.c_str());
           error->all(FLERR, buf);
         }
       }

@@ -32,3 +32,6 @@ pub use law::{
     NormalModel, Separation, TangentialIncrement, TangentialModel,
 };
 pub use pair::{Body, Pair};
+
+/// The core's version (what `dc_version` returns).
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -258,8 +258,19 @@ fn every_c_export_passes_the_boundary_macro() {
             );
         }
         for (at, _) in text.match_indices("export! {") {
-            let item = text[at + 9..].trim_start();
+            let mut item = text[at + 9..].trim_start();
             // attributes (doc comments are stripped) before the arm's word
+            while item.starts_with("#[") {
+                let mut depth = 0;
+                let end = item
+                    .char_indices()
+                    .find(|&(_, c)| {
+                        depth += i32::from(c == '[') - i32::from(c == ']');
+                        c == ']' && depth == 0
+                    })
+                    .map_or(item.len(), |(k, _)| k + 1);
+                item = item[end..].trim_start();
+            }
             let word = item.split_whitespace().next().unwrap_or("");
             assert!(
                 ["guarded", "total", "hot"].contains(&word),

@@ -172,11 +172,14 @@ fn unknown_keywords_and_options_are_named() {
         // a parameter the law does not read (dc_law_info), in the deck's names
         (
             "demcontact tangential history stiffness 2e4",
-            &["stiffness = 20000", "law tsuji", "'linear' only"],
+            &[
+                "stiffness = 20000 is not used by law tsuji",
+                "(it applies to law linear)",
+            ],
         ),
         (
             "demcontact tangential history law linear stiffness 2e4 reference_speed 1",
-            &["reference_speed = 1", "law linear", "'hertz'", "only"],
+            &["reference_speed = 1 is not used by law linear", "hertz"],
         ),
     ];
     for (i, (model, words)) in cases.iter().enumerate() {
@@ -413,7 +416,7 @@ fn parameter_messages_are_the_cores() {
         (
             "",
             "1.5",
-            "coefficientRestitution 1 1",
+            "coefficientRestitution",
             "restitution",
             core(LawConfig::new(NormalModel::Tsuji, Separation::Force, e(1.5))),
         ),
@@ -506,7 +509,10 @@ fn messages_name_a_parameter_sweep() {
 #[test]
 fn a_friction_with_tangential_off_is_refused_naming_tangential_history() {
     fails_naming(
-        &Deck { model: "demcontact", ..OK },
+        &Deck {
+            model: "demcontact",
+            ..OK
+        },
         "friction-off",
         &[
             "pair_style gran model demcontact",
@@ -515,7 +521,14 @@ fn a_friction_with_tangential_off_is_refused_naming_tangential_history() {
             "tangential history",
         ],
     );
-    let (code, t) = outcome(&Deck { model: "demcontact", mu: "0", ..OK }, "friction-off-zero");
+    let (code, t) = outcome(
+        &Deck {
+            model: "demcontact",
+            mu: "0",
+            ..OK
+        },
+        "friction-off-zero",
+    );
     assert_eq!(code, Some(0), "{t}");
     fails_naming(
         &Deck {
@@ -523,7 +536,11 @@ fn a_friction_with_tangential_off_is_refused_naming_tangential_history() {
             ..OK
         },
         "friction-off-wall",
-        &["fix wall/gran model demcontact", "coefficientFriction = 0.5", "tangential history"],
+        &[
+            "fix wall/gran model demcontact",
+            "coefficientFriction = 0.5",
+            "tangential history",
+        ],
     );
 }
 
@@ -532,16 +549,22 @@ fn a_friction_with_tangential_off_is_refused_naming_tangential_history() {
 #[test]
 fn an_omitted_parameter_is_named_as_omitted() {
     let d = Deck {
-        model: "demcontact law linear tangential history",
+        model: "demcontact tangential history law linear",
         ..OK
     };
-    fails_naming(&d, "no-stiffness", &["law linear needs stiffness", "pair_style gran model demcontact ... stiffness K"]);
+    fails_naming(
+        &d,
+        "no-stiffness",
+        &[
+            "law linear needs stiffness",
+            "pair_style gran model demcontact ... stiffness K",
+        ],
+    );
     let (_, t) = outcome(&d, "no-stiffness-text");
     assert!(!t.contains("stiffness = 0"), "{t}");
     let d = Deck {
-        model: "demcontact law hertz tangential history",
+        model: "demcontact tangential history law hertz",
         ..OK
     };
     fails_naming(&d, "no-reference-speed", &["law hertz needs reference_speed"]);
 }
-

@@ -448,7 +448,8 @@ fn yade_self_check_passes_on_this_yade() {
         assert_eq!(report[probe], "ok", "probe {probe}: {}", report[probe]);
     }
     assert_eq!(report["ok"], true);
-    assert_eq!(r["version"], env!("CARGO_PKG_VERSION"));
+    // the core's version, which the plugin links
+    assert_eq!(r["version"], demcontact::VERSION);
 }
 
 #[test]

@@ -495,4 +495,3 @@ fn yade_tangential_none_with_a_friction_raises() {
     assert!(ok["raised"].is_null(), "{ok}");
     assert_eq!(ok["iter"], 10, "{ok}");
 }
-

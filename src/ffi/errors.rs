@@ -366,7 +366,8 @@ unsafe fn text<'a>(p: *const c_char) -> std::borrow::Cow<'a, str> {
 fn error_of(e: &dc_error) -> Option<Error> {
     let p = usize::try_from(e.parameter).ok().and_then(Parameter::from_index);
     let rule = RULES.iter().find(|r| r.index() == e.rule).copied();
-    if let (Some(p), Some(rule)) = (p, rule) {
+    // an unknown name: its text is in the message only
+    if let (Some(p), Some(rule)) = (p, rule.filter(|r| *r != Rule::UnknownName)) {
         if rule != Rule::Range || e.range == dc_range::from(p.info().range) {
             let mut r = RuleError::new(p, rule, e.value);
             r.other = usize::try_from(e.other).ok().and_then(Parameter::from_index);
