@@ -15,7 +15,12 @@ demcontact run must stop with an error whose message matches it), known
 (check key -> reason: a check that fails for a known limitation of the YADE
 layer, reported as a known failure with the reason; the run says so when it
 passes), control ((variant, reason): the run the checks compare with, where
-run.py's rule would pick another).
+run.py's rule would pick another), stiffness (('viscel', en) or
+('hertz-linear', poisson): demcontact's spring is documented as softer than
+the control's, docs/yade.md "Contact counts against YADE's own laws"; the
+count checks then allow the excess of contacts that softness predicts:
+`overlap_ratio`), unexplained (check key -> reason: a check that fails for
+a reason not yet explained; still a failure, reported with the reason).
 """
 import math
 
@@ -79,6 +84,61 @@ HERTZ = {
         (r'Law2_ScGeom_FrictPhys_CundallStrack\(\)', 'Law2_ScGeom_MindlinPhys_Mindlin()', 1),
     ],
 }
+
+def _h(a):
+    """h(a) of the linear law's force criterion (docs/physics.md): e_f =
+    exp(-2 a h(a)), contact time 2 h(a) t0."""
+    if a < 1.0:
+        return math.acos(a) / math.sqrt(1.0 - a * a)
+    if a > 1.0:
+        return math.acosh(a) / math.sqrt(a * a - 1.0)
+    return 1.0
+
+
+def viscel_stiffness_ratio(en):
+    """demcontact's kn / YADE's ViscElPhys kn for the same t_c and e (both
+    linear springs on the same m*): the force criterion's
+    (tau_f / t_c)^2 m*, tau_f = 2 h(a), a from e = exp(-2 a h(a))
+    (docs/physics.md), against YADE's overlap-criterion spring
+    (pi^2 + ln^2 e) m* / t_c^2 (Ip2_ViscElMat_ViscElMat_ViscElPhys).
+    0.518 at e = 0.3 (docs/yade.md, baraban)."""
+    lo, hi = 0.0, 50.0
+    for _ in range(200):  # e_f(a) decreases in a
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if math.exp(-2.0 * mid * _h(mid)) > en else (lo, mid)
+    tau = 2.0 * _h(0.5 * (lo + hi))
+    return tau ** 2 / (math.pi ** 2 + math.log(en) ** 2)
+
+
+def overlap_ratio(stiffness, control_overlap):
+    """The overlap of demcontact's contacts over the control's under the same
+    load, from the documented stiffness difference of the two springs
+    (`stiffness` of an example; `control_overlap`: the control's median
+    overlap / R* of the sphere-sphere contacts with force):
+      - ('viscel', en): linear springs, delta = F / k: the inverse of
+        viscel_stiffness_ratio (1.93 at e = 0.3);
+      - ('hertz-linear', nu): the control YADE's linear FrictPhys, kn = E r
+        for equal spheres (F = E r delta_L), demcontact Hertz with the same
+        E, F = 4/3 E* sqrt(R*) delta_H^1.5, E* = E / (2 (1 - nu^2)),
+        R* = r / 2: at equal F, with x = delta / r,
+        x_H = (3 / sqrt(2) (1 - nu^2) x_L)^(2/3), so the ratio is
+        (3 / sqrt(2) (1 - nu^2))^(2/3) x_L^(-1/3), x_L = control_overlap / 2.
+    The bound of the count checks (run.py, generic_checks) is COUNT_RATIO
+    times this ratio: the pairs in contact under an overlap scale delta are
+    those whose unloaded gap is below about delta; the number N(h) of pairs
+    with a gap below h is the integral from 0 to h of the gap density, which
+    is largest at contact (the pair distribution of a granular packing peaks
+    at contact and falls off beyond), so N is concave with N(0) = 0 and
+    N(rho h) <= rho N(h) for rho >= 1: a rho times larger overlap scale makes
+    at most rho times as many contacts."""
+    kind, value = stiffness
+    if kind == 'viscel':
+        return 1.0 / viscel_stiffness_ratio(value)
+    if kind == 'hertz-linear':
+        x = max(control_overlap, 1e-12) / 2.0
+        return max(1.0, (3.0 / math.sqrt(2.0) * (1.0 - value ** 2)) ** (2.0 / 3.0) * x ** (-1.0 / 3.0))
+    raise ValueError('stiffness %r: kind must be viscel or hertz-linear' % kind)
+
 
 KINETIC = "sum(0.5 * b.state.mass * b.state.vel.squaredNorm() for b in _spheres())"
 NO_QT = (r"^from yade import qt\n", '', 1)
@@ -293,8 +353,6 @@ EXAMPLES = [
         # Poisson's ratio 0.6 is outside the isotropic range (-1, 0.5]: the
         # core refuses the pair, and the run must stop saying so
         refuse='poisson',
-        known={'refused': 'an error of the law inside the InteractionLoop is counted (nErrors, lastError) and '
-               'leaves that contact without force; the run goes on instead of stopping'},
         shortened='as shipped: 100 steps',
     ),
     dict(
@@ -348,6 +406,9 @@ EXAMPLES = [
         observe="_obs['meanX'] = " + mean_of('b.state.pos[0]') + "\n_obs['meanY'] = " + mean_of('b.state.pos[1]') +
         "\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[],
+        # tc = 1 ms, en = 0.3 (the script's materials): demcontact's spring at
+        # the same t_c is 0.518 of YADE's
+        stiffness=('viscel', 0.3),
         shortened='5000 steps (the script: run from the GUI)',
     ),
     dict(
@@ -393,6 +454,9 @@ EXAMPLES = [
         observe="_obs['generated'] = numSphereGen\n_obs['deleted'] = domLim.nDeleted\n_obs['meanZ'] = " +
         mean_of('b.state.pos[2]') + "\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[],
+        # tc = 1 ms, en = 0.3 (the script's materials): demcontact's spring at
+        # the same t_c is 0.518 of YADE's
+        stiffness=('viscel', 0.3),
         shortened='30000 steps (five of the seven fillings)',
     ),
     dict(
@@ -408,6 +472,9 @@ EXAMPLES = [
         observe="_obs['below'] = sum(1 for b in _spheres() if b.state.pos[2] < zb)\n_obs['meanZ'] = " +
         mean_of('b.state.pos[2]') + "\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[],
+        # tc = 1 ms, en = 0.3 (the script's materials): demcontact's spring at
+        # the same t_c is 0.518 of YADE's
+        stiffness=('viscel', 0.3),
         shortened='10000 steps (the script: run from the GUI)',
     ),
     dict(
@@ -416,6 +483,12 @@ EXAMPLES = [
         short='triax',
         script='triax-tutorial/script-session1.py',
         family='frict',
+        # the two functors swapped, and the time-step check's impact speed
+        # set to this scene's (its impacts reach 0.013 m/s, warned once): the
+        # stepper's O.dt is stable for impacts up to 0.01 m/s (docs/yade.md,
+        # Errors); with the default 10 m/s the run stops (triaxstop below)
+        swap=[(r'Ip2_FrictMat_FrictMat_FrictPhys\(\)', 'Ip2_FrictMat_FrictMat_DemContactPhys(maxImpactSpeed=0.01)', 1),
+              (r'Law2_ScGeom_FrictPhys_CundallStrack\(\)', 'Law2_ScGeom_DemContactPhys_DemContact()', 1)],
         args=[],
         scatter='seed',
         edits=[
@@ -429,8 +502,32 @@ EXAMPLES = [
         "_obs['unbalanced'] = unbalancedForce()\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[],
         shortened='6000 steps of the confining phase (the tutorial: until unbalanced force < 0.01)',
-        known={'stopped': "the walls' FrictMat has density 0, refused by the Ip2 although a fixed body's mass never "
-               "enters the contact"},
+    ),
+    dict(
+        name='triax-tutorial/script-session1 as swapped (isotropic compaction, TriaxialStressController, '
+        'GlobalStiffnessTimeStepper, FrictPhys)',
+        short='triaxstop',
+        script='triax-tutorial/script-session1.py',
+        family='frict',
+        # the two functors swapped, nothing else: GlobalStiffnessTimeStepper,
+        # active from the start, takes a step longer than a contact of the
+        # first impacts lasts (a Hertz contact's tangent stiffness is about 0
+        # at first touch), which the time-step check refuses at the default
+        # maxImpactSpeed = 10 m/s: the run must stop, naming maxImpactSpeed
+        refuse='maxImpactSpeed',
+        args=[],
+        scatter='seed',
+        edits=[
+            (r"sp\.makeCloud\(mn, mx, -1, 0\.3333, num_spheres, False, 0\.95, seed=1\)",
+             'sp.makeCloud(mn, mx, -1, 0.3333, num_spheres, False, 0.95, seed=_dc_probe.seed(1))', 1),
+            (r"^if nRead == 0:\n\tyade\.qt\.Controller\(\), yade\.qt\.View\(\)\n", '', 1),
+            (r"^triax\.goal1 = triax\.goal2 = triax\.goal3 = -10000$",
+             'triax.goal1 = triax.goal2 = triax.goal3 = -10000\n_dc_probe.run(6000)', 1),
+        ],
+        observe="_obs['meanStress'] = triax.meanStress\n_obs['porosity'] = triax.porosity\n"
+        "_obs['unbalanced'] = unbalancedForce()\n_obs['kineticEnergy'] = " + KINETIC,
+        checks=[],
+        shortened='6000 steps of the confining phase (the tutorial: until unbalanced force < 0.01)',
     ),
     dict(
         name='clumps/triax-basic-with-clumps (TriaxialCompressionEngine on clumps, GlobalStiffnessTimeStepper, FrictPhys)',
@@ -451,8 +548,11 @@ EXAMPLES = [
         shortened='4000 steps; 5 x 5 x 5 clumps (8 x 8 x 8)',
         control=('builtin', "YADE's Hertz-Mindlin under this script's GlobalStiffnessTimeStepper is no control: it "
                  "took O.dt = 68 s from the first step and the packing flew apart (porosity 1)"),
-        known={'dt': "GlobalStiffnessTimeStepper reads kn and ks from the interactions' physics, which the "
-                     "demcontact physics leaves 0: the stepper keeps its first step (O.dt 1.876e-3 at every sample)"},
+        # Hertz (demcontact's default) with the script's E against its linear
+        # spring kn = E r (nu = 0.4)
+        stiffness=('hertz-linear', 0.4),
+        known={k: "GlobalStiffnessTimeStepper, which reads the contacts' tangent stiffnesses kn, ks, takes O.dt = 57 s from the first contacts (a Hertz contact's tangent stiffness is about 0 at first touch), as it does with YADE's own Hertz-Mindlin (68 s): the clumps fly apart in that step and no contact is left (porosity 1). The time-step check runs when an interaction is made, and these were made at the first step's O.dt = 1e-8 s, so nothing stops the run. With GlobalStiffnessTimeStepper(..., maxDt=1e-3) and maxImpactSpeed=1 it runs (mean stress -50 kPa against -58 kPa, porosity 0.37 against 0.45, O.dt at maxDt throughout)"
+               for k in ('force:sphere-box', 'force:sphere-sphere', 'interactions', 'dt')},
     ),
     dict(
         name='PeriodicBoundaries/periodic-simple-shear (PeriTriaxController, then shear, FrictPhys)',
@@ -471,8 +571,5 @@ EXAMPLES = [
         "_obs['sxy'] = _s[0, 1]\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[],
         shortened='12000 steps: the compression to its goal, then shear (the script pauses there for the GUI)',
-        known={k: "periodic cells are not supported: the law counts an error at every contact ('periodic cells are "
-                  "not supported (no force applied)', 6.7 million in 12000 steps) and no contact carries force; the "
-                  "stress stays 0 (the control: sxx = -1.0e4, sxy = 4.0e3)" for k in ('errors', 'force:sphere-sphere', 'force-own:sphere-sphere')},
     ),
 ]

@@ -32,8 +32,14 @@ Checks of every example (`generic_checks`), besides its own observables:
     samples);
   - interactions: the demcontact run keeps as many interactions as the
     built-in one within COUNT_RATIO;
+  - where the example names a documented stiffness difference (examples.py:
+    `stiffness`, a softer demcontact spring under the same loads), the upper
+    bound of these two counts is COUNT_RATIO times the overlap ratio it
+    predicts (examples.overlap_ratio: at most that many times the contacts);
+  - no overlap: the demcontact run keeps no more interactions of overlap
+    <= 0 than the control (within COUNT_RATIO, + 1);
   - time step: a fixed O.dt the same; a time stepper's mean step within
-    DT_RATIO of the built-in run's.
+    DT_RATIO of the control's.
 
 usage: run.py LAUNCHER OUTDIR [--only NAME[,NAME...]] [--json FILE] [--table FILE]
               [--scatter N] [--threads 1|1,2] [--from-json FILES]
@@ -217,6 +223,22 @@ def generic_checks(ex, m, ref, hertz, own=None):
     out.append(('errors', 'in-loop errors of the demcontact law (last: %s)' % (m.get('demcontactLastError') or '-'), 0,
                 m.get('demcontactErrors', 0), '0', m.get('demcontactErrors', 0) == 0))
     out.append(('steps', 'steps run', ref['iter'], m['iter'], 'equal', ref['iter'] == m['iter']))
+    # the upper bound of the counts: COUNT_RATIO, times the overlap ratio
+    # the documented stiffness difference predicts where the example names
+    # one (examples.overlap_ratio gives the derivation)
+    hi, why = COUNT_RATIO, ''
+    if 'stiffness' in ex:
+        q = quantiles(ref['probe']['overlaps'].get('sphere-sphere', {}).get('force', []))[1]
+        rho = examples.overlap_ratio(ex['stiffness'], q or 0.0)
+        hi = COUNT_RATIO * rho
+        why = ('; softer spring: overlaps %.3g x the control\'s predicted (%s), measured %s' %
+               (rho, ex['stiffness'][0], overlap_ratio_measured(ref, m)))
+    # an interaction whose overlap is 0 or less carries no force: YADE's own
+    # laws erase it once the overlap is negative, and keep it at exactly 0;
+    # the demcontact law must keep no more of them
+    bz, mz = total(mean_counts(ref, 1)), total(mean_counts(m, 1))
+    out.append(('no-overlap', 'interactions kept without overlap (mean over the samples)' + law, bz, mz,
+                '<= %g control + 1' % COUNT_RATIO, mz <= COUNT_RATIO * bz + 1.0))
     bf, mf = mean_counts(ref, 3), mean_counts(m, 3)
     for k in sorted(bf):
         if bf[k] <= 0:
@@ -229,25 +251,35 @@ def generic_checks(ex, m, ref, hertz, own=None):
                         (k, law), bf[k], mf.get(k, 0.0), 'present', seen))
             continue
         r = mf.get(k, 0.0) / bf[k]
-        out.append(('force:' + k, 'contacts with force, %s (mean over the samples)%s' % (k, law), bf[k], mf.get(k, 0.0),
-                    'ratio in [1/%g, %g]' % (COUNT_RATIO, COUNT_RATIO), 1 / COUNT_RATIO <= r <= COUNT_RATIO))
+        out.append(('force:' + k, 'contacts with force, %s (mean over the samples)%s%s' % (k, law, why), bf[k],
+                    mf.get(k, 0.0), 'ratio in [1/%g, %.3g]' % (COUNT_RATIO, hi), 1 / COUNT_RATIO <= r <= hi))
     bi, mi = total(mean_counts(ref, 0)), total(mean_counts(m, 0))
     if bi >= MIN_COUNT:
         r = mi / bi
-        out.append(('interactions', 'interactions (mean over the samples)' + law, bi, mi,
-                    'ratio in [1/%g, %g]' % (COUNT_RATIO, COUNT_RATIO), 1 / COUNT_RATIO <= r <= COUNT_RATIO))
-    # the time step against the script's own law: its behaviour is what the
-    # script was written for
-    dref = own if own is not None else ref
+        out.append(('interactions', 'interactions (mean over the samples)' + law + why, bi, mi,
+                    'ratio in [1/%g, %.3g]' % (COUNT_RATIO, hi), 1 / COUNT_RATIO <= r <= hi))
+    # the time step against the control: a time stepper's step follows the
+    # law's stiffness (GlobalStiffnessTimeStepper: sqrt(m / k) of the stiffest
+    # body), so the same stepper on the same law (for a linear-spring script
+    # YADE's Hertz-Mindlin, whose softer spring takes 2.4 times the linear
+    # spring's step in the triax tutorial) is what the step is compared with
+    dref = ref
     bd, md = dts(dref), dts(m)
     if max(bd) == min(bd):
         same = len(bd) == len(md) and all(abs(x - y) <= 1e-12 * abs(x) for x, y in zip(bd, md))
         out.append(('dt', 'O.dt (fixed)', bd[-1], md[-1], 'equal', same))
     else:
         r = m['probe']['meanDt'] / dref['probe']['meanDt']
-        out.append(('dt', "mean O.dt of the time stepper (against the script's own law)", dref['probe']['meanDt'],
+        out.append(('dt', "mean O.dt of the time stepper (against the control%s)" % law, dref['probe']['meanDt'],
                     m['probe']['meanDt'], 'ratio in [1/%g, %g]' % (DT_RATIO, DT_RATIO), 1 / DT_RATIO <= r <= DT_RATIO))
     return out
+
+
+def overlap_ratio_measured(ref, m):
+    """The median overlap / R* of the sphere-sphere contacts with force at
+    the end, demcontact over the control (text)."""
+    a, b = (quantiles(v['probe']['overlaps'].get('sphere-sphere', {}).get('force', []))[1] for v in (ref, m))
+    return '%.3g' % (b / a) if a and b else '-'
 
 
 def quantiles(xs, qs=(0.1, 0.5, 0.9)):
@@ -462,6 +494,9 @@ def verdict(ex, entry):
     limitation of the law's YADE layer, with its reason) 'known' when it
     fails and 'KNOWN-OK' when it passes: an example is passed when each of
     its checks is ok or known."""
+    why = ex.get('unexplained', {}).get(entry['key'])
+    if why is not None and not entry['passed']:
+        entry['unexplained'] = why
     reason = ex.get('known', {}).get(entry['key'])
     if reason is not None:
         entry['known'] = reason
@@ -474,6 +509,8 @@ def counts(v):
 
 
 def known_note(entry):
+    if 'unexplained' in entry:
+        return ' [not explained yet: %s]' % entry['unexplained']
     if 'known' not in entry:
         return ''
     if entry['passed']:
@@ -491,6 +528,8 @@ def loop_time(r, variant):
 def status(c):
     if 'known' in c:
         return ' **known failure**: %s' % c['known'] if not c['passed'] else ' (listed as known: %s; passes)' % c['known']
+    if 'unexplained' in c:
+        return ' **failed** (not explained yet: %s)' % c['unexplained']
     return '' if c['passed'] else ' **failed**'
 
 
