@@ -36,6 +36,8 @@ Checks of every example (`generic_checks`), besides its own observables:
     `stiffness`, a softer demcontact spring under the same loads), the upper
     bound of these two counts is COUNT_RATIO times the overlap ratio it
     predicts (examples.overlap_ratio: at most that many times the contacts);
+  - a run sampled once after its start (a script that runs in one O.run)
+    gets 2 sqrt(n) more on both counts (the scatter of one snapshot);
   - no overlap: the demcontact run keeps no more interactions of overlap
     <= 0 than the control (within COUNT_RATIO, + 1);
   - time step: a fixed O.dt the same; a time stepper's mean step within
@@ -239,6 +241,11 @@ def generic_checks(ex, m, ref, hertz, own=None):
     bz, mz = total(mean_counts(ref, 1)), total(mean_counts(m, 1))
     out.append(('no-overlap', 'interactions kept without overlap (mean over the samples)' + law, bz, mz,
                 '<= %g control + 1' % COUNT_RATIO, mz <= COUNT_RATIO * bz + 1.0))
+    # a script that runs in one O.run to its end is sampled once, at its end:
+    # a count of one snapshot scatters by about its square root (DEM2020
+    # Case3's contacts with the facets: 20, 24, 20 in the control from three
+    # starts 1e-4 R apart), so there the counts get 2 sqrt(n) more
+    snapshot = min(len(ref['probe']['samples']), len(m['probe']['samples'])) <= 2
     bf, mf = mean_counts(ref, 3), mean_counts(m, 3)
     for k in sorted(bf):
         if bf[k] <= 0:
@@ -250,14 +257,20 @@ def generic_checks(ex, m, ref, hertz, own=None):
             out.append(('force:' + k, 'contacts with force, %s (mean over the samples; few: present at a sample)%s' %
                         (k, law), bf[k], mf.get(k, 0.0), 'present', seen))
             continue
-        r = mf.get(k, 0.0) / bf[k]
-        out.append(('force:' + k, 'contacts with force, %s (mean over the samples)%s%s' % (k, law, why), bf[k],
-                    mf.get(k, 0.0), 'ratio in [1/%g, %.3g]' % (COUNT_RATIO, hi), 1 / COUNT_RATIO <= r <= hi))
+        n = mf.get(k, 0.0)
+        if snapshot:
+            ok = bf[k] / COUNT_RATIO - 2 * math.sqrt(bf[k]) <= n <= bf[k] * hi + 2 * math.sqrt(bf[k])
+            bound = 'ratio in [1/%g, %.3g], +- 2 sqrt(control) (one sample)' % (COUNT_RATIO, hi)
+        else:
+            ok, bound = 1 / COUNT_RATIO <= n / bf[k] <= hi, 'ratio in [1/%g, %.3g]' % (COUNT_RATIO, hi)
+        out.append(('force:' + k, 'contacts with force, %s (mean over the samples)%s%s' % (k, law, why), bf[k], n,
+                    bound, ok))
     bi, mi = total(mean_counts(ref, 0)), total(mean_counts(m, 0))
     if bi >= MIN_COUNT:
-        r = mi / bi
+        slack = 2 * math.sqrt(bi) if snapshot else 0.0
         out.append(('interactions', 'interactions (mean over the samples)' + law + why, bi, mi,
-                    'ratio in [1/%g, %.3g]' % (COUNT_RATIO, hi), 1 / COUNT_RATIO <= r <= hi))
+                    'ratio in [1/%g, %.3g]%s' % (COUNT_RATIO, hi, ', +- 2 sqrt(control) (one sample)' if snapshot else ''),
+                    bi / COUNT_RATIO - slack <= mi <= bi * hi + slack))
     # the time step against the control: a time stepper's step follows the
     # law's stiffness (GlobalStiffnessTimeStepper: sqrt(m / k) of the stiffest
     # body), so the same stepper on the same law (for a linear-spring script
