@@ -201,8 +201,11 @@ fn the_tangential_restitution_sets_an_oscillator_of_half_period_tc() {
 
 fn refused(config: LawConfig, name: &str) {
     let err = Law::new(&config).unwrap_err().to_string();
+    // its range, or the rule of the table it breaks (two alternatives
+    // given, a parameter the law does not read)
     assert!(
-        err.starts_with(&format!("{name} = ")) && err.contains("allowed range"),
+        err.starts_with(&format!("{name} = "))
+            && (err.contains("allowed range") || err.contains("give one of them") || err.contains("is not used by")),
         "{config:?}: {err}"
     );
 }
@@ -299,7 +302,7 @@ fn the_c_abi_takes_the_contact_time_and_gives_the_force_parts() {
     let s = unsafe { dc_law_new(&c, &mut h, &mut err) };
     assert_eq!(s, DC_INVALID_ARGUMENT);
     assert!(
-        message(&err).starts_with("normal_stiffness = 1000 is invalid"),
+        message(&err).starts_with("normal_stiffness = 1000 cannot be given with contact_time"),
         "{}",
         message(&err)
     );

@@ -316,7 +316,9 @@ fn check_names(f: Fun, msg: &str) -> Result<(), String> {
         }
     }
     let null = allowed.iter().any(|n| msg.contains(&format!("{n} is a NULL pointer")));
-    if assigned.is_empty() && !null {
+    // a missing parameter: "normal_model linear needs normal_stiffness"
+    let needs = allowed.iter().any(|n| msg.contains(&format!(" needs {n}")));
+    if assigned.is_empty() && !null && !needs {
         return Err(format!("message {msg:?} names no parameter"));
     }
     Ok(())

@@ -163,7 +163,7 @@ fn bad_inputs_are_named() {
         ),
         (
             LawConfig::new(NormalModel::Tsuji, Separation::Force, DampingSpec::Coefficient(1.0)),
-            "damping_kind",
+            "damping_coefficient = 1 is not used by normal_model tsuji",
         ),
         (
             LawConfig::new(NormalModel::Tsuji, Separation::Force, DampingSpec::None)

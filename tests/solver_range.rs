@@ -204,7 +204,10 @@ fn beyond_the_range_every_layer_refuses_naming_damping() {
                 let named = |e: Error| {
                     let m = e.to_string();
                     assert!(
-                        m.starts_with("damping = ") && m.contains("allowed range"),
+                        // the model's verified range, or the table's for a
+                        // value outside every range (inf, NaN, < 0)
+                        (m.starts_with("damping = ") || m.starts_with("normalised_damping = "))
+                            && m.contains("allowed range"),
                         "{model} {sep} {d:e}: {m}"
                     );
                     if d.is_finite() && d >= 0.0 {

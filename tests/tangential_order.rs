@@ -260,11 +260,13 @@ fn end_point_is_first_order_at_small_incidence() {
 
 /// The default increment is the first-order form bit for bit: the grid's
 /// hash was recorded with the crate as it was before the increment became a
-/// choice.
+/// choice, with R* and m* as R_i R_j/(R_i + R_j) (the one formula of the core
+/// and the hosts, `pair::effective_radius`; the first recording used
+/// 1/(1/R_i + 1/R_j), which differs in the last bits).
 #[test]
 fn end_point_increment_is_unchanged_bit_for_bit() {
     assert_eq!(LawConfig::default().tangential_increment, TangentialIncrement::EndPoint);
-    assert_eq!(end_point_grid_hash(), 0xbb11_0ed7_1b0a_79e3);
+    assert_eq!(end_point_grid_hash(), 0x2e1b_5eac_1b6e_ac9f);
 }
 
 /// FNV-1a over the bits of every outcome of a grid of oblique impacts with

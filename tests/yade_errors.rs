@@ -46,7 +46,12 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         ("en_negative", "ValueError", &[".en = -0.2"]),
         ("en_nan", "ValueError", &[".en = NaN"]),
         ("kn_negative", "ValueError", &[".kn = -1"]),
-        ("kn_missing", "ValueError", &[".kn = 0", "(0, inf)"]),
+        // omitted, named as omitted with its alternative (never "kn = 0")
+        (
+            "kn_missing",
+            "ValueError",
+            &["law='linear' needs Ip2_FrictMat_FrictMat_DemContactPhys.kn (or Ip2_FrictMat_FrictMat_DemContactPhys.tc)", "(0, inf)"],
+        ),
         ("ks_nan", "ValueError", &[".ks = NaN"]),
         ("positional", "ValueError", &["keyword"]),
         ("material_en", "ValueError", &["DemContactMat.en = 1.5", "(0, 1]"]),

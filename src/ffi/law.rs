@@ -177,9 +177,26 @@ pub(crate) fn naming(parameter: &'static str, value: f64) -> impl FnOnce(Error) 
             value,
             allowed,
         },
+        // the table's name of the damping (restitution, normalised_damping,
+        // damping_coefficient) is the C config's damping_value
+        Error::Rule { error, message } if parameter == "damping_value" && DAMPING.contains(&error.parameter) => {
+            let name = error.parameter.info().name;
+            let message = match message.strip_prefix(name) {
+                Some(rest) => format!("{parameter}{rest} ({name})"),
+                None => message,
+            };
+            Error::Rule { error, message }
+        }
         e => e,
     }
 }
+
+/// The table's parameters that a `dc_law_config` gives as `damping_value`.
+const DAMPING: [crate::parameter::Parameter; 3] = [
+    crate::parameter::id::RESTITUTION,
+    crate::parameter::id::NORMALISED_DAMPING,
+    crate::parameter::id::DAMPING_COEFFICIENT,
+];
 
 /// A law for the C ABI: a calibrated damping that is not finite (e.g. for
 /// a subnormal e) would make every contact fail, so it is refused here,
