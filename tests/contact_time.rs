@@ -202,10 +202,16 @@ fn the_tangential_restitution_sets_an_oscillator_of_half_period_tc() {
 fn refused(config: LawConfig, name: &str) {
     let err = Law::new(&config).unwrap_err().to_string();
     // its range, or the rule of the table it breaks (two alternatives
-    // given, a parameter the law does not read)
+    // given, a parameter the law does not read, one that needs another)
     assert!(
-        err.starts_with(&format!("{name} = "))
-            && (err.contains("allowed range") || err.contains("give one of them") || err.contains("is not used by")),
+        err.contains(&format!("{name} = ")) || err.contains(&format!("with {name}")),
+        "{config:?}: {err}"
+    );
+    assert!(
+        err.contains("allowed range")
+            || err.contains("give one of them")
+            || err.contains("is not used by")
+            || err.contains(" needs "),
         "{config:?}: {err}"
     );
 }
