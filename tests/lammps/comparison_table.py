@@ -31,6 +31,10 @@ docs/lammps.md. The collision and the running of a deck are
 tests/hosts/comparison.py's, shared with LIGGGHTS's table.
 """
 import ctypes
+
+# a dc_error buffer: at least sizeof(dc_error) (include/demcontact.h: the
+# message and the error as data), with room for the structure to grow
+DC_ERROR_BYTES = 4096
 import math
 import os
 import sys
@@ -55,7 +59,7 @@ def hertz_history(core, limit):
     """gran/hertz/history with gamma_n from the core's viscoelastic
     calibration (module docs)."""
     def model(e):
-        err = ctypes.create_string_buffer(256)
+        err = ctypes.create_string_buffer(DC_ERROR_BYTES)
         law, sep, d = ctypes.c_int32(), ctypes.c_int32(), ctypes.c_double()
         for status in (core.dc_normal_model_from_name(b"viscoelastic", ctypes.byref(law), err),
                        core.dc_separation_from_name(b"force" if limit else b"overlap", ctypes.byref(sep), err),

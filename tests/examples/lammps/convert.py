@@ -50,6 +50,10 @@ viscous no-history friction) the ingredient is dropped and recorded; the
 control for such decks).
 """
 import ctypes
+
+# a dc_error buffer: at least sizeof(dc_error) (include/demcontact.h: the
+# message and the error as data), with room for the structure to grow
+DC_ERROR_BYTES = 4096
 import math
 import os
 
@@ -70,7 +74,7 @@ class Core:
         self.lib = ctypes.CDLL(library)
 
     def _enum(self, fn, name):
-        err = ctypes.create_string_buffer(256)
+        err = ctypes.create_string_buffer(DC_ERROR_BYTES)
         out = ctypes.c_int32()
         if fn(name.encode(), ctypes.byref(out), err) != 0:
             raise ConversionError(err.value.decode())
@@ -78,7 +82,7 @@ class Core:
 
     def restitution(self, model, separation, damping):
         """e of the normalised damping (a, alpha, b or d) of `model`."""
-        err = ctypes.create_string_buffer(256)
+        err = ctypes.create_string_buffer(DC_ERROR_BYTES)
         e = ctypes.c_double()
         m = self._enum(self.lib.dc_normal_model_from_name, model)
         s = self._enum(self.lib.dc_separation_from_name, separation)
@@ -87,7 +91,7 @@ class Core:
         return e.value
 
     def calibrate(self, model, separation, e):
-        err = ctypes.create_string_buffer(256)
+        err = ctypes.create_string_buffer(DC_ERROR_BYTES)
         d = ctypes.c_double()
         m = self._enum(self.lib.dc_normal_model_from_name, model)
         s = self._enum(self.lib.dc_separation_from_name, separation)
