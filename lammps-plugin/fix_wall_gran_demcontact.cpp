@@ -156,7 +156,7 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
   if (!std::isnan(e) && !demcontact::host::check_restitution(e, "restitution", why))
     error->all(FLERR, std::string(WHO) + ": " + why);
   law_settings_.restitution = e;
-  law_settings_.friction = mu;
+  if (mu > 0.0) law_settings_.friction = mu;  // 0: the named spring stays, capped at 0
   law_settings_.max_impact_speed = max_impact_speed_;
   law_ = demcontact::host::make_law(law_settings_, names, why);
   if (!law_) error->all(FLERR, std::string(WHO) + ": " + why);

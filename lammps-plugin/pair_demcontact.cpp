@@ -229,7 +229,7 @@ void PairDemContact::build_law(int i, int j) {
   if (!pair_given_[index(i, j)]) mu = MIN(friction_[index(i, i)], friction_[index(j, j)]);
   demcontact::host::Settings s = law_;
   s.restitution = e;
-  s.friction = mu;
+  if (mu > 0.0) s.friction = mu;  // 0: the named spring stays, capped at 0
   s.max_impact_speed = max_impact_speed_;
   std::string why;
   const demcontact::host::Names n = names(update->unit_style);

@@ -530,7 +530,9 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         // coefficientFriction; `tangential off` is none
         set.tangential_model = friction_ ? DC_TANGENTIAL_MINDLIN : DC_TANGENTIAL_NONE;
         set.tangential_named = true;
-        if (friction_) set.friction = mu;
+        // a friction > 0 is what the rule is about; 0 keeps the named
+        // spring (capped at 0): rolling models read its k_t
+        if (friction_ && mu > 0.0) set.friction = mu;
         set.max_impact_speed = max_impact_speed_;
         set.restitution = restitution_[i][j];
         set.normal_stiffness = stiffness_;

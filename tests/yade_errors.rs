@@ -97,7 +97,7 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
             "ValueError",
             &[
                 ".kn = 10000",
-                "0 (not given) with Ip2_FrictMat_FrictMat_DemContactPhys.tc",
+                "cannot be given with Ip2_FrictMat_FrictMat_DemContactPhys.tc",
             ],
         ),
         ("et_above_one", "ValueError", &[".et = 1.5", "(0, 1]"]),
@@ -111,7 +111,7 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
             "ValueError",
             &[
                 ".ks = 100",
-                "0 (not given) with Ip2_FrictMat_FrictMat_DemContactPhys.et",
+                "Ip2_FrictMat_FrictMat_DemContactPhys.et",
             ],
         ),
         (

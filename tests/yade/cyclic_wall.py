@@ -63,7 +63,7 @@ for c in cases:
     if law == 'linear':
         kw['kn'] = param(c, 'kn', pos, "> 0 [N/m] for law 'linear'")
 
-    mat = O.materials.append(FrictMat(young=E, poisson=nu, frictionAngle=0.46, density=rho))
+    mat = O.materials.append(FrictMat(young=E, poisson=nu, frictionAngle=0.0, density=rho))
     wall = O.bodies.append(utils.wall((0, 0, 0), axis=2, sense=1, material=mat))
     bead = O.bodies.append(utils.sphere((0, 0, R - ds), R, material=mat))
     m = O.bodies[bead].state.mass
