@@ -103,9 +103,14 @@ fn data_continuation(tag: &str, first: u32, tangential: &str, per_type: bool) ->
         .split(&format!("\n{section}"))
         .nth(1)
         .unwrap_or_else(|| panic!("no {section} in the data file:\n{data}"));
-    let words = format!(
-        "\n{line} youngs_modulus 5000000 poisson_ratio 0.45000000000000001 restitution 0.5 friction 0.29999999999999999\n"
-    );
+    // oblique.in is frictionless with tangential none (friction 0 there)
+    let mu = if data.contains("friction 0\n") {
+        "0"
+    } else {
+        "0.29999999999999999"
+    };
+    let words =
+        format!("\n{line} youngs_modulus 5000000 poisson_ratio 0.45000000000000001 restitution 0.5 friction {mu}\n");
     assert!(coeffs.contains(&words), "{coeffs}");
     let (continued, _) = run(
         1,

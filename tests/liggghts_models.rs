@@ -658,6 +658,13 @@ fn unsupported_combinations_are_refused_in_the_decks_words() {
 /// Two spheres colliding, the second resting near the floor, with every
 /// property the cohesion and rolling models read.
 fn refused_deck(pair: &str, wall: &str) -> String {
+    // a friction only where a tangential model reads it (beside `tangential
+    // off` a friction > 0 is refused, which is not what these decks test)
+    let mu = if pair.contains("tangential history") || wall.contains("tangential history") {
+        0.5
+    } else {
+        0.0
+    };
     format!(
         "\
 atom_style granular
@@ -673,7 +680,7 @@ neigh_modify delay 0
 fix m1 all property/global youngsModulus peratomtype 5e6
 fix m2 all property/global poissonsRatio peratomtype 0.45
 fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 {mu}
 fix m5 all property/global cohesionEnergyDensity peratomtypepair 1 3000
 fix m6 all property/global coefficientRollingFriction peratomtypepair 1 0.1
 fix m7 all property/global coefficientRollingViscousDamping peratomtypepair 1 0.1

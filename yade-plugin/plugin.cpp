@@ -1935,6 +1935,9 @@ void check_material(const yade::FrictMat* fm) {
       const std::string name = where + "." + o.name;
       h::Names n = ip2_names();
       n.contact_time = n.restitution = n.tangential_restitution = name.c_str();
+      // the material's attribute: its own prefix ("O.materials[0] (ViscElMat).")
+      const std::string prefix = where + ".";
+      n.dialect.prefix = prefix.c_str();
       std::string why;
       const bool ok = std::string(o.name) == "en" ? h::check_restitution(o.value, name.c_str(), why)
                       : std::string(o.name) == "tc"
