@@ -104,7 +104,7 @@ fn data_continuation(tag: &str, first: u32, tangential: &str, per_type: bool) ->
         .nth(1)
         .unwrap_or_else(|| panic!("no {section} in the data file:\n{data}"));
     // oblique.in is frictionless with tangential none (friction 0 there)
-    let mu = if data.contains("friction 0\n") {
+    let mu = if tangential == "none" {
         "0"
     } else {
         "0.29999999999999999"
