@@ -291,7 +291,7 @@ typedef struct dc_parameter_info {
   char host_name[DC_NAME_CAPACITY];    /* the host's name, "": not offered  */
   char meaning[DC_TEXT_CAPACITY];
   char default_text[DC_NAME_CAPACITY]; /* how the default reads, "": none   */
-  char placeholder[16];                /* the value's stand-in in a hint    */
+  char stand_in[16];                   /* the value's stand-in in a hint    */
   dc_quantity quantity;
   dc_scope scope;
   dc_range range;                      /* a name: 0 .. choice_count - 1     */

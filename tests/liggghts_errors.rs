@@ -435,7 +435,7 @@ fn parameter_messages_are_the_cores() {
     }
 }
 
-/// Issue 13 counted 192,994 NO_SOLUTION messages that named no parameter and
+/// A sweep once counted 192,994 NO_SOLUTION messages that named no parameter and
 /// 847 that showed an internal "t = NaN". A deck family over tiny
 /// coefficients of restitution (every law and criterion), extreme
 /// `stiffness`, `reference_speed` and `max_impact_speed`, extreme speeds and

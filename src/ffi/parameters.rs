@@ -47,7 +47,7 @@ pub struct dc_parameter_info {
     pub host_name: [c_char; super::errors::DC_NAME_CAPACITY],
     pub meaning: [c_char; DC_TEXT_CAPACITY],
     pub default_text: [c_char; super::errors::DC_NAME_CAPACITY],
-    pub placeholder: [c_char; 16],
+    pub stand_in: [c_char; 16],
     pub quantity: dc_quantity,
     pub scope: dc_scope,
     pub range: dc_range,
@@ -96,7 +96,7 @@ export! {
             host_name: [0; super::errors::DC_NAME_CAPACITY],
             meaning: [0; DC_TEXT_CAPACITY],
             default_text: [0; super::errors::DC_NAME_CAPACITY],
-            placeholder: [0; 16],
+            stand_in: [0; 16],
             quantity: row.quantity as i32,
             scope: row.scope.index() as i32,
             range: row.range.into(),
@@ -107,7 +107,7 @@ export! {
         copy_text(&mut i.name, row.name);
         copy_text(&mut i.host_name, row.host_name(host).unwrap_or(""));
         copy_text(&mut i.meaning, row.meaning);
-        copy_text(&mut i.placeholder, row.placeholder);
+        copy_text(&mut i.stand_in, row.stand_in);
         let names = parameter::choices(row.choices);
         if !names.is_empty() {
             i.range = crate::parameter::Range::indices(names.len()).into();

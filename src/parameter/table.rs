@@ -258,7 +258,7 @@ pub struct ParameterInfo {
     pub range: Range,
     pub default: Fallback,
     /// The value's stand-in in a message's hint ("stiffness K").
-    pub placeholder: &'static str,
+    pub stand_in: &'static str,
     /// The list of names of a [`Quantity::Name`] parameter.
     pub choices: Choices,
     /// The name each host gives it (index [`Host`]; `None`: the host does not
@@ -312,7 +312,7 @@ const fn number(
     scope: Scope,
     range: Range,
     default: Fallback,
-    placeholder: &'static str,
+    stand_in: &'static str,
     hosts: [Option<&'static str>; 3],
 ) -> ParameterInfo {
     ParameterInfo {
@@ -322,7 +322,7 @@ const fn number(
         scope,
         range,
         default,
-        placeholder,
+        stand_in,
         choices: Choices::None,
         hosts,
     }
@@ -342,7 +342,7 @@ const fn name(
         // the indices of the list (checked by `crate::parameter`)
         range: Range::open(f64::NEG_INFINITY, f64::INFINITY),
         default,
-        placeholder: "NAME",
+        stand_in: "NAME",
         choices,
         hosts,
     }

@@ -200,7 +200,7 @@ impl Dialect<'_> {
             return String::new();
         }
         let name = p.info().host_name(self.host).unwrap_or(p.info().name);
-        let stand_in = p.info().placeholder;
+        let stand_in = p.info().stand_in;
         let text = if line.contains("{name}") {
             line.replace("{name}", name).replace("{value}", stand_in)
         } else if self.quoted {

@@ -1,4 +1,4 @@
-# Issue 9's ratchet scene in YADE (run by tests/yade_loaded.rs):
+# The ratchet scene (a contact under cyclic load) in YADE (run by tests/yade_loaded.rs):
 #   demcontact-yade -n -x tests/yade/cyclic_wall.py cases.json results.json
 # One sphere on a fixed wall (the plane z = 0), pushed towards it by
 # F(t) = P (1 + amplitude sin(omega t)), no gravity, NewtonIntegrator damping
