@@ -276,7 +276,7 @@ fn unknown_subcommand_and_help() {
 
 // ---- every numeric flag of every subcommand, with bad values -----------------
 
-/// The values every numeric flag is tried with (issue 13: 58 bad argument
+/// The values every numeric flag is tried with (the bad-input sweep: 58 bad argument
 /// sets, 6 errors naming no argument).
 const BAD_VALUES: [&str; 10] = ["0", "-1", "NaN", "inf", "-inf", "1e300", "1e-320", "", "abc", "1e21"];
 

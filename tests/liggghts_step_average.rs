@@ -1,5 +1,5 @@
 //! `integration step_average` in the real LIGGGHTS (pair_style gran and fix
-//! wall/gran with `model demcontact`), against the core (issue 10): head-on
+//! wall/gran with `model demcontact`), against the core (the step-averaged force): head-on
 //! collisions at t_c/30 and t_c/100 (the step average also at t_c/50) equal
 //! the core's host-identical prediction to 1e-9, and the step average meets
 //! the issue's targets on e (tests/hosts/step_average.rs says what is

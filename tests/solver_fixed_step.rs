@@ -841,7 +841,7 @@ fn dt_scan_no_damped_run_gains_energy_and_refusals_are_consistent() {
 /// the velocity (1 − 2ah < 0 for h > 1/(2a), half the limit), so e is far
 /// from the reference: a host's genuine result, returned.
 #[test]
-fn issue_9_near_limit_cases_are_refused_or_the_hosts_passive_result() {
+fn near_limit_cases_are_refused_or_the_hosts_passive_result() {
     let check_phases = |c: &Collision, model: NormalModel, d: f64, fc: bool, dt: f64| {
         for j in 0..8 {
             let theta = j as f64 / 8.0;
@@ -993,7 +993,7 @@ fn rk4_scan_no_damped_run_gains_energy() {
 /// case, which is why every run is checked (fixed_step docs, "Energy").
 /// Strong damping: the first gain is the one-step exit, dt(dt + 2a) > 2 at
 /// touch on a step boundary, dt > sqrt(a² + 2) − a (derived in
-/// issue_9_near_limit_cases_are_refused_or_the_hosts_passive_result).
+/// near_limit_cases_are_refused_or_the_hosts_passive_result).
 /// Weak damping: the leapfrog's energy band, e up to (1 − (dt/2)²)^{−1/2}
 /// ≈ 1 + dt²/8, meets the loss 1 − e ≈ πa (overlap criterion, eq. 10):
 /// dt ≈ sqrt(8πa) = 5.01 sqrt(a) t0, to leading order (10 %: the next terms

@@ -248,7 +248,7 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         r["phys_friction_zero"]
     );
     assert_eq!(r["phys_friction_set"], 0.0);
-    // issue 13 in YADE: the time-step check (LIGGGHTS's, per new
+    // the bad-input sweep in YADE: the time-step check (LIGGGHTS's, per new
     // interaction), a DemContactMat with a bad en in a saved file, a
     // foreign Law2, and restitutions no damping reaches (messages name the
     // attribute and no internal)

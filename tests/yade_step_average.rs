@@ -1,5 +1,5 @@
 //! `integration='step_average'` in real YADE (Debian's yade-double), against
-//! the core (issue 10): head-on collisions at t_c/30 and t_c/100 (the step
+//! the core (the step-averaged force): head-on collisions at t_c/30 and t_c/100 (the step
 //! average also at t_c/50) equal the core's host-identical prediction to
 //! 1e-9, and the step average meets the issue's targets on e
 //! (tests/hosts/step_average.rs says what is checked). One YADE process runs

@@ -543,7 +543,7 @@ class DemContactMat : public FrictMat {
     ar& boost::serialization::make_nvp("poisson", poisson);
     ar& boost::serialization::make_nvp("frictionAngle", frictionAngle);
     ar& boost::serialization::make_nvp("en", en);
-    // a saved file is input too (issue 13: en = -3 loaded without error)
+    // a saved file is input too (the bad-input sweep: en = -3 loaded without error)
     if (Archive::is_loading::value) check_en(en, " (in the loaded file)");
   }
 };

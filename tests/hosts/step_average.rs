@@ -1,4 +1,4 @@
-//! What the three hosts' step-average tests share (issue 10, host part):
+//! What the three hosts' step-average tests share (host part):
 //! the head-on collisions they run, the core's host-identical prediction
 //! for each, and the targets on the achieved restitution.
 //!

@@ -46,7 +46,7 @@ attempt('rule_reference_speed_unused', lambda: IP2(referenceSpeed=float('inf')))
 attempt('rule_tangential_damping', lambda: IP2(tangentialDamping=-0.5))
 attempt('rule_max_impact_speed_nan', lambda: IP2(maxImpactSpeed=float('nan')))
 attempt('unknown_attribute', lambda: IP2(colour='red'))
-# per-pair attributes: a number or a MatchMaker (issue 14), each value by the core's rule
+# per-pair attributes: a number or a MatchMaker, each value by the core's rule
 attempt('en_string', lambda: IP2(en='abc'))
 attempt('en_match_bad', lambda: IP2(en=MatchMaker(matches=((0, 1, 0.4), (1, 1, 1.5)))))
 attempt('en_match_zero', lambda: IP2(en=MatchMaker(algo='zero')))
@@ -133,7 +133,7 @@ out['phys_young_after'] = phys.effectiveYoung
 attempt('phys_mass_zero', lambda: setattr(phys, 'effectiveMass', 0.0))
 attempt('phys_friction_zero', lambda: setattr(phys, 'friction', 0.0))
 out['phys_friction_set'] = phys.friction
-# issue 13, YADE: a time step too large for the pair at maxImpactSpeed (and
+# the bad-input sweep, YADE: a time step too large for the pair at maxImpactSpeed (and
 # one that is no time step) is refused per interaction like LIGGGHTS's check
 def dt_case(dt, **ip2):
     O.reset()
