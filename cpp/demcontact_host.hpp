@@ -355,6 +355,115 @@ inline dc_law *make_law(const Settings &s, const Names &n, std::string &why, dc_
   return NULL;
 }
 
+// ---- parameters by the core's table -------------------------------------------
+/// The parameter `host` names `key`, if the table has one of scope `scope`
+/// under that name (a deck keyword, a script attribute): a host reads its
+/// keywords through this, so a row added to the core's table is a keyword
+/// of every host that names it, with no shim edit.
+inline bool parameter_named(dc_host host, dc_scope scope, const std::string &key, dc_parameter &p) {
+  dc_error err;
+  dc_parameter q = 0;
+  if (dc_parameter_from_name(host, key.c_str(), &q, &err) != DC_OK) return false;
+  dc_parameter_info info;
+  if (dc_parameter_describe(q, host, &info, &err) != DC_OK || info.scope != scope) return false;
+  p = q;
+  return true;
+}
+
+/// The name `host` gives `p` ("" if it offers none).
+inline std::string parameter_host_name(dc_host host, dc_parameter p) {
+  dc_parameter_info info;
+  dc_error err;
+  if (dc_parameter_describe(p, host, &info, &err) != DC_OK) return "";
+  return info.host_name;
+}
+
+/// The names `host` gives the parameters of `scope`, "a, b, c" (for an
+/// "unknown keyword" message), in table order.
+inline std::string parameter_names(dc_host host, dc_scope scope) {
+  std::string out;
+  for (uint32_t k = 0; k < dc_parameter_count(); ++k) {
+    dc_parameter_info info;
+    dc_error err;
+    if (dc_parameter_describe(dc_parameter(k), host, &info, &err) != DC_OK) continue;
+    if (info.scope != scope || !info.host_name[0]) continue;
+    out += (out.empty() ? "" : ", ") + std::string(info.host_name);
+  }
+  return out;
+}
+
+/// `text` as the value of `p` in `v` (dc_values_set_text: a choice's name,
+/// or a number within the row's range). False with the core's message in
+/// the host's words (`n.dialect`) in `why`; `v` unchanged then.
+inline bool set_text(dc_values &v, dc_parameter p, const char *text, const Names &n, std::string &why) {
+  dc_error err;
+  const dc_status st = dc_values_set_text(&v, p, text, &err);
+  if (st == DC_OK) return true;
+  why = render(err, n) + " (" + dc_status_name(st) + ")";
+  return false;
+}
+
+/// The number `x` as the value of `p` in `v` (dc_values_set: within the
+/// row's range); as set_text.
+inline bool set_number(dc_values &v, dc_parameter p, double x, const Names &n, std::string &why) {
+  dc_error err;
+  const dc_status st = dc_values_set(&v, p, x, &err);
+  if (st == DC_OK) return true;
+  why = render(err, n) + " (" + dc_status_name(st) + ")";
+  return false;
+}
+
+/// The value of `p` in `v`, or `fallback` if not given.
+inline double value_or(const dc_values &v, dc_parameter p, double fallback) {
+  return (v.given >> p) & 1u ? v.value[p] : fallback;
+}
+
+/// The name of name parameter `p` in `v`: the given choice, else the
+/// table's default.
+inline std::string choice_name(const dc_values &v, dc_parameter p) {
+  double k = 0.0;
+  if ((v.given >> p) & 1u) {
+    k = v.value[p];
+  } else {
+    dc_parameter_info info;
+    dc_error err;
+    if (dc_parameter_describe(p, DC_HOST_CORE, &info, &err) == DC_OK && info.has_default) k = info.default_value;
+  }
+  const char *name = dc_parameter_choice_name(p, uint32_t(k));
+  return name ? name : "?";
+}
+
+/// The law of the value set `v` (dc_law_from_values), as make_law of
+/// Settings: every rule of the core's table, messages in the host's words;
+/// NULL with the message in `why`.
+inline dc_law *make_law(const dc_values &v, const Names &n, std::string &why, dc_law_config *used = NULL) {
+  dc_law *out = NULL;
+  dc_error err;
+  const dc_status st = dc_law_from_values(&v, &out, &err);
+  if (st == DC_OK) {
+    if (used && dc_law_get_config(out, used, &err) != DC_OK) {
+      dc_law_free(out);
+      why = render(err, n);
+      return NULL;
+    }
+    return out;
+  }
+  if (st == DC_NO_SOLUTION) {
+    // The calibration found no damping: say which request, in the host's
+    // names (the core's message describes its root finder).
+    const dc_host h = n.dialect.host;
+    const char *eq = n.quoted ? " = '" : " ", *end = n.quoted ? "'" : "";
+    why = parameter_host_name(h, DC_PARAMETER_RESTITUTION) + " = " +
+          number(value_or(v, DC_PARAMETER_RESTITUTION, 1.0)) + ": no damping of " +
+          parameter_host_name(h, DC_PARAMETER_NORMAL_MODEL) + eq + choice_name(v, DC_PARAMETER_NORMAL_MODEL) + end +
+          ", " + parameter_host_name(h, DC_PARAMETER_SEPARATION) + eq + choice_name(v, DC_PARAMETER_SEPARATION) + end +
+          " gives this coefficient of restitution (DC_NO_SOLUTION)";
+  } else {
+    why = render(err, n) + " (" + dc_status_name(st) + ")";
+  }
+  return NULL;
+}
+
 /// Two configurations describe the same law: every field equal (the doubles
 /// bit for bit). Field by field, not memcmp: dc_law_config has padding after
 /// its last field, whose bytes are not set by dc_law_config_default.

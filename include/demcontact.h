@@ -321,6 +321,10 @@ void dc_values_clear(dc_values *values);
    DC_RULE_RANGE, the set unchanged); a name parameter takes its index. */
 dc_status dc_values_set(dc_values *values, dc_parameter parameter, double x, dc_error *err);
 dc_status dc_values_set_name(dc_values *values, dc_parameter parameter, const char *name, dc_error *err);
+/* A host's text: a choice's name for a name parameter, else a number checked
+   against the range (not a number: DC_RULE_NOT_A_NAME); the set unchanged
+   on error. */
+dc_status dc_values_set_text(dc_values *values, dc_parameter parameter, const char *text, dc_error *err);
 void dc_values_unset(dc_values *values, dc_parameter parameter);
 /* How the composition the values choose reads `parameter`. */
 dc_status dc_law_needs(const dc_values *values, dc_parameter parameter, dc_need *need, dc_error *err);

@@ -197,6 +197,19 @@ export! {
 }
 
 export! {
+    /// Gives `p` the value of a host's text: a choice's name for a name
+    /// parameter, else a number checked against its row's range (text that
+    /// is not a number: DC_INVALID_ARGUMENT, rule DC_RULE_NOT_A_NAME). The
+    /// set is unchanged on error.
+    guarded fn dc_values_set_text(values: *mut dc_values, p: dc_parameter, text: *const c_char, err: *mut dc_error) [err] {
+        let v = non_null_mut(values, "values")?;
+        let p = parameter_of(p)?;
+        parameter::set_text(v, p, &string_arg(text, "text")?)?;
+        Ok(())
+    }
+}
+
+export! {
     /// `p` no longer given.
     total unsafe fn dc_values_unset(values: *mut dc_values, p: dc_parameter) -> () [or ()] {
         if let (Some(v), Some(p)) = (values.as_mut(), usize::try_from(p).ok().and_then(Parameter::from_index)) {

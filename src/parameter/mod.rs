@@ -61,6 +61,24 @@ pub fn set_name<'v>(values: &'v mut Values, p: Parameter, name: &str) -> Result<
     }
 }
 
+/// Gives `p` the value a host read as text (a deck word, a script
+/// string): a choice's name for a name parameter, else a number checked
+/// against the row's range. Text that is not a number, given to a number
+/// parameter, is [`Rule::NotAName`]. The set is unchanged on error.
+pub fn set_text<'v>(values: &'v mut Values, p: Parameter, text: &str) -> Result<&'v mut Values, Error> {
+    if !choices(p.info().choices).is_empty() {
+        return set_name(values, p, text);
+    }
+    let x: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| Error::from(RuleError::new(p, Rule::NotAName, f64::NAN)))?;
+    let mut probe = Values::new();
+    probe.set(p, x);
+    check_ranges(&probe, &[p.info().scope])?;
+    Ok(values.set(p, x))
+}
+
 /// What every law reads, whatever its parts: the choices of the parts, the
 /// damping (a restitution, or the C API's alternatives), the friction (it
 /// decides the tangential default) and the time-step check's speed.
@@ -435,5 +453,30 @@ mod tests {
         let mut v = Values::new();
         v.set(id::RESTITUTION, 0.5).set(id::NORMAL_MODEL, 99.0);
         assert_eq!(resolve(&v, LAW_SCOPES).unwrap_err().rule, Rule::Range);
+    }
+
+    #[test]
+    fn text_is_a_name_or_a_number_by_the_row() {
+        let mut v = Values::new();
+        set_text(&mut v, id::NORMAL_MODEL, "linear").unwrap();
+        assert_eq!(
+            v.get(id::NORMAL_MODEL),
+            Some(NormalModel::NAMES.iter().position(|n| *n == "linear").unwrap() as f64)
+        );
+        set_text(&mut v, id::NORMAL_STIFFNESS, " 2.5e5").unwrap();
+        assert_eq!(v.get(id::NORMAL_STIFFNESS), Some(2.5e5));
+        let before = v;
+        let e = set_text(&mut v, id::NORMAL_STIFFNESS, "1e5x").unwrap_err();
+        assert!(
+            matches!(e, Error::Rule { error: r, .. } if r.rule == Rule::NotAName && r.parameter == id::NORMAL_STIFFNESS),
+            "{e:?}"
+        );
+        let e = set_text(&mut v, id::NORMAL_STIFFNESS, "-1").unwrap_err();
+        assert!(
+            matches!(e, Error::Rule { error: r, .. } if r.rule == Rule::Range && r.value == -1.0),
+            "{e:?}"
+        );
+        assert!(set_text(&mut v, id::NORMAL_MODEL, "lineer").is_err());
+        assert_eq!(v, before, "a refused text leaves the set unchanged");
     }
 }
