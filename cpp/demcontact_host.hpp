@@ -566,9 +566,6 @@ inline bool check_timestep(const dc_law *law, const dc_pair &pair, double max_im
   const dc_status st = dc_law_check_timestep(law, &pair, dt, max_impact_speed, &err);
   if (st == DC_OK) return true;
   why = render(err, n, contact);
-  // no stable step at all: the core's words name its speed by the core's name
-  if (st == DC_NO_SOLUTION && n.max_impact_speed)
-    why = "stable time step for " + contact + ": " + rename_parameter(why, "max_impact_speed", n.max_impact_speed);
   return false;
 }
 

@@ -60,6 +60,7 @@ typedef int32_t dc_rule;
 #define DC_RULE_NOT_A_NAME 7       /* a name given to a number parameter      */
 #define DC_RULE_FRICTION_IGNORED 8 /* friction > 0 with tangential none       */
 #define DC_RULE_TIME_STEP 9        /* time step above the stable step         */
+#define DC_RULE_NO_STABLE_STEP 10  /* no stable step at max_impact_speed      */
 
 #define DC_ERROR_MESSAGE_CAPACITY 256
 #define DC_NAME_CAPACITY 48

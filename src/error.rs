@@ -56,6 +56,15 @@ pub enum Error {
     /// missing, not read by the law, or given with its alternative), as data
     /// (`crate::parameter`), with its message in the core's words.
     Rule { error: RuleError, message: String },
+    /// No stable time step exists for a contact: the law's limit for the
+    /// pair's R* and m* hit at `max_impact_speed` is `limit`, not finite and
+    /// > 0 (a speed or pair constants out of the range the law resolves).
+    NoStableStep {
+        limit: f64,
+        effective_radius: f64,
+        effective_mass: f64,
+        max_impact_speed: f64,
+    },
     /// A host's time step above the stable step of a contact: `dt` against
     /// `limit` for the pair's R* and m* hit at up to `max_impact_speed`.
     TimeStep {
@@ -110,6 +119,19 @@ impl fmt::Display for Error {
             Error::AtContact { index, error } => write!(f, "contact {index}: {error}"),
             Error::AtBody { body, error } => write!(f, "body {}: {error}", if *body == 0 { "i" } else { "j" }),
             Error::Rule { message, .. } => f.write_str(message),
+            Error::NoStableStep {
+                limit,
+                effective_radius,
+                effective_mass,
+                max_impact_speed,
+            } => write!(
+                f,
+                "no solution: max_impact_speed = {} m/s (R* = {} m, m* = {} kg): the stable time step is {limit:e} s, \
+                 not finite and > 0 (a speed or pair constants out of the range the law resolves)",
+                Shown(*max_impact_speed),
+                Shown(*effective_radius),
+                Shown(*effective_mass)
+            ),
             Error::TimeStep {
                 dt,
                 limit,

@@ -1061,12 +1061,12 @@ impl Law {
         positive("dt", dt)?;
         let limit = self.stable_timestep(pair, max_impact_speed)?;
         if !(limit.is_finite() && limit > 0.0) {
-            return Err(Error::NoSolution(format!(
-                "max_impact_speed = {}, effective_mass = {}: the stable time step is {limit:e} s, not finite and > 0 \
-                 (a speed or pair constants out of the range the law resolves)",
-                shown(max_impact_speed),
-                shown(pair.effective_mass)
-            )));
+            return Err(Error::NoStableStep {
+                limit,
+                effective_radius: pair.effective_radius,
+                effective_mass: pair.effective_mass,
+                max_impact_speed,
+            });
         }
         if dt <= limit {
             return Ok(());

@@ -53,7 +53,7 @@ fn loaded(l: &Handle, p: &dc_pair) -> dc_contact_state {
     s
 }
 
-/// Issue 13: v = 1e300 (finite) gave DC_OK with a non-finite state. Now the
+/// Regression: v = 1e300 (finite) gave DC_OK with a non-finite state. Now the
 /// overflow is refused, named by the inputs, and the state is kept.
 #[test]
 fn an_overflowing_contact_is_refused_by_name_and_keeps_the_state() {
@@ -85,7 +85,7 @@ fn an_overflowing_contact_is_refused_by_name_and_keeps_the_state() {
     }
 }
 
-/// Issue 13: negative dt and dt = 0 gave DC_OK (dt = 0: no tangential
+/// Regression: negative dt and dt = 0 gave DC_OK (dt = 0: no tangential
 /// spring at all); now dt must be finite and > 0.
 #[test]
 fn dt_must_be_positive() {
@@ -108,7 +108,7 @@ fn dt_must_be_positive() {
     }
 }
 
-/// Issue 13: a negative μ gave DC_OK with the tangential force along the
+/// Regression: a negative μ gave DC_OK with the tangential force along the
 /// slip (driving it); a negative G* (Mindlin) makes the spring do the same,
 /// and a negative E* a spring that pulls (or, under the force criterion, a
 /// silent release). Refused on every call, named with dc_pair_check's range.
@@ -202,7 +202,7 @@ fn a_far_turned_spring_lands_in_the_tangent_plane() {
     assert!(worst <= 8.0 * f64::EPSILON, "|F_t·n|/|F_t| = {worst:e}");
 }
 
-/// Issue 13: `dc_law_stable_timestep` gave inf for tiny speeds (elastic
+/// Regression: `dc_law_stable_timestep` gave inf for tiny speeds (elastic
 /// Hertz: the stiffness vanishes with the overlap; with a dashpot the limit
 /// stays at 2 m*/q) and 0 when the stiffness/mass ratio overflows, with
 /// DC_OK. Both are errors naming the speed and m*.
@@ -254,9 +254,52 @@ fn stable_timestep_is_finite_and_positive_or_an_error() {
     let mut err = error();
     let s = unsafe { dc_law_stable_timestep(l.0, &good, 1e-300, &mut dt, &mut err) };
     assert_eq!(s, DC_NO_SOLUTION, "dt = {dt:e}");
+    // as data: the speed is the parameter, with the pair's R* and m*, so a
+    // host words it in its own names and units without reading the text
+    assert_eq!(
+        (err.rule, err.parameter),
+        (DC_RULE_NO_STABLE_STEP, DC_PARAMETER_MAX_IMPACT_SPEED)
+    );
+    assert_eq!((err.max_impact_speed, err.value), (1e-300, 1e-300));
+    assert_eq!(
+        (err.effective_radius, err.effective_mass),
+        (good.effective_radius, good.effective_mass)
+    );
+    let yade = std::ffi::CString::new("O.dt").unwrap();
+    let prefix = std::ffi::CString::new("Ip2.").unwrap();
+    let dialect = dc_dialect {
+        host: DC_HOST_YADE,
+        units: DC_UNITS_NONE,
+        quoted: 1,
+        reserved: 0,
+        prefix: prefix.as_ptr(),
+        lines: [std::ptr::null(); 3],
+        time_step: yade.as_ptr(),
+    };
+    let mut out = [0 as std::ffi::c_char; 512];
+    let subject = std::ffi::CString::new("spheres of material 0").unwrap();
+    let st = unsafe {
+        dc_error_render(
+            &err,
+            &dialect,
+            subject.as_ptr(),
+            out.as_mut_ptr(),
+            out.len(),
+            null_mut(),
+        )
+    };
+    assert_eq!(st, DC_OK);
+    let text = unsafe { std::ffi::CStr::from_ptr(out.as_ptr()) }
+        .to_string_lossy()
+        .into_owned();
+    assert!(
+        text.starts_with("no stable time step for spheres of material 0: at Ip2.maxImpactSpeed = 1e-300 (R* = "),
+        "{text}"
+    );
+    assert!(!text.contains("max_impact_speed") && !text.contains(" m/s"), "{text}");
 }
 
-/// Issue 13: `dc_calibrate` returned an infinite damping for a subnormal e
+/// Regression: `dc_calibrate` returned an infinite damping for a subnormal e
 /// and `dc_law_new` accepted it. A damping from DC_OK is finite; otherwise
 /// the error names the restitution.
 #[test]
@@ -305,7 +348,7 @@ fn calibration_of_a_tiny_restitution_is_finite_or_refused_by_name() {
     }
 }
 
-/// Issue 13: `dc_restitution` gave NaN at DBL_MAX with DC_OK. An e from
+/// Regression: `dc_restitution` gave NaN at DBL_MAX with DC_OK. An e from
 /// DC_OK is in [0, 1]; otherwise the error names the damping.
 #[test]
 fn restitution_is_in_range_or_refused_by_name() {
@@ -329,7 +372,7 @@ fn restitution_is_in_range_or_refused_by_name() {
     }
 }
 
-/// Issue 13: e = 1 for a linear (or Tsuji) damping a > 1.3e154 under the
+/// Regression: e = 1 for a linear (or Tsuji) damping a > 1.3e154 under the
 /// force criterion, where e_f = exp(−2a arccosh(a)/sqrt(a² − 1)) ≈ 1/(4a²)
 /// (docs/physics.md, "Calibration") is below 1e-308: (a − 1)(a + 1)
 /// overflows in `calibration::h`, h becomes 0 and e = exp(0).
@@ -349,7 +392,7 @@ fn a_huge_damping_gives_a_vanishing_restitution() {
     }
 }
 
-/// Issue 13: `dc_restitution` for Hertz + dashpot under the overlap
+/// Regression: `dc_restitution` for Hertz + dashpot under the overlap
 /// criterion at b = 6844236.8652021261 did not return in 600 s.
 #[test]
 fn hertz_restitution_returns_in_bounded_time() {

@@ -400,7 +400,7 @@ fn sticking_contact_reports_null_durations_and_the_whole_attraction() {
     }
 }
 
-/// Issue 9, linear a = 5 near its limit 2(sqrt(26) − 5) but below the one-step
+/// Regression: linear a = 5 near its limit 2(sqrt(26) − 5) but below the one-step
 /// energy gain (dt < (sqrt(27) − 5) t0, solver_fixed_step): the host scheme is
 /// stable and passive there, and `collide --dt` returns what a host computes,
 /// e ≤ 1, exactly the library's host run, with the reference and the error

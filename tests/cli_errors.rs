@@ -214,7 +214,7 @@ fn refusal_states_the_limit_the_check_used() {
     }
 }
 
-/// Issue 9: a dissipative law whose host run gains energy is refused (exit 2)
+/// Regression: a dissipative law whose host run gains energy is refused (exit 2)
 /// with dt, the measured e and energy ratio, the limit and a verified dt; never
 /// a result. Tsuji e = 0.5 (force criterion) at 0.9 of the former limit
 /// J(x_el) = 2/(x_el^{1/4} (sqrt(3/2 + α²/4) + α/2)), x_el = 1.25^{2/5}: one

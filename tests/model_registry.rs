@@ -134,7 +134,7 @@ fn restitution_c(model: dc_normal_model, sep: dc_separation, damping: f64) -> (d
     (s, e, message(&err))
 }
 
-/// Issue 13: dc_restitution for Hertz + dashpot, overlap criterion, at
+/// Regression: dc_restitution for Hertz + dashpot, overlap criterion, at
 /// b = 6844236.8652021261 did not return. That b lies beyond the verified
 /// damping range of the model (docs/physics.md, "The overdamped limit"): it
 /// is refused at once, naming the damping and the range.

@@ -762,7 +762,7 @@ fn two_sphere_impact(
     }
 }
 
-/// Issue 13: "no elastic collision, oblique or spinning, gains energy beyond
+/// Regression: "no elastic collision, oblique or spinning, gains energy beyond
 /// round-off as dt → 0, for every tangential model". Two unequal glass
 /// spheres (R 2 and 3 mm), every normal model (elastic), both separation
 /// criteria, no / constant / Mindlin tangential stiffness, incidence

@@ -482,7 +482,7 @@ fn yade_self_check_refuses_with_a_python_exception() {
     }
 }
 
-/// Issue 13 counted 192,994 NO_SOLUTION messages that named no parameter and
+/// A run once counted 192,994 NO_SOLUTION messages that named no parameter and
 /// 847 that showed an internal "t = NaN". A sweep (tests/yade/sweep.py) of
 /// bad and extreme en, kn, ks, referenceSpeed, tangentialDamping,
 /// maxImpactSpeed, DemContactMat.en over every law and criterion, and of

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 3's comparison by counts instead of time: callgrind (cache and branch
+# The comparison by counts instead of time: callgrind (cache and branch
 # simulation) on a short run of the settled 20,000-sphere bed with the built-in
 # `model hertz tangential history` and with `model demcontact tangential
 # history`, in the same executable. Prints, for the pair style (inclusive of

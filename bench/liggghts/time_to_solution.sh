@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 10's time-to-solution benchmark in the real LIGGGHTS (a benchmark, not a
+# The time-to-solution benchmark in the real LIGGGHTS (a benchmark, not a
 # test): CPU time of the run against the error in e, `integration point` and
 # `integration step_average`, at a sweep of time steps.
 #

@@ -5,7 +5,7 @@
 use super::args::{copy_text, non_null, non_null_mut, string_arg};
 use crate::error::Error;
 use crate::parameter::words::{Dialect, Units};
-use crate::parameter::{Host, Parameter, Range, Rule, RuleError};
+use crate::parameter::{id, Host, Parameter, Range, Rule, RuleError};
 use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -32,6 +32,7 @@ pub const DC_RULE_UNKNOWN_NAME: dc_rule = Rule::UnknownName as i32;
 pub const DC_RULE_NOT_A_NAME: dc_rule = Rule::NotAName as i32;
 pub const DC_RULE_FRICTION_IGNORED: dc_rule = Rule::FrictionIgnored as i32;
 pub const DC_RULE_TIME_STEP: dc_rule = 9;
+pub const DC_RULE_NO_STABLE_STEP: dc_rule = 10;
 
 const RULES: [Rule; 8] = [
     Rule::Range,
@@ -155,6 +156,21 @@ impl dc_error {
                 self.effective_mass = *effective_mass;
                 self.max_impact_speed = *max_impact_speed;
             }
+            Error::NoStableStep {
+                limit,
+                effective_radius,
+                effective_mass,
+                max_impact_speed,
+            } => {
+                copy_text(&mut self.name, id::MAX_IMPACT_SPEED.name());
+                self.rule = DC_RULE_NO_STABLE_STEP;
+                self.parameter = id::MAX_IMPACT_SPEED.index() as i32;
+                self.value = *max_impact_speed;
+                self.limit = *limit;
+                self.effective_radius = *effective_radius;
+                self.effective_mass = *effective_mass;
+                self.max_impact_speed = *max_impact_speed;
+            }
             Error::Unstable { dt, limit, .. } => {
                 copy_text(&mut self.name, "dt");
                 self.rule = DC_RULE_TIME_STEP;
@@ -242,7 +258,7 @@ pub(crate) fn status_of(e: &Error) -> dc_status {
         | Error::UnknownName { .. }
         | Error::Rule { .. } => DC_INVALID_ARGUMENT,
         Error::NullPointer { .. } => DC_NULL_POINTER,
-        Error::NoSolution(_) => DC_NO_SOLUTION,
+        Error::NoSolution(_) | Error::NoStableStep { .. } => DC_NO_SOLUTION,
         Error::Unstable { .. } | Error::TimeStep { .. } => DC_UNSTABLE,
         Error::AtContact { error, .. } | Error::AtBody { error, .. } => status_of(error),
     }
@@ -376,6 +392,14 @@ fn error_of(e: &dc_error) -> Option<Error> {
             }
             return Some(r.into());
         }
+    }
+    if e.rule == DC_RULE_NO_STABLE_STEP {
+        return Some(Error::NoStableStep {
+            limit: e.limit,
+            effective_radius: e.effective_radius,
+            effective_mass: e.effective_mass,
+            max_impact_speed: e.max_impact_speed,
+        });
     }
     if e.rule == DC_RULE_TIME_STEP && e.effective_radius.is_finite() {
         return Some(Error::TimeStep {

@@ -356,6 +356,37 @@ impl Dialect<'_> {
                     u(*limit, t)
                 )
             }
+            Error::NoStableStep {
+                limit,
+                effective_radius,
+                effective_mass,
+                max_impact_speed,
+            } => {
+                let t = self.units.of(Quantity::Time);
+                let (l, m) = self.units.length_mass();
+                let v = self.units.of(Quantity::Speed);
+                let u = |x: f64, unit: &str| {
+                    if unit.is_empty() {
+                        format!("{}", Shown(x))
+                    } else {
+                        format!("{} {unit}", Shown(x))
+                    }
+                };
+                let of = if subject.is_empty() {
+                    String::new()
+                } else {
+                    format!(" for {subject}")
+                };
+                format!(
+                    "no stable time step{of}: at {} = {} (R* = {}, m* = {}) the law's limit is {}, not finite and > 0 \
+                     (a speed or pair constants out of the range the law resolves)",
+                    self.name(id::MAX_IMPACT_SPEED),
+                    u(*max_impact_speed, v),
+                    u(*effective_radius, l),
+                    u(*effective_mass, m),
+                    u(*limit, t)
+                )
+            }
             Error::InvalidParameter { parameter, value, .. } | Error::OutOfRange { parameter, value, .. }
                 if Parameter::from_name(parameter).is_some() && self.host != Host::Core =>
             {
