@@ -327,33 +327,7 @@ inline dc_values values_of(const Settings &s, const Names &n) {
 /// damping calibrated from the restitution. Returns the law (owned by the
 /// caller, dc_law_free) or NULL with the message in `why`; `used`, if
 /// given, receives the configuration the law was composed from.
-inline dc_law *make_law(const Settings &s, const Names &n, std::string &why, dc_law_config *used = NULL) {
-  const dc_values v = values_of(s, n);
-  dc_law *out = NULL;
-  dc_error err;
-  const dc_status st = dc_law_from_values(&v, &out, &err);
-  if (st == DC_OK) {
-    if (used && dc_law_get_config(out, used, &err) != DC_OK) {
-      dc_law_free(out);
-      why = render(err, n);
-      return NULL;
-    }
-    return out;
-  }
-  if (st == DC_NO_SOLUTION) {
-    // The calibration found no damping: say which request, in the host's
-    // terms (the core's message describes its root finder).
-    const std::string law = std::string(n.normal_model) + (n.quoted ? " = '" : " ") +
-                            normal_model_name(s.normal_model) + (n.quoted ? "'" : "");
-    const std::string sep = std::string(n.separation) + (n.quoted ? " = '" : " ") +
-                            separation_name(s.separation) + (n.quoted ? "'" : "");
-    why = std::string(n.restitution) + " = " + number(s.restitution) + ": no damping of " + law + ", " + sep +
-          " gives this coefficient of restitution (DC_NO_SOLUTION)";
-  } else {
-    why = render(err, n) + " (" + dc_status_name(st) + ")";
-  }
-  return NULL;
-}
+inline dc_law *make_law(const Settings &s, const Names &n, std::string &why, dc_law_config *used = NULL);
 
 // ---- parameters by the core's table -------------------------------------------
 /// The parameter `host` names `key`, if the table has one of scope `scope`
@@ -462,6 +436,10 @@ inline dc_law *make_law(const dc_values &v, const Names &n, std::string &why, dc
     why = render(err, n) + " (" + dc_status_name(st) + ")";
   }
   return NULL;
+}
+
+inline dc_law *make_law(const Settings &s, const Names &n, std::string &why, dc_law_config *used) {
+  return make_law(values_of(s, n), n, why, used);
 }
 
 /// Two configurations describe the same law: every field equal (the doubles
