@@ -19,6 +19,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod hertz;
+mod hertz_power_form;
 pub mod integration;
 pub mod linear;
 pub mod parts;

@@ -16,8 +16,9 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::hertz::{self, HertzSpring};
+use super::hertz_power_form::hertz_power_damper_form;
 use super::linear::{linear_damping, linear_restitution};
-use super::parts::{Damping, HertzPowerDamper, SpringAt};
+use super::parts::{Damping, SpringAt};
 use super::{ModelInfo, NormalDamping, NormalLaw, NormalSpec, NormalisedForm, Separation};
 use crate::error::{Error, Result};
 use crate::pair::{self, Pair};
@@ -108,49 +109,8 @@ pub fn normalise(k: f64, c: f64, m: f64, v0: f64) -> (f64, f64) {
 /// The normalised form φ = ξ^{3/2} + α ξ^{1/4} ξ'.
 pub struct Form;
 
-/// The Hertz spring with the damper α ξ^{1/4} ξ' (shared with `viscoelastic.rs`).
-type Shared = HertzPowerDamper<1>;
-
 impl NormalisedForm for Form {
-    const SMOOTH_AT_TOUCH: bool = false;
-    /// As the Hertz spring's (the touch limits it).
-    const ELASTIC_VERLET_ORDER: f64 = 2.5;
-    #[inline]
-    fn force(alpha: f64, xi: f64, v: f64) -> f64 {
-        Shared::force(alpha, xi, v)
-    }
-    #[inline]
-    fn dforce_t(alpha: f64, xi: f64, v: f64) -> f64 {
-        Shared::dforce_t(alpha, xi, v)
-    }
-    #[inline]
-    fn force_s(alpha: f64, s: f64, v: f64) -> f64 {
-        Shared::force_s(alpha, s, v)
-    }
-    /// φ/s = s⁵ + α ξ'.
-    #[inline]
-    fn force_s_reduced(alpha: f64, s: f64, v: f64) -> f64 {
-        Shared::force_s_reduced(alpha, s, v)
-    }
-    /// s³ dφ/dτ (smooth at s = 0).
-    #[inline]
-    fn dforce_s(alpha: f64, s: f64, v: f64) -> f64 {
-        Shared::dforce_s(alpha, s, v)
-    }
-    #[inline]
-    fn spring_stiffness(xi: f64) -> f64 {
-        <hertz::Form as NormalisedForm>::spring_stiffness(xi)
-    }
-    #[inline]
-    fn energy(xi: f64) -> f64 {
-        <hertz::Form as NormalisedForm>::energy(xi)
-    }
-    fn elastic_max_overlap() -> f64 {
-        <hertz::Form as NormalisedForm>::elastic_max_overlap()
-    }
-    fn frozen_coefficients(alpha: f64, x: f64) -> (f64, f64) {
-        Shared::frozen_coefficients(alpha, x)
-    }
+    hertz_power_damper_form!(1);
     /// α² ≥ 5: {ξ' ≥ −c ξ^{5/4}}, c = (α + sqrt(α² − 5))/2.5, is invariant
     /// (on the boundary d(ξ' + cξ^{5/4})/dτ = ξ^{3/2}(αc − 1 − 1.25c²) ≥ 0),
     /// and ∫dξ/ξ^{5/4} diverges at 0. At α² = 5 the boundary is a trajectory.

@@ -39,7 +39,8 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::hertz::{self, HertzSpring};
-use super::parts::{Damping, HertzPowerDamper, SpringAt};
+use super::hertz_power_form::hertz_power_damper_form;
+use super::parts::{Damping, SpringAt};
 use super::{ModelInfo, NormalDamping, NormalLaw, NormalSpec, NormalisedForm, PublishedRestitution, Separation};
 use crate::error::{non_negative, positive, Result};
 use crate::pair::{self, Pair};
@@ -240,50 +241,8 @@ pub fn normalise(k: f64, c: f64, m: f64, v0: f64) -> (f64, f64) {
 /// The normalised form φ = ξ^{3/2} + d ξ^{1/2} ξ'.
 pub struct Form;
 
-/// The Hertz spring with the damper d ξ^{1/2} ξ' (shared with `tsuji.rs`).
-type Shared = HertzPowerDamper<2>;
-
 impl NormalisedForm for Form {
-    const SMOOTH_AT_TOUCH: bool = false;
-    /// As the Hertz spring's (the touch limits it).
-    const ELASTIC_VERLET_ORDER: f64 = 2.5;
-    #[inline]
-    fn force(d: f64, xi: f64, v: f64) -> f64 {
-        Shared::force(d, xi, v)
-    }
-    /// φ_ξ ξ' − φ_ξ' φ = (3/2) ξ^{1/2} ξ' + d (ξ'²/(2 ξ^{1/2}) − ξ^{1/2} φ).
-    #[inline]
-    fn dforce_t(d: f64, xi: f64, v: f64) -> f64 {
-        Shared::dforce_t(d, xi, v)
-    }
-    #[inline]
-    fn force_s(d: f64, s: f64, v: f64) -> f64 {
-        Shared::force_s(d, s, v)
-    }
-    /// φ/s² = s⁴ + d ξ'.
-    #[inline]
-    fn force_s_reduced(d: f64, s: f64, v: f64) -> f64 {
-        Shared::force_s_reduced(d, s, v)
-    }
-    /// s² dφ/dτ (smooth at s = 0).
-    #[inline]
-    fn dforce_s(d: f64, s: f64, v: f64) -> f64 {
-        Shared::dforce_s(d, s, v)
-    }
-    #[inline]
-    fn spring_stiffness(xi: f64) -> f64 {
-        <hertz::Form as NormalisedForm>::spring_stiffness(xi)
-    }
-    #[inline]
-    fn energy(xi: f64) -> f64 {
-        <hertz::Form as NormalisedForm>::energy(xi)
-    }
-    fn elastic_max_overlap() -> f64 {
-        <hertz::Form as NormalisedForm>::elastic_max_overlap()
-    }
-    fn frozen_coefficients(d: f64, x: f64) -> (f64, f64) {
-        Shared::frozen_coefficients(d, x)
-    }
+    hertz_power_damper_form!(2);
     /// No certificate (module docs).
     fn sticks(_d: f64, _xi: f64, _v: f64) -> bool {
         false
