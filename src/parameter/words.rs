@@ -316,10 +316,36 @@ impl Dialect<'_> {
         }
     }
 
+    /// A time, a length, a mass and a speed with this dialect's units
+    /// ("2e-5 s", "0.001 m", ...; bare numbers where the host has none).
+    fn step_numbers(&self, time: f64, length: f64, mass: f64, speed: f64) -> [String; 4] {
+        let (l, m) = self.units.length_mass();
+        let with = |x: f64, unit: &str| {
+            if unit.is_empty() {
+                format!("{}", Shown(x))
+            } else {
+                format!("{} {unit}", Shown(x))
+            }
+        };
+        [
+            with(time, self.units.of(Quantity::Time)),
+            with(length, l),
+            with(mass, m),
+            with(speed, self.units.of(Quantity::Speed)),
+        ]
+    }
+
     /// Any core error in this dialect: a rule or a time step in the host's
     /// names and units; an out-of-range parameter that the table has, in
     /// the host's name; anything else in the core's words.
     pub fn error_about(&self, e: &Error, subject: &str) -> String {
+        let about = |word: &str| {
+            if subject.is_empty() {
+                String::new()
+            } else {
+                format!("{word}{subject}")
+            }
+        };
         match e {
             Error::Rule { error, .. } => self.rule_about(error, subject),
             Error::TimeStep {
@@ -329,31 +355,14 @@ impl Dialect<'_> {
                 effective_mass,
                 max_impact_speed,
             } => {
-                let t = self.units.of(Quantity::Time);
-                let (l, m) = self.units.length_mass();
-                let v = self.units.of(Quantity::Speed);
-                let u = |x: f64, unit: &str| {
-                    if unit.is_empty() {
-                        format!("{}", Shown(x))
-                    } else {
-                        format!("{} {unit}", Shown(x))
-                    }
-                };
-                let of = if subject.is_empty() {
-                    String::new()
-                } else {
-                    format!(" of {subject}")
-                };
+                let [t, r, m, v] = self.step_numbers(*dt, *effective_radius, *effective_mass, *max_impact_speed);
                 format!(
-                    "{} = {} is too large for a stable integration{of} (R* = {}, m* = {}, impacts up to {} = {}): \
+                    "{} = {t} is too large for a stable integration{} (R* = {r}, m* = {m}, impacts up to {} = {v}): \
                      the limit is {}",
                     self.time_step,
-                    u(*dt, t),
-                    u(*effective_radius, l),
-                    u(*effective_mass, m),
+                    about(" of "),
                     self.name(id::MAX_IMPACT_SPEED),
-                    u(*max_impact_speed, v),
-                    u(*limit, t)
+                    self.step_numbers(*limit, 0.0, 0.0, 0.0)[0]
                 )
             }
             Error::NoStableStep {
@@ -362,29 +371,12 @@ impl Dialect<'_> {
                 effective_mass,
                 max_impact_speed,
             } => {
-                let t = self.units.of(Quantity::Time);
-                let (l, m) = self.units.length_mass();
-                let v = self.units.of(Quantity::Speed);
-                let u = |x: f64, unit: &str| {
-                    if unit.is_empty() {
-                        format!("{}", Shown(x))
-                    } else {
-                        format!("{} {unit}", Shown(x))
-                    }
-                };
-                let of = if subject.is_empty() {
-                    String::new()
-                } else {
-                    format!(" for {subject}")
-                };
+                let [t, r, m, v] = self.step_numbers(*limit, *effective_radius, *effective_mass, *max_impact_speed);
                 format!(
-                    "no stable time step{of}: at {} = {} (R* = {}, m* = {}) the law's limit is {}, not finite and > 0 \
+                    "no stable time step{}: at {} = {v} (R* = {r}, m* = {m}) the law's limit is {t}, not finite and > 0 \
                      (a speed or pair constants out of the range the law resolves)",
-                    self.name(id::MAX_IMPACT_SPEED),
-                    u(*max_impact_speed, v),
-                    u(*effective_radius, l),
-                    u(*effective_mass, m),
-                    u(*limit, t)
+                    about(" for "),
+                    self.name(id::MAX_IMPACT_SPEED)
                 )
             }
             Error::InvalidParameter { parameter, value, .. } | Error::OutOfRange { parameter, value, .. }
