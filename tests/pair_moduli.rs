@@ -349,3 +349,25 @@ fn values_outside_zero_to_infinity_are_refused() {
         assert_eq!(law.pair([&Values::new(), &Values::new()]).unwrap().effective_young, x);
     }
 }
+
+/// The header defines the C constant of every row, these two included
+/// (tests/header.rs checks the values of those it defines; a row whose
+/// constant the header lacks fails here).
+#[test]
+fn the_header_defines_every_rows_constant() {
+    let header = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/include/demcontact.h")).unwrap();
+    for p in demcontact::parameter::Parameter::all() {
+        let define = format!("#define DC_PARAMETER_{} {}", p.name().to_uppercase(), p.index());
+        assert!(
+            header
+                .lines()
+                .any(|l| l.split_whitespace().take(3).collect::<Vec<_>>().join(" ") == define),
+            "include/demcontact.h lacks {define}"
+        );
+    }
+    assert_eq!(DC_PARAMETER_EFFECTIVE_MODULUS, id::EFFECTIVE_MODULUS.index() as i32);
+    assert_eq!(
+        DC_PARAMETER_EFFECTIVE_SHEAR_MODULUS,
+        id::EFFECTIVE_SHEAR_MODULUS.index() as i32
+    );
+}
