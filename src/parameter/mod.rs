@@ -215,7 +215,7 @@ fn damping_given(values: &Values) -> DampingGiven {
 }
 
 /// The reads of `p` by composition `c` that apply to `values`: those whose
-/// replacement ([`Read::unless`]) is not given.
+/// replacement (its `unless`) is not given.
 fn reads_of<'v>(values: &'v Values, c: &Composition, p: Parameter) -> impl Iterator<Item = &'static Read> + 'v {
     reads(c).filter(move |r| r.parameter == p && !r.unless.is_some_and(|u| values.has(u)))
 }
