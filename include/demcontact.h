@@ -262,6 +262,7 @@ typedef int32_t dc_parameter;
 #define DC_PARAMETER_POISSON 16                 /* a body's nu, (-1, 0.5]      */
 #define DC_PARAMETER_EFFECTIVE_MODULUS 17       /* a pair's own E* [Pa]        */
 #define DC_PARAMETER_EFFECTIVE_SHEAR_MODULUS 18 /* a pair's own G* [Pa]        */
+#define DC_PARAMETER_TANGENTIAL_INCREMENT 19    /* name: end_point, drift_mean */
 
 typedef int32_t dc_quantity; /* what a parameter measures (its unit)        */
 #define DC_QUANTITY_NAME 0   /* one of a list of names (value: its index)   */

@@ -243,6 +243,9 @@ impl LawConfig {
         given(id::TANGENTIAL_DAMPING_RATIO, self.tangential_damping_ratio);
         given(id::CONTACT_TIME, self.contact_time);
         given(id::TANGENTIAL_RESTITUTION, self.tangential_restitution);
+        if self.tangential_increment != TangentialIncrement::EndPoint {
+            v.set(id::TANGENTIAL_INCREMENT, self.tangential_increment.index() as f64);
+        }
         v
     }
 
@@ -273,7 +276,9 @@ impl LawConfig {
             contact_time: v(id::CONTACT_TIME),
             tangential_restitution: v(id::TANGENTIAL_RESTITUTION),
             integration: r.integration,
-            tangential_increment: TangentialIncrement::EndPoint,
+            tangential_increment: r
+                .value(id::TANGENTIAL_INCREMENT)
+                .map_or(TangentialIncrement::EndPoint, |k| TangentialIncrement::ALL[k as usize]),
         }
     }
 

@@ -58,6 +58,8 @@ impl TangentialKind {
             Read::optional(id::EFFECTIVE_SHEAR_MODULUS),
             Read::always(id::YOUNG).unless(id::EFFECTIVE_SHEAR_MODULUS),
             Read::always(id::POISSON).unless(id::EFFECTIVE_SHEAR_MODULUS),
+            // k_t grows with the overlap: its loading increment is a choice
+            Read::optional(id::TANGENTIAL_INCREMENT),
         ];
         match self {
             TangentialKind::None => &[],
@@ -160,6 +162,17 @@ pub enum TangentialIncrement {
     /// δ − δ' dt to δ, and only its part inside the contact counts (on the
     /// touch step, a fraction δ/(δ' dt)): second order in dt.
     DriftMean,
+}
+
+impl TangentialIncrement {
+    /// The names of the parameter table's `tangential_increment`, by index.
+    pub const NAMES: &'static [&'static str] = &["end_point", "drift_mean"];
+    /// [`Self::NAMES`], NUL-terminated (the C ABI's choice names).
+    pub const C_NAMES: &'static [&'static [u8]] = &[b"end_point\0", b"drift_mean\0"];
+    pub const ALL: [TangentialIncrement; 2] = [TangentialIncrement::EndPoint, TangentialIncrement::DriftMean];
+    pub fn index(self) -> usize {
+        self as usize
+    }
 }
 
 /// Incremental spring + optional dashpot + Coulomb slider |F_t| ≤ μ max(F_n, 0).

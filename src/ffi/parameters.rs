@@ -75,6 +75,7 @@ fn c_choices(c: Choices) -> &'static [&'static [u8]] {
         Choices::Separation => Separation::C_NAMES,
         Choices::TangentialModel => TangentialModel::C_NAMES,
         Choices::Integration => Integration::C_NAMES,
+        Choices::TangentialIncrement => crate::law::TangentialIncrement::C_NAMES,
     }
 }
 

@@ -26,7 +26,7 @@ pub use table::{
 
 use crate::error::Error;
 use crate::model::{Integration, NormalModel, Separation};
-use crate::tangential::TangentialKind;
+use crate::tangential::{TangentialIncrement, TangentialKind};
 
 /// The names a [`Quantity::Name`] parameter chooses from, in C ABI order.
 pub fn choices(c: Choices) -> &'static [&'static str] {
@@ -36,6 +36,7 @@ pub fn choices(c: Choices) -> &'static [&'static str] {
         Choices::Separation => Separation::NAMES,
         Choices::TangentialModel => TangentialKind::NAMES,
         Choices::Integration => Integration::NAMES,
+        Choices::TangentialIncrement => TangentialIncrement::NAMES,
     }
 }
 

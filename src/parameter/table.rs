@@ -23,6 +23,7 @@ pub enum Choices {
     Separation,
     TangentialModel,
     Integration,
+    TangentialIncrement,
 }
 
 /// A value in a message: plain decimals in [1e-4, 1e16) (and 0, NaN, inf),
@@ -432,6 +433,11 @@ table! {
         "effective_shear_modulus", "the pair's effective shear modulus G* of the Mindlin tangential spring, given instead of the mix of the two bodies' E and nu",
         Quantity::Pressure, PAIR, Range::POSITIVE, Fallback::Rule(MIXED), "GSTAR",
         [Some("effectiveShearModulus"), Some("effectiveShearModulus"), Some("effective_shear_modulus")]);
+    /// The tangential spring's loading increment (docs/physics.md, "Order in dt").
+    TANGENTIAL_INCREMENT = 19, DC_PARAMETER_TANGENTIAL_INCREMENT => name(
+        "tangential_increment", "the stiffness of a loading step of a tangential spring whose stiffness grows with the overlap: at the step's end (end_point, first order in dt, as the hosts' own laws) or its exact mean over the step's drift (drift_mean, second order)",
+        Choices::TangentialIncrement, Fallback::Name("end_point"),
+        [Some("tangential_increment"), Some("tangentialIncrement"), Some("tangential_increment")]);
 }
 
 /// The default of E* and G*: their mixing rules (docs/physics.md,
