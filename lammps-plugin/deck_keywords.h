@@ -1,6 +1,10 @@
 // deck_keywords.h - the law's deck keywords, shared by `pair_style
-// demcontact` and `fix wall/gran/demcontact` so both read them the same
-// way. The values' rules and messages are the core's (host layer).
+// demcontact`, `pair_coeff` and `fix wall/gran/demcontact` so all read them
+// the same way: by the core's parameter table (LAMMPS's name of each row,
+// and its scope: pair_style for the law's, pair_coeff I J for a type
+// pair's, pair_coeff I I for an atom type's), into a dc_values set. A row
+// added to the table with a LAMMPS name is a keyword here with no edit; the
+// values' rules and messages are the core's (host layer).
 
 #ifndef DEMCONTACT_LAMMPS_DECK_KEYWORDS_H
 #define DEMCONTACT_LAMMPS_DECK_KEYWORDS_H
@@ -19,19 +23,19 @@ namespace demcontact_lammps {
 /// core's dialect for LAMMPS in the deck's `units` style (`unit_style`).
 inline demcontact::host::Names names(const char *unit_style = "si") {
   demcontact::host::Names n = {"law",
-                                            "separation",
-                                            "tangential",
-                                            "restitution",
-                                            "stiffness",
-                                            "reference_speed",
-                                            "tangential_stiffness",
-                                            "tangential_damping_ratio",
-                                            "max_impact_speed",
-                                            false,
-                                            true,
-                                            NULL,
-                                            NULL,
-                                            dc_dialect()};
+                               "separation",
+                               "tangential",
+                               "restitution",
+                               "stiffness",
+                               "reference_speed",
+                               "tangential_stiffness",
+                               "tangential_damping_ratio",
+                               "max_impact_speed",
+                               false,
+                               true,
+                               NULL,
+                               NULL,
+                               dc_dialect()};
   n.dialect.host = DC_HOST_LAMMPS;
   n.dialect.units = demcontact::host::units_of(unit_style);
   n.dialect.quoted = 0;
@@ -43,10 +47,37 @@ inline demcontact::host::Names names(const char *unit_style = "si") {
   return n;
 }
 
-/// The law keywords, for "unknown keyword" messages.
-inline const char *law_keywords() {
-  return "law, separation, tangential, integration, stiffness, reference_speed, tangential_stiffness, "
-         "tangential_damping_ratio, max_impact_speed";
+/// Where a parameter of `scope` is written in a deck (the dialect's line).
+inline std::string scope_line(dc_scope scope) {
+  const demcontact::host::Names n = names();
+  return scope >= 0 && scope < 3 ? n.dialect.lines[scope] : "";
+}
+
+/// Reads `key value` into `v` if the table has a parameter of `scope` that
+/// LAMMPS names `key` (true); a value out of the row's range, or not one of
+/// its names, stops LAMMPS with the core's message (in the units of
+/// `unit_style`). False: no such keyword.
+inline bool table_keyword(LAMMPS_NS::Error *error, const std::string &who, dc_scope scope, const std::string &key,
+                          const char *value, dc_values &v, const char *unit_style) {
+  dc_parameter p = 0;
+  if (!demcontact::host::parameter_named(DC_HOST_LAMMPS, scope, key, p)) return false;
+  std::string why;
+  if (!demcontact::host::set_text(v, p, value, names(unit_style), why)) error->all(FLERR, who + ": " + why);
+  return true;
+}
+
+/// The message for a keyword that is not one of `allowed` (the table's
+/// names of the command's scopes, and the command's own words): where it
+/// belongs if it is a parameter of another scope.
+inline std::string unknown_keyword(const std::string &who, const std::string &what, const std::string &key,
+                                   const std::string &allowed) {
+  std::string s = who + ": unknown " + what + " " + key + " (allowed: " + allowed + ")";
+  for (dc_scope scope = DC_SCOPE_LAW; scope <= DC_SCOPE_BODY; ++scope) {
+    dc_parameter p = 0;
+    if (demcontact::host::parameter_named(DC_HOST_LAMMPS, scope, key, p))
+      s += ": " + key + " is a keyword of " + scope_line(scope);
+  }
+  return s;
 }
 
 inline bool parse_number(const char *text, double &out) {
@@ -55,58 +86,54 @@ inline bool parse_number(const char *text, double &out) {
   return end != text && *end == '\0';
 }
 
-/// A number for keyword `key`, or error->all naming it.
+/// A number for the shim's own keyword `key` (wall geometry and motion),
+/// or error->all naming it.
 inline double number(LAMMPS_NS::Error *error, const char *who, const std::string &key, const char *value) {
   double x = 0.0;
   if (!parse_number(value, x)) error->all(FLERR, std::string(who) + ": " + key + " " + value + " is not a number");
   return x;
 }
 
-inline int choice(LAMMPS_NS::Error *error, const char *who, const demcontact::host::Choices &choices,
-                  const std::string &key, const char *value) {
-  for (const auto &c : choices)
-    if (c.first == value) return c.second;
-  error->all(FLERR, std::string(who) + ": " + key + " " + value + " is not one of " +
-                        demcontact::host::quoted_list(choices));
-  return -1;
+/// The law's value set as the law is built from it: a friction of 0 is
+/// left out, so that a named tangential spring stays (capped at 0) rather
+/// than the law dropping it.
+inline dc_values law_values(dc_values v) {
+  if (demcontact::host::value_or(v, DC_PARAMETER_FRICTION, 1.0) == 0.0) dc_values_unset(&v, DC_PARAMETER_FRICTION);
+  return v;
 }
 
-/// Reads `key value` into `s` (or `max_impact_speed`) if `key` is a law
-/// keyword; false otherwise.
-inline bool law_keyword(LAMMPS_NS::Error *error, const char *who, const std::string &key, const char *value,
-                        demcontact::host::Settings &s, double &max_impact_speed) {
-  using namespace demcontact::host;
-  if (key == "law") s.normal_model = choice(error, who, normal_models(), key, value);
-  else if (key == "separation") s.separation = choice(error, who, separations(), key, value);
-  else if (key == "tangential") {
-    s.tangential_model = choice(error, who, tangential_models(), key, value);
-    s.tangential_named = true;
-  }
-  else if (key == "integration") {
-    std::string why;
-    if (!integration_from_name(value, key, s.integration, why)) error->all(FLERR, std::string(who) + ": " + why);
-  }
-  else if (key == "stiffness") s.normal_stiffness = number(error, who, key, value);
-  else if (key == "reference_speed") s.reference_speed = number(error, who, key, value);
-  else if (key == "tangential_stiffness") s.tangential_stiffness = number(error, who, key, value);
-  else if (key == "tangential_damping_ratio") s.tangential_damping_ratio = number(error, who, key, value);
-  else if (key == "max_impact_speed") max_impact_speed = number(error, who, key, value);
-  else return false;
-  return true;
+/// The value of `p` in `v`, or the table's default (NaN: none).
+inline double value_or_default(const dc_values &v, dc_parameter p) {
+  dc_parameter_info info;
+  dc_error err;
+  const double fallback = dc_parameter_describe(p, DC_HOST_LAMMPS, &info, &err) == DC_OK && info.has_default
+                              ? info.default_value
+                              : NAN;
+  return demcontact::host::value_or(v, p, fallback);
 }
 
-/// The law's keywords checked at once (with e = 1), so that a bad one stops
-/// the deck at its own line.
-inline void check_law(LAMMPS_NS::Error *error, const char *who, const demcontact::host::Settings &s,
-                      double max_impact_speed) {
+/// The law's keywords (pair_style's, or a wall's) checked at once, so that
+/// a bad one stops the deck at its own line: the law of `v` with e = 1
+/// where no restitution is given. A parameter of a pair or a body that the
+/// law needs and `v` lacks is left to the command that gives it.
+inline void check_law(LAMMPS_NS::Error *error, const std::string &who, const dc_values &v, const char *unit_style) {
+  dc_values probe = law_values(v);
+  dc_error err;
+  if (!((probe.given >> DC_PARAMETER_RESTITUTION) & 1u)) dc_values_set(&probe, DC_PARAMETER_RESTITUTION, 1.0, &err);
+  dc_law *law = NULL;
+  if (dc_law_from_values(&probe, &law, &err) == DC_OK) {
+    dc_law_free(law);
+    return;
+  }
+  dc_parameter_info info;
+  dc_error e2;
+  if (err.rule == DC_RULE_MISSING && dc_parameter_describe(err.parameter, DC_HOST_LAMMPS, &info, &e2) == DC_OK &&
+      info.scope != DC_SCOPE_LAW)
+    return;
   std::string why;
-  if (!demcontact::host::check_parameter(demcontact::host::MAX_IMPACT_SPEED, max_impact_speed, names(), why))
-    error->all(FLERR, std::string(who) + ": " + why);
-  demcontact::host::Settings probe_settings = s;
-  probe_settings.max_impact_speed = max_impact_speed;
-  dc_law *probe = demcontact::host::make_law(probe_settings, names(), why);
-  if (!probe) error->all(FLERR, std::string(who) + ": " + why);
-  dc_law_free(probe);
+  law = demcontact::host::make_law(probe, names(unit_style), why);
+  if (!law) error->all(FLERR, who + ": " + why);
+  dc_law_free(law);
 }
 
 }  // namespace demcontact_lammps

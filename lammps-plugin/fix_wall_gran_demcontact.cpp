@@ -1,12 +1,14 @@
 // fix_wall_gran_demcontact.cpp - see fix_wall_gran_demcontact.h.
 //
 // fix ID group wall/gran/demcontact [law keywords as pair_style demcontact]
-//     youngs_modulus E poisson_ratio nu restitution e [friction mu]
+//     youngs_modulus E poisson_ratio nu restitution e [friction mu] [...]
 //     xplane|yplane|zplane lo hi | zcylinder R
 //     [wiggle dim amplitude period | shear dim vshear]
 // wiggle moves the wall by A (1 - cos(2 pi t / period)) along dim from
 // the fix's creation (from rest, as LAMMPS's fix wall/gran wiggle).
-// lo or hi may be NULL (no wall there). E and nu are those of both the wall
+// Every keyword before the wall is a parameter of the core's table in
+// LAMMPS's names, of any scope (the law's, the pair's, the body's: the wall
+// is one contact). lo or hi may be NULL (no wall there). E and nu are those of both the wall
 // and the particles for this contact, as in LAMMPS's fix wall/gran
 // hertz/material; R* is the particle radius for a plane and r R/(R - r) for
 // the inside of a cylinder of radius R (a concave Hertz contact).
@@ -59,8 +61,6 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
       vshear_(0.0),
       time_origin_(update->ntimestep),
       max_impact_speed_(10.0),
-      young_(NAN),  // NaN: not given
-      poisson_(NAN),
       law_(nullptr),
       state_(nullptr),
       state_doubles_(0),
@@ -76,7 +76,8 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
   // computes): DC_CONTACT_STATE_DOUBLES columns per wall
   peratom_flag = 1;
   peratom_freq = 1;
-  double e = NAN, mu = NAN;
+  dc_values_clear(&law_values_);
+  dc_values_clear(&body_);
   int k = 3;
   bool have_wall = false;
   while (k < narg && !have_wall) {
@@ -109,15 +110,15 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
     } else {
       if (k + 1 >= narg) error->all(FLERR, std::string(WHO) + ": keyword " + key + " needs a value");
       const char *value = arg[k + 1];
-      if (key == "youngs_modulus") young_ = demcontact_lammps::number(error, WHO, key, value);
-      else if (key == "poisson_ratio") poisson_ = demcontact_lammps::number(error, WHO, key, value);
-      else if (key == "restitution") e = demcontact_lammps::number(error, WHO, key, value);
-      else if (key == "friction") mu = demcontact_lammps::number(error, WHO, key, value);
-      else if (!demcontact_lammps::law_keyword(error, WHO, key, value, law_settings_, max_impact_speed_))
+      const char *units = update->unit_style;
+      if (!demcontact_lammps::table_keyword(error, WHO, DC_SCOPE_LAW, key, value, law_values_, units) &&
+          !demcontact_lammps::table_keyword(error, WHO, DC_SCOPE_PAIR, key, value, law_values_, units) &&
+          !demcontact_lammps::table_keyword(error, WHO, DC_SCOPE_BODY, key, value, body_, units))
         error->all(FLERR, std::string(WHO) + ": unknown keyword " + key + " (allowed: " +
-                              demcontact_lammps::law_keywords() +
-                              ", youngs_modulus, poisson_ratio, restitution, friction, then "
-                              "xplane|yplane|zplane lo hi or zcylinder R)");
+                              demcontact::host::parameter_names(DC_HOST_LAMMPS, DC_SCOPE_LAW) + ", " +
+                              demcontact::host::parameter_names(DC_HOST_LAMMPS, DC_SCOPE_PAIR) + ", " +
+                              demcontact::host::parameter_names(DC_HOST_LAMMPS, DC_SCOPE_BODY) +
+                              ", then xplane|yplane|zplane lo hi or zcylinder R)");
       k += 2;
     }
   }
@@ -150,19 +151,13 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
   }
   if (wiggle_ && shear_) error->all(FLERR, std::string(WHO) + ": wiggle and shear together");
 
-  demcontact_lammps::check_law(error, WHO, law_settings_, max_impact_speed_);
   std::string why;
   const demcontact::host::Names names = demcontact_lammps::names(update->unit_style);
-  if (!std::isnan(e) && !demcontact::host::check_restitution(e, "restitution", why))
-    error->all(FLERR, std::string(WHO) + ": " + why);
-  law_settings_.restitution = e;
-  if (mu > 0.0) law_settings_.friction = mu;  // 0: the named spring stays, capped at 0
-  law_settings_.max_impact_speed = max_impact_speed_;
-  law_ = demcontact::host::make_law(law_settings_, names, why);
+  law_ = demcontact::host::make_law(demcontact_lammps::law_values(law_values_), names, why);
   if (!law_) error->all(FLERR, std::string(WHO) + ": " + why);
+  max_impact_speed_ = dc_law_max_impact_speed(law_);
   // the wall's Young's modulus and Poisson's ratio where the law reads them
-  const dc_values body = demcontact::host::body_values(young_, poisson_);
-  if (!demcontact::host::pair_of_bodies(law_, body, body, material_, names, "the wall", why))
+  if (!demcontact::host::pair_of_bodies(law_, body_, body_, material_, names, "the wall", why))
     error->all(FLERR, std::string(WHO) + ": " + why);
 
   nwalls_ = style_ == ZCYLINDER ? 1 : (has_lo_ ? 1 : 0) + (has_hi_ ? 1 : 0);
@@ -228,8 +223,7 @@ void FixWallGranDemContact::check_timestep() {
   MPI_Allreduce(rm, all, 2, MPI_DOUBLE, MPI_MIN, world);
   if (std::isinf(all[0])) return;
   dc_pair p = material_;
-  p.effective_radius = style_ == ZCYLINDER ? cylinder_contact_radius(all[0]) : all[0];
-  p.effective_mass = all[1];
+  dc_pair_set_bodies(&p, all[0], all[1], wall_radius(), INFINITY);
   std::string why;
   if (!demcontact::host::check_timestep(law_, p, max_impact_speed_, update->dt, "timestep",
                                         "the wall contact of the smallest atom",
@@ -238,7 +232,7 @@ void FixWallGranDemContact::check_timestep() {
 }
 
 void FixWallGranDemContact::contact(int i, int wall, double delta, const double n[3], const double vwall[3],
-                                    double R, bool advance, double *state) {
+                                    bool advance, double *state) {
   double **v = atom->v, **omega = atom->omega, **f = atom->f, **torque = atom->torque;
   const double r = atom->radius[i];
   const double cr = r - 0.5 * delta;  // contact point in the middle of the overlap
@@ -256,8 +250,9 @@ void FixWallGranDemContact::contact(int i, int wall, double delta, const double 
   dc_pair p = material_;
   double m = atom->rmass[i];
   if (fix_rigid_ && mass_rigid_ && mass_rigid_[i] > 0.0) m = mass_rigid_[i];
-  p.effective_mass = m;
-  p.effective_radius = R;
+  // the wall is immovable
+  dc_pair_set_bodies(&p, r, m, wall_radius(), INFINITY);
+  const double R = p.effective_radius;
   deep_.see(delta, R);
   if (!warned_impact_) {
     // the normal speed of the contact (largest at the impact on a wall at rest)
@@ -334,7 +329,7 @@ void FixWallGranDemContact::post_force(int) {
       }
       // the wall pushes the atom towards the axis
       const double n[3] = {-x[i][0] / rxy, -x[i][1] / rxy, 0.0};
-      contact(i, 0, r - gap, n, vwall, cylinder_contact_radius(r), advance, s);
+      contact(i, 0, r - gap, n, vwall, advance, s);
       continue;
     }
     const int a = static_cast<int>(style_);
@@ -349,7 +344,7 @@ void FixWallGranDemContact::post_force(int) {
       } else {
         double n[3] = {0.0, 0.0, 0.0};
         n[a] = side == 0 ? 1.0 : -1.0;
-        contact(i, w, r - gap, n, vwall, r, advance, s);
+        contact(i, w, r - gap, n, vwall, advance, s);
       }
       w++;
     }

@@ -55,11 +55,13 @@ class FixWallGranDemContact : public Fix {
   double amplitude_, period_, vshear_;
   bigint time_origin_;
 
-  demcontact::host::Settings law_settings_;
+  // the deck's values by the core's table: the law's and the pair's (the
+  // wall's restitution and friction) in one set, the body's (E and nu of
+  // the wall and the particles) in another
+  dc_values law_values_, body_;
   double max_impact_speed_;
-  double young_, poisson_;
   dc_law *law_;
-  dc_pair material_;
+  dc_pair material_;  // E*, G*, mu (dc_pair_from_values); m* and R* per contact
 
   // per atom: nwalls_ contact states of DC_CONTACT_STATE_DOUBLES each
   double **state_;
@@ -75,11 +77,11 @@ class FixWallGranDemContact : public Fix {
   bool warned_impact_, warned_pair_;
 
   void check_timestep();
-  // R* of an atom of radius r inside the zcylinder: r R/(R - r) (a concave
-  // Hertz contact); against a plane it is r
-  double cylinder_contact_radius(double r) const { return r * cylinder_radius_ / (cylinder_radius_ - r); }
-  void contact(int i, int wall, double delta, const double n[3], const double vwall[3], double R, bool advance,
-               double *state);
+  // The radius of the wall for dc_pair_set_bodies: a plane is flat
+  // (INFINITY: R* = r), the inside of the zcylinder concave (-R: R* =
+  // r R/(R - r), a concave Hertz contact).
+  double wall_radius() const { return style_ == ZCYLINDER ? -cylinder_radius_ : INFINITY; }
+  void contact(int i, int wall, double delta, const double n[3], const double vwall[3], bool advance, double *state);
 };
 
 }  // namespace LAMMPS_NS

@@ -1,13 +1,15 @@
 // pair_demcontact.cpp - see pair_demcontact.h for what this shim owns.
 //
 // Deck syntax (docs/lammps.md):
-//   pair_style demcontact [law L] [separation S] [tangential T] [integration I] [stiffness k]
-//                         [reference_speed v] [tangential_stiffness kt]
-//                         [tangential_damping_ratio r] [max_impact_speed v]
-//   pair_coeff I J [youngs_modulus E] [poisson_ratio nu] [restitution e] [friction mu]
-// E and nu belong to the atom types (every type in I and J gets them); e and
-// mu belong to the type pair, and a pair without its own takes the mean e and
-// the smaller mu of the two types' own pairs (I I and J J).
+//   pair_style demcontact [law L] [separation S] [tangential T] [integration I] [stiffness k] ...
+//   pair_coeff I J [youngs_modulus E] [poisson_ratio nu] [restitution e] [friction mu] ...
+// The keywords are the core's parameter table in LAMMPS's names
+// (deck_keywords.h): a parameter of the law's scope is a pair_style keyword,
+// one of a pair's a pair_coeff keyword of the type pair, one of a body's a
+// pair_coeff keyword of the atom types (every type in I and J gets it). A
+// type pair without its own restitution takes the mean of the two types' own
+// pairs (I I and J J), without its own friction the smaller; any other pair
+// parameter is the pair's own only.
 // Warnings: at the end of every run, of the contacts whose overlap reached
 // R*; once, of the first impact faster than max_impact_speed, and at init of
 // a LAMMPS granular wall fix beside it (its walls follow another law).
@@ -44,7 +46,8 @@ using demcontact_lammps::names;
 
 PairDemContact::PairDemContact(LAMMPS *lmp) : PairGranHookeHistory(lmp) {
   size_history = DC_CONTACT_STATE_DOUBLES;
-  max_impact_speed_ = 10.0;
+  dc_values_clear(&law_values_);
+  max_impact_speed_ = demcontact_lammps::value_or_default(law_values_, DC_PARAMETER_MAX_IMPACT_SPEED);
   restartinfo = 1;
   // write_data writes the pair coefficients (Pair Coeffs / PairIJ Coeffs),
   // which read_data hands back to coeff()
@@ -113,27 +116,47 @@ void PairDemContact::grow(int ntypes) {
   free_laws();
   ntypes_ = ntypes;
   const size_t n = static_cast<size_t>(ntypes + 1);
-  young_.assign(n, NAN);  // NaN: not given
-  poisson_.assign(n, NAN);
-  restitution_.assign(n * n, 0.0);
-  friction_.assign(n * n, 0.0);
-  pair_given_.assign(n * n, 0);
-  pairs_.assign(n * n, TypePair{nullptr, 0.0, 0.0, 0.0});
+  dc_values none;
+  dc_values_clear(&none);
+  body_.assign(n, none);
+  pair_values_.assign(n * n, none);
+  dc_pair material;
+  std::memset(&material, 0, sizeof material);
+  pairs_.assign(n * n, TypePair{nullptr, material});
 }
 
+namespace {
+/// Every value given in `from`, over those of `to`.
+void merge(dc_values &to, const dc_values &from) {
+  for (uint32_t k = 0; k < dc_parameter_count(); k++)
+    if ((from.given >> k) & 1u) {
+      to.value[k] = from.value[k];
+      to.given |= uint64_t(1) << k;
+    }
+}
+
+/// The scope of parameter k, or -1 if LAMMPS does not name it.
+dc_scope lammps_scope(uint32_t k) {
+  dc_parameter_info info;
+  dc_error err;
+  if (dc_parameter_describe(dc_parameter(k), DC_HOST_LAMMPS, &info, &err) != DC_OK || !info.host_name[0]) return -1;
+  return info.scope;
+}
+}  // namespace
+
 void PairDemContact::settings(int narg, char **arg) {
-  demcontact::host::Settings s;
-  double speed = 10.0;
+  dc_values v;
+  dc_values_clear(&v);
   for (int k = 0; k < narg; k += 2) {
     const std::string key = arg[k];
     if (k + 1 >= narg) error->all(FLERR, std::string(WHO) + ": keyword " + key + " needs a value");
-    if (!demcontact_lammps::law_keyword(error, WHO, key, arg[k + 1], s, speed))
-      error->all(FLERR, std::string(WHO) + ": unknown keyword " + key + " (allowed: " +
-                            demcontact_lammps::law_keywords() + ")");
+    if (!demcontact_lammps::table_keyword(error, WHO, DC_SCOPE_LAW, key, arg[k + 1], v, update->unit_style))
+      error->all(FLERR, demcontact_lammps::unknown_keyword(
+                            WHO, "keyword", key, demcontact::host::parameter_names(DC_HOST_LAMMPS, DC_SCOPE_LAW)));
   }
-  demcontact_lammps::check_law(error, WHO, s, speed);
-  law_ = s;
-  max_impact_speed_ = speed;
+  demcontact_lammps::check_law(error, WHO, v, update->unit_style);
+  law_values_ = v;
+  max_impact_speed_ = demcontact_lammps::value_or_default(v, DC_PARAMETER_MAX_IMPACT_SPEED);
   free_laws();
 }
 
@@ -144,39 +167,29 @@ void PairDemContact::coeff(int narg, char **arg) {
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-  double young = NAN, poisson = NAN, e = 0.0, mu = -1.0;
+  // the line's values: an atom type's (body scope) and the type pair's
+  // (pair scope), each checked against its row at this line
+  const std::string who = std::string(WHO) + ": pair_coeff";
+  dc_values body, own;
+  dc_values_clear(&body);
+  dc_values_clear(&own);
   for (int k = 2; k < narg; k += 2) {
     const std::string key = arg[k];
     if (k + 1 >= narg) error->all(FLERR, std::string(WHO) + ": pair_coeff keyword " + key + " needs a value");
-    const double x = demcontact_lammps::number(error, "pair_style demcontact: pair_coeff", key, arg[k + 1]);
-    if (key == "youngs_modulus") young = x;
-    else if (key == "poisson_ratio") poisson = x;
-    else if (key == "restitution") e = x;
-    else if (key == "friction") mu = x;
-    else
-      error->all(FLERR, std::string(WHO) + ": unknown pair_coeff keyword " + key +
-                            " (allowed: youngs_modulus, poisson_ratio, restitution, friction)");
+    if (demcontact_lammps::table_keyword(error, who, DC_SCOPE_BODY, key, arg[k + 1], body, update->unit_style)) continue;
+    if (demcontact_lammps::table_keyword(error, who, DC_SCOPE_PAIR, key, arg[k + 1], own, update->unit_style)) continue;
+    error->all(FLERR, demcontact_lammps::unknown_keyword(
+                          WHO, "pair_coeff keyword", key,
+                          demcontact::host::parameter_names(DC_HOST_LAMMPS, DC_SCOPE_BODY) + ", " +
+                              demcontact::host::parameter_names(DC_HOST_LAMMPS, DC_SCOPE_PAIR)));
   }
-  std::string why;
-  if (e != 0.0 && !demcontact::host::check_restitution(e, "restitution", why))
-    error->all(FLERR, std::string(WHO) + ": pair_coeff " + why);
-  // each value against its range in the core's table, at its own line
-  const std::pair<demcontact::host::Parameter, double> given[] = {
-      std::make_pair(demcontact::host::YOUNG, young), std::make_pair(demcontact::host::POISSON, poisson),
-      std::make_pair(demcontact::host::FRICTION, mu == -1.0 ? NAN : mu)};
-  for (const auto &g : given)
-    if (!std::isnan(g.second) && !demcontact::host::check_parameter(g.first, g.second, names(), why))
-      error->all(FLERR, std::string(WHO) + ": pair_coeff " + why);
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      for (int t : {i, j}) {
-        if (!std::isnan(young)) young_[t] = young;
-        if (!std::isnan(poisson)) poisson_[t] = poisson;
-      }
-      if (e != 0.0) restitution_[index(i, j)] = restitution_[index(j, i)] = e;
-      if (mu != -1.0) friction_[index(i, j)] = friction_[index(j, i)] = mu + 0.0;
-      if (e != 0.0 || mu != -1.0) pair_given_[index(i, j)] = pair_given_[index(j, i)] = 1;
+      merge(body_[i], body);
+      merge(body_[j], body);
+      merge(pair_values_[index(i, j)], own);
+      merge(pair_values_[index(j, i)], own);
       setflag[i][j] = 1;
       count++;
     }
@@ -217,36 +230,50 @@ void PairDemContact::init_style() {
   if (modify->find_fix(RUN_FIX) < 0) modify->add_fix(fmt::format("{} all {}", RUN_FIX, RUN_FIX));
 }
 
-void PairDemContact::build_law(int i, int j) {
-  double e = restitution_[index(i, j)], mu = friction_[index(i, j)];
-  if (!pair_given_[index(i, j)] || e == 0.0) {
-    const double ei = restitution_[index(i, i)], ej = restitution_[index(j, j)];
-    if (ei == 0.0 || ej == 0.0)
-      error->all(FLERR, fmt::format("{}: atom types {} and {} have no restitution (pair_coeff {} {} "
-                                    "restitution e)", WHO, i, j, i, j));
-    e = demcontact::host::mixed_restitution(ei, ej);
+// The law's values of type pair (i, j): pair_style's, and each parameter of
+// a pair's scope the pair gives itself; a restitution it does not give is
+// the mean of the two types' own pairs' (I I and J J; the host layer's
+// mixing rule), a friction the smaller of theirs (each its own or the
+// table's default, 0). Any other parameter of a pair is the pair's own only.
+dc_values PairDemContact::pair_law_values(int i, int j) const {
+  dc_values v = law_values_;
+  const dc_values &own = pair_values_[index(i, j)];
+  const dc_values &vi = pair_values_[index(i, i)], &vj = pair_values_[index(j, j)];
+  for (uint32_t k = 0; k < dc_parameter_count(); k++) {
+    if (lammps_scope(k) != DC_SCOPE_PAIR) continue;
+    const dc_parameter p = dc_parameter(k);
+    double x = NAN;
+    if ((own.given >> k) & 1u) {
+      x = own.value[k];
+    } else if (i != j) {
+      const double a = demcontact_lammps::value_or_default(vi, p), b = demcontact_lammps::value_or_default(vj, p);
+      if (p == DC_PARAMETER_RESTITUTION) x = demcontact::host::mixed_restitution(a, b);
+      else if (p == DC_PARAMETER_FRICTION) x = std::isnan(a) || std::isnan(b) ? NAN : MIN(a, b);
+    }
+    if (!std::isnan(x)) {
+      v.value[k] = x;
+      v.given |= uint64_t(1) << k;
+    }
   }
-  if (!pair_given_[index(i, j)]) mu = MIN(friction_[index(i, i)], friction_[index(j, j)]);
-  demcontact::host::Settings s = law_;
-  s.restitution = e;
-  if (mu > 0.0) s.friction = mu;  // 0: the named spring stays, capped at 0
-  s.max_impact_speed = max_impact_speed_;
+  return v;
+}
+
+void PairDemContact::build_law(int i, int j) {
   std::string why;
   const demcontact::host::Names n = names(update->unit_style);
-  dc_law *law = demcontact::host::make_law(s, n, why);
+  dc_law *law = demcontact::host::make_law(demcontact_lammps::law_values(pair_law_values(i, j)), n, why);
   if (!law) error->all(FLERR, fmt::format("{}: atom types {} {}: {}", WHO, i, j, why));
-  // Young's modulus and Poisson's ratio where the law reads them (the
-  // Hertz-family springs, the Mindlin tangential spring)
+  // the material part of the pair (E*, G* where the law reads them, mu)
+  // from the types' values, by the core (dc_pair_from_values)
   dc_pair p;
-  if (!demcontact::host::pair_of_bodies(law, demcontact::host::body_values(young_[i], poisson_[i]),
-                                        demcontact::host::body_values(young_[j], poisson_[j]), p, n,
-                                        fmt::format("atom types {} and {}", i, j), why)) {
+  if (!demcontact::host::pair_of_bodies(law, body_[i], body_[j], p, n, fmt::format("atom types {} and {}", i, j),
+                                        why)) {
     dc_law_free(law);
     error->all(FLERR, fmt::format("{}: atom types {} {}: {}", WHO, i, j, why));
   }
   // the law is held by (i, j), i <= j, only (evaluate reads that entry)
   dc_law_free(pairs_[index(i, j)].law);
-  pairs_[index(i, j)] = TypePair{law, p.effective_young, p.effective_shear, p.friction};
+  pairs_[index(i, j)] = TypePair{law, p};
 }
 
 double PairDemContact::init_one(int i, int j) {
@@ -273,12 +300,8 @@ void PairDemContact::check_timestep() {
     for (int j = i; j <= nt; j++) {
       if (std::isinf(all_r[i]) || std::isinf(all_r[j])) continue;
       const TypePair &tp = pairs_[index(i, j)];
-      dc_pair p;
-      p.effective_mass = demcontact::host::effective_mass(all_m[i], all_m[j]);
-      p.effective_radius = demcontact::host::effective_radius(all_r[i], all_r[j]);
-      p.effective_young = tp.young;
-      p.effective_shear = tp.shear;
-      p.friction = tp.friction;
+      dc_pair p = tp.material;
+      dc_pair_set_bodies(&p, all_r[i], all_m[i], all_r[j], all_m[j]);
       std::string why;
       if (!demcontact::host::check_timestep(tp.law, p, max_impact_speed_, update->dt, "timestep",
                                             fmt::format("contacts between atom types {} and {}", i, j),
@@ -332,16 +355,13 @@ __attribute__((always_inline)) inline dc_status PairDemContact::evaluate(int i, 
     if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
     if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
   }
-  double meff = mi * mj / (mi + mj);
-  if (mask[i] & freeze_group_bit) meff = mj;
-  if (mask[j] & freeze_group_bit) meff = mi;
+  // a frozen atom is immovable (m* the other's mass; both frozen: i's)
+  if (mask[j] & freeze_group_bit) mj = INFINITY;
+  else if (mask[i] & freeze_group_bit) mi = INFINITY;
   const int ti = type[i], tj = type[j];
   const TypePair &tp = pairs_[index(MIN(ti, tj), MAX(ti, tj))];
-  pair.effective_mass = meff;
-  pair.effective_radius = radi * radj / (radi + radj);
-  pair.effective_young = tp.young;
-  pair.effective_shear = tp.shear;
-  pair.friction = tp.friction;
+  pair = tp.material;
+  dc_pair_set_bodies(&pair, radi, mi, radj, mj);
   if (advance) return dc_law_evaluate(tp.law, &pair, &c, reinterpret_cast<dc_contact_state *>(state), &out, err);
   dc_contact_state copy;
   std::memcpy(&copy, state, sizeof(copy));
@@ -493,19 +513,22 @@ double PairDemContact::single(int i, int j, int, int, double rsq, double, double
 
 // ---- data files: the pair coefficients as pair_coeff words ------------------
 
-// The pair_coeff keywords of (i, j), i <= j, that recreate its settings:
-// E and nu on the diagonal (they belong to the atom type), e and mu where
-// the pair has its own. Printed with 17 digits, so that they read back
+// The pair_coeff keywords of (i, j), i <= j, that recreate its values:
+// an atom type's on the diagonal, then the pair's own, each in the table's
+// order, under LAMMPS's name. Numbers with 17 digits, so that they read back
 // exactly.
 std::string PairDemContact::coeff_words(int i, int j) const {
   std::string w;
-  const auto add = [&w](const char *key, double v) { w += fmt::format(" {} {:.17g}", key, v); };
-  if (i == j && !std::isnan(young_[i])) add("youngs_modulus", young_[i]);
-  if (i == j && !std::isnan(poisson_[i])) add("poisson_ratio", poisson_[i]);
-  if (pair_given_[index(i, j)]) {
-    if (restitution_[index(i, j)] != 0.0) add("restitution", restitution_[index(i, j)]);
-    add("friction", friction_[index(i, j)]);
-  }
+  const auto add = [&w](const dc_values &v, dc_scope scope) {
+    for (uint32_t k = 0; k < dc_parameter_count(); k++) {
+      if (lammps_scope(k) != scope || !((v.given >> k) & 1u)) continue;
+      const std::string key = demcontact::host::parameter_host_name(DC_HOST_LAMMPS, dc_parameter(k));
+      const char *choice = dc_parameter_choice_name(dc_parameter(k), uint32_t(v.value[k]));
+      w += choice ? fmt::format(" {} {}", key, choice) : fmt::format(" {} {:.17g}", key, v.value[k]);
+    }
+  };
+  if (i == j) add(body_[i], DC_SCOPE_BODY);
+  add(pair_values_[index(i, j)], DC_SCOPE_PAIR);
   return w;
 }
 
@@ -523,48 +546,23 @@ void PairDemContact::write_data_all(FILE *fp) {
 
 // ---- restart: the deck's settings, so that read_restart continues the run --
 
-void PairDemContact::write_restart_settings(FILE *fp) {
-  // a tangential model the deck did not name: -1 (the core's rule chooses)
-  const int ints[4] = {law_.normal_model, law_.separation, law_.tangential_named ? law_.tangential_model : -1,
-                       law_.integration};
-  const double reals[5] = {law_.normal_stiffness, law_.reference_speed, law_.tangential_stiffness,
-                           law_.tangential_damping_ratio, max_impact_speed_};
-  fwrite(ints, sizeof(int), 4, fp);
-  fwrite(reals, sizeof(double), 5, fp);
-}
+void PairDemContact::write_restart_settings(FILE *fp) { fwrite(&law_values_, sizeof(dc_values), 1, fp); }
 
 void PairDemContact::read_restart_settings(FILE *fp) {
-  int ints[4];
-  double reals[5];
-  if (comm->me == 0) {
-    utils::sfread(FLERR, ints, sizeof(int), 4, fp, nullptr, error);
-    utils::sfread(FLERR, reals, sizeof(double), 5, fp, nullptr, error);
-  }
-  MPI_Bcast(ints, 4, MPI_INT, 0, world);
-  MPI_Bcast(reals, 5, MPI_DOUBLE, 0, world);
-  law_.normal_model = ints[0];
-  law_.separation = ints[1];
-  law_.tangential_named = ints[2] >= 0;
-  law_.tangential_model = ints[2] >= 0 ? ints[2] : DC_TANGENTIAL_NONE;
-  law_.integration = ints[3];
-  law_.normal_stiffness = reals[0];
-  law_.reference_speed = reals[1];
-  law_.tangential_stiffness = reals[2];
-  law_.tangential_damping_ratio = reals[3];
-  max_impact_speed_ = reals[4];
+  if (comm->me == 0) utils::sfread(FLERR, &law_values_, sizeof(dc_values), 1, fp, nullptr, error);
+  MPI_Bcast(&law_values_, sizeof(dc_values), MPI_BYTE, 0, world);
+  max_impact_speed_ = demcontact_lammps::value_or_default(law_values_, DC_PARAMETER_MAX_IMPACT_SPEED);
+  free_laws();
 }
 
 void PairDemContact::write_restart(FILE *fp) {
   write_restart_settings(fp);
   const int n = atom->ntypes;
-  fwrite(&young_[1], sizeof(double), n, fp);
-  fwrite(&poisson_[1], sizeof(double), n, fp);
+  fwrite(&body_[1], sizeof(dc_values), n, fp);
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      const double v[3] = {restitution_[index(i, j)], friction_[index(i, j)],
-                           static_cast<double>(pair_given_[index(i, j)])};
-      fwrite(v, sizeof(double), 3, fp);
+      fwrite(&pair_values_[index(i, j)], sizeof(dc_values), 1, fp);
     }
 }
 
@@ -573,23 +571,17 @@ void PairDemContact::read_restart(FILE *fp) {
   allocate();
   grow(atom->ntypes);
   const int n = atom->ntypes;
-  if (comm->me == 0) {
-    utils::sfread(FLERR, &young_[1], sizeof(double), n, fp, nullptr, error);
-    utils::sfread(FLERR, &poisson_[1], sizeof(double), n, fp, nullptr, error);
-  }
-  MPI_Bcast(&young_[1], n, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&poisson_[1], n, MPI_DOUBLE, 0, world);
+  if (comm->me == 0) utils::sfread(FLERR, &body_[1], sizeof(dc_values), n, fp, nullptr, error);
+  MPI_Bcast(&body_[1], n * static_cast<int>(sizeof(dc_values)), MPI_BYTE, 0, world);
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) {
-      double v[3];
+      dc_values v;
       if (comm->me == 0) {
         utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-        utils::sfread(FLERR, v, sizeof(double), 3, fp, nullptr, error);
+        utils::sfread(FLERR, &v, sizeof(dc_values), 1, fp, nullptr, error);
       }
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      MPI_Bcast(v, 3, MPI_DOUBLE, 0, world);
-      restitution_[index(i, j)] = restitution_[index(j, i)] = v[0];
-      friction_[index(i, j)] = friction_[index(j, i)] = v[1];
-      pair_given_[index(i, j)] = pair_given_[index(j, i)] = v[2] != 0.0;
+      MPI_Bcast(&v, sizeof(dc_values), MPI_BYTE, 0, world);
+      pair_values_[index(i, j)] = pair_values_[index(j, i)] = v;
     }
 }

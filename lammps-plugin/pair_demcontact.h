@@ -48,21 +48,18 @@ class PairDemContact : public PairGranHookeHistory {
   void end_of_run();
 
  private:
-  // global law settings (pair_style keywords)
-  demcontact::host::Settings law_;
+  // The deck's values, by the core's parameter table: the law's
+  // (pair_style keywords), each atom type's (1..ntypes; pair_coeff I I
+  // keywords of body scope) and each type pair's own (pair_coeff I J
+  // keywords of pair scope; index(i, j) and index(j, i) alike).
+  dc_values law_values_;
   double max_impact_speed_;
-
-  // per type (1..ntypes): material
-  std::vector<double> young_, poisson_;
-  // per type pair: requested restitution and friction (0 = mixed from the diagonal)
-  std::vector<double> restitution_, friction_;
-  std::vector<char> pair_given_;
+  std::vector<dc_values> body_;
+  std::vector<dc_values> pair_values_;
 
   struct TypePair {
     dc_law *law;
-    double young;     // E*
-    double shear;     // G*
-    double friction;  // mu
+    dc_pair material;  // E*, G*, mu (dc_pair_from_values); m* and R* per contact
   };
   std::vector<TypePair> pairs_;
 
@@ -88,6 +85,7 @@ class PairDemContact : public PairGranHookeHistory {
   void grow(int ntypes);
   void free_laws();
   void build_law(int i, int j);
+  dc_values pair_law_values(int i, int j) const;
   void check_timestep();
   void report(int i, int j, const dc_pair &pair, const dc_contact &contact, const char *message);
   dc_status evaluate(int i, int j, const double d[3], double rsq, double *state, bool advance, dc_force &out,
