@@ -366,12 +366,12 @@ fn bad_keywords_stop_with_messages_naming_them() {
         (
             "style",
             "demcontact law foo",
-            "law foo is not one of 'linear', 'hertz', 'tsuji'",
+            "law = \"foo\" is invalid: allowed names linear, hertz, tsuji",
         ),
         (
             "style",
             "demcontact separation sideways",
-            "separation sideways is not one of",
+            "separation = \"sideways\" is invalid: allowed names overlap, force",
         ),
         (
             "style",

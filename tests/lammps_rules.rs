@@ -178,3 +178,189 @@ fn messages_speak_the_decks_units() {
         assert!(!line.contains(unit), "an LJ deck told {unit:?}: {line}");
     }
 }
+
+// ---- every parameter of the core's table, in the command of its scope ----
+
+use demcontact::parameter::{self as table, Choices, Host as Names, Parameter, Quantity, Scope, Values};
+
+/// Where LAMMPS takes a parameter of `scope` (docs/lammps.md, "Deck syntax").
+fn command_of(scope: Scope) -> &'static str {
+    match scope {
+        Scope::Law => "pair_style demcontact",
+        Scope::Pair => "pair_coeff I J",
+        Scope::Body => "pair_coeff I I",
+    }
+}
+
+/// A value of `p` within its row's range, of a size that keeps the test
+/// deck's contacts stable at its time step (d = 1 cm, 2500 kg/m^3, 1 us).
+fn sample(p: Parameter) -> f64 {
+    let info = p.info();
+    let range = info.range;
+    let pick = match info.quantity {
+        Quantity::Name => 0.0,
+        Quantity::Stiffness => 1000.0,
+        Quantity::Speed => 1.0,
+        Quantity::Pressure => 5e6,
+        Quantity::Time => 1e-3,
+        Quantity::Number | Quantity::DampingCoefficient => [0.5, 1.0, 0.1]
+            .into_iter()
+            .find(|x| range.contains(*x))
+            .unwrap_or(range.low),
+    };
+    assert!(
+        info.quantity == Quantity::Name || range.contains(pick),
+        "{} = {pick} outside its range",
+        info.name
+    );
+    pick
+}
+
+/// `p` as a deck word pair: LAMMPS's name and the value (a choice's name).
+fn word(p: Parameter, values: &Values) -> String {
+    let info = p.info();
+    let x = values.get(p).unwrap();
+    let value = if info.choices == Choices::None {
+        format!("{x}")
+    } else {
+        table::choices(info.choices)[x as usize].to_string()
+    };
+    format!("{} {value}", info.host_name(Names::Lammps).unwrap())
+}
+
+/// A composition that reads `p` (normal and tangential model by the core's
+/// registries) with every parameter it requires given: the value set of a
+/// deck that must run, or None if every composition that reads `p` needs a
+/// parameter LAMMPS does not name.
+fn values_reading(p: Parameter) -> Option<Values> {
+    let normals = table::choices(Choices::NormalModel).len();
+    let tangentials = table::choices(Choices::TangentialModel).len();
+    for n in 0..normals {
+        'composition: for t in 0..tangentials {
+            let mut v = Values::new();
+            v.set(table::id::NORMAL_MODEL, n as f64);
+            v.set(table::id::TANGENTIAL_MODEL, t as f64);
+            if !v.has(p) {
+                v.set(p, sample(p));
+            }
+            // every parameter the composition requires, until none is missing
+            loop {
+                let Ok(c) = table::composition(&v) else {
+                    continue 'composition;
+                };
+                let missing: Vec<Parameter> = Parameter::all()
+                    .filter(|q| !v.has(*q) && table::need(&v, &c, *q) == table::Need::Required)
+                    .collect();
+                if missing.is_empty() {
+                    if table::need(&v, &c, p) == table::Need::Unused {
+                        continue 'composition;
+                    }
+                    return Some(v);
+                }
+                for q in missing {
+                    if q.info().host_name(Names::Lammps).is_none() {
+                        continue 'composition;
+                    }
+                    v.set(q, sample(q));
+                }
+            }
+        }
+    }
+    None
+}
+
+/// A deck of two atom types: two spheres (one of each) colliding head-on and
+/// resting on a floor of fix wall/gran/demcontact, with `values` as words of
+/// their scope's commands (the wall fix takes them all), and `misplaced`
+/// added to `misplaced_in` ("pair_style" or "pair_coeff"). Runs 300 steps;
+/// RESULT: sphere 1's vx (0.1 m/s before the contact).
+fn table_deck(tag: &str, values: &Values, misplaced: Option<(&str, String)>) -> (bool, String) {
+    let words = |scope: Scope| -> String {
+        values
+            .given()
+            .filter(|p| p.info().scope == scope)
+            .map(|p| word(p, values))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let (law, pair, body) = (words(Scope::Law), words(Scope::Pair), words(Scope::Body));
+    let (mut style_extra, mut coeff_extra) = (String::new(), String::new());
+    match misplaced {
+        Some(("pair_style", w)) => style_extra = w,
+        Some((_, w)) => coeff_extra = w,
+        None => {}
+    }
+    let dir = scratch(tag);
+    let deck = format!(
+        "include ${{register}}\nunits si\natom_style sphere\natom_modify map array\nboundary f f f\nnewton off\n\
+         comm_modify vel yes\nregion box block -0.05 0.05 -0.05 0.05 -0.01 0.05 units box\ncreate_box 2 box\n\
+         neighbor 0.002 bin\nneigh_modify delay 0\n\
+         pair_style demcontact {law} {style_extra}\n\
+         pair_coeff 1 1 {body} {pair} {coeff_extra}\npair_coeff 2 2 {body} {pair}\npair_coeff 1 2 {pair}\n\
+         timestep 1e-6\n\
+         create_atoms 1 single -0.00501 0 0.0049 units box\ncreate_atoms 2 single 0.00501 0 0.0049 units box\n\
+         set group all diameter 0.01 density 2500\nvelocity all set 0 0 0 units box\nset atom 1 vx 0.1\n\
+         set atom 2 vx -0.1\n\
+         fix floor all wall/gran/demcontact {law} {pair} {body} zplane 0.0 NULL\n\
+         fix integr all nve/sphere\nrun 300\nvariable vx equal vx[1]\nprint \"RESULT vx $(v_vx:%.17g)\"\n"
+    );
+    std::fs::write(dir.join("table.in"), &deck).unwrap();
+    let out = run_deck(Host::Launcher, &dir, dir.join("table.in").to_str().unwrap(), &[]);
+    let t = format!("{deck}\n{}", text(&dir, &out));
+    let _ = std::fs::remove_dir_all(&dir);
+    (out.status.success() && !text_has_error(&t), t)
+}
+
+fn text_has_error(t: &str) -> bool {
+    t.lines().any(|l| l.contains("ERROR"))
+}
+
+/// Every parameter the core's table names for LAMMPS is a keyword of the
+/// command of its scope (pair_style for the law's, pair_coeff for a type
+/// pair's and an atom type's, and the wall fix for all), with no list of
+/// keywords in the shim: a deck that gives it, in a composition that reads
+/// it with all the composition requires, runs and its contacts act; given
+/// to a command of another scope it is refused, naming it and where it
+/// belongs. The table is the core's (`demcontact::parameter::TABLE`), so a
+/// row added there is checked here too.
+#[test]
+fn every_table_parameter_is_a_keyword_of_its_scopes_command() {
+    let mut checked = Vec::new();
+    for p in Parameter::all() {
+        let info = p.info();
+        let Some(key) = info.host_name(Names::Lammps) else {
+            continue;
+        };
+        let v = values_reading(p).unwrap_or_else(|| panic!("no composition reads {key} with LAMMPS's names only"));
+        // accepted in its own command
+        let (ok, t) = table_deck(&format!("ok-{key}"), &v, None);
+        assert!(ok, "{key} in {} refused:\n{t}", command_of(info.scope));
+        let vx = result(&t)["vx"];
+        assert!(vx < 0.1, "{key}: no contact force acted (vx = {vx}):\n{t}");
+        // refused in the other command, naming it and its own
+        let misplaced = word(p, &v);
+        let wrong = if info.scope == Scope::Law {
+            "pair_coeff"
+        } else {
+            "pair_style"
+        };
+        let (ok, t) = table_deck(&format!("wrong-{key}"), &v, Some((wrong, misplaced)));
+        assert!(!ok, "{key} accepted in {wrong}:\n{t}");
+        let line = t.lines().find(|l| l.contains("ERROR")).unwrap_or("");
+        assert!(
+            line.contains(&format!(
+                "unknown {}keyword {key} ",
+                if wrong == "pair_coeff" { "pair_coeff " } else { "" }
+            )) && line.contains(&format!("{key} is a keyword of {}", command_of(info.scope))),
+            "{key} in {wrong}: {line}"
+        );
+        checked.push(key);
+    }
+    // every LAMMPS name of the table was checked (13 rows today)
+    let named = table::TABLE
+        .iter()
+        .filter(|r| r.host_name(Names::Lammps).is_some())
+        .count();
+    assert_eq!(checked.len(), named, "{checked:?}");
+    assert!(named >= 13, "{checked:?}");
+}
