@@ -252,17 +252,22 @@ fn values_reading(p: Parameter) -> Option<Values> {
                     .filter(|q| !v.has(*q) && table::need(&v, &c, *q) == table::Need::Required)
                     .collect();
                 if missing.is_empty() {
-                    if table::need(&v, &c, p) == table::Need::Unused {
+                    // a name (the model, the criterion) is read by every law
+                    let named = p.info().choices != Choices::None;
+                    if !named && table::need(&v, &c, p) == table::Need::Unused {
                         continue 'composition;
                     }
                     return Some(v);
                 }
-                for q in missing {
-                    if q.info().host_name(Names::Lammps).is_none() {
-                        continue 'composition;
-                    }
-                    v.set(q, sample(q));
-                }
+                // one at a time, in table order: a given one may satisfy
+                // the others (alternatives such as a restitution or a damping)
+                match missing
+                    .into_iter()
+                    .find(|q| q.info().host_name(Names::Lammps).is_some())
+                {
+                    Some(q) => v.set(q, sample(q)),
+                    None => continue 'composition,
+                };
             }
         }
     }
@@ -363,4 +368,64 @@ fn every_table_parameter_is_a_keyword_of_its_scopes_command() {
         .count();
     assert_eq!(checked.len(), named, "{checked:?}");
     assert!(named >= 13, "{checked:?}");
+}
+
+/// A pair's own E* given on `pair_coeff I J` (the table's
+/// `effective_modulus`, a pair-scope row) sets that pair's Hertz spring:
+/// two spheres of types 1 and 2 at rest at overlap delta push each other with
+/// F = 4/3 E* sqrt(R*) delta^(3/2) (docs/physics.md, "A pair's own E* and
+/// G*") with the given E* = 549, not with the mix of the two types' E and
+/// nu (183 here, a force 3 times smaller). `run 0` computes the force once
+/// (the setup pass; elastic law, e = 1: no dashpot). Tolerance: the force
+/// is a few roundings of the same formula, 1e-12 relative.
+#[test]
+fn a_pairs_own_effective_modulus_sets_its_hertz_force() {
+    let (r1, r2, delta) = (0.005_f64, 0.004_f64, 1e-4_f64);
+    let (e1, e2, nu) = (1000.0_f64, 200.0_f64, 0.3_f64);
+    let force = |coeff_12: &str, tag: &str| -> f64 {
+        let dir = scratch(tag);
+        let gap = r1 + r2 - delta;
+        let deck = format!(
+            "include ${{register}}\nunits si\natom_style sphere\natom_modify map array\nboundary f f f\n\
+             newton off\ncomm_modify vel yes\nregion box block -0.05 0.05 -0.05 0.05 -0.05 0.05 units box\n\
+             create_box 2 box\nneighbor 0.002 bin\npair_style demcontact law hertz\n\
+             pair_coeff 1 1 youngs_modulus {e1} poisson_ratio {nu} restitution 1\n\
+             pair_coeff 2 2 youngs_modulus {e2} poisson_ratio {nu} restitution 1\n\
+             pair_coeff 1 2 {coeff_12}\ntimestep 1e-6\n\
+             create_atoms 1 single 0 0 0 units box\ncreate_atoms 2 single {gap:.17e} 0 0 units box\n\
+             set atom 1 diameter {} density 2500\nset atom 2 diameter {} density 2500\n\
+             fix integr all nve/sphere\nrun 0\nvariable f equal fx[1]\nvariable d equal x[2]-x[1]\n\
+             print \"RESULT f $(v_f:%.17g) d $(v_d:%.17g)\"\n",
+            2.0 * r1,
+            2.0 * r2
+        );
+        std::fs::write(dir.join("estar.in"), &deck).unwrap();
+        let out = run_deck(Host::Launcher, &dir, dir.join("estar.in").to_str().unwrap(), &[]);
+        let t = text(&dir, &out);
+        let _ = std::fs::remove_dir_all(&dir);
+        assert!(out.status.success() && !text_has_error(&t), "{deck}\n{t}");
+        let r = result(&t);
+        // the overlap LAMMPS has (the position as read back)
+        let d = r1 + r2 - r["d"];
+        assert!((d / delta - 1.0).abs() < 1e-9, "overlap {d}");
+        // the force on atom 1 (at x = 0, atom 2 at +x): pushed to -x
+        -r["f"] / d.powf(1.5)
+    };
+    let radius = r1 * r2 / (r1 + r2);
+    let hertz = |estar: f64| 4.0 / 3.0 * estar * radius.sqrt();
+    let own = force("effective_modulus 549 restitution 1", "estar-own");
+    assert!(
+        (own / hertz(549.0) - 1.0).abs() < 1e-12,
+        "F/delta^1.5 = {own}, Hertz with E* = 549: {}",
+        hertz(549.0)
+    );
+    // without it the pair mixes the types' E and nu
+    let mixed_estar = 1.0 / ((1.0 - nu * nu) / e1 + (1.0 - nu * nu) / e2);
+    let mixed = force("restitution 1", "estar-mixed");
+    assert!(
+        (mixed / hertz(mixed_estar) - 1.0).abs() < 1e-12,
+        "F/delta^1.5 = {mixed}, Hertz with the mixed E* = {mixed_estar}: {}",
+        hertz(mixed_estar)
+    );
+    assert!(own / mixed > 2.5, "{own} against {mixed}");
 }
