@@ -144,6 +144,36 @@ def like_gstar(e, nu):
     return e / (2.0 * (1.0 + nu)) / (2.0 * (2.0 - nu))
 
 
+def mixed_estar(e_i, nu_i, e_j, nu_j):
+    """E* of two bodies (docs/physics.md, "Convention"): 1/E* = (1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j."""
+    return 1.0 / ((1.0 - nu_i * nu_i) / e_i + (1.0 - nu_j * nu_j) / e_j)
+
+
+def mixed_gstar(e_i, nu_i, e_j, nu_j):
+    """G* of two bodies (docs/physics.md): 1/G* = (2 - nu_i)/G_i + (2 - nu_j)/G_j, G = E/(2 (1 + nu))."""
+    return 1.0 / ((2.0 - nu_i) * 2.0 * (1.0 + nu_i) / e_i + (2.0 - nu_j) * 2.0 * (1.0 + nu_j) / e_j)
+
+
+def own_moduli(law, e_i, nu_i, e_j, nu_j, mindlin):
+    """A type pair's own E* and G* where the two types' E and nu (each
+    type's last pair_coeff) mix to other values than the E and nu of the
+    pair's own LAMMPS coefficients (`pair_coeff 1 *` gives the 1-2 pair
+    type 1's): the table's pair rows effective_modulus and
+    effective_shear_modulus (G* only for a Mindlin spring) set in
+    law.coeffs; returns the notes."""
+    e_own, nu_own = law.coeffs["youngs_modulus"], law.coeffs["poisson_ratio"]
+    notes = []
+    for key, own, mixed, what, read in (
+            ("effective_modulus", like_estar(e_own, nu_own), mixed_estar(e_i, nu_i, e_j, nu_j), "E*", True),
+            ("effective_shear_modulus", like_gstar(e_own, nu_own), mixed_gstar(e_i, nu_i, e_j, nu_j), "G*",
+             mindlin)):
+        if read and abs(own / mixed - 1.0) > 1e-9:
+            law.coeffs[key] = own
+            notes.append(f"{key} {fmt(own)}: LAMMPS's pair coefficients' {what} (the two types' E and nu mix "
+                         f"to {fmt(mixed)})")
+    return notes
+
+
 def material_for(estar, gstar, nu_range=(0.0, 0.5)):
     """(E, nu, G* achieved) of one material whose like pair has E* and, as
     nearly as nu in nu_range allows, G*: G*/E* = (1 - nu) / (2 (2 - nu))."""

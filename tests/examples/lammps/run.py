@@ -499,7 +499,8 @@ def settings_words(s):
 
 
 def coeff_words(c):
-    return " ".join(f"{k} {fmt(c[k])}" for k in ("youngs_modulus", "poisson_ratio", "restitution", "friction") if k in c)
+    return " ".join(f"{k} {fmt(c[k])}" for k in ("youngs_modulus", "poisson_ratio", "restitution", "friction",
+                                                 "effective_modulus", "effective_shear_modulus") if k in c)
 
 
 def differs(a, b):
@@ -585,13 +586,17 @@ def convert_pair(cmds, expanded, n, ex, core, conv):
     for ci, (i, j), law, _ in per_pair:
         for t in (i, j):
             types[t] = (law.coeffs["youngs_modulus"], law.coeffs["poisson_ratio"])
+    # A pair whose types' E and nu mix to another E* (or G*) than LAMMPS's
+    # coefficients of that pair give (`pair_coeff 1 *` gives the 1-2 pair
+    # type 1's) gets its own: the table's pair rows effective_modulus and
+    # effective_shear_modulus (docs/physics.md, "A pair's own E* and G*").
+    mindlin = settings.get("tangential") == "mindlin"
     for ci, (i, j), law, _ in per_pair:
+        if law.settings["law"] == "linear":
+            continue
         (ei, ni), (ej, nj) = types[i], types[j]
-        mixed = 1.0 / ((1 - ni * ni) / ei + (1 - nj * nj) / ej)
-        own = convert.like_estar(law.coeffs["youngs_modulus"], law.coeffs["poisson_ratio"])
-        if differs(mixed, own) and law.settings["law"] != "linear":
-            conv["notes"].append(f"pair {i} {j}: E* = {fmt(mixed)} from the two types' E and nu (LAMMPS's pair "
-                                 f"coefficients: {fmt(own)})")
+        for note in convert.own_moduli(law, ei, ni, ej, nj, mindlin):
+            conv["notes"].append(f"pair {i} {j}: {note}")
     head = "pair_style hybrid demcontact " if hybrid else "pair_style demcontact "
     conv["replace"][si] = head + settings_words(settings)
     conv["demcontact"][si] = conv["replace"][si]
