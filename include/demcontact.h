@@ -259,6 +259,8 @@ typedef int32_t dc_parameter;
 #define DC_PARAMETER_MAX_IMPACT_SPEED 14        /* [m/s], the time-step check  */
 #define DC_PARAMETER_YOUNG 15                   /* a body's E [Pa]             */
 #define DC_PARAMETER_POISSON 16                 /* a body's nu, (-1, 0.5]      */
+#define DC_PARAMETER_EFFECTIVE_MODULUS 17       /* a pair's own E* [Pa]        */
+#define DC_PARAMETER_EFFECTIVE_SHEAR_MODULUS 18 /* a pair's own G* [Pa]        */
 
 typedef int32_t dc_quantity; /* what a parameter measures (its unit)        */
 #define DC_QUANTITY_NAME 0   /* one of a list of names (value: its index)   */
@@ -392,8 +394,11 @@ dc_status dc_pair_check(const dc_law *law, const dc_pair *pair, dc_error *err);
 /* The material part of law's pairs (E*, G* where the law reads them, mu
    the law's friction, 0 if its values gave none) from two bodies' values
    (DC_PARAMETER_YOUNG, _POISSON: required where the law reads them, else
-   ignored); effective_mass and effective_radius are NaN: a contact's, set
-   with dc_pair_set_bodies. An error names the body in err->body. */
+   ignored). E* and G* are the law's DC_PARAMETER_EFFECTIVE_MODULUS and
+   _EFFECTIVE_SHEAR_MODULUS where its values gave them, else mixed from the
+   bodies' E and nu (which are then not read where nothing mixes them).
+   effective_mass and effective_radius are NaN: a contact's, set with
+   dc_pair_set_bodies. An error names the body in err->body. */
 dc_status dc_pair_from_values(const dc_law *law, const dc_values *body_i, const dc_values *body_j, dc_pair *pair,
                               dc_error *err);
 /* A contact's R* and m* into pair: R* = R_i R_j / (R_i + R_j) and

@@ -869,6 +869,10 @@ pub struct Law {
     /// The friction coefficient of the law's values (a law from a pair's
     /// values; `None` from a [`LawConfig`], whose pairs carry it).
     friction: Option<f64>,
+    /// The pair's own E* and G* where its values gave them and the law
+    /// reads them ([`Law::pair`]: instead of the bodies' mix).
+    effective_modulus: Option<f64>,
+    effective_shear_modulus: Option<f64>,
 }
 
 impl Law {
@@ -900,6 +904,8 @@ impl Law {
                 .unwrap_or_else(|| crate::parameter::default_value(id::MAX_IMPACT_SPEED)),
         )?;
         law.friction = values.get(id::FRICTION);
+        law.effective_modulus = r.value(id::EFFECTIVE_MODULUS);
+        law.effective_shear_modulus = r.value(id::EFFECTIVE_SHEAR_MODULUS);
         Ok(law)
     }
 
@@ -993,6 +999,8 @@ impl Law {
             separation: c.separation,
             max_impact_speed,
             friction: None,
+            effective_modulus: None,
+            effective_shear_modulus: None,
         })
     }
 
@@ -1010,28 +1018,47 @@ impl Law {
 
     /// The material part of this law's pairs (E*, G*, μ) from two bodies'
     /// values (E, ν: checked where the law reads them, `crate::parameter::
-    /// resolve_body`) and the law's friction; m* and R* are a contact's
+    /// resolve_body`) and the law's values: the friction, and the pair's own
+    /// E* and G* where they were given, which replace the bodies' mix
+    /// (docs/physics.md, "Convention"; the bodies' E and ν are then not
+    /// read where nothing else mixes them). m* and R* are a contact's
     /// ([`Pair::set_bodies`]). An error names the body (0 for i, 1 for j).
     pub fn pair(&self, bodies: [&Values; 2]) -> std::result::Result<Pair, (usize, Error)> {
         let c = self.composition();
+        let mut own = Values::new();
+        for (p, x) in [
+            (id::EFFECTIVE_MODULUS, self.effective_modulus),
+            (id::EFFECTIVE_SHEAR_MODULUS, self.effective_shear_modulus),
+        ] {
+            if let Some(x) = x {
+                own.set(p, x);
+            }
+        }
         let mut young = [0.0; 2];
         let mut poisson = [0.0; 2];
         for (k, b) in bodies.iter().enumerate() {
-            let v = crate::parameter::resolve_body(b, &c).map_err(|e| (k, Error::from(e)))?;
+            let v = crate::parameter::resolve_body(b, &own, &c).map_err(|e| (k, Error::from(e)))?;
             young[k] = v.get(id::YOUNG).unwrap_or(0.0);
             poisson[k] = v.get(id::POISSON).unwrap_or(0.0);
         }
-        let elastic = crate::parameter::reads(&c).any(|r| r.parameter == id::YOUNG);
-        let pair = Pair::of_materials(young, poisson, self.friction.unwrap_or(0.0), elastic);
-        if elastic && !(pair.effective_young.is_finite() && pair.effective_young > 0.0) {
-            return Err((
-                0,
-                Error::invalid(
-                    "effective_young",
-                    pair.effective_young,
-                    "(0, inf): E* of the two bodies' E and nu",
-                ),
-            ));
+        let reads = |p| crate::parameter::reads(&c).any(|r| r.parameter == p);
+        // bodies whose E and ν are not read mix to E* = G* = 0 (not read)
+        let mut pair = Pair::of_materials(young, poisson, self.friction.unwrap_or(0.0), reads(id::YOUNG));
+        for (p, field) in [
+            (id::EFFECTIVE_MODULUS, &mut pair.effective_young),
+            (id::EFFECTIVE_SHEAR_MODULUS, &mut pair.effective_shear),
+        ] {
+            if !reads(p) {
+                continue;
+            }
+            if let Some(x) = own.get(p) {
+                *field = x;
+            } else if !(field.is_finite() && *field > 0.0) {
+                return Err((
+                    0,
+                    Error::invalid(p.name(), *field, "(0, inf): the mix of the two bodies' E and nu"),
+                ));
+            }
         }
         Ok(pair)
     }

@@ -53,9 +53,11 @@ impl TangentialKind {
         const MINDLIN: &[Read] = &[
             Read::optional(id::FRICTION),
             Read::optional(id::TANGENTIAL_DAMPING_RATIO),
-            // G* from the bodies' E and ν
-            Read::always(id::YOUNG),
-            Read::always(id::POISSON),
+            // G* of k_t = 8 G* a: the pair's own, or mixed from the bodies'
+            // E and ν (docs/physics.md, "Convention")
+            Read::optional(id::EFFECTIVE_SHEAR_MODULUS),
+            Read::always(id::YOUNG).unless(id::EFFECTIVE_SHEAR_MODULUS),
+            Read::always(id::POISSON).unless(id::EFFECTIVE_SHEAR_MODULUS),
         ];
         match self {
             TangentialKind::None => &[],

@@ -37,8 +37,11 @@ pub const INFO: ModelInfo = ModelInfo {
     first_order_restitution: None,
     published_restitution: &[],
     reads: &[
-        Read::always(id::YOUNG),
-        Read::always(id::POISSON),
+        // E* of the Hertz spring: the pair's own, or mixed from the bodies'
+        // E and ν (docs/physics.md, "Convention")
+        Read::optional(id::EFFECTIVE_MODULUS),
+        Read::always(id::YOUNG).unless(id::EFFECTIVE_MODULUS),
+        Read::always(id::POISSON).unless(id::EFFECTIVE_MODULUS),
         // the normalised damping b refers to an impact speed
         Read::damped(id::REFERENCE_SPEED),
         Read::one_of(id::DAMPING_COEFFICIENT, &[id::RESTITUTION, id::NORMALISED_DAMPING]),

@@ -36,7 +36,13 @@ pub const INFO: ModelInfo = ModelInfo {
     damping_speed_exponent: 0.0,
     first_order_restitution: None,
     published_restitution: &[],
-    reads: &[Read::always(id::YOUNG), Read::always(id::POISSON)],
+    reads: &[
+        // E* of the Hertz spring: the pair's own, or mixed from the bodies'
+        // E and ν (docs/physics.md, "Convention")
+        Read::optional(id::EFFECTIVE_MODULUS),
+        Read::always(id::YOUNG).unless(id::EFFECTIVE_MODULUS),
+        Read::always(id::POISSON).unless(id::EFFECTIVE_MODULUS),
+    ],
     // [overlap, force]: e0 = 5/(4α²) = 1.25e-12 at α = 1e6 (docs/physics.md,
     // "The overdamped limit").
     max_damping: [1e6, 1e6],

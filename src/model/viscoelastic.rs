@@ -63,8 +63,11 @@ pub const INFO: ModelInfo = ModelInfo {
     first_order_restitution: Some(1.153_448_858_095_288),
     published_restitution: PUBLISHED,
     reads: &[
-        Read::always(id::YOUNG),
-        Read::always(id::POISSON),
+        // E* of the Hertz spring: the pair's own, or mixed from the bodies'
+        // E and ν (docs/physics.md, "Convention")
+        Read::optional(id::EFFECTIVE_MODULUS),
+        Read::always(id::YOUNG).unless(id::EFFECTIVE_MODULUS),
+        Read::always(id::POISSON).unless(id::EFFECTIVE_MODULUS),
         // the normalised damping d refers to an impact speed
         Read::damped(id::REFERENCE_SPEED),
         Read::one_of(id::DAMPING_COEFFICIENT, &[id::RESTITUTION, id::NORMALISED_DAMPING]),

@@ -214,12 +214,19 @@ fn damping_given(values: &Values) -> DampingGiven {
     }
 }
 
+/// The reads of `p` by composition `c` that apply to `values`: those whose
+/// replacement ([`Read::unless`]) is not given.
+fn reads_of<'v>(values: &'v Values, c: &Composition, p: Parameter) -> impl Iterator<Item = &'static Read> + 'v {
+    reads(c).filter(move |r| r.parameter == p && !r.unless.is_some_and(|u| values.has(u)))
+}
+
 /// How the composition chosen by `values` reads `p` (`dc_law_needs`):
-/// the strongest need over its reads.
+/// the strongest need over its reads (a read whose replacement is given
+/// does not count: a body's E for a pair whose E* is given).
 pub fn need(values: &Values, c: &Composition, p: Parameter) -> Need {
     let damping = damping_given(values);
     let mut need = Need::Unused;
-    for r in reads(c).filter(|r| r.parameter == p) {
+    for r in reads_of(values, c, p) {
         let n = match r.when {
             When::Always => Need::Required,
             When::Optional => Need::Optional,
@@ -318,17 +325,38 @@ pub fn resolve(values: &Values, scopes: &[Scope]) -> Result<Resolved, RuleError>
     })
 }
 
-/// A body's values checked for a law of composition `c`: each body
+/// A body's values checked for a law of composition `c` whose pair of
+/// materials gives `pair` (the law's values of [`Scope::Pair`]): each body
 /// parameter the composition reads must be given (a Young's modulus for a
-/// Hertz spring or a Mindlin tangential spring) and within its range; one it
-/// does not read is ignored (a host's material may carry constants that
-/// other laws read). Returns the values read.
-pub fn resolve_body(body: &Values, c: &Composition) -> Result<Values, RuleError> {
+/// Hertz spring or a Mindlin tangential spring, unless the pair gives the
+/// E* and G* it would mix into) and within its range; one it does not read
+/// is ignored (a host's material may carry constants that other laws read).
+/// Returns the values read.
+pub fn resolve_body(body: &Values, pair: &Values, c: &Composition) -> Result<Values, RuleError> {
     check_ranges(body, &[Scope::Body])?;
+    // what the reads see: the body's own values and the pair's
+    let mut seen = Values::new();
+    for p in body.given().filter(|p| p.info().scope == Scope::Body) {
+        seen.set(p, body.value[p.index()]);
+    }
+    for p in pair.given().filter(|p| p.info().scope == Scope::Pair) {
+        seen.set(p, pair.value[p.index()]);
+    }
     let mut out = Values::new();
     for p in Parameter::all().filter(|p| p.info().scope == Scope::Body) {
-        match (need(body, c, p), body.get(p)) {
-            (Need::Required, None) => return Err(c.on(RuleError::new(p, Rule::Missing, f64::NAN))),
+        match (need(&seen, c, p), body.get(p)) {
+            (Need::Required, None) => {
+                let mut e = c.on(RuleError::new(p, Rule::Missing, f64::NAN));
+                // the one replacement that would make it unneeded, for
+                // "needs E (or E*)"
+                let mut required = reads_of(&seen, c, p).filter(|r| r.when == When::Always);
+                if let (Some(r), None) = (required.next(), required.next()) {
+                    if let Some(u) = r.unless {
+                        e = e.with_other(u);
+                    }
+                }
+                return Err(e);
+            }
             (Need::Unused, _) => {}
             (_, Some(x)) => {
                 out.set(p, x);

@@ -422,7 +422,21 @@ table! {
     POISSON = 16, DC_PARAMETER_POISSON => number(
         "poisson", "the Poisson's ratio", Quantity::Number, BODY, Range::POISSON, Fallback::None, "NU",
         [Some("poissonsRatio"), Some("poisson"), Some("poisson_ratio")]);
+    /// A pair's own E*, instead of the mix of its bodies' E and ν.
+    EFFECTIVE_MODULUS = 17, DC_PARAMETER_EFFECTIVE_MODULUS => number(
+        "effective_modulus", "the pair's effective (contact) Young's modulus E* of the Hertz spring, given instead of the mix of the two bodies' E and nu",
+        Quantity::Pressure, PAIR, Range::POSITIVE, Fallback::Rule(MIXED), "ESTAR",
+        [Some("effectiveModulus"), Some("effectiveModulus"), Some("effective_modulus")]);
+    /// A pair's own G*, instead of the mix of its bodies' E and ν.
+    EFFECTIVE_SHEAR_MODULUS = 18, DC_PARAMETER_EFFECTIVE_SHEAR_MODULUS => number(
+        "effective_shear_modulus", "the pair's effective shear modulus G* of the Mindlin tangential spring, given instead of the mix of the two bodies' E and nu",
+        Quantity::Pressure, PAIR, Range::POSITIVE, Fallback::Rule(MIXED), "GSTAR",
+        [Some("effectiveShearModulus"), Some("effectiveShearModulus"), Some("effective_shear_modulus")]);
 }
+
+/// The default of E* and G*: their mixing rules (docs/physics.md,
+/// "Convention"), applied by `crate::Law::pair`.
+const MIXED: &str = "mixed from the two bodies' E and nu";
 
 /// How many parameters a [`Values`] set can hold (the C ABI's
 /// `DC_VALUES_CAPACITY`; the table is checked against it).
@@ -502,14 +516,17 @@ pub enum When {
 }
 
 /// One parameter a part of a law reads, and how; with the parameters it
-/// excludes (refused together with it when they are given and not 0) and
-/// one it requires.
+/// excludes (refused together with it when they are given and not 0), one
+/// it requires, and one that replaces it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Read {
     pub parameter: Parameter,
     pub when: When,
     pub excludes: &'static [Parameter],
     pub requires: Option<Parameter>,
+    /// Not read when this one is given: it replaces what `parameter` would
+    /// give (a pair's E* replaces the mix of its bodies' E and ν).
+    pub unless: Option<Parameter>,
 }
 
 impl Read {
@@ -519,6 +536,7 @@ impl Read {
             when: When::Always,
             excludes: &[],
             requires: None,
+            unless: None,
         }
     }
     pub const fn optional(parameter: Parameter) -> Read {
@@ -527,6 +545,7 @@ impl Read {
             when: When::Optional,
             excludes: &[],
             requires: None,
+            unless: None,
         }
     }
     pub const fn damped(parameter: Parameter) -> Read {
@@ -535,6 +554,7 @@ impl Read {
             when: When::Damped,
             excludes: &[],
             requires: None,
+            unless: None,
         }
     }
     pub const fn one_of(parameter: Parameter, others: &'static [Parameter]) -> Read {
@@ -543,6 +563,7 @@ impl Read {
             when: When::OneOf(others),
             excludes: &[],
             requires: None,
+            unless: None,
         }
     }
     pub const fn excluding(mut self, excludes: &'static [Parameter]) -> Read {
@@ -551,6 +572,10 @@ impl Read {
     }
     pub const fn requiring(mut self, p: Parameter) -> Read {
         self.requires = Some(p);
+        self
+    }
+    pub const fn unless(mut self, p: Parameter) -> Read {
+        self.unless = Some(p);
         self
     }
 }
