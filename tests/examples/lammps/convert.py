@@ -162,11 +162,12 @@ def own_moduli(law, e_i, nu_i, e_j, nu_j, mindlin):
     effective_shear_modulus (G* only for a Mindlin spring) set in
     law.coeffs; returns the notes."""
     e_own, nu_own = law.coeffs["youngs_modulus"], law.coeffs["poisson_ratio"]
+    own_e = law.coeffs.get("effective_modulus", like_estar(e_own, nu_own))
+    own_g = law.coeffs.get("effective_shear_modulus", like_gstar(e_own, nu_own))
     notes = []
     for key, own, mixed, what, read in (
-            ("effective_modulus", like_estar(e_own, nu_own), mixed_estar(e_i, nu_i, e_j, nu_j), "E*", True),
-            ("effective_shear_modulus", like_gstar(e_own, nu_own), mixed_gstar(e_i, nu_i, e_j, nu_j), "G*",
-             mindlin)):
+            ("effective_modulus", own_e, mixed_estar(e_i, nu_i, e_j, nu_j), "E*", True),
+            ("effective_shear_modulus", own_g, mixed_gstar(e_i, nu_i, e_j, nu_j), "G*", mindlin)):
         if read and abs(own / mixed - 1.0) > 1e-9:
             law.coeffs[key] = own
             notes.append(f"{key} {fmt(own)}: LAMMPS's pair coefficients' {what} (the two types' E and nu mix "
@@ -555,6 +556,11 @@ def granular(words, first, role, typical, core, wall=False, tangential_as=None):
             nu = nu_given if nu_given is not None else 0.3
             e_mod, gstar = 2.0 * (1.0 - nu * nu) * estar, None
         law.coeffs.update(youngs_modulus=e_mod, poisson_ratio=nu)
+        # a G* that no nu in [0, 0.5] gives with the E* is the pair's own
+        # (the table's pair row effective_shear_modulus): exactly LAMMPS's
+        gstar_own = gstar_target is not None and gstar is not None and abs(gstar / gstar_target - 1.0) > 1e-9
+        if gstar_own:
+            law.coeffs["effective_shear_modulus"] = gstar_target
         etext = (f"youngs_modulus {fmt(e_mod)} poisson_ratio {nu:.4g}: E* = {fmt(estar)}"
                  + (" (LAMMPS's wall: E/(2(1-nu)))" if wall and model != "hertz" else "")
                  + (f", G* = {fmt(gstar)}" if gstar else ""))
@@ -584,13 +590,14 @@ def granular(words, first, role, typical, core, wall=False, tangential_as=None):
     else:
         if gstar_target is not None:
             law.settings["tangential"] = "mindlin"
-            kt_now = 8.0 * gstar
-            ok = abs(gstar / gstar_target - 1.0) <= 1e-9 and tname.startswith("mindlin")
             off = abs(gstar / gstar_target - 1.0) > 1e-9
+            kt_now = 8.0 * (gstar_target if off else gstar)
+            ok = tname.startswith("mindlin")
             ledger.claim(tat, 3, "converted" if ok else "approximated",
                          f"tangential mindlin ({kt_src})" + ("" if not off else
-                         f"; G* = {fmt(gstar_target)} needs nu outside [0, 0.5]: nu = {nu:.4g} gives G* = {fmt(gstar)}, a tangential "
-                         f"spring {gstar / gstar_target:.3g} x LAMMPS's"))
+                         f"; G* = {fmt(gstar_target)} needs nu outside [0, 0.5] with this E*: given as the pair's "
+                         f"own, effective_shear_modulus {fmt(gstar_target)} (E and nu alone: {fmt(gstar)}, a "
+                         f"tangential spring {gstar / gstar_target:.3g} x LAMMPS's)"))
             if tname != "mindlin":
                 law.notes.append(f"{tname} as demcontact's mindlin (incremental, rescaled on unloading)")
             kt_at = kt_now * a_typ

@@ -150,9 +150,14 @@ EXAMPLES = [
         observe={"zcm1": "xcm(dc_t1,z)", "zcm2": "xcm(dc_t2,z)", "ke": "ke(all)"},
         checks=[("zcm1", "height of type 1's heap (centre of mass z)"),
                 ("zcm2", "height of type 2's heap")],
-        why="the 1-2 pair: LAMMPS's `pair_coeff 1 *` gives it type 1's coefficients (E* = 549), demcontact "
-            "mixes the two types' E and nu (E* = 236, a 2.3 x softer contact); one tangential damping ratio "
-            "for both types (type 2's own would be 0.081, the style's is 0.109)",
+        why="the 1-2 pair has LAMMPS's `pair_coeff 1 *` E* = 549 and G* = 100 as its own (effective_modulus, "
+            "effective_shear_modulus; the two types' E and nu mix to 236 and 55), the 2-2 pair and the wall their "
+            "G* (210, 6906: no nu in [0, 0.5] gives them with their E*); measured on the demcontact deck's seed, "
+            "type 2's heap rises with them (1.179 with no pair's own moduli, 1.229 with the 1-2 pair's, 1.202 "
+            "with all), away from the reference, type 1's stays at 1.158 to 1.162. What remains: one tangential "
+            "damping ratio for both types (type 2's own would be 0.034, the style's is 0.109), type 2's "
+            "linear_history spring as Mindlin's (equal at the typical contact only), and each dashpot matched at "
+            "the typical contact (LAMMPS's eta a m* scales with the contact's m*, the viscoelastic law's with E*)",
     ),
     dict(
         key="drum", deck="granular/in.pour.drum",
