@@ -47,6 +47,14 @@ inline demcontact::host::Names names(const char *unit_style = "si") {
   return n;
 }
 
+/// The names of a wall fix: as names(), with every parameter written on
+/// the fix's line (the wall is one contact: it takes every scope's).
+inline demcontact::host::Names wall_names(const char *unit_style = "si") {
+  demcontact::host::Names n = names(unit_style);
+  for (int k = 0; k < 3; ++k) n.dialect.lines[k] = "fix ID group wall/gran/demcontact";
+  return n;
+}
+
 /// Where a parameter of `scope` is written in a deck (the dialect's line).
 inline std::string scope_line(dc_scope scope) {
   const demcontact::host::Names n = names();

@@ -152,7 +152,7 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
   if (wiggle_ && shear_) error->all(FLERR, std::string(WHO) + ": wiggle and shear together");
 
   std::string why;
-  const demcontact::host::Names names = demcontact_lammps::names(update->unit_style);
+  const demcontact::host::Names names = demcontact_lammps::wall_names(update->unit_style);
   law_ = demcontact::host::make_law(demcontact_lammps::law_values(law_values_), names, why);
   if (!law_) error->all(FLERR, std::string(WHO) + ": " + why);
   max_impact_speed_ = dc_law_max_impact_speed(law_);
@@ -227,7 +227,7 @@ void FixWallGranDemContact::check_timestep() {
   std::string why;
   if (!demcontact::host::check_timestep(law_, p, max_impact_speed_, update->dt, "timestep",
                                         "the wall contact of the smallest atom",
-                                        demcontact_lammps::names(update->unit_style), why))
+                                        demcontact_lammps::wall_names(update->unit_style), why))
     error->all(FLERR, std::string(WHO) + ": " + why);
 }
 

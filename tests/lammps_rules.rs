@@ -429,3 +429,76 @@ fn a_pairs_own_effective_modulus_sets_its_hertz_force() {
     );
     assert!(own / mixed > 2.5, "{own} against {mixed}");
 }
+
+/// The rules hold in every wall kind of fix wall/gran/demcontact, with and
+/// without a motion: an omitted parameter is named as omitted, with the
+/// fix's line to write it on; a friction with `tangential none` is refused
+/// naming the keyword; a body parameter the law needs is asked of the wall.
+/// Each against the same deck with a complete law, which runs.
+#[test]
+fn every_wall_kind_and_motion_states_the_rules() {
+    // (wall, tangential direction for shear)
+    let walls = [
+        ("xplane -0.05 0.05", "y"),
+        ("yplane -0.05 NULL", "x"),
+        ("zplane NULL 0.05", "x"),
+        ("zcylinder 0.05", "z"),
+    ];
+    let full = "youngs_modulus 5e6 poisson_ratio 0.45 restitution 0.5";
+    let cases: [(&str, String, &[&str]); 4] = [
+        ("complete", format!("law tsuji {full} friction 0.5"), &[]),
+        (
+            "nostiffness",
+            format!("law linear {full}"),
+            &[
+                "law linear needs stiffness",
+                "(fix ID group wall/gran/demcontact ... stiffness K)",
+            ],
+        ),
+        (
+            "none",
+            format!("law tsuji tangential none {full} friction 0.5"),
+            &[
+                "friction = 0.5 is given but tangential none makes the contacts frictionless",
+                "tangential mindlin",
+            ],
+        ),
+        (
+            "noyoung",
+            "law tsuji poisson_ratio 0.45 restitution 0.5".to_string(),
+            &["youngs_modulus", "the wall"],
+        ),
+    ];
+    for (k, (wall, along)) in walls.iter().enumerate() {
+        for motion in ["", "wiggle z 1e-4 0.01", &format!("shear {along} 0.1")] {
+            for (tag, law, expect) in &cases {
+                let dir = scratch(&format!("wallrule-{k}-{}-{tag}", motion.len()));
+                let deck = format!(
+                    "include ${{register}}\nunits si\natom_style sphere\natom_modify map array\nboundary f f f\n\
+                     newton off\ncomm_modify vel yes\nregion box block -0.1 0.1 -0.1 0.1 -0.1 0.1 units box\n\
+                     create_box 1 box\npair_style demcontact law tsuji\n\
+                     pair_coeff * * youngs_modulus 5e6 poisson_ratio 0.45 restitution 0.5 friction 0.3\n\
+                     timestep 1e-6\ncreate_atoms 1 single 0 0 0.046 units box\n\
+                     set atom 1 diameter 0.01 density 2500\n\
+                     fix wall all wall/gran/demcontact {law} {wall} {motion}\nfix integr all nve/sphere\n\
+                     run 10\nprint \"RESULT done 1\"\n"
+                );
+                std::fs::write(dir.join("wall.in"), &deck).unwrap();
+                let out = run_deck(Host::Launcher, &dir, dir.join("wall.in").to_str().unwrap(), &[]);
+                let t = text(&dir, &out);
+                let _ = std::fs::remove_dir_all(&dir);
+                let ok = out.status.success() && !text_has_error(&t);
+                if expect.is_empty() {
+                    assert!(ok, "{wall} {motion}: {law} refused:\n{t}");
+                    continue;
+                }
+                assert!(!ok, "{wall} {motion}: {law} accepted:\n{t}");
+                let line = error_line(&t);
+                assert!(
+                    line.contains("fix wall/gran/demcontact") && expect.iter().all(|e| line.contains(e)),
+                    "{wall} {motion}: {law}: {line}"
+                );
+            }
+        }
+    }
+}
