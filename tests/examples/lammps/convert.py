@@ -144,6 +144,37 @@ def like_gstar(e, nu):
     return e / (2.0 * (1.0 + nu)) / (2.0 * (2.0 - nu))
 
 
+def mixed_estar(e_i, nu_i, e_j, nu_j):
+    """E* of two bodies (docs/physics.md, "Convention"): 1/E* = (1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j."""
+    return 1.0 / ((1.0 - nu_i * nu_i) / e_i + (1.0 - nu_j * nu_j) / e_j)
+
+
+def mixed_gstar(e_i, nu_i, e_j, nu_j):
+    """G* of two bodies (docs/physics.md): 1/G* = (2 - nu_i)/G_i + (2 - nu_j)/G_j, G = E/(2 (1 + nu))."""
+    return 1.0 / ((2.0 - nu_i) * 2.0 * (1.0 + nu_i) / e_i + (2.0 - nu_j) * 2.0 * (1.0 + nu_j) / e_j)
+
+
+def own_moduli(law, e_i, nu_i, e_j, nu_j, mindlin):
+    """A type pair's own E* and G* where the two types' E and nu (each
+    type's last pair_coeff) mix to other values than the E and nu of the
+    pair's own LAMMPS coefficients (`pair_coeff 1 *` gives the 1-2 pair
+    type 1's): the table's pair rows effective_modulus and
+    effective_shear_modulus (G* only for a Mindlin spring) set in
+    law.coeffs; returns the notes."""
+    e_own, nu_own = law.coeffs["youngs_modulus"], law.coeffs["poisson_ratio"]
+    own_e = law.coeffs.get("effective_modulus", like_estar(e_own, nu_own))
+    own_g = law.coeffs.get("effective_shear_modulus", like_gstar(e_own, nu_own))
+    notes = []
+    for key, own, mixed, what, read in (
+            ("effective_modulus", own_e, mixed_estar(e_i, nu_i, e_j, nu_j), "E*", True),
+            ("effective_shear_modulus", own_g, mixed_gstar(e_i, nu_i, e_j, nu_j), "G*", mindlin)):
+        if read and abs(own / mixed - 1.0) > 1e-9:
+            law.coeffs[key] = own
+            notes.append(f"{key} {fmt(own)}: LAMMPS's pair coefficients' {what} (the two types' E and nu mix "
+                         f"to {fmt(mixed)})")
+    return notes
+
+
 def material_for(estar, gstar, nu_range=(0.0, 0.5)):
     """(E, nu, G* achieved) of one material whose like pair has E* and, as
     nearly as nu in nu_range allows, G*: G*/E* = (1 - nu) / (2 (2 - nu))."""
@@ -525,6 +556,11 @@ def granular(words, first, role, typical, core, wall=False, tangential_as=None):
             nu = nu_given if nu_given is not None else 0.3
             e_mod, gstar = 2.0 * (1.0 - nu * nu) * estar, None
         law.coeffs.update(youngs_modulus=e_mod, poisson_ratio=nu)
+        # a G* that no nu in [0, 0.5] gives with the E* is the pair's own
+        # (the table's pair row effective_shear_modulus): exactly LAMMPS's
+        gstar_own = gstar_target is not None and gstar is not None and abs(gstar / gstar_target - 1.0) > 1e-9
+        if gstar_own:
+            law.coeffs["effective_shear_modulus"] = gstar_target
         etext = (f"youngs_modulus {fmt(e_mod)} poisson_ratio {nu:.4g}: E* = {fmt(estar)}"
                  + (" (LAMMPS's wall: E/(2(1-nu)))" if wall and model != "hertz" else "")
                  + (f", G* = {fmt(gstar)}" if gstar else ""))
@@ -554,13 +590,14 @@ def granular(words, first, role, typical, core, wall=False, tangential_as=None):
     else:
         if gstar_target is not None:
             law.settings["tangential"] = "mindlin"
-            kt_now = 8.0 * gstar
-            ok = abs(gstar / gstar_target - 1.0) <= 1e-9 and tname.startswith("mindlin")
             off = abs(gstar / gstar_target - 1.0) > 1e-9
+            kt_now = 8.0 * (gstar_target if off else gstar)
+            ok = tname.startswith("mindlin")
             ledger.claim(tat, 3, "converted" if ok else "approximated",
                          f"tangential mindlin ({kt_src})" + ("" if not off else
-                         f"; G* = {fmt(gstar_target)} needs nu outside [0, 0.5]: nu = {nu:.4g} gives G* = {fmt(gstar)}, a tangential "
-                         f"spring {gstar / gstar_target:.3g} x LAMMPS's"))
+                         f"; G* = {fmt(gstar_target)} needs nu outside [0, 0.5] with this E*: given as the pair's "
+                         f"own, effective_shear_modulus {fmt(gstar_target)} (E and nu alone: {fmt(gstar)}, a "
+                         f"tangential spring {gstar / gstar_target:.3g} x LAMMPS's)"))
             if tname != "mindlin":
                 law.notes.append(f"{tname} as demcontact's mindlin (incremental, rescaled on unloading)")
             kt_at = kt_now * a_typ

@@ -150,9 +150,14 @@ EXAMPLES = [
         observe={"zcm1": "xcm(dc_t1,z)", "zcm2": "xcm(dc_t2,z)", "ke": "ke(all)"},
         checks=[("zcm1", "height of type 1's heap (centre of mass z)"),
                 ("zcm2", "height of type 2's heap")],
-        why="the 1-2 pair: LAMMPS's `pair_coeff 1 *` gives it type 1's coefficients (E* = 549), demcontact "
-            "mixes the two types' E and nu (E* = 236, a 2.3 x softer contact); one tangential damping ratio "
-            "for both types (type 2's own would be 0.081, the style's is 0.109)",
+        why="the 1-2 pair has LAMMPS's `pair_coeff 1 *` E* = 549 and G* = 100 as its own (effective_modulus, "
+            "effective_shear_modulus; the two types' E and nu mix to 236 and 55), the 2-2 pair and the wall their "
+            "G* (210, 6906: no nu in [0, 0.5] gives them with their E*); measured on the demcontact deck's seed, "
+            "type 2's heap rises with them (1.179 with no pair's own moduli, 1.229 with the 1-2 pair's, 1.202 "
+            "with all), away from the reference, type 1's stays at 1.158 to 1.162. What remains: one tangential "
+            "damping ratio for both types (type 2's own would be 0.034, the style's is 0.109), type 2's "
+            "linear_history spring as Mindlin's (equal at the typical contact only), and each dashpot matched at "
+            "the typical contact (LAMMPS's eta a m* scales with the contact's m*, the viscoelastic law's with E*)",
     ),
     dict(
         key="drum", deck="granular/in.pour.drum",
@@ -499,7 +504,8 @@ def settings_words(s):
 
 
 def coeff_words(c):
-    return " ".join(f"{k} {fmt(c[k])}" for k in ("youngs_modulus", "poisson_ratio", "restitution", "friction") if k in c)
+    return " ".join(f"{k} {fmt(c[k])}" for k in ("youngs_modulus", "poisson_ratio", "restitution", "friction",
+                                                 "effective_modulus", "effective_shear_modulus") if k in c)
 
 
 def differs(a, b):
@@ -585,13 +591,17 @@ def convert_pair(cmds, expanded, n, ex, core, conv):
     for ci, (i, j), law, _ in per_pair:
         for t in (i, j):
             types[t] = (law.coeffs["youngs_modulus"], law.coeffs["poisson_ratio"])
+    # A pair whose types' E and nu mix to another E* (or G*) than LAMMPS's
+    # coefficients of that pair give (`pair_coeff 1 *` gives the 1-2 pair
+    # type 1's) gets its own: the table's pair rows effective_modulus and
+    # effective_shear_modulus (docs/physics.md, "A pair's own E* and G*").
+    mindlin = settings.get("tangential") == "mindlin"
     for ci, (i, j), law, _ in per_pair:
+        if law.settings["law"] == "linear":
+            continue
         (ei, ni), (ej, nj) = types[i], types[j]
-        mixed = 1.0 / ((1 - ni * ni) / ei + (1 - nj * nj) / ej)
-        own = convert.like_estar(law.coeffs["youngs_modulus"], law.coeffs["poisson_ratio"])
-        if differs(mixed, own) and law.settings["law"] != "linear":
-            conv["notes"].append(f"pair {i} {j}: E* = {fmt(mixed)} from the two types' E and nu (LAMMPS's pair "
-                                 f"coefficients: {fmt(own)})")
+        for note in convert.own_moduli(law, ei, ni, ej, nj, mindlin):
+            conv["notes"].append(f"pair {i} {j}: {note}")
     head = "pair_style hybrid demcontact " if hybrid else "pair_style demcontact "
     conv["replace"][si] = head + settings_words(settings)
     conv["demcontact"][si] = conv["replace"][si]
