@@ -8,10 +8,13 @@
  * (liggghts-plugin/Cargo.toml); the core it calls is MIT OR Apache-2.0.
  *
  * What this shim owns (everything else is the core's or the shared host
- * layer's, cpp/demcontact_host.hpp: names, config and parameter rules,
- * material pair, torque): LIGGGHTS's model interface (settings, history
- * layout, property fixes, the per-contact data structs), the per-type-pair
- * law table, the time-step check at init over LIGGGHTS's atoms and MPI
+ * layer's, cpp/demcontact_host.hpp: parameter rules and messages, the law
+ * and the material pair from values, torque): LIGGGHTS's model interface
+ * (settings, history layout, property fixes, the per-contact data
+ * structs), where LIGGGHTS keeps each scope of the core's parameter table
+ * (law rows: the model's keywords or scalar properties; pair rows:
+ * peratomtypepair properties; body rows: peratomtype properties), the
+ * per-type-pair law table, the time-step check at init over LIGGGHTS's atoms and MPI
  * ranks, the count of contacts whose overlap reached R* with its report at
  * the end of each run (run_report.cpp), the reading of youngsModulus ahead
  * of LIGGGHTS's `hard_particles` rule, and the LIGGGHTS error/warning
@@ -21,9 +24,10 @@
  *   - takes LIGGGHTS's own contact kinematics (SurfaceModel<SURFACE_DEFAULT>:
  *     overlap, unit normal from j to i, relative velocity at the contact
  *     point including rotation),
- *   - forms the pair constants m*, R* (per contact) and E*, G*, mu (per type
- *     pair, through the core's dc_pair_from_spheres from LIGGGHTS's material
- *     fixes youngsModulus, poissonsRatio, coefficientFriction),
+ *   - forms the pair constants: E*, G*, mu per type pair by the core
+ *     (dc_law_from_values, dc_pair_from_values from the values of every
+ *     table row LIGGGHTS names), R* per contact by the core's formula
+ *     (dc_pair_set_bodies) with LIGGGHTS's own m*,
  *   - calls the Rust core (dc_law_evaluate) with the per-contact state kept in
  *     LIGGGHTS's contact history, and
  *   - applies the returned force and the torque of its tangential part.
@@ -92,14 +96,12 @@ static const int DEMCONTACT = 42;
 
 namespace demcontact_liggghts {
 
-/* Registers an enumerated keyword (e.g. "law tsuji|linear|hertz") in a
-   LIGGGHTS Settings object. LIGGGHTS 3.8's Settings only offers on/off,
-   yes/no and double settings publicly; this helper (settings_access.cpp)
-   inserts LIGGGHTS's own EnumSetting<int>, so parsing, the "unknown option"
-   error message and keyword order behave exactly as for built-in options. */
-void register_enum_setting(Settings &settings, const char *name,
-                           const std::vector<std::pair<std::string, int> > &options,
-                           const char *default_option, int &target);
+/* Registers a keyword with one value ("stiffness 2e4", "law linear") whose
+   word is kept as the deck wrote it, with `given` set when the deck names
+   it (settings_access.cpp): the core's parameter table reads the word
+   (dc_values_set_text), so a law parameter added to the table is a keyword
+   with no edit here. */
+void register_text_setting(Settings &settings, const char *name, std::string &text, bool &given);
 
 /* The tally of contacts whose overlap reached R* of the model `who`, kept
    by the fix `id` (style demcontact/run_report, created on the first call)
@@ -116,9 +118,41 @@ demcontact::host::DeepOverlaps *run_tally(LAMMPS_NS::LAMMPS *lmp, const std::str
 static const double LIGGGHTS_MAX_YOUNG_SI = 1e9;
 static const double LIGGGHTS_MAX_YOUNG_CGS = 1e10;
 
-/* Default of `max_impact_speed` [m/s]: the largest normal impact speed the
-   time-step check at init assumes (docs/liggghts.md). */
-static const double DEFAULT_MAX_IMPACT_SPEED = 10.0;
+/* The row of parameter `p` in the core's table, in LIGGGHTS's names
+   (dc_parameter_describe); false for an index outside the table. */
+inline bool describe(dc_parameter p, dc_parameter_info &info) {
+  dc_error err;
+  return dc_parameter_describe(p, DC_HOST_LIGGGHTS, &info, &err) == DC_OK;
+}
+
+/* A parameter's default in the core's table (NaN if it has none). */
+inline double table_default(dc_parameter p) {
+  dc_parameter_info info;
+  return describe(p, info) && info.has_default ? info.default_value : NAN;
+}
+
+/* LIGGGHTS's own material properties, with the creators that carry
+   LIGGGHTS's checks of them (MODEL_PARAMS, global_properties.h): a
+   parameter of the core's table under one of these names is, where the
+   deck defines it, also connected through LIGGGHTS's property registry, so
+   the deck keeps LIGGGHTS's rules for it (youngsModulus at least 5e6 Pa
+   in SI units unless `soft_particles yes`). Every parameter, named here or
+   not, is read from its fix property/global. */
+struct LiggghtsProperty {
+  const char *name;
+  VectorPropertyCreator per_type;
+  MatrixPropertyCreator per_type_pair;
+  bool sanity_checks;
+};
+static const LiggghtsProperty LIGGGHTS_PROPERTIES[] = {
+    {"youngsModulus", &MODEL_PARAMS::createYoungsModulus, NULL, true},
+    {"poissonsRatio", &MODEL_PARAMS::createPoissonsRatio, NULL, true},
+    // no LIGGGHTS sanity check on e (it demands e > 0.05): the core checks
+    // e in (0, 1] and names the type pair
+    {"coefficientRestitution", NULL, &MODEL_PARAMS::createCoeffRest, false},
+    {"coefficientFriction", NULL, &MODEL_PARAMS::createCoeffFrict, true},
+};
+static const int LIGGGHTS_PROPERTY_COUNT = int(sizeof(LIGGGHTS_PROPERTIES) / sizeof(LIGGGHTS_PROPERTIES[0]));
 
 /* Layout of the per-contact history this model registers. */
 static const int HISTORY_STATE = 0;  // dc_contact_state, DC_CONTACT_STATE_DOUBLES doubles
@@ -161,43 +195,40 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         cmb_(c),
         hsetup_(hsetup),
         deep_(NULL),
-        law_kind_(DC_NORMAL_TSUJI),
-        separation_(DC_SEPARATION_FORCE),
-        integration_(DC_INTEGRATION_POINT),
-        stiffness_(0.0),
-        reference_speed_(0.0),
-        max_impact_speed_(demcontact_liggghts::DEFAULT_MAX_IMPACT_SPEED),
-        tangential_damping_ratio_(0.0),
+        law_kind_(int(demcontact_liggghts::table_default(DC_PARAMETER_NORMAL_MODEL))),
+        max_impact_speed_(demcontact_liggghts::table_default(DC_PARAMETER_MAX_IMPACT_SPEED)),
+        keywords_(dc_parameter_count()),
         pass_step_(NAN),
         previous_pass_step_(NAN),
         warned_impact_(false),
         friction_(true),
         history_offset_(-1),
-        ntypes_(0),
-        youngs_(NULL),
-        poisson_(NULL),
-        restitution_(NULL),
-        friction_coeff_(NULL) {}
+        ntypes_(0) {
+    dc_values_clear(&law_values_);
+    for (int k = 0; k < demcontact_liggghts::LIGGGHTS_PROPERTY_COUNT; ++k) {
+      connected_per_type_[k] = NULL;
+      connected_per_type_pair_[k] = NULL;
+    }
+  }
 
   ~NormalModel() { free_laws(); }
 
   /* Set by the ContactModel from the style's tangential id. */
   void set_friction(bool on) { friction_ = on; }
 
+  /* One keyword per law parameter of the core's table that LIGGGHTS names
+     ("law", "separation", "stiffness", ...), its word read by the core's
+     row (a choice's name or a number): a row added to the table is a
+     keyword here with no edit. `tangential` is LIGGGHTS's own keyword (it
+     picks the registered style) and is read from the style. */
   void registerSettings(Settings &settings) {
-    // the option lists are the core's names (every normal model, every
-    // separation criterion)
-    demcontact_liggghts::register_enum_setting(settings, "law", demcontact::host::normal_models(),
-                                               dc_normal_model_name(DC_NORMAL_TSUJI), law_kind_);
-    demcontact_liggghts::register_enum_setting(settings, "separation", demcontact::host::separations(),
-                                               dc_separation_name(DC_SEPARATION_FORCE), separation_);
-    demcontact_liggghts::register_enum_setting(settings, "integration", demcontact::host::integrations(),
-                                               dc_integration_name(DC_INTEGRATION_POINT), integration_);
-    settings.registerDoubleSetting("stiffness", stiffness_, 0.0);
-    settings.registerDoubleSetting("reference_speed", reference_speed_, 0.0);
-    settings.registerDoubleSetting("max_impact_speed", max_impact_speed_,
-                                   demcontact_liggghts::DEFAULT_MAX_IMPACT_SPEED);
-    settings.registerDoubleSetting("tangential_damping_ratio", tangential_damping_ratio_, 0.0);
+    for (uint32_t k = 0; k < keywords_.size(); ++k) {
+      dc_parameter_info info;
+      if (!demcontact_liggghts::describe(dc_parameter(k), info) || info.scope != DC_SCOPE_LAW ||
+          !info.host_name[0] || dc_parameter(k) == DC_PARAMETER_TANGENTIAL_MODEL)
+        continue;
+      demcontact_liggghts::register_text_setting(settings, info.host_name, keywords_[k].text, keywords_[k].given);
+    }
   }
 
   void postSettings(IContactHistorySetup *hsetup, ContactModelBase *cmb) {
@@ -215,50 +246,17 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         error->all(FLERR, "model demcontact: contact history values are not contiguous");
     }
     cmb->add_history_offset("demcontact_state", history_offset_);
-    check_settings();
+    read_keywords();
   }
 
   void connectToProperties(PropertyRegistry &registry) {
-    const char *caller = cmb_->is_wall() ? "fix wall/gran model demcontact"
-                                         : "pair_style gran model demcontact";
-    check_hard_particles(registry.max_type());
-    registry.registerProperty("youngsModulus", &MODEL_PARAMS::createYoungsModulus);
-    registry.registerProperty("poissonsRatio", &MODEL_PARAMS::createPoissonsRatio);
-    // No LIGGGHTS sanity check on e (it demands e > 0.05): the core checks
-    // e in (0, 1] and names the type pair below.
-    registry.registerProperty("coefficientRestitution", &MODEL_PARAMS::createCoeffRest, false);
-    registry.registerProperty("coefficientFriction", &MODEL_PARAMS::createCoeffFrict);
-    registry.connect("youngsModulus", youngs_, caller);
-    registry.connect("poissonsRatio", poisson_, caller);
-    registry.connect("coefficientRestitution", restitution_, caller);
-    if (friction_) registry.connect("coefficientFriction", friction_coeff_, caller);
-    else refuse_unused_friction(registry.max_type(), caller);
-    build_laws(registry.max_type());
+    const int ntypes = registry.max_type();
+    check_hard_particles(ntypes);
+    connect_liggghts_properties(registry, ntypes);
+    read_scalar_properties();
+    build_laws(ntypes);
     check_timestep();
     deep_ = demcontact_liggghts::run_tally(lmp, run_report_id(), run_report_who());
-  }
-
-  /* `tangential off` beside a coefficientFriction > 0 of the deck: that
-     friction would not act, which is refused (every host's rule: a given
-     friction is never ignored), naming the keyword that switches it on. */
-  void refuse_unused_friction(int ntypes, const char *caller) {
-    Fix *f = modify->find_fix_property("coefficientFriction", "property/global", "peratomtypepair", ntypes, ntypes,
-                                       caller, false);
-    if (!f) return;
-    FixPropertyGlobal *g = static_cast<FixPropertyGlobal *>(f);
-    for (int i = 0; i < ntypes; ++i)
-      for (int j = 0; j < ntypes; ++j) {
-        const double mu = g->compute_array(i, j);
-        if (mu > 0.0) {
-          char buf[512];
-          snprintf(buf, sizeof(buf),
-                   "%s: coefficientFriction = %g (atom types %d and %d) is given but tangential off makes the "
-                   "contacts frictionless: use tangential history for the friction to act, or set "
-                   "coefficientFriction to 0",
-                   caller, mu, i + 1, j + 1);
-          error->all(FLERR, buf);
-        }
-      }
   }
 
   double stressStrainExponent() { return demcontact::host::stress_strain_exponent(law_kind_); }
@@ -280,9 +278,13 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     const TypePair &tp = pairs_[sidata.itype * (ntypes_ + 1) + sidata.jtype];
 
     dc_pair pair;
-    pair.effective_mass = sidata.meff;
-    pair.effective_radius =
-        sidata.is_wall ? sidata.radi : sidata.radi * sidata.radj / (sidata.radi + sidata.radj);
+    // R* and m* by the core's formula (dc_pair_set_bodies, inline): a wall
+    // is flat to the sphere (radius inf, LIGGGHTS's own R* = R_i for every
+    // wall); m* is LIGGGHTS's own effective mass of the contact (with the
+    // masses of rigid bodies and the rule for frozen atoms,
+    // pair_gran_base.h; the sphere's mass for a wall), passed as body i's
+    // mass against an immovable body j, which keeps it as it is.
+    dc_pair_set_bodies(&pair, sidata.radi, sidata.meff, sidata.is_wall ? INFINITY : sidata.radj, INFINITY);
     pair.effective_young = tp.young;
     pair.effective_shear = tp.shear;
     pair.friction = tp.friction;
@@ -481,16 +483,120 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     return n;
   }
 
-  /* max_impact_speed, the one keyword outside the law's, with the core's
-     rule (the law's keywords are checked when the laws are built). */
-  void check_settings() {
+  /* The law's values from the keywords (registerSettings) and the style's
+     `tangential`, each word read by the core's row (a choice's name or a
+     number in the row's range: a bad one stops at the pair_style or fix
+     wall/gran line, in the deck's names). */
+  void read_keywords() {
+    dc_values_clear(&law_values_);
     std::string why;
-    if (!demcontact::host::check_parameter(demcontact::host::MAX_IMPACT_SPEED, max_impact_speed_,
-                                           names("coefficientRestitution"), why)) {
-      char buf[512];
-      snprintf(buf, sizeof(buf), "%s: %s", who(), why.c_str());
-      error->all(FLERR, buf);
+    // LIGGGHTS's `tangential history` is the core's Mindlin spring with its
+    // Coulomb slider, `tangential off` none (docs/liggghts.md)
+    if (!demcontact::host::set_text(law_values_, DC_PARAMETER_TANGENTIAL_MODEL,
+                                    dc_tangential_model_name(friction_ ? DC_TANGENTIAL_MINDLIN : DC_TANGENTIAL_NONE),
+                                    names("coefficientRestitution"), why))
+      report_setting(why);
+    for (uint32_t k = 0; k < keywords_.size(); ++k) {
+      if (!keywords_[k].given) continue;
+      if (!demcontact::host::set_text(law_values_, dc_parameter(k), keywords_[k].text.c_str(),
+                                      names("coefficientRestitution"), why))
+        report_setting(why);
     }
+    law_kind_ = int(demcontact::host::value_or(law_values_, DC_PARAMETER_NORMAL_MODEL,
+                                               demcontact_liggghts::table_default(DC_PARAMETER_NORMAL_MODEL)));
+    max_impact_speed_ = demcontact::host::value_or(
+        law_values_, DC_PARAMETER_MAX_IMPACT_SPEED, demcontact_liggghts::table_default(DC_PARAMETER_MAX_IMPACT_SPEED));
+  }
+
+  /* The fix property/global holding `name` in the layout of `style`
+     ("peratomtypepair", "peratomtype", "scalar") for `ntypes` types, or
+     NULL if the deck defines none (one of another layout or length stops
+     with LIGGGHTS's own message). */
+  FixPropertyGlobal *property(const char *name, const char *style, int ntypes) {
+    const int len1 = std::strcmp(style, "scalar") == 0 ? 0 : ntypes;
+    const int len2 = std::strcmp(style, "peratomtypepair") == 0 ? ntypes : 0;
+    return static_cast<FixPropertyGlobal *>(
+        modify->find_fix_property(name, "property/global", style, len1, len2, who(), false));
+  }
+
+  /* A law parameter LIGGGHTS can also hold as a scalar property (`fix ID
+     all property/global <name> scalar <value>`), for every law row the
+     deck does not give as a keyword; given both ways it is refused. */
+  void read_scalar_properties() {
+    std::string why;
+    for (uint32_t k = 0; k < keywords_.size(); ++k) {
+      dc_parameter_info info;
+      if (!demcontact_liggghts::describe(dc_parameter(k), info) || info.scope != DC_SCOPE_LAW ||
+          !info.host_name[0] || info.quantity == DC_QUANTITY_NAME)
+        continue;
+      FixPropertyGlobal *f = property(info.host_name, "scalar", 0);
+      if (!f) continue;
+      if (keywords_[k].given) {
+        report_setting(std::string(info.host_name) + " is given twice: as the keyword '" + info.host_name + " " +
+                       keywords_[k].text + "' and as fix " + f->id + " property/global " + info.host_name +
+                       " scalar; give one of them");
+      }
+      if (!demcontact::host::set_number(law_values_, dc_parameter(k), f->compute_scalar(),
+                                        names("coefficientRestitution"), why))
+        report_setting(why);
+    }
+    max_impact_speed_ = demcontact::host::value_or(
+        law_values_, DC_PARAMETER_MAX_IMPACT_SPEED, demcontact_liggghts::table_default(DC_PARAMETER_MAX_IMPACT_SPEED));
+  }
+
+  /* LIGGGHTS's own checks of its own material properties
+     (LIGGGHTS_PROPERTIES), where the deck defines them; the values are
+     read from the fixes below like any other parameter's. */
+  void connect_liggghts_properties(PropertyRegistry &registry, int ntypes) {
+    for (int k = 0; k < demcontact_liggghts::LIGGGHTS_PROPERTY_COUNT; ++k) {
+      const demcontact_liggghts::LiggghtsProperty &lp = demcontact_liggghts::LIGGGHTS_PROPERTIES[k];
+      if (!property(lp.name, lp.per_type ? "peratomtype" : "peratomtypepair", ntypes)) continue;
+      if (lp.per_type) {
+        registry.registerProperty(lp.name, lp.per_type, lp.sanity_checks);
+        registry.connect(lp.name, connected_per_type_[k], who());
+      } else {
+        registry.registerProperty(lp.name, lp.per_type_pair, lp.sanity_checks);
+        registry.connect(lp.name, connected_per_type_pair_[k], who());
+      }
+    }
+  }
+
+  /* `v` given parameter `p` = `x`, unchecked: dc_law_from_values and
+     dc_pair_from_values check every value, and their messages then name
+     the law and the body. */
+  static void put(dc_values &v, dc_parameter p, double x) {
+    v.value[p] = x;
+    v.given |= uint64_t(1) << p;
+  }
+
+  /* The friction and LIGGGHTS's `tangential` keyword: `tangential history`
+     needs a coefficientFriction, as LIGGGHTS's own tangential models do (a
+     friction of 0 keeps the spring, with a Coulomb limit of 0: the rolling
+     models read its k_t); with `tangential off` a friction > 0 would not
+     act, which is refused (every host's rule: a given friction is never
+     ignored), in LIGGGHTS's words for the keyword. */
+  void tangential_rules(dc_values &v, int i, int j) {
+    const dc_parameter p = DC_PARAMETER_FRICTION;
+    dc_parameter_info info;
+    if (!demcontact_liggghts::describe(p, info)) return;
+    const bool given = (v.given >> p) & 1u;
+    char buf[1024];
+    if (friction_ && !given) {
+      snprintf(buf, sizeof(buf),
+               "tangential history needs %s (atom types %d and %d): %s, %s%g, %g%s (fix ID all property/global %s "
+               "peratomtypepair N %s ...)",
+               info.host_name, i, j, info.meaning, info.range.low_closed ? "[" : "(", info.range.low,
+               info.range.high, info.range.high_closed ? "]" : ")", info.host_name, info.stand_in);
+      report_setting(buf);
+    }
+    if (!friction_ && given && v.value[p] > 0.0) {
+      snprintf(buf, sizeof(buf),
+               "%s = %g (atom types %d and %d) is given but tangential off makes the contacts frictionless: use "
+               "tangential history for the friction to act, or set %s to 0",
+               info.host_name, v.value[p], i, j, info.host_name);
+      report_setting(buf);
+    }
+    if (friction_ && given && v.value[p] == 0.0) dc_values_unset(&v, p);
   }
 
   void free_laws() {
@@ -498,55 +604,53 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     pairs_.clear();
   }
 
+  /* One law per type pair, from the core's table: the law's values
+     (keywords, scalar properties), then every pair parameter LIGGGHTS
+     names from its fix property/global <name> peratomtypepair; the pair's
+     materials from every body parameter LIGGGHTS names, from its fix
+     property/global <name> peratomtype (dc_pair_from_values). A parameter
+     the law reads and the deck does not give, or one the law does not read
+     (a keyword, a pair property), is refused with the core's message in
+     the deck's names. */
   void build_laws(int ntypes) {
     free_laws();
     ntypes_ = ntypes;
     TypePair empty = {NULL, 0.0, 0.0, 0.0};
     pairs_.assign((ntypes + 1) * (ntypes + 1), empty);
+    std::vector<FixPropertyGlobal *> per_pair(keywords_.size(), (FixPropertyGlobal *)NULL);
+    std::vector<dc_values> bodies(ntypes + 1);
+    for (int t = 0; t <= ntypes; ++t) dc_values_clear(&bodies[t]);
+    for (uint32_t k = 0; k < keywords_.size(); ++k) {
+      dc_parameter_info info;
+      if (!demcontact_liggghts::describe(dc_parameter(k), info) || !info.host_name[0]) continue;
+      if (info.scope == DC_SCOPE_PAIR) per_pair[k] = property(info.host_name, "peratomtypepair", ntypes);
+      if (info.scope != DC_SCOPE_BODY) continue;
+      FixPropertyGlobal *f = property(info.host_name, "peratomtype", ntypes);
+      for (int t = 1; f && t <= ntypes; ++t) put(bodies[t], dc_parameter(k), f->compute_vector(t - 1));
+    }
     char buf[1024];
     for (int i = 1; i <= ntypes; ++i) {
       for (int j = 1; j <= ntypes; ++j) {
         TypePair &tp = pairs_[i * (ntypes + 1) + j];
-        const double mu = friction_ ? friction_coeff_[i][j] : 0.0;
-        // E*, G* and mu from the core
-        dc_pair p;
-        std::string bad;
-        if (!demcontact::host::material_pair(youngs_[i], poisson_[i], youngs_[j], poisson_[j], mu, p,
-                                             bad)) {
-          snprintf(buf, sizeof(buf),
-                   "%s: material of atom types %d and %d (youngsModulus, poissonsRatio, "
-                   "coefficientFriction): %s",
-                   who(), i, j, bad.c_str());
-          error->all(FLERR, buf);
-        }
-        tp.young = p.effective_young;
-        tp.shear = p.effective_shear;
-        tp.friction = p.friction;
-
-        demcontact::host::Settings set;
-        set.normal_model = law_kind_;
-        set.separation = separation_;
-        // `tangential history` is the deck's Mindlin spring, with its
-        // coefficientFriction; `tangential off` is none
-        set.tangential_model = friction_ ? DC_TANGENTIAL_MINDLIN : DC_TANGENTIAL_NONE;
-        set.tangential_named = true;
-        // a friction > 0 is what the rule is about; 0 keeps the named
-        // spring (capped at 0): rolling models read its k_t
-        if (friction_ && mu > 0.0) set.friction = mu;
-        set.max_impact_speed = max_impact_speed_;
-        set.restitution = restitution_[i][j];
-        set.normal_stiffness = stiffness_;
-        set.reference_speed = reference_speed_;
-        set.tangential_damping_ratio = tangential_damping_ratio_;
-        set.integration = integration_;
-        char restitution[64];
-        snprintf(restitution, sizeof(restitution), "coefficientRestitution %d %d", i, j);
+        dc_values v = law_values_;
+        for (uint32_t k = 0; k < per_pair.size(); ++k)
+          if (per_pair[k]) put(v, dc_parameter(k), per_pair[k]->compute_array(i - 1, j - 1));
+        tangential_rules(v, i, j);
         std::string why;
-        tp.law = demcontact::host::make_law(set, names(restitution), why);
+        tp.law = demcontact::host::make_law(v, names("coefficientRestitution"), why);
         if (!tp.law) {
           snprintf(buf, sizeof(buf), "%s: atom types %d and %d: %s", who(), i, j, why.c_str());
           error->all(FLERR, buf);
         }
+        // E*, G* and mu from the core
+        dc_pair p;
+        snprintf(buf, sizeof(buf), "atom types %d and %d", i, j);
+        if (!demcontact::host::pair_of_bodies(tp.law, bodies[i], bodies[j], p, names("coefficientRestitution"), buf,
+                                              why))
+          report_setting(why);
+        tp.young = p.effective_young;
+        tp.shear = p.effective_shear;
+        tp.friction = p.friction;
       }
     }
   }
@@ -583,8 +687,8 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         if (!wall && (!std::isfinite(rall[j]) || !std::isfinite(mall[j]))) continue;
         const TypePair &tp = pairs_[i * (nt + 1) + j];
         dc_pair p;
-        p.effective_mass = wall ? mall[i] : demcontact::host::effective_mass(mall[i], mall[j]);
-        p.effective_radius = wall ? rall[i] : demcontact::host::effective_radius(rall[i], rall[j]);
+        // the core's R* and m* (a wall: flat and immovable)
+        dc_pair_set_bodies(&p, rall[i], mall[i], wall ? INFINITY : rall[j], wall ? INFINITY : mall[j]);
         p.effective_young = tp.young;
         p.effective_shear = tp.shear;
         p.friction = tp.friction;
@@ -733,23 +837,29 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
   ContactModelBase *cmb_;
   IContactHistorySetup *hsetup_;
   demcontact::host::DeepOverlaps *deep_;  // this run's tally, kept by the run-report fix
-  int law_kind_;
-  int separation_;
-  int integration_;
-  double stiffness_;
-  double reference_speed_;
-  double max_impact_speed_;
-  double tangential_damping_ratio_;
+  int law_kind_;             // the normal model (stressStrainExponent)
+  double max_impact_speed_;  // of the time-step check, and its warning
+  /* The deck's word of each law parameter LIGGGHTS names as a keyword
+     (registerSettings), one entry per row of the core's table; sized
+     once, since the Settings keep the entries' addresses. */
+  struct Keyword {
+    std::string text;
+    bool given;
+    Keyword() : given(false) {}
+  };
+  std::vector<Keyword> keywords_;
+  dc_values law_values_;  // the law's values from the keywords and scalar properties
+  // LIGGGHTS's connections to its own properties (connect_liggghts_properties)
+  double *connected_per_type_[sizeof(demcontact_liggghts::LIGGGHTS_PROPERTIES) /
+                              sizeof(demcontact_liggghts::LIGGGHTS_PROPERTIES[0])];
+  double **connected_per_type_pair_[sizeof(demcontact_liggghts::LIGGGHTS_PROPERTIES) /
+                                    sizeof(demcontact_liggghts::LIGGGHTS_PROPERTIES[0])];
   double pass_step_;           // step of the latest force pass that updated histories
   double previous_pass_step_;  // step of the pass before it
   bool warned_impact_;
   bool friction_;
   int history_offset_;
   int ntypes_;
-  double *youngs_;
-  double *poisson_;
-  double **restitution_;
-  double **friction_coeff_;
   std::vector<TypePair> pairs_;
 };
 

@@ -248,25 +248,26 @@ fn wall_errors_are_named_too() {
     fails_naming(&d, "wall-dt", &["fix wall/gran model demcontact", "timestep"]);
 }
 
-/// Pair constants are built by the core (dc_pair_from_spheres in
-/// build_laws), which refuses a negative friction coefficient or Young's
-/// modulus; the ERROR line carries the core's message (parameter and range).
+/// The law and the pair constants are built by the core from the deck's
+/// values (dc_law_from_values, dc_pair_from_values in build_laws), which
+/// refuses a negative friction coefficient or Young's modulus; the ERROR
+/// line carries the core's message in the deck's names (parameter, type
+/// pair and range).
 #[test]
 fn negative_friction_or_youngs_modulus_is_refused_with_the_cores_message() {
     fails_naming(
         &Deck { mu: "-0.5", ..OK },
         "mu-negative",
         &[
-            "coefficientFriction",
             "atom types 1 and 1",
-            "friction = -0.5 is invalid: allowed range [0, inf)",
+            "coefficientFriction = -0.5 is invalid: allowed range [0, inf)",
         ],
     );
     let wall = "fix w all wall/gran model demcontact tangential history primitive type 1 zplane -0.02";
     fails_naming(
         &Deck { mu: "-0.5", wall, ..OK },
         "mu-negative-wall",
-        &["friction = -0.5 is invalid: allowed range [0, inf)"],
+        &["coefficientFriction = -0.5 is invalid: allowed range [0, inf)"],
     );
     // LIGGGHTS's own check (E >= 5e6 in SI) is off with soft_particles; the
     // core still refuses E <= 0.
@@ -277,7 +278,11 @@ fn negative_friction_or_youngs_modulus_is_refused_with_the_cores_message() {
             ..OK
         },
         "young-negative",
-        &["youngsModulus", "young_i = -5000000 is invalid: allowed range (0, inf)"],
+        &[
+            "youngsModulus = -5000000",
+            "atom types 1 and 1",
+            "is invalid: allowed range (0, inf) Pa",
+        ],
     );
     // ... and a soft but positive E runs
     let soft = Deck {
