@@ -18,6 +18,10 @@
 //!   once at the end of each run with the count and the largest overlap/R*.
 //! - A steel deck (E = 2e11 Pa) needs LIGGGHTS's `hard_particles yes`; the
 //!   shim's message names it.
+//! - Hostile wall decks in every wall kind: an omitted keyword of the wall's
+//!   law is named as missing, a friction with the wall's `tangential off`
+//!   names `tangential history`; and two spheres at rest out of contact
+//!   (the pair's far side) feel no force.
 #![cfg(demcontact_host = "liggghts")]
 
 #[path = "liggghts/harness.rs"]
@@ -616,6 +620,167 @@ fn a_centre_on_the_wall_surface_is_named_not_turned_into_nan() {
                 }
                 assert!(!line.contains("NaN"), "{line}");
             }
+        }
+    }
+}
+
+/// tests/liggghts/far_side.in with the wall's model `wall_model` (the pair
+/// style keeps `pair_model`), a sphere at rest out of contact; returns
+/// (exit code, first ERROR line, output).
+fn wall_deck(
+    wall: Wall,
+    pair_model: &str,
+    wall_model: &str,
+    wall_options: &str,
+    tag: &str,
+) -> (Option<i32>, String, String) {
+    let dir = scratch(tag);
+    let text_of_deck = std::fs::read_to_string(deck("far_side.in")).unwrap().replace(
+        "fix wall all wall/gran model ${model} ${wall}",
+        "fix wall all wall/gran model ${wallmodel} ${wall}",
+    );
+    let path = dir.join("deck.in");
+    std::fs::write(&path, text_of_deck).unwrap();
+    let s = wall.away(Side::Near);
+    let p = wall.surface() + s * (R + GAP);
+    let (mut x, y, mut z) = match wall {
+        Wall::Mesh => (MESH_MID, MESH_MID, 0.0),
+        _ => (0.0, 0.0, 0.0),
+    };
+    match wall.axis() {
+        "x" => x = p,
+        _ => z = p,
+    }
+    let mut v = vars(&[
+        ("mesh", if matches!(wall, Wall::Mesh) { 1.0 } else { 0.0 }),
+        ("young", 5e6),
+        ("r", R),
+        ("x", x),
+        ("y", y),
+        ("z", z),
+        ("vx", 0.0),
+        ("vy", 0.0),
+        ("vz", 0.0),
+        ("dt", DT),
+        ("steps", 10.0),
+    ]);
+    v.push(("prelude", String::new()));
+    v.push(("model", pair_model.to_string()));
+    v.push(("wallmodel", wall_model.to_string()));
+    v.push(("wall", format!("{} {}", wall.definition(), wall_options)));
+    v.push(("axis", wall.axis().to_string()));
+    v.push(("floor", root().join("tests/liggghts/floor.stl").display().to_string()));
+    v.push(("out", dir.join("run").display().to_string()));
+    let out = run(Host::Launcher, &dir, &path, &v);
+    let _ = std::fs::remove_dir_all(&dir);
+    let t = text(&out);
+    let line = t.lines().find(|l| l.starts_with("ERROR")).unwrap_or("").to_string();
+    (out.status.code(), line, t)
+}
+
+/// Hostile wall decks, in every wall kind (zplane, xplane, zcylinder, the
+/// mesh), the pair style valid (LIGGGHTS's own hertz, or demcontact), so
+/// that the refusal is the wall's: a wall law that reads a keyword the wall
+/// line omits is refused naming it as missing, with where it is written;
+/// a wall without `tangential history` beside a coefficientFriction > 0 is
+/// refused naming the keyword that makes the friction act. The same wall
+/// with the keyword given runs (the refusals are about the omission).
+#[test]
+fn hostile_wall_decks_are_refused_naming_the_parameter_in_every_wall_kind() {
+    for wall in WALLS {
+        for pair in [HERTZ, DEMCONTACT] {
+            let tag = format!("omitted-{wall:?}-{}", &pair[..5]);
+            let (code, line, t) = wall_deck(wall, pair, DEMCONTACT, "law linear", &tag);
+            assert_eq!(code, Some(1), "{tag}:\n{t}");
+            for w in [
+                "fix wall/gran model demcontact",
+                "law linear",
+                "needs stiffness",
+                "wall/gran model demcontact ... stiffness K",
+            ] {
+                assert!(line.contains(w), "{tag}: '{w}' missing in: {line}");
+            }
+            assert!(!line.contains("stiffness = 0"), "{tag}: {line}");
+            let (code, _, t) = wall_deck(
+                wall,
+                pair,
+                DEMCONTACT,
+                "law linear stiffness 2e4",
+                &format!("{tag}-given"),
+            );
+            assert_eq!(code, Some(0), "{tag}, stiffness given:\n{t}");
+
+            let tag = format!("friction-off-{wall:?}-{}", &pair[..5]);
+            let (code, line, t) = wall_deck(wall, pair, "demcontact", "", &tag);
+            assert_eq!(code, Some(1), "{tag}:\n{t}");
+            for w in [
+                "fix wall/gran model demcontact",
+                "coefficientFriction = 0.5",
+                "tangential off makes the contacts frictionless",
+                "tangential history",
+            ] {
+                assert!(line.contains(w), "{tag}: '{w}' missing in: {line}");
+            }
+        }
+    }
+}
+
+/// Two spheres at rest 0.5 mm apart (inside the neighbour skin of 2 mm:
+/// the pair style sees them every step) feel no force and stay exactly
+/// where they were over 3000 steps, for hertz and demcontact with either
+/// criterion: the pair's counterpart of a sphere beyond a wall.
+#[test]
+fn spheres_at_rest_out_of_contact_stay_at_rest() {
+    const PAIR_DECK: &str = "\
+atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+region box block -0.03 0.03 -0.03 0.03 -0.03 0.03 units box
+create_box 1 box
+neighbor 0.002 bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype 5e6
+fix m2 all property/global poissonsRatio peratomtype 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model ${model}
+pair_coeff * *
+timestep 5e-7
+create_atoms 1 single -0.00225 0 0 units box
+create_atoms 1 single 0.00225 0 0 units box
+set group all diameter 0.004 density 2500
+fix integr all nve/sphere
+variable n equal step
+variable x1 equal x[1]
+variable x2 equal x[2]
+variable f1 equal fx[1]
+variable f2 equal fx[2]
+fix forces all print 1 \"${n} ${x1} ${x2} ${f1} ${f2}\" file ${out}.forces screen no title none
+thermo 100000
+run 3000
+";
+    for (model, opts) in MODELS {
+        let tag = format!("pair-rest-{}{}", &model[..5], opts.len());
+        let dir = scratch(&tag);
+        let path = dir.join("deck.in");
+        std::fs::write(&path, PAIR_DECK).unwrap();
+        let v = vec![
+            ("model", format!("{model} {opts}")),
+            ("out", dir.join("run").display().to_string()),
+        ];
+        run_clean(Host::Launcher, &dir, &path, &v);
+        let rows = steps(&dir.join("run.forces"));
+        let _ = std::fs::remove_dir_all(&dir);
+        assert_eq!(rows.len(), 3000, "{tag}");
+        for row in &rows {
+            assert_eq!(
+                row[..],
+                [-0.00225, 0.00225, 0.0, 0.0],
+                "{tag}: a sphere moved or felt a force: {row:?}"
+            );
         }
     }
 }
