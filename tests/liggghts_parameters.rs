@@ -327,3 +327,71 @@ fn a_wall_reads_the_same_keywords() {
         }
     }
 }
+
+/// The pair's own E* (the table's `effective_modulus`, LIGGGHTS's
+/// `effectiveModulus`) is read from its `fix property/global
+/// effectiveModulus peratomtypepair` with no shim edit, and the law uses
+/// it: with `tangential off` (no Mindlin spring, which would read G*) a deck
+/// that gives only E* = E/(2(1 - nu^2)), no youngsModulus or poissonsRatio,
+/// moves the spheres exactly as the deck with E and nu (bit for bit: the
+/// same E* reaches the same law); twice that E* shortens the largest overlap
+/// by 2^(-2/5), the Hertz scaling delta_max ~ (m* v^2 / (E* sqrt(R*)))^(2/5)
+/// of the same normalised collision (Tsuji damping calibrated to the same
+/// e), to 1e-4: the steps sample the maximum with a relative error of about
+/// (dt / t_c)^2 ~ 3e-6 at dt = t_c/600.
+#[test]
+fn a_pairs_own_effective_modulus_is_a_peratomtypepair_property() {
+    let p = Parameter::from_host_name(Host::Liggghts, "effectiveModulus").expect("the table's row for a pair's E*");
+    assert_eq!(p.info().scope, Scope::Pair);
+    let (e, nu) = (5e6_f64, 0.45_f64);
+    // the core's mix of two bodies of E, nu: E / (2 (1 - nu^2))
+    let mixed = demcontact::Pair::of_materials([e, e], [nu, nu], 0.0, true).effective_young;
+    assert!((mixed / (e / (2.0 * (1.0 - nu * nu))) - 1.0).abs() < 1e-15);
+    let materials = format!(
+        "fix m1 all property/global youngsModulus peratomtype {e}\nfix m2 all property/global poissonsRatio peratomtype {nu}"
+    );
+    let own = |x: f64| format!("fix ps all property/global effectiveModulus peratomtypepair 1 {x:e}");
+    let run_deck = |properties: &str, tag: &str| -> Vec<Vec<f64>> {
+        let dir = scratch(tag);
+        let path = dir.join("deck.in");
+        let deck = DECK
+            .replace(
+                "{properties}",
+                &format!("{properties}\nfix e all property/global coefficientRestitution peratomtypepair 1 0.5"),
+            )
+            .replace("{keywords}", "tangential off")
+            .replace(
+                "run 300",
+                &format!(
+                    "variable n equal step\nvariable gap equal x[2]-x[1]\nvariable u equal vx[2]\n\
+                     fix out all print 1 \"${{n}} ${{gap}} ${{u}}\" file {}/run.txt screen no title none\nrun 1500",
+                    dir.display()
+                ),
+            );
+        std::fs::write(&path, &deck).unwrap();
+        let out = run(Run::Launcher, &dir, &path, &[]);
+        let t = text(&out);
+        assert!(out.status.success() && !t.contains("ERROR"), "{tag}:\n{deck}\n{t}");
+        let rows = harness::table(&dir.join("run.txt"));
+        let _ = std::fs::remove_dir_all(&dir);
+        rows
+    };
+    let by_materials = run_deck(&materials, "estar-materials");
+    let by_own = run_deck(&own(mixed), "estar-own");
+    assert_eq!(by_materials, by_own, "E* of the pair against E and nu of the bodies");
+    let stiffer = run_deck(&own(2.0 * mixed), "estar-twice");
+    let diameter = 0.01;
+    let max_overlap = |rows: &[Vec<f64>]| rows.iter().map(|r| diameter - r[1]).fold(f64::MIN, f64::max);
+    let (d1, d2) = (max_overlap(&by_own), max_overlap(&stiffer));
+    let ratio = d2 / d1;
+    println!(
+        "largest overlap: E* {mixed:.6e}: {d1:.6e} m, 2 E*: {d2:.6e} m, ratio {ratio:.6} (2^(-2/5) = {:.6})",
+        2f64.powf(-0.4)
+    );
+    assert!(d1 > 0.0 && (ratio - 2f64.powf(-0.4)).abs() < 1e-4, "ratio {ratio}");
+    // both bounce back (the spheres separate, atom 2 moving away)
+    for rows in [&by_own, &stiffer] {
+        let last = rows.last().unwrap();
+        assert!(last[1] > diameter && last[2] > 0.0, "{last:?}");
+    }
+}
