@@ -283,8 +283,13 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     // wall); m* is LIGGGHTS's own effective mass of the contact (with the
     // masses of rigid bodies and the rule for frozen atoms,
     // pair_gran_base.h; the sphere's mass for a wall), passed as body i's
-    // mass against an immovable body j, which keeps it as it is.
-    dc_pair_set_bodies(&pair, sidata.radi, sidata.meff, sidata.is_wall ? INFINITY : sidata.radj, INFINITY);
+    // mass against an immovable body j, which keeps it as it is. The
+    // constant arguments fold the formula's tests for infinite values away
+    // (a wall contact computes nothing, as before).
+    if (sidata.is_wall)
+      dc_pair_set_bodies(&pair, sidata.radi, sidata.meff, INFINITY, INFINITY);
+    else
+      dc_pair_set_bodies(&pair, sidata.radi, sidata.meff, sidata.radj, INFINITY);
     pair.effective_young = tp.young;
     pair.effective_shear = tp.shear;
     pair.friction = tp.friction;
