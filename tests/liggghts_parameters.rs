@@ -68,12 +68,15 @@ fn rows() -> Vec<Parameter> {
 /// one, else a value of the row's kind within its range.
 fn valid(p: Parameter) -> f64 {
     let info = p.info();
-    let x = match p {
-        p if p == id::RESTITUTION => 0.5,
-        p if p == id::FRICTION => 0.5,
-        p if p == id::YOUNG => 5e6,
-        p if p == id::POISSON => 0.45,
-        _ => match info.quantity {
+    let base = [
+        (id::RESTITUTION, 0.5),
+        (id::FRICTION, 0.5),
+        (id::YOUNG, 5e6),
+        (id::POISSON, 0.45),
+    ];
+    let x = match base.iter().find(|(q, _)| *q == p) {
+        Some((_, x)) => *x,
+        None => match info.quantity {
             Quantity::Stiffness => 2e4,
             Quantity::Speed => 5.0,
             Quantity::Pressure => 4e6,
