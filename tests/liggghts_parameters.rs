@@ -340,8 +340,10 @@ fn a_wall_reads_the_same_keywords() {
 /// same E* reaches the same law); twice that E* shortens the largest overlap
 /// by 2^(-2/5), the Hertz scaling delta_max ~ (m* v^2 / (E* sqrt(R*)))^(2/5)
 /// of the same normalised collision (Tsuji damping calibrated to the same
-/// e), to 1e-4: the steps sample the maximum with a relative error of about
-/// (dt / t_c)^2 ~ 3e-6 at dt = t_c/600.
+/// e), to 5e-4: the point evaluation's error is first order in dt/t_c
+/// (docs/liggghts.md, *Step-averaged force*: e off by 6.5e-4 at t_c/100),
+/// about 1e-4 at the t_c/600 and t_c/790 of these two runs, and differs
+/// between them (measured: 7.4e-5 of the ratio). E* not read would give 1.
 #[test]
 fn a_pairs_own_effective_modulus_is_a_peratomtypepair_property() {
     let p = Parameter::from_host_name(Host::Liggghts, "effectiveModulus").expect("the table's row for a pair's E*");
@@ -391,7 +393,7 @@ fn a_pairs_own_effective_modulus_is_a_peratomtypepair_property() {
         "largest overlap: E* {mixed:.6e}: {d1:.6e} m, 2 E*: {d2:.6e} m, ratio {ratio:.6} (2^(-2/5) = {:.6})",
         2f64.powf(-0.4)
     );
-    assert!(d1 > 0.0 && (ratio - 2f64.powf(-0.4)).abs() < 1e-4, "ratio {ratio}");
+    assert!(d1 > 0.0 && (ratio - 2f64.powf(-0.4)).abs() < 5e-4, "ratio {ratio}");
     // both bounce back (the spheres separate, atom 2 moving away)
     for rows in [&by_own, &stiffer] {
         let last = rows.last().unwrap();
