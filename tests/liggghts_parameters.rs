@@ -342,8 +342,9 @@ fn a_wall_reads_the_same_keywords() {
 /// of the same normalised collision (Tsuji damping calibrated to the same
 /// e), to 5e-4: the point evaluation's error is first order in dt/t_c
 /// (docs/liggghts.md, *Step-averaged force*: e off by 6.5e-4 at t_c/100),
-/// about 1e-4 at the t_c/600 and t_c/790 of these two runs, and differs
-/// between them (measured: 7.4e-5 of the ratio). E* not read would give 1.
+/// of order 1e-4 at the few hundred steps per contact of these runs, and
+/// differs between them since twice E* shortens t_c by 2^(-2/5) (measured:
+/// 7.4e-5 of the ratio). E* not read would give a ratio of 1.
 #[test]
 fn a_pairs_own_effective_modulus_is_a_peratomtypepair_property() {
     let p = Parameter::from_host_name(Host::Liggghts, "effectiveModulus").expect("the table's row for a pair's E*");
