@@ -252,9 +252,7 @@ fn values_reading(p: Parameter) -> Option<Values> {
                     .filter(|q| !v.has(*q) && table::need(&v, &c, *q) == table::Need::Required)
                     .collect();
                 if missing.is_empty() {
-                    // a name (the model, the criterion) is read by every law
-                    let named = p.info().choices != Choices::None;
-                    if !named && table::need(&v, &c, p) == table::Need::Unused {
+                    if table::need(&v, &c, p) == table::Need::Unused {
                         continue 'composition;
                     }
                     return Some(v);
