@@ -56,6 +56,22 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         ("positional", "ValueError", &["keyword"]),
         ("material_en", "ValueError", &["DemContactMat.en = 1.5", "(0, 1]"]),
         ("unknown_attribute", "AttributeError", &["colour"]),
+        // FrictMat's frictionAngle given to the Ip2: what to write instead
+        (
+            "friction_angle_keyword",
+            "AttributeError",
+            &["no attribute 'frictionAngle'", "Ip2_FrictMat_FrictMat_DemContactPhys.frictAngle", "FrictMat.frictionAngle"],
+        ),
+        (
+            "friction_angle_set",
+            "AttributeError",
+            &["no attribute 'frictionAngle'", "Ip2_FrictMat_FrictMat_DemContactPhys.frictAngle"],
+        ),
+        (
+            "friction_angle_get",
+            "AttributeError",
+            &["no attribute 'frictionAngle'", "Ip2_FrictMat_FrictMat_DemContactPhys.frictAngle"],
+        ),
         (
             "en_string",
             "TypeError",

@@ -102,6 +102,69 @@ fn yade_too_large_time_step_raises() {
     assert!(vector(&fixed["force"])[0] < 0.0, "{fixed}");
 }
 
+/// O.dt raised above the pair's stable step after the interaction was made
+/// (from 0.2 to 5 P-wave steps; the limit at 10 m/s is 0.93 of one): the
+/// Law2 checks it on every step, so the next step raises ValueError naming
+/// O.dt and the limit, with no force and the run stopped after it; with O.dt
+/// corrected the contact is made again, with its force.
+#[test]
+fn yade_time_step_raised_after_the_contact_was_made_raises() {
+    let (r, _) = loop_results();
+    let before = &r["dt_raised_before"];
+    assert!(before["raised"].is_null(), "{before}");
+    let c = &r["dt_raised"];
+    assert_raised(
+        c,
+        "ValueError",
+        &[
+            "Law2_ScGeom_DemContactPhys_DemContact (bodies 0, 1)",
+            "O.dt = ",
+            "is too large",
+            "the limit is",
+            "maxImpactSpeed = 10",
+            "raised after the interaction was made",
+            "no force applied",
+            "the run stops after iteration 20",
+        ],
+    );
+    assert_eq!(c["iter"], 21, "{c}");
+    assert_eq!(vector(&c["force"]), [0.0; 3], "{c}");
+    let fixed = &r["dt_raised_corrected"];
+    assert!(fixed["raised"].is_null(), "{fixed}");
+    assert_eq!(fixed["iter"], 31, "{fixed}");
+    assert!(vector(&fixed["force"])[0] < 0.0, "{fixed}");
+}
+
+/// clumps/triax-basic-with-clumps.py's stepping on two touching spheres:
+/// the contact is made at O.dt = 1e-8 s, then GlobalStiffnessTimeStepper,
+/// from the near-zero tangent stiffness of a Hertz contact at first touch,
+/// raises O.dt by orders of magnitude (YADE's own Hertz-Mindlin as well: the
+/// control's O.dt ends far above the contact's time scale). The run stops
+/// with ValueError naming O.dt and the limit, instead of flying apart.
+#[test]
+fn yade_time_stepper_raising_dt_stops_the_run() {
+    let (r, _) = loop_results();
+    let control = &r["dt_stepper_control"];
+    assert!(control["raised"].is_null(), "{control}");
+    let c = &r["dt_stepper"];
+    assert_raised(
+        c,
+        "ValueError",
+        &["O.dt = ", "is too large", "the limit is", "raised after"],
+    );
+    let limit: f64 = {
+        let msg = c["message"].as_str().unwrap();
+        let tail = &msg[msg.find("the limit is ").unwrap() + "the limit is ".len()..];
+        tail.split(' ').next().unwrap().parse().unwrap()
+    };
+    // the stepper raised O.dt above the limit, which the first step's 1e-8 s
+    // was within; the control's stepper takes a step as far above it
+    assert!(c["dt0"].as_f64().unwrap() < limit, "{c}");
+    assert!(c["dt"].as_f64().unwrap() > limit, "{c}");
+    assert!(control["dt"].as_f64().unwrap() > limit, "{control}");
+    assert!(c["iter"].as_i64().unwrap() < 20, "{c}");
+}
+
 /// A run started without waiting raises from O.wait(); O.step() raises too.
 #[test]
 fn yade_error_of_an_unwaited_run_raises_from_wait_and_step() {

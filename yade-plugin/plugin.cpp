@@ -417,6 +417,14 @@ class DemContactPhys : public FrictPhys {
   // stiffness is the tangent dF_s/ddelta (set with `law`)
   Real spring_exponent = 1;
   bool refused = false;      // made without a law by an error (raised): erased by the Law2
+  // The pair's stable step for impacts up to the Ip2's maxImpactSpeed (the
+  // core's dc_law_stable_timestep, computed once when the Ip2 made it) and
+  // that speed: the Law2 compares O.dt with it on every step, so that an
+  // O.dt raised after the interaction was made (a time stepper) is refused
+  // too. Infinite: not checked (no law, or loaded from an archive before
+  // version 3).
+  Real stable_dt = std::numeric_limits<Real>::infinity();
+  Real max_impact_speed = 0;
 
   DemContactPhys() : FrictPhys(), law(nullptr), fn(0), flags(0) {
     std::memset(&pair, 0, sizeof pair);
@@ -488,6 +496,10 @@ class DemContactPhys : public FrictPhys {
       ar& boost::serialization::make_nvp("tangentialRestitution", config.tangential_restitution);
       ar& boost::serialization::make_nvp("overlap", overlap);
       ar& boost::serialization::make_nvp("overlapRate", overlap_rate);
+    }
+    if (version >= 3) {  // the time-step check on every step
+      ar& boost::serialization::make_nvp("stableTimeStep", stable_dt);
+      ar& boost::serialization::make_nvp("maxImpactSpeed", max_impact_speed);
     }
     if (Archive::is_loading::value) callPostLoad();
   }
@@ -752,6 +764,10 @@ class Law2_ScGeom_DemContactPhys_DemContact : public LawFunctor {
   std::string get2DFunctorType2() const override { return kPhysName; }
 
   bool go(boost::shared_ptr<IGeom>& ig, boost::shared_ptr<IPhys>& ip, Interaction* I) override;
+  // O.dt above the stable step of a contact made at a smaller one: no force,
+  // the run stops with the error; returns false (the interaction is erased,
+  // made again and checked again by the Ip2 once O.dt is corrected).
+  bool refuse_timestep(DemContactPhys* phys, int id1, int id2, Real dt);
 
   void pySetAttr(const std::string& key, const py::object& v) override { LawFunctor::pySetAttr(key, v); }
   py::dict pyDict() const override { return LawFunctor::pyDict(); }
@@ -1175,9 +1191,20 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_impact_speed(const Interaction*
 // step of this pair for impacts up to maxImpactSpeed. A refused interaction
 // gets no force and stops the run (ErrorLog: raised when it returns).
 void Ip2_FrictMat_FrictMat_DemContactPhys::check_timestep(DemContactPhys& p, int id1, int id2) const {
+  const Real dt = abi::at<Real>(scene, abi::scene_dt);
+  // the pair's stable step, kept for the Law2's check on every step
+  double limit = 0;
+  dc_error err;
+  if (dc_law_stable_timestep(p.law, &p.pair, prm.maxImpactSpeed, &limit, &err) == DC_OK && limit > 0 &&
+      std::isfinite(limit) && dt > 0 && dt <= limit) {
+    p.stable_dt = limit;
+    p.max_impact_speed = prm.maxImpactSpeed;
+    return;
+  }
+  // refused: the host layer's check gives the message (the core's words)
   std::string why;
-  if (demcontact::host::check_timestep(p.law, p.pair, prm.maxImpactSpeed, abi::at<Real>(scene, abi::scene_dt), "O.dt",
-                                       "this contact", ip2_names(), why))
+  if (demcontact::host::check_timestep(p.law, p.pair, prm.maxImpactSpeed, dt, "O.dt", "this contact", ip2_names(),
+                                       why))
     return;
   std::ostringstream where;
   where << kIp2Name << " (bodies " << id1 << ", " << id2 << ")";
@@ -1208,6 +1235,9 @@ bool Law2_ScGeom_DemContactPhys_DemContact::go(boost::shared_ptr<IGeom>& ig, boo
   const State* s1 = abi::at<boost::shared_ptr<State>>(b1, abi::body_state).get();
   const State* s2 = abi::at<boost::shared_ptr<State>>(b2, abi::body_state).get();
   const Real dt = abi::at<Real>(scene, abi::scene_dt);
+  // O.dt raised above this pair's stable step after the Ip2 checked it (a
+  // time stepper): one comparison per contact and step
+  if (__builtin_expect(!(dt <= phys->stable_dt), 0)) return refuse_timestep(phys, id1, id2, dt);
   Vector3r x2;
   const Vector3r v = incident_velocity(scene, I, geom, s1, s2, x2);
   const Vector3r& cp = geom->contactPoint;
@@ -1262,6 +1292,25 @@ bool Law2_ScGeom_DemContactPhys_DemContact::go(boost::shared_ptr<IGeom>& ig, boo
     phys->kn = phys->ks = 0;
   }
   return true;
+}
+
+__attribute__((noinline, cold)) bool Law2_ScGeom_DemContactPhys_DemContact::refuse_timestep(DemContactPhys* phys,
+                                                                                             int id1, int id2,
+                                                                                             Real dt) {
+  std::string why;
+  if (demcontact::host::check_timestep(phys->law, phys->pair, phys->max_impact_speed, dt, "O.dt", "this contact",
+                                       ip2_names(), why))
+    why = "O.dt = " + demcontact::host::number(dt) + " s is above the stable step " +
+          demcontact::host::number(phys->stable_dt) + " s of this contact";
+  std::ostringstream where;
+  where << kLawName << " (bodies " << id1 << ", " << id2 << ")";
+  errors().refuse(scene, where.str(),
+                  why + " (O.dt was raised after the interaction was made, e.g. by a time stepper: bound it, "
+                        "e.g. GlobalStiffnessTimeStepper.maxDt; no force applied)");
+  phys->fn = 0;
+  phys->kn = phys->ks = 0;
+  phys->normalForce = phys->shearForce = Vector3r::Zero();
+  return false;
 }
 
 // ---- Python attributes --------------------------------------------------------
@@ -1357,7 +1406,22 @@ py::object pair_value_object(const PairValue& v) {
 }
 }  // namespace
 
+namespace {
+// FrictMat's name of the friction angle given to the Ip2, whose per-pair
+// angle is frictAngle as in YADE's own Ip2 functors: AttributeError saying
+// what to write.
+[[noreturn]] void friction_angle_is_frict_angle() {
+  const std::string what = std::string(kIp2Name) + " has no attribute 'frictionAngle': the friction angle of a pair " +
+                           "of materials is " + kIp2Name + ".frictAngle [rad] (a number or a MatchMaker, as in YADE's " +
+                           "own Ip2 functors); frictionAngle is a material's (FrictMat.frictionAngle)";
+  PyErr_SetString(PyExc_AttributeError, what.c_str());
+  py::throw_error_already_set();
+  throw std::logic_error(what);  // (not reached)
+}
+}  // namespace
+
 void Ip2_FrictMat_FrictMat_DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
+  if (key == "frictionAngle") friction_angle_is_frict_angle();
   if (key == "law") {
     prm.law_name = py::extract<std::string>(v);
     prm.law_given = true;
@@ -1555,6 +1619,14 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
                                   "an interaction made while O.dt exceeds the stable step of its pair at this speed "
                                   "is refused (no force; the run stops and O.run raises ValueError), as LIGGGHTS's "
                                   "max_impact_speed");
+  // (AttributeError naming frictAngle, read or written)
+  cls.add_property("frictionAngle",
+                   py::make_function([](T&) -> py::object { friction_angle_is_frict_angle(); },
+                                     py::default_call_policies(), boost::mpl::vector2<py::object, T&>()),
+                   py::make_function([](T&, py::object) { friction_angle_is_frict_angle(); },
+                                     py::default_call_policies(), boost::mpl::vector3<void, T&, py::object>()),
+                   "not an attribute of this functor: the pair's friction angle is frictAngle (AttributeError saying "
+                   "so)");
   cls.add_property("normalisedDamping",
                    py::make_function(
                        [](T& s) {
@@ -1990,9 +2062,10 @@ void self_check_or_throw() {
 // Ip2 version 1: maxImpactSpeed; 2: integration; 3: the per-pair parameters
 // as a number or a MatchMaker, frictAngle, tc, et. DemContactPhys version 1:
 // integration and the step average's state; 2: contact time, tangential
-// restitution, the last overlap and rate.
+// restitution, the last overlap and rate; 3: the stable step and the impact
+// speed it was computed for.
 BOOST_CLASS_VERSION(yade::Ip2_FrictMat_FrictMat_DemContactPhys, 3)
-BOOST_CLASS_VERSION(yade::DemContactPhys, 2)
+BOOST_CLASS_VERSION(yade::DemContactPhys, 3)
 BOOST_CLASS_EXPORT_GUID(yade::DemContactPhys, "yade::DemContactPhys")
 BOOST_CLASS_EXPORT_GUID(yade::DemContactMat, "yade::DemContactMat")
 BOOST_CLASS_EXPORT_GUID(yade::Ip2_FrictMat_FrictMat_DemContactPhys, "yade::Ip2_FrictMat_FrictMat_DemContactPhys")

@@ -46,6 +46,10 @@ attempt('rule_reference_speed_unused', lambda: IP2(referenceSpeed=float('inf')))
 attempt('rule_tangential_damping', lambda: IP2(tangentialDamping=-0.5))
 attempt('rule_max_impact_speed_nan', lambda: IP2(maxImpactSpeed=float('nan')))
 attempt('unknown_attribute', lambda: IP2(colour='red'))
+# FrictMat's name of the friction angle: the Ip2's is frictAngle, said so
+attempt('friction_angle_keyword', lambda: IP2(frictionAngle=0.3))
+attempt('friction_angle_set', lambda: setattr(IP2(), 'frictionAngle', 0.3))
+attempt('friction_angle_get', lambda: IP2().frictionAngle)
 # per-pair attributes: a number or a MatchMaker, each value by the core's rule
 attempt('en_string', lambda: IP2(en='abc'))
 attempt('en_match_bad', lambda: IP2(en=MatchMaker(matches=((0, 1, 0.4), (1, 1, 1.5)))))

@@ -77,6 +77,48 @@ r = run_caught(50)
 r['force'] = list(O.forces.f(0))
 out['dt_corrected'] = r
 
+# ---- O.dt raised after the interaction was made (as a time stepper does):
+# checked on every step, not only when the interaction is made
+mindlin_scene(0.3, dt_factor=0.2)
+r = run_caught(20)
+out['dt_raised_before'] = r
+O.dt = 5.0 * utils.PWaveTimeStep()
+r = run_caught(10)
+r['force'] = list(O.forces.f(0))
+r['interaction'] = O.interactions.has(0, 1) and O.interactions[0, 1].isReal
+out['dt_raised'] = r
+O.dt = 0.2 * utils.PWaveTimeStep()
+r = run_caught(10)
+r['force'] = list(O.forces.f(0))
+out['dt_raised_corrected'] = r
+
+
+# clumps/triax-basic-with-clumps.py's time stepping: GlobalStiffnessTimeStepper
+# from the start, spheres made touching, O.dt = 1e-8 s at the first step
+# (YADE's default), after which the stepper reads the near-zero tangent
+# stiffness of a Hertz contact at first touch
+def stepper_pair(law):
+    O.reset()
+    O.materials.append(FrictMat(young=6e6, poisson=.4, frictionAngle=math.radians(5), density=2600))
+    if law == 'demcontact':
+        ip2, law2 = IP2(), LAW2()
+    else:
+        ip2, law2 = Ip2_FrictMat_FrictMat_MindlinPhys(), Law2_ScGeom_MindlinPhys_Mindlin()
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [ip2], [law2]),
+                 GlobalStiffnessTimeStepper(timestepSafetyCoefficient=0.6), NewtonIntegrator(damping=.4)]
+    O.bodies.append(utils.sphere((0, 0, 0), 0.15))
+    O.bodies.append(utils.sphere((0.2999, 0, 0), 0.15))
+    O.dt = 1e-8
+    dt0 = O.dt
+    r = run_caught(20)
+    r.update(dt0=dt0, dt=O.dt, distance=(O.bodies[1].state.pos - O.bodies[0].state.pos).norm())
+    return r
+
+
+out['dt_stepper'] = stepper_pair('demcontact')
+out['dt_stepper_control'] = stepper_pair('control')
+
 # ---- a run nobody waited for: the error is raised by O.wait()
 mindlin_scene(0.6)
 O.run(100)

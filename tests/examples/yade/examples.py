@@ -551,8 +551,14 @@ EXAMPLES = [
         # Hertz (demcontact's default) with the script's E against its linear
         # spring kn = E r (nu = 0.4)
         stiffness=('hertz-linear', 0.4),
-        known={k: "GlobalStiffnessTimeStepper, which reads the contacts' tangent stiffnesses kn, ks, takes O.dt = 57 s from the first contacts (a Hertz contact's tangent stiffness is about 0 at first touch), as it does with YADE's own Hertz-Mindlin (68 s): the clumps fly apart in that step and no contact is left (porosity 1). The time-step check runs when an interaction is made, and these were made at the first step's O.dt = 1e-8 s, so nothing stops the run. With GlobalStiffnessTimeStepper(..., maxDt=1e-3) and maxImpactSpeed=1 it runs (mean stress -50 kPa against -58 kPa, porosity 0.37 against 0.45, O.dt at maxDt throughout)"
-               for k in ('force:sphere-box', 'force:sphere-sphere', 'interactions', 'dt')},
+        # GlobalStiffnessTimeStepper, which reads the contacts' tangent
+        # stiffnesses kn, ks, raises O.dt from the first contacts (made at
+        # O.dt = 1e-8 s; a Hertz contact's tangent stiffness is about 0 at
+        # first touch) far above their stable step, as it does with YADE's
+        # own Hertz-Mindlin (68 s; hence the script's own law as the
+        # control): the time-step check on every step stops the run, naming
+        # O.dt and the limit
+        refuse=r'O\.dt = .* is too large .* the limit is',
     ),
     dict(
         name='PeriodicBoundaries/periodic-simple-shear (PeriTriaxController, then shear, FrictPhys)',
