@@ -566,6 +566,7 @@ struct PairLaw {
   const dc_law* law = nullptr;  // shared, owned by law_for(); NULL: refused (`error`)
   dc_law_config config;
   Real mu = 0;
+  Real max_impact_speed = 0;  // the time-step check's (maxImpactSpeed of the pair)
   std::string error;
 };
 
@@ -625,28 +626,112 @@ class PairCache {
   }
 };
 
+// ===========================================================================
+// The Ip2's law and pair parameters, by the core's parameter table
+// (src/parameter/table.rs; dc_parameter_describe): every row that YADE names
+// and whose scope is the law or a pair of materials is an attribute of the
+// Ip2 under that name, with the row's meaning, unit, range and default as
+// its docstring; a name row takes one of its choices (a string), a number
+// row a number or a MatchMaker (per pair of material ids, as YADE's own Ip2
+// functors take them). A row added to the table is an attribute with no edit
+// here.
+struct Row {
+  dc_parameter p;
+  dc_parameter_info info;
+  bool name() const { return info.quantity == DC_QUANTITY_NAME; }
+  // 0 means "not given": a law parameter without a default whose range
+  // excludes 0 (kn, ks, referenceSpeed), as the Ip2 has always taken them
+  bool zero_unset() const {
+    const dc_range& r = info.range;
+    const bool zero_in = (r.low < 0 || (r.low == 0 && r.low_closed)) && (r.high > 0 || (r.high == 0 && r.high_closed));
+    return !name() && info.scope == DC_SCOPE_LAW && !info.has_default && !zero_in;
+  }
+  std::string attribute() const { return std::string(kIp2Name) + "." + info.host_name; }
+};
+const std::vector<Row>& ip2_rows() {
+  static const std::vector<Row> rows = [] {
+    std::vector<Row> out;
+    for (uint32_t k = 0; k < dc_parameter_count(); ++k) {
+      Row r;
+      r.p = dc_parameter(k);
+      dc_error err;
+      if (dc_parameter_describe(r.p, DC_HOST_YADE, &r.info, &err) != DC_OK || !r.info.host_name[0]) continue;
+      if (r.info.scope != DC_SCOPE_LAW && r.info.scope != DC_SCOPE_PAIR) continue;
+      out.push_back(r);
+    }
+    return out;
+  }();
+  return rows;
+}
+// The row of attribute `key` (NULL: not a table attribute).
+const Row* ip2_row(const std::string& key) {
+  for (const Row& r : ip2_rows())
+    if (key == r.info.host_name) return &r;
+  return nullptr;
+}
+const Row& ip2_row(dc_parameter p) {
+  for (const Row& r : ip2_rows())
+    if (r.p == p) return r;
+  throw std::logic_error(std::string(kIp2Name) + ": the core's table has no YADE attribute for parameter " +
+                         std::to_string(p));
+}
+
 class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
  public:
   struct Params {
-    std::string law_name = "tsuji";
-    std::string separation_name = "force";
-    std::string integration_name = "point";
-    std::string tangential_name = "mindlin";
-    // set explicitly (a contact time or a tangential restitution implies
-    // law='linear' or tangential='linear' only where they are not)
-    bool law_given = false;
-    bool tangential_given = false;
-    // per pair: a number or a MatchMaker (kn, ks, referenceSpeed: 0 = not
-    // given; frictAngle, tc, et: None = not given)
-    PairValue en = PairValue::of(1.0);
-    PairValue kn = PairValue::of(0.0);
-    PairValue ks = PairValue::of(0.0);
-    PairValue tangentialDamping = PairValue::of(0.0);
-    PairValue referenceSpeed = PairValue::of(0.0);
+    // the given names and numbers (a number row given a MatchMaker is in
+    // `matches` instead); en starts given at 1 (the elastic law)
+    dc_values values;
+    std::vector<std::pair<dc_parameter, boost::shared_ptr<MatchMaker>>> matches;
+    // the friction angle of a pair (YADE's frictAngle; the table's friction
+    // is a coefficient, which YADE takes from the materials' angles): a
+    // number, a MatchMaker or None (not given)
     PairValue frictAngle = PairValue::none();
-    PairValue tc = PairValue::none();
-    PairValue et = PairValue::none();
-    Real maxImpactSpeed = 10.0;  // as LIGGGHTS's max_impact_speed
+    Params() {
+      dc_values_clear(&values);
+      dc_error err;
+      dc_values_set(&values, DC_PARAMETER_RESTITUTION, 1.0, &err);
+    }
+    bool in_values(dc_parameter p) const { return (values.given >> p) & 1u; }
+    const boost::shared_ptr<MatchMaker>* match(dc_parameter p) const {
+      for (const auto& m : matches)
+        if (m.first == p) return &m.second;
+      return nullptr;
+    }
+    bool given(dc_parameter p) const { return in_values(p) || match(p); }
+    // a number row as a PairValue: its number, its MatchMaker, or not given
+    PairValue value(dc_parameter p) const {
+      if (const boost::shared_ptr<MatchMaker>* m = match(p)) {
+        PairValue v;
+        v.kind = PairValue::MATCH;
+        v.number = std::numeric_limits<Real>::quiet_NaN();
+        v.match = *m;
+        return v;
+      }
+      return in_values(p) ? PairValue::of(values.value[p]) : PairValue::none();
+    }
+    // a number row's value as given (unchecked: pySetAttr checks it)
+    void set(dc_parameter p, const PairValue& v) {
+      for (auto it = matches.begin(); it != matches.end(); ++it)
+        if (it->first == p) {
+          matches.erase(it);
+          break;
+        }
+      dc_values_unset(&values, p);
+      if (v.kind == PairValue::MATCH) matches.emplace_back(p, v.match);
+      if (v.kind == PairValue::NUMBER) {
+        values.value[p] = v.number;
+        values.given |= uint64_t(1) << p;
+      }
+    }
+    // the name of a name row: the given one, else its default (the
+    // tangential model, whose default the table states as a rule on the
+    // law's friction, is 'mindlin' here: the friction is per pair of
+    // materials in YADE, and Mindlin serves every friction > 0)
+    std::string name(dc_parameter p) const {
+      if (!in_values(p) && !ip2_row(p).info.has_default && p == DC_PARAMETER_TANGENTIAL_MODEL) return "mindlin";
+      return demcontact::host::choice_name(values, p);
+    }
   } prm;
   // The law of the attributes alone (every number as given, a MatchMaker's
   // values checked one by one): validates the attributes when they are set.
@@ -684,69 +769,139 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
 
   void go(const boost::shared_ptr<Material>& m1, const boost::shared_ptr<Material>& m2,
           const boost::shared_ptr<Interaction>& I) override;
-  void check_timestep(DemContactPhys& p, int id1, int id2) const;
+  void check_timestep(DemContactPhys& p, int id1, int id2, Real vmax) const;
   void refuse(DemContactPhys& p, const std::string& where, const std::string& what) const;
   std::string pair_error(const FrictMat* f1, const FrictMat* f2, int id1, Real ms1, int id2, Real ms2,
                          const std::string& core) const;
   void check_law(const IPhys& p, const Interaction* I);
-  void check_impact_speed(const Interaction* I, int id1, int id2);
+  void check_impact_speed(const Interaction* I, int id1, int id2, Real vmax);
 
   void pySetAttr(const std::string& key, const py::object& v) override;
   py::dict pyDict() const override;
   void pyRegisterClass(py::object scope) override;
 
-  // The per-pair attributes, by name (serialization, Python).
-  template <class F>
-  void for_each_pair_value(F f) {
-    f("en", prm.en);
-    f("kn", prm.kn);
-    f("ks", prm.ks);
-    f("tangentialDamping", prm.tangentialDamping);
-    f("referenceSpeed", prm.referenceSpeed);
-    f("frictAngle", prm.frictAngle);
-    f("tc", prm.tc);
-    f("et", prm.et);
+  // A MatchMaker as plain fields (its attributes, through Python): a
+  // shared_ptr<MatchMaker> would go through our private copy of boost's
+  // serializers (see serialize_vector above).
+  template <class Archive>
+  static void serialize_match(Archive& ar, const std::string& n, boost::shared_ptr<MatchMaker>& m) {
+    MatchContent c;
+    if (!Archive::is_loading::value) c = match_content(m);
+    std::size_t count = c.matches.size();
+    ar& boost::serialization::make_nvp((n + "Algo").c_str(), c.algo);
+    ar& boost::serialization::make_nvp((n + "Val").c_str(), c.val);
+    ar& boost::serialization::make_nvp((n + "Matches").c_str(), count);
+    c.matches.resize(count);
+    for (std::size_t k = 0; k < count; ++k) serialize_vector(ar, (n + "Match" + std::to_string(k)).c_str(), c.matches[k]);
+    if (Archive::is_loading::value) m = make_match(c);
+  }
+  template <class Archive>
+  void serialize_pair_value(Archive& ar, const std::string& n, PairValue& v) {
+    ar& boost::serialization::make_nvp((n + "Kind").c_str(), v.kind);
+    ar& boost::serialization::make_nvp(n.c_str(), v.number);
+    if (v.kind == PairValue::MATCH) serialize_match(ar, n, v.match);
+  }
+  // Archives before version 4: the attributes as named fields.
+  template <class Archive>
+  void load_named_fields(Archive& ar, const unsigned int version) {
+    std::string law, separation, tangential, integration = "point";
+    bool law_given = true, tangential_given = true;
+    Real max_impact_speed = 10.0;
+    PairValue en = PairValue::of(1.0), kn = PairValue::of(0.0), ks = PairValue::of(0.0),
+              td = PairValue::of(0.0), v = PairValue::of(0.0), tc = PairValue::none(), et = PairValue::none(),
+              friction_angle = PairValue::none();
+    ar& boost::serialization::make_nvp("law", law);
+    ar& boost::serialization::make_nvp("separation", separation);
+    ar& boost::serialization::make_nvp("tangential", tangential);
+    if (version < 3) {
+      ar& boost::serialization::make_nvp("en", en.number);
+      ar& boost::serialization::make_nvp("kn", kn.number);
+      ar& boost::serialization::make_nvp("ks", ks.number);
+      ar& boost::serialization::make_nvp("tangentialDamping", td.number);
+      ar& boost::serialization::make_nvp("referenceSpeed", v.number);
+      if (version >= 1) ar& boost::serialization::make_nvp("maxImpactSpeed", max_impact_speed);
+      if (version >= 2) ar& boost::serialization::make_nvp("integration", integration);
+    } else {
+      ar& boost::serialization::make_nvp("lawGiven", law_given);
+      ar& boost::serialization::make_nvp("tangentialGiven", tangential_given);
+      ar& boost::serialization::make_nvp("maxImpactSpeed", max_impact_speed);
+      ar& boost::serialization::make_nvp("integration", integration);
+      const std::pair<const char*, PairValue*> fields[] = {{"en", &en}, {"kn", &kn}, {"ks", &ks},
+                                                           {"tangentialDamping", &td}, {"referenceSpeed", &v},
+                                                           {"frictAngle", &friction_angle}, {"tc", &tc}, {"et", &et}};
+      for (const auto& f : fields) serialize_pair_value(ar, f.first, *f.second);
+    }
+    prm = Params();
+    Params& q = prm;
+    q.frictAngle = friction_angle;
+    dc_error err;
+    auto name = [&](dc_parameter p, const std::string& text, bool given) {
+      if (given && dc_values_set_name(&q.values, p, text.c_str(), &err) != DC_OK)
+        throw std::invalid_argument(std::string(kIp2Name) + " (loaded): " + err.message);
+    };
+    name(DC_PARAMETER_NORMAL_MODEL, law, law_given);
+    name(DC_PARAMETER_SEPARATION, separation, true);
+    name(DC_PARAMETER_TANGENTIAL_MODEL, tangential, tangential_given);
+    name(DC_PARAMETER_INTEGRATION, integration, true);
+    const std::pair<dc_parameter, PairValue*> numbers[] = {
+        {DC_PARAMETER_RESTITUTION, &en},        {DC_PARAMETER_NORMAL_STIFFNESS, &kn},
+        {DC_PARAMETER_TANGENTIAL_STIFFNESS, &ks}, {DC_PARAMETER_TANGENTIAL_DAMPING_RATIO, &td},
+        {DC_PARAMETER_REFERENCE_SPEED, &v},     {DC_PARAMETER_CONTACT_TIME, &tc},
+        {DC_PARAMETER_TANGENTIAL_RESTITUTION, &et}};
+    for (const auto& n : numbers) {
+      PairValue x = *n.second;
+      if (x.kind == PairValue::NUMBER && x.number == 0 && ip2_row(n.first).zero_unset()) x = PairValue::none();
+      q.set(n.first, x);
+    }
+    q.set(DC_PARAMETER_MAX_IMPACT_SPEED, PairValue::of(max_impact_speed));
   }
 
+  // Version 4: every table attribute under its YADE name (a count, then
+  // name, kind, number and a MatchMaker's fields: an archive stays readable
+  // when the table gains rows), and frictAngle.
   template <class Archive>
   void serialize(Archive& ar, const unsigned int version) {
     boost::serialization::void_cast_register<Ip2_FrictMat_FrictMat_DemContactPhys, IPhysFunctor>();
     ar& boost::serialization::make_nvp("label", label);
-    ar& boost::serialization::make_nvp("law", prm.law_name);
-    ar& boost::serialization::make_nvp("separation", prm.separation_name);
-    ar& boost::serialization::make_nvp("tangential", prm.tangential_name);
-    if (version < 3) {  // numbers only
-      ar& boost::serialization::make_nvp("en", prm.en.number);
-      ar& boost::serialization::make_nvp("kn", prm.kn.number);
-      ar& boost::serialization::make_nvp("ks", prm.ks.number);
-      ar& boost::serialization::make_nvp("tangentialDamping", prm.tangentialDamping.number);
-      ar& boost::serialization::make_nvp("referenceSpeed", prm.referenceSpeed.number);
-      if (version >= 1) ar& boost::serialization::make_nvp("maxImpactSpeed", prm.maxImpactSpeed);
-      if (version >= 2) ar& boost::serialization::make_nvp("integration", prm.integration_name);
-    } else {
-      ar& boost::serialization::make_nvp("lawGiven", prm.law_given);
-      ar& boost::serialization::make_nvp("tangentialGiven", prm.tangential_given);
-      ar& boost::serialization::make_nvp("maxImpactSpeed", prm.maxImpactSpeed);
-      ar& boost::serialization::make_nvp("integration", prm.integration_name);
-      // a MatchMaker as plain fields (its attributes, through Python): a
-      // shared_ptr<MatchMaker> would go through our private copy of boost's
-      // serializers (see serialize_vector above)
-      for_each_pair_value([&ar](const char* name, PairValue& v) {
-        const std::string n = name;
-        ar& boost::serialization::make_nvp((n + "Kind").c_str(), v.kind);
-        ar& boost::serialization::make_nvp(name, v.number);
-        if (v.kind != PairValue::MATCH) return;
-        MatchContent c;
-        if (!Archive::is_loading::value) c = match_content(v.match);
-        std::size_t count = c.matches.size();
-        ar& boost::serialization::make_nvp((n + "Algo").c_str(), c.algo);
-        ar& boost::serialization::make_nvp((n + "Val").c_str(), c.val);
-        ar& boost::serialization::make_nvp((n + "Matches").c_str(), count);
-        c.matches.resize(count);
-        for (std::size_t k = 0; k < count; ++k) serialize_vector(ar, (n + "Match" + std::to_string(k)).c_str(), c.matches[k]);
-        if (Archive::is_loading::value) v.match = make_match(c);
-      });
+    if (Archive::is_loading::value && version < 4) {
+      load_named_fields(ar, version);
+      callPostLoad();
+      return;
     }
+    std::size_t count = 0;
+    std::vector<std::string> names;
+    if (!Archive::is_loading::value) {
+      for (const Row& r : ip2_rows())
+        if (prm.given(r.p)) names.push_back(r.info.host_name);
+      count = names.size();
+    }
+    ar& boost::serialization::make_nvp("parameters", count);
+    if (Archive::is_loading::value) prm = Params(), dc_values_clear(&prm.values);
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::string tag = "parameter" + std::to_string(k);
+      std::string key = Archive::is_loading::value ? std::string() : names[k];
+      ar& boost::serialization::make_nvp(tag.c_str(), key);
+      const Row* r = ip2_row(key);
+      if (Archive::is_loading::value && !r)
+        throw std::invalid_argument(std::string(kIp2Name) + " (loaded): the archive gives '" + key +
+                                    "', which is not a parameter of this version (" +
+                                    demcontact::host::parameter_names(DC_HOST_YADE, DC_SCOPE_LAW) + ", " +
+                                    demcontact::host::parameter_names(DC_HOST_YADE, DC_SCOPE_PAIR) + ")");
+      if (r->name()) {
+        std::string text = Archive::is_loading::value ? std::string() : prm.name(r->p);
+        ar& boost::serialization::make_nvp((tag + "Name").c_str(), text);
+        if (Archive::is_loading::value) {
+          dc_error err;
+          if (dc_values_set_name(&prm.values, r->p, text.c_str(), &err) != DC_OK)
+            throw std::invalid_argument(std::string(kIp2Name) + " (loaded): " + err.message);
+        }
+      } else {
+        PairValue v = prm.value(r->p);
+        serialize_pair_value(ar, tag, v);
+        if (Archive::is_loading::value) prm.set(r->p, v);
+      }
+    }
+    serialize_pair_value(ar, "frictAngle", prm.frictAngle);
     if (Archive::is_loading::value) callPostLoad();
   }
 };
@@ -825,33 +980,25 @@ void body_radius_mass(const Body* b, Real& radius, Real& mass) {
 
 // ---- Ip2: attributes to laws ------------------------------------------------
 namespace {
-// The core's rule for one value of a per-pair attribute (a number, or each
-// value a MatchMaker can give), in the attribute's name; false with the
-// message in `why`.
+// The core's rule for one value of a number attribute (a number, or each
+// value a MatchMaker can give): the range of its row in the core's table
+// (0 = not given where the row says so, Row::zero_unset), and frictAngle's
+// friction tan(angle) by the core's pair rule; in the attribute's name,
+// false with the message in `why`.
 bool check_pair_value(const std::string& key, Real v, std::string& why) {
   namespace h = demcontact::host;
-  const h::Names& n = ip2_names();
   const std::string name = std::string(kIp2Name) + "." + key;
-  if (key == "en") return h::check_restitution(v, name.c_str(), why);
   if (key == "frictAngle") {
     dc_pair pair;
     if (h::material_pair(1.0, 0.3, 1.0, 0.3, std::tan(v), pair, why)) return true;
     why = name + " = " + h::number(v) + " (friction tan(" + h::number(v) + ")): " + why;
     return false;
   }
-  const struct {
-    const char* key;
-    h::Parameter p;
-    bool zero_is_unset;
-  } rules[] = {{"kn", h::NORMAL_STIFFNESS, true},
-               {"ks", h::TANGENTIAL_STIFFNESS, true},
-               {"referenceSpeed", h::REFERENCE_SPEED, true},
-               {"tangentialDamping", h::TANGENTIAL_DAMPING_RATIO, false},
-               {"tc", h::CONTACT_TIME, false},
-               {"et", h::TANGENTIAL_RESTITUTION, false}};
-  for (const auto& r : rules)
-    if (key == r.key) return (r.zero_is_unset && v == 0) || h::check_parameter(r.p, v, n, why);
-  return true;
+  const Row* r = ip2_row(key);
+  if (!r || (r->zero_unset() && v == 0)) return true;
+  dc_values scratch;
+  dc_values_clear(&scratch);
+  return h::set_number(scratch, r->p, v, ip2_names(), why);
 }
 
 // Every value a MatchMaker can give without the materials' own values (its
@@ -872,6 +1019,13 @@ void check_match(const std::string& key, const boost::shared_ptr<MatchMaker>& m)
 }
 
 Real own_or_nan(bool has, Real v) { return has && std::isfinite(v) ? v : std::numeric_limits<Real>::quiet_NaN(); }
+
+// A number row's value where one number stands for it: the number given;
+// for a MatchMaker `placeholder` (a value it was checked with); not given:
+// `unset`.
+Real number_of(const PairValue& v, Real placeholder, Real unset) {
+  return v.kind == PairValue::NUMBER ? v.number : v.kind == PairValue::MATCH ? placeholder : unset;
+}
 }  // namespace
 
 void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
@@ -879,66 +1033,68 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
   dc_law_config_default(&c);
   const demcontact::host::Names& n = ip2_names();
   dc_error err;
-  // the core's names (every model it has) and its message for an unknown one,
-  // under the attribute that gave the name
-  auto name = [&](dc_status status, const char*, const std::string&) {
+  // the names (each checked by the core when set or loaded)
+  auto name = [&](dc_status status) {
     if (status != DC_OK) throw std::invalid_argument(demcontact::host::render(err, n));
   };
-  name(dc_normal_model_from_name(prm.law_name.c_str(), &c.normal_model, &err), n.normal_model, prm.law_name);
-  name(dc_separation_from_name(prm.separation_name.c_str(), &c.separation, &err), n.separation,
-       prm.separation_name);
+  const std::string law_name = prm.name(DC_PARAMETER_NORMAL_MODEL);
+  const std::string tangential_name = prm.name(DC_PARAMETER_TANGENTIAL_MODEL);
+  name(dc_normal_model_from_name(law_name.c_str(), &c.normal_model, &err));
+  name(dc_separation_from_name(prm.name(DC_PARAMETER_SEPARATION).c_str(), &c.separation, &err));
   {
-    std::string why;
-    int mode = DC_INTEGRATION_POINT;
-    if (!demcontact::host::integration_from_name(prm.integration_name.c_str(), std::string(kIp2Name) + ".integration",
-                                                 mode, why))
-      throw std::invalid_argument(why);
+    dc_integration mode = DC_INTEGRATION_POINT;
+    name(dc_integration_from_name(prm.name(DC_PARAMETER_INTEGRATION).c_str(), &mode, &err));
     c.integration = mode;
   }
-  name(dc_tangential_model_from_name(prm.tangential_name.c_str(), &c.tangential_model, &err), n.tangential_model,
-       prm.tangential_name);
-  // each per-pair value with the core's rule (a number even where the law
-  // does not read it; 0 = not given for kn, ks, referenceSpeed), a
-  // MatchMaker value by value
-  for_each_pair_value([](const char* key, const PairValue& v) {
+  name(dc_tangential_model_from_name(tangential_name.c_str(), &c.tangential_model, &err));
+  // each number with the core's rule (also where the law does not read
+  // it), a MatchMaker value by value
+  for (const Row& r : ip2_rows()) {
+    if (r.name()) continue;
+    const PairValue v = prm.value(r.p);
     std::string why;
-    if (v.kind == PairValue::NUMBER && !check_pair_value(key, v.number, why)) throw std::invalid_argument(why);
-    if (v.kind == PairValue::MATCH) check_match(key, v.match);
-  });
+    if (v.kind == PairValue::NUMBER && !check_pair_value(r.info.host_name, v.number, why))
+      throw std::invalid_argument(why);
+    if (v.kind == PairValue::MATCH) check_match(r.info.host_name, v.match);
+  }
   {
     std::string why;
-    if (!demcontact::host::check_parameter(demcontact::host::MAX_IMPACT_SPEED, prm.maxImpactSpeed, n, why))
+    if (prm.frictAngle.kind == PairValue::NUMBER && !check_pair_value("frictAngle", prm.frictAngle.number, why))
       throw std::invalid_argument(why);
+    if (prm.frictAngle.kind == PairValue::MATCH) check_match("frictAngle", prm.frictAngle.match);
   }
+  const bool law_given = prm.in_values(DC_PARAMETER_NORMAL_MODEL);
+  const bool tangential_given = prm.in_values(DC_PARAMETER_TANGENTIAL_MODEL);
+  const PairValue kn = prm.value(DC_PARAMETER_NORMAL_STIFFNESS), ks = prm.value(DC_PARAMETER_TANGENTIAL_STIFFNESS);
+  const PairValue tc = prm.value(DC_PARAMETER_CONTACT_TIME), et = prm.value(DC_PARAMETER_TANGENTIAL_RESTITUTION);
   // The law of the numbers (a MatchMaker's place taken by a value it was
   // checked with: 1 for en, tc, et; kn 1 for a linear law without tc).
-  auto number = [](const PairValue& v, Real placeholder) { return v.kind == PairValue::NUMBER ? v.number : placeholder; };
   c.damping_kind = DC_DAMPING_RESTITUTION;
-  c.damping_value = number(prm.en, 1.0);
-  c.reference_speed = number(prm.referenceSpeed, 1.0);
-  c.tangential_stiffness = number(prm.ks, 1.0);
-  c.tangential_damping_ratio = number(prm.tangentialDamping, 0.0);
-  if (prm.tc.given()) {
-    if (prm.law_given && c.normal_model != DC_NORMAL_LINEAR)
+  c.damping_value = number_of(prm.value(DC_PARAMETER_RESTITUTION), 1.0, 1.0);
+  c.reference_speed = number_of(prm.value(DC_PARAMETER_REFERENCE_SPEED), 1.0, 0.0);
+  c.tangential_stiffness = number_of(ks, 1.0, 0.0);
+  c.tangential_damping_ratio = number_of(prm.value(DC_PARAMETER_TANGENTIAL_DAMPING_RATIO), 0.0, 0.0);
+  if (tc.given()) {
+    if (law_given && c.normal_model != DC_NORMAL_LINEAR)
       throw std::invalid_argument(std::string(n.contact_time) + " is the contact time of the linear law: it needs " +
-                                  n.normal_model + " = 'linear', not '" + prm.law_name + "'");
+                                  n.normal_model + " = 'linear', not '" + law_name + "'");
     c.normal_model = DC_NORMAL_LINEAR;
-    c.contact_time = number(prm.tc, 1.0);
-    c.normal_stiffness = number(prm.kn, 0.0);
+    c.contact_time = number_of(tc, 1.0, 0.0);
+    c.normal_stiffness = number_of(kn, 0.0, 0.0);
   } else {
-    c.normal_stiffness = number(prm.kn, 1.0);
+    c.normal_stiffness = number_of(kn, 1.0, 0.0);
   }
-  if (prm.et.given()) {
-    if (prm.tangential_given && c.tangential_model != DC_TANGENTIAL_LINEAR)
+  if (et.given()) {
+    if (tangential_given && c.tangential_model != DC_TANGENTIAL_LINEAR)
       throw std::invalid_argument(std::string(n.tangential_restitution) +
                                   " sets the linear tangential spring: it needs " + n.tangential_model +
-                                  " = 'linear', not '" + prm.tangential_name + "'");
+                                  " = 'linear', not '" + tangential_name + "'");
     // with a contact time of the Ip2's; one that the materials give
     // (ViscElMat tc) is the pairs' (pair_config), checked per pair
-    if (prm.tc.given()) {
+    if (tc.given()) {
       c.tangential_model = DC_TANGENTIAL_LINEAR;
-      c.tangential_restitution = number(prm.et, 1.0);
-      c.tangential_stiffness = number(prm.ks, 0.0);
+      c.tangential_restitution = number_of(et, 1.0, 0.0);
+      c.tangential_stiffness = number_of(ks, 0.0, 0.0);
     }
   }
   std::string why;
@@ -973,14 +1129,18 @@ dc_law_config Ip2_FrictMat_FrictMat_DemContactPhys::pair_config(const FrictMat* 
   // en: a DemContactMat's or a ViscElMat's own, else the Ip2's
   const Real e1 = d1 ? d1->en : own_or_nan(v1, v1 ? v1->en : nan);
   const Real e2 = d2 ? d2->en : own_or_nan(v2, v2 ? v2->en : nan);
-  c.damping_value = prm.en.kind == PairValue::MATCH
-                        ? prm.en.at(n.restitution, i1, i2, e1, e2)
-                        : demcontact::host::mixed_restitution(std::isnan(e1) ? prm.en.number : e1,
-                                                              std::isnan(e2) ? prm.en.number : e2);
-  c.normal_stiffness = prm.kn.at(n.normal_stiffness, i1, i2, nan, nan);
-  c.tangential_stiffness = prm.ks.at(n.tangential_stiffness, i1, i2, nan, nan);
-  c.tangential_damping_ratio = prm.tangentialDamping.at(n.tangential_damping_ratio, i1, i2, nan, nan);
-  c.reference_speed = prm.referenceSpeed.at(n.reference_speed, i1, i2, nan, nan);
+  const PairValue en = prm.value(DC_PARAMETER_RESTITUTION);
+  const Real en_number = number_of(en, 1.0, 1.0);
+  c.damping_value = en.kind == PairValue::MATCH
+                        ? en.at(n.restitution, i1, i2, e1, e2)
+                        : demcontact::host::mixed_restitution(std::isnan(e1) ? en_number : e1,
+                                                              std::isnan(e2) ? en_number : e2);
+  // (not given: 0, as the config takes it)
+  c.normal_stiffness = prm.value(DC_PARAMETER_NORMAL_STIFFNESS).at(n.normal_stiffness, i1, i2, nan, nan);
+  c.tangential_stiffness = prm.value(DC_PARAMETER_TANGENTIAL_STIFFNESS).at(n.tangential_stiffness, i1, i2, nan, nan);
+  c.tangential_damping_ratio =
+      prm.value(DC_PARAMETER_TANGENTIAL_DAMPING_RATIO).at(n.tangential_damping_ratio, i1, i2, nan, nan);
+  c.reference_speed = prm.value(DC_PARAMETER_REFERENCE_SPEED).at(n.reference_speed, i1, i2, nan, nan);
   // tc, et: the Ip2's, else the two ViscElMat's mean (YADE's rule), else none
   auto viscel = [&](const PairValue& v, const char* attr, const char* key, Real own1, Real own2) -> Real {
     if (v.given()) return v.at(attr, i1, i2, own1, own2);
@@ -994,25 +1154,27 @@ dc_law_config Ip2_FrictMat_FrictMat_DemContactPhys::pair_config(const FrictMat* 
     }
     return demcontact::host::mixed_mean(own1, own2);
   };
-  const Real tc = viscel(prm.tc, n.contact_time, "tc", own_or_nan(v1, v1 ? v1->tc : nan),
+  const bool law_given = prm.in_values(DC_PARAMETER_NORMAL_MODEL);
+  const bool tangential_given = prm.in_values(DC_PARAMETER_TANGENTIAL_MODEL);
+  const Real tc = viscel(prm.value(DC_PARAMETER_CONTACT_TIME), n.contact_time, "tc", own_or_nan(v1, v1 ? v1->tc : nan),
                          own_or_nan(v2, v2 ? v2->tc : nan));
-  const Real et = viscel(prm.et, n.tangential_restitution, "et", own_or_nan(v1, v1 ? v1->et : nan),
+  const Real et = viscel(prm.value(DC_PARAMETER_TANGENTIAL_RESTITUTION), n.tangential_restitution, "et", own_or_nan(v1, v1 ? v1->et : nan),
                          own_or_nan(v2, v2 ? v2->et : nan));
   if (tc != 0.0) {
-    if (prm.law_given && c.normal_model != DC_NORMAL_LINEAR) {
+    if (law_given && c.normal_model != DC_NORMAL_LINEAR) {
       std::ostringstream s;
       s << "the contact time tc = " << tc << " is that of the linear law: it needs " << n.normal_model
-        << " = 'linear', not '" << prm.law_name << "'";
+        << " = 'linear', not '" << prm.name(DC_PARAMETER_NORMAL_MODEL) << "'";
       throw std::invalid_argument(s.str());
     }
     c.normal_model = DC_NORMAL_LINEAR;
     c.contact_time = tc;
   }
   if (et != 0.0) {
-    if (prm.tangential_given && c.tangential_model != DC_TANGENTIAL_LINEAR) {
+    if (tangential_given && c.tangential_model != DC_TANGENTIAL_LINEAR) {
       std::ostringstream s;
       s << "the tangential restitution et = " << et << " sets the linear tangential spring: it needs "
-        << n.tangential_model << " = 'linear', not '" << prm.tangential_name << "'";
+        << n.tangential_model << " = 'linear', not '" << prm.name(DC_PARAMETER_TANGENTIAL_MODEL) << "'";
       throw std::invalid_argument(s.str());
     }
     c.tangential_model = DC_TANGENTIAL_LINEAR;
@@ -1040,6 +1202,10 @@ PairLaw Ip2_FrictMat_FrictMat_DemContactPhys::resolve(const FrictMat* f1, const 
   dc_law_config_default(&out.config);
   try {
     out.config = pair_config(f1, f2, out.mu);
+    const PairValue vmax = prm.value(DC_PARAMETER_MAX_IMPACT_SPEED);
+    const Real nan = std::numeric_limits<Real>::quiet_NaN();
+    out.max_impact_speed = vmax.given() ? vmax.at(ip2_names().max_impact_speed, f1->id, f2->id, nan, nan)
+                                        : ip2_row(DC_PARAMETER_MAX_IMPACT_SPEED).info.default_value;
     // the pair's law: the Ip2's when nothing differs, else one per distinct
     // configuration (calibrated once, under law_for's lock)
     if (law && demcontact::host::same_config(out.config, config))
@@ -1097,10 +1263,10 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>&
   } else {
     p->law = pl.law;
     p->spring_exponent = spring_exponent(pl.config.normal_model);
-    check_timestep(*p, id1, id2);
+    check_timestep(*p, id1, id2, pl.max_impact_speed);
   }
   phys = p;
-  if (!warned_impact.load(std::memory_order_relaxed)) check_impact_speed(I.get(), id1, id2);
+  if (!warned_impact.load(std::memory_order_relaxed)) check_impact_speed(I.get(), id1, id2, pl.max_impact_speed);
 }
 
 // No law for this interaction: no force can be applied, the run stops with
@@ -1168,7 +1334,7 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_law(const IPhys& phys, const In
 
 // The speed of an impact at the step its interaction is made (the normal
 // part of v_2 - v_1 at the contact point, as Law2::go computes it).
-void Ip2_FrictMat_FrictMat_DemContactPhys::check_impact_speed(const Interaction* I, int id1, int id2) {
+void Ip2_FrictMat_FrictMat_DemContactPhys::check_impact_speed(const Interaction* I, int id1, int id2, Real vmax) {
   const ScGeom* geom =
       dynamic_cast<const ScGeom*>(abi::at<boost::shared_ptr<IGeom>>(I, abi::interaction_geom).get());
   if (!geom) return;
@@ -1177,33 +1343,33 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_impact_speed(const Interaction*
   Vector3r x2;
   const Vector3r v = incident_velocity(scene, I, geom, s1, s2, x2);
   const Real speed = std::fabs(v.dot(geom->normal));
-  if (!(speed > prm.maxImpactSpeed) || warned_impact.exchange(true)) return;
+  if (!(speed > vmax) || warned_impact.exchange(true)) return;
   std::fprintf(stderr,
                "WARNING: demcontact: %s: an impact at %g m/s (bodies %d and %d at iteration %ld) exceeds "
                "%s.maxImpactSpeed = %g m/s, the speed the time-step check assumed; O.dt may be unstable for it "
                "(raise maxImpactSpeed to have it checked; warned once)\n",
                kIp2Name, double(speed), id1, id2, abi::at<long>(scene, abi::scene_iter), kIp2Name,
-               double(prm.maxImpactSpeed));
+               double(vmax));
 }
 
 // The time-step check of LIGGGHTS's shim, per new interaction (YADE has no
 // init pass over the pairs): O.dt must be finite, > 0 and below the stable
 // step of this pair for impacts up to maxImpactSpeed. A refused interaction
 // gets no force and stops the run (ErrorLog: raised when it returns).
-void Ip2_FrictMat_FrictMat_DemContactPhys::check_timestep(DemContactPhys& p, int id1, int id2) const {
+void Ip2_FrictMat_FrictMat_DemContactPhys::check_timestep(DemContactPhys& p, int id1, int id2, Real vmax) const {
   const Real dt = abi::at<Real>(scene, abi::scene_dt);
   // the pair's stable step, kept for the Law2's check on every step
   double limit = 0;
   dc_error err;
-  if (dc_law_stable_timestep(p.law, &p.pair, prm.maxImpactSpeed, &limit, &err) == DC_OK && limit > 0 &&
+  if (dc_law_stable_timestep(p.law, &p.pair, vmax, &limit, &err) == DC_OK && limit > 0 &&
       std::isfinite(limit) && dt > 0 && dt <= limit) {
     p.stable_dt = limit;
-    p.max_impact_speed = prm.maxImpactSpeed;
+    p.max_impact_speed = vmax;
     return;
   }
   // refused: the host layer's check gives the message (the core's words)
   std::string why;
-  if (demcontact::host::check_timestep(p.law, p.pair, prm.maxImpactSpeed, dt, "O.dt", "this contact", ip2_names(),
+  if (demcontact::host::check_timestep(p.law, p.pair, vmax, dt, "O.dt", "this contact", ip2_names(),
                                        why))
     return;
   std::ostringstream where;
@@ -1420,46 +1586,105 @@ namespace {
 }
 }  // namespace
 
+namespace {
+// A table attribute's value for Python: a name row's name (given, else its
+// default); a number row's number or MatchMaker, else its default, 0 where
+// 0 means not given (Row::zero_unset), else None.
+py::object row_value(const Ip2_FrictMat_FrictMat_DemContactPhys::Params& prm, const Row& r) {
+  if (r.name()) return py::object(prm.name(r.p));
+  const PairValue v = prm.value(r.p);
+  if (v.given()) return pair_value_object(v);
+  if (r.info.has_default) return py::object(Real(r.info.default_value));
+  if (r.zero_unset()) return py::object(Real(0));
+  return py::object();
+}
+}  // namespace
+
 void Ip2_FrictMat_FrictMat_DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
   if (key == "frictionAngle") friction_angle_is_frict_angle();
-  if (key == "law") {
-    prm.law_name = py::extract<std::string>(v);
-    prm.law_given = true;
-  } else if (key == "separation") {
-    prm.separation_name = py::extract<std::string>(v);
-  } else if (key == "integration") {
-    prm.integration_name = py::extract<std::string>(v);
-  } else if (key == "tangential") {
-    prm.tangential_name = py::extract<std::string>(v);
-    prm.tangential_given = true;
-  } else if (key == "maxImpactSpeed") {
-    prm.maxImpactSpeed = py::extract<Real>(v);
-  } else {
-    // checked with the core's rules by callPostLoad (after every set)
-    bool found = false;
-    for_each_pair_value([&](const char* name, PairValue& pv) {
-      if (key != name) return;
-      const bool none_ok = key == "frictAngle" || key == "tc" || key == "et";
-      pv = parse_pair_value(key, v, none_ok);
-      found = true;
-    });
-    if (!found) IPhysFunctor::pySetAttr(key, v);
+  if (key == "frictAngle") {  // checked with the core's rules by callPostLoad (after every set)
+    prm.frictAngle = parse_pair_value(key, v, true);
+    return;
   }
+  const Row* r = ip2_row(key);
+  if (!r) {
+    IPhysFunctor::pySetAttr(key, v);
+    return;
+  }
+  if (r->name()) {
+    // one of the row's names, by the core (dc_values_set_name: an unknown
+    // one gets the core's list)
+    py::extract<std::string> text(v);
+    if (!text.check()) {
+      std::string names;
+      for (uint32_t k = 0; k < r->info.choice_count; ++k)
+        names += std::string(k ? ", '" : "'") + dc_parameter_choice_name(r->p, k) + "'";
+      const std::string type = py::extract<std::string>(v.attr("__class__").attr("__name__"));
+      const std::string what = r->attribute() + ": got a " + type + "; it takes a name: " + names;
+      PyErr_SetString(PyExc_TypeError, what.c_str());
+      py::throw_error_already_set();
+    }
+    dc_error err;
+    if (dc_values_set_name(&prm.values, r->p, text().c_str(), &err) != DC_OK)
+      throw std::invalid_argument(demcontact::host::rename_parameter(err.message, r->info.name, r->attribute()));
+    return;
+  }
+  // a number (by the row's range), a MatchMaker (each value it can give
+  // without the materials), or None (not given)
+  PairValue pv = parse_pair_value(key, v, true);
+  if (pv.kind == PairValue::NUMBER && pv.number == 0 && r->zero_unset()) pv = PairValue::none();
+  std::string why;
+  if (pv.kind == PairValue::NUMBER && !check_pair_value(key, pv.number, why)) throw std::invalid_argument(why);
+  if (pv.kind == PairValue::MATCH) check_match(key, pv.match);
+  prm.set(r->p, pv);
 }
 
 py::dict Ip2_FrictMat_FrictMat_DemContactPhys::pyDict() const {
   py::dict d = IPhysFunctor::pyDict();
-  d["law"] = prm.law_name;
-  d["separation"] = prm.separation_name;
-  d["integration"] = prm.integration_name;
-  d["tangential"] = prm.tangential_name;
-  d["maxImpactSpeed"] = prm.maxImpactSpeed;
-  const_cast<Ip2_FrictMat_FrictMat_DemContactPhys*>(this)->for_each_pair_value(
-      [&d](const char* name, const PairValue& v) { d[name] = pair_value_object(v); });
+  for (const Row& r : ip2_rows()) d[r.info.host_name] = row_value(prm, r);
+  d["frictAngle"] = pair_value_object(prm.frictAngle);
   return d;
 }
 
 namespace {
+// An attribute's docstring from its row of the core's table: the meaning,
+// the SI unit of its quantity, the allowed range or names, the default, and
+// what it takes.
+std::string row_doc(const Row& r) {
+  const dc_parameter_info& i = r.info;
+  std::string unit;
+  switch (i.quantity) {
+    case DC_QUANTITY_STIFFNESS: unit = "N/m"; break;
+    case DC_QUANTITY_SPEED: unit = "m/s"; break;
+    case DC_QUANTITY_TIME: unit = "s"; break;
+    case DC_QUANTITY_PRESSURE: unit = "Pa"; break;
+    case DC_QUANTITY_DAMPING_COEFFICIENT: unit = "N s/m"; break;
+    default: break;
+  }
+  std::string doc = i.meaning;
+  if (!unit.empty()) doc += " [" + unit + "]";
+  if (r.name()) {
+    doc += ": one of ";
+    for (uint32_t k = 0; k < i.choice_count; ++k) doc += std::string(k ? ", '" : "'") + dc_parameter_choice_name(r.p, k) + "'";
+  } else {
+    const dc_range& g = i.range;
+    doc += std::string(": in ") + (g.low_closed ? "[" : "(") + demcontact::host::number(g.low) + ", " +
+           demcontact::host::number(g.high) + (g.high_closed ? "]" : ")");
+    doc += i.scope == DC_SCOPE_PAIR ? "; per pair of materials" : "; for the law";
+    doc += ": a number, a MatchMaker (per pair of material ids; no match: its algo on the materials' own values) "
+           "or None (not given)";
+    if (r.zero_unset()) doc += "; 0: not given";
+  }
+  if (r.p == DC_PARAMETER_TANGENTIAL_MODEL && !i.has_default)
+    doc += "; default 'mindlin' (the friction is per pair of materials)";
+  else if (r.p == DC_PARAMETER_RESTITUTION)
+    doc += "; default 1 (elastic)";
+  else
+    doc += std::string("; default ") + (i.default_text[0] ? i.default_text : "not given");
+  doc += " (the core's parameter " + std::string(i.name) + ")";
+  return doc;
+}
+
 // A read/write Python property going through pySetAttr (validation) and
 // callPostLoad (the law is rebuilt and checked after every change).
 template <class T>
@@ -1587,38 +1812,16 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
       "and masses. Bad values raise ValueError naming the attribute.",
       py::no_init);
   cls.def("__init__", raw_constructor(construct<T>));
-  add_attr(cls, "law", "normal law: 'linear' (spring-dashpot, needs kn), 'hertz' (Hertz + constant dashpot, "
-                       "needs referenceSpeed), 'tsuji' (Hertz with Tsuji damping; e independent of speed)");
-  add_attr(cls, "separation", "contact end: 'force' (when the normal force returns to zero; never attractive, "
-                              "Zhang & Whiten 1996) or 'overlap' (when the overlap returns to zero)");
-  add_attr(cls, "integration", "how a step evaluates the law: 'point' (the force at the step's overlap and "
-                               "half-step velocity, as YADE's own laws; default) or 'step_average' (the force "
-                               "averaged over the step: second order in O.dt, docs/physics.md)");
-  add_attr(cls, "en", "requested normal coefficient of restitution, in (0, 1]: a number (the e of a pair whose "
-                      "materials have none of their own: DemContactMat and ViscElMat have) or a MatchMaker (per pair "
-                      "of material ids; no match: its algo on the materials' own en)");
+  // one attribute per row of the core's table that YADE names (law and
+  // pair scope), its docstring from the row
+  for (const Row& r : ip2_rows()) {
+    static std::vector<std::unique_ptr<std::string>> docs;  // (boost::python keeps the pointer)
+    docs.emplace_back(new std::string(row_doc(r)));
+    add_attr(cls, r.info.host_name, docs.back()->c_str());
+  }
   add_attr(cls, "frictAngle", "friction angle of the pair [rad]: None (default: tan of the smaller of the two "
                               "materials' frictionAngle, as YADE's Ip2 functors), a number or a MatchMaker (no match: "
                               "its algo on the two frictionAngle)");
-  add_attr(cls, "tc", "contact time [s] (> 0) of the linear law whose stiffness it sets, per pair k = m* (tau/tc)^2 "
-                      "calibrated with en for the separation criterion (YADE's ViscElMat tc): None (default: the "
-                      "mean of two ViscElMat's tc, if they have one), a number or a MatchMaker; implies law='linear'");
-  add_attr(cls, "et", "tangential restitution in (0, 1] (with tc): the linear tangential spring and dashpot of "
-                      "YADE's ViscElMat et, k_t = (2/7) m* (pi^2 + ln^2 et)/tc^2: None (default: the mean of two "
-                      "ViscElMat's et, if they have one), a number or a MatchMaker; implies tangential='linear'");
-  add_attr(cls, "kn", "normal stiffness of law='linear' [N/m] (> 0; 0: not given), a number or a MatchMaker");
-  add_attr(cls, "tangential", "tangential model: 'mindlin' (k_t = 8 G* sqrt(R* delta)), 'linear' (k_t = ks) "
-                              "or 'none' (frictionless)");
-  add_attr(cls, "ks", "tangential stiffness of tangential='linear' [N/m] (> 0; 0: not given), a number or a "
-                      "MatchMaker");
-  add_attr(cls, "tangentialDamping", "tangential dashpot as a ratio of critical damping (>= 0), a number or a "
-                                     "MatchMaker");
-  add_attr(cls, "referenceSpeed", "law='hertz': impact speed at which en is met exactly [m/s] (> 0; 0: not given), "
-                                  "a number or a MatchMaker");
-  add_attr(cls, "maxImpactSpeed", "largest normal impact speed the time-step check assumes [m/s] (> 0; default 10): "
-                                  "an interaction made while O.dt exceeds the stable step of its pair at this speed "
-                                  "is refused (no force; the run stops and O.run raises ValueError), as LIGGGHTS's "
-                                  "max_impact_speed");
   // (AttributeError naming frictAngle, read or written)
   cls.add_property("frictionAngle",
                    py::make_function([](T&) -> py::object { friction_angle_is_frict_angle(); },
@@ -1632,7 +1835,8 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
                        [](T& s) {
                          double d = 0;
                          dc_error err;
-                         if (!s.law || s.prm.en.kind == PairValue::MATCH) return std::numeric_limits<double>::quiet_NaN();
+                         if (!s.law || s.prm.match(DC_PARAMETER_RESTITUTION))
+                           return std::numeric_limits<double>::quiet_NaN();
                          demcontact::check(dc_law_normalised_damping(s.law, &d, &err), err);
                          return d;
                        },
