@@ -101,3 +101,33 @@ fn yade_ip2_attributes_are_the_core_table() {
         }
     }
 }
+
+/// A pair's own E* and G* (the core's effective_modulus and
+/// effective_shear_modulus rows, where the table has them), set on the Ip2
+/// by their YADE names: the interaction's pair takes them instead of the mix
+/// of the materials' E and nu, and the Hertz spring force at the same
+/// overlap scales with E* (F_s = 4/3 E* sqrt(R*) delta^(3/2),
+/// docs/physics.md): its ratio to the mixed pair's is the ratio of the E*.
+#[test]
+fn yade_pair_moduli_rows_act() {
+    use demcontact::parameter::Parameter;
+    let (Some(e), Some(g)) = (Parameter::from_name("effective_modulus"), Parameter::from_name("effective_shear_modulus"))
+    else {
+        return; // the table has no such rows
+    };
+    let (e_name, g_name) = (e.info().host_name(Host::Yade).unwrap(), g.info().host_name(Host::Yade).unwrap());
+    let dir = common::scratch("pair_row");
+    let out = dir.join("results.json");
+    common::run_yade(&dir, 1, "pair_row.py", &[out.to_str().unwrap(), e_name, "2e6", g_name, "7e5"]);
+    let r: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let (m, c) = (&r["mixed"], &r["given"]);
+    let f = |v: &Value, k: &str| v[k].as_f64().unwrap();
+    assert_eq!(f(c, "effectiveYoung"), 2e6, "{c}");
+    assert_eq!(f(c, "effectiveShear"), 7e5, "{c}");
+    // E* of two equal materials: E / (2 (1 - nu^2))
+    let mixed = 5e6 / (2.0 * (1.0 - 0.45 * 0.45));
+    assert!((f(m, "effectiveYoung") - mixed).abs() <= 1e-12 * mixed, "{m}");
+    assert_eq!(f(m, "overlap"), f(c, "overlap"));
+    let ratio = f(c, "Fn") / f(m, "Fn");
+    assert!((ratio - 2e6 / mixed).abs() <= 1e-12, "Fn ratio {ratio} against {}", 2e6 / mixed);
+}

@@ -115,12 +115,30 @@ const demcontact::host::Names& ip2_names() {
 
 // The law of `config`, made once (calibrated by the core) and shared; NULL
 // with the message in `why` if the core refuses the configuration.
-const dc_law* law_for(const dc_law_config& config, std::string& why) {
+// The given parameters of two value sets are the same, bit for bit.
+bool same_values(const dc_values& a, const dc_values& b) {
+  if (a.given != b.given) return false;
+  for (uint32_t k = 0; k < DC_VALUES_CAPACITY; ++k)
+    if (((a.given >> k) & 1u) && std::memcmp(&a.value[k], &b.value[k], sizeof(double)) != 0) return false;
+  return true;
+}
+// `extra`: values of table parameters a dc_law_config does not carry (rows
+// added to the core's table), given to the law where its composition reads
+// them (a parameter it does not read waits, as every attribute of the Ip2).
+const dc_law* law_for(const dc_law_config& config, std::string& why, const dc_values* extra = nullptr) {
   static std::mutex mutex;
-  static std::vector<std::pair<dc_law_config, std::shared_ptr<dc_law>>> laws;
+  struct Made {
+    dc_law_config config;
+    dc_values extra;
+    std::shared_ptr<dc_law> law;
+  };
+  static std::vector<Made> laws;
+  dc_values none;
+  dc_values_clear(&none);
+  const dc_values& more = extra ? *extra : none;
   std::lock_guard<std::mutex> lock(mutex);
   for (const auto& l : laws) {
-    if (demcontact::host::same_config(l.first, config)) return l.second.get();
+    if (demcontact::host::same_config(l.config, config) && same_values(l.extra, more)) return l.law.get();
   }
   demcontact::host::Settings s;
   s.normal_model = config.normal_model;
@@ -135,9 +153,21 @@ const dc_law* law_for(const dc_law_config& config, std::string& why) {
   s.contact_time = config.contact_time;
   s.tangential_restitution = config.tangential_restitution;
   s.integration = config.integration;
-  dc_law* made = demcontact::host::make_law(s, ip2_names(), why);
+  dc_values v = demcontact::host::values_of(s, ip2_names());
+  for (uint32_t k = 0; k < DC_VALUES_CAPACITY; ++k) {
+    if (!((more.given >> k) & 1u) || ((v.given >> k) & 1u)) continue;
+    v.value[k] = more.value[k];
+    v.given |= uint64_t(1) << k;
+    dc_need need = DC_NEED_OPTIONAL;
+    dc_error err;
+    if (dc_law_needs(&v, dc_parameter(k), &need, &err) == DC_OK && need == DC_NEED_UNUSED) dc_values_unset(&v, dc_parameter(k));
+  }
+  // (without such values: the law of the settings, as before; its messages
+  // name the attributes in full)
+  dc_law* made = more.given ? demcontact::host::make_law(v, ip2_names(), why)
+                            : demcontact::host::make_law(s, ip2_names(), why);
   if (!made) return nullptr;
-  laws.emplace_back(config, std::shared_ptr<dc_law>(made, dc_law_free));
+  laws.push_back(Made{config, more, std::shared_ptr<dc_law>(made, dc_law_free)});
   return made;
 }
 
@@ -567,6 +597,7 @@ struct PairLaw {
   dc_law_config config;
   Real mu = 0;
   Real max_impact_speed = 0;  // the time-step check's (maxImpactSpeed of the pair)
+  dc_values extra;            // the pair's values of the rows no dc_law_config carries
   std::string error;
 };
 
@@ -662,6 +693,19 @@ const std::vector<Row>& ip2_rows() {
     return out;
   }();
   return rows;
+}
+// The parameters a dc_law_config carries (the Ip2 composes them with YADE's
+// rules: tc and et imply the linear models, 0 = not given, ...); every
+// other row is given to the law as it is (law_for's `extra`).
+bool in_config(dc_parameter p) {
+  static const dc_parameter carried[] = {
+      DC_PARAMETER_NORMAL_MODEL,          DC_PARAMETER_SEPARATION,          DC_PARAMETER_TANGENTIAL_MODEL,
+      DC_PARAMETER_INTEGRATION,           DC_PARAMETER_RESTITUTION,         DC_PARAMETER_NORMAL_STIFFNESS,
+      DC_PARAMETER_CONTACT_TIME,          DC_PARAMETER_REFERENCE_SPEED,     DC_PARAMETER_TANGENTIAL_STIFFNESS,
+      DC_PARAMETER_TANGENTIAL_DAMPING_RATIO, DC_PARAMETER_TANGENTIAL_RESTITUTION, DC_PARAMETER_MAX_IMPACT_SPEED};
+  for (dc_parameter c : carried)
+    if (c == p) return true;
+  return false;
 }
 // The row of attribute `key` (NULL: not a table attribute).
 const Row* ip2_row(const std::string& key) {
@@ -1097,8 +1141,24 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
       c.tangential_stiffness = number_of(ks, 0.0, 0.0);
     }
   }
+  // the rows no dc_law_config carries (a MatchMaker by its first match, or
+  // left out if it has none)
+  dc_values extra;
+  dc_values_clear(&extra);
+  for (const Row& r : ip2_rows()) {
+    if (in_config(r.p) || !prm.given(r.p)) continue;
+    const PairValue v = prm.value(r.p);
+    if (v.kind == PairValue::MATCH) {
+      const MatchContent mc = match_content(v.match);
+      if (mc.matches.empty()) continue;
+      extra.value[r.p] = mc.matches[0][2];
+    } else {
+      extra.value[r.p] = r.name() ? prm.values.value[r.p] : v.number;
+    }
+    extra.given |= uint64_t(1) << r.p;
+  }
   std::string why;
-  const dc_law* made = law_for(c, why);
+  const dc_law* made = law_for(c, why, &extra);
   if (!made) throw std::invalid_argument(why);
   law = made;
   config = c;
@@ -1206,12 +1266,17 @@ PairLaw Ip2_FrictMat_FrictMat_DemContactPhys::resolve(const FrictMat* f1, const 
     const Real nan = std::numeric_limits<Real>::quiet_NaN();
     out.max_impact_speed = vmax.given() ? vmax.at(ip2_names().max_impact_speed, f1->id, f2->id, nan, nan)
                                         : ip2_row(DC_PARAMETER_MAX_IMPACT_SPEED).info.default_value;
-    // the pair's law: the Ip2's when nothing differs, else one per distinct
-    // configuration (calibrated once, under law_for's lock)
-    if (law && demcontact::host::same_config(out.config, config))
-      out.law = law;
-    else if (!(out.law = law_for(out.config, out.error)) && out.error.empty())
-      out.error = "no law";
+    // the rows no dc_law_config carries, for this pair
+    dc_values_clear(&out.extra);
+    for (const Row& r : ip2_rows()) {
+      if (in_config(r.p) || !prm.given(r.p)) continue;
+      out.extra.value[r.p] = r.name() ? prm.values.value[r.p]
+                                      : prm.value(r.p).at(r.attribute().c_str(), f1->id, f2->id, nan, nan);
+      out.extra.given |= uint64_t(1) << r.p;
+    }
+    // the pair's law, one per distinct configuration (calibrated once,
+    // under law_for's lock)
+    if (!(out.law = law_for(out.config, out.error, &out.extra)) && out.error.empty()) out.error = "no law";
   } catch (const std::exception& e) {
     out.law = nullptr;
     out.error = e.what();
@@ -1251,7 +1316,20 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>&
   dc_status s = DC_OK;
   if (pl.law) {
     s = dc_pair_from_spheres(f2->young, f2->poisson, r2, ms2, f1->young, f1->poisson, r1, ms1, pl.mu, &p->pair, &err);
-    if (s == DC_OK) s = dc_pair_check(pl.law, &p->pair, &err);
+    if (s == DC_OK) {
+      // E*, G* as the law takes them from the bodies' values (the same mix,
+      // or a pair's own given to the law; dc_pair_from_values), where the
+      // law reads them
+      const dc_values bi = demcontact::host::body_values(f2->young, f2->poisson);
+      const dc_values bj = demcontact::host::body_values(f1->young, f1->poisson);
+      dc_pair lp;
+      dc_error e2;
+      if (dc_pair_from_values(pl.law, &bi, &bj, &lp, &e2) == DC_OK) {
+        if (std::isfinite(lp.effective_young) && lp.effective_young > 0) p->pair.effective_young = lp.effective_young;
+        if (std::isfinite(lp.effective_shear) && lp.effective_shear > 0) p->pair.effective_shear = lp.effective_shear;
+      }
+      s = dc_pair_check(pl.law, &p->pair, &err);
+    }
   }
   p->config = pl.config;
   p->tangensOfFrictionAngle = pl.mu;
@@ -2264,11 +2342,12 @@ void self_check_or_throw() {
 }  // namespace demcontact_yade
 
 // Ip2 version 1: maxImpactSpeed; 2: integration; 3: the per-pair parameters
-// as a number or a MatchMaker, frictAngle, tc, et. DemContactPhys version 1:
+// as a number or a MatchMaker, frictAngle, tc, et; 4: the attributes by the
+// core's table, each by its YADE name. DemContactPhys version 1:
 // integration and the step average's state; 2: contact time, tangential
 // restitution, the last overlap and rate; 3: the stable step and the impact
 // speed it was computed for.
-BOOST_CLASS_VERSION(yade::Ip2_FrictMat_FrictMat_DemContactPhys, 3)
+BOOST_CLASS_VERSION(yade::Ip2_FrictMat_FrictMat_DemContactPhys, 4)
 BOOST_CLASS_VERSION(yade::DemContactPhys, 3)
 BOOST_CLASS_EXPORT_GUID(yade::DemContactPhys, "yade::DemContactPhys")
 BOOST_CLASS_EXPORT_GUID(yade::DemContactMat, "yade::DemContactMat")
