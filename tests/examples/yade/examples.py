@@ -559,6 +559,11 @@ EXAMPLES = [
         # control): the time-step check on every step stops the run, naming
         # O.dt and the limit
         refuse=r'O\.dt = .* is too large .* the limit is',
+        known={'refused': "no interaction of the demcontact law lives at the larger step, so neither time-step check "
+               "(the Ip2's when an interaction is made, the Law2's on every step) has a contact to refuse: the "
+               "stepper sets O.dt = 57 s after the first step (YADE's own Hertz-Mindlin: 68 s), with 0 in-loop "
+               "errors and no contact at any sample from iteration 400 on (porosity 1), the time-step behaviour of "
+               "YADE's own Hertz law on this script"},
     ),
     dict(
         name='PeriodicBoundaries/periodic-simple-shear (PeriTriaxController, then shear, FrictPhys)',
