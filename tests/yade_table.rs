@@ -111,14 +111,24 @@ fn yade_ip2_attributes_are_the_core_table() {
 #[test]
 fn yade_pair_moduli_rows_act() {
     use demcontact::parameter::Parameter;
-    let (Some(e), Some(g)) = (Parameter::from_name("effective_modulus"), Parameter::from_name("effective_shear_modulus"))
-    else {
+    let (Some(e), Some(g)) = (
+        Parameter::from_name("effective_modulus"),
+        Parameter::from_name("effective_shear_modulus"),
+    ) else {
         return; // the table has no such rows
     };
-    let (e_name, g_name) = (e.info().host_name(Host::Yade).unwrap(), g.info().host_name(Host::Yade).unwrap());
+    let (e_name, g_name) = (
+        e.info().host_name(Host::Yade).unwrap(),
+        g.info().host_name(Host::Yade).unwrap(),
+    );
     let dir = common::scratch("pair_row");
     let out = dir.join("results.json");
-    common::run_yade(&dir, 1, "pair_row.py", &[out.to_str().unwrap(), e_name, "2e6", g_name, "7e5"]);
+    common::run_yade(
+        &dir,
+        1,
+        "pair_row.py",
+        &[out.to_str().unwrap(), e_name, "2e6", g_name, "7e5"],
+    );
     let r: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     let (m, c) = (&r["mixed"], &r["given"]);
     let f = |v: &Value, k: &str| v[k].as_f64().unwrap();
@@ -129,5 +139,9 @@ fn yade_pair_moduli_rows_act() {
     assert!((f(m, "effectiveYoung") - mixed).abs() <= 1e-12 * mixed, "{m}");
     assert_eq!(f(m, "overlap"), f(c, "overlap"));
     let ratio = f(c, "Fn") / f(m, "Fn");
-    assert!((ratio - 2e6 / mixed).abs() <= 1e-12, "Fn ratio {ratio} against {}", 2e6 / mixed);
+    assert!(
+        (ratio - 2e6 / mixed).abs() <= 1e-12,
+        "Fn ratio {ratio} against {}",
+        2e6 / mixed
+    );
 }
