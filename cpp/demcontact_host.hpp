@@ -426,12 +426,13 @@ inline dc_law *make_law(const dc_values &v, const Names &n, std::string &why, dc
     // The calibration found no damping: say which request, in the host's
     // names (the core's message describes its root finder).
     const dc_host h = n.dialect.host;
+    const std::string prefix = n.dialect.prefix ? n.dialect.prefix : "";
     const char *eq = n.quoted ? " = '" : " ", *end = n.quoted ? "'" : "";
-    why = parameter_host_name(h, DC_PARAMETER_RESTITUTION) + " = " +
-          number(value_or(v, DC_PARAMETER_RESTITUTION, 1.0)) + ": no damping of " +
+    why = prefix + parameter_host_name(h, DC_PARAMETER_RESTITUTION) + " = " +
+          number(value_or(v, DC_PARAMETER_RESTITUTION, 1.0)) + ": no damping of " + prefix +
           parameter_host_name(h, DC_PARAMETER_NORMAL_MODEL) + eq + choice_name(v, DC_PARAMETER_NORMAL_MODEL) + end +
-          ", " + parameter_host_name(h, DC_PARAMETER_SEPARATION) + eq + choice_name(v, DC_PARAMETER_SEPARATION) + end +
-          " gives this coefficient of restitution (DC_NO_SOLUTION)";
+          ", " + prefix + parameter_host_name(h, DC_PARAMETER_SEPARATION) + eq +
+          choice_name(v, DC_PARAMETER_SEPARATION) + end + " gives this coefficient of restitution (DC_NO_SOLUTION)";
   } else {
     why = render(err, n) + " (" + dc_status_name(st) + ")";
   }
