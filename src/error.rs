@@ -68,7 +68,8 @@ pub enum Error {
 }
 
 impl Error {
-    pub(crate) fn invalid(parameter: &'static str, value: f64, allowed: &'static str) -> Error {
+    /// [`Error::InvalidParameter`]: `parameter` = `value` is outside `allowed`.
+    pub fn invalid(parameter: &'static str, value: f64, allowed: &'static str) -> Error {
         Error::InvalidParameter {
             parameter,
             value,
@@ -147,9 +148,10 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
-/// Checks that `value` is finite and `> 0`.
+/// Checks that `value` is finite and `> 0` (else [`Error::invalid`] naming
+/// `parameter` and the range). Public for the analysis package.
 #[inline]
-pub(crate) fn positive(parameter: &'static str, value: f64) -> Result<f64> {
+pub fn positive(parameter: &'static str, value: f64) -> Result<f64> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
@@ -157,9 +159,9 @@ pub(crate) fn positive(parameter: &'static str, value: f64) -> Result<f64> {
     }
 }
 
-/// Checks that `value` is finite and `>= 0`.
+/// Checks that `value` is finite and `>= 0` (else [`Error::invalid`]).
 #[inline]
-pub(crate) fn non_negative(parameter: &'static str, value: f64) -> Result<f64> {
+pub fn non_negative(parameter: &'static str, value: f64) -> Result<f64> {
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {

@@ -1087,6 +1087,10 @@ impl Law {
     pub fn normal(&self) -> &NormalLaw {
         &self.normal
     }
+    /// The tangential spring with its Coulomb slider (None: frictionless).
+    pub fn tangential(&self) -> Option<CoulombSpring> {
+        self.tangential
+    }
     pub fn normal_model(&self) -> NormalModel {
         self.config.normal
     }
@@ -1243,7 +1247,8 @@ impl Law {
     ///
     /// Stability is not accuracy: below this limit a collision resolved by
     /// a few steps can still be far off, and can even gain energy;
-    /// [`crate::collision::fixed_step`] measures that on each run.
+    /// the host scheme of the analysis package
+    /// (`demcontact_analysis::collision::fixed_step`) measures that on each run.
     ///
     /// The pair must have m* (the limit is in m*) and what
     /// [`Self::check_pair`] asks of it for this law.

@@ -12,9 +12,7 @@
 // `!(x > 0.0)` is used on purpose: it is true for NaN, which must be refused.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-pub mod accuracy;
 pub mod calibration;
-pub mod collision;
 pub mod dynamics;
 pub mod error;
 pub mod ffi;
@@ -22,8 +20,6 @@ pub mod law;
 pub mod model;
 pub mod pair;
 pub mod parameter;
-pub mod scene;
-pub mod stability;
 pub mod tangential;
 
 pub use error::{Error, Result};

@@ -15,12 +15,12 @@
 //! The order in dt and the errors against the continuous law are in
 //! tests/tangential_order.rs.
 
-use demcontact::collision::fixed_step::FixedStep;
-use demcontact::collision::oblique::{self, Mbf, Oblique, ObliqueOutcome};
-use demcontact::collision::oblique_reference::WallReference;
 use demcontact::{
     DampingSpec, Integration, Law, LawConfig, NormalModel, Pair, Separation, TangentialIncrement, TangentialModel,
 };
+use demcontact_analysis::collision::fixed_step::FixedStep;
+use demcontact_analysis::collision::oblique::{self, Mbf, Oblique, ObliqueOutcome};
+use demcontact_analysis::collision::oblique_reference::WallReference;
 use nalgebra::Vector3;
 
 /// Test 4's sphere on a rigid plane: E* = E/(1 − ν²), G* = G/(2 − ν).

@@ -4,8 +4,8 @@
 mod common;
 use common::cli::{close, collide, f, json};
 use demcontact::calibration;
-use demcontact::collision::{fixed_step, reference, Collision};
 use demcontact::{NormalModel, Separation};
+use demcontact_analysis::collision::{fixed_step, reference, Collision};
 use std::f64::consts::PI;
 
 const MODELS: [(&str, NormalModel); 3] = [

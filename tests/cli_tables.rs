@@ -2,9 +2,9 @@
 
 mod common;
 use common::cli::{close, f, json};
-use demcontact::accuracy::{self, Integrator};
-use demcontact::collision::Collision;
 use demcontact::{calibration, NormalModel, Separation};
+use demcontact_analysis::accuracy::{self, Integrator};
+use demcontact_analysis::collision::Collision;
 
 /// One study through the CLI equals the library's study (errors are deterministic;
 /// CPU times are not compared), and the observed order of the host scheme in e is
@@ -81,13 +81,15 @@ fn dt_advisor() {
     let dt = f(a, "dt_normalised");
     assert!(dt > 0.0 && f(a, "verified_error") <= 1e-3, "{a}");
     let c = Collision::normalised(NormalModel::Linear, Separation::Force, 0.25527563760776).unwrap();
-    let e_ref = demcontact::collision::reference::solve(&c).unwrap().restitution;
+    let e_ref = demcontact_analysis::collision::reference::solve(&c)
+        .unwrap()
+        .restitution;
     for k in 0..7 {
-        let step = demcontact::collision::fixed_step::FixedStep {
+        let step = demcontact_analysis::collision::fixed_step::FixedStep {
             dt,
             initial_gap: k as f64 / 7.0 * dt,
         };
-        let o = demcontact::collision::fixed_step::solve(&c, &step).unwrap();
+        let o = demcontact_analysis::collision::fixed_step::solve(&c, &step).unwrap();
         assert!(
             (o.restitution - e_ref).abs() <= 1.05e-3,
             "phase {k}: {}",
@@ -157,7 +159,7 @@ fn accuracy_errors() {
 fn stability_table() {
     let j = json(&["stability"]);
     let rows = j["rows"].as_array().unwrap();
-    assert_eq!(rows.len(), demcontact::stability::cases().len());
+    assert_eq!(rows.len(), demcontact_analysis::stability::cases().len());
     assert_eq!(j["failed"], 0, "{}", serde_json::to_string_pretty(&j).unwrap());
     for r in rows {
         assert_eq!(r["ok"], true, "{r}");

@@ -1,7 +1,7 @@
 //! Enduring contacts in a network (docs/physics.md, "Step-averaged force",
 //! "In a contact network"): a column of beads resting on a wall under
 //! gravity, each bead touching its neighbours, integrated with the hosts'
-//! leapfrog by `demcontact::scene::Column`.
+//! leapfrog by `demcontact_analysis::scene::Column`.
 //!
 //! The step average predicts the step's rate from this contact's own force
 //! (implicitly) and the rest of the relative acceleration, G, from the last
@@ -18,8 +18,8 @@
 //! Material: glass-like beads, R = 2 mm, E = 5 MPa, ν = 0.45, ρ = 2500 kg/m³, on a
 //! wall of the same material; Tsuji law, force criterion, e = 0.5.
 
-use demcontact::scene::{static_overlap, tangent_stiffness, Column, Load, Member, Rule};
 use demcontact::{Body, DampingSpec, Integration, Law, LawConfig, NormalModel, Pair, Separation};
+use demcontact_analysis::scene::{static_overlap, tangent_stiffness, Column, Load, Member, Rule};
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 

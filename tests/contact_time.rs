@@ -10,9 +10,9 @@
 mod common;
 
 use common::c_abi::{contact_along_n, error, message, Handle};
-use demcontact::collision::{reference, Collision};
 use demcontact::ffi::*;
 use demcontact::{Contact, ContactState, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
+use demcontact_analysis::collision::{reference, Collision};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 

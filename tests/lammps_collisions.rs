@@ -23,9 +23,9 @@ mod harness;
 mod cases;
 
 use cases::{contact_time, fixed_step, Case, FRICTION, POISSON, YOUNG};
-use demcontact::collision::fixed_step::{self as fixed, FixedStep};
-use demcontact::collision::Collision;
 use demcontact::{NormalModel, Pair, Separation};
+use demcontact_analysis::collision::fixed_step::{self as fixed, FixedStep};
+use demcontact_analysis::collision::Collision;
 use harness::{result, run, run_deck, scratch, text, Host};
 
 /// `pair_style demcontact` with the case's law and the Mindlin tangential

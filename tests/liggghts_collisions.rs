@@ -21,9 +21,9 @@ mod harness;
 mod cases;
 
 use cases::{contact_time, fixed_step, Case, FRICTION, POISSON, YOUNG};
-use demcontact::collision::fixed_step::{self as fixed, FixedStep};
-use demcontact::collision::{reference, Collision};
 use demcontact::{Law, NormalModel, Pair, Separation};
+use demcontact_analysis::collision::fixed_step::{self as fixed, FixedStep};
+use demcontact_analysis::collision::{reference, Collision};
 use harness::{deck, run_ok, scratch, table, vars, Host};
 use std::collections::HashMap;
 

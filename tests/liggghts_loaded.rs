@@ -3,7 +3,7 @@
 //! unload and reload over many cycles, where a separation rule with memory
 //! ratchets.
 //!
-//! - The ratchet scene (`demcontact::scene::cyclic_load_on_wall`): a glass
+//! - The ratchet scene (`demcontact_analysis::scene::cyclic_load_on_wall`): a glass
 //!   bead pressed on a primitive wall by P (1 + 0.95 sin ωt), P = 100 m g,
 //!   e = 0.1, ω = 0.5 ω0 (Tsuji) and ω0 (linear), for Tsuji and linear laws under both separation
 //!   criteria. LIGGGHTS's overlap history equals the core's prediction (same
@@ -20,8 +20,8 @@
 #[path = "liggghts/harness.rs"]
 mod harness;
 
-use demcontact::scene::{self, CyclicLoad, CyclicResult, Rule};
 use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
+use demcontact_analysis::scene::{self, CyclicLoad, CyclicResult, Rule};
 use harness::{deck, run_ok, scratch, table, vars, Host};
 
 const YOUNG: f64 = 5e6;

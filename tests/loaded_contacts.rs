@@ -1,7 +1,7 @@
 #![allow(clippy::needless_range_loop)] // index loops mirror the bodies of a column
 //! Loaded contacts (docs/physics.md, "Separation" and "Loaded
 //! contacts"): contacts that stay loaded, are confined or re-approach over
-//! many cycles, integrated with the hosts' leapfrog by `demcontact::scene`.
+//! many cycles, integrated with the hosts' leapfrog by `demcontact_analysis::scene`.
 //!
 //! - The ratchet: a bead pressed on a wall by P (1 + 0.95 sin ωt). Neither
 //!   criterion of the law sinks (late peak overlap ≤ 3 δ_s), the old
@@ -22,12 +22,12 @@ use demcontact::ffi::{
     dc_pair, dc_pair_from_spheres, DC_DAMPING_RESTITUTION, DC_FLAG_RELEASED, DC_NORMAL_LINEAR, DC_NORMAL_TSUJI, DC_OK,
     DC_SEPARATION_FORCE, DC_SEPARATION_OVERLAP,
 };
-use demcontact::scene::{
-    cyclic_load_on_wall, kicked_prestress, static_overlap, tangent_stiffness, Column, CyclicLoad, CyclicResult, Load,
-    Member, Prestress, Rule,
-};
 use demcontact::{
     Body, ContactForce, ContactState, DampingSpec, Integration, Law, LawConfig, NormalModel, Pair, Separation,
+};
+use demcontact_analysis::scene::{
+    cyclic_load_on_wall, kicked_prestress, static_overlap, tangent_stiffness, Column, CyclicLoad, CyclicResult, Load,
+    Member, Prestress, Rule,
 };
 use nalgebra::{Complex, Vector3};
 use std::f64::consts::PI;

@@ -2,8 +2,8 @@
 //! nothing: it is the hosts' per-step loop, and a host's loop must not.
 //! Counted by a global allocator, on this test's thread only.
 
-use demcontact::scene::{Column, Load, Member, Rule};
 use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
+use demcontact_analysis::scene::{Column, Load, Member, Rule};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 

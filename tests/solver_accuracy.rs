@@ -2,12 +2,12 @@
 //! runs for every model/criterion and serialises, Hertz calibration through
 //! the reference solver round-trips.
 
-use demcontact::accuracy::{
+use demcontact::{calibration, Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
+use demcontact_analysis::accuracy::{
     advise_dt, convergence, dt_grid, study, Integrator, TIMING_MAX_REPEATS, TIMING_MIN_REPEATS, TIMING_MIN_TOTAL,
 };
-use demcontact::collision::fixed_step::{solve, FixedStep};
-use demcontact::collision::{reference, Collision};
-use demcontact::{calibration, Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
+use demcontact_analysis::collision::fixed_step::{solve, FixedStep};
+use demcontact_analysis::collision::{reference, Collision};
 
 /// Worst |e − e_ref| over `n` touch phases θ = (j + 0.123)/n (not the
 /// advisor's own phase grid).

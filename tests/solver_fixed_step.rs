@@ -2,11 +2,11 @@
 //! to the reference at its theoretical order, detects unstable steps; the
 //! RK4 alternative converges at its (higher) order.
 
-use demcontact::accuracy::{convergence, dt_grid, observed_order, Integrator};
-use demcontact::collision::fixed_step::{solve, solve_rk4, stable_timestep, FixedStep};
-use demcontact::collision::{reference, Collision};
 use demcontact::law::leapfrog_limit;
 use demcontact::{calibration, Error, NormalModel, Separation};
+use demcontact_analysis::accuracy::{convergence, dt_grid, observed_order, Integrator};
+use demcontact_analysis::collision::fixed_step::{solve, solve_rk4, stable_timestep, FixedStep};
+use demcontact_analysis::collision::{reference, Collision};
 
 /// The host recurrence written out by hand in normalised units
 /// (LIGGGHTS nve/sphere, YADE NewtonIntegrator):
@@ -784,10 +784,10 @@ fn dt_scan_no_damped_run_gains_energy_and_refusals_are_consistent() {
                                 first_gain = Some(first_gain.map_or(fr, |f: f64| f.min(fr)));
                                 // The advice: the verified accurate dt, below dt and accepted.
                                 let a = *advised.get_or_insert_with(|| {
-                                    demcontact::accuracy::advise_dt(
+                                    demcontact_analysis::accuracy::advise_dt(
                                         &c,
-                                        demcontact::accuracy::Integrator::Verlet,
-                                        demcontact::collision::fixed_step::ADVICE_TOLERANCE,
+                                        demcontact_analysis::accuracy::Integrator::Verlet,
+                                        demcontact_analysis::collision::fixed_step::ADVICE_TOLERANCE,
                                         4,
                                     )
                                     .unwrap()
@@ -872,10 +872,10 @@ fn near_limit_cases_are_refused_or_the_hosts_passive_result() {
         }
     };
     let advice = |c: &Collision| {
-        demcontact::accuracy::advise_dt(
+        demcontact_analysis::accuracy::advise_dt(
             c,
-            demcontact::accuracy::Integrator::Verlet,
-            demcontact::collision::fixed_step::ADVICE_TOLERANCE,
+            demcontact_analysis::accuracy::Integrator::Verlet,
+            demcontact_analysis::collision::fixed_step::ADVICE_TOLERANCE,
             4,
         )
         .unwrap()

@@ -2,9 +2,11 @@
 //! paper (Zhang & Whiten 1996), the Tsuji–linear equivalence and the elastic
 //! Hertz contact time.
 
-use demcontact::collision::reference::{hertz_dashpot_restitution, solve, solve_normalised, solve_with_history};
-use demcontact::collision::{Collision, Model};
 use demcontact::{NormalModel, Separation};
+use demcontact_analysis::collision::reference::{
+    hertz_dashpot_restitution, solve, solve_normalised, solve_with_history,
+};
+use demcontact_analysis::collision::{Collision, Model};
 use std::f64::consts::PI;
 
 /// Linear spring–dashpot closed forms (paper eqs. 3–5, 10, 11; physics.md).

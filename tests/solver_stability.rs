@@ -1,6 +1,6 @@
 //! The stiff/extreme case table: no NaN, no panic, no silent wrong answer.
 
-use demcontact::stability::{cases, run, table};
+use demcontact_analysis::stability::{cases, run, table};
 
 #[test]
 fn extreme_table_is_finite_checked_or_clearly_rejected() {

@@ -4,12 +4,12 @@
 //! scheme against the reference solver, second order, the stable step
 //! against the point scheme's, and the C ABI's names for it.
 
-use demcontact::collision::leapfrog::{solve_unadvised, FixedStep};
-use demcontact::collision::{reference, Collision};
 use demcontact::model::integration::{mean_power_1_2_roots, mean_power_1_4_roots, mean_power_3_2};
 use demcontact::{
     calibration, Contact, ContactState, DampingSpec, Integration, Law, LawConfig, NormalModel, Pair, Separation,
 };
+use demcontact_analysis::collision::leapfrog::{solve_unadvised, FixedStep};
+use demcontact_analysis::collision::{reference, Collision};
 use nalgebra::Vector3;
 
 /// ∫_a^b x^p dx / (b − a) by 12-point Gauss–Legendre in y = x^{1/4}

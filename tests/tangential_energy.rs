@@ -15,10 +15,6 @@
 //!    with dt.
 //! 3. Maw, Barber & Fawcett (1976): gross sliding and the small-angle limit.
 
-use demcontact::collision::fixed_step::FixedStep;
-use demcontact::collision::mbf;
-use demcontact::collision::oblique::{self, Mbf, Oblique, ObliqueOutcome};
-use demcontact::collision::{reference, Collision};
 use demcontact::ffi::{
     dc_error, dc_law, dc_law_config, dc_law_config_default, dc_law_evaluate, dc_law_free, dc_law_new, DC_DAMPING_NONE,
     DC_NORMAL_HERTZ, DC_OK, DC_SEPARATION_FORCE, DC_TANGENTIAL_MINDLIN,
@@ -28,6 +24,10 @@ use demcontact::{
     Body, Contact, ContactForce, ContactState, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation,
     TangentialModel,
 };
+use demcontact_analysis::collision::fixed_step::FixedStep;
+use demcontact_analysis::collision::mbf;
+use demcontact_analysis::collision::oblique::{self, Mbf, Oblique, ObliqueOutcome};
+use demcontact_analysis::collision::{reference, Collision};
 use nalgebra::Vector3;
 
 const EPS: f64 = f64::EPSILON;

@@ -5,12 +5,12 @@
 //! Mindlin springs, against the continuous law solved without the host
 //! scheme (`collision::oblique_reference`).
 
-use demcontact::collision::fixed_step::FixedStep;
-use demcontact::collision::oblique::{self, Oblique, SpherePair};
-use demcontact::collision::oblique_reference::WallReference;
 use demcontact::{
     Body, DampingSpec, Integration, Law, LawConfig, NormalModel, Pair, Separation, TangentialIncrement, TangentialModel,
 };
+use demcontact_analysis::collision::fixed_step::FixedStep;
+use demcontact_analysis::collision::oblique::{self, Oblique, SpherePair};
+use demcontact_analysis::collision::oblique_reference::WallReference;
 use nalgebra::Vector3;
 
 /// Chung & Ooi's Test 4 sphere on a rigid plane: aluminium oxide, R = 2.5 mm,

@@ -8,8 +8,8 @@
 //! approximants (force criterion), within the rounding of their printed
 //! coefficients.
 
-use demcontact::collision::{reference, Collision};
 use demcontact::{calibration, Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
+use demcontact_analysis::collision::{reference, Collision};
 
 /// C1 = 2 ∫0^{ξm} ξ^{1/2} (1 − 0.8 ξ^{5/2})^{1/2} dξ, ξm = 1.25^{2/5}
 /// (0.8 ξm^{5/2} = 1), by composite Simpson on ξ = ξm sin²θ, which makes the

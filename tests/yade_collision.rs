@@ -19,9 +19,9 @@
 #[path = "yade/common.rs"]
 mod common;
 
-use demcontact::collision::fixed_step::{self, FixedStep};
-use demcontact::collision::{reference, Collision, Outcome};
 use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
+use demcontact_analysis::collision::fixed_step::{self, FixedStep};
+use demcontact_analysis::collision::{reference, Collision, Outcome};
 use serde_json::{json, Value};
 
 const YOUNG: f64 = 5e6;

@@ -4,7 +4,7 @@
 //! more every cycle (a ratchet). Here, with the memoryless law:
 //!
 //! - a bead pressed on a wall by P (1 + 0.95 sin ωt) (the ratchet scene of
-//!   `demcontact::scene::cyclic_load_on_wall`, run in YADE with a ForceEngine
+//!   `demcontact_analysis::scene::cyclic_load_on_wall`, run in YADE with a ForceEngine
 //!   updated every step) keeps a late per-cycle maximum overlap ≤ 3 δ_s for
 //!   Tsuji and linear laws, force and overlap criterion, and YADE's per-cycle
 //!   maxima equal the core's prediction at the same dt and start;
@@ -18,8 +18,8 @@
 #[path = "yade/common.rs"]
 mod common;
 
-use demcontact::scene::{cyclic_load_on_wall, static_overlap, CyclicLoad, CyclicResult, Rule};
 use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
+use demcontact_analysis::scene::{cyclic_load_on_wall, static_overlap, CyclicLoad, CyclicResult, Rule};
 use serde_json::{json, Value};
 
 const YOUNG: f64 = 5e6;

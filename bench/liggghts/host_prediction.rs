@@ -12,9 +12,9 @@
 //! LAW tsuji|hertz|linear (linear: stiffness 2e4 N/m, as the benchmark's deck;
 //! hertz: reference speed = SPEED), INTEGRATION point|step_average; prints
 //! one line per GAP (initial surface gap [m]): the gap and e.
-use demcontact::collision::fixed_step::{self, FixedStep};
-use demcontact::collision::Collision;
 use demcontact::{Body, DampingSpec, Integration, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
+use demcontact_analysis::collision::fixed_step::{self, FixedStep};
+use demcontact_analysis::collision::Collision;
 
 /// Spring stiffness of `law linear` in the benchmark's deck [N/m].
 const LINEAR_K: f64 = 2e4;

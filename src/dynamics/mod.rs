@@ -4,7 +4,8 @@
 //! or by fixed-step RK4 ([`rk4`]), with the result of a run ([`Outcome`]);
 //! `phase.rs` holds what both solvers share about one phase (variable,
 //! named events, the force events' effect).
-//! `crate::collision` puts the SI law, pair and impact speed on top.
+//! The analysis package (`demcontact_analysis::collision`) puts the SI law,
+//! pair and impact speed on top.
 
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -188,7 +189,7 @@ impl Outcome {
     }
 
     /// Converts a normalised outcome into SI with the given scales.
-    pub(crate) fn scaled(mut self, s: &Scales) -> Outcome {
+    pub fn scaled(mut self, s: &Scales) -> Outcome {
         self.contact_time *= s.time;
         self.peak_force *= s.force;
         self.peak_force_time *= s.time;

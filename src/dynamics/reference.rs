@@ -1,5 +1,5 @@
 //! Reference solver: the head-on collision integrated to near machine
-//! precision in normalised units (see [`super`]); `crate::collision::reference`
+//! precision in normalised units (see [`super`]); `demcontact_analysis::collision::reference`
 //! scales it to SI.
 //!
 //! # Method

@@ -1,11 +1,15 @@
 //! Running the built `demcontact` binary: its output, its JSON, its usage
-//! errors, and the argument lists the CLI tests share.
+//! errors, and the argument lists the CLI tests share. The binary is the
+//! `demcontact-cli` package's: these helpers run in that package's test
+//! targets (cli/Cargo.toml); in the other packages' targets they are unused.
 
 use std::process::{Command, Output};
 
 /// Runs `demcontact` with `args`.
 pub fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_demcontact"))
+    let bin = option_env!("CARGO_BIN_EXE_demcontact")
+        .expect("common::cli runs the demcontact binary: a test target of the demcontact-cli package");
+    Command::new(bin)
         .args(args)
         .output()
         .expect("the demcontact binary runs")

@@ -5,9 +5,9 @@
 //! prediction, with which a host's restitution is compared.
 #![allow(dead_code)]
 
-use demcontact::collision::fixed_step::{self, FixedStep};
-use demcontact::collision::Collision;
 use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
+use demcontact_analysis::collision::fixed_step::{self, FixedStep};
+use demcontact_analysis::collision::Collision;
 
 pub const YOUNG: f64 = 5e6;
 pub const POISSON: f64 = 0.45;

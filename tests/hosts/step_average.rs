@@ -22,9 +22,9 @@
 // `!(x <= t)` on purpose: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use demcontact::collision::fixed_step::{self, FixedStep};
-use demcontact::collision::{reference, Collision, Outcome};
 use demcontact::{Body, DampingSpec, Integration, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
+use demcontact_analysis::collision::fixed_step::{self, FixedStep};
+use demcontact_analysis::collision::{reference, Collision, Outcome};
 
 pub const YOUNG: f64 = 5e6;
 pub const POISSON: f64 = 0.45;

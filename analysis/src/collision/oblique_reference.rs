@@ -26,7 +26,7 @@
 //! of regula falsi on fresh RK4 steps, and the integration restarts there.
 //! The ends are not smooth in time (a = sqrt(R* δ) ∝ sqrt(t) at the touch,
 //! δ^{3/2} of the normal force, δ^{1/4} of a Mindlin dashpot); as for the
-//! head-on reference (`crate::dynamics::reference`, "The non-smooth ends"),
+//! head-on reference (`demcontact::dynamics::reference`, "The non-smooth ends"),
 //! the first and the last part of the contact (δ below half its elastic
 //! maximum) are integrated in σ = δ^{1/4}, in which every term is a
 //! polynomial times smooth functions of the state: dt/dσ = 4σ³/δ',
@@ -47,10 +47,10 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::oblique::Oblique;
-use crate::error::{positive, Error, Result};
-use crate::law::{DampingSpec, Law, NormalModel};
-use crate::pair::Pair;
-use crate::tangential::{CoulombSpring, Tangential, TangentialStiffness};
+use demcontact::error::{positive, Error, Result};
+use demcontact::law::{DampingSpec, Law, NormalModel};
+use demcontact::pair::Pair;
+use demcontact::tangential::{CoulombSpring, Tangential, TangentialStiffness};
 use nalgebra::Vector3;
 
 /// Classical RK4 step of y' = f(x, y) from (x, y) with step h.
@@ -209,7 +209,7 @@ impl Parts {
                 "hertz with damping none (the oblique references are elastic)",
             ));
         }
-        let spring = law.tangential.ok_or_else(|| {
+        let spring = law.tangential().ok_or_else(|| {
             Error::invalid(
                 "tangential_model",
                 0.0,
@@ -217,7 +217,7 @@ impl Parts {
             )
         })?;
         law.check_pair(pair)?;
-        let (k, _) = crate::model::spring_and_dashpot(law.normal(), pair);
+        let (k, _) = demcontact::model::spring_and_dashpot(law.normal(), pair);
         Ok(Parts { k, spring, pair: *pair })
     }
     /// k_t at contact radius a.

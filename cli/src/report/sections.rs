@@ -4,10 +4,10 @@
 use super::doc::Doc;
 use super::plot::{Legend, Plot, Series};
 use super::{Progress, Resolution};
-use crate::cli::table::{num, Table};
+use crate::table::{num, Table};
 use demcontact::calibration;
-use demcontact::collision::{reference, Outcome};
 use demcontact::{NormalModel, Separation};
+use demcontact_analysis::collision::{reference, Outcome};
 
 type R = Result<(), String>;
 
@@ -265,7 +265,7 @@ fn force_curves(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
                 ));
             }
             let h = o.history.as_deref().unwrap_or(&[]);
-            let keep = |f: &dyn Fn(&demcontact::collision::Sample) -> f64| -> Vec<(f64, f64)> {
+            let keep = |f: &dyn Fn(&demcontact_analysis::collision::Sample) -> f64| -> Vec<(f64, f64)> {
                 h.iter().filter(|s| s.t <= t_max).map(|s| (s.t, f(s))).collect()
             };
             let name = format!("{sym} = {d}");
@@ -369,7 +369,7 @@ fn force_curves(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
          Tsuji's force (α = 1) starts from φ(0) = {} (Figures 2–4).",
         first(&lin),
         lin.attractive_impulse,
-        crate::cli::table::fmt_sig(first(&tsu), 3)
+        crate::table::fmt_sig(first(&tsu), 3)
     ));
     Ok(())
 }

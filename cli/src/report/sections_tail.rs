@@ -1,14 +1,14 @@
 //! Report sections 4 to 6: integrator accuracy (work–precision), the
-//! stiff/extreme table (`demcontact::accuracy`, `demcontact::stability`) and
+//! stiff/extreme table (`demcontact_analysis::accuracy`, `demcontact_analysis::stability`) and
 //! the oblique impacts (`super::oblique_section`).
 
 use super::doc::Doc;
 use super::plot::{Axis, Legend, Plot, Series};
 use super::{Progress, Resolution};
-use crate::cli::accuracy::{advice_table, convergence_table, orders_table};
-use demcontact::accuracy::{self, Convergence, Integrator};
-use demcontact::collision::Collision;
+use crate::accuracy::{advice_table, convergence_table, orders_table};
 use demcontact::{calibration, NormalModel, Separation};
+use demcontact_analysis::accuracy::{self, Convergence, Integrator};
+use demcontact_analysis::collision::Collision;
 
 type R = Result<(), String>;
 

@@ -1,10 +1,10 @@
-//! The RK4 alternative ([`crate::dynamics::rk4`]) for a collision in SI
+//! The RK4 alternative ([`demcontact::dynamics::rk4`]) for a collision in SI
 //! units.
 
-pub use crate::dynamics::rk4::*;
+pub use demcontact::dynamics::rk4::*;
 
 use super::{Collision, Outcome};
-use crate::error::{positive, Error, Result};
+use demcontact::error::{positive, Error, Result};
 
 /// RK4 alternative for collision `c` with time step `dt` \[s\] (module docs).
 pub fn solve(c: &Collision, dt: f64) -> Result<Outcome> {

@@ -78,8 +78,8 @@
 
 use crate::collision::leapfrog::{self, FixedStep};
 use crate::collision::{reference, Collision};
-use crate::error::{positive, Error, Result};
-use crate::model::{NormalModel, Separation};
+use demcontact::error::{positive, Error, Result};
+use demcontact::model::{NormalModel, Separation};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -92,7 +92,7 @@ pub enum Integrator {
     /// RK4 with touch-aligned start and event interpolation ([`fixed_step::solve_rk4`]).
     Rk4,
     /// The host scheme with the step-averaged force
-    /// ([`crate::law::Integration::StepAverage`]).
+    /// ([`demcontact::law::Integration::StepAverage`]).
     StepAverage,
 }
 
@@ -110,11 +110,11 @@ impl Integrator {
     /// step-averaged force for [`Integrator::StepAverage`]).
     pub fn prepare(&self, c: &Collision) -> Result<Collision> {
         let integration = match self {
-            Integrator::StepAverage => crate::law::Integration::StepAverage,
-            _ => crate::law::Integration::Point,
+            Integrator::StepAverage => demcontact::law::Integration::StepAverage,
+            _ => demcontact::law::Integration::Point,
         };
         Ok(Collision {
-            law: crate::law::Law::new(&c.law.config().with_integration(integration))?,
+            law: demcontact::law::Law::new(&c.law.config().with_integration(integration))?,
             ..*c
         })
     }
@@ -378,7 +378,7 @@ pub fn study(e: f64, points: usize, phases: usize) -> Result<Vec<Convergence>> {
     let mut out = Vec::new();
     for &model in NormalModel::ALL {
         for sep in [Separation::Overlap, Separation::Force] {
-            let d = crate::calibration::calibrate(model, sep, e)?;
+            let d = demcontact::calibration::calibrate(model, sep, e)?;
             for integ in Integrator::ALL {
                 let dts = dt_grid(0.1, 2f64.sqrt(), points);
                 out.push(convergence(model, sep, d, integ, &dts, phases)?);

@@ -15,9 +15,9 @@
 //! positions z_n and the velocities v_{n−1/2}, then
 //! v_{n+1/2} = v_{n−1/2} + dt F_n/m and z_{n+1} = z_n + dt v_{n+1/2}.
 
-use crate::error::{positive, Error, Result};
-use crate::law::{Contact, ContactState, Law, Separation, FLAG_RELEASED};
-use crate::pair::Pair;
+use demcontact::error::{positive, Error, Result};
+use demcontact::law::{Contact, ContactState, Law, Separation, FLAG_RELEASED};
+use demcontact::pair::Pair;
 use nalgebra::Vector3;
 
 /// An external force along +z on one body [N], at time t.
@@ -144,7 +144,7 @@ impl Column {
         if rule == Rule::ReferenceOverlap
             && laws
                 .iter()
-                .any(|l| l.config().tangential != crate::law::TangentialModel::None)
+                .any(|l| l.config().tangential != demcontact::law::TangentialModel::None)
         {
             return Err(Error::invalid(
                 "rule",

@@ -1,9 +1,9 @@
-//! Report section 5: the stiff/extreme table from `demcontact::stability`.
+//! Report section 5: the stiff/extreme table from `demcontact_analysis::stability`.
 
 use super::doc::Doc;
 use super::{Progress, Resolution};
-use crate::cli::stability::stability_table;
-use demcontact::stability;
+use crate::stability::stability_table;
+use demcontact_analysis::stability;
 
 pub fn work_units() -> u64 {
     stability::cases().len() as u64

@@ -1,7 +1,7 @@
 //! The report document: Markdown text, tables and SVG figures written into one folder.
 
 use super::plot::{render_svg, Plot};
-use crate::cli::table::Table;
+use crate::table::Table;
 use std::path::{Path, PathBuf};
 
 /// A Markdown document being assembled in `dir` (figures are written as they are added).

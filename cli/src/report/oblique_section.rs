@@ -1,18 +1,18 @@
 //! Report section 6: elastic oblique impacts against Maw, Barber & Fawcett
 //! (1976) and the energy of the tangential spring, from
-//! `demcontact::collision::{oblique, mbf}` and `Law::evaluate`.
+//! `demcontact_analysis::collision::{oblique, mbf}` and `Law::evaluate`.
 
 use super::doc::Doc;
 use super::plot::{Legend, Plot, Series};
 use super::{Progress, Resolution};
-use crate::cli::table::{num, sci, Table};
-use demcontact::collision::fixed_step::FixedStep;
-use demcontact::collision::mbf;
-use demcontact::collision::oblique::{self, Mbf, Oblique};
-use demcontact::collision::{reference, Collision};
+use crate::table::{num, sci, Table};
 use demcontact::{
     Body, Contact, ContactState, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel,
 };
+use demcontact_analysis::collision::fixed_step::FixedStep;
+use demcontact_analysis::collision::mbf;
+use demcontact_analysis::collision::oblique::{self, Mbf, Oblique};
+use demcontact_analysis::collision::{reference, Collision};
 use nalgebra::Vector3;
 
 type R = Result<(), String>;

@@ -1,6 +1,6 @@
 //! Report section 7: loaded contacts, and why the force criterion is
 //! memoryless (docs/physics.md, "Separation" and "Loaded
-//! contacts"). Every number comes from `demcontact::scene`: the ratchet
+//! contacts"). Every number comes from `demcontact_analysis::scene`: the ratchet
 //! (a bead pressed on a wall by a cyclic load that never pulls) and the
 //! kicked prestress (a bead squeezed between two walls and kicked), each
 //! with the overlap criterion, the memoryless force criterion of the law and
@@ -10,11 +10,11 @@
 use super::doc::Doc;
 use super::plot::{Axis, Legend, Plot, Series};
 use super::{Progress, Resolution};
-use crate::cli::table::{num, Table};
-use demcontact::scene::{
+use crate::table::{num, Table};
+use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
+use demcontact_analysis::scene::{
     cyclic_load_on_wall, kicked_prestress, static_overlap, CyclicLoad, CyclicResult, Prestress, Rule,
 };
-use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation};
 
 type R = Result<(), String>;
 
@@ -134,7 +134,7 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
          loading overlap δ − δ_r (so that the spring starts from zero). This section shows what that rule does to \
          contacts that stay loaded, and why the law is now memoryless: F_n = max(0, F_s(δ) + F_d(δ, δ')) on the \
          full overlap, which for a binary collision ends the contact exactly at the force zero (docs/physics.md, \
-         \"Separation\"). Scenes (`demcontact::scene`): bodies on one line, integrated with the hosts' leapfrog \
+         \"Separation\"). Scenes (`demcontact_analysis::scene`): bodies on one line, integrated with the hosts' leapfrog \
          (force from z_n and v_{{n−1/2}}); a glass-like bead of R = {} mm, E = 5 MPa, ν = 0.45, ρ = 2500 kg/m³ on \
          a wall of the same material.",
         bead.radius * 1e3

@@ -72,9 +72,9 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::leapfrog::{FixedStep, MAX_STEPS};
-use crate::error::{non_negative, positive, Error, Result};
-use crate::law::{Contact, ContactForce, ContactState, Law, FLAG_ENGAGED, FLAG_SLIDING};
-use crate::pair::Pair;
+use demcontact::error::{non_negative, positive, Error, Result};
+use demcontact::law::{Contact, ContactForce, ContactState, Law, FLAG_ENGAGED, FLAG_SLIDING};
+use demcontact::pair::Pair;
 use nalgebra::Vector3;
 
 /// I/(m R²) of a solid sphere.
@@ -308,12 +308,12 @@ pub struct PairOutcome {
 }
 
 impl SpherePair {
-    /// Spheres `i` and `j` ([`Body::sphere`](crate::pair::Body::sphere))
+    /// Spheres `i` and `j` ([`Body::sphere`](demcontact::pair::Body::sphere))
     /// with friction μ, touching along `normal` with centre velocity
     /// difference `relative_velocity` and spins `spins` (ω_i, ω_j).
     pub fn new(
         law: Law,
-        (i, j): (&crate::pair::Body, &crate::pair::Body),
+        (i, j): (&demcontact::pair::Body, &demcontact::pair::Body),
         friction: f64,
         normal: Vector3<f64>,
         relative_velocity: Vector3<f64>,
@@ -489,8 +489,8 @@ impl Mbf {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::law::{DampingSpec, LawConfig, NormalModel, Separation, TangentialModel};
-    use crate::pair::Body;
+    use demcontact::law::{DampingSpec, LawConfig, NormalModel, Separation, TangentialModel};
+    use demcontact::pair::Body;
 
     fn bead() -> Pair {
         let b = Body::sphere(5e6, 0.45, 0.002, 2500.0);

@@ -4,8 +4,8 @@ use super::args::CalibrateArgs;
 use super::error::CliError;
 use super::table::{fmt_sig, json_f64};
 use demcontact::calibration;
-use demcontact::collision::{reference, Collision};
 use demcontact::{NormalModel, Separation};
+use demcontact_analysis::collision::{reference, Collision};
 use serde_json::json;
 use std::fmt::Write as _;
 

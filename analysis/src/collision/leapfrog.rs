@@ -6,7 +6,7 @@
 //! for one pair: velocity Verlet / leapfrog in which the force of step n is
 //! evaluated once, from the position x_n and the *half-step* velocity
 //! v_{n−1/2} (the velocity the host holds when its pair loop runs), through the
-//! same [`Law::evaluate`](crate::law::Law::evaluate) (3D, host-owned
+//! same [`Law::evaluate`](demcontact::law::Law::evaluate) (3D, host-owned
 //! [`ContactState`]) the hosts call:
 //!
 //! ```text
@@ -56,7 +56,7 @@
 //! 3/2 k δ^{1/2} and the dashpot viscosity at the largest overlap the
 //! scheme visits: the elastic maximum, or the first two force evaluations
 //! once v0 dt is comparable to it. This is
-//! [`Law::stable_timestep`](crate::law::Law::stable_timestep) (docs there),
+//! [`Law::stable_timestep`](demcontact::law::Law::stable_timestep) (docs there),
 //! which [`solve`] checks before it starts: dt ≥ limit is refused with
 //! [`Error::Unstable`] "it must be below <limit>", the number checked.
 //!
@@ -122,9 +122,9 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use super::{Collision, Outcome, Sample};
-use crate::error::{non_negative, positive, Error, Result};
-use crate::law::{Contact, ContactState, FLAG_ENGAGED};
-use crate::model::Separation;
+use demcontact::error::{non_negative, positive, Error, Result};
+use demcontact::law::{Contact, ContactState, FLAG_ENGAGED};
+use demcontact::model::Separation;
 use nalgebra::Vector3;
 
 /// Parameters of the host-like fixed-step integration.
@@ -143,7 +143,7 @@ pub const MAX_STEPS: u64 = 50_000_000;
 /// contact is reported as stuck.
 const STICK_SPEED: f64 = 1e-12;
 
-pub use crate::dynamics::rk4::roundoff;
+pub use demcontact::dynamics::rk4::roundoff;
 
 /// Raw result of a host-like run (SI).
 #[derive(Debug, Clone, Default)]
@@ -441,7 +441,7 @@ fn run(c: &Collision, step: &FixedStep, history: bool) -> Result<Outcome> {
 // ---------------------------------------------------------------------------
 // RK4 alternative (implemented in `rk4.rs`).
 
-pub use crate::dynamics::rk4::rk4_limit;
+pub use demcontact::dynamics::rk4::rk4_limit;
 
 /// RK4 alternative (module docs, [`super::rk4`]): fixed step `dt` \[s\],
 /// start at the touch, regularised ends for Hertz/Tsuji, Hermite events.

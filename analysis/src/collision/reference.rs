@@ -1,10 +1,10 @@
-//! The reference solver ([`crate::dynamics::reference`]) for a collision in
+//! The reference solver ([`demcontact::dynamics::reference`]) for a collision in
 //! SI units: normalise, solve, scale back.
 
-pub use crate::dynamics::reference::*;
+pub use demcontact::dynamics::reference::*;
 
 use super::{Collision, Outcome};
-use crate::error::Result;
+use demcontact::error::Result;
 
 /// Reference solution of a collision (SI).
 pub fn solve(c: &Collision) -> Result<Outcome> {

@@ -36,7 +36,7 @@
 //! of Ψ1: the small-angle limit of Maw et al.'s theory.
 //!
 //! # The incremental spring without slider ([`spring_no_slip_ratio`])
-//! The continuous limit of [`crate::tangential::CoulombSpring`] with μ → ∞
+//! The continuous limit of [`demcontact::tangential::CoulombSpring`] with μ → ∞
 //! (docs/physics.md, "Tangential spring"): F' = −k_t c while loading
 //! (δ' > 0) and F' = F a'/a − k_t c while unloading, k_t = 8 G* a
 //! (Mindlin 1949), a = sqrt(R δ). While unloading H = F/a obeys H' = −8 G* c,
@@ -50,7 +50,7 @@
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use crate::error::{non_negative, positive, Error, Result};
+use demcontact::error::{non_negative, positive, Error, Result};
 
 /// λ = 1 + m R²/I of a solid sphere (I = 2/5 m R²).
 const LAMBDA: f64 = 3.5;

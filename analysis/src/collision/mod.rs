@@ -37,12 +37,12 @@ pub mod oblique_reference;
 pub mod reference;
 pub mod rk4;
 
-pub use crate::dynamics::{Outcome, Sample, Scales};
-use crate::error::{positive, Error, Result};
-use crate::law::{DampingSpec, Law, LawConfig};
-pub use crate::model::Model;
-use crate::model::{NormalModel, Separation};
-use crate::pair::Pair;
+pub use demcontact::dynamics::{Outcome, Sample, Scales};
+use demcontact::error::{positive, Error, Result};
+use demcontact::law::{DampingSpec, Law, LawConfig};
+pub use demcontact::model::Model;
+use demcontact::model::{NormalModel, Separation};
+use demcontact::pair::Pair;
 use serde::Serialize;
 
 pub use reference::hertz_dashpot_restitution;
@@ -114,7 +114,7 @@ impl Collision {
     /// Spring constant k and dashpot coefficient of the law for this pair
     /// (q for linear/Hertz, α sqrt(m* k) for Tsuji).
     pub fn spring_and_dashpot(&self) -> (f64, f64) {
-        crate::model::spring_and_dashpot(self.law.normal(), &self.pair)
+        demcontact::model::spring_and_dashpot(self.law.normal(), &self.pair)
     }
 
     /// Normalised model and scales (module docs).

@@ -27,9 +27,9 @@
 
 use crate::collision::fixed_step::{self, FixedStep};
 use crate::collision::{reference, Collision, Model};
-use crate::error::{Error, Result};
-use crate::law::{DampingSpec, Law, LawConfig, NormalModel, Separation};
-use crate::pair::{Body, Pair};
+use demcontact::error::{Error, Result};
+use demcontact::law::{DampingSpec, Law, LawConfig, NormalModel, Separation};
+use demcontact::pair::{Body, Pair};
 use serde::Serialize;
 
 /// How a case specifies the damping.

@@ -1,9 +1,9 @@
-//! `demcontact stability`: the stiff/extreme table of `demcontact::stability`.
+//! `demcontact stability`: the stiff/extreme table of `demcontact_analysis::stability`.
 
 use super::args::{StabilityArgs, TableFormat};
 use super::error::CliError;
 use super::table::{num, sci, Cell, Table};
-use demcontact::stability::{self, DampingCase, Row};
+use demcontact_analysis::stability::{self, DampingCase, Row};
 use serde_json::json;
 
 /// A number, or "–" when absent or not finite (a rejected case has no results).

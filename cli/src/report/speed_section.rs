@@ -9,7 +9,7 @@
 
 use super::doc::Doc;
 use super::{Progress, Resolution};
-use crate::cli::table::{num, sci, Table};
+use crate::table::{num, sci, Table};
 use demcontact::{calibration, NormalModel, Separation};
 
 const E_REF: f64 = 0.6;

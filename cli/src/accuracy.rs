@@ -1,12 +1,12 @@
 //! `demcontact accuracy`: error of the fixed-step integrators against dt and CPU
-//! time (from `demcontact::accuracy`), and the dt advisor.
+//! time (from `demcontact_analysis::accuracy`), and the dt advisor.
 
 use super::args::{AccuracyArgs, IntegratorChoice, TableFormat};
 use super::error::CliError;
 use super::table::{num, sci, Table};
-use demcontact::accuracy::{self, Convergence, DtAdvice, Integrator};
-use demcontact::collision::{reference, Collision};
 use demcontact::{calibration, NormalModel, Separation};
+use demcontact_analysis::accuracy::{self, Convergence, DtAdvice, Integrator};
+use demcontact_analysis::collision::{reference, Collision};
 use serde_json::json;
 
 /// Integrators selected by `--integrator`.

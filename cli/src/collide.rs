@@ -3,8 +3,8 @@
 use super::args::{CollideArgs, IntegratorArg, LawArgs, PhysicalArgs};
 use super::error::CliError;
 use super::table::{fmt_sig, json_f64};
-use demcontact::collision::{fixed_step, reference, Collision, Outcome};
 use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair};
+use demcontact_analysis::collision::{fixed_step, reference, Collision, Outcome};
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 

@@ -27,8 +27,8 @@ mod sections_tail;
 mod speed_section;
 mod stability_section;
 
-use crate::cli::args::ReportArgs;
-use crate::cli::error::CliError;
+use crate::args::ReportArgs;
+use crate::error::CliError;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::time::Instant;
 

@@ -7,7 +7,7 @@
 pub use super::leapfrog::*;
 
 use super::{Collision, Outcome};
-use crate::error::{Error, Result};
+use demcontact::error::{Error, Result};
 
 /// Tolerance on |e − e_exact| of the dt advised when a run is refused
 /// ([`crate::accuracy::advise_dt`]), and the touch phases it fits with (it
