@@ -1,7 +1,9 @@
 //! ARCHITECTURE.md against the code: the layers it lists are the ones the
-//! `use` lines of src/ obey, every file of src/ is in a layer, and every
-//! `file:name` it cites on the path of a contact exists (a renamed function
-//! fails here until the map follows).
+//! `use` lines of the core (src/) and of the analysis (analysis/src/) obey,
+//! every file of both is in a layer, the core names nothing of the packages
+//! built on it, every test source of tests/ is a target of one package, and
+//! every `file:name` it cites on the path of a contact exists (a renamed
+//! function fails here until the map follows).
 
 use std::collections::BTreeMap;
 use std::fs;
@@ -13,11 +15,32 @@ fn architecture() -> String {
     fs::read_to_string(Path::new(ROOT).join("ARCHITECTURE.md")).unwrap()
 }
 
-/// The ```layers block: module paths (relative to src/, without .rs or
-/// /mod.rs), lower index = lower layer (used by those after it).
+/// The core's source directory and the analysis package's.
+fn core_src() -> PathBuf {
+    Path::new(ROOT).join("src")
+}
+fn analysis_src() -> PathBuf {
+    Path::new(ROOT).join("analysis/src")
+}
+
+/// The core's ```layers block: module paths (relative to src/, without .rs
+/// or /mod.rs), lower index = lower layer (used by those after it).
 fn layers() -> Vec<Vec<String>> {
+    layers_of("```layers\n")
+}
+
+/// The analysis package's block, ```layers analysis (paths relative to
+/// analysis/src/; the whole core is below its first layer).
+fn analysis_layers() -> Vec<Vec<String>> {
+    layers_of("```layers analysis\n")
+}
+
+fn layers_of(fence: &str) -> Vec<Vec<String>> {
     let text = architecture();
-    let start = text.find("```layers\n").expect("ARCHITECTURE.md has a ```layers block") + 10;
+    let start = text
+        .find(fence)
+        .unwrap_or_else(|| panic!("ARCHITECTURE.md has a {} block", fence.trim()))
+        + fence.len();
     let end = start + text[start..].find("```").unwrap();
     text[start..end]
         .lines()
@@ -26,15 +49,13 @@ fn layers() -> Vec<Vec<String>> {
         .collect()
 }
 
-/// Every .rs file under src/ of the library (not the binary: main.rs, cli/).
+/// Every .rs file under a library's source directory but lib.rs.
 fn library_files(dir: &Path, out: &mut Vec<PathBuf>) {
     for e in fs::read_dir(dir).unwrap() {
         let p = e.unwrap().path();
         if p.is_dir() {
-            if !p.ends_with("cli") {
-                library_files(&p, out);
-            }
-        } else if p.extension().is_some_and(|x| x == "rs") && !p.ends_with("main.rs") && !p.ends_with("lib.rs") {
+            library_files(&p, out);
+        } else if p.extension().is_some_and(|x| x == "rs") && !p.ends_with("lib.rs") {
             out.push(p);
         }
     }
@@ -42,7 +63,11 @@ fn library_files(dir: &Path, out: &mut Vec<PathBuf>) {
 
 /// Module path of a file: `model/hertz`, `model` for model/mod.rs.
 fn module_of(file: &Path) -> Vec<String> {
-    let rel = file.strip_prefix(Path::new(ROOT).join("src")).unwrap();
+    let src = [core_src(), analysis_src()]
+        .into_iter()
+        .find(|s| file.starts_with(s))
+        .expect("a file of src/ or analysis/src/");
+    let rel = file.strip_prefix(src).unwrap();
     let mut parts: Vec<String> = rel.iter().map(|s| s.to_string_lossy().into_owned()).collect();
     let last = parts.pop().unwrap();
     let stem = last.trim_end_matches(".rs");
@@ -97,7 +122,6 @@ fn uses(file: &Path, modules: &[Vec<String>]) -> Vec<Vec<String>> {
     // test modules may reach anywhere
     let text = text.split("#[cfg(test)]").next().unwrap();
     let here = module_of(file);
-    let is_mod = file.ends_with("mod.rs");
     let mut paths: Vec<Vec<String>> = Vec::new();
     let ident = |s: &str| {
         s.chars()
@@ -106,11 +130,11 @@ fn uses(file: &Path, modules: &[Vec<String>]) -> Vec<Vec<String>> {
     };
     for (prefix, base) in [
         ("crate::", Vec::new()),
+        // `super::` names the parent of the file's module: `model` from
+        // model/hertz.rs (module model/hertz) and the root from model/mod.rs
+        // (module model)
         ("super::", {
             let mut b = here.clone();
-            if !is_mod {
-                b.pop();
-            }
             b.pop();
             b
         }),
@@ -151,11 +175,11 @@ fn uses(file: &Path, modules: &[Vec<String>]) -> Vec<Vec<String>> {
     paths
 }
 
-#[test]
-fn the_core_uses_only_its_own_layer_and_those_below() {
-    let layers = layers();
+/// The uses of the files under `src` against `layers`: (number of uses
+/// found, the files with a use of a later layer and what they use).
+fn uses_against(src: &Path, layers: &[Vec<String>]) -> (usize, BTreeMap<String, Vec<String>>) {
     let mut files = Vec::new();
-    library_files(&Path::new(ROOT).join("src"), &mut files);
+    library_files(src, &mut files);
     files.sort();
     let modules: Vec<Vec<String>> = files.iter().map(|f| module_of(f)).collect();
     let mut edges = 0;
@@ -163,9 +187,9 @@ fn the_core_uses_only_its_own_layer_and_those_below() {
     for f in &files {
         let m = module_of(f);
         let (lf, ef) =
-            layer_of(&m, &layers).unwrap_or_else(|| panic!("{} is in no layer of ARCHITECTURE.md", m.join("/")));
+            layer_of(&m, layers).unwrap_or_else(|| panic!("{} is in no layer of ARCHITECTURE.md", m.join("/")));
         for u in uses(f, &modules) {
-            let (lu, eu) = layer_of(&u, &layers).unwrap_or_else(|| panic!("{} is in no layer", u.join("/")));
+            let (lu, eu) = layer_of(&u, layers).unwrap_or_else(|| panic!("{} is in no layer", u.join("/")));
             edges += 1;
             if lu > lf {
                 wrong
@@ -175,14 +199,137 @@ fn the_core_uses_only_its_own_layer_and_those_below() {
             }
         }
     }
+    (edges, wrong)
+}
+
+#[test]
+fn the_core_uses_only_its_own_layer_and_those_below() {
+    let (edges, wrong) = uses_against(&core_src(), &layers());
     assert!(edges > 40, "only {edges} uses found: the scan is broken");
     assert!(
         wrong.is_empty(),
         "uses against the layers of ARCHITECTURE.md: {wrong:#?}"
     );
-    // the binary is not part of the library
-    let lib = fs::read_to_string(Path::new(ROOT).join("src/lib.rs")).unwrap();
-    assert!(!lib.contains("mod cli"), "src/lib.rs must not contain the CLI");
+}
+
+#[test]
+fn the_analysis_uses_only_its_own_layer_and_those_below() {
+    let layers = analysis_layers();
+    let (edges, wrong) = uses_against(&analysis_src(), &layers);
+    assert!(edges > 12, "only {edges} uses found: the scan is broken");
+    assert!(
+        wrong.is_empty(),
+        "uses against the analysis layers of ARCHITECTURE.md: {wrong:#?}"
+    );
+    // The host scheme's collision modules are below the accuracy study: no
+    // file of collision/ may use accuracy (the dt advisor they word their
+    // refusals with is collision/dt_advice, below collision/fixed_step).
+    let at = |m: &str| {
+        let path: Vec<String> = m.split('/').map(str::to_string).collect();
+        layer_of(&path, &layers).unwrap().0
+    };
+    assert!(at("accuracy") > at("collision/fixed_step"));
+    assert!(at("collision/dt_advice") < at("collision/fixed_step"));
+    let mut files = Vec::new();
+    library_files(&analysis_src().join("collision"), &mut files);
+    let modules = [vec!["accuracy".to_string()]];
+    for f in &files {
+        assert!(
+            uses(f, &modules).is_empty(),
+            "{} uses accuracy: the collision layers are below it",
+            f.display()
+        );
+    }
+}
+
+/// The core is what hosts load: none of its code names the packages built
+/// on it, its package has no CLI feature and none of the CLI's or the
+/// analysis's dependencies, and it has no binary.
+#[test]
+fn the_core_carries_neither_the_analysis_nor_the_cli() {
+    let mut files = Vec::new();
+    library_files(&core_src(), &mut files);
+    for f in &files {
+        let text = strip_comments(&fs::read_to_string(f).unwrap());
+        assert!(
+            !text.contains("demcontact_analysis"),
+            "{} names the analysis package",
+            f.display()
+        );
+    }
+    let lib = fs::read_to_string(core_src().join("lib.rs")).unwrap();
+    for m in ["collision", "accuracy", "stability", "scene", "cli"] {
+        assert!(!lib.contains(&format!("mod {m};")), "src/lib.rs declares mod {m}");
+    }
+    assert!(!core_src().join("main.rs").exists(), "the core has no binary");
+    let manifest = fs::read_to_string(Path::new(ROOT).join("Cargo.toml")).unwrap();
+    let deps = |section: &str| -> Vec<String> {
+        let Some(at) = manifest.find(&format!("\n[{section}]\n")) else {
+            return Vec::new();
+        };
+        let body = &manifest[at + section.len() + 4..];
+        let body = &body[..body.find("\n[").unwrap_or(body.len())];
+        body.lines()
+            .filter(|l| !l.trim_start().starts_with('#'))
+            .filter_map(|l| l.split_once('=').map(|(k, _)| k.trim().to_string()))
+            .collect()
+    };
+    for dep in deps("dependencies") {
+        assert!(
+            ["nalgebra", "serde"].contains(&dep.as_str()),
+            "the core depends on {dep}: hosts load what it depends on"
+        );
+    }
+    assert!(
+        !deps("features").contains(&"cli".to_string()),
+        "the core has a cli feature"
+    );
+}
+
+/// tests/ holds the test sources of every package: each tests/NAME.rs is a
+/// [[test]] target (path = "tests/NAME.rs" or "../tests/NAME.rs") of exactly
+/// one package, so none is left out of the suite.
+#[test]
+fn every_test_source_is_a_target_of_one_package() {
+    let manifests = [
+        "Cargo.toml",
+        "analysis/Cargo.toml",
+        "cli/Cargo.toml",
+        "liggghts-plugin/Cargo.toml",
+        "yade-plugin/Cargo.toml",
+        "lammps-plugin/Cargo.toml",
+    ];
+    let texts: Vec<(&str, String)> = manifests
+        .iter()
+        .filter_map(|m| fs::read_to_string(Path::new(ROOT).join(m)).ok().map(|t| (*m, t)))
+        .collect();
+    let mut n = 0;
+    for e in fs::read_dir(Path::new(ROOT).join("tests")).unwrap() {
+        let p = e.unwrap().path();
+        if !p.extension().is_some_and(|x| x == "rs") {
+            continue;
+        }
+        let name = p.file_name().unwrap().to_string_lossy().into_owned();
+        let owners: Vec<&str> = texts
+            .iter()
+            .filter(|(m, t)| {
+                let path = if *m == "Cargo.toml" {
+                    format!("tests/{name}")
+                } else {
+                    format!("../tests/{name}")
+                };
+                t.contains(&format!("path = \"{path}\""))
+            })
+            .map(|(m, _)| *m)
+            .collect();
+        assert_eq!(
+            owners.len(),
+            1,
+            "tests/{name} is a [[test]] of {owners:?}, not of exactly one package"
+        );
+        n += 1;
+    }
+    assert!(n > 40, "only {n} test sources found");
 }
 
 #[test]
@@ -205,6 +352,26 @@ fn the_scan_sees_a_use_against_the_layers() {
     let (lc, _) = layer_of(&modules[1], &layers).unwrap();
     let (ll, _) = layer_of(&modules[0], &layers).unwrap();
     assert!(lc > ll);
+    // and in the analysis: fixed_step's use of the dt advisor is seen, and
+    // is against the layers once the advisor is listed above fixed_step
+    let fixed = analysis_src().join("collision/fixed_step.rs");
+    let modules = [
+        vec!["collision".to_string(), "fixed_step".to_string()],
+        vec!["collision".to_string(), "dt_advice".to_string()],
+    ];
+    let used = uses(&fixed, &modules);
+    assert!(used.contains(&modules[1]), "{used:?}");
+    let mut layers = analysis_layers();
+    let a = layers
+        .iter()
+        .position(|x| x.contains(&"collision/dt_advice".to_string()))
+        .unwrap();
+    let f = layers
+        .iter()
+        .position(|x| x.contains(&"collision/fixed_step".to_string()))
+        .unwrap();
+    layers.swap(a, f);
+    assert!(layer_of(&modules[1], &layers).unwrap().0 > layer_of(&modules[0], &layers).unwrap().0);
 }
 
 #[test]
@@ -242,7 +409,9 @@ fn every_name_on_the_path_of_a_contact_exists() {
 #[test]
 fn every_c_export_passes_the_boundary_macro() {
     let mut files = Vec::new();
-    library_files(&Path::new(ROOT).join("src"), &mut files);
+    library_files(&core_src(), &mut files);
+    // the analysis exports nothing: hosts do not load it
+    library_files(&analysis_src(), &mut files);
     let mut exports = 0;
     for f in &files {
         let text = strip_comments(&fs::read_to_string(f).unwrap());

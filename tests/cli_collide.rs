@@ -139,7 +139,7 @@ fn verlet_matches_library_call() {
 }
 
 /// `--dt` alone selects verlet; the rk4 alternative is far more accurate at the same dt
-/// (4th order against the host scheme's 1st order with damping, src/accuracy.rs).
+/// (4th order against the host scheme's 1st order with damping, analysis/src/accuracy.rs).
 #[test]
 fn dt_selects_verlet_and_rk4_is_more_accurate() {
     let base = collide("linear", "force", &["--restitution", "0.5", "--dt", "0.02"]);

@@ -8,7 +8,7 @@ use demcontact_analysis::collision::Collision;
 
 /// One study through the CLI equals the library's study (errors are deterministic;
 /// CPU times are not compared), and the observed order of the host scheme in e is
-/// its theoretical order 1 for a damped law (src/accuracy.rs) within 0.15.
+/// its theoretical order 1 for a damped law (analysis/src/accuracy.rs) within 0.15.
 #[test]
 fn accuracy_json_matches_library() {
     let j = json(&[

@@ -113,7 +113,7 @@ fn physical_units_give_the_normalised_errors() {
 }
 
 /// Observed orders of the host scheme, per model, criterion, damped/elastic.
-/// Theory (src/accuracy.rs docs): damped 1 (dashpot on the half-step
+/// Theory (analysis/src/accuracy.rs docs): damped 1 (dashpot on the half-step
 /// velocity, force jump at touch, attraction at δ = 0); elastic 2 (linear:
 /// F' jumps at touch) or 5/2 (Hertz: F'' ~ δ^{-1/2}). Bands: ±0.15 damped,
 /// ±0.35 elastic. The elastic error is entirely phase-dependent (zero phase
@@ -475,7 +475,7 @@ fn sticking_host_contact_reports_the_whole_attraction() {
 }
 
 // ---------------------------------------------------------------------------
-// Stability limit and energy checks (src/collision/fixed_step.rs, "Energy";
+// Stability limit and energy checks (analysis/src/collision/fixed_step.rs, "Energy";
 // src/law.rs, Law::stable_timestep, "Largest overlap"), checked against the
 // recurrence written out by hand in normalised units (m* = k = v0 = 1).
 

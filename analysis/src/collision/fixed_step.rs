@@ -1,23 +1,24 @@
 //! The host scheme of [`super::leapfrog`] as the tools use it: a run refused
 //! at run time (it gained energy: [`super::leapfrog`], "Energy") carries a
-//! verified accurate dt from [`crate::accuracy::advise_dt`] in its message.
+//! verified accurate dt from [`super::dt_advice::advise_dt`] in its message.
 //! The advisor runs the unadvised scheme, so this layer sits above
-//! `crate::accuracy`.
+//! [`super::dt_advice`].
 
 pub use super::leapfrog::*;
 
+use super::dt_advice::{advise_dt, Integrator};
 use super::{Collision, Outcome};
 use demcontact::error::{Error, Result};
 
 /// Tolerance on |e − e_exact| of the dt advised when a run is refused
-/// ([`crate::accuracy::advise_dt`]), and the touch phases it fits with (it
+/// ([`super::dt_advice::advise_dt`]), and the touch phases it fits with (it
 /// verifies with 4× as many, each at 8 end phases).
 pub const ADVICE_TOLERANCE: f64 = 1e-2;
 const ADVICE_PHASES: usize = 4;
 
 /// The host scheme (module docs of [`super::leapfrog`]) for `c`, through
 /// `Law::evaluate` in 3D; a run refused at run time carries a verified
-/// accurate dt ([`crate::accuracy::advise_dt`]) in its message.
+/// accurate dt ([`super::dt_advice::advise_dt`]) in its message.
 pub fn solve(c: &Collision, step: &FixedStep) -> Result<Outcome> {
     advised(c, solve_unadvised(c, step))
 }
@@ -40,10 +41,10 @@ fn advised(c: &Collision, r: Result<Outcome>) -> Result<Outcome> {
 }
 
 /// The advice appended to a run-time refusal: the accurate dt of
-/// [`crate::accuracy::advise_dt`] (which never returns a dt whose checked
+/// [`super::dt_advice::advise_dt`] (which never returns a dt whose checked
 /// runs are refused) and the contact time in steps of the refused dt.
 fn advice(c: &Collision, dt: f64) -> String {
-    match crate::accuracy::advise_dt(c, crate::accuracy::Integrator::Verlet, ADVICE_TOLERANCE, ADVICE_PHASES) {
+    match advise_dt(c, Integrator::Verlet, ADVICE_TOLERANCE, ADVICE_PHASES) {
         Ok(a) => {
             let tc = a.dt / a.dt_over_contact_time;
             format!(

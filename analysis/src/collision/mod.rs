@@ -29,6 +29,7 @@
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod dt_advice;
 pub mod fixed_step;
 pub mod leapfrog;
 pub mod mbf;
