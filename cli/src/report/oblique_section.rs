@@ -129,23 +129,47 @@ fn closed_loop(law: &Law, pair: &Pair, d1: f64, d2: f64, s: f64) -> Result<(f64,
     Ok((work, force))
 }
 
-pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
-    p.section("oblique impacts (Maw, Barber & Fawcett)");
-    let g = grid(res);
-    let (young, nu, radius, density) = BEAD;
-    let bead = Body::sphere(young, nu, radius, density);
-    let pair = lib(Pair::from_bodies(&bead, &Body::wall(young, nu), FRICTION), "bead pair")?;
-    let mindlin = law(TangentialModel::Mindlin)?;
-    let frictionless = law(TangentialModel::None)?;
-    let m = lib(Mbf::of(&pair), "normalisation")?;
-    let chi = m.chi;
-    let tc = lib(
-        reference::solve(&lib(Collision::new(frictionless, pair, 1.0), "collision")?),
-        "reference",
-    )?
-    .contact_time;
-    let dt = tc / g.steps as f64;
-    let run = |l: &Law, o: &Oblique, dt: f64, phase: f64| {
+/// What every part of the section shares: the bead on the wall, its laws,
+/// Maw et al.'s normalisation, the contact time and the comparison's step.
+struct Setup {
+    g: Grid,
+    pair: Pair,
+    mindlin: Law,
+    frictionless: Law,
+    m: Mbf,
+    tc: f64,
+    dt: f64,
+}
+
+impl Setup {
+    fn new(res: &Resolution) -> Result<Setup, String> {
+        let g = grid(res);
+        let (young, nu, radius, density) = BEAD;
+        let bead = Body::sphere(young, nu, radius, density);
+        let pair = lib(Pair::from_bodies(&bead, &Body::wall(young, nu), FRICTION), "bead pair")?;
+        let mindlin = law(TangentialModel::Mindlin)?;
+        let frictionless = law(TangentialModel::None)?;
+        let m = lib(Mbf::of(&pair), "normalisation")?;
+        let tc = lib(
+            reference::solve(&lib(Collision::new(frictionless, pair, 1.0), "collision")?),
+            "reference",
+        )?
+        .contact_time;
+        let dt = tc / g.steps as f64;
+        Ok(Setup {
+            g,
+            pair,
+            mindlin,
+            frictionless,
+            m,
+            tc,
+            dt,
+        })
+    }
+
+    /// The oblique impact `o` with law `l` in the host scheme at `dt`, the
+    /// touch at `phase` of a step.
+    fn run(&self, l: &Law, o: &Oblique, dt: f64, phase: f64) -> Result<oblique::ObliqueOutcome, String> {
         lib(
             oblique::solve(
                 &Oblique { law: *l, ..*o },
@@ -156,12 +180,56 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
             ),
             "oblique impact",
         )
-    };
-    let model_psi2 = |psi1: f64, dt: f64| -> Result<f64, String> {
-        let o = lib(Oblique::at_psi(mindlin, pair, 1.0, psi1), "impact")?;
-        Ok(m.psi2(&o, &run(&mindlin, &o, dt, 0.0)?))
-    };
+    }
 
+    /// The model's Ψ2 at incidence `psi1` (Mindlin spring, host scheme at `dt`).
+    fn model_psi2(&self, psi1: f64, dt: f64) -> Result<f64, String> {
+        let o = lib(Oblique::at_psi(self.mindlin, self.pair, 1.0, psi1), "impact")?;
+        Ok(self.m.psi2(&o, &self.run(&self.mindlin, &o, dt, 0.0)?))
+    }
+}
+
+/// Ψ2 against Ψ1 of the model and of Maw et al.'s theory, and what the
+/// section compares of them.
+struct Comparison {
+    psi_max: f64,
+    model: Vec<(f64, f64)>,
+    theory: Vec<(f64, f64)>,
+    resolution_error: f64,
+    spring_from: f64,
+    mbf_from: f64,
+    worst: f64,
+    worst_at: f64,
+    model_line: f64,
+    theory_line: f64,
+    small: f64,
+    coarse: usize,
+    r_model: f64,
+    r_coarse: f64,
+    r_spring: f64,
+    r_mbf: f64,
+    r_mbf_check: f64,
+}
+
+pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
+    p.section("oblique impacts (Maw, Barber & Fawcett)");
+    let s = Setup::new(res)?;
+    intro(doc, &s);
+    let c = compare(&s, p)?;
+    psi_figure(doc, &s, &c)?;
+    comparison_table(doc, &s, &c);
+    comparison_text(doc, &s, &c);
+    let finest = energy_table(doc, &s, p)?;
+    let total_gain = closed_loop_text(doc, &s)?;
+    finding(doc, &s, &c, finest, total_gain);
+    Ok(())
+}
+
+/// The heading and the set-up of the section.
+fn intro(doc: &mut Doc, s: &Setup) {
+    let (young, nu, radius, density) = BEAD;
+    let (g, tc, m) = (&s.g, s.tc, &s.m);
+    let chi = m.chi;
     doc.heading(2, "6. Oblique elastic impacts and the energy of the tangential spring");
     doc.para(&format!(
         "A glass bead (R = {} mm, E = {} MPa, ν = {nu}, ρ = {density} kg/m³) hits a wall of the same \
@@ -178,7 +246,12 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         tc,
         m.kappa
     ));
+}
 
+/// The model's Ψ2(Ψ1) on the grid, the theory's, and their parts.
+fn compare(s: &Setup, p: &Progress) -> Result<Comparison, String> {
+    let (g, m, dt, tc, chi) = (&s.g, &s.m, s.dt, s.tc, s.m.chi);
+    let model_psi2 = |psi1: f64, dt: f64| s.model_psi2(psi1, dt);
     // Ψ2 against Ψ1: the model, Maw et al.'s theory, its exact parts.
     let psi_max = (4.0 * chi + 3.0).ceil();
     let mut model = Vec::new();
@@ -219,6 +292,39 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
     let r_mbf = lib(mbf::theory_no_slip_ratio(chi, &g.theory), "MBF no-slip")?;
     let r_mbf_check = lib(mbf::theory_no_slip_ratio(chi, &g.check), "MBF no-slip")?;
 
+    Ok(Comparison {
+        psi_max,
+        model,
+        theory,
+        resolution_error,
+        spring_from,
+        mbf_from,
+        worst,
+        worst_at,
+        model_line,
+        theory_line,
+        small,
+        coarse,
+        r_model,
+        r_coarse,
+        r_spring,
+        r_mbf,
+        r_mbf_check,
+    })
+}
+
+/// Figure: Ψ2 against Ψ1, the model's dots on the theory's line.
+fn psi_figure(doc: &mut Doc, s: &Setup, c: &Comparison) -> R {
+    let (g, m, chi) = (&s.g, &s.m, s.m.chi);
+    let Comparison {
+        psi_max,
+        ref model,
+        ref theory,
+        mbf_from,
+        r_spring,
+        r_mbf,
+        ..
+    } = *c;
     let small_end = 1.5;
     let plot = {
         let mut pl = Plot::new(
@@ -284,6 +390,29 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         1,
         (900, 600),
     )?;
+    Ok(())
+}
+
+/// Table: the model against Maw, Barber & Fawcett by range.
+fn comparison_table(doc: &mut Doc, s: &Setup, c: &Comparison) {
+    let g = &s.g;
+    let Comparison {
+        resolution_error,
+        spring_from,
+        mbf_from,
+        worst,
+        worst_at,
+        model_line,
+        theory_line,
+        small,
+        coarse,
+        r_model,
+        r_coarse,
+        r_spring,
+        r_mbf,
+        r_mbf_check,
+        ..
+    } = *c;
     let mut t = Table::new(
         "Elastic oblique impact of the bead: the model against Maw, Barber & Fawcett",
         &["range", "quantity", "model", "MBF theory"],
@@ -330,6 +459,26 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         g.theory.elements, g.theory.steps, g.check.elements, g.check.steps
     ));
     doc.table(&t);
+}
+
+/// What the comparison shows, in words.
+fn comparison_text(doc: &mut Doc, s: &Setup, c: &Comparison) {
+    let g = &s.g;
+    let Comparison {
+        spring_from,
+        mbf_from,
+        worst,
+        worst_at,
+        model_line,
+        small,
+        coarse,
+        r_model,
+        r_coarse,
+        r_spring,
+        r_mbf,
+        r_mbf_check,
+        ..
+    } = *c;
     doc.para(&format!(
         "What is compared. Two parts of Maw et al.'s theory are exact in closed form or nearly so: gross \
          sliding throughout the contact (tangential impulse μ(1 + e) m v_n, hence Ψ2 = Ψ1 − 2χ(1 + e) = Ψ1 − 4χ; \
@@ -349,7 +498,14 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         g.steps,
         2.0 * r_mbf - r_mbf_check
     ));
+}
 
+/// Table: the largest energy gain of elastic oblique impacts with spin at
+/// each dt; returns the gains at the finest dt (linear, Mindlin, frictionless).
+fn energy_table(doc: &mut Doc, s: &Setup, p: &Progress) -> Result<[f64; 3], String> {
+    let (g, pair, mindlin, frictionless, tc) = (&s.g, s.pair, s.mindlin, s.frictionless, s.tc);
+    let radius = BEAD.2;
+    let run = |l: &Law, o: &Oblique, dt: f64, phase: f64| s.run(l, o, dt, phase);
     // Energy of elastic oblique impacts with spin.
     p.section("energy of oblique impacts");
     let linear = law(TangentialModel::Linear { stiffness: LINEAR_KT })?;
@@ -411,6 +567,12 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
     ));
     doc.table(&e);
 
+    Ok(finest)
+}
+
+/// The closed shear–load loop on the bead; returns what the total form would gain [J].
+fn closed_loop_text(doc: &mut Doc, s: &Setup) -> Result<f64, String> {
+    let (pair, mindlin) = (s.pair, s.mindlin);
     // The closed shear–load loop.
     let (d1, d2, s) = (5e-7, 5e-6, 2e-7);
     let kt = |d: f64| 8.0 * pair.effective_shear * (pair.effective_radius * d).sqrt();
@@ -425,6 +587,19 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
          (tests/tangential_energy.rs).",
         left * left / (2.0 * kt(d1))
     ));
+    Ok(total_gain)
+}
+
+/// The section's finding.
+fn finding(doc: &mut Doc, s: &Setup, c: &Comparison, finest: [f64; 3], total_gain: f64) {
+    let g = &s.g;
+    let Comparison {
+        model_line,
+        worst,
+        r_spring,
+        r_mbf,
+        ..
+    } = *c;
     doc.finding(format!(
         "Tangential spring (incremental, Mindlin): no energy created; the largest energy gain of elastic oblique \
          impacts with spin is {:.1e} (Mindlin) at dt = t_c/{}, the normal integrator's own error ({:.1e}); the \
@@ -438,5 +613,4 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         doc.tables_written() - 1,
         doc.tables_written()
     ));
-    Ok(())
 }
