@@ -11,10 +11,10 @@ bash scripts/install-deps.sh
 
 echo "== format and lints"
 cargo fmt --all -- --check
-cargo clippy --all-targets --features header-check -- -D warnings
+cargo clippy --all-targets --features demcontact/header-check -- -D warnings
 
-echo "== core, C ABI, C/C++ examples, CLI"
-cargo test --release --features header-check
+echo "== core, C ABI, C/C++ examples; the analysis; the CLI (the default members)"
+cargo test --release --features demcontact/header-check
 
 echo "== the README's main job, as the README gives it"
 report_dir=$(mktemp -d)
