@@ -112,20 +112,104 @@ fn law_label(model: NormalModel, ratio: f64) -> String {
     format!("{}, ω = {ratio} ω0", model.name())
 }
 
+/// What every part of the section shares: the bead on the wall, the load P
+/// of the ratchet and the linear law's stiffness (the Hertz secant P/δ_s).
+struct Setup {
+    st: Steps,
+    bead: Body,
+    pair: Pair,
+    load: f64,
+    k_linear: f64,
+}
+
+impl Setup {
+    fn new(res: &Resolution) -> Result<Setup, String> {
+        let st = steps(res);
+        let (bead, pair) = bead_on_wall()?;
+        let load = LOAD_IN_WEIGHTS * bead.mass * G;
+        let hertz = lib(
+            Law::new(&LawConfig::new(
+                NormalModel::Hertz,
+                Separation::Force,
+                DampingSpec::None,
+            )),
+            "law",
+        )?;
+        let k_linear = load / lib(static_overlap(&hertz, &pair, load), "static overlap")?;
+        Ok(Setup {
+            st,
+            bead,
+            pair,
+            load,
+            k_linear,
+        })
+    }
+}
+
+/// One ratchet run: a law (model, load frequency) with a variant.
+struct RatchetRun {
+    model: NormalModel,
+    ratio: f64,
+    /// Index into [`VARIANTS`].
+    variant: usize,
+    damping: f64,
+    /// Peak overlap of the first cycle, of the last 20 (N and 2N steps), over δ_s.
+    first: f64,
+    late: f64,
+    late_fine: f64,
+    /// The late peak over R*.
+    per_radius: f64,
+    /// (cycle, peak overlap / δ_s).
+    peaks: Vec<(f64, f64)>,
+}
+
+/// The ratchet's runs, law by law and variant by variant.
+struct Ratchet {
+    runs: Vec<RatchetRun>,
+    /// Per law: the quasi-static peak δ(1.95 P)/δ_s.
+    quasi_static: Vec<f64>,
+    /// Largest change of the law's late peaks between cycles 81–100 and 181–200.
+    steady: f64,
+    /// The old rule's peak in cycle 100, over δ_s.
+    old_at_100: Vec<f64>,
+}
+
+impl Ratchet {
+    /// (late peak / δ_s, late peak / R*) of a model with variant `vi`.
+    fn late(&self, m: NormalModel, vi: usize) -> (f64, f64) {
+        self.runs
+            .iter()
+            .find(|x| x.model == m && x.variant == vi)
+            .map_or((f64::NAN, f64::NAN), |x| (x.late, x.per_radius))
+    }
+}
+
+/// The kicked prestress's verdicts.
+struct Prestressed {
+    /// Largest |F/F_p − 1| of the law's criteria.
+    worst_memoryless: f64,
+    /// Smallest F/F_p of the old rule.
+    worst_old: f64,
+    /// Its table's number.
+    table: usize,
+}
+
 pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
     p.section("loaded contacts (ratchet, prestress)");
-    let st = steps(res);
-    let (bead, pair) = bead_on_wall()?;
-    let load = LOAD_IN_WEIGHTS * bead.mass * G;
-    let hertz = lib(
-        Law::new(&LawConfig::new(
-            NormalModel::Hertz,
-            Separation::Force,
-            DampingSpec::None,
-        )),
-        "law",
-    )?;
-    let k_linear = load / lib(static_overlap(&hertz, &pair, load), "static overlap")?;
+    let s = Setup::new(res)?;
+    intro(doc, &s);
+    let r = ratchet(&s, p)?;
+    let figure = ratchet_figure(doc, &r)?;
+    let ratchet_table = ratchet_table(doc, &s, &r);
+    let pre = prestress_table(doc, &s, p)?;
+    why_the_old_rule_fails(doc, &r, &pre, figure, ratchet_table);
+    finding(doc, &r, &pre, figure, ratchet_table);
+    Ok(())
+}
+
+/// The heading and the set-up of the section.
+fn intro(doc: &mut Doc, s: &Setup) {
+    let bead = &s.bead;
     doc.heading(2, "7. Loaded contacts: why the force criterion is memoryless");
     doc.para(&format!(
         "Under the force criterion a pair is released when F_s + F_d returns to zero, while it may still \
@@ -139,41 +223,19 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
          a wall of the same material.",
         bead.radius * 1e3
     ));
+}
 
-    // The ratchet.
-    let mut plots = Vec::new();
-    let mut t = Table::new(
-        format!(
-            "The ratchet: largest overlap of a bead pressed on a wall by P (1 + {AMPLITUDE} sin ωt), P = \
-             {LOAD_IN_WEIGHTS} m g, e = {E_RATCHET}, {CYCLES} cycles"
-        ),
-        &[
-            "law",
-            "rule",
-            "damping",
-            "first cycle δ/δ_s",
-            &format!("last 20 cycles δ/δ_s (N = {})", st.ratchet),
-            &format!("same, N = {}", 2 * st.ratchet),
-            "last 20 cycles δ/R*",
-        ],
-    );
-    let mut late = Vec::new(); // (model, variant index, late ratio, late / R*)
-                               // Largest change of the law's late peaks between cycles 81–100 and 181–200.
+/// Runs the ratchet for every law and variant at N and 2N steps per period.
+fn ratchet(s: &Setup, p: &Progress) -> Result<Ratchet, String> {
+    let (st, pair, load) = (&s.st, s.pair, s.load);
+    let mut runs = Vec::new();
+    let mut quasi_static_per_law = Vec::new();
     let mut steady: f64 = 0.0;
-    let mut old_at_100 = Vec::new(); // the old rule's peak in cycle 100, over δ_s
+    let mut old_at_100 = Vec::new();
     for (model, ratio) in LAWS {
-        let mut pl = Plot::new(
-            law_label(model, ratio),
-            "load cycle",
-            "largest overlap in the cycle / δ_s",
-        );
-        pl.y_axis = Axis::Log;
-        // A decade above the largest peak (the old rule's, ≈ 100 δ_s) for the legend.
-        pl.y_range = Some((1.0, 1e3));
-        pl.legend = Legend::UpperLeft;
         let mut quasi_static = 0.0;
         for (vi, v) in VARIANTS.iter().enumerate() {
-            let l = law(model, v.separation, E_RATCHET, k_linear)?;
+            let l = law(model, v.separation, E_RATCHET, s.k_linear)?;
             let run = |n: usize| -> Result<CyclicResult, String> {
                 lib(
                     cyclic_load_on_wall(
@@ -205,30 +267,56 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
             } else {
                 old_at_100.push(window(99, 100));
             }
-            let per_radius = ratio_late * ds / pair.effective_radius;
-            late.push((model, vi, ratio_late, per_radius));
-            t.push(vec![
-                law_label(model, ratio).into(),
-                v.label.into(),
-                num(l.normalised_damping().unwrap_or(f64::NAN), 4),
-                num(r.max_overlap_per_cycle[0] / ds, 4),
-                num(ratio_late, 4),
-                num(fine.late_max_ratio(20), 4),
-                num(per_radius, 3),
-            ]);
-            let pts = r
-                .max_overlap_per_cycle
-                .iter()
-                .enumerate()
-                .map(|(c, &d)| ((c + 1) as f64, d / ds))
-                .collect();
-            let s = Series::line(v.label, pts, vi);
+            runs.push(RatchetRun {
+                model,
+                ratio,
+                variant: vi,
+                damping: l.normalised_damping().unwrap_or(f64::NAN),
+                first: r.max_overlap_per_cycle[0] / ds,
+                late: ratio_late,
+                late_fine: fine.late_max_ratio(20),
+                per_radius: ratio_late * ds / pair.effective_radius,
+                peaks: r
+                    .max_overlap_per_cycle
+                    .iter()
+                    .enumerate()
+                    .map(|(c, &d)| ((c + 1) as f64, d / ds))
+                    .collect(),
+            });
+        }
+        quasi_static_per_law.push(quasi_static);
+    }
+    Ok(Ratchet {
+        runs,
+        quasi_static: quasi_static_per_law,
+        steady,
+        old_at_100,
+    })
+}
+
+/// Figure: the peak overlap of every cycle, one panel per law; returns its number.
+fn ratchet_figure(doc: &mut Doc, r: &Ratchet) -> Result<usize, String> {
+    let mut plots = Vec::new();
+    for (li, (model, ratio)) in LAWS.into_iter().enumerate() {
+        let mut pl = Plot::new(
+            law_label(model, ratio),
+            "load cycle",
+            "largest overlap in the cycle / δ_s",
+        );
+        pl.y_axis = Axis::Log;
+        // A decade above the largest peak (the old rule's, ≈ 100 δ_s) for the legend.
+        pl.y_range = Some((1.0, 1e3));
+        pl.legend = Legend::UpperLeft;
+        for run in r.runs.iter().filter(|x| x.model == model) {
+            let v = VARIANTS[run.variant];
+            let s = Series::line(v.label, run.peaks.clone(), run.variant);
             pl.series.push(if v.rule == Rule::ReferenceOverlap {
                 s.dashed()
             } else {
                 s
             });
         }
+        let quasi_static = r.quasi_static[li];
         pl.series.push(
             Series::line(
                 "quasi-static peak δ(1.95 P)/δ_s",
@@ -239,13 +327,6 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         );
         plots.push(pl);
     }
-    t.note(format!(
-        "δ_s: static overlap under P (Tsuji: Hertz spring, (P/k)^{{2/3}}); ω0 = sqrt(F_s'(δ_s)/m) at δ_s; the \
-         linear law has the Hertz secant stiffness k = P/δ_s = {k_linear:.4e} N/m. e = {E_RATCHET} is calibrated \
-         for each criterion (damping a for linear, α for Tsuji; the old rule uses the force calibration). N is \
-         the number of time steps per 2π/ω0; the two columns agree to the scheme's first-order error (the \
-         dashpot sees the half-step velocity), so the ratchet is no time-step artefact."
-    ));
     doc.figure(
         "loaded_ratchet.svg",
         &format!(
@@ -259,10 +340,52 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         2,
         (620, 440),
     )?;
-    let figure = doc.figures().len();
-    doc.table(&t);
-    let ratchet_table = doc.tables_written();
+    Ok(doc.figures().len())
+}
 
+/// Table: the ratchet's peaks per law and variant; returns its number.
+fn ratchet_table(doc: &mut Doc, s: &Setup, r: &Ratchet) -> usize {
+    let (st, k_linear) = (&s.st, s.k_linear);
+    let mut t = Table::new(
+        format!(
+            "The ratchet: largest overlap of a bead pressed on a wall by P (1 + {AMPLITUDE} sin ωt), P = \
+             {LOAD_IN_WEIGHTS} m g, e = {E_RATCHET}, {CYCLES} cycles"
+        ),
+        &[
+            "law",
+            "rule",
+            "damping",
+            "first cycle δ/δ_s",
+            &format!("last 20 cycles δ/δ_s (N = {})", st.ratchet),
+            &format!("same, N = {}", 2 * st.ratchet),
+            "last 20 cycles δ/R*",
+        ],
+    );
+    for run in &r.runs {
+        t.push(vec![
+            law_label(run.model, run.ratio).into(),
+            VARIANTS[run.variant].label.into(),
+            num(run.damping, 4),
+            num(run.first, 4),
+            num(run.late, 4),
+            num(run.late_fine, 4),
+            num(run.per_radius, 3),
+        ]);
+    }
+    t.note(format!(
+        "δ_s: static overlap under P (Tsuji: Hertz spring, (P/k)^{{2/3}}); ω0 = sqrt(F_s'(δ_s)/m) at δ_s; the \
+         linear law has the Hertz secant stiffness k = P/δ_s = {k_linear:.4e} N/m. e = {E_RATCHET} is calibrated \
+         for each criterion (damping a for linear, α for Tsuji; the old rule uses the force calibration). N is \
+         the number of time steps per 2π/ω0; the two columns agree to the scheme's first-order error (the \
+         dashpot sees the half-step velocity), so the ratchet is no time-step artefact."
+    ));
+    doc.table(&t);
+    doc.tables_written()
+}
+
+/// Table: the kicked prestress's final forces per law, e, kick and variant.
+fn prestress_table(doc: &mut Doc, s: &Setup, p: &Progress) -> Result<Prestressed, String> {
+    let (st, pair, k_linear) = (&s.st, s.pair, s.k_linear);
     // The kicked prestress.
     let mut t = Table::new(
         format!(
@@ -325,22 +448,26 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
          resets δ_r)."
     ));
     doc.table(&t);
-    let prestress_table = doc.tables_written();
+    Ok(Prestressed {
+        worst_memoryless,
+        worst_old,
+        table: doc.tables_written(),
+    })
+}
 
-    let find = |m: NormalModel, vi: usize| {
-        late.iter()
-            .find(|x| x.0 == m && x.1 == vi)
-            .map_or((f64::NAN, f64::NAN), |x| (x.2, x.3))
-    };
+/// Why the old rule fails and what the design is, with the numbers.
+fn why_the_old_rule_fails(doc: &mut Doc, r: &Ratchet, pre: &Prestressed, figure: usize, ratchet_table: usize) {
+    let (steady, old_at_100) = (r.steady, &r.old_at_100);
+    let (worst_old, worst_memoryless, prestress_table) = (pre.worst_old, pre.worst_memoryless, pre.table);
     let (t_over, t_force, t_old) = (
-        find(NormalModel::Tsuji, 0),
-        find(NormalModel::Tsuji, 1),
-        find(NormalModel::Tsuji, 2),
+        r.late(NormalModel::Tsuji, 0),
+        r.late(NormalModel::Tsuji, 1),
+        r.late(NormalModel::Tsuji, 2),
     );
     let (l_over, l_force, l_old) = (
-        find(NormalModel::Linear, 0),
-        find(NormalModel::Linear, 1),
-        find(NormalModel::Linear, 2),
+        r.late(NormalModel::Linear, 0),
+        r.late(NormalModel::Linear, 1),
+        r.late(NormalModel::Linear, 2),
     );
     doc.para(&format!(
         "**Why the old rule fails.** The load never pulls, but with e = {E_RATCHET} the damping makes F_s + F_d \
@@ -373,6 +500,13 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         worst_old * 100.0,
         worst_memoryless
     ));
+}
+
+/// The section's finding.
+fn finding(doc: &mut Doc, r: &Ratchet, pre: &Prestressed, figure: usize, ratchet_table: usize) {
+    let (worst_old, worst_memoryless, prestress_table) = (pre.worst_old, pre.worst_memoryless, pre.table);
+    let (t_force, t_old) = (r.late(NormalModel::Tsuji, 1), r.late(NormalModel::Tsuji, 2));
+    let (l_force, l_old) = (r.late(NormalModel::Linear, 1), r.late(NormalModel::Linear, 2));
     doc.finding(format!(
         "Loaded contacts: a bead pressed on a wall by P (1 + {AMPLITUDE} sin ωt) with e = {E_RATCHET} \
          peaks at {:.2} δ_s (Tsuji) and {:.2} δ_s (linear) in every cycle with the memoryless force criterion; \
@@ -388,5 +522,4 @@ pub fn write(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         worst_old * 100.0,
         worst_memoryless
     ));
-    Ok(())
 }

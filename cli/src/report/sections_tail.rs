@@ -7,7 +7,7 @@ use super::plot::{Axis, Legend, Plot, Series};
 use super::{Progress, Resolution};
 use crate::accuracy::{advice_table, convergence_table, orders_table};
 use demcontact::{calibration, NormalModel, Separation};
-use demcontact_analysis::accuracy::{self, Convergence, Integrator};
+use demcontact_analysis::accuracy::{self, Convergence, DtAdvice, Integrator};
 use demcontact_analysis::collision::Collision;
 
 type R = Result<(), String>;
@@ -61,6 +61,20 @@ fn integrator_label(i: Integrator) -> &'static str {
 fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
     p.section("integrator accuracy (work-precision)");
     let g = grid(res);
+    accuracy_intro(doc, &g);
+    let studies = studies(&g, p)?;
+    work_precision_figure(doc, &studies)?;
+    error_vs_dt_figure(doc, &studies)?;
+    orders(doc, &studies);
+    let rows = advisor_table(doc, &g, p)?;
+    host_scheme_finding(doc, &studies, &rows);
+    step_average_finding(doc, &studies);
+    error_tables(doc, &studies);
+    Ok(())
+}
+
+/// The heading and what the studies run.
+fn accuracy_intro(doc: &mut Doc, g: &Grid) {
     doc.heading(2, "4. Error of fixed-step integration against dt and CPU time");
     doc.para(&format!(
         "Each model and criterion with the damping calibrated for e = {E_STUDY}, integrated with the host scheme \
@@ -76,6 +90,10 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         accuracy::TIMING_MIN_REPEATS,
         accuracy::TIMING_MIN_TOTAL * 1e3
     ));
+}
+
+/// Every model × criterion × integrator with the damping calibrated for [`E_STUDY`].
+fn studies(g: &Grid, p: &Progress) -> Result<Vec<Convergence>, String> {
     let dts = accuracy::dt_grid(0.1, 2f64.sqrt(), g.points);
     let mut studies: Vec<Convergence> = Vec::new();
     for &model in MODELS {
@@ -92,60 +110,68 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
             }
         }
     }
+    Ok(studies)
+}
 
-    // Panels: one model, x = CPU time or dt, y = one of the three errors.
-    #[derive(Clone, Copy, PartialEq)]
-    enum Quantity {
-        Restitution,
-        ContactTime,
-        PeakForce,
-    }
-    let panel = |model: NormalModel, x_cpu: bool, q: Quantity| {
-        let name = model.name();
-        let (what, y_label) = match q {
-            Quantity::Restitution => ("error in e", "max |e - e_ref| over touch phases"),
-            Quantity::ContactTime => ("error in contact time", "max relative error of t_c"),
-            Quantity::PeakForce => ("error in peak force", "max relative error of F_peak"),
-        };
-        let mut pl = Plot::new(
-            format!("{name}: {what}"),
-            if x_cpu {
-                "CPU time per collision [s]"
-            } else {
-                "time step dt/t0"
-            },
-            y_label,
-        );
-        pl.x_axis = Axis::Log;
-        pl.y_axis = Axis::Log;
-        // The empty corner: errors fall with cost and rise with dt.
-        pl.legend = if x_cpu { Legend::UpperRight } else { Legend::LowerRight };
-        for c in studies.iter().filter(|c| c.model == name) {
-            let color = if c.separation == Separation::Overlap { 0 } else { 1 }
-                + if c.integrator == Integrator::StepAverage { 2 } else { 0 };
-            let pts = c
-                .points
-                .iter()
-                .map(|p| {
-                    let y = match q {
-                        Quantity::Restitution => p.error_restitution,
-                        Quantity::ContactTime => p.error_contact_time,
-                        Quantity::PeakForce => p.error_peak_force,
-                    };
-                    (if x_cpu { p.cpu_seconds } else { p.dt }, y)
-                })
-                .collect();
-            let s = Series::line(
-                format!("{}, {}", integrator_label(c.integrator), c.separation.name()),
-                pts,
-                color,
-            )
-            .with_markers();
-            pl.series
-                .push(if c.integrator == Integrator::Rk4 { s.dashed() } else { s });
-        }
-        pl
+/// The error a panel shows.
+#[derive(Clone, Copy, PartialEq)]
+enum Quantity {
+    Restitution,
+    ContactTime,
+    PeakForce,
+}
+
+/// A panel: one model, x = CPU time or dt, y = one of the three errors.
+fn panel(studies: &[Convergence], model: NormalModel, x_cpu: bool, q: Quantity) -> Plot {
+    let name = model.name();
+    let (what, y_label) = match q {
+        Quantity::Restitution => ("error in e", "max |e - e_ref| over touch phases"),
+        Quantity::ContactTime => ("error in contact time", "max relative error of t_c"),
+        Quantity::PeakForce => ("error in peak force", "max relative error of F_peak"),
     };
+    let mut pl = Plot::new(
+        format!("{name}: {what}"),
+        if x_cpu {
+            "CPU time per collision [s]"
+        } else {
+            "time step dt/t0"
+        },
+        y_label,
+    );
+    pl.x_axis = Axis::Log;
+    pl.y_axis = Axis::Log;
+    // The empty corner: errors fall with cost and rise with dt.
+    pl.legend = if x_cpu { Legend::UpperRight } else { Legend::LowerRight };
+    for c in studies.iter().filter(|c| c.model == name) {
+        let color = if c.separation == Separation::Overlap { 0 } else { 1 }
+            + if c.integrator == Integrator::StepAverage { 2 } else { 0 };
+        let pts = c
+            .points
+            .iter()
+            .map(|p| {
+                let y = match q {
+                    Quantity::Restitution => p.error_restitution,
+                    Quantity::ContactTime => p.error_contact_time,
+                    Quantity::PeakForce => p.error_peak_force,
+                };
+                (if x_cpu { p.cpu_seconds } else { p.dt }, y)
+            })
+            .collect();
+        let s = Series::line(
+            format!("{}, {}", integrator_label(c.integrator), c.separation.name()),
+            pts,
+            color,
+        )
+        .with_markers();
+        pl.series
+            .push(if c.integrator == Integrator::Rk4 { s.dashed() } else { s });
+    }
+    pl
+}
+
+/// Figure: worst error in e against CPU time, one panel per model and a legend panel.
+fn work_precision_figure(doc: &mut Doc, studies: &[Convergence]) -> R {
+    let panel = |m: NormalModel, x_cpu: bool, q: Quantity| panel(studies, m, x_cpu, q);
     let mut wp: Vec<Plot> = MODELS.iter().map(|&m| panel(m, true, Quantity::Restitution)).collect();
     let shared = wp[0]
         .series
@@ -167,7 +193,12 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         &wp,
         2,
         (560, 420),
-    )?;
+    )
+}
+
+/// Figure: the three errors against dt, one row per quantity.
+fn error_vs_dt_figure(doc: &mut Doc, studies: &[Convergence]) -> R {
+    let panel = |m: NormalModel, x_cpu: bool, q: Quantity| panel(studies, m, x_cpu, q);
     let ed: Vec<Plot> = [Quantity::Restitution, Quantity::ContactTime, Quantity::PeakForce]
         .into_iter()
         .flat_map(|q| MODELS.iter().map(move |&m| (m, q)))
@@ -188,8 +219,12 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         &ed,
         3,
         (520, 420),
-    )?;
-    let mut t = orders_table(&studies);
+    )
+}
+
+/// Table: the observed and expected orders of every study.
+fn orders(doc: &mut Doc, studies: &[Convergence]) {
+    let mut t = orders_table(studies);
     t.note(
         "Orders are least-squares slopes of log error against log dt (e: phase-mean error). The expected column \
          is `accuracy::expected_order`, derived in src/accuracy.rs: the host scheme sees the dashpot with the \
@@ -197,7 +232,10 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
          locates the contact end inside the step.",
     );
     doc.table(&t);
+}
 
+/// Table: the dt advisor for every model and criterion at each of [`TOLERANCES`].
+fn advisor_table(doc: &mut Doc, g: &Grid, p: &Progress) -> Result<Vec<(String, DtAdvice)>, String> {
     // dt advisor.
     p.section("dt advisor");
     let mut rows = Vec::new();
@@ -219,17 +257,25 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         }
     }
     doc.table(&advice_table(&rows, false));
+    Ok(rows)
+}
+
+/// The study of `model` with the force criterion and `integ`.
+fn study<'a>(studies: &'a [Convergence], model: &str, integ: Integrator) -> Option<&'a Convergence> {
+    studies
+        .iter()
+        .find(|c| c.model == model && c.separation == Separation::Force && c.integrator == integ)
+}
+
+/// Finding: the host scheme's and RK4's orders and the dt a host needs.
+fn host_scheme_finding(doc: &mut Doc, studies: &[Convergence], rows: &[(String, DtAdvice)]) {
     let tol = 1e-3;
     let pick = |case: &str| {
         rows.iter()
             .find(|(c, a)| c.starts_with(case) && a.tolerance == tol)
             .map_or(f64::NAN, |(_, a)| a.dt_over_contact_time)
     };
-    let study = |model: &str, integ: Integrator| {
-        studies
-            .iter()
-            .find(|c| c.model == model && c.separation == Separation::Force && c.integrator == integ)
-    };
+    let study = |model: &str, integ: Integrator| study(studies, model, integ);
     let order = |model: &str, integ: Integrator| study(model, integ).map_or(f64::NAN, |c| c.order_restitution);
     let expected =
         |model: &str, integ: Integrator| study(model, integ).map_or(f64::NAN, |c| c.expected_order_restitution);
@@ -246,6 +292,14 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         pick("linear force"),
         pick("tsuji force"),
     ));
+}
+
+/// Finding: the step-averaged force against the point force.
+fn step_average_finding(doc: &mut Doc, studies: &[Convergence]) {
+    let study = |model: &str, integ: Integrator| study(studies, model, integ);
+    let order = |model: &str, integ: Integrator| study(model, integ).map_or(f64::NAN, |c| c.order_restitution);
+    let expected =
+        |model: &str, integ: Integrator| study(model, integ).map_or(f64::NAN, |c| c.expected_order_restitution);
     let worst_at = |model: &str, fraction: f64| {
         study(model, Integrator::StepAverage).map_or(f64::NAN, |c| {
             c.points
@@ -275,11 +329,12 @@ fn accuracy_section(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
         worst_at("tsuji", 0.01),
         point_at("tsuji", 0.01),
     ));
+}
 
-    // Appendix material: the full tables.
+/// Appendix material: the full error table of every study.
+fn error_tables(doc: &mut Doc, studies: &[Convergence]) {
     doc.heading(3, "Error tables of every study");
-    for c in &studies {
+    for c in studies {
         doc.table(&convergence_table(c));
     }
-    Ok(())
 }
