@@ -7,8 +7,9 @@ use std::process::{Command, Output};
 
 /// Runs `demcontact` with `args`.
 pub fn run(args: &[&str]) -> Output {
-    let bin = option_env!("CARGO_BIN_EXE_demcontact")
-        .expect("common::cli runs the demcontact binary: a test target of the demcontact-cli package");
+    let Some(bin) = option_env!("CARGO_BIN_EXE_demcontact") else {
+        panic!("common::cli runs the demcontact binary: a test target of the demcontact-cli package")
+    };
     Command::new(bin)
         .args(args)
         .output()
