@@ -81,7 +81,7 @@ pub fn stability_table(rows: &[Row]) -> Table {
     let rejected = rows.iter().filter(|r| r.case.must_fail && r.ok).count();
     t.note(format!(
         "{} cases: {} passed every check ({rejected} of them invalid on purpose and rejected with an error naming the \
-         parameter), {failed} failed. Checks (src/stability.rs): reference e against the requested or closed-form e, \
+         parameter), {failed} failed. Checks (analysis/src/stability.rs): reference e against the requested or closed-form e, \
          the host scheme at dt = min(0.01 t_c, 0.01 t0, 0.5 dt_stable) within 0.01 of it, an independent RK4 \
          cross-check of the reference, the host scheme at 1.5 dt_stable refused as unstable, every number finite.",
         rows.len(),

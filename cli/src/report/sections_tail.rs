@@ -227,7 +227,7 @@ fn orders(doc: &mut Doc, studies: &[Convergence]) {
     let mut t = orders_table(studies);
     t.note(
         "Orders are least-squares slopes of log error against log dt (e: phase-mean error). The expected column \
-         is `accuracy::expected_order`, derived in src/accuracy.rs: the host scheme sees the dashpot with the \
+         is `accuracy::expected_order`, derived in analysis/src/accuracy.rs: the host scheme sees the dashpot with the \
          half-step velocity and the force jump at touch (paper eq. 5), the RK4 alternative starts at the touch and \
          locates the contact end inside the step.",
     );
