@@ -16,7 +16,7 @@ fn generated(host: &str) -> String {
 }
 
 fn in_doc(doc: &str, host: &str) -> String {
-    let text = std::fs::read_to_string(format!("{}/docs/{doc}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let text = std::fs::read_to_string(format!("{}/../docs/{doc}", env!("CARGO_MANIFEST_DIR"))).unwrap(); // cli/../docs
     let open = format!("<!-- parameters --host {host} -->\n");
     let start = text.find(&open).unwrap_or_else(|| panic!("docs/{doc} has no {open:?}")) + open.len();
     let end = start + text[start..].find("<!-- /parameters -->").expect("the closing marker");

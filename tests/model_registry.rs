@@ -259,7 +259,7 @@ fn calibration_meets_its_accuracy_or_refuses() {
 /// the header is checked against it.
 #[test]
 fn header_constants_are_the_registry() {
-    let header = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/include/demcontact.h")).unwrap();
+    let header = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../include/demcontact.h")).unwrap();
     let defined = |prefix: &str| -> Vec<(String, usize)> {
         let mut v: Vec<(String, usize)> = header
             .lines()
