@@ -1,9 +1,9 @@
-//! `demcontact stability`: the stiff/extreme table of `demcontact::stability`.
+//! `demcontact stability`: the stiff/extreme table of `demcontact_analysis::stability`.
 
 use super::args::{StabilityArgs, TableFormat};
 use super::error::CliError;
 use super::table::{num, sci, Cell, Table};
-use demcontact::stability::{self, DampingCase, Row};
+use demcontact_analysis::stability::{self, DampingCase, Row};
 use serde_json::json;
 
 /// A number, or "–" when absent or not finite (a rejected case has no results).
@@ -81,7 +81,7 @@ pub fn stability_table(rows: &[Row]) -> Table {
     let rejected = rows.iter().filter(|r| r.case.must_fail && r.ok).count();
     t.note(format!(
         "{} cases: {} passed every check ({rejected} of them invalid on purpose and rejected with an error naming the \
-         parameter), {failed} failed. Checks (src/stability.rs): reference e against the requested or closed-form e, \
+         parameter), {failed} failed. Checks (analysis/src/stability.rs): reference e against the requested or closed-form e, \
          the host scheme at dt = min(0.01 t_c, 0.01 t0, 0.5 dt_stable) within 0.01 of it, an independent RK4 \
          cross-check of the reference, the host scheme at 1.5 dt_stable refused as unstable, every number finite.",
         rows.len(),

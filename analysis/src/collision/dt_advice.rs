@@ -1,11 +1,11 @@
-//! Accuracy of fixed-step collision integration: error in e, contact time
-//! and peak force against the time step and against CPU time, observed
-//! orders of convergence, and a dt advisor.
-//!
-//! Everything is computed in normalised units (m* = k = v0 = 1, see
-//! [`crate::collision`]): the host's error at a given dt/t0 depends only on
-//! the model, the criterion and the dimensionless damping, so one study
-//! covers every physical pair; [`advise_dt`] converts back to seconds.
+//! The error of the host scheme's runs over touch phases at one time step,
+//! and the dt advisor built on it: the largest dt at which a collision meets
+//! a tolerance on |e − e_exact| whatever the touch phase. Both work in
+//! normalised units (m* = k = v0 = 1, see [`crate::collision`]);
+//! [`advise_dt`] converts back to seconds. [`super::fixed_step`] words its
+//! run-time refusals with the advice, and [`crate::accuracy`] builds its
+//! convergence studies on [`errors_at`]; this file uses only the unadvised
+//! scheme ([`super::leapfrog`]) and the reference solver.
 //!
 //! # Touch phase
 //! A host's first force evaluation happens at δ_1 ∈ (0, v0 dt]: the touch
@@ -17,39 +17,10 @@
 //! the end phase uniformly too, which makes the phase *mean* a smooth
 //! function of dt: observed orders are fitted to it.
 //!
-//! # Theoretical orders of the host scheme (error in e)
-//! - Damped (a, b or α > 0): **1**. The dashpot force is taken with the
-//!   half-step velocity v_{n−1/2} = v_n − (dt/2) v'_n, an O(dt) error on
-//!   every step (local O(dt²), global O(dt)). On top of that, phase-dependent
-//!   O(dt) terms from the force jump q v0 at touch (linear, Hertz dashpot,
-//!   paper eq. 5) and from the attractive force still acting at δ = 0 under
-//!   the overlap criterion (paper eq. 11); the Tsuji force starts as
-//!   α δ^{1/4} δ', whose missed impulse over the first partial step is
-//!   O(dt^{5/4}), and the force criterion ends at F = 0 (O(dt²)).
-//! - Elastic: the leapfrog is symplectic: it conserves a modified energy
-//!   H + dt² H₂ + ..., whose corrections involve derivatives of the force
-//!   and vanish in free flight, so the exit speed equals the entry speed up
-//!   to the errors made where the force is not smooth, at touch and at the
-//!   end. Linear spring: F' jumps from 0 to k, **2**. Hertz: F ~ δ^{3/2}
-//!   with F' continuous and F'' ~ δ^{−1/2}: **5/2** (the rectangle rule's
-//!   error on a t^{3/2} onset over a partial step is O(dt^{5/2})).
-//!
-//! Contact time (steps × dt): order 1 (quantisation) in every case. Peak
-//! force: 1 when damped (trajectory error; the sampled initial jump for a
-//! linear dashpot with a > 1/2), 2 when elastic (sampling a smooth maximum).
-//!
-//! # The RK4 alternative ([`crate::collision::rk4`])
-//! Starts at the touch, integrates the non-smooth ends of Hertz/Tsuji in
-//! s = ξ^{1/4} (where the right-hand side is polynomial) and locates events
-//! by Hermite interpolation: order **4** in e, contact time and peak force for
-//! every model and criterion, with no phase dependence. (Without the change
-//! of variable RK4 would be limited to 5/2 for Hertz, F ~ t^{3/2} at touch,
-//! and 5/4 for Tsuji, F ~ α t^{1/4}.)
-//!
 //! # CPU time
 //! A single collision of the host scheme takes microseconds, the scale of the
 //! clock's resolution and of scheduling noise on a shared machine, so one
-//! timing is not a measurement. [`convergence`] times each point (all its touch
+//! timing is not a measurement. [`crate::accuracy::convergence`] times each point (all its touch
 //! phases together) at least [`TIMING_MIN_REPEATS`] times and until the timed
 //! runs add up to [`TIMING_MIN_TOTAL`] (at most [`TIMING_MAX_REPEATS`] runs),
 //! and reports the fastest run per collision (`cpu_seconds`, with
@@ -76,10 +47,10 @@
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use crate::collision::leapfrog::{self, FixedStep};
-use crate::collision::{reference, Collision};
-use crate::error::{positive, Error, Result};
-use crate::model::{NormalModel, Separation};
+use super::leapfrog::{self, FixedStep};
+use super::{reference, Collision, Outcome};
+use demcontact::error::{Error, Result};
+use demcontact::model::NormalModel;
 use serde::Serialize;
 use std::time::Instant;
 
@@ -87,12 +58,12 @@ use std::time::Instant;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Integrator {
-    /// The host scheme ([`fixed_step::solve`]) with the law evaluated at the point.
+    /// The host scheme ([`super::fixed_step::solve`]) with the law evaluated at the point.
     Verlet,
-    /// RK4 with touch-aligned start and event interpolation ([`fixed_step::solve_rk4`]).
+    /// RK4 with touch-aligned start and event interpolation ([`super::leapfrog::solve_rk4`]).
     Rk4,
     /// The host scheme with the step-averaged force
-    /// ([`crate::law::Integration::StepAverage`]).
+    /// ([`demcontact::law::Integration::StepAverage`]).
     StepAverage,
 }
 
@@ -110,11 +81,11 @@ impl Integrator {
     /// step-averaged force for [`Integrator::StepAverage`]).
     pub fn prepare(&self, c: &Collision) -> Result<Collision> {
         let integration = match self {
-            Integrator::StepAverage => crate::law::Integration::StepAverage,
-            _ => crate::law::Integration::Point,
+            Integrator::StepAverage => demcontact::law::Integration::StepAverage,
+            _ => demcontact::law::Integration::Point,
         };
         Ok(Collision {
-            law: crate::law::Law::new(&c.law.config().with_integration(integration))?,
+            law: demcontact::law::Law::new(&c.law.config().with_integration(integration))?,
             ..*c
         })
     }
@@ -152,7 +123,7 @@ pub struct ErrorPoint {
     /// clock, `Instant`; see [`TIMING_MIN_TOTAL`]).
     pub cpu_seconds: f64,
     /// Timed runs behind `cpu_seconds` (≥ [`TIMING_MIN_REPEATS`] in a
-    /// [`convergence`] study).
+    /// [`crate::accuracy::convergence`] study).
     pub timing_repeats: u32,
 }
 
@@ -170,34 +141,8 @@ pub const TIMING_MIN_TOTAL: f64 = 2e-3;
 /// Upper bound on the timed runs of one point.
 pub const TIMING_MAX_REPEATS: u32 = 1000;
 
-/// Convergence study of one model, criterion, damping and integrator.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Convergence {
-    pub model: &'static str,
-    pub separation: Separation,
-    /// Dimensionless damping (a, b or α).
-    pub damping: f64,
-    pub integrator: Integrator,
-    pub reference: Reference,
-    /// Touch phases per dt.
-    pub phases: usize,
-    pub points: Vec<ErrorPoint>,
-    /// Observed orders (least-squares slopes of log error vs log dt). For e:
-    /// damped, the phase mean of the signed error (the systematic O(dt) term
-    /// of the lagged dashpot velocity dominates it, while the phase-dependent
-    /// touch/end terms average out); elastic, the phase mean of |error| (the
-    /// leapfrog conserves a modified energy, the leading O(dt²) term is
-    /// phase-dependent with zero mean). Contact time and peak force: the
-    /// worst-phase error (the contact time's quantisation error oscillates
-    /// between 0 and dt with frac(t_c/dt), so its fitted order is noisy).
-    pub order_restitution: f64,
-    pub order_contact_time: f64,
-    pub order_peak_force: f64,
-    /// Theoretical order of the error in e (module docs).
-    pub expected_order_restitution: f64,
-}
-
-/// Theoretical order of the error in e (module docs).
+/// Theoretical order of the error in e ([`crate::accuracy`], "Theoretical
+/// orders of the host scheme").
 pub fn expected_order(model: NormalModel, damping: f64, integrator: Integrator) -> f64 {
     match integrator {
         Integrator::Verlet => {
@@ -240,9 +185,9 @@ pub fn dt_grid(largest: f64, ratio: f64, n: usize) -> Vec<f64> {
 }
 
 /// Floor below which errors are not used for orders (reference accuracy).
-const FLOOR: f64 = 1e-12;
+pub(crate) const FLOOR: f64 = 1e-12;
 
-fn one(c: &Collision, integrator: Integrator, dt: f64, theta: f64) -> Result<crate::collision::Outcome> {
+fn one(c: &Collision, integrator: Integrator, dt: f64, theta: f64) -> Result<Outcome> {
     match integrator {
         Integrator::Verlet | Integrator::StepAverage => leapfrog::solve_unadvised(
             c,
@@ -257,7 +202,7 @@ fn one(c: &Collision, integrator: Integrator, dt: f64, theta: f64) -> Result<cra
 
 /// Errors at one dt over `phases` touch phases (normalised collision `c`);
 /// `timed`: repeat for the CPU time (module constants), else one run is timed.
-fn errors_at(
+pub(crate) fn errors_at(
     c: &Collision,
     r: &Reference,
     integrator: Integrator,
@@ -314,78 +259,6 @@ fn errors_at(
         cpu_seconds: cpu,
         timing_repeats: repeats,
     })
-}
-
-/// Convergence study: errors at each normalised dt in `dts` (each below the
-/// stability limit), `phases` touch phases per dt (Verlet; RK4 has none).
-pub fn convergence(
-    model: NormalModel,
-    separation: Separation,
-    damping: f64,
-    integrator: Integrator,
-    dts: &[f64],
-    phases: usize,
-) -> Result<Convergence> {
-    if dts.is_empty() {
-        return Err(Error::invalid("dts", 0.0, "at least one time step"));
-    }
-    for &dt in dts {
-        positive("dt", dt)?;
-    }
-    let c = Collision::normalised(model, separation, damping)?;
-    let refo = reference::solve(&c)?;
-    if !refo.separated {
-        return Err(Error::NoSolution(format!(
-            "{} with {} separation and damping {damping} sticks (e = 0): no convergence study",
-            model.name(),
-            separation.name()
-        )));
-    }
-    let r = Reference {
-        restitution: refo.restitution,
-        contact_time: refo.contact_time,
-        peak_force: refo.peak_force,
-    };
-    let mut points = Vec::with_capacity(dts.len());
-    for &dt in dts {
-        points.push(errors_at(&c, &r, integrator, dt, phases, true)?);
-    }
-    let d: Vec<f64> = points.iter().map(|p| p.dt).collect();
-    let col = |f: fn(&ErrorPoint) -> f64| points.iter().map(f).collect::<Vec<f64>>();
-    Ok(Convergence {
-        model: model.name(),
-        separation,
-        damping,
-        integrator,
-        reference: r,
-        phases: if integrator == Integrator::Rk4 { 1 } else { phases },
-        order_restitution: if damping > 0.0 {
-            observed_order(&d, &col(|p| p.mean_signed_error_restitution.abs()), FLOOR)
-        } else {
-            observed_order(&d, &col(|p| p.mean_error_restitution), FLOOR)
-        },
-        order_contact_time: observed_order(&d, &col(|p| p.error_contact_time), FLOOR),
-        order_peak_force: observed_order(&d, &col(|p| p.error_peak_force), FLOOR),
-        expected_order_restitution: expected_order(model, damping, integrator),
-        points,
-    })
-}
-
-/// The standard study for the report: every model × criterion × integrator
-/// with the damping calibrated for restitution `e` (exactly, per criterion),
-/// dt/t0 from 0.1 down by 2^{1/2} over `points` steps, `phases` phases.
-pub fn study(e: f64, points: usize, phases: usize) -> Result<Vec<Convergence>> {
-    let mut out = Vec::new();
-    for &model in NormalModel::ALL {
-        for sep in [Separation::Overlap, Separation::Force] {
-            let d = crate::calibration::calibrate(model, sep, e)?;
-            for integ in Integrator::ALL {
-                let dts = dt_grid(0.1, 2f64.sqrt(), points);
-                out.push(convergence(model, sep, d, integ, &dts, phases)?);
-            }
-        }
-    }
-    Ok(out)
 }
 
 /// The dt advisor's answer.
