@@ -188,54 +188,6 @@ struct Settings {
         max_impact_speed(0.0) {}
 };
 
-/// A core message with the core's parameter name at its start (e.g.
-/// "normal_stiffness = 0 is invalid: ...") turned into the host's name.
-inline std::string host_message(const std::string &core, const Names &names) {
-  const std::pair<const char *, const char *> map[] = {
-      std::make_pair("normal_stiffness", names.normal_stiffness),
-      std::make_pair("reference_speed", names.reference_speed),
-      std::make_pair("tangential_stiffness", names.tangential_stiffness),
-      std::make_pair("tangential_damping_ratio", names.tangential_damping_ratio),
-      std::make_pair("restitution", names.restitution),
-      std::make_pair("max_impact_speed", names.max_impact_speed),
-      std::make_pair("contact_time", names.contact_time),
-      std::make_pair("tangential_restitution", names.tangential_restitution),
-      // dc_law_new's name for the requested restitution (make_law).
-      std::make_pair("damping_value", names.restitution),
-  };
-  std::string out = core;
-  for (size_t k = 0; k < sizeof(map) / sizeof(map[0]); ++k) {
-    const std::string field = std::string(map[k].first) + " = ";
-    if (map[k].second && core.compare(0, field.size(), field) == 0) {
-      out = std::string(map[k].second) + " = " + core.substr(field.size());
-      break;
-    }
-  }
-  // The contact time and the tangential restitution are also named inside
-  // the allowed range of other parameters ("0 (not given) with
-  // contact_time"): whole identifiers there too.
-  const std::pair<const char *, const char *> inner[] = {
-      std::make_pair("contact_time", names.contact_time),
-      std::make_pair("tangential_restitution", names.tangential_restitution)};
-  for (size_t k = 0; k < sizeof(inner) / sizeof(inner[0]); ++k) {
-    if (!inner[k].second) continue;
-    const std::string word = inner[k].first, host = inner[k].second;
-    for (size_t at = out.find(word); at != std::string::npos; at = out.find(word, at)) {
-      const size_t end = at + word.size();
-      const bool starts = at == 0 || !(std::isalnum(static_cast<unsigned char>(out[at - 1])) || out[at - 1] == '_' ||
-                                       out[at - 1] == '.');
-      const bool ends = end == out.size() || !(std::isalnum(static_cast<unsigned char>(out[end])) || out[end] == '_');
-      if (starts && ends) {
-        out.replace(at, word.size(), host);
-        at += host.size();
-      } else {
-        at = end;
-      }
-    }
-  }
-  return out;
-}
-
 /// `core` with every "<parameter> = " of the core's parameter name (as a
 /// whole word) written as the host's name, for messages where the core names
 /// a parameter that is not at the start (e.g. the stable time step's
@@ -549,15 +501,6 @@ inline bool check_timestep(const dc_law *law, const dc_pair &pair, double max_im
 }
 
 // ---- the pair ---------------------------------------------------------------
-/// R* of two spheres, or of a sphere against a flat wall (radius_j = inf).
-inline double effective_radius(double radius_i, double radius_j) {
-  return std::isinf(radius_j) ? radius_i : radius_i * radius_j / (radius_i + radius_j);
-}
-/// m* of two bodies; an immovable body (mass inf) leaves the other's mass.
-inline double effective_mass(double mass_i, double mass_j) {
-  return std::isinf(mass_j) ? mass_i : std::isinf(mass_i) ? mass_j : mass_i * mass_j / (mass_i + mass_j);
-}
-
 /// A body's values for the law (dc_pair_from_values): its Young's modulus
 /// and Poisson's ratio, each NaN where the host was given none.
 inline dc_values body_values(double young, double poisson) {
