@@ -127,8 +127,9 @@ impl fmt::Display for Error {
                 max_impact_speed,
             } => write!(
                 f,
-                "no solution: max_impact_speed = {} m/s (R* = {} m, m* = {} kg): the stable time step is {limit:e} s, \
-                 not finite and > 0 (a speed or pair constants out of the range the law resolves)",
+                "no solution: max_impact_speed = {} m/s, effective_radius = {} m, effective_mass = {} kg: the stable \
+                 time step is {limit:e} s, not finite and > 0 (a speed or pair constants out of the range the law \
+                 resolves)",
                 Shown(*max_impact_speed),
                 Shown(*effective_radius),
                 Shown(*effective_mass)
