@@ -243,9 +243,8 @@ impl LawConfig {
         given(id::TANGENTIAL_DAMPING_RATIO, self.tangential_damping_ratio);
         given(id::CONTACT_TIME, self.contact_time);
         given(id::TANGENTIAL_RESTITUTION, self.tangential_restitution);
-        if self.tangential_increment != TangentialIncrement::EndPoint {
-            v.set(id::TANGENTIAL_INCREMENT, self.tangential_increment.index() as f64);
-        }
+        // end_point is index 0, the default: given only when it is not
+        given(id::TANGENTIAL_INCREMENT, self.tangential_increment.index() as f64);
         v
     }
 
