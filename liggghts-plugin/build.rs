@@ -1,7 +1,7 @@
 //! Build script of the LIGGGHTS plugin package (liggghts-plugin/Cargo.toml).
 //!
 //! - Debian's `libliggghts-dev` (3.8.0) lacks the generated `style_*_model.h`
-//!   lists and ships a placeholder `fix_insert_stream_predefined.h` that does
+//!   lists and ships an incomplete `fix_insert_stream_predefined.h` that does
 //!   not compile. The shim is therefore compiled against a generated include
 //!   directory: links to every installed LIGGGHTS header, the five style
 //!   lists generated from the installed model headers (so the model ids match

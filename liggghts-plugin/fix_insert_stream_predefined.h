@@ -1,5 +1,5 @@
 /*
- * fix_insert_stream_predefined.h - compilable stand-in for the placeholder
+ * fix_insert_stream_predefined.h - compilable stand-in for the incomplete
  * header of Debian's libliggghts-dev 3.8.0 (which names FixInsertStream
  * without including it and lacks has_inserted()). The fix is not part of
  * LIGGGHTS-PUBLIC: pair_gran_base.h only looks for instances of style

@@ -45,7 +45,7 @@ fn physical_pair(model: NormalModel, p: &PhysicalArgs) -> Result<Pair, CliError>
             let m = mass(p.radius)?;
             // The linear law uses only m*; radius and elastic constants are not
             // used by it, so the pair carries R* from --radius if given and unit
-            // placeholders otherwise (they enter no reported quantity).
+            // values otherwise (they enter no reported quantity).
             let r = p.radius.unwrap_or(1.0);
             let (m_eff, r_eff) = if p.wall { (m, r) } else { (m / 2.0, r / 2.0) };
             Ok(Pair {
