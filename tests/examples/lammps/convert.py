@@ -47,7 +47,11 @@ Where LAMMPS's law has an ingredient demcontact lacks (adhesion of jkr and
 dmt, rolling and twisting resistance, gran/hooke's and linear_nohistory's
 viscous no-history friction) the ingredient is dropped and recorded; the
 `ablated` words are LAMMPS's own command without it (the runner's reference
-control for such decks).
+control for such decks). Where LAMMPS's dashpot has a form demcontact's
+calibrated one lacks and LAMMPS has demcontact's too (hooke with velocity or
+mass_velocity damping: eta or eta m* against demcontact's 2 a sqrt(m* k),
+equal only at the typical m*), the reference takes LAMMPS's `damping tsuji`,
+alpha sqrt(m* k), with alpha = 2 a: demcontact's dashpot at every pair.
 """
 import ctypes
 
@@ -117,6 +121,22 @@ def tsuji_alpha(e):
     """LAMMPS's fit of Tsuji's alpha(e) (pair_granular.cpp, fix_wall_gran.cpp)."""
     return (1.2728 - 4.2783 * e + 11.087 * e**2 - 22.348 * e**3 + 27.467 * e**4 - 18.022 * e**5
             + 4.8218 * e**6)
+
+
+def tsuji_coefficient(alpha):
+    """The number LAMMPS's `damping tsuji` turns into `alpha` by its fit
+    (tsuji_alpha, decreasing from 1.2728 at 0 to 3e-4 at 1), or None out of
+    that range."""
+    if not tsuji_alpha(1.0) <= alpha <= tsuji_alpha(0.0):
+        return None
+    lo, hi = 0.0, 1.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if tsuji_alpha(mid) > alpha:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
 
 
 def hertz_max_overlap(m, v, estar, r):
@@ -262,7 +282,7 @@ class Law:
         self.settings = {}  # keyword -> value, in order
         self.coeffs = {}    # youngs_modulus, poisson_ratio, restitution, friction
         self.notes = []     # findings and approximations in words
-        self.ablated = None  # LAMMPS's command without the dropped ingredients
+        self.ablated = None  # LAMMPS's command as demcontact gives it: ingredients it lacks dropped, its dashpot form
 
     def words(self):
         return " ".join(f"{k} {fmt(v)}" for k, v in list(self.settings.items()) + list(self.coeffs.items()))
@@ -518,6 +538,19 @@ def granular(words, first, role, typical, core, wall=False, tangential_as=None):
         law.coeffs.update(youngs_modulus=kcoef, poisson_ratio=0.3)
         ledger.add(f"youngs_modulus {fmt(kcoef)} poisson_ratio 0.3",
                    "demanded by the shim for law linear, unused by it (finding)")
+        # demcontact's dashpot is q = 2 a sqrt(m* k) at every pair, LAMMPS's
+        # eta (velocity) or eta m* (mass_velocity): the same only at the
+        # typical m*. LAMMPS's `damping tsuji` on hooke is alpha sqrt(m* k):
+        # with alpha = 2 a it is demcontact's dashpot at every pair, the
+        # reference that leaves only the implementations to differ.
+        twin = tsuji_coefficient(2.0 * a)
+        if twin is not None and a > 0.0:
+            dropped.append((at + 2, 1, [repr(twin)]))
+            dropped.append((damping[1], 2, ["damping", "tsuji"]))
+            law.notes.append(f"the dashpot {'eta' if dmodel == 'velocity' else 'eta m*'} is demcontact's "
+                             f"2 a sqrt(m* k) only at m* = {m:.4g}; the reference is LAMMPS's law with "
+                             f"`damping tsuji` {twin:.10g} (alpha = 2 a = {2.0 * a:.6g}), demcontact's dashpot "
+                             f"at every pair")
     else:
         if dmodel == "tsuji":
             e = restitution_for(law, alpha, "tsuji", sep, core, f"damping tsuji {fmt(eta)}")

@@ -12,8 +12,10 @@ as:
               displacement): the run-to-run scatter of the observables;
   reference   for a deck whose conversion drops an ingredient demcontact
               lacks (jkr adhesion, rolling and twisting resistance, viscous
-              no-history friction): LAMMPS's own law without it, with the
-              same N seeds; the observables are checked against these;
+              no-history friction) or gives a dashpot of another form:
+              LAMMPS's own law without it, or with demcontact's dashpot form
+              where LAMMPS has it (convert.py), with the same N seeds; the
+              observables are checked against these;
   demcontact  the deck with only its law commands changed: pair_style and
               pair_coeff, and fix wall/gran on planes and zcylinders (a
               wall/gran/region keeps LAMMPS's law: demcontact has no region
@@ -225,10 +227,17 @@ EXAMPLES = [
         perturb=(r"^read_data data\.powerlaw$", "displace_atoms all random 1e-6 1e-6 0 {seed} units box"),
         observe={"press": "press", "pxy": "pxy", "ke": "ke(all)"},
         checks=[("press", "pressure at the end"), ("pxy", "shear stress pxy at the end")],
-        why="the dashpot: LAMMPS's mass_velocity damping is eta m* at every pair, demcontact's linear law is "
-            "calibrated to one restitution (q = 2a sqrt(m* k)), here at the median m* of one type with diameters "
-            "1 to 164; the temperature at the end is 4.93e-4 against 3.82e-4 with LAMMPS's law. A deterministic "
-            "1000-step deck: its controls scatter by 1e-7 of the pressure, the laws' difference is 8e-4",
+        why="the dashpot's form and the tangential velocity's lever. LAMMPS's mass_velocity dashpot is eta m* at "
+            "every pair, demcontact's linear law 2 a sqrt(m* k), equal at the median m* of one type with diameters "
+            "1 to 164: against the shipped deck the pressure differs by 4.5e-4, pxy by 7.9e-4 (the temperature at "
+            "the end 4.93e-4 against 3.82e-4). The reference is LAMMPS's law with demcontact's dashpot form "
+            "(damping tsuji with alpha = 2 a); what remains, 5.5e-6 of the pressure and 4.3e-6 of pxy, is the lever "
+            "of the tangential velocity: LAMMPS's pair granular takes the spin's part of the slip with the radii R_i, "
+            "R_j and applies the torque at R - delta/2, demcontact takes R - delta/2 for both (docs/lammps.md, "
+            "Deck syntax). Measured with a build that takes LAMMPS's radii for the slip: the pressure "
+            "within 1.9e-7 of the reference's mean (bound 2.3e-7), pxy within 1.1e-7 (bound 1.8e-7); undamped "
+            "(e = 1 in both), the pressure within 2e-10. A deterministic 1000-step deck: its controls scatter by "
+            "1e-7 of the pressure",
     ),
     dict(
         key="rigid", deck="rigid/in.rigid.gravity", files=["molecule.data"],
@@ -459,7 +468,7 @@ def deck_text(ex, variant, k, conversion):
         for idx, text in conversion["replace"].items():
             cmds[idx].new = text
     add_marks(cmds, ex)
-    note = {"control": "seed" if k else "shortened", "reference": "LAMMPS's law without the dropped ingredients",
+    note = {"control": "seed" if k else "shortened", "reference": "LAMMPS's law as demcontact gives it (what it lacks dropped, its dashpot form)",
             "demcontact": "demcontact"}[variant]
     return render(cmds, note) + "\n".join(observe_lines(ex)) + "\n"
 

@@ -11,7 +11,7 @@ def num(x):
 
 def results_table(results, controls):
     lines = ["| deck (shortened) | observable | LAMMPS's law, " + str(controls) + " runs: mean ± sd | "
-             "reference (LAMMPS without what demcontact drops) | demcontact | bound 3 sd √(1+1/N) | atoms: "
+             "reference (LAMMPS's law as demcontact gives it: what it lacks dropped, its dashpot form) | demcontact | bound 3 sd √(1+1/N) | atoms: "
              "LAMMPS / demcontact | result | CPU s LAMMPS / demcontact |",
              "|---|---|---|---|---|---|---|---|---|"]
     for r in results:
