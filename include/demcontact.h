@@ -332,6 +332,11 @@ dc_status dc_values_set_text(dc_values *values, dc_parameter parameter, const ch
 void dc_values_unset(dc_values *values, dc_parameter parameter);
 /* How the composition the values choose reads `parameter`. */
 dc_status dc_law_needs(const dc_values *values, dc_parameter parameter, dc_need *need, dc_error *err);
+/* The parameters `host`'s decks must give wherever that law reads them,
+   though the core has a default (LIGGGHTS's coefficientFriction), among the
+   scopes of bit mask `scopes` (bit k: dc_scope k): the first one missing is
+   DC_INVALID_ARGUMENT, rule DC_RULE_MISSING. */
+dc_status dc_values_check_host(const dc_values *values, dc_host host, uint32_t scopes, dc_error *err);
 
 /* ---- messages in a host's words ------------------------------------------ */
 typedef int32_t dc_units;

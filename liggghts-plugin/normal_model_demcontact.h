@@ -574,34 +574,23 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     v.given |= uint64_t(1) << p;
   }
 
-  /* The friction and LIGGGHTS's `tangential` keyword: `tangential history`
-     needs a coefficientFriction, as LIGGGHTS's own tangential models do (a
-     friction of 0 keeps the spring, with a Coulomb limit of 0: the rolling
-     models read its k_t); with `tangential off` a friction > 0 would not
-     act, which is refused (every host's rule: a given friction is never
-     ignored), in LIGGGHTS's words for the keyword. */
+  /* The friction and LIGGGHTS's `tangential` keyword (the core's rules,
+     in LIGGGHTS's words: the table's choice words and host requirements):
+     `tangential history` needs a coefficientFriction, as LIGGGHTS's own
+     tangential models do (dc_values_check_host); with `tangential off` a
+     friction > 0 would not act, which the law refuses (every host's rule:
+     a given friction is never ignored). A friction of 0 with `tangential
+     history` keeps the spring, with a Coulomb limit of 0: the rolling
+     models read its k_t. */
   void tangential_rules(dc_values &v, int i, int j) {
+    dc_error err;
+    if (dc_values_check_host(&v, DC_HOST_LIGGGHTS, (1u << DC_SCOPE_LAW) | (1u << DC_SCOPE_PAIR), &err) != DC_OK) {
+      char subject[64];
+      snprintf(subject, sizeof(subject), "atom types %d and %d", i, j);
+      report_setting(demcontact::host::render(err, names("coefficientRestitution"), subject));
+    }
     const dc_parameter p = DC_PARAMETER_FRICTION;
-    dc_parameter_info info;
-    if (!demcontact_liggghts::describe(p, info)) return;
-    const bool given = (v.given >> p) & 1u;
-    char buf[1024];
-    if (friction_ && !given) {
-      snprintf(buf, sizeof(buf),
-               "tangential history needs %s (atom types %d and %d): %s, %s%g, %g%s (fix ID all property/global %s "
-               "peratomtypepair N %s ...)",
-               info.host_name, i, j, info.meaning, info.range.low_closed ? "[" : "(", info.range.low,
-               info.range.high, info.range.high_closed ? "]" : ")", info.host_name, info.stand_in);
-      report_setting(buf);
-    }
-    if (!friction_ && given && v.value[p] > 0.0) {
-      snprintf(buf, sizeof(buf),
-               "%s = %g (atom types %d and %d) is given but tangential off makes the contacts frictionless: use "
-               "tangential history for the friction to act, or set %s to 0",
-               info.host_name, v.value[p], i, j, info.host_name);
-      report_setting(buf);
-    }
-    if (friction_ && given && v.value[p] == 0.0) dc_values_unset(&v, p);
+    if (friction_ && ((v.given >> p) & 1u) && v.value[p] == 0.0) dc_values_unset(&v, p);
   }
 
   void free_laws() {

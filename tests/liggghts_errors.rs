@@ -134,6 +134,20 @@ fn missing_material_fixes_are_named() {
         };
         fails_naming(&d, &format!("missing-{name}"), &[name]);
     }
+    // LIGGGHTS's own tangential models require the friction: the core's
+    // table says so for LIGGGHTS, in its words (history, not mindlin)
+    let d = Deck {
+        skip_material: Some(3),
+        ..OK
+    };
+    fails_naming(
+        &d,
+        "missing-friction-words",
+        &[
+            "tangential history needs coefficientFriction for atom types 1 and 1",
+            "peratomtypepair N MU",
+        ],
+    );
 }
 
 #[test]

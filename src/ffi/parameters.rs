@@ -220,6 +220,22 @@ export! {
 }
 
 export! {
+    /// The parameters `host`'s decks must give wherever the law the values
+    /// choose reads them (its own laws require them, although the core has a
+    /// default: LIGGGHTS's coefficientFriction), of the scopes of bit mask
+    /// `scopes` (bit k: dc_scope k): the first one missing is
+    /// DC_INVALID_ARGUMENT, rule DC_RULE_MISSING.
+    guarded fn dc_values_check_host(values: *const dc_values, host: dc_host, scopes: u32, err: *mut dc_error) [err] {
+        let v = non_null(values, "values")?;
+        let host = host_of(host)?;
+        let all = [parameter::Scope::Law, parameter::Scope::Pair, parameter::Scope::Body];
+        let scopes: Vec<parameter::Scope> = all.into_iter().filter(|s| (scopes >> s.index()) & 1 == 1).collect();
+        parameter::check_host(v, host, &scopes).map_err(Error::from)?;
+        Ok(())
+    }
+}
+
+export! {
     /// How the composition the values choose reads `p`: DC_NEED_REQUIRED,
     /// _OPTIONAL or _UNUSED (a friction given to a tangential model named
     /// none is the composition's error, DC_RULE_FRICTION_IGNORED).

@@ -20,8 +20,8 @@ pub mod table;
 pub mod words;
 
 pub use table::{
-    id, Choices, Fallback, Host, Need, Parameter, ParameterInfo, Quantity, Range, Read, Rule, RuleError, Scope, Values,
-    When, CAPACITY, COUNT, TABLE,
+    host_choices, id, Choices, Fallback, Host, HostChoices, Need, Parameter, ParameterInfo, Quantity, Range, Read,
+    Rule, RuleError, Scope, Values, When, CAPACITY, COUNT, HOST_CHOICES, TABLE,
 };
 
 use crate::error::Error;
@@ -368,6 +368,25 @@ pub fn resolve_body(body: &Values, pair: &Values, c: &Composition) -> Result<Val
     Ok(out)
 }
 
+/// The parameters that `host`'s decks must give ([`ParameterInfo::required_by`])
+/// and that the composition the values choose reads, given: the first one
+/// missing, as a [`Rule::Missing`] of that composition (LIGGGHTS: "tangential
+/// history needs coefficientFriction"). Parameters of other scopes than
+/// `scopes` are not checked.
+pub fn check_host(values: &Values, host: Host, scopes: &[Scope]) -> Result<(), RuleError> {
+    let c = composition(values)?;
+    for p in Parameter::all() {
+        if p.info().required_by(host)
+            && scopes.contains(&p.info().scope)
+            && !values.has(p)
+            && need(values, &c, p) != Need::Unused
+        {
+            return Err(c.on(RuleError::new(p, Rule::Missing, f64::NAN)));
+        }
+    }
+    Ok(())
+}
+
 /// The law's scopes: what [`crate::Law::from_values`] checks.
 pub const LAW_SCOPES: &[Scope] = &[Scope::Law, Scope::Pair];
 
@@ -399,6 +418,44 @@ mod tests {
                 row.name
             );
         }
+    }
+
+    #[test]
+    fn host_choice_words_cover_the_core_choices() {
+        for h in HOST_CHOICES {
+            let names = choices(h.choices);
+            assert_eq!(h.words.len(), names.len(), "{} {:?}", h.host.name(), h.choices);
+            let default = h.words.iter().position(|w| *w == Some(h.default));
+            assert!(
+                default.is_some(),
+                "{}: default {} is one of its words",
+                h.host.name(),
+                h.default
+            );
+        }
+    }
+
+    #[test]
+    fn a_host_requirement_applies_where_the_law_reads_it() {
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5);
+        set_name(&mut v, id::TANGENTIAL_MODEL, "mindlin").unwrap();
+        // the core defaults the friction to 0; LIGGGHTS's decks must give it
+        assert!(resolve(&v, LAW_SCOPES).is_ok());
+        assert!(check_host(&v, Host::Lammps, LAW_SCOPES).is_ok());
+        let e = check_host(&v, Host::Liggghts, LAW_SCOPES).unwrap_err();
+        assert_eq!((e.parameter, e.rule), (id::FRICTION, Rule::Missing));
+        assert!(
+            check_host(&v, Host::Liggghts, &[Scope::Law]).is_ok(),
+            "a pair parameter, not checked there"
+        );
+        v.set(id::FRICTION, 0.0);
+        assert!(check_host(&v, Host::Liggghts, LAW_SCOPES).is_ok());
+        // a frictionless law does not read it
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5);
+        set_name(&mut v, id::TANGENTIAL_MODEL, "none").unwrap();
+        assert!(check_host(&v, Host::Liggghts, LAW_SCOPES).is_ok());
     }
 
     #[test]

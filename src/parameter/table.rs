@@ -265,6 +265,10 @@ pub struct ParameterInfo {
     /// The name each host gives it (index [`Host`]; `None`: the host does not
     /// offer it). The core's own name is `name`.
     pub hosts: [Option<&'static str>; 3],
+    /// Hosts (index [`Host`] − 1) whose own laws require it wherever it is
+    /// read, so that their decks must give it although the core has a
+    /// default ([`crate::parameter::check_host`]).
+    pub required_in: [bool; 3],
 }
 
 impl ParameterInfo {
@@ -275,6 +279,47 @@ impl ParameterInfo {
             h => self.hosts[h as usize - 1],
         }
     }
+    /// Whether `host`'s decks must give it wherever a law reads it.
+    pub fn required_by(&self, host: Host) -> bool {
+        match host {
+            Host::Core => false,
+            h => self.required_in[h as usize - 1],
+        }
+    }
+    /// The row, required by `host`'s decks wherever it is read.
+    const fn required_in(mut self, host: Host) -> Self {
+        self.required_in[host as usize - 1] = true;
+        self
+    }
+}
+
+/// A host's own words for the choices of a name parameter, where they are
+/// not the core's: the host's keyword selects the core's choice of the same
+/// index (`None`: the host offers no word for it), and `default` is the
+/// host's own default word.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HostChoices {
+    pub host: Host,
+    pub choices: Choices,
+    pub words: &'static [Option<&'static str>],
+    pub default: &'static str,
+}
+
+/// Every host's own choice words. LIGGGHTS names its tangential model in
+/// its own `tangential` keyword, compiled into the style: `tangential off`
+/// is the core's `none` (LIGGGHTS's default), `tangential history` the
+/// core's `mindlin` (docs/liggghts.md); the linear spring has no LIGGGHTS
+/// word.
+pub static HOST_CHOICES: &[HostChoices] = &[HostChoices {
+    host: Host::Liggghts,
+    choices: Choices::TangentialModel,
+    words: &[Some("off"), None, Some("history")],
+    default: "off",
+}];
+
+/// `host`'s own words for `choices`, if they differ from the core's.
+pub fn host_choices(host: Host, choices: Choices) -> Option<&'static HostChoices> {
+    HOST_CHOICES.iter().find(|h| h.host == host && h.choices == choices)
 }
 
 /// The table: one row per parameter, generating the parameter constants
@@ -326,6 +371,7 @@ const fn number(
         stand_in,
         choices: Choices::None,
         hosts,
+        required_in: [false; 3],
     }
 }
 const fn name(
@@ -346,6 +392,7 @@ const fn name(
         stand_in: "NAME",
         choices,
         hosts,
+        required_in: [false; 3],
     }
 }
 
@@ -406,10 +453,12 @@ table! {
     TANGENTIAL_RESTITUTION = 12, DC_PARAMETER_TANGENTIAL_RESTITUTION => number(
         "tangential_restitution", "the tangential restitution over the contact time, which sets the linear tangential spring and dashpot",
         Quantity::Number, PAIR, Range::RESTITUTION, Fallback::None, "ET", [None, Some("et"), None]);
-    /// The Coulomb friction coefficient.
+    /// The Coulomb friction coefficient (LIGGGHTS's own tangential models
+    /// require its coefficientFriction).
     FRICTION = 13, DC_PARAMETER_FRICTION => number(
         "friction", "the Coulomb friction coefficient", Quantity::Number, PAIR, Range::NON_NEGATIVE,
-        Fallback::Value(0.0), "MU", [Some("coefficientFriction"), None, Some("friction")]);
+        Fallback::Value(0.0), "MU", [Some("coefficientFriction"), None, Some("friction")])
+        .required_in(Host::Liggghts);
     /// The largest impact speed the time-step check assumes.
     MAX_IMPACT_SPEED = 14, DC_PARAMETER_MAX_IMPACT_SPEED => number(
         "max_impact_speed", "the largest normal impact speed the time-step check assumes",

@@ -6,7 +6,7 @@
 //! Every host renders through here (the C ABI's `dc_error_render`), so every
 //! host says the same thing in its own names; no host rewrites a message.
 
-use super::table::{id, Fallback, Host, Parameter, Quantity, Rule, RuleError, Scope, Shown};
+use super::table::{host_choices, id, Fallback, Host, Parameter, Quantity, Rule, RuleError, Scope, Shown};
 use super::{choices, LAW_READS};
 use crate::error::Error;
 use crate::model::NormalModel;
@@ -143,12 +143,31 @@ impl Dialect<'_> {
         }
     }
 
+    /// The host's word for choice `k` of name parameter `p` (the core's
+    /// name where the host has no words of its own); `None` where the host
+    /// offers no word for it.
+    fn choice_word(&self, p: Parameter, k: usize) -> Option<&'static str> {
+        let c = p.info().choices;
+        match host_choices(self.host, c) {
+            Some(h) => h.words.get(k).copied().flatten(),
+            None => choices(c).get(k).copied(),
+        }
+    }
+
+    /// The host's words for every choice of `p` it offers.
+    fn choice_words(&self, p: Parameter) -> Vec<&'static str> {
+        (0..choices(p.info().choices).len())
+            .filter_map(|k| self.choice_word(p, k))
+            .collect()
+    }
+
     /// A value of `p` as the host writes it: the choice's name for a name
-    /// parameter (quoted in a script), else the number.
+    /// parameter (quoted in a script; the host's word where it has one),
+    /// else the number.
     fn value(&self, p: Parameter, x: f64) -> String {
         let names = choices(p.info().choices);
         if !names.is_empty() && x.fract() == 0.0 && x >= 0.0 && (x as usize) < names.len() {
-            let n = names[x as usize];
+            let n = self.choice_word(p, x as usize).unwrap_or(names[x as usize]);
             if self.quoted {
                 format!("'{n}'")
             } else {
@@ -214,9 +233,9 @@ impl Dialect<'_> {
     /// The range of `p` with its unit: "(0, inf) N/m", or the names of a
     /// name parameter.
     fn range(&self, p: Parameter) -> String {
-        let names = choices(p.info().choices);
-        if !names.is_empty() {
-            let list: Vec<String> = names
+        if !choices(p.info().choices).is_empty() {
+            let list: Vec<String> = self
+                .choice_words(p)
                 .iter()
                 .map(|n| if self.quoted { format!("'{n}'") } else { n.to_string() })
                 .collect();
@@ -237,6 +256,7 @@ impl Dialect<'_> {
             TangentialKind::ALL
                 .iter()
                 .filter(|t| t.reads().iter().any(|r| r.parameter == p))
+                .filter(|t| self.choice_word(id::TANGENTIAL_MODEL, t.index()).is_some())
                 .map(|t| self.setting(id::TANGENTIAL_MODEL, t.index() as f64)),
         );
         who.join(", ")
@@ -307,9 +327,20 @@ impl Dialect<'_> {
                 let t = self.name(id::TANGENTIAL_MODEL);
                 let none = self.setting(id::TANGENTIAL_MODEL, TangentialKind::None.index() as f64);
                 let mindlin = self.setting(id::TANGENTIAL_MODEL, TangentialKind::Mindlin.index() as f64);
+                // the host's other choices: one of them is named alone
+                let others = TangentialKind::ALL
+                    .iter()
+                    .filter(|k| **k != TangentialKind::None)
+                    .filter(|k| self.choice_word(id::TANGENTIAL_MODEL, k.index()).is_some())
+                    .count();
+                let which = if others == 1 {
+                    mindlin
+                } else {
+                    format!("{mindlin}, or another {t}")
+                };
                 format!(
-                    "{} is given but {none} makes the contacts frictionless: name a tangential model ({mindlin}, \
-                     or another {t}) for the friction to act, or give {name} 0",
+                    "{} is given but {none} makes the contacts frictionless: name a tangential model ({which}) for \
+                     the friction to act, or give {name} 0",
                     given()
                 )
             }
@@ -411,14 +442,21 @@ impl Dialect<'_> {
             String::from("| parameter | meaning | unit | allowed | default | read by |\n|---|---|---|---|---|---|\n");
         for p in Parameter::all().filter(|p| self.offers(*p) && scopes.contains(&p.info().scope)) {
             let info = p.info();
-            let default = match info.default {
-                Fallback::None => "—".to_string(),
-                Fallback::Value(x) => format!("{}", Shown(x)),
-                Fallback::Name(n) => n.to_string(),
-                Fallback::Rule(r) => r.to_string(),
+            let own = host_choices(self.host, info.choices);
+            let default = match (info.default, own) {
+                (_, Some(h)) => format!("{} (the deck's default)", h.default),
+                (Fallback::None, _) => "—".to_string(),
+                (Fallback::Value(x), _) => format!("{}", Shown(x)),
+                (Fallback::Name(n), _) => n.to_string(),
+                (Fallback::Rule(r), _) => r.to_string(),
+            };
+            let default = if info.required_by(self.host) {
+                "— (required wherever it is read)".to_string()
+            } else {
+                default
             };
             let allowed = if info.quantity == Quantity::Name {
-                choices(info.choices).join(", ")
+                self.choice_words(p).join(", ")
             } else {
                 info.range.to_string()
             };
