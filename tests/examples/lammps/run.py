@@ -625,10 +625,26 @@ def convert_pair(cmds, expanded, n, ex, core, conv):
             lines = [f"pair_coeff {i} {j}{sub_word} {coeff_words(law.coeffs)}" for (i, j), law in rows]
         conv["replace"][ci] = "\n".join(lines)
         conv["demcontact"][ci] = conv["replace"][ci]
+    # the reference's command: one line where every type pair of it has the
+    # same words, else one line per type pair (a dashpot form matched per
+    # pair: pair_coeff I J with the pair's own numbers)
+    ablated, any_ablated = {}, set()
     for ci, (i, j), law, _ in per_pair:
+        target = ci if style == "granular" else si
         if law.ablated:
-            target = ci if style == "granular" else si
-            conv["ablated"][target] = " ".join(law.ablated.split())
+            any_ablated.add(target)
+        # a type pair without its own reference words keeps LAMMPS's
+        text = law.ablated if law.ablated else " ".join(expanded[target])
+        ablated.setdefault(target, []).append(((i, j), " ".join(text.split())))
+    for target, rows in ablated.items():
+        if target not in any_ablated:
+            continue
+        texts = {text for _, text in rows}
+        if len(texts) == 1 or style != "granular":
+            conv["ablated"][target] = rows[-1][1]
+        else:
+            conv["ablated"][target] = "\n".join(
+                " ".join(["pair_coeff", str(i), str(j)] + text.split()[3:]) for (i, j), text in rows)
     conv["pairs"] = [dict(pair=f"{i} {j}", m=typical(i, j, False).mass, r=typical(i, j, False).radius,
                           restitution=law.coeffs["restitution"]) for _, (i, j), law, _ in per_pair]
 

@@ -61,7 +61,9 @@ def conversion_tables(results):
             for words, why in c["added"]:
                 out.append(f"| &nbsp;&nbsp;(none) | added `{words}`: {why} |")
             if c["ablated"]:
-                out.append(f"| &nbsp;&nbsp;reference runs | `{c['ablated']}` |")
+                # one command per type pair: lines in one cell
+                ref = "<br>".join(f"`{line}`" for line in c['ablated'].split("\n"))
+                out.append(f"| &nbsp;&nbsp;reference runs | {ref} |")
         if conv["notes"]:
             out.append("")
             out += [f"- {n}" for n in conv["notes"]]
@@ -72,7 +74,7 @@ def conversion_tables(results):
 def write(path, results, wall, controls, jobs, begin, end):
     body = [results_table(results, controls), "",
             f"Full run: {len(results)} decks, {controls} LAMMPS runs each (and {controls} reference runs where "
-            f"an ingredient is dropped), wall time {wall / 60:.1f} min with {jobs} parallel runs on this "
+            f"an ingredient is dropped or the dashpot form differs), wall time {wall / 60:.1f} min with {jobs} parallel runs on this "
             "machine (2 cores, shared). Written by `tests/examples/lammps/run.py` (`bash scripts/host-examples.sh "
             "lammps --table docs/lammps.md`).", "", "What the conversion did with each deck's law commands:", "",
             conversion_tables(results)]
