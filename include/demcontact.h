@@ -418,6 +418,19 @@ static inline void dc_pair_set_bodies(dc_pair *pair, double radius_i, double mas
                                          : mass_i * mass_j / (mass_i + mass_j);
 }
 
+/* The lever arm of a body of radius `radius` in a contact of overlap
+   `overlap`: the distance from its centre to the contact point, which lies
+   in the middle of the overlap on the line of centres, R - overlap/2 (the
+   convention of LAMMPS's pair granular and of LIGGGHTS; docs/physics.md,
+   "Contact point and lever arms"). Two spheres: R_i - overlap/2 and
+   R_j - overlap/2; a sphere on a flat wall: R_i - overlap/2 (the wall,
+   radius INFINITY, gives INFINITY). With n from j to i and F_t the
+   tangential force on i, the torques are -L_i (n x F_t) on i and
+   -L_j (n x F_t) on j, and the contact point's velocity is
+   v_i + w_i x (-L_i n) - v_j - w_j x (L_j n). The core's own formula
+   (src/pair.rs), checked bit for bit against it by the tests. */
+static inline double dc_lever_arm(double radius, double overlap) { return radius - 0.5 * overlap; }
+
 /* Effective pair constants of two spheres (E, nu, radius, mass each; mu).
    A wall is radius_j = INFINITY and mass_j = INFINITY. Refuses (naming the
    parameter and its range; *pair is then not written): E <= 0 or not

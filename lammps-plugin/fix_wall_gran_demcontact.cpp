@@ -235,7 +235,9 @@ void FixWallGranDemContact::contact(int i, int wall, double delta, const double 
                                     bool advance, double *state) {
   double **v = atom->v, **omega = atom->omega, **f = atom->f, **torque = atom->torque;
   const double r = atom->radius[i];
-  const double cr = r - 0.5 * delta;  // contact point in the middle of the overlap
+  // the core's contact point, in the middle of the overlap (dc_lever_arm);
+  // LAMMPS's own fix wall/gran takes the radius r
+  const double cr = dc_lever_arm(r, delta);
   dc_contact c;
   c.overlap = delta;
   c.normal[0] = n[0];

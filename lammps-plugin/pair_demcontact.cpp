@@ -333,8 +333,8 @@ __attribute__((always_inline)) inline dc_status PairDemContact::evaluate(int i, 
   const double radi = radius[i], radj = radius[j];
   const double delta = radi + radj - r;
   const double nx = dx * rinv, ny = dy * rinv, nz = dz * rinv;
-  // contact point in the middle of the overlap (LIGGGHTS's convention)
-  const double cri = radi - 0.5 * delta, crj = radj - 0.5 * delta;
+  // the core's contact point, in the middle of the overlap (dc_lever_arm)
+  const double cri = dc_lever_arm(radi, delta), crj = dc_lever_arm(radj, delta);
   lever[0] = cri;
   lever[1] = crj;
   // v_i - v_j at the contact point: v_i + w_i x (-cri n) - v_j - w_j x (crj n)

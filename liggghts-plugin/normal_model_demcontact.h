@@ -359,7 +359,14 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
       sidata.kn = k.normal;
       sidata.kt = k.tangential;
     }
-    // torques of the tangential force: -cri (n x F_t) on i, -crj (n x F_t) on j
+    // torques of the tangential force: -cri (n x F_t) on i, -crj (n x F_t) on j.
+    // cri, crj are the core's lever arms, dc_lever_arm(radius, deltan) =
+    // radius - deltan/2 (the middle of the overlap), bit for bit: LIGGGHTS's
+    // surface model (surface_model_default.h) computes them with that
+    // expression, for walls too, and takes the contact point's velocity
+    // vtr with them, so they are used as LIGGGHTS computed them (no work
+    // added per contact; tests/liggghts_walls.rs checks the rebound spin
+    // against the core's prediction).
     double tor[3];
     demcontact::host::normal_cross_tangential(sidata.en, out.tangential_force, tor);
     const double tor1 = tor[0], tor2 = tor[1], tor3 = tor[2];

@@ -108,6 +108,25 @@ pub fn effective_mass(mass_i: f64, mass_j: f64) -> f64 {
     }
 }
 
+/// The lever arm of a body in a contact: the distance from its centre to the
+/// contact point, which lies in the middle of the overlap on the line of
+/// centres, L = R − δ/2 (docs/physics.md, "Contact point and lever arms").
+/// For two spheres at distance R_i + R_j − δ the overlap spans R_i − δ .. R_i
+/// from the centre of i, so L_i = R_i − δ/2 and L_j = R_j − δ/2; a sphere on a
+/// flat wall (radius_j = inf) has L_i = R_i − δ/2, half way between its
+/// undeformed surface and the plane, and the wall L_j = inf (its torque, if a
+/// host wants one, is the moment of the force about its own reference point).
+/// The torque of the tangential force F_t (on i; −F_t on j) is
+/// −L_i (n × F_t) on i and −L_j (n × F_t) on j, and the contact point's
+/// velocity, which the law reads, is taken with the same arms, so that the
+/// contact's power F·v_c is the power of the force and its torques.
+/// The C ABI's `dc_lever_arm` (include/demcontact.h, inline) is the same
+/// expression, checked against this one bit for bit (tests/c_abi.rs).
+#[inline]
+pub fn lever_arm(radius: f64, overlap: f64) -> f64 {
+    radius - 0.5 * overlap
+}
+
 impl Pair {
     /// Effective constants of bodies i and j.
     pub fn from_bodies(i: &Body, j: &Body, friction: f64) -> Result<Pair> {

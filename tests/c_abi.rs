@@ -344,3 +344,55 @@ fn the_headers_pair_formula_is_the_cores_bit_for_bit() {
     }
     assert_eq!(lines, 17 * 17 - 1, "every grid point printed");
 }
+
+/// The header's inline `dc_lever_arm` (what the hosts' shims compute per
+/// contact for the torque and the contact point's velocity) and the core's
+/// `pair::lever_arm` give the same bits on a grid of radii and overlaps:
+/// walls (inf), zero and subnormal overlaps, huge values.
+#[test]
+fn the_headers_lever_arm_is_the_cores_bit_for_bit() {
+    let exe_dir = std::env::temp_dir().join(format!("demcontact-abi-lever-{}", std::process::id()));
+    std::fs::create_dir_all(&exe_dir).unwrap();
+    let exe = exe_dir.join("lever_arm");
+    let status = Command::new("cc")
+        .args(["-O2", "-std=c99", "-Wall", "-Wextra", "-Werror"])
+        .arg(root().join("tests/c/lever_arm.c"))
+        .arg(format!("-I{}", root().join("include").display()))
+        .arg("-lm")
+        .arg("-o")
+        .arg(&exe)
+        .status()
+        .expect("cc not found");
+    assert!(status.success(), "cc failed on tests/c/lever_arm.c");
+    let out = Command::new(&exe).output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let mut lines = 0;
+    for line in text.lines() {
+        let x: Vec<f64> = line
+            .split(' ')
+            .map(|h| f64::from_bits(u64::from_str_radix(h, 16).unwrap()))
+            .collect();
+        let lever = demcontact::pair::lever_arm(x[0], x[1]);
+        assert_eq!(
+            x[2].to_bits(),
+            lever.to_bits(),
+            "lever arm of radius {} at overlap {}: C {} core {lever}",
+            x[0],
+            x[1],
+            x[2]
+        );
+        lines += 1;
+    }
+    assert_eq!(lines, 19 * 19, "every grid point printed");
+    // the convention itself: the middle of the overlap of two spheres, the
+    // same point seen from either centre
+    let (ri, rj, delta) = (2.5e-3, 1.5e-3, 1e-4);
+    let distance = ri + rj - delta;
+    let (li, lj) = (
+        demcontact::pair::lever_arm(ri, delta),
+        demcontact::pair::lever_arm(rj, delta),
+    );
+    assert!((li + lj - distance).abs() < 1e-18);
+    assert!((li - (ri - delta + ri) / 2.0).abs() < 1e-18);
+}

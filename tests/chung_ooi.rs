@@ -192,3 +192,51 @@ fn gross_sliding_bound_of_the_spring() {
         }
     }
 }
+
+/// The core's contact point (`oblique::solve_host`, lever arm R − δ/2 at each
+/// step; docs/physics.md, "Contact point and lever arms") against the lever
+/// arm R of `oblique::solve`, in gross sliding, where the closed form is
+/// exact: the normal motion is the same in both (the tangential part does
+/// not act on it) and F_t = μ F_n on every step, so the spins are
+/// Σ L_k μ F_n,k dt / I and their ratio is 1 − ⟨δ⟩/(2R), with ⟨δ⟩ the
+/// force-weighted mean overlap. For the elastic Hertz impact
+/// ⟨δ⟩ = ∫δ F dt/∫F dt = δ_m B(7/5, 1/2)/2 (u = (δ/δ_m)^{5/2},
+/// δ'² = v_n²(1 − u)): 1 − 0.40878 δ_m/R, δ_m = (15 m v_n²/(16 E* √R))^{2/5}.
+/// At t_c/1000 the discrete sums meet it to O(dt²) of the 1e-3 deficit.
+#[test]
+fn the_contact_point_shortens_the_lever_by_the_mean_half_overlap() {
+    let p = alumina();
+    // B(7/5, 1/2)/4 = Γ(7/5) Γ(1/2)/(4 Γ(19/10))
+    let coefficient = 0.887_263_817_503_075 * std::f64::consts::PI.sqrt() / (4.0 * 0.961_765_831_907_387);
+    for increment in INCREMENTS {
+        for deg in [45.0f64, 65.0] {
+            let o = at_angle(law(increment, Integration::Point), deg.to_radians());
+            let vn = o.normal_speed();
+            let delta_m =
+                (15.0 * p.effective_mass * vn * vn / (16.0 * p.effective_young * p.effective_radius.sqrt())).powf(0.4);
+            let expected = 1.0 - coefficient * delta_m / p.effective_radius;
+            let dt = contact_time(&o) / 1000.0;
+            for phase in PHASES {
+                let step = FixedStep {
+                    dt,
+                    initial_gap: phase * vn * dt,
+                };
+                let (radius, host) = (
+                    oblique::solve(&o, &step).unwrap(),
+                    oblique::solve_host(&o, &step).unwrap(),
+                );
+                assert_eq!(host.sliding_steps, host.engaged_steps);
+                assert_eq!(host.velocity.z, radius.velocity.z, "the normal motion is the same");
+                let ratio = host.spin.y / radius.spin.y;
+                assert!(
+                    ((1.0 - ratio) / (1.0 - expected) - 1.0).abs() < 1e-3,
+                    "θ = {deg}°, phase {phase}: spin ratio 1 − {:e}, closed form 1 − {:e}",
+                    1.0 - ratio,
+                    1.0 - expected
+                );
+                // the centre's tangential velocity does not see the arm
+                assert!((host.velocity.x / radius.velocity.x - 1.0).abs() < 1e-13);
+            }
+        }
+    }
+}

@@ -981,18 +981,25 @@ class Law2_ScGeom_DemContactPhys_DemContact : public LawFunctor {
 };
 
 namespace {
-// v_i - v_j = v_2 - v_1 of the material points at the contact point, lever
-// arms to YADE's contact point: ScGeom::getIncidentVel without
+// v_i - v_j = v_2 - v_1 of the material points at the contact point `cp`,
+// the core's: in the middle of the overlap, at dc_lever_arm(R_2,
+// penetrationDepth) = R_2 - delta/2 from body 2's centre along -normal
+// (docs/physics.md, "Contact point and lever arms"). Body 2 is the sphere in
+// every Ig2 making a ScGeom (Sphere_Sphere, Wall_Sphere, Facet_Sphere,
+// Box_Sphere), refR2 its radius. YADE's own geom->contactPoint is that point
+// for two spheres but lies on the plane (R - delta) for a wall, facet or box,
+// which would give those contacts another lever arm than every other host
+// (tests/yade_collision.rs, the oblique impacts). The velocity is
+// ScGeom::getIncidentVel without
 // avoidGranularRatcheting (with it YADE scales the translational part by
 // (R1+R2)/(R1+R2-delta), which would change the normal rate and hence the
 // normal damping; measured in the head-on tests). In a periodic cell body 2
 // is its image in the period cellDist: at x2 + hSize cellDist, moving with
 // the cell's extra velocity _vGradTimesPrevH cellDist, as in YADE's own laws
 // (ScGeom::getIncidentVel_py's shift2 and shiftVel). `x2` gets body 2's
-// centre (its image's), the lever arm of its torque.
+// centre (its image's), `cp` the contact point, the lever arms of the torques.
 inline Vector3r incident_velocity(const Scene* scene, const Interaction* I, const ScGeom* geom, const State* s1,
-                                  const State* s2, Vector3r& x2) {
-  const Vector3r& cp = geom->contactPoint;
+                                  const State* s2, Vector3r& x2, Vector3r& cp) {
   const Vector3r& x1 = abi::at<Vector3r>(s1, abi::state_pos);
   x2 = abi::at<Vector3r>(s2, abi::state_pos);
   Vector3r shift_vel = Vector3r::Zero();
@@ -1002,6 +1009,7 @@ inline Vector3r incident_velocity(const Scene* scene, const Interaction* I, cons
     x2 += abi::at<Matrix3r>(cell, abi::cell_hsize) * period;
     shift_vel = abi::at<Matrix3r>(cell, abi::cell_vgrad_prev_hsize) * period;
   }
+  cp = x2 - dc_lever_arm(geom->refR2, geom->penetrationDepth) * geom->normal;
   return (abi::at<Vector3r>(s2, abi::state_vel) + abi::at<Vector3r>(s2, abi::state_angvel).cross(cp - x2)) -
          (abi::at<Vector3r>(s1, abi::state_vel) + abi::at<Vector3r>(s1, abi::state_angvel).cross(cp - x1)) + shift_vel;
 }
@@ -1418,8 +1426,8 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_impact_speed(const Interaction*
   if (!geom) return;
   const State* s1 = abi::at<boost::shared_ptr<State>>(Body::byId(id1, scene).get(), abi::body_state).get();
   const State* s2 = abi::at<boost::shared_ptr<State>>(Body::byId(id2, scene).get(), abi::body_state).get();
-  Vector3r x2;
-  const Vector3r v = incident_velocity(scene, I, geom, s1, s2, x2);
+  Vector3r x2, cp;
+  const Vector3r v = incident_velocity(scene, I, geom, s1, s2, x2, cp);
   const Real speed = std::fabs(v.dot(geom->normal));
   if (!(speed > vmax) || warned_impact.exchange(true)) return;
   std::fprintf(stderr,
@@ -1482,9 +1490,8 @@ bool Law2_ScGeom_DemContactPhys_DemContact::go(boost::shared_ptr<IGeom>& ig, boo
   // O.dt raised above this pair's stable step after the Ip2 checked it (a
   // time stepper): one comparison per contact and step
   if (__builtin_expect(!(dt <= phys->stable_dt), 0)) return refuse_timestep(phys, id1, id2, dt);
-  Vector3r x2;
-  const Vector3r v = incident_velocity(scene, I, geom, s1, s2, x2);
-  const Vector3r& cp = geom->contactPoint;
+  Vector3r x2, cp;
+  const Vector3r v = incident_velocity(scene, I, geom, s1, s2, x2, cp);
   const Vector3r& x1 = abi::at<Vector3r>(s1, abi::state_pos);
   dc_contact c;
   c.overlap = delta;

@@ -11,12 +11,15 @@
 //! relative velocity the law sees, is v_c = v + ω × r, and the force F on the
 //! sphere acts there: torque T = r × F. The contact's power on the sphere is
 //! then F·v + T·ω = F·(v + ω × r) = F·v_c, the power the law's energy
-//! statements are about (docs/physics.md, "Tangential spring"). Hosts put the
-//! contact point at R − O(δ) from the centre (LIGGGHTS `cri`, YADE's contact
-//! point); the lever arm R used here makes the effective mass of the
-//! contact point's tangential motion exactly m/(1 + m R²/I) = (2/7) m, the
-//! value Maw et al.'s normalisation is written with, and the power identity
-//! above holds for any arm used both in v_c and in T.
+//! statements are about (docs/physics.md, "Tangential spring"). The core puts
+//! the contact point in the middle of the overlap, at R − δ/2 from the centre
+//! ([`demcontact::pair::lever_arm`]; docs/physics.md, "Contact point and lever
+//! arms"), and every host's shim uses that arm ([`solve_host`], [`Arm`]). The
+//! lever arm R of [`solve`] makes the effective mass of the contact point's
+//! tangential motion exactly m/(1 + m R²/I) = (2/7) m, the value Maw et al.'s
+//! normalisation is written with (its closed forms hold to round-off with it);
+//! the two differ by O(δ/R) in the spin (1.5e-3 for Test 4 of Chung & Ooi), and
+//! the power identity above holds for any arm used both in v_c and in T.
 //!
 //! # The host scheme ([`solve`])
 //! As [`super::fixed_step`], now for translation and rotation (LIGGGHTS
@@ -74,7 +77,7 @@
 use super::leapfrog::{FixedStep, MAX_STEPS};
 use demcontact::error::{non_negative, positive, Error, Result};
 use demcontact::law::{Contact, ContactForce, ContactState, Law, FLAG_ENGAGED, FLAG_SLIDING};
-use demcontact::pair::Pair;
+use demcontact::pair::{lever_arm, Pair};
 use nalgebra::Vector3;
 
 /// I/(m R²) of a solid sphere.
@@ -173,19 +176,54 @@ impl Oblique {
     }
 }
 
+/// Where the contact point lies on the sphere's radius towards the wall:
+/// the distance from the centre, the lever arm of the torque and of the
+/// contact point's velocity (the power identity of the module docs holds
+/// for either).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Arm {
+    /// R: the arm Maw, Barber & Fawcett's normalisation is written with
+    /// (the tangential mass exactly (2/7) m; module docs). [`solve`].
+    Radius,
+    /// The core's contact point in the middle of the overlap,
+    /// [`demcontact::pair::lever_arm`] = R − δ/2 at each step's overlap
+    /// (docs/physics.md, "Contact point and lever arms"): what every host's
+    /// shim applies. [`solve_host`].
+    ContactPoint,
+}
+
 /// The host scheme (module docs) through [`Law::evaluate`] with a fresh
-/// [`ContactState`].
+/// [`ContactState`], lever arm R ([`Arm::Radius`]).
 pub fn solve(o: &Oblique, step: &FixedStep) -> Result<ObliqueOutcome> {
     let mut state = ContactState::default();
     let (law, pair) = (o.law, o.pair);
-    solve_with(o, step, |c: &Contact| law.evaluate(&pair, c, &mut state))
+    solve_with_arm(o, step, Arm::Radius, |c: &Contact| law.evaluate(&pair, c, &mut state))
+}
+
+/// The host scheme as the hosts run it: [`solve`] with the core's contact
+/// point ([`Arm::ContactPoint`]), the prediction a host's rebound (velocity
+/// and spin) is compared with at the same dt and touch phase.
+pub fn solve_host(o: &Oblique, step: &FixedStep) -> Result<ObliqueOutcome> {
+    let mut state = ContactState::default();
+    let (law, pair) = (o.law, o.pair);
+    solve_with_arm(o, step, Arm::ContactPoint, |c: &Contact| {
+        law.evaluate(&pair, c, &mut state)
+    })
 }
 
 /// The host scheme (module docs) with any contact law `force(contact)`, called
 /// only while δ > 0 (a fresh closure is a fresh contact). The time step is
 /// checked against the stability limit of `o.law`
 /// ([`Law::stable_timestep`]).
-pub fn solve_with<F>(o: &Oblique, step: &FixedStep, mut force: F) -> Result<ObliqueOutcome>
+pub fn solve_with<F>(o: &Oblique, step: &FixedStep, force: F) -> Result<ObliqueOutcome>
+where
+    F: FnMut(&Contact) -> Result<ContactForce>,
+{
+    solve_with_arm(o, step, Arm::Radius, force)
+}
+
+/// [`solve_with`] with the lever arm `arm`.
+pub fn solve_with_arm<F>(o: &Oblique, step: &FixedStep, arm: Arm, mut force: F) -> Result<ObliqueOutcome>
 where
     F: FnMut(&Contact) -> Result<ContactForce>,
 {
@@ -206,7 +244,6 @@ where
     let m = o.pair.effective_mass;
     let radius = o.pair.effective_radius;
     let inertia = o.inertia();
-    let arm = NORMAL * -radius;
     let mut z = radius + step.initial_gap;
     let (mut v, mut w) = (o.velocity, o.spin);
     let mut out = ObliqueOutcome {
@@ -226,6 +263,11 @@ where
         let delta = radius - z;
         if delta > 0.0 {
             touched = true;
+            let arm = NORMAL
+                * -match arm {
+                    Arm::Radius => radius,
+                    Arm::ContactPoint => lever_arm(radius, delta),
+                };
             let contact = Contact {
                 overlap: delta,
                 normal: NORMAL,
@@ -402,7 +444,8 @@ pub fn solve_pair(s: &SpherePair, step: &FixedStep) -> Result<PairOutcome> {
         if delta > 0.0 {
             touched = true;
             let n = d / dist;
-            let (ai, aj) = (n * -(ri - 0.5 * delta), n * (rj - 0.5 * delta));
+            // the core's contact point (docs/physics.md, "Contact point and lever arms")
+            let (ai, aj) = (n * -lever_arm(ri, delta), n * lever_arm(rj, delta));
             let contact = Contact {
                 overlap: delta,
                 normal: n,
