@@ -1,0 +1,176 @@
+//! Chung & Ooi (2011, Granular Matter 13:643) Test 4 for the host tests of
+//! oblique impacts (tests/yade_oblique.rs, tests/lammps_oblique.rs,
+//! tests/liggghts_oblique.rs): an alumina sphere (R = 2.5 mm, E = 3.8e11 Pa,
+//! ν = 0.23, ρ = 4000 kg/m³, μ = 0.092) hitting a rigid plane elastically
+//! at 3.9 m/s at 5°, 10° and 45° from the normal, Hertz + Mindlin; the core's
+//! prediction of a host's rebound, `collision::oblique::solve_host` (the host
+//! scheme with the core's contact point, lever arm R − δ/2; docs/physics.md,
+//! "Contact point and lever arms"), at the host's dt and touch phase.
+#![allow(dead_code)]
+
+use demcontact::{Body, DampingSpec, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
+use demcontact_analysis::collision::fixed_step::FixedStep;
+use demcontact_analysis::collision::oblique::{self, Oblique, ObliqueOutcome};
+use nalgebra::Vector3;
+
+pub const RADIUS: f64 = 2.5e-3;
+pub const YOUNG: f64 = 3.8e11;
+pub const POISSON: f64 = 0.23;
+pub const DENSITY: f64 = 4000.0;
+pub const FRICTION: f64 = 0.092;
+pub const SPEED: f64 = 3.9;
+/// A rigid plane's Young's modulus where a host mixes E* from the two
+/// bodies' E and ν (LIGGGHTS, YADE): E* is then E/(1 − ν²) to 1e-8, and the
+/// prediction takes the host's pair.
+pub const WALL_YOUNG: f64 = 1e20;
+pub const ANGLES: [f64; 3] = [5.0, 10.0, 45.0];
+/// Touch phases (the part of a step between the last free step and the
+/// touch), away from 0 and 1, where the rounding of x decides which step is
+/// the first in contact.
+pub const PHASES: [f64; 2] = [0.3, 0.7];
+/// Steps per contact.
+pub const DIVISIONS: f64 = 300.0;
+/// The acceptance bound of a host against the core's prediction: the host's
+/// arithmetic differs from the prediction's by round-off only (the same
+/// law, the same scheme: force from x_n and v_{n−1/2}).
+pub const TOLERANCE: f64 = 1e-9;
+
+/// Test 4's law: elastic Hertz, force separation, Mindlin.
+pub fn law() -> Law {
+    Law::new(
+        &LawConfig::new(NormalModel::Hertz, Separation::Force, DampingSpec::None)
+            .with_tangential(TangentialModel::Mindlin, 0.0),
+    )
+    .unwrap()
+}
+
+/// The sphere's body.
+pub fn sphere() -> Body {
+    Body::sphere(YOUNG, POISSON, RADIUS, DENSITY)
+}
+
+/// The pair of the sphere (i) and a plane of Young's modulus `wall_young`
+/// and the sphere's ν (j).
+pub fn pair_with(wall_young: f64) -> Pair {
+    Pair::from_bodies(&sphere(), &Body::wall(wall_young, POISSON), FRICTION).unwrap()
+}
+
+/// The pair on a rigid plane: E* = E/(1 − ν²), G* = G/(2 − ν), G = E/(2(1 + ν)).
+pub fn rigid_pair() -> Pair {
+    let s = sphere();
+    let g = YOUNG / (2.0 * (1.0 + POISSON));
+    Pair {
+        effective_mass: s.mass,
+        effective_radius: RADIUS,
+        effective_young: YOUNG / (1.0 - POISSON * POISSON),
+        effective_shear: g / (2.0 - POISSON),
+        friction: FRICTION,
+    }
+}
+
+/// Hertz contact time of the elastic impact, 2.87 (m²/(R E*² v_n))^{1/5}
+/// (docs/physics.md, "Time step"): it sets dt only.
+pub fn contact_time(p: &Pair, vn: f64) -> f64 {
+    2.87 * (p.effective_mass.powi(2) / (p.effective_radius * p.effective_young.powi(2) * vn)).powf(0.2)
+}
+
+/// One impact: incidence θ [rad], the time step, the gap before the touch.
+#[derive(Debug, Clone, Copy)]
+pub struct Impact {
+    pub theta: f64,
+    pub dt: f64,
+    pub gap: f64,
+}
+
+impl Impact {
+    /// The centre's velocity before the contact (x tangential, −z normal).
+    pub fn velocity(&self) -> Vector3<f64> {
+        Vector3::new(SPEED * self.theta.sin(), 0.0, -SPEED * self.theta.cos())
+    }
+}
+
+/// Every impact of the tests: ANGLES × PHASES at t_c/DIVISIONS of `pair`.
+pub fn impacts(pair: &Pair) -> Vec<Impact> {
+    let mut v = Vec::new();
+    for deg in ANGLES {
+        let theta = deg.to_radians();
+        let vn = SPEED * theta.cos();
+        let dt = contact_time(pair, vn) / DIVISIONS;
+        for phase in PHASES {
+            v.push(Impact {
+                theta,
+                dt,
+                gap: phase * vn * dt,
+            });
+        }
+    }
+    v
+}
+
+/// The impact with the host's pair and start velocity and spin.
+pub fn oblique(pair: Pair, velocity: Vector3<f64>, spin: Vector3<f64>) -> Oblique {
+    Oblique::new(
+        law(),
+        pair,
+        -velocity.z,
+        Vector3::new(velocity.x, velocity.y, 0.0),
+        spin,
+    )
+    .unwrap()
+}
+
+/// The core's prediction of the host's rebound.
+pub fn predict(o: &Oblique, impact: &Impact) -> ObliqueOutcome {
+    oblique::solve_host(
+        o,
+        &FixedStep {
+            dt: impact.dt,
+            initial_gap: impact.gap,
+        },
+    )
+    .unwrap()
+}
+
+/// The same with the lever arm R (`oblique::solve`): what the contact point
+/// changes.
+pub fn predict_with_radius_arm(o: &Oblique, impact: &Impact) -> ObliqueOutcome {
+    oblique::solve(
+        o,
+        &FixedStep {
+            dt: impact.dt,
+            initial_gap: impact.gap,
+        },
+    )
+    .unwrap()
+}
+
+/// e_t = c_out/c_in of the contact point's tangential velocity v_x − R ω_y
+/// (the rigid sphere's, before and after the contact), and the spin ω_y.
+pub fn rebound(o: &Oblique, velocity: &Vector3<f64>, spin: &Vector3<f64>) -> (f64, f64) {
+    let c_in = o.contact_velocity(&o.velocity, &o.spin).x;
+    (o.contact_velocity(velocity, spin).x / c_in, spin.y)
+}
+
+/// A host's rebound against the prediction: one line of the report and the
+/// relative differences of e_t and the spin.
+pub fn compare(
+    what: &str,
+    o: &Oblique,
+    impact: &Impact,
+    velocity: &Vector3<f64>,
+    spin: &Vector3<f64>,
+) -> (String, f64, f64) {
+    let predicted = predict(o, impact);
+    let (et, w) = rebound(o, velocity, spin);
+    let (et_core, w_core) = rebound(o, &predicted.velocity, &predicted.spin);
+    let (det, dw) = ((et / et_core - 1.0).abs(), (w / w_core - 1.0).abs());
+    let radius_arm = predict_with_radius_arm(o, impact);
+    let (_, w_r) = rebound(o, &radius_arm.velocity, &radius_arm.spin);
+    let line = format!(
+        "{what} {:.0}° gap {:.3e}: e_t {et:.12} (core {et_core:.12}, {det:.1e}), spin {w:.9} (core {w_core:.9}, {dw:.1e}); lever R: spin {:+.2e}",
+        impact.theta.to_degrees(),
+        impact.gap,
+        w_r / w_core - 1.0
+    );
+    (line, det, dw)
+}
