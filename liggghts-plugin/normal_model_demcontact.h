@@ -365,7 +365,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     // surface model (surface_model_default.h) computes them with that
     // expression, for walls too, and takes the contact point's velocity
     // vtr with them, so they are used as LIGGGHTS computed them (no work
-    // added per contact; tests/liggghts_walls.rs checks the rebound spin
+    // added per contact; tests/liggghts_oblique.rs checks the rebound spin
     // against the core's prediction).
     double tor[3];
     demcontact::host::normal_cross_tangential(sidata.en, out.tangential_force, tor);
