@@ -18,7 +18,8 @@
 //! lever arm R of [`solve`] makes the effective mass of the contact point's
 //! tangential motion exactly m/(1 + m R²/I) = (2/7) m, the value Maw et al.'s
 //! normalisation is written with (its closed forms hold to round-off with it);
-//! the two differ by O(δ/R) in the spin (1.5e-3 for Test 4 of Chung & Ooi), and
+//! the two differ by O(δ/R) in the spin (Test 4 of Chung & Ooi: 1.0e-3 at 45°,
+//! 9.1e-3 at 5°, where the contact sticks part of the time), and
 //! the power identity above holds for any arm used both in v_c and in T.
 //!
 //! # The host scheme ([`solve`])
