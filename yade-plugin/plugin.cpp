@@ -987,9 +987,9 @@ namespace {
 // (docs/physics.md, "Contact point and lever arms"). Body 2 is the sphere in
 // every Ig2 making a ScGeom (Sphere_Sphere, Wall_Sphere, Facet_Sphere,
 // Box_Sphere), refR2 its radius. YADE's own geom->contactPoint is that point
-// for two spheres but lies on the plane (R - delta) for a wall, facet or box,
-// which would give those contacts another lever arm than every other host
-// (tests/yade_collision.rs, the oblique impacts). The velocity is
+// for two spheres, a facet and a box, but lies on the plane (R - delta) for a
+// Wall, which gave a Wall another rebound spin than every other host and
+// geometry (tests/yade_oblique.rs). The velocity is
 // ScGeom::getIncidentVel without
 // avoidGranularRatcheting (with it YADE scales the translational part by
 // (R1+R2)/(R1+R2-delta), which would change the normal rate and hence the
