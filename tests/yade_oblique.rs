@@ -1,0 +1,117 @@
+//! Oblique impacts in real YADE (Debian's yade-double) against the core's
+//! host-scheme prediction (tests/hosts/oblique.rs): Chung & Ooi Test 4 at 5°,
+//! 10° and 45° on a Wall, a Facet and a Box.
+//!
+//! The rebound (tangential restitution e_t of the contact point and spin)
+//! equals `collision::oblique::solve_host`, the host scheme with the core's
+//! contact point in the middle of the overlap (lever arm R − δ/2,
+//! docs/physics.md, "Contact point and lever arms"), at the same dt and
+//! touch phase, to 1e-9 relative. YADE's own contact point of a Wall lies on
+//! the plane (lever R − δ; its Facet and Box put it in the middle of the
+//! overlap), which gave a Wall another rebound spin than the other hosts;
+//! the shim takes the core's point for every geometry, so the Wall, the
+//! Facet and the Box give the same rebound, that of tests/lammps_oblique.rs
+//! and tests/liggghts_oblique.rs.
+//!
+//! The plane is rigid in YADE's way, a FrictMat with E = 1e20 Pa (the
+//! prediction takes the pair YADE built, checked against the core's mix).
+//!
+//! Needs `cargo test -p demcontact-yade` (YADE 2023.02a installed).
+#![cfg(demcontact_host = "yade")]
+
+#[path = "yade/common.rs"]
+mod common;
+#[path = "hosts/oblique.rs"]
+mod oblique;
+
+use demcontact::Pair;
+use nalgebra::Vector3;
+use oblique::{Impact, DENSITY, FRICTION, POISSON, RADIUS, SPEED, TOLERANCE, WALL_YOUNG, YOUNG};
+use serde_json::{json, Value};
+
+fn f(v: &Value, k: &str) -> f64 {
+    v[k].as_f64().unwrap_or_else(|| panic!("no {k} in {v}"))
+}
+
+fn vec3(v: &Value) -> Vector3<f64> {
+    let a = v.as_array().unwrap();
+    Vector3::new(a[0].as_f64().unwrap(), a[1].as_f64().unwrap(), a[2].as_f64().unwrap())
+}
+
+fn cases() -> Vec<Value> {
+    let mut v = Vec::new();
+    for kind in ["wall", "facet", "box"] {
+        for i in oblique::impacts(&oblique::pair_with(WALL_YOUNG)) {
+            v.push(json!({
+                "kind": kind, "young": YOUNG, "poisson": POISSON, "density": DENSITY,
+                "frictionAngle": FRICTION.atan(), "wallYoung": WALL_YOUNG, "radius": RADIUS,
+                "speed": SPEED, "theta": i.theta, "gap": i.gap, "dt": i.dt,
+                "law": "hertz", "separation": "force", "en": 1.0, "tangential": "mindlin",
+            }));
+        }
+    }
+    v
+}
+
+#[test]
+fn yade_oblique_rebound_matches_the_cores_contact_point() {
+    let dir = common::scratch("oblique");
+    let results = common::run_cases(&dir, 1, "oblique.py", &Value::Array(cases()));
+    let core = oblique::pair_with(WALL_YOUNG);
+    let (mut worst, mut report) = ((0.0f64, 0.0f64), Vec::new());
+    for r in results.as_array().unwrap() {
+        let c = &r["case"];
+        let kind = c["kind"].as_str().unwrap();
+        assert_eq!(r["nErrors"].as_i64(), Some(0), "{kind}: the law reported errors");
+        // the pair YADE built is the core's mix of the sphere and the plane
+        let yp = &r["pair"];
+        let pair = Pair {
+            effective_mass: f(yp, "effectiveMass"),
+            effective_radius: f(yp, "effectiveRadius"),
+            effective_young: f(yp, "effectiveYoung"),
+            effective_shear: f(yp, "effectiveShear"),
+            friction: f(yp, "friction"),
+        };
+        for (name, y, k) in [
+            ("m*", pair.effective_mass, core.effective_mass),
+            ("R*", pair.effective_radius, core.effective_radius),
+            ("E*", pair.effective_young, core.effective_young),
+            ("G*", pair.effective_shear, core.effective_shear),
+            ("mu", pair.friction, core.friction),
+        ] {
+            assert!((y / k - 1.0).abs() < 1e-14, "{kind}: {name} {y} vs the core's {k}");
+        }
+        // the sphere is body 2, refR2 its radius, in every geometry
+        let g = &r["geom"];
+        assert_eq!(f(g, "refR2"), RADIUS, "{kind}");
+        assert_eq!(g["id2"].as_i64(), Some(1), "{kind}: the sphere is body 2");
+        let (cp, delta) = (vec3(&g["contactPoint"]).z, f(g, "penetrationDepth"));
+        // YADE's own contact point: on the plane for a Wall (R − δ from the
+        // centre), in the middle of the overlap for a Facet and a Box
+        let plane_side = if kind == "wall" { 0.0 } else { -0.5 * delta };
+        assert!(
+            (cp - plane_side).abs() < 1e-6 * delta,
+            "{kind}: contact point z = {cp}, δ = {delta}"
+        );
+        let impact = Impact {
+            theta: f(c, "theta"),
+            dt: f(c, "dt"),
+            gap: f(c, "gap"),
+        };
+        let o = oblique::oblique(pair, vec3(&r["before"]["vel"]), vec3(&r["before"]["angVel"]));
+        assert_eq!(
+            r["contact_steps"].as_u64().unwrap(),
+            oblique::predict(&o, &impact).engaged_steps,
+            "{kind}: steps in contact"
+        );
+        let (line, det, dw) = oblique::compare(kind, &o, &impact, &vec3(&r["vel"]), &vec3(&r["angVel"]));
+        report.push(line);
+        worst = (worst.0.max(det), worst.1.max(dw));
+    }
+    println!("{}", report.join("\n"));
+    println!(
+        "YADE worst relative difference: e_t {:.1e}, spin {:.1e}",
+        worst.0, worst.1
+    );
+    assert!(worst.0 < TOLERANCE && worst.1 < TOLERANCE, "{}", report.join("\n"));
+}
