@@ -500,6 +500,35 @@ inline bool check_timestep(const dc_law *law, const dc_pair &pair, double max_im
   return false;
 }
 
+/// What the host's step `dt` costs for one kind of contact (the time-step
+/// report every host prints at the start of a run, once per kind of
+/// contact, silenced by its `step_report` keyword): the core's numbers
+/// (dc_law_step_report: the contact time at `max_impact_speed`, the steps
+/// per contact, the worst |Δe| over touch phases for both integrations,
+/// the dt for |Δe| <= 1e-3) and their line in the host's words and units
+/// (dc_step_report_render, `n.dialect`), about `contact`. True with the
+/// line in `line` (and the numbers in `*numbers` if given); false with the
+/// core's message in `line`. Runs the host scheme: never per contact.
+inline bool step_report(const dc_law *law, const dc_pair &pair, double max_impact_speed, double dt,
+                        const std::string &contact, const Names &n, std::string &line,
+                        dc_step_report *numbers = NULL) {
+  dc_step_report r;
+  dc_error err;
+  if (dc_law_step_report(law, &pair, dt, max_impact_speed, &r, &err) != DC_OK) {
+    line = render(err, n, contact);
+    return false;
+  }
+  if (numbers) *numbers = r;
+  char out[1024];
+  if (dc_step_report_render(&r, &n.dialect, contact.empty() ? NULL : contact.c_str(), out, sizeof out, &err) !=
+      DC_OK) {
+    line = err.message;
+    return false;
+  }
+  line = out;
+  return true;
+}
+
 // ---- the pair ---------------------------------------------------------------
 /// A body's values for the law (dc_pair_from_values): its Young's modulus
 /// and Poisson's ratio, each NaN where the host was given none.

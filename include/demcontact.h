@@ -492,6 +492,48 @@ dc_status dc_law_stable_timestep(const dc_law *law, const dc_pair *pair, double 
    DC_INVALID_ARGUMENT. */
 dc_status dc_law_check_timestep(const dc_law *law, const dc_pair *pair, double dt, double max_impact_speed,
                                 dc_error *err);
+/* What a host's time step costs for law's contacts of pair (R* and m* of the
+   stiffest such contact) hit at max_impact_speed (0: the law's own), as the
+   CLI's `demcontact accuracy` computes it for the head-on normal impact at
+   that speed: the exact contact time, the worst error in e over touch
+   phases of the host scheme at dt for both integrations, and the dt at
+   which the law's integration meets |e error| <= tolerance. A host calls it
+   once per kind of contact when a run starts (it runs the host scheme:
+   milliseconds at t_c/dt ~ 100, 2 x phases x t_c/dt force evaluations more
+   for smaller steps), never per contact. */
+typedef struct dc_step_report {
+  double impact_speed;      /* the speed of the report [m/s]                     */
+  double dt;                /* the host's step [s]                                */
+  double contact_time;      /* t_c of the exact collision [s] (INFINITY: sticks)  */
+  double steps_per_contact; /* t_c / dt                                          */
+  double error;             /* worst |e - e_exact| over `phases` touch phases at
+                               dt, the law's integration (INFINITY: a run gains
+                               energy)                                           */
+  double error_other;       /* the same with other_integration                   */
+  double advised_dt;        /* the largest dt with worst |e error| <= tolerance,
+                               the law's integration [s] (NaN: none found)      */
+  double tolerance;         /* 1e-3 (the CLI's --target-error)                   */
+  double stable_dt;         /* dc_law_stable_timestep at impact_speed [s]        */
+  double normalised_damping; /* the model's damping at impact_speed (--damping)  */
+  double time_scale;        /* t0 [s]: dt/t0 is the CLI's --largest-dt           */
+  dc_integration integration;       /* the law's                                 */
+  dc_integration other_integration; /* the other one                            */
+  uint32_t phases;          /* touch phases of `error` (the CLI's --phases)      */
+  uint32_t reserved;
+} dc_step_report;
+/* The report of law's contacts of pair at the host's step dt (finite, > 0)
+   and max_impact_speed (0: the law's). The pair is checked as by
+   dc_pair_check, and needs effective_mass > 0. */
+dc_status dc_law_step_report(const dc_law *law, const dc_pair *pair, double dt, double max_impact_speed,
+                             dc_step_report *report, dc_error *err);
+/* The report's line in the dialect, about `subject` (NULL: none; e.g.
+   "contacts between atom types 1 and 2"), NUL-terminated into out[capacity]:
+   "time step of SUBJECT: timestep = DT, contact time t_c TC = N steps at
+   max_impact_speed = V; worst |Δe| over 8 touch phases E (integration point), E2
+   (integration step_average); |Δe| <= 0.001 (integration point) needs
+   timestep <= ADVISED", in the host's names and units, 4 significant digits. */
+dc_status dc_step_report_render(const dc_step_report *report, const dc_dialect *dialect, const char *subject,
+                                char *out, size_t capacity, dc_error *err);
 /* The impact speed the law's time-step check assumes (its value of
    DC_PARAMETER_MAX_IMPACT_SPEED, default 10; NaN for a NULL law). */
 double dc_law_max_impact_speed(const dc_law *law);

@@ -16,6 +16,7 @@ pub mod calibration;
 pub mod dynamics;
 pub mod error;
 pub mod ffi;
+pub mod host_step;
 pub mod law;
 pub mod model;
 pub mod pair;

@@ -216,7 +216,9 @@ fn the_core_uses_only_its_own_layer_and_those_below() {
 fn the_analysis_uses_only_its_own_layer_and_those_below() {
     let layers = analysis_layers();
     let (edges, wrong) = uses_against(&analysis_src(), &layers);
-    assert!(edges > 12, "only {edges} uses found: the scan is broken");
+    // (the host scheme and the dt advisor are the core's, src/host_step/:
+    // the analysis's collision/ re-exports them, with no use of its own)
+    assert!(edges > 8, "only {edges} uses found: the scan is broken");
     assert!(
         wrong.is_empty(),
         "uses against the analysis layers of ARCHITECTURE.md: {wrong:#?}"

@@ -413,6 +413,33 @@ fn error_of(e: &dc_error) -> Option<Error> {
     None
 }
 
+/// `f` of the dialect a `dc_dialect` describes (NULL strings are "", an
+/// empty time step is "dt").
+pub(crate) unsafe fn with_dialect<R>(d: &dc_dialect, f: impl FnOnce(&Dialect<'_>) -> R) -> Result<R, Error> {
+    let units = usize::try_from(d.units)
+        .ok()
+        .and_then(Units::from_index)
+        .ok_or(Error::InvalidChoice {
+            parameter: "units",
+            value: i64::from(d.units),
+            allowed: "DC_UNITS_SI (0), _CGS (1), _MICRO (2), _NANO (3), _NONE (4)",
+        })?;
+    let (prefix, lines, time_step) = (
+        text(d.prefix),
+        [text(d.lines[0]), text(d.lines[1]), text(d.lines[2])],
+        text(d.time_step),
+    );
+    let dialect = Dialect {
+        host: host_of(d.host)?,
+        units,
+        quoted: d.quoted != 0,
+        prefix: &prefix,
+        lines: [&lines[0], &lines[1], &lines[2]],
+        time_step: if time_step.is_empty() { "dt" } else { &time_step },
+    };
+    Ok(f(&dialect))
+}
+
 /// The message of `e` in the dialect `d`, about `subject` ("" for none).
 pub fn render(e: &dc_error, d: &Dialect<'_>, subject: &str) -> String {
     if let Some(error) = error_of(e) {
@@ -449,22 +476,8 @@ export! {
         if capacity == 0 {
             return Err(Error::invalid("capacity", 0.0, "[1, inf)"));
         }
-        let units = usize::try_from(d.units).ok().and_then(Units::from_index).ok_or(Error::InvalidChoice {
-            parameter: "units",
-            value: i64::from(d.units),
-            allowed: "DC_UNITS_SI (0), _CGS (1), _MICRO (2), _NANO (3), _NONE (4)",
-        })?;
-        let (prefix, lines, time_step) = (text(d.prefix), [text(d.lines[0]), text(d.lines[1]), text(d.lines[2])], text(d.time_step));
-        let dialect = Dialect {
-            host: host_of(d.host)?,
-            units,
-            quoted: d.quoted != 0,
-            prefix: &prefix,
-            lines: [&lines[0], &lines[1], &lines[2]],
-            time_step: if time_step.is_empty() { "dt" } else { &time_step },
-        };
         let subject = if subject.is_null() { std::borrow::Cow::Borrowed("") } else { string_arg(subject, "subject")? };
-        let message = render(e, &dialect, &subject);
+        let message = with_dialect(d, |dialect| render(e, dialect, &subject))?;
         copy_text(std::slice::from_raw_parts_mut(out, capacity), &message);
         Ok(())
     }

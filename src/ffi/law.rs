@@ -2,15 +2,19 @@
 //! built from, the opaque `dc_law`, its calibration, time step and
 //! properties.
 
-use super::args::{non_null, non_null_mut};
+use super::args::{copy_text, non_null, non_null_mut, string_arg};
 pub use super::contact::dc_law;
-use super::errors::dc_error;
+use super::errors::{dc_dialect, dc_error, with_dialect};
 use super::names::{dc_integration, dc_normal_model, dc_separation, dc_tangential_model};
 use super::names::{DC_TANGENTIAL_LINEAR, DC_TANGENTIAL_MINDLIN, DC_TANGENTIAL_NONE};
 use super::parameters::dc_values;
 use super::{dc_pair, dc_stiffness};
 use crate::error::{shown, Error};
+use crate::host_step::step_report::{self, StepReport};
 use crate::law::{DampingSpec, Integration, Law, LawConfig, NormalModel, Separation, TangentialModel};
+use crate::parameter::table::Quantity;
+use crate::parameter::{id, words::Dialect};
+use std::ffi::c_char;
 
 pub type dc_damping_kind = i32;
 pub const DC_DAMPING_NONE: dc_damping_kind = 0;
@@ -464,6 +468,144 @@ export! {
     guarded fn dc_law_info(model: dc_normal_model, info: *mut dc_model_info, err: *mut dc_error) [err] {
         let out = non_null_mut(info, "info")?;
         *out = model_info(normal_model(model)?);
+        Ok(())
+    }
+}
+
+/// `dc_step_report`: what a host's time step costs (see
+/// [`crate::host_step::step_report`]).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct dc_step_report {
+    pub impact_speed: f64,
+    pub dt: f64,
+    pub contact_time: f64,
+    pub steps_per_contact: f64,
+    pub error: f64,
+    pub error_other: f64,
+    pub advised_dt: f64,
+    pub tolerance: f64,
+    pub stable_dt: f64,
+    pub normalised_damping: f64,
+    pub time_scale: f64,
+    pub integration: dc_integration,
+    pub other_integration: dc_integration,
+    pub phases: u32,
+    pub reserved: u32,
+}
+
+impl From<&StepReport> for dc_step_report {
+    fn from(r: &StepReport) -> Self {
+        dc_step_report {
+            impact_speed: r.impact_speed,
+            dt: r.dt,
+            contact_time: r.contact_time,
+            steps_per_contact: r.steps_per_contact,
+            error: r.error,
+            error_other: r.error_other,
+            advised_dt: r.advised_dt,
+            tolerance: step_report::TOLERANCE,
+            stable_dt: r.stable_dt,
+            normalised_damping: r.normalised_damping,
+            time_scale: r.time_scale,
+            integration: r.integration as dc_integration,
+            other_integration: step_report::other(r.integration) as dc_integration,
+            phases: step_report::PHASES as u32,
+            reserved: 0,
+        }
+    }
+}
+
+export! {
+    /// `dc_law_step_report`: the numbers of a host's time-step report for
+    /// `law`'s contacts of `pair` at the host's `dt`, hit at
+    /// `max_impact_speed` (0: the law's own).
+    guarded fn dc_law_step_report(
+        law: *const dc_law,
+        pair: *const dc_pair,
+        dt: f64,
+        max_impact_speed: f64,
+        report: *mut dc_step_report,
+        err: *mut dc_error
+    ) [err] {
+        let law = &non_null(law, "law")?.law;
+        let pair = non_null(pair, "pair")?;
+        let out = non_null_mut(report, "report")?;
+        let speed = if max_impact_speed == 0.0 { law.max_impact_speed() } else { max_impact_speed };
+        law.check_pair(pair)?;
+        crate::pair::require("effective_mass", pair.effective_mass, "(0, inf), for the time-step report")?;
+        *out = dc_step_report::from(&step_report::step_report(law, pair, dt, speed)?);
+        Ok(())
+    }
+}
+
+/// The line of a host's time-step report in the dialect `d`, about
+/// `subject` ("contacts between atom types 1 and 2"; "" for none): the
+/// numbers of `r` with 4 significant digits in the host's names and units.
+pub fn step_report_line(r: &dc_step_report, d: &Dialect<'_>, subject: &str) -> String {
+    let time = |t: f64| d.figure(t, Quantity::Time);
+    let integration = |i: dc_integration| d.setting(id::INTEGRATION, f64::from(i));
+    let error = |e: f64| {
+        if e.is_finite() {
+            format!("{e:.3e}")
+        } else {
+            "inf (a run gains energy)".to_string()
+        }
+    };
+    let about = if subject.is_empty() {
+        String::new()
+    } else {
+        format!(" of {subject}")
+    };
+    let contact = if r.contact_time.is_finite() {
+        format!("{} = {:.1} steps", time(r.contact_time), r.steps_per_contact)
+    } else {
+        "inf (the contact sticks)".to_string()
+    };
+    let advice = if r.advised_dt.is_finite() {
+        format!("{} <= {}", d.time_step, time(r.advised_dt))
+    } else {
+        "a step below 1e-7 t0 (none found above)".to_string()
+    };
+    format!(
+        "time step{about}: {} = {}, contact time t_c {contact} at {} = {}; worst |Δe| over {} touch phases {} ({}), \
+         {} ({}); |Δe| <= {} ({}) needs {advice}",
+        d.time_step,
+        time(r.dt),
+        d.name(id::MAX_IMPACT_SPEED),
+        d.figure(r.impact_speed, Quantity::Speed),
+        r.phases,
+        error(r.error),
+        integration(r.integration),
+        error(r.error_other),
+        integration(r.other_integration),
+        crate::error::shown(r.tolerance),
+        integration(r.integration),
+    )
+}
+
+export! {
+    /// `dc_step_report_render`: the line of a host's time-step report in
+    /// the host's words.
+    guarded fn dc_step_report_render(
+        report: *const dc_step_report,
+        dialect: *const dc_dialect,
+        subject: *const c_char,
+        out: *mut c_char,
+        capacity: usize,
+        err: *mut dc_error
+    ) [err] {
+        let r = non_null(report, "report")?;
+        let d = non_null(dialect, "dialect")?;
+        if out.is_null() {
+            return Err(Error::NullPointer { parameter: "out" });
+        }
+        if capacity == 0 {
+            return Err(Error::invalid("capacity", 0.0, "[1, inf)"));
+        }
+        let subject = if subject.is_null() { std::borrow::Cow::Borrowed("") } else { string_arg(subject, "subject")? };
+        let line = with_dialect(d, |dialect| step_report_line(r, dialect, &subject))?;
+        copy_text(std::slice::from_raw_parts_mut(out, capacity), &line);
         Ok(())
     }
 }

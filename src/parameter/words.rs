@@ -160,7 +160,7 @@ impl Dialect<'_> {
     }
 
     /// "law linear", "law='linear'": `p` set to value `x`.
-    fn setting(&self, p: Parameter, x: f64) -> String {
+    pub fn setting(&self, p: Parameter, x: f64) -> String {
         if self.quoted {
             format!("{}={}", self.name(p), self.value(p, x))
         } else {
@@ -313,6 +313,23 @@ impl Dialect<'_> {
                     given()
                 )
             }
+        }
+    }
+
+    /// `x` with 4 significant digits ("1.234e-4", "inf") and this
+    /// dialect's unit of `q` (" s"; none where the host has no unit names):
+    /// the numbers of a host's time-step report.
+    pub fn figure(&self, x: f64, q: Quantity) -> String {
+        let unit = self.units.of(q);
+        let n = if x.is_finite() {
+            format!("{x:.3e}")
+        } else {
+            format!("{x}")
+        };
+        if unit.is_empty() {
+            n
+        } else {
+            format!("{n} {unit}")
         }
     }
 

@@ -1,19 +1,4 @@
-//! The reference solver ([`demcontact::dynamics::reference`]) for a collision in
-//! SI units: normalise, solve, scale back.
+//! The core's `demcontact::host_step::reference` (moved there so that the hosts' time-step
+//! report can run it through the C ABI), under its analysis path.
 
-pub use demcontact::dynamics::reference::*;
-
-use super::{Collision, Outcome};
-use demcontact::error::Result;
-
-/// Reference solution of a collision (SI).
-pub fn solve(c: &Collision) -> Result<Outcome> {
-    let n = c.normalise()?;
-    Ok(solve_normalised(n.model, n.separation, 0)?.scaled(&n.scales))
-}
-
-/// Reference solution with a history of at least `samples` points (SI).
-pub fn solve_with_history(c: &Collision, samples: usize) -> Result<Outcome> {
-    let n = c.normalise()?;
-    Ok(solve_normalised(n.model, n.separation, samples.max(2))?.scaled(&n.scales))
-}
+pub use demcontact::host_step::reference::*;
