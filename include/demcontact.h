@@ -531,7 +531,8 @@ dc_status dc_law_step_report(const dc_law *law, const dc_pair *pair, double dt, 
    "time step of SUBJECT: timestep = DT, contact time t_c TC = N steps at
    max_impact_speed = V; worst |Δe| over 8 touch phases E (integration point), E2
    (integration step_average); |Δe| <= 0.001 (integration point) needs
-   timestep <= ADVISED", in the host's names and units, 4 significant digits. */
+   timestep <= ADVISED; stable below LIMIT", in the host's names and units: dt
+   and the speed as given, the rest to 4 significant digits. */
 dc_status dc_step_report_render(const dc_step_report *report, const dc_dialect *dialect, const char *subject,
                                 char *out, size_t capacity, dc_error *err);
 /* The impact speed the law's time-step check assumes (its value of

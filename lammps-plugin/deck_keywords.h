@@ -61,6 +61,21 @@ inline std::string scope_line(dc_scope scope) {
   return scope >= 0 && scope < 3 ? n.dialect.lines[scope] : "";
 }
 
+/// The host-level keyword `step_report yes|no` of `pair_style demcontact`
+/// and `fix wall/gran/demcontact` (not a law parameter: the time-step
+/// report printed at every run, demcontact::host::step_report): true if
+/// `key` is it, with the value in `on`; another value stops LAMMPS.
+inline bool step_report_keyword(LAMMPS_NS::Error *error, const std::string &who, const std::string &key,
+                                const char *value, bool &on) {
+  if (key != "step_report") return false;
+  const std::string v = value;
+  if (v != "yes" && v != "no")
+    error->all(FLERR, who + ": step_report " + v + " is invalid: allowed yes (print the time-step report at "
+                                                   "every run, the default) or no");
+  on = v == "yes";
+  return true;
+}
+
 /// Reads `key value` into `v` if the table has a parameter of `scope` that
 /// LAMMPS names `key` (true); a value out of the row's range, or not one of
 /// its names, stops LAMMPS with the core's message (in the units of

@@ -61,6 +61,7 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
       vshear_(0.0),
       time_origin_(update->ntimestep),
       max_impact_speed_(10.0),
+      step_report_(true),
       law_(nullptr),
       state_(nullptr),
       state_doubles_(0),
@@ -111,7 +112,8 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
       if (k + 1 >= narg) error->all(FLERR, std::string(WHO) + ": keyword " + key + " needs a value");
       const char *value = arg[k + 1];
       const char *units = update->unit_style;
-      if (!demcontact_lammps::table_keyword(error, WHO, DC_SCOPE_LAW, key, value, law_values_, units) &&
+      if (!demcontact_lammps::step_report_keyword(error, WHO, key, value, step_report_) &&
+          !demcontact_lammps::table_keyword(error, WHO, DC_SCOPE_LAW, key, value, law_values_, units) &&
           !demcontact_lammps::table_keyword(error, WHO, DC_SCOPE_PAIR, key, value, law_values_, units) &&
           !demcontact_lammps::table_keyword(error, WHO, DC_SCOPE_BODY, key, value, body_, units))
         error->all(FLERR, std::string(WHO) + ": unknown keyword " + key + " (allowed: " +
@@ -212,7 +214,9 @@ void FixWallGranDemContact::post_run() {
 }
 
 // The stable step of the smallest atom of the group against the wall at
-// max_impact_speed (the wall is immovable: m* = m; R* that of contact()).
+// max_impact_speed (the wall is immovable: m* = m; R* that of contact()),
+// and, unless `step_report no`, what the step costs for that contact (the
+// host layer's report, computed and printed by rank 0 at every run's init).
 void FixWallGranDemContact::check_timestep() {
   double rm[2] = {INFINITY, INFINITY}, all[2];
   for (int i = 0; i < atom->nlocal; i++)
@@ -229,6 +233,12 @@ void FixWallGranDemContact::check_timestep() {
                                         "the wall contact of the smallest atom",
                                         demcontact_lammps::wall_names(update->unit_style), why))
     error->all(FLERR, std::string(WHO) + ": " + why);
+  if (!step_report_ || comm->me != 0) return;
+  std::string line;
+  if (!demcontact::host::step_report(law_, p, max_impact_speed_, update->dt, "the wall contact of the smallest atom",
+                                     demcontact_lammps::wall_names(update->unit_style), line))
+    error->one(FLERR, std::string(WHO) + ": " + line);
+  utils::logmesg(lmp, std::string(WHO) + " " + id + ": " + line + "\n");
 }
 
 void FixWallGranDemContact::contact(int i, int wall, double delta, const double n[3], const double vwall[3],

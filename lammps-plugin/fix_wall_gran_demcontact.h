@@ -60,6 +60,7 @@ class FixWallGranDemContact : public Fix {
   // the wall and the particles) in another
   dc_values law_values_, body_;
   double max_impact_speed_;
+  bool step_report_;  // `step_report no` silences the time-step report
   dc_law *law_;
   dc_pair material_;  // E*, G*, mu (dc_pair_from_values); m* and R* per contact
 

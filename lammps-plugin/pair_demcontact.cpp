@@ -147,9 +147,11 @@ dc_scope lammps_scope(uint32_t k) {
 void PairDemContact::settings(int narg, char **arg) {
   dc_values v;
   dc_values_clear(&v);
+  bool report = true;
   for (int k = 0; k < narg; k += 2) {
     const std::string key = arg[k];
     if (k + 1 >= narg) error->all(FLERR, std::string(WHO) + ": keyword " + key + " needs a value");
+    if (demcontact_lammps::step_report_keyword(error, WHO, key, arg[k + 1], report)) continue;
     if (!demcontact_lammps::table_keyword(error, WHO, DC_SCOPE_LAW, key, arg[k + 1], v, update->unit_style))
       error->all(FLERR, demcontact_lammps::unknown_keyword(
                             WHO, "keyword", key, demcontact::host::parameter_names(DC_HOST_LAMMPS, DC_SCOPE_LAW)));
@@ -157,6 +159,7 @@ void PairDemContact::settings(int narg, char **arg) {
   demcontact_lammps::check_law(error, WHO, v, update->unit_style);
   law_values_ = v;
   max_impact_speed_ = demcontact_lammps::value_or_default(v, DC_PARAMETER_MAX_IMPACT_SPEED);
+  step_report_ = report;
   free_laws();
 }
 
@@ -285,7 +288,9 @@ double PairDemContact::init_one(int i, int j) {
 }
 
 // The stable step of every type pair at max_impact_speed, for the smallest
-// atoms of each type present now (the host layer's check, as in LIGGGHTS).
+// atoms of each type present now (the host layer's check, as in LIGGGHTS),
+// and, unless `step_report no`, what the step costs for each (the host
+// layer's report, computed and printed by rank 0 at every run's init).
 void PairDemContact::check_timestep() {
   const int nt = atom->ntypes;
   std::vector<double> rmin(nt + 1, INFINITY), mmin(nt + 1, INFINITY), all_r(nt + 1), all_m(nt + 1);
@@ -307,6 +312,13 @@ void PairDemContact::check_timestep() {
                                             fmt::format("contacts between atom types {} and {}", i, j),
                                             names(update->unit_style), why))
         error->all(FLERR, std::string(WHO) + ": " + why);
+      if (!step_report_ || comm->me != 0) continue;
+      std::string line;
+      if (!demcontact::host::step_report(tp.law, p, max_impact_speed_, update->dt,
+                                         fmt::format("contacts between atom types {} and {}", i, j),
+                                         names(update->unit_style), line))
+        error->one(FLERR, std::string(WHO) + ": " + line);
+      utils::logmesg(lmp, std::string(WHO) + ": " + line + "\n");
     }
   }
 }

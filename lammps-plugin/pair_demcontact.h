@@ -54,6 +54,7 @@ class PairDemContact : public PairGranHookeHistory {
   // keywords of pair scope; index(i, j) and index(j, i) alike).
   dc_values law_values_;
   double max_impact_speed_;
+  bool step_report_ = true;  // `step_report no` silences the time-step report
   std::vector<dc_values> body_;
   std::vector<dc_values> pair_values_;
 

@@ -201,6 +201,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         pass_step_(NAN),
         previous_pass_step_(NAN),
         warned_impact_(false),
+        step_report_(true),
         friction_(true),
         history_offset_(-1),
         ntypes_(0) {
@@ -229,6 +230,8 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         continue;
       demcontact_liggghts::register_text_setting(settings, info.host_name, keywords_[k].text, keywords_[k].given);
     }
+    // not a law parameter: the time-step report of every run (check_timestep)
+    settings.registerOnOff("step_report", step_report_, true);
   }
 
   void postSettings(IContactHistorySetup *hsetup, ContactModelBase *cmb) {
@@ -663,7 +666,10 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
   /* The time step must be stable for the stiffest contact a run can see:
      the smallest particles of each type (smallest radius and mass, over all
      ranks) hitting at max_impact_speed. Types without atoms at init are not
-     checked. */
+     checked. Unless `step_report off`, rank 0 then prints what the step
+     costs for each such contact (the host layer's report: contact time,
+     steps per contact, |de| of both integrations, the dt for |de| <= 1e-3),
+     once per type pair at every run's init, never per contact. */
   void check_timestep() {
     const int nt = ntypes_;
     const double dt = update->dt;
@@ -702,6 +708,13 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         if (!demcontact::host::check_timestep(tp.law, p, max_impact_speed_, dt, "timestep", contact,
                                               names("coefficientRestitution"), why))
           report_setting(why);
+        if (!step_report_ || comm->me != 0) continue;
+        std::string line;
+        if (!demcontact::host::step_report(tp.law, p, max_impact_speed_, dt, contact,
+                                           names("coefficientRestitution"), line))
+          error->one(FLERR, (std::string(who()) + ": " + line).c_str());
+        if (screen) fprintf(screen, "%s: %s\n", who(), line.c_str());
+        if (logfile) fprintf(logfile, "%s: %s\n", who(), line.c_str());
       }
     }
   }
@@ -862,6 +875,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
   double pass_step_;           // step of the latest force pass that updated histories
   double previous_pass_step_;  // step of the pass before it
   bool warned_impact_;
+  bool step_report_;  // `step_report off` silences the time-step report (check_timestep)
   bool friction_;
   int history_offset_;
   int ntypes_;

@@ -12,7 +12,7 @@ use super::{dc_pair, dc_stiffness};
 use crate::error::{shown, Error};
 use crate::host_step::step_report::{self, StepReport};
 use crate::law::{DampingSpec, Integration, Law, LawConfig, NormalModel, Separation, TangentialModel};
-use crate::parameter::table::Quantity;
+use crate::parameter::table::{Quantity, Shown};
 use crate::parameter::{id, words::Dialect};
 use std::ffi::c_char;
 
@@ -544,6 +544,15 @@ export! {
 /// numbers of `r` with 4 significant digits in the host's names and units.
 pub fn step_report_line(r: &dc_step_report, d: &Dialect<'_>, subject: &str) -> String {
     let time = |t: f64| d.figure(t, Quantity::Time);
+    // the host's own inputs as it gave them
+    let given = |x: f64, q: Quantity| {
+        let unit = d.units.of(q);
+        if unit.is_empty() {
+            format!("{}", Shown(x))
+        } else {
+            format!("{} {unit}", Shown(x))
+        }
+    };
     let integration = |i: dc_integration| d.setting(id::INTEGRATION, f64::from(i));
     let error = |e: f64| {
         if e.is_finite() {
@@ -569,11 +578,11 @@ pub fn step_report_line(r: &dc_step_report, d: &Dialect<'_>, subject: &str) -> S
     };
     format!(
         "time step{about}: {} = {}, contact time t_c {contact} at {} = {}; worst |Δe| over {} touch phases {} ({}), \
-         {} ({}); |Δe| <= {} ({}) needs {advice}",
+         {} ({}); |Δe| <= {} ({}) needs {advice}; stable below {}",
         d.time_step,
-        time(r.dt),
+        given(r.dt, Quantity::Time),
         d.name(id::MAX_IMPACT_SPEED),
-        d.figure(r.impact_speed, Quantity::Speed),
+        given(r.impact_speed, Quantity::Speed),
         r.phases,
         error(r.error),
         integration(r.integration),
@@ -581,6 +590,7 @@ pub fn step_report_line(r: &dc_step_report, d: &Dialect<'_>, subject: &str) -> S
         integration(r.other_integration),
         crate::error::shown(r.tolerance),
         integration(r.integration),
+        time(r.stable_dt),
     )
 }
 
