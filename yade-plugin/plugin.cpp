@@ -51,6 +51,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <typeinfo>
@@ -793,6 +794,11 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
   // An impact faster than maxImpactSpeed (the time-step check did not
   // cover it): warned once, as LIGGGHTS's shim.
   std::atomic<bool> warned_impact{false};
+  // The time-step report (report_step): printed for the first interaction
+  // of each pair of materials, unless stepReport = False.
+  bool step_report = true;
+  std::mutex step_report_lock;
+  std::set<std::pair<const void*, const void*>> step_reported;
 
   Ip2_FrictMat_FrictMat_DemContactPhys() { dc_law_config_default(&config); }
   ~Ip2_FrictMat_FrictMat_DemContactPhys() override {}
@@ -814,6 +820,7 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
   void go(const boost::shared_ptr<Material>& m1, const boost::shared_ptr<Material>& m2,
           const boost::shared_ptr<Interaction>& I) override;
   void check_timestep(DemContactPhys& p, int id1, int id2, Real vmax) const;
+  void report_step(const DemContactPhys& p, const FrictMat* f1, const FrictMat* f2, Real vmax);
   void refuse(DemContactPhys& p, const std::string& where, const std::string& what) const;
   std::string pair_error(const FrictMat* f1, const FrictMat* f2, int id1, Real ms1, int id2, Real ms2,
                          const std::string& core) const;
@@ -1342,6 +1349,7 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>&
     p->law = pl.law;
     p->spring_exponent = spring_exponent(pl.config.normal_model);
     check_timestep(*p, id1, id2, pl.max_impact_speed);
+    if (step_report && !p->refused) report_step(*p, f1, f2, pl.max_impact_speed);
   }
   phys = p;
   if (!warned_impact.load(std::memory_order_relaxed)) check_impact_speed(I.get(), id1, id2, pl.max_impact_speed);
@@ -1453,6 +1461,26 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_timestep(DemContactPhys& p, int
   std::ostringstream where;
   where << kIp2Name << " (bodies " << id1 << ", " << id2 << ")";
   refuse(p, where.str(), why);
+}
+
+// The time-step report of every host (demcontact::host::step_report: what
+// O.dt costs for this kind of contact) for the first interaction of each
+// pair of materials, with its bodies' R* and m*; the set is looked up when
+// an interaction is made, the report computed once per pair of materials,
+// never per contact step. stepReport = False silences it.
+void Ip2_FrictMat_FrictMat_DemContactPhys::report_step(const DemContactPhys& p, const FrictMat* f1,
+                                                       const FrictMat* f2, Real vmax) {
+  const std::pair<const void*, const void*> key = f1 < f2 ? std::make_pair((const void*)f1, (const void*)f2)
+                                                          : std::make_pair((const void*)f2, (const void*)f1);
+  std::lock_guard<std::mutex> hold(step_report_lock);
+  if (!step_reported.insert(key).second) return;
+  std::ostringstream subject;
+  subject << "contacts between materials " << material_name(f1) << " and " << material_name(f2);
+  std::string line;
+  const bool ok = demcontact::host::step_report(p.law, p.pair, vmax, abi::at<Real>(scene, abi::scene_dt),
+                                                subject.str(), ip2_names(), line);
+  std::fprintf(ok ? stdout : stderr, "%sdemcontact: %s: %s\n", ok ? "" : "WARNING: ", kIp2Name, line.c_str());
+  std::fflush(ok ? stdout : stderr);
 }
 
 // ---- Law2::go -------------------------------------------------------------------
@@ -1680,6 +1708,10 @@ py::object row_value(const Ip2_FrictMat_FrictMat_DemContactPhys::Params& prm, co
 
 void Ip2_FrictMat_FrictMat_DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
   if (key == "frictionAngle") friction_angle_is_frict_angle();
+  if (key == "stepReport") {  // the host-level switch of the time-step report (report_step)
+    step_report = py::extract<bool>(v)();
+    return;
+  }
   if (key == "frictAngle") {  // checked with the core's rules by callPostLoad (after every set)
     prm.frictAngle = parse_pair_value(key, v, true);
     return;
@@ -1900,6 +1932,14 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
   add_attr(cls, "frictAngle", "friction angle of the pair [rad]: None (default: tan of the smaller of the two "
                               "materials' frictionAngle, as YADE's Ip2 functors), a number or a MatchMaker (no match: "
                               "its algo on the two frictionAngle)");
+  cls.add_property("stepReport",
+                   py::make_function([](T& s) { return s.step_report; }, py::default_call_policies(),
+                                     boost::mpl::vector2<bool, T&>()),
+                   py::make_function([](T& s, bool on) { s.step_report = on; }, py::default_call_policies(),
+                                     boost::mpl::vector3<void, T&, bool>()),
+                   "print the time-step report (contact time, steps per contact, |de| of both integrations at "
+                   "O.dt, the O.dt for |de| <= 1e-3) for the first interaction of each pair of materials "
+                   "(default True; not saved with O.save)");
   // (AttributeError naming frictAngle, read or written)
   cls.add_property("frictionAngle",
                    py::make_function([](T&) -> py::object { friction_angle_is_frict_angle(); },
