@@ -508,7 +508,7 @@ typedef struct dc_step_report {
   double steps_per_contact; /* t_c / dt                                          */
   double error;             /* worst |e - e_exact| over `phases` touch phases at
                                dt, the law's integration (INFINITY: a run gains
-                               energy)                                           */
+                               energy; NaN: not run, t_c/dt > 1e5)               */
   double error_other;       /* the same with other_integration                   */
   double advised_dt;        /* the largest dt with worst |e error| <= tolerance,
                                the law's integration [s] (NaN: none found)      */

@@ -237,8 +237,9 @@ void FixWallGranDemContact::check_timestep() {
   std::string line;
   if (!demcontact::host::step_report(law_, p, max_impact_speed_, update->dt, "the wall contact of the smallest atom",
                                      demcontact_lammps::wall_names(update->unit_style), line))
-    error->one(FLERR, std::string(WHO) + ": " + line);
-  utils::logmesg(lmp, std::string(WHO) + " " + id + ": " + line + "\n");
+    error->warning(FLERR, std::string(WHO) + ": no time-step report: " + line);
+  else
+    utils::logmesg(lmp, std::string(WHO) + " " + id + ": " + line + "\n");
 }
 
 void FixWallGranDemContact::contact(int i, int wall, double delta, const double n[3], const double vwall[3],

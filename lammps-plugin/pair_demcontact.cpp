@@ -317,8 +317,9 @@ void PairDemContact::check_timestep() {
       if (!demcontact::host::step_report(tp.law, p, max_impact_speed_, update->dt,
                                          fmt::format("contacts between atom types {} and {}", i, j),
                                          names(update->unit_style), line))
-        error->one(FLERR, std::string(WHO) + ": " + line);
-      utils::logmesg(lmp, std::string(WHO) + ": " + line + "\n");
+        error->warning(FLERR, std::string(WHO) + ": no time-step report: " + line);
+      else
+        utils::logmesg(lmp, std::string(WHO) + ": " + line + "\n");
     }
   }
 }

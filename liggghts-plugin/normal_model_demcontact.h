@@ -711,8 +711,10 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         if (!step_report_ || comm->me != 0) continue;
         std::string line;
         if (!demcontact::host::step_report(tp.law, p, max_impact_speed_, dt, contact,
-                                           names("coefficientRestitution"), line))
-          error->one(FLERR, (std::string(who()) + ": " + line).c_str());
+                                           names("coefficientRestitution"), line)) {
+          error->warning(FLERR, (std::string(who()) + ": no time-step report: " + line).c_str());
+          continue;
+        }
         if (screen) fprintf(screen, "%s: %s\n", who(), line.c_str());
         if (logfile) fprintf(logfile, "%s: %s\n", who(), line.c_str());
       }

@@ -1479,7 +1479,8 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::report_step(const DemContactPhys& p, 
   std::string line;
   const bool ok = demcontact::host::step_report(p.law, p.pair, vmax, abi::at<Real>(scene, abi::scene_dt),
                                                 subject.str(), ip2_names(), line);
-  std::fprintf(ok ? stdout : stderr, "%sdemcontact: %s: %s\n", ok ? "" : "WARNING: ", kIp2Name, line.c_str());
+  std::fprintf(ok ? stdout : stderr, "%sdemcontact: %s: %s%s\n", ok ? "" : "WARNING: ", kIp2Name,
+               ok ? "" : "no time-step report: ", line.c_str());
   std::fflush(ok ? stdout : stderr);
 }
 

@@ -557,6 +557,11 @@ pub fn step_report_line(r: &dc_step_report, d: &Dialect<'_>, subject: &str) -> S
     let error = |e: f64| {
         if e.is_finite() {
             format!("{e:.3e}")
+        } else if e.is_nan() {
+            format!(
+                "not run (t_c/dt > {})",
+                Shown(crate::host_step::step_report::MAX_RUN_STEPS)
+            )
         } else {
             "inf (a run gains energy)".to_string()
         }

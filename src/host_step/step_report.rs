@@ -38,6 +38,11 @@ pub const TOLERANCE: f64 = 1e-3;
 /// Touch phases of the error at the host's dt, and of the advisor's fit
 /// (the CLI's default `--phases`).
 pub const PHASES: usize = 8;
+/// Steps per contact above which the error at the host's dt is not run
+/// (NaN): 2 × [`PHASES`] runs of that many steps would cost the host more
+/// than a fraction of a second at its start (about 30 ns per force
+/// evaluation). The advised dt says what such a step meets.
+pub const MAX_RUN_STEPS: f64 = 1e5;
 
 /// The numbers of a host's time-step report (module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,7 +59,8 @@ pub struct StepReport {
     /// The law's integration.
     pub integration: Integration,
     /// Worst |e − e_exact| over [`PHASES`] touch phases at dt with the
-    /// law's integration (∞: a run at dt gains energy and is refused).
+    /// law's integration (∞: a run at dt gains energy and is refused; NaN:
+    /// not run, t_c/dt > [`MAX_RUN_STEPS`]).
     pub error: f64,
     /// The same with the other integration.
     pub error_other: f64,
@@ -101,7 +107,11 @@ pub fn step_report(law: &Law, pair: &Pair, dt: f64, impact_speed: f64) -> Result
         peak_force: r.peak_force,
     };
     let chosen = law.config().integration;
+    let run = !(r.contact_time / (dt / t0) > MAX_RUN_STEPS && r.contact_time.is_finite());
     let error_at = |integration: Integration| -> Result<f64> {
+        if !run {
+            return Ok(f64::NAN);
+        }
         match errors_at(&unit, &reference, integrator(integration), dt / t0, PHASES, false) {
             Ok(p) => Ok(p.error_restitution),
             // a run at dt that gains energy meets no tolerance
@@ -169,5 +179,11 @@ mod tests {
         assert!(e.contains("dt"), "{e}");
         let e = step_report(&law, &pair, 1e-4, 0.0).unwrap_err().to_string();
         assert!(e.contains("max_impact_speed"), "{e}");
+        // beyond MAX_RUN_STEPS steps per contact the error is not run
+        let r = step_report(&law, &pair, tc / 2e5, 1.0).unwrap();
+        assert!(
+            r.error.is_nan() && r.error_other.is_nan() && r.advised_dt > r.dt,
+            "{r:?}"
+        );
     }
 }
