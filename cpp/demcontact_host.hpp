@@ -1,4 +1,4 @@
-// demcontact_host.hpp - the host layer shared by the LIGGGHTS and YADE shims
+// demcontact_host.hpp - the host layer shared by the LIGGGHTS, YADE and LAMMPS shims
 // (and the place for the next host): everything a host plugin needs that is
 // not specific to one host.
 //
@@ -6,9 +6,10 @@
 //    separation criteria and integration modes, taken from the core
 //    (dc_*_count/_name/_from_name), so a model added to the core is usable
 //    from every host without a shim edit;
-//  - config from keywords: a dc_law_config from the host's settings, with the
-//    parameter rules of the core (dc_law_new, dc_law_info) and messages that
-//    name the host's own parameters (a deck keyword, a script attribute);
+//  - parameters as data: a host's keywords or attributes as the core's
+//    parameter values (dc_values), the law from them with every rule of the
+//    core's table (dc_law_from_values), and the core's structured errors
+//    rendered in the host's own names (a deck keyword, a script attribute);
 //  - the pair from radii and masses, and the mixing rules;
 //  - the message for a host model that cannot be combined with ours;
 //  - force and torque application helpers;
@@ -22,7 +23,6 @@
 
 #include "demcontact.h"
 
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -150,136 +150,11 @@ inline dc_units units_of(const char *style) {
   return u;
 }
 
-/// The settings of a host, in the core's terms.
-struct Settings {
-  int normal_model;
-  int separation;
-  int tangential_model;
-  double restitution;       // NaN = not given
-  double normal_stiffness;  // 0 = not given
-  double reference_speed;   // 0 = not given
-  double tangential_stiffness;
-  double tangential_damping_ratio;
-  double contact_time;            // 0 = not given
-  double tangential_restitution;  // 0 = not given
-  int integration;  // dc_integration
-  /// The tangential model was named (a deck keyword, a script attribute).
-  /// Not named, the core's rule chooses: Mindlin when a friction > 0 is
-  /// given, else none; named `none` with a friction > 0 is refused.
-  bool tangential_named;
-  /// The pair's Coulomb friction; NaN: none given.
-  double friction;
-  /// The time-step check's largest impact speed; 0: the core's default.
-  double max_impact_speed;
-  Settings()
-      : normal_model(DC_NORMAL_TSUJI),
-        separation(DC_SEPARATION_FORCE),
-        tangential_model(DC_TANGENTIAL_NONE),
-        restitution(1.0),
-        normal_stiffness(0.0),
-        reference_speed(0.0),
-        tangential_stiffness(0.0),
-        tangential_damping_ratio(0.0),
-        contact_time(0.0),
-        tangential_restitution(0.0),
-        integration(DC_INTEGRATION_POINT),
-        tangential_named(false),
-        friction(std::numeric_limits<double>::quiet_NaN()),
-        max_impact_speed(0.0) {}
-};
-
-/// `core` with every "<parameter> = " of the core's parameter name (as a
-/// whole word) written as the host's name, for messages where the core names
-/// a parameter that is not at the start (e.g. the stable time step's
-/// "no solution: max_impact_speed = ...").
-inline std::string rename_parameter(std::string core, const char *parameter, const std::string &host) {
-  const std::string field = std::string(parameter) + " = ";
-  for (size_t at = core.find(field); at != std::string::npos; at = core.find(field, at)) {
-    const char before = at > 0 ? core[at - 1] : ' ';
-    if (std::isalnum(static_cast<unsigned char>(before)) || before == '_' || before == '.') {
-      at += field.size();
-      continue;
-    }
-    core.replace(at, field.size(), host + " = ");
-    at += host.size() + 3;
-  }
-  return core;
-}
-
-/// The integration mode named `name`, by the core (dc_integration_from_name):
-/// false with the core's message (naming the parameter and the allowed
-/// names) in `why`, its parameter written as the host's `host_name`.
-inline bool integration_from_name(const char *name, const std::string &host_name, int &out, std::string &why) {
-  dc_integration v = DC_INTEGRATION_POINT;
-  dc_error err;
-  if (dc_integration_from_name(name, &v, &err) == DC_OK) {
-    out = v;
-    return true;
-  }
-  why = rename_parameter(err.message, "integration", host_name);
-  return false;
-}
-
 inline std::string number(double v) {
   char b[64];
   std::snprintf(b, sizeof b, "%g", v);
   return b;
 }
-
-/// The parameter values of `s` (dc_values): what was given, and nothing
-/// else, so the core can say what is missing rather than see a zero. A
-/// host without a "not given" of its own (`refuse_unused` false: a script's
-/// attributes that wait for the model that reads them) leaves out the
-/// values its law does not read.
-inline dc_values values_of(const Settings &s, const Names &n) {
-  dc_values v;
-  dc_values_clear(&v);
-  dc_error err;
-  dc_values_set(&v, DC_PARAMETER_NORMAL_MODEL, s.normal_model, &err);
-  dc_values_set(&v, DC_PARAMETER_SEPARATION, s.separation, &err);
-  if (s.tangential_named) dc_values_set(&v, DC_PARAMETER_TANGENTIAL_MODEL, s.tangential_model, &err);
-  dc_values_set(&v, DC_PARAMETER_INTEGRATION, s.integration, &err);
-  // set unchecked here: dc_law_from_values checks every value, and its
-  // message then names the composition
-  const std::pair<dc_parameter, double> numbers[] = {
-      std::make_pair(DC_PARAMETER_NORMAL_STIFFNESS, s.normal_stiffness),
-      std::make_pair(DC_PARAMETER_REFERENCE_SPEED, s.reference_speed),
-      std::make_pair(DC_PARAMETER_TANGENTIAL_STIFFNESS, s.tangential_stiffness),
-      std::make_pair(DC_PARAMETER_TANGENTIAL_DAMPING_RATIO, s.tangential_damping_ratio),
-      std::make_pair(DC_PARAMETER_CONTACT_TIME, s.contact_time),
-      std::make_pair(DC_PARAMETER_TANGENTIAL_RESTITUTION, s.tangential_restitution),
-      std::make_pair(DC_PARAMETER_MAX_IMPACT_SPEED, s.max_impact_speed)};
-  for (size_t k = 0; k < sizeof numbers / sizeof numbers[0]; ++k)
-    if (numbers[k].second != 0.0) {
-      v.value[numbers[k].first] = numbers[k].second;
-      v.given |= uint64_t(1) << numbers[k].first;
-    }
-  if (!std::isnan(s.restitution)) {
-    v.value[DC_PARAMETER_RESTITUTION] = s.restitution;
-    v.given |= uint64_t(1) << DC_PARAMETER_RESTITUTION;
-  }
-  if (!std::isnan(s.friction)) {
-    v.value[DC_PARAMETER_FRICTION] = s.friction;
-    v.given |= uint64_t(1) << DC_PARAMETER_FRICTION;
-  }
-  if (!n.refuse_unused) {
-    for (size_t k = 0; k < sizeof numbers / sizeof numbers[0]; ++k) {
-      dc_need need = DC_NEED_OPTIONAL;
-      if (dc_law_needs(&v, numbers[k].first, &need, &err) == DC_OK && need == DC_NEED_UNUSED)
-        dc_values_unset(&v, numbers[k].first);
-    }
-  }
-  return v;
-}
-
-/// The law of `s`, by the core's parameter table (dc_law_from_values): a
-/// parameter the composition reads and that is missing, one it does not
-/// read, alternatives together, a friction that would not act, each
-/// refused with the core's message in the host's words (`n.dialect`);
-/// damping calibrated from the restitution. Returns the law (owned by the
-/// caller, dc_law_free) or NULL with the message in `why`; `used`, if
-/// given, receives the configuration the law was composed from.
-inline dc_law *make_law(const Settings &s, const Names &n, std::string &why, dc_law_config *used = NULL);
 
 // ---- parameters by the core's table -------------------------------------------
 /// The parameter `host` names `key`, if the table has one of scope `scope`
@@ -359,9 +234,27 @@ inline std::string choice_name(const dc_values &v, dc_parameter p) {
   return name ? name : "?";
 }
 
-/// The law of the value set `v` (dc_law_from_values), as make_law of
-/// Settings: every rule of the core's table, messages in the host's words;
-/// NULL with the message in `why`.
+/// `v` without the values its composition does not read (dc_law_needs):
+/// for a host whose parameters wait for the model that reads them (a
+/// script's attributes, set one by one through states where such a value
+/// is only waiting), where a deck, given all at once, has them refused.
+inline void without_unused(dc_values &v) {
+  for (uint32_t k = 0; k < DC_VALUES_CAPACITY; ++k) {
+    if (!((v.given >> k) & 1u)) continue;
+    dc_need need = DC_NEED_OPTIONAL;
+    dc_error err;
+    if (dc_law_needs(&v, dc_parameter(k), &need, &err) == DC_OK && need == DC_NEED_UNUSED)
+      dc_values_unset(&v, dc_parameter(k));
+  }
+}
+
+/// The law of the value set `v`, by the core's parameter table
+/// (dc_law_from_values): a parameter the composition reads and that is
+/// missing, one it does not read, alternatives together, a friction that
+/// would not act, each refused with the core's message in the host's words
+/// (`n.dialect`); damping calibrated from the restitution. Returns the law
+/// (owned by the caller, dc_law_free) or NULL with the message in `why`;
+/// `used`, if given, receives the configuration the law was composed from.
 inline dc_law *make_law(const dc_values &v, const Names &n, std::string &why, dc_law_config *used = NULL) {
   dc_law *out = NULL;
   dc_error err;
@@ -389,74 +282,6 @@ inline dc_law *make_law(const dc_values &v, const Names &n, std::string &why, dc
     why = render(err, n) + " (" + dc_status_name(st) + ")";
   }
   return NULL;
-}
-
-inline dc_law *make_law(const Settings &s, const Names &n, std::string &why, dc_law_config *used) {
-  return make_law(values_of(s, n), n, why, used);
-}
-
-/// Two configurations describe the same law: every field equal (the doubles
-/// bit for bit). Field by field, not memcmp: dc_law_config has padding after
-/// its last field, whose bytes are not set by dc_law_config_default.
-inline bool same_config(const dc_law_config &a, const dc_law_config &b) {
-  // a field added to dc_law_config must be compared here too
-  // (four enumerations, seven doubles, the integration, four bytes of padding)
-  static_assert(sizeof(dc_law_config) == 80, "dc_law_config changed: update same_config");
-  const double da[7] = {a.damping_value,        a.normal_stiffness,        a.reference_speed,
-                        a.tangential_stiffness, a.tangential_damping_ratio, a.contact_time,
-                        a.tangential_restitution};
-  const double db[7] = {b.damping_value,        b.normal_stiffness,        b.reference_speed,
-                        b.tangential_stiffness, b.tangential_damping_ratio, b.contact_time,
-                        b.tangential_restitution};
-  return a.normal_model == b.normal_model && a.separation == b.separation && a.damping_kind == b.damping_kind &&
-         a.tangential_model == b.tangential_model && a.integration == b.integration &&
-         std::memcmp(da, db, sizeof da) == 0;
-}
-
-/// A law parameter a host sets on its own (a script attribute, a deck
-/// keyword outside the law's keywords), as the core's table names it.
-enum Parameter {
-  NORMAL_STIFFNESS = DC_PARAMETER_NORMAL_STIFFNESS,
-  REFERENCE_SPEED = DC_PARAMETER_REFERENCE_SPEED,
-  TANGENTIAL_STIFFNESS = DC_PARAMETER_TANGENTIAL_STIFFNESS,
-  TANGENTIAL_DAMPING_RATIO = DC_PARAMETER_TANGENTIAL_DAMPING_RATIO,
-  MAX_IMPACT_SPEED = DC_PARAMETER_MAX_IMPACT_SPEED,
-  CONTACT_TIME = DC_PARAMETER_CONTACT_TIME,
-  TANGENTIAL_RESTITUTION = DC_PARAMETER_TANGENTIAL_RESTITUTION,
-  RESTITUTION = DC_PARAMETER_RESTITUTION,
-  FRICTION = DC_PARAMETER_FRICTION,
-  YOUNG = DC_PARAMETER_YOUNG,
-  POISSON = DC_PARAMETER_POISSON
-};
-
-/// `value` of `p` against the range of its row in the core's table
-/// (dc_values_set), whatever law it will be used with, so a host holds no
-/// range of its own. False with the message, in the host's words `n`, in
-/// `why`.
-inline bool check_parameter(Parameter p, double value, const Names &n, std::string &why) {
-  dc_values v;
-  dc_values_clear(&v);
-  dc_error err;
-  const dc_status st = dc_values_set(&v, p, value, &err);
-  if (st == DC_OK) return true;
-  why = render(err, n) + " (" + dc_status_name(st) + ")";
-  return false;
-}
-
-/// The core's rule for a requested coefficient of restitution, for a host
-/// parameter `name` that holds one outside a law (a material's restitution).
-inline bool check_restitution(double e, const char *name, std::string &why) {
-  Names n;
-  std::memset(&n, 0, sizeof n);
-  n.restitution = name;
-  dc_values v;
-  dc_values_clear(&v);
-  dc_error err;
-  if (dc_values_set(&v, DC_PARAMETER_RESTITUTION, e, &err) == DC_OK) return true;
-  // the core's words, with the host's name for this parameter
-  const std::string core = render(err, n), head = "restitution = ";
-  why = core.compare(0, head.size(), head) == 0 ? std::string(name) + " = " + core.substr(head.size()) : core;
-  return false;
 }
 
 // ---- combinations with a host's own models ------------------------------------
@@ -527,19 +352,6 @@ inline bool pair_of_bodies(const dc_law *law, const dc_values &body_i, const dc_
   dc_error err;
   if (dc_pair_from_values(law, &body_i, &body_j, &pair, &err) == DC_OK) return true;
   why = render(err, n, subject);
-  return false;
-}
-
-/// The material constants (E*, G*, mu) of two materials, through the core
-/// (unit radii and masses: only the material part of the result is used).
-/// False with the core's message in `why` for a bad material.
-inline bool material_pair(double young_i, double poisson_i, double young_j, double poisson_j, double friction,
-                          dc_pair &pair, std::string &why) {
-  dc_error err;
-  if (dc_pair_from_spheres(young_i, poisson_i, 1.0, 1.0, young_j, poisson_j, 1.0, 1.0, friction, &pair, &err) ==
-      DC_OK)
-    return true;
-  why = err.message;
   return false;
 }
 

@@ -373,6 +373,11 @@ dc_status dc_law_new(const dc_law_config *config, dc_law **law, dc_error *err);
    of 0 gives the frictionless law (no tangential part, no cost). */
 dc_status dc_law_from_values(const dc_values *values, dc_law **law, dc_error *err);
 void dc_law_free(dc_law *law); /* NULL is accepted */
+/* The values a configuration gives (the choices, the damping as the
+   parameter of its kind, each number that is not 0 and that the composition
+   reads), for a host that keeps a law's configuration (an archive) and
+   builds the law again with dc_law_from_values. */
+dc_status dc_values_of_config(const dc_law_config *config, dc_values *values, dc_error *err);
 /* The configuration `law` was composed from, after the parameter rules (the
    tangential model a given friction switched on; e = 1 as the elastic law). */
 dc_status dc_law_get_config(const dc_law *law, dc_law_config *config, dc_error *err);

@@ -113,8 +113,6 @@ const demcontact::host::Names& ip2_names() {
   return names;
 }
 
-// The law of `config`, made once (calibrated by the core) and shared; NULL
-// with the message in `why` if the core refuses the configuration.
 // The given parameters of two value sets are the same, bit for bit.
 bool same_values(const dc_values& a, const dc_values& b) {
   if (a.given != b.given) return false;
@@ -122,52 +120,33 @@ bool same_values(const dc_values& a, const dc_values& b) {
     if (((a.given >> k) & 1u) && std::memcmp(&a.value[k], &b.value[k], sizeof(double)) != 0) return false;
   return true;
 }
-// `extra`: values of table parameters a dc_law_config does not carry (rows
-// added to the core's table), given to the law where its composition reads
-// them (a parameter it does not read waits, as every attribute of the Ip2).
-const dc_law* law_for(const dc_law_config& config, std::string& why, const dc_values* extra = nullptr) {
+// The law of the parameter values `v` (dc_law_from_values: every rule of
+// the core's table, messages in the Ip2's attribute names), made once
+// (calibrated by the core) and shared; NULL with the message in `why` if
+// the core refuses the values. `used`, if given, receives the law's
+// configuration (what a DemContactPhys stores). The cache is keyed on the
+// values alone and locked only here: a law is made or found where the Ip2's
+// attributes are set or loaded, at a pair of materials' first interaction
+// and at O.load, never per contact.
+const dc_law* law_for(const dc_values& v, std::string& why, dc_law_config* used = nullptr) {
   static std::mutex mutex;
   struct Made {
+    dc_values values;
     dc_law_config config;
-    dc_values extra;
     std::shared_ptr<dc_law> law;
   };
   static std::vector<Made> laws;
-  dc_values none;
-  dc_values_clear(&none);
-  const dc_values& more = extra ? *extra : none;
   std::lock_guard<std::mutex> lock(mutex);
   for (const auto& l : laws) {
-    if (demcontact::host::same_config(l.config, config) && same_values(l.extra, more)) return l.law.get();
+    if (!same_values(l.values, v)) continue;
+    if (used) *used = l.config;
+    return l.law.get();
   }
-  demcontact::host::Settings s;
-  s.normal_model = config.normal_model;
-  s.separation = config.separation;
-  s.tangential_model = config.tangential_model;
-  s.tangential_named = true;  // the Ip2's tangential (default 'mindlin')
-  s.restitution = config.damping_value;
-  s.normal_stiffness = config.normal_stiffness;
-  s.reference_speed = config.reference_speed;
-  s.tangential_stiffness = config.tangential_stiffness;
-  s.tangential_damping_ratio = config.tangential_damping_ratio;
-  s.contact_time = config.contact_time;
-  s.tangential_restitution = config.tangential_restitution;
-  s.integration = config.integration;
-  dc_values v = demcontact::host::values_of(s, ip2_names());
-  for (uint32_t k = 0; k < DC_VALUES_CAPACITY; ++k) {
-    if (!((more.given >> k) & 1u) || ((v.given >> k) & 1u)) continue;
-    v.value[k] = more.value[k];
-    v.given |= uint64_t(1) << k;
-    dc_need need = DC_NEED_OPTIONAL;
-    dc_error err;
-    if (dc_law_needs(&v, dc_parameter(k), &need, &err) == DC_OK && need == DC_NEED_UNUSED) dc_values_unset(&v, dc_parameter(k));
-  }
-  // (without such values: the law of the settings, as before; its messages
-  // name the attributes in full)
-  dc_law* made = more.given ? demcontact::host::make_law(v, ip2_names(), why)
-                            : demcontact::host::make_law(s, ip2_names(), why);
+  dc_law_config config;
+  dc_law* made = demcontact::host::make_law(v, ip2_names(), why, &config);
   if (!made) return nullptr;
-  laws.push_back(Made{config, more, std::shared_ptr<dc_law>(made, dc_law_free)});
+  laws.push_back(Made{v, config, std::shared_ptr<dc_law>(made, dc_law_free)});
+  if (used) *used = config;
   return made;
 }
 
@@ -481,7 +460,11 @@ class DemContactPhys : public FrictPhys {
     // After O.load: find the (identical) law again; an invalid stored
     // configuration is an error of the archive.
     std::string why;
-    law = law_for(config, why);
+    dc_values v;
+    dc_error err;
+    if (dc_values_of_config(&config, &v, &err) != DC_OK)
+      throw std::invalid_argument(std::string(kPhysName) + " (loaded): " + demcontact::host::render(err, ip2_names()));
+    law = law_for(v, why);
     if (!law) throw std::invalid_argument(std::string(kPhysName) + " (loaded): " + why);
     spring_exponent = demcontact_yade::spring_exponent(config.normal_model);
   }
@@ -552,10 +535,16 @@ class DemContactMat : public FrictMat {
 
   DEMCONTACT_YADE_CLASS_INDEX(FrictMat, kMatName)
 
-  // The core's rule for a requested restitution, in this attribute's name.
+  // The core's rule for a requested restitution (the range of its row),
+  // in this attribute's name.
   static void check_en(Real e, const char* where = "") {
+    static const std::string prefix = std::string(kMatName) + ".";
+    demcontact::host::Names n = ip2_names();
+    n.dialect.prefix = prefix.c_str();
+    dc_values scratch;
+    dc_values_clear(&scratch);
     std::string why;
-    if (!demcontact::host::check_restitution(e, (std::string(kMatName) + ".en").c_str(), why))
+    if (!demcontact::host::set_number(scratch, DC_PARAMETER_RESTITUTION, e, n, why))
       throw std::invalid_argument(why + where);
   }
   void pySetAttr(const std::string& key, const py::object& v) override {
@@ -594,10 +583,9 @@ class DemContactMat : public FrictMat {
 // What one pair of materials gives: its law and friction, or why not.
 struct PairLaw {
   const dc_law* law = nullptr;  // shared, owned by law_for(); NULL: refused (`error`)
-  dc_law_config config;
+  dc_law_config config;        // the law's (what a DemContactPhys stores)
   Real mu = 0;
   Real max_impact_speed = 0;  // the time-step check's (maxImpactSpeed of the pair)
-  dc_values extra;            // the pair's values of the rows no dc_law_config carries
   std::string error;
 };
 
@@ -694,19 +682,6 @@ const std::vector<Row>& ip2_rows() {
   }();
   return rows;
 }
-// The parameters a dc_law_config carries (the Ip2 composes them with YADE's
-// rules: tc and et imply the linear models, 0 = not given, ...); every
-// other row is given to the law as it is (law_for's `extra`).
-bool in_config(dc_parameter p) {
-  static const dc_parameter carried[] = {
-      DC_PARAMETER_NORMAL_MODEL,          DC_PARAMETER_SEPARATION,          DC_PARAMETER_TANGENTIAL_MODEL,
-      DC_PARAMETER_INTEGRATION,           DC_PARAMETER_RESTITUTION,         DC_PARAMETER_NORMAL_STIFFNESS,
-      DC_PARAMETER_CONTACT_TIME,          DC_PARAMETER_REFERENCE_SPEED,     DC_PARAMETER_TANGENTIAL_STIFFNESS,
-      DC_PARAMETER_TANGENTIAL_DAMPING_RATIO, DC_PARAMETER_TANGENTIAL_RESTITUTION, DC_PARAMETER_MAX_IMPACT_SPEED};
-  for (dc_parameter c : carried)
-    if (c == p) return true;
-  return false;
-}
 // The row of attribute `key` (NULL: not a table attribute).
 const Row* ip2_row(const std::string& key) {
   for (const Row& r : ip2_rows())
@@ -779,6 +754,8 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
   } prm;
   // The law of the attributes alone (every number as given, a MatchMaker's
   // values checked one by one): validates the attributes when they are set.
+  // Its values (the pairs' names) and configuration.
+  dc_values values;
   dc_law_config config;
   const dc_law* law = nullptr;
   // The law and friction of each pair of materials (go).
@@ -794,7 +771,10 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
   // cover it): warned once, as LIGGGHTS's shim.
   std::atomic<bool> warned_impact{false};
 
-  Ip2_FrictMat_FrictMat_DemContactPhys() { dc_law_config_default(&config); }
+  Ip2_FrictMat_FrictMat_DemContactPhys() {
+    dc_values_clear(&values);
+    dc_law_config_default(&config);
+  }
   ~Ip2_FrictMat_FrictMat_DemContactPhys() override {}
 
   std::string getClassName() const override { return kIp2Name; }
@@ -803,12 +783,13 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
   std::string get2DFunctorType1() const override { return "FrictMat"; }
   std::string get2DFunctorType2() const override { return "FrictMat"; }
 
-  // Translates the names to a dc_law_config and builds (calibrates) the law;
-  // throws std::invalid_argument (Python ValueError) naming the parameter.
+  // The attributes as parameter values, and their law (made and calibrated
+  // by the core); throws std::invalid_argument (Python ValueError) naming
+  // the attribute.
   void callPostLoad() override;
-  // The config of a pair of materials (its law's), with the friction; throws
-  // std::invalid_argument naming the attribute or material at fault.
-  dc_law_config pair_config(const FrictMat* f1, const FrictMat* f2, Real& mu) const;
+  // The values of a pair of materials (its law's), with the friction;
+  // throws std::invalid_argument naming the attribute or material at fault.
+  dc_values pair_values(const FrictMat* f1, const FrictMat* f2, Real& mu) const;
   PairLaw resolve(const FrictMat* f1, const FrictMat* f2) const;
 
   void go(const boost::shared_ptr<Material>& m1, const boost::shared_ptr<Material>& m2,
@@ -1033,8 +1014,13 @@ bool check_pair_value(const std::string& key, Real v, std::string& why) {
   namespace h = demcontact::host;
   const std::string name = std::string(kIp2Name) + "." + key;
   if (key == "frictAngle") {
-    dc_pair pair;
-    if (h::material_pair(1.0, 0.3, 1.0, 0.3, std::tan(v), pair, why)) return true;
+    // the friction coefficient's row (the core's name: YADE gives the
+    // friction as an angle)
+    h::Names n = ip2_names();
+    n.dialect.prefix = "";
+    dc_values scratch;
+    dc_values_clear(&scratch);
+    if (h::set_number(scratch, DC_PARAMETER_FRICTION, std::tan(v), n, why)) return true;
     why = name + " = " + h::number(v) + " (friction tan(" + h::number(v) + ")): " + why;
     return false;
   }
@@ -1070,27 +1056,39 @@ Real own_or_nan(bool has, Real v) { return has && std::isfinite(v) ? v : std::nu
 Real number_of(const PairValue& v, Real placeholder, Real unset) {
   return v.kind == PairValue::NUMBER ? v.number : v.kind == PairValue::MATCH ? placeholder : unset;
 }
+
+// `x` as the value of `p` in `v`, unchecked: the core checks every value
+// when it makes the law (dc_law_from_values), and its message then names
+// the composition.
+void give(dc_values& v, dc_parameter p, Real x) {
+  v.value[p] = x;
+  v.given |= uint64_t(1) << p;
+}
+bool has(const dc_values& v, dc_parameter p) { return (v.given >> p) & 1u; }
+// The parameters that choose the composition: always given to the law (the
+// attribute's name, else the table's default), so that the Ip2's law and a
+// loaded DemContactPhys's (dc_values_of_config) have the same values.
+bool composition_name(dc_parameter p) {
+  return p == DC_PARAMETER_NORMAL_MODEL || p == DC_PARAMETER_SEPARATION || p == DC_PARAMETER_TANGENTIAL_MODEL ||
+         p == DC_PARAMETER_INTEGRATION;
+}
+// A value a MatchMaker can give without the materials, for the law of the
+// attributes alone (each is checked by check_match): its first match, its
+// val for algo 'val', else the row's default, else 1 (the unit value every
+// other number row allows). Returns false where it gives none (algo
+// 'zero' of a row whose 0 means "not given").
+bool match_stand_in(const Row& r, const boost::shared_ptr<MatchMaker>& m, Real& x) {
+  const MatchContent c = match_content(m);
+  if (!c.matches.empty()) x = c.matches[0][2];
+  else if (c.algo == "val") x = c.val;
+  else if (c.algo == "zero") x = 0.0;
+  else x = r.info.has_default ? r.info.default_value : 1.0;
+  return !(x == 0.0 && r.zero_unset());
+}
 }  // namespace
 
 void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
-  dc_law_config c;
-  dc_law_config_default(&c);
   const demcontact::host::Names& n = ip2_names();
-  dc_error err;
-  // the names (each checked by the core when set or loaded)
-  auto name = [&](dc_status status) {
-    if (status != DC_OK) throw std::invalid_argument(demcontact::host::render(err, n));
-  };
-  const std::string law_name = prm.name(DC_PARAMETER_NORMAL_MODEL);
-  const std::string tangential_name = prm.name(DC_PARAMETER_TANGENTIAL_MODEL);
-  name(dc_normal_model_from_name(law_name.c_str(), &c.normal_model, &err));
-  name(dc_separation_from_name(prm.name(DC_PARAMETER_SEPARATION).c_str(), &c.separation, &err));
-  {
-    dc_integration mode = DC_INTEGRATION_POINT;
-    name(dc_integration_from_name(prm.name(DC_PARAMETER_INTEGRATION).c_str(), &mode, &err));
-    c.integration = mode;
-  }
-  name(dc_tangential_model_from_name(tangential_name.c_str(), &c.tangential_model, &err));
   // each number with the core's rule (also where the law does not read
   // it), a MatchMaker value by value
   for (const Row& r : ip2_rows()) {
@@ -1107,71 +1105,67 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
       throw std::invalid_argument(why);
     if (prm.frictAngle.kind == PairValue::MATCH) check_match("frictAngle", prm.frictAngle.match);
   }
+  // The law of the attributes alone: their values (a MatchMaker's place
+  // taken by a value it can give); maxImpactSpeed is the time-step check's,
+  // per pair of materials (resolve), not the law's.
+  dc_values v;
+  dc_values_clear(&v);
+  for (const Row& r : ip2_rows()) {
+    if (r.p == DC_PARAMETER_MAX_IMPACT_SPEED) continue;
+    if (r.name()) {
+      if (!composition_name(r.p) && !prm.in_values(r.p)) continue;
+      std::string why;
+      if (!demcontact::host::set_text(v, r.p, prm.name(r.p).c_str(), n, why)) throw std::invalid_argument(why);
+      continue;
+    }
+    const PairValue x = prm.value(r.p);
+    Real number = x.number;
+    if (x.kind == PairValue::UNSET || (x.kind == PairValue::MATCH && !match_stand_in(r, x.match, number))) continue;
+    give(v, r.p, number);
+  }
+  // YADE's rules of ViscElMat's tc and et: a contact time makes the law
+  // linear, a tangential restitution (with it) the tangential spring
   const bool law_given = prm.in_values(DC_PARAMETER_NORMAL_MODEL);
   const bool tangential_given = prm.in_values(DC_PARAMETER_TANGENTIAL_MODEL);
-  const PairValue kn = prm.value(DC_PARAMETER_NORMAL_STIFFNESS), ks = prm.value(DC_PARAMETER_TANGENTIAL_STIFFNESS);
-  const PairValue tc = prm.value(DC_PARAMETER_CONTACT_TIME), et = prm.value(DC_PARAMETER_TANGENTIAL_RESTITUTION);
-  // The law of the numbers (a MatchMaker's place taken by a value it was
-  // checked with: 1 for en, tc, et; kn 1 for a linear law without tc).
-  c.damping_kind = DC_DAMPING_RESTITUTION;
-  c.damping_value = number_of(prm.value(DC_PARAMETER_RESTITUTION), 1.0, 1.0);
-  c.reference_speed = number_of(prm.value(DC_PARAMETER_REFERENCE_SPEED), 1.0, 0.0);
-  c.tangential_stiffness = number_of(ks, 1.0, 0.0);
-  c.tangential_damping_ratio = number_of(prm.value(DC_PARAMETER_TANGENTIAL_DAMPING_RATIO), 0.0, 0.0);
-  if (tc.given()) {
-    if (law_given && c.normal_model != DC_NORMAL_LINEAR)
+  const bool tc = has(v, DC_PARAMETER_CONTACT_TIME), et = has(v, DC_PARAMETER_TANGENTIAL_RESTITUTION);
+  dc_error err;
+  if (tc) {
+    if (law_given && v.value[DC_PARAMETER_NORMAL_MODEL] != DC_NORMAL_LINEAR)
       throw std::invalid_argument(std::string(n.contact_time) + " is the contact time of the linear law: it needs " +
-                                  n.normal_model + " = 'linear', not '" + law_name + "'");
-    c.normal_model = DC_NORMAL_LINEAR;
-    c.contact_time = number_of(tc, 1.0, 0.0);
-    c.normal_stiffness = number_of(kn, 0.0, 0.0);
-  } else {
-    c.normal_stiffness = number_of(kn, 1.0, 0.0);
+                                  n.normal_model + " = 'linear', not '" + prm.name(DC_PARAMETER_NORMAL_MODEL) + "'");
+    dc_values_set(&v, DC_PARAMETER_NORMAL_MODEL, DC_NORMAL_LINEAR, &err);
   }
-  if (et.given()) {
-    if (tangential_given && c.tangential_model != DC_TANGENTIAL_LINEAR)
+  if (et) {
+    if (tangential_given && v.value[DC_PARAMETER_TANGENTIAL_MODEL] != DC_TANGENTIAL_LINEAR)
       throw std::invalid_argument(std::string(n.tangential_restitution) +
                                   " sets the linear tangential spring: it needs " + n.tangential_model +
-                                  " = 'linear', not '" + tangential_name + "'");
+                                  " = 'linear', not '" + prm.name(DC_PARAMETER_TANGENTIAL_MODEL) + "'");
     // with a contact time of the Ip2's; one that the materials give
-    // (ViscElMat tc) is the pairs' (pair_config), checked per pair
-    if (tc.given()) {
-      c.tangential_model = DC_TANGENTIAL_LINEAR;
-      c.tangential_restitution = number_of(et, 1.0, 0.0);
-      c.tangential_stiffness = number_of(ks, 0.0, 0.0);
-    }
+    // (ViscElMat tc) is the pairs' (pair_values), checked per pair
+    if (tc)
+      dc_values_set(&v, DC_PARAMETER_TANGENTIAL_MODEL, DC_TANGENTIAL_LINEAR, &err);
+    else
+      dc_values_unset(&v, DC_PARAMETER_TANGENTIAL_RESTITUTION);
   }
-  // the rows no dc_law_config carries (a MatchMaker by its first match, or
-  // left out if it has none)
-  dc_values extra;
-  dc_values_clear(&extra);
-  for (const Row& r : ip2_rows()) {
-    if (in_config(r.p) || !prm.given(r.p)) continue;
-    const PairValue v = prm.value(r.p);
-    if (v.kind == PairValue::MATCH) {
-      const MatchContent mc = match_content(v.match);
-      if (mc.matches.empty()) continue;
-      extra.value[r.p] = mc.matches[0][2];
-    } else {
-      extra.value[r.p] = r.name() ? prm.values.value[r.p] : v.number;
-    }
-    extra.given |= uint64_t(1) << r.p;
-  }
+  // an attribute waits for the model that reads it (they are set one by one)
+  demcontact::host::without_unused(v);
   std::string why;
-  const dc_law* made = law_for(c, why, &extra);
+  dc_law_config used;
+  const dc_law* made = law_for(v, why, &used);
   if (!made) throw std::invalid_argument(why);
   law = made;
-  config = c;
+  values = v;
+  config = used;
   pairs.clear();
 }
 
-// The config of a pair of materials: the attributes with the materials' own
+// The values of a pair of materials: the attributes with the materials' own
 // values (module header: a MatchMaker's match for the two ids, else its
 // algo on the materials' values; a number, where a material has no value of
 // its own), and YADE's rules for ViscElMat (tc, en, et: the mean of the two
 // materials', a contact time making the law linear).
-dc_law_config Ip2_FrictMat_FrictMat_DemContactPhys::pair_config(const FrictMat* f1, const FrictMat* f2,
-                                                                 Real& mu) const {
+dc_values Ip2_FrictMat_FrictMat_DemContactPhys::pair_values(const FrictMat* f1, const FrictMat* f2,
+                                                            Real& mu) const {
   const demcontact::host::Names& n = ip2_names();
   const Real nan = std::numeric_limits<Real>::quiet_NaN();
   const DemContactMat* d1 = dynamic_cast<const DemContactMat*>(f1);
@@ -1179,31 +1173,32 @@ dc_law_config Ip2_FrictMat_FrictMat_DemContactPhys::pair_config(const FrictMat* 
   const ViscElMat* v1 = dynamic_cast<const ViscElMat*>(f1);
   const ViscElMat* v2 = dynamic_cast<const ViscElMat*>(f2);
   const int i1 = f1->id, i2 = f2->id;
-  dc_law_config c;
-  dc_law_config_default(&c);
-  c.normal_model = config.normal_model;
-  c.separation = config.separation;
-  c.tangential_model = config.tangential_model;
-  c.integration = config.integration;
-  c.damping_kind = DC_DAMPING_RESTITUTION;
+  dc_values v;
+  dc_values_clear(&v);
+  // the names of the Ip2's law
+  for (const Row& r : ip2_rows())
+    if (r.name() && has(values, r.p)) give(v, r.p, values.value[r.p]);
   // en: a DemContactMat's or a ViscElMat's own, else the Ip2's
   const Real e1 = d1 ? d1->en : own_or_nan(v1, v1 ? v1->en : nan);
   const Real e2 = d2 ? d2->en : own_or_nan(v2, v2 ? v2->en : nan);
   const PairValue en = prm.value(DC_PARAMETER_RESTITUTION);
   const Real en_number = number_of(en, 1.0, 1.0);
-  c.damping_value = en.kind == PairValue::MATCH
-                        ? en.at(n.restitution, i1, i2, e1, e2)
-                        : demcontact::host::mixed_restitution(std::isnan(e1) ? en_number : e1,
-                                                              std::isnan(e2) ? en_number : e2);
-  // (not given: 0, as the config takes it)
-  c.normal_stiffness = prm.value(DC_PARAMETER_NORMAL_STIFFNESS).at(n.normal_stiffness, i1, i2, nan, nan);
-  c.tangential_stiffness = prm.value(DC_PARAMETER_TANGENTIAL_STIFFNESS).at(n.tangential_stiffness, i1, i2, nan, nan);
-  c.tangential_damping_ratio =
-      prm.value(DC_PARAMETER_TANGENTIAL_DAMPING_RATIO).at(n.tangential_damping_ratio, i1, i2, nan, nan);
-  c.reference_speed = prm.value(DC_PARAMETER_REFERENCE_SPEED).at(n.reference_speed, i1, i2, nan, nan);
+  give(v, DC_PARAMETER_RESTITUTION,
+       en.kind == PairValue::MATCH ? en.at(n.restitution, i1, i2, e1, e2)
+                                   : demcontact::host::mixed_restitution(std::isnan(e1) ? en_number : e1,
+                                                                         std::isnan(e2) ? en_number : e2));
+  // every other number row: the Ip2's value for this pair (0 = not given
+  // where the row says so); tc and et below
+  for (const Row& r : ip2_rows()) {
+    if (r.name() || !prm.given(r.p) || r.p == DC_PARAMETER_RESTITUTION || r.p == DC_PARAMETER_MAX_IMPACT_SPEED ||
+        r.p == DC_PARAMETER_CONTACT_TIME || r.p == DC_PARAMETER_TANGENTIAL_RESTITUTION)
+      continue;
+    const Real x = prm.value(r.p).at(r.attribute().c_str(), i1, i2, nan, nan);
+    if (!(x == 0.0 && r.zero_unset())) give(v, r.p, x);
+  }
   // tc, et: the Ip2's, else the two ViscElMat's mean (YADE's rule), else none
-  auto viscel = [&](const PairValue& v, const char* attr, const char* key, Real own1, Real own2) -> Real {
-    if (v.given()) return v.at(attr, i1, i2, own1, own2);
+  auto viscel = [&](const PairValue& pv, const char* attr, const char* key, Real own1, Real own2) -> Real {
+    if (pv.given()) return pv.at(attr, i1, i2, own1, own2);
     if (std::isnan(own1) && std::isnan(own2)) return 0.0;  // not given
     if (std::isnan(own1) || std::isnan(own2)) {
       std::ostringstream s;
@@ -1218,27 +1213,27 @@ dc_law_config Ip2_FrictMat_FrictMat_DemContactPhys::pair_config(const FrictMat* 
   const bool tangential_given = prm.in_values(DC_PARAMETER_TANGENTIAL_MODEL);
   const Real tc = viscel(prm.value(DC_PARAMETER_CONTACT_TIME), n.contact_time, "tc", own_or_nan(v1, v1 ? v1->tc : nan),
                          own_or_nan(v2, v2 ? v2->tc : nan));
-  const Real et = viscel(prm.value(DC_PARAMETER_TANGENTIAL_RESTITUTION), n.tangential_restitution, "et", own_or_nan(v1, v1 ? v1->et : nan),
-                         own_or_nan(v2, v2 ? v2->et : nan));
+  const Real et = viscel(prm.value(DC_PARAMETER_TANGENTIAL_RESTITUTION), n.tangential_restitution, "et",
+                         own_or_nan(v1, v1 ? v1->et : nan), own_or_nan(v2, v2 ? v2->et : nan));
   if (tc != 0.0) {
-    if (law_given && c.normal_model != DC_NORMAL_LINEAR) {
+    if (law_given && v.value[DC_PARAMETER_NORMAL_MODEL] != DC_NORMAL_LINEAR) {
       std::ostringstream s;
       s << "the contact time tc = " << tc << " is that of the linear law: it needs " << n.normal_model
         << " = 'linear', not '" << prm.name(DC_PARAMETER_NORMAL_MODEL) << "'";
       throw std::invalid_argument(s.str());
     }
-    c.normal_model = DC_NORMAL_LINEAR;
-    c.contact_time = tc;
+    give(v, DC_PARAMETER_NORMAL_MODEL, DC_NORMAL_LINEAR);
+    give(v, DC_PARAMETER_CONTACT_TIME, tc);
   }
   if (et != 0.0) {
-    if (tangential_given && c.tangential_model != DC_TANGENTIAL_LINEAR) {
+    if (tangential_given && v.value[DC_PARAMETER_TANGENTIAL_MODEL] != DC_TANGENTIAL_LINEAR) {
       std::ostringstream s;
       s << "the tangential restitution et = " << et << " sets the linear tangential spring: it needs "
         << n.tangential_model << " = 'linear', not '" << prm.name(DC_PARAMETER_TANGENTIAL_MODEL) << "'";
       throw std::invalid_argument(s.str());
     }
-    c.tangential_model = DC_TANGENTIAL_LINEAR;
-    c.tangential_restitution = et;
+    give(v, DC_PARAMETER_TANGENTIAL_MODEL, DC_TANGENTIAL_LINEAR);
+    give(v, DC_PARAMETER_TANGENTIAL_RESTITUTION, et);
   }
   // friction: YADE's tan(min angle), or tan of the Ip2's frictAngle
   mu = prm.frictAngle.given()
@@ -1246,7 +1241,7 @@ dc_law_config Ip2_FrictMat_FrictMat_DemContactPhys::pair_config(const FrictMat* 
                                         f2->frictionAngle))
            : demcontact::host::mixed_friction(f1->frictionAngle, f2->frictionAngle);
   // a given friction is never ignored (the rule of every host)
-  if (c.tangential_model == DC_TANGENTIAL_NONE && mu > 0.0) {
+  if (v.value[DC_PARAMETER_TANGENTIAL_MODEL] == DC_TANGENTIAL_NONE && mu > 0.0) {
     std::ostringstream s;
     s << n.tangential_model << " = 'none' makes the contacts frictionless, but the friction of this pair of "
       << "materials is tan(frictionAngle) = " << mu << ": set " << n.tangential_model
@@ -1254,29 +1249,23 @@ dc_law_config Ip2_FrictMat_FrictMat_DemContactPhys::pair_config(const FrictMat* 
       << kIp2Name << ".frictAngle = 0)";
     throw std::invalid_argument(s.str());
   }
-  return c;
+  // an attribute waits for the model that reads it
+  demcontact::host::without_unused(v);
+  return v;
 }
 
 PairLaw Ip2_FrictMat_FrictMat_DemContactPhys::resolve(const FrictMat* f1, const FrictMat* f2) const {
   PairLaw out;
   dc_law_config_default(&out.config);
   try {
-    out.config = pair_config(f1, f2, out.mu);
+    const dc_values v = pair_values(f1, f2, out.mu);
     const PairValue vmax = prm.value(DC_PARAMETER_MAX_IMPACT_SPEED);
     const Real nan = std::numeric_limits<Real>::quiet_NaN();
     out.max_impact_speed = vmax.given() ? vmax.at(ip2_names().max_impact_speed, f1->id, f2->id, nan, nan)
                                         : ip2_row(DC_PARAMETER_MAX_IMPACT_SPEED).info.default_value;
-    // the rows no dc_law_config carries, for this pair
-    dc_values_clear(&out.extra);
-    for (const Row& r : ip2_rows()) {
-      if (in_config(r.p) || !prm.given(r.p)) continue;
-      out.extra.value[r.p] = r.name() ? prm.values.value[r.p]
-                                      : prm.value(r.p).at(r.attribute().c_str(), f1->id, f2->id, nan, nan);
-      out.extra.given |= uint64_t(1) << r.p;
-    }
-    // the pair's law, one per distinct configuration (calibrated once,
+    // the pair's law, one per distinct set of values (calibrated once,
     // under law_for's lock)
-    if (!(out.law = law_for(out.config, out.error, &out.extra)) && out.error.empty()) out.error = "no law";
+    if (!(out.law = law_for(v, out.error, &out.config)) && out.error.empty()) out.error = "no law";
   } catch (const std::exception& e) {
     out.law = nullptr;
     out.error = e.what();
@@ -1597,7 +1586,8 @@ py::dict DemContactPhys::pyDict() const {
   const std::pair<Real, Real> parts = force_parts();
   d["Fn"] = parts.first;
   d["Fv"] = parts.second;
-  d["en"] = config.damping_value;
+  // (the elastic law's configuration has no damping: e = 1)
+  d["en"] = config.damping_kind == DC_DAMPING_NONE ? 1.0 : config.damping_value;
   d["tc"] = config.contact_time;
   d["et"] = config.tangential_restitution;
   d["effectiveMass"] = pair.effective_mass;
@@ -1704,7 +1694,7 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pySetAttr(const std::string& key, con
     }
     dc_error err;
     if (dc_values_set_name(&prm.values, r->p, text().c_str(), &err) != DC_OK)
-      throw std::invalid_argument(demcontact::host::rename_parameter(err.message, r->info.name, r->attribute()));
+      throw std::invalid_argument(demcontact::host::render(err, ip2_names()));
     return;
   }
   // a number (by the row's range), a MatchMaker (each value it can give
@@ -2281,23 +2271,19 @@ void check_material(const yade::FrictMat* fm) {
   if (const yade::ViscElMat* v = dynamic_cast<const yade::ViscElMat*>(fm)) {
     namespace h = demcontact::host;
     const struct {
-      const char* name;
+      dc_parameter p;
       Real value;
-    } own[] = {{"tc", v->tc}, {"en", v->en}, {"et", v->et}};
+    } own[] = {{DC_PARAMETER_CONTACT_TIME, v->tc}, {DC_PARAMETER_RESTITUTION, v->en},
+               {DC_PARAMETER_TANGENTIAL_RESTITUTION, v->et}};
+    // the material's attributes: its own prefix ("O.materials[0] (ViscElMat).")
+    const std::string prefix = where + ".";
+    h::Names n = ip2_names();
+    n.dialect.prefix = prefix.c_str();
+    dc_values scratch;
+    dc_values_clear(&scratch);
     for (const auto& o : own) {
-      if (std::isnan(o.value)) continue;
-      const std::string name = where + "." + o.name;
-      h::Names n = ip2_names();
-      n.contact_time = n.restitution = n.tangential_restitution = name.c_str();
-      // the material's attribute: its own prefix ("O.materials[0] (ViscElMat).")
-      const std::string prefix = where + ".";
-      n.dialect.prefix = prefix.c_str();
       std::string why;
-      const bool ok = std::string(o.name) == "en" ? h::check_restitution(o.value, name.c_str(), why)
-                      : std::string(o.name) == "tc"
-                          ? h::check_parameter(h::CONTACT_TIME, o.value, n, why)
-                          : h::check_parameter(h::TANGENTIAL_RESTITUTION, o.value, n, why);
-      if (!ok) throw std::invalid_argument(why);
+      if (!std::isnan(o.value) && !h::set_number(scratch, o.p, o.value, n, why)) throw std::invalid_argument(why);
     }
   }
 }

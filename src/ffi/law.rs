@@ -249,6 +249,19 @@ export! {
 }
 
 export! {
+    /// The parameter values a configuration gives (`LawConfig::values`: the
+    /// choices, the damping as the parameter of its kind, each number that
+    /// is not 0 and that the composition reads): for a host that keeps a
+    /// law's configuration (an archive) and builds the law again from values.
+    guarded fn dc_values_of_config(config: *const dc_law_config, values: *mut dc_values, err: *mut dc_error) [err] {
+        let out = non_null_mut(values, "values")?;
+        let cfg = non_null(config, "config")?.to_config()?;
+        *out = cfg.values();
+        Ok(())
+    }
+}
+
+export! {
     /// The configuration a law was composed from (after the parameter
     /// rules: the tangential model a friction switched on, the elastic form
     /// of e = 1), e.g. for a host to recognise a law it has already built.
