@@ -88,10 +88,12 @@ const char* const kPhysName = "DemContactPhys";
 const char* const kMatName = "DemContactMat";
 
 // ---- laws shared between the Ip2 and loaded interactions --------------------
-// A law is immutable and thread-safe; the calibration (dc_law_new) runs once
-// per distinct configuration. Loaded DemContactPhys objects find their law
-// here again by configuration. Only touched outside the contact loop (Ip2
-// attribute changes, postLoad), under the mutex.
+// A law is immutable and thread-safe; the calibration (dc_law_from_values)
+// runs once per distinct set of parameter values. Loaded DemContactPhys
+// objects find their law here again by the values of their stored
+// configuration (dc_values_of_config). Only touched outside the contact loop
+// (Ip2 attribute changes, a pair's first interaction, postLoad), under the
+// mutex (law_for).
 // The host layer's names of the Ip2's attributes, for every message.
 const demcontact::host::Names& ip2_names() {
   static const std::string p = std::string(kIp2Name) + ".";
