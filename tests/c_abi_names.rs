@@ -183,3 +183,74 @@ fn the_c_default_config_is_the_rust_default() {
         }
     }
 }
+
+/// `dc_values_of_config` gives back the values of a law's configuration
+/// (`dc_law_get_config`): the law made from them has the same
+/// configuration, for each normal model, a linear tangential spring, a
+/// contact time and an elastic law (whose configuration has no damping).
+#[test]
+fn the_values_of_a_laws_config_make_the_same_law() {
+    let cases: &[&[(dc_parameter, f64)]] = &[
+        &[
+            (DC_PARAMETER_NORMAL_MODEL, 0.0),
+            (DC_PARAMETER_NORMAL_STIFFNESS, 1e4),
+            (DC_PARAMETER_RESTITUTION, 0.7),
+        ],
+        &[
+            (DC_PARAMETER_NORMAL_MODEL, 1.0),
+            (DC_PARAMETER_RESTITUTION, 0.5),
+            (DC_PARAMETER_REFERENCE_SPEED, 2.0),
+        ],
+        &[
+            (DC_PARAMETER_NORMAL_MODEL, 2.0),
+            (DC_PARAMETER_RESTITUTION, 1.0),
+            (DC_PARAMETER_FRICTION, 0.4),
+        ],
+        &[
+            (DC_PARAMETER_NORMAL_MODEL, 2.0),
+            (DC_PARAMETER_RESTITUTION, 0.8),
+            (DC_PARAMETER_TANGENTIAL_MODEL, 1.0),
+            (DC_PARAMETER_TANGENTIAL_STIFFNESS, 5e3),
+            (DC_PARAMETER_TANGENTIAL_DAMPING_RATIO, 0.2),
+        ],
+        &[
+            (DC_PARAMETER_NORMAL_MODEL, 0.0),
+            (DC_PARAMETER_CONTACT_TIME, 1e-3),
+            (DC_PARAMETER_RESTITUTION, 0.6),
+            (DC_PARAMETER_TANGENTIAL_MODEL, 1.0),
+            (DC_PARAMETER_TANGENTIAL_RESTITUTION, 0.5),
+        ],
+    ];
+    let law_of = |v: &dc_values| {
+        let mut law = std::ptr::null_mut();
+        let mut err = error();
+        let st = unsafe { dc_law_from_values(v, &mut law, &mut err) };
+        assert_eq!(st, DC_OK, "{}", message(&err));
+        let mut c = dc_law_config::from(&LawConfig::default());
+        assert_eq!(unsafe { dc_law_get_config(law, &mut c, &mut err) }, DC_OK);
+        unsafe { dc_law_free(law) };
+        c
+    };
+    for case in cases {
+        let mut v = dc_values::new();
+        for &(p, x) in *case {
+            let mut err = error();
+            assert_eq!(
+                unsafe { dc_values_set(&mut v, p, x, &mut err) },
+                DC_OK,
+                "{}",
+                message(&err)
+            );
+        }
+        let config = law_of(&v);
+        let mut back = dc_values::new();
+        let mut err = error();
+        assert_eq!(
+            unsafe { dc_values_of_config(&config, &mut back, &mut err) },
+            DC_OK,
+            "{}",
+            message(&err)
+        );
+        assert_eq!(law_of(&back), config, "{case:?}");
+    }
+}
