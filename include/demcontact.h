@@ -417,6 +417,16 @@ static inline void dc_pair_set_bodies(dc_pair *pair, double radius_i, double mas
                          : isinf(mass_i) ? mass_j
                                          : mass_i * mass_j / (mass_i + mass_j);
 }
+/* The same for two movable spheres (every radius and mass finite and > 0):
+   R* = R_i R_j / (R_i + R_j), m* = m_i m_j / (m_i + m_j), the bits of
+   dc_pair_set_bodies for these arguments without its tests for walls and
+   immovable bodies (a per-contact call of a sphere-sphere pair pays for
+   none; an infinite argument gives NaN). */
+static inline void dc_pair_set_spheres(dc_pair *pair, double radius_i, double mass_i, double radius_j,
+                                       double mass_j) {
+  pair->effective_radius = radius_i * radius_j / (radius_i + radius_j);
+  pair->effective_mass = mass_i * mass_j / (mass_i + mass_j);
+}
 
 /* Effective pair constants of two spheres (E, nu, radius, mass each; mu).
    A wall is radius_j = INFINITY and mass_j = INFINITY. Refuses (naming the

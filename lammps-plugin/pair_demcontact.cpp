@@ -355,13 +355,20 @@ __attribute__((always_inline)) inline dc_status PairDemContact::evaluate(int i, 
     if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
     if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
   }
-  // a frozen atom is immovable (m* the other's mass; both frozen: i's)
-  if (mask[j] & freeze_group_bit) mj = INFINITY;
-  else if (mask[i] & freeze_group_bit) mi = INFINITY;
   const int ti = type[i], tj = type[j];
   const TypePair &tp = pairs_[index(MIN(ti, tj), MAX(ti, tj))];
   pair = tp.material;
-  dc_pair_set_bodies(&pair, radi, mi, radj, mj);
+  // two atoms: finite radii, and finite masses unless one is frozen (then
+  // immovable: m* the other's mass; both frozen: i's). The common case
+  // takes the setter without the tests for infinite values (one test of
+  // the masks instead of the formula's four).
+  if (__builtin_expect((mask[i] | mask[j]) & freeze_group_bit, 0)) {
+    if (mask[j] & freeze_group_bit) mj = INFINITY;
+    else mi = INFINITY;
+    dc_pair_set_bodies(&pair, radi, mi, radj, mj);
+  } else {
+    dc_pair_set_spheres(&pair, radi, mi, radj, mj);
+  }
   if (advance) return dc_law_evaluate(tp.law, &pair, &c, reinterpret_cast<dc_contact_state *>(state), &out, err);
   dc_contact_state copy;
   std::memcpy(&copy, state, sizeof(copy));

@@ -297,7 +297,8 @@ fn cpp_program_uses_the_wrapper_from_threads() {
 /// The header's inline `dc_pair_set_bodies` (what C and C++ hosts call per
 /// contact) and the core's `pair::effective_radius`/`effective_mass` give
 /// the same bits on a grid of radii and masses: walls (inf), concave walls
-/// (negative radius), subnormal and huge values.
+/// (negative radius), subnormal and huge values; `dc_pair_set_spheres`
+/// gives them too wherever no value is infinite.
 #[test]
 fn the_headers_pair_formula_is_the_cores_bit_for_bit() {
     let exe_dir = std::env::temp_dir().join(format!("demcontact-abi-bodies-{}", std::process::id()));
@@ -316,7 +317,7 @@ fn the_headers_pair_formula_is_the_cores_bit_for_bit() {
     let out = Command::new(&exe).output().unwrap();
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    let mut lines = 0;
+    let (mut lines, mut spheres) = (0, 0);
     for line in text.lines() {
         let x: Vec<f64> = line
             .split(' ')
@@ -340,7 +341,30 @@ fn the_headers_pair_formula_is_the_cores_bit_for_bit() {
             x[3],
             x[5]
         );
+        // two finite bodies: dc_pair_set_spheres gives the same bits
+        let finite = x[..4].iter().all(|v| !v.is_infinite());
+        assert_eq!(x.len(), if finite { 8 } else { 6 }, "line {line}");
+        if finite {
+            assert_eq!(
+                x[6].to_bits(),
+                r.to_bits(),
+                "spheres' R* of {} and {}: C {}",
+                x[0],
+                x[2],
+                x[6]
+            );
+            assert_eq!(
+                x[7].to_bits(),
+                m.to_bits(),
+                "spheres' m* of {} and {}: C {}",
+                x[1],
+                x[3],
+                x[7]
+            );
+            spheres += 1;
+        }
         lines += 1;
     }
     assert_eq!(lines, 17 * 17 - 1, "every grid point printed");
+    assert_eq!(spheres, 16 * 16, "every finite grid point printed by both setters");
 }

@@ -1,7 +1,8 @@
 /* Prints dc_pair_set_bodies (include/demcontact.h, inline) for a grid of
    radii and masses: each line the bits of radius_i mass_i radius_j mass_j
    and of the R* and m* it set, in hex, for tests/c_abi.rs to compare with
-   the core's formula (src/pair.rs) bit for bit. */
+   the core's formula (src/pair.rs) bit for bit; where no argument is
+   infinite, then the R* and m* of dc_pair_set_spheres. */
 #include <demcontact.h>
 #include <inttypes.h>
 #include <math.h>
@@ -25,8 +26,17 @@ int main(void) {
       memset(&p, 0, sizeof p);
       /* radius and mass from the same grid, crossed: (a, b) and (b, a) */
       dc_pair_set_bodies(&p, v[a], v[b], v[b], v[a]);
-      printf("%016" PRIx64 " %016" PRIx64 " %016" PRIx64 " %016" PRIx64 " %016" PRIx64 " %016" PRIx64 "\n",
+      printf("%016" PRIx64 " %016" PRIx64 " %016" PRIx64 " %016" PRIx64 " %016" PRIx64 " %016" PRIx64,
              bits(v[a]), bits(v[b]), bits(v[b]), bits(v[a]), bits(p.effective_radius), bits(p.effective_mass));
+      /* two finite bodies: also dc_pair_set_spheres (the setter without
+         the tests for infinite values) */
+      if (!isinf(v[a]) && !isinf(v[b])) {
+        dc_pair s;
+        memset(&s, 0, sizeof s);
+        dc_pair_set_spheres(&s, v[a], v[b], v[b], v[a]);
+        printf(" %016" PRIx64 " %016" PRIx64, bits(s.effective_radius), bits(s.effective_mass));
+      }
+      printf("\n");
     }
   return 0;
 }
