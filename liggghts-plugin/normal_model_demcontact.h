@@ -278,18 +278,23 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     const TypePair &tp = pairs_[sidata.itype * (ntypes_ + 1) + sidata.jtype];
 
     dc_pair pair;
-    // R* and m* by the core's formula (dc_pair_set_bodies, inline): a wall
-    // is flat to the sphere (radius inf, LIGGGHTS's own R* = R_i for every
-    // wall); m* is LIGGGHTS's own effective mass of the contact (with the
-    // masses of rigid bodies and the rule for frozen atoms,
-    // pair_gran_base.h; the sphere's mass for a wall), passed as body i's
-    // mass against an immovable body j, which keeps it as it is. The
-    // constant arguments fold the formula's tests for infinite values away
-    // (a wall contact computes nothing, as before).
-    if (sidata.is_wall)
+    // R* and m* by the core's formula (dc_pair_set_bodies and, for two
+    // spheres, dc_pair_set_spheres: inline): a wall is flat to the sphere
+    // (radius inf, LIGGGHTS's own R* = R_i for every wall), passed as
+    // constants that fold the formula's tests for infinite values away (a
+    // wall contact computes nothing, as before). Two spheres have finite
+    // radii: R* without those tests. m* is LIGGGHTS's own effective mass of
+    // the contact (with the masses of rigid bodies and the rule for frozen
+    // atoms, pair_gran_base.h; the sphere's mass for a wall): for a wall
+    // body i's mass against an immovable body j, which keeps it as it is;
+    // for two spheres it replaces the mix of their masses (whose division
+    // the compiler drops, its result unread).
+    if (sidata.is_wall) {
       dc_pair_set_bodies(&pair, sidata.radi, sidata.meff, INFINITY, INFINITY);
-    else
-      dc_pair_set_bodies(&pair, sidata.radi, sidata.meff, sidata.radj, INFINITY);
+    } else {
+      dc_pair_set_spheres(&pair, sidata.radi, sidata.mi, sidata.radj, sidata.mj);
+      pair.effective_mass = sidata.meff;
+    }
     pair.effective_young = tp.young;
     pair.effective_shear = tp.shear;
     pair.friction = tp.friction;
