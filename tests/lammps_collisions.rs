@@ -170,6 +170,49 @@ fn restitution_equals_the_cores_fixed_step_prediction() {
     );
 }
 
+/// A sphere against a frozen one (`fix freeze`): the frozen atom is
+/// immovable, so the pair's m* is the moving sphere's mass (R* that of the
+/// two radii, the pair setter's branch for a frozen atom); LAMMPS's e equals
+/// the core's fixed-step prediction for that pair to 1e-9, as for two free
+/// spheres. The prediction with the two-sphere m* misses by far more (up to
+/// 4.0e-3, measured: the test can fail).
+#[test]
+fn a_frozen_sphere_is_immovable() {
+    // the largest difference of LAMMPS's e from the two-sphere m*'s prediction
+    let mut apart: f64 = 0.0;
+    for (k, c) in cases().iter().filter(|c| c.law == NormalModel::Tsuji).enumerate() {
+        let m = collide_with(
+            Host::Launcher,
+            c,
+            &format!("frozen{k}"),
+            &[("style", style(c)), ("frozen", "1".into())],
+        );
+        let (dt, _) = steps(c, 0.0);
+        let gap = 0.37 * c.v * dt;
+        let frozen = Pair {
+            effective_mass: m.m1,
+            ..c.pair()
+        };
+        let (e_pred, _) = fixed_step(&c.law(), &frozen, c.v, gap, dt);
+        let rel = (m.e - e_pred).abs() / e_pred;
+        assert!(
+            rel < 1e-9,
+            "{c:?}: LAMMPS e = {}, core fixed-step {e_pred} (rel {rel:e})",
+            m.e
+        );
+        let free = Pair {
+            effective_mass: m.m1 * m.m2 / (m.m1 + m.m2),
+            ..c.pair()
+        };
+        let (e_free, _) = fixed_step(&c.law(), &free, c.v, gap, dt);
+        apart = apart.max((m.e - e_free).abs() / e_free);
+    }
+    // the calibrated e does not depend on m*, the fixed-step error does
+    // (through the contact time): far above the 1e-9 checked
+    assert!(apart > 1e-6, "no case tells the two m* apart ({apart:e})");
+    eprintln!("frozen: the two-sphere m* would miss LAMMPS's e by up to {apart:e}");
+}
+
 /// One sphere against a wall of `fix wall/gran/demcontact`, head-on: the
 /// plane `xplane 0.0 NULL` (`cylinder` None; R* = r) or the inside of
 /// `zcylinder R` (R* = r R/(R − r), a concave Hertz contact). LAMMPS's e
