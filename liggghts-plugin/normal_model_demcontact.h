@@ -287,8 +287,8 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     // the contact (with the masses of rigid bodies and the rule for frozen
     // atoms, pair_gran_base.h; the sphere's mass for a wall): for a wall
     // body i's mass against an immovable body j, which keeps it as it is;
-    // for two spheres it replaces the mix of their masses (whose division
-    // the compiler drops, its result unread).
+    // for two spheres it replaces the mix of their masses, whose result is
+    // unread (callgrind counts 1 instruction per contact on that line).
     if (sidata.is_wall) {
       dc_pair_set_bodies(&pair, sidata.radi, sidata.meff, INFINITY, INFINITY);
     } else {
