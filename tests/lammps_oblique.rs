@@ -32,7 +32,7 @@ fn last_result(text: &str) -> HashMap<String, f64> {
     let line = text
         .lines()
         .filter(|l| l.starts_with("RESULT "))
-        .last()
+        .next_back()
         .unwrap_or_else(|| panic!("no RESULT line in:\n{text}"));
     let w: Vec<&str> = line.split_whitespace().skip(1).collect();
     w.chunks(2).map(|c| (c[0].to_string(), c[1].parse().unwrap())).collect()
