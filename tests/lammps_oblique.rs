@@ -31,8 +31,7 @@ use std::collections::HashMap;
 fn last_result(text: &str) -> HashMap<String, f64> {
     let line = text
         .lines()
-        .filter(|l| l.starts_with("RESULT "))
-        .next_back()
+        .rfind(|l| l.starts_with("RESULT "))
         .unwrap_or_else(|| panic!("no RESULT line in:\n{text}"));
     let w: Vec<&str> = line.split_whitespace().skip(1).collect();
     w.chunks(2).map(|c| (c[0].to_string(), c[1].parse().unwrap())).collect()

@@ -51,12 +51,7 @@ fn after<'a>(line: &'a str, key: &str) -> &'a str {
 /// The integration named in "(integration point)" or "(...integration='point')".
 fn integration_word(s: &str) -> String {
     let inner = &s[s.find('(').unwrap() + 1..s.find(')').unwrap()];
-    inner
-        .rsplit(|c: char| c == ' ' || c == '=')
-        .next()
-        .unwrap()
-        .trim_matches('\'')
-        .to_string()
+    inner.rsplit([' ', '=']).next().unwrap().trim_matches('\'').to_string()
 }
 
 /// Parses one report line (`time_step`: the host's name of its step,
