@@ -440,6 +440,33 @@ pub(crate) unsafe fn with_dialect<R>(d: &dc_dialect, f: impl FnOnce(&Dialect<'_>
     Ok(f(&dialect))
 }
 
+/// Text `line` makes in the dialect `d` about `subject` (NULL: none),
+/// NUL-terminated into `out[capacity]` (the renderers' common checks:
+/// `dc_error_render`, `dc_step_report_render`).
+pub(crate) unsafe fn render_into(
+    d: *const dc_dialect,
+    subject: *const c_char,
+    out: *mut c_char,
+    capacity: usize,
+    line: impl FnOnce(&Dialect<'_>, &str) -> String,
+) -> Result<(), Error> {
+    let d = non_null(d, "dialect")?;
+    if out.is_null() {
+        return Err(Error::NullPointer { parameter: "out" });
+    }
+    if capacity == 0 {
+        return Err(Error::invalid("capacity", 0.0, "[1, inf)"));
+    }
+    let subject = if subject.is_null() {
+        std::borrow::Cow::Borrowed("")
+    } else {
+        string_arg(subject, "subject")?
+    };
+    let text = with_dialect(d, |dialect| line(dialect, &subject))?;
+    copy_text(std::slice::from_raw_parts_mut(out, capacity), &text);
+    Ok(())
+}
+
 /// The message of `e` in the dialect `d`, about `subject` ("" for none).
 pub fn render(e: &dc_error, d: &Dialect<'_>, subject: &str) -> String {
     if let Some(error) = error_of(e) {
@@ -469,17 +496,7 @@ export! {
         status: *mut dc_error
     ) [status] {
         let e = non_null(err, "err")?;
-        let d = non_null(dialect, "dialect")?;
-        if out.is_null() {
-            return Err(Error::NullPointer { parameter: "out" });
-        }
-        if capacity == 0 {
-            return Err(Error::invalid("capacity", 0.0, "[1, inf)"));
-        }
-        let subject = if subject.is_null() { std::borrow::Cow::Borrowed("") } else { string_arg(subject, "subject")? };
-        let message = with_dialect(d, |dialect| render(e, dialect, &subject))?;
-        copy_text(std::slice::from_raw_parts_mut(out, capacity), &message);
-        Ok(())
+        render_into(dialect, subject, out, capacity, |d, s| render(e, d, s))
     }
 }
 

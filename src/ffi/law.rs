@@ -2,9 +2,9 @@
 //! built from, the opaque `dc_law`, its calibration, time step and
 //! properties.
 
-use super::args::{copy_text, non_null, non_null_mut, string_arg};
+use super::args::{non_null, non_null_mut};
 pub use super::contact::dc_law;
-use super::errors::{dc_dialect, dc_error, with_dialect};
+use super::errors::{dc_dialect, dc_error, render_into};
 use super::names::{dc_integration, dc_normal_model, dc_separation, dc_tangential_model};
 use super::names::{DC_TANGENTIAL_LINEAR, DC_TANGENTIAL_MINDLIN, DC_TANGENTIAL_NONE};
 use super::parameters::dc_values;
@@ -624,16 +624,6 @@ export! {
         err: *mut dc_error
     ) [err] {
         let r = non_null(report, "report")?;
-        let d = non_null(dialect, "dialect")?;
-        if out.is_null() {
-            return Err(Error::NullPointer { parameter: "out" });
-        }
-        if capacity == 0 {
-            return Err(Error::invalid("capacity", 0.0, "[1, inf)"));
-        }
-        let subject = if subject.is_null() { std::borrow::Cow::Borrowed("") } else { string_arg(subject, "subject")? };
-        let line = with_dialect(d, |dialect| step_report_line(r, dialect, &subject))?;
-        copy_text(std::slice::from_raw_parts_mut(out, capacity), &line);
-        Ok(())
+        render_into(dialect, subject, out, capacity, |d, s| step_report_line(r, d, s))
     }
 }
