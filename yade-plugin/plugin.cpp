@@ -1068,10 +1068,10 @@ void check_match(const std::string& key, const boost::shared_ptr<MatchMaker>& m)
 Real own_or_nan(bool has, Real v) { return has && std::isfinite(v) ? v : std::numeric_limits<Real>::quiet_NaN(); }
 
 // A number row's value where one number stands for it: the number given;
-// for a MatchMaker `placeholder` (a value it was checked with); not given:
+// for a MatchMaker `stand_in` (a value it was checked with); not given:
 // `unset`.
-Real number_of(const PairValue& v, Real placeholder, Real unset) {
-  return v.kind == PairValue::NUMBER ? v.number : v.kind == PairValue::MATCH ? placeholder : unset;
+Real number_of(const PairValue& v, Real stand_in, Real unset) {
+  return v.kind == PairValue::NUMBER ? v.number : v.kind == PairValue::MATCH ? stand_in : unset;
 }
 
 // `x` as the value of `p` in `v`, unchecked: the core checks every value
