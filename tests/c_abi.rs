@@ -294,6 +294,36 @@ fn cpp_program_uses_the_wrapper_from_threads() {
     assert!((num(&out, "threads_restitution") - 0.3).abs() < 2e-3);
 }
 
+/// Compiles tests/c/`name`.c against the header, runs it and reads its
+/// output: one line per grid point, each value the hex of its bits.
+fn bit_lines(name: &str) -> Vec<Vec<f64>> {
+    let exe_dir = std::env::temp_dir().join(format!("demcontact-abi-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&exe_dir).unwrap();
+    let exe = exe_dir.join(name);
+    let source = root().join(format!("tests/c/{name}.c"));
+    let status = Command::new("cc")
+        .args(["-O2", "-std=c99", "-Wall", "-Wextra", "-Werror"])
+        .arg(&source)
+        .arg(format!("-I{}", root().join("include").display()))
+        .arg("-lm")
+        .arg("-o")
+        .arg(&exe)
+        .status()
+        .expect("cc not found");
+    assert!(status.success(), "cc failed on {}", source.display());
+    let out = Command::new(&exe).output().unwrap();
+    assert!(out.status.success());
+    String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|line| {
+            line.split(' ')
+                .map(|h| f64::from_bits(u64::from_str_radix(h, 16).unwrap()))
+                .collect()
+        })
+        .collect()
+}
+
 /// The header's inline `dc_pair_set_bodies` (what C and C++ hosts call per
 /// contact) and the core's `pair::effective_radius`/`effective_mass` give
 /// the same bits on a grid of radii and masses: walls (inf), concave walls
@@ -301,28 +331,8 @@ fn cpp_program_uses_the_wrapper_from_threads() {
 /// gives them too wherever no value is infinite.
 #[test]
 fn the_headers_pair_formula_is_the_cores_bit_for_bit() {
-    let exe_dir = std::env::temp_dir().join(format!("demcontact-abi-bodies-{}", std::process::id()));
-    std::fs::create_dir_all(&exe_dir).unwrap();
-    let exe = exe_dir.join("pair_bodies");
-    let status = Command::new("cc")
-        .args(["-O2", "-std=c99", "-Wall", "-Wextra", "-Werror"])
-        .arg(root().join("tests/c/pair_bodies.c"))
-        .arg(format!("-I{}", root().join("include").display()))
-        .arg("-lm")
-        .arg("-o")
-        .arg(&exe)
-        .status()
-        .expect("cc not found");
-    assert!(status.success(), "cc failed on tests/c/pair_bodies.c");
-    let out = Command::new(&exe).output().unwrap();
-    assert!(out.status.success());
-    let text = String::from_utf8(out.stdout).unwrap();
     let (mut lines, mut spheres) = (0, 0);
-    for line in text.lines() {
-        let x: Vec<f64> = line
-            .split(' ')
-            .map(|h| f64::from_bits(u64::from_str_radix(h, 16).unwrap()))
-            .collect();
+    for x in bit_lines("pair_bodies") {
         let r = demcontact::pair::effective_radius(x[0], x[2]);
         let m = demcontact::pair::effective_mass(x[1], x[3]);
         assert_eq!(
@@ -343,7 +353,7 @@ fn the_headers_pair_formula_is_the_cores_bit_for_bit() {
         );
         // two finite bodies: dc_pair_set_spheres gives the same bits
         let finite = x[..4].iter().all(|v| !v.is_infinite());
-        assert_eq!(x.len(), if finite { 8 } else { 6 }, "line {line}");
+        assert_eq!(x.len(), if finite { 8 } else { 6 }, "line {x:?}");
         if finite {
             assert_eq!(
                 x[6].to_bits(),
@@ -375,28 +385,8 @@ fn the_headers_pair_formula_is_the_cores_bit_for_bit() {
 /// walls (inf), zero and subnormal overlaps, huge values.
 #[test]
 fn the_headers_lever_arm_is_the_cores_bit_for_bit() {
-    let exe_dir = std::env::temp_dir().join(format!("demcontact-abi-lever-{}", std::process::id()));
-    std::fs::create_dir_all(&exe_dir).unwrap();
-    let exe = exe_dir.join("lever_arm");
-    let status = Command::new("cc")
-        .args(["-O2", "-std=c99", "-Wall", "-Wextra", "-Werror"])
-        .arg(root().join("tests/c/lever_arm.c"))
-        .arg(format!("-I{}", root().join("include").display()))
-        .arg("-lm")
-        .arg("-o")
-        .arg(&exe)
-        .status()
-        .expect("cc not found");
-    assert!(status.success(), "cc failed on tests/c/lever_arm.c");
-    let out = Command::new(&exe).output().unwrap();
-    assert!(out.status.success());
-    let text = String::from_utf8(out.stdout).unwrap();
     let mut lines = 0;
-    for line in text.lines() {
-        let x: Vec<f64> = line
-            .split(' ')
-            .map(|h| f64::from_bits(u64::from_str_radix(h, 16).unwrap()))
-            .collect();
+    for x in bit_lines("lever_arm") {
         let lever = demcontact::pair::lever_arm(x[0], x[1]);
         assert_eq!(
             x[2].to_bits(),
