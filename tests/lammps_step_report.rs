@@ -20,9 +20,6 @@ use cases::{contact_time, Case, FRICTION, POISSON, YOUNG};
 use demcontact::{Integration, Law, NormalModel, Pair, Separation};
 use harness::{result, run, run_deck, scratch, text, Host};
 
-/// The speed LAMMPS's decks leave max_impact_speed at (the table's default).
-const MAX_IMPACT_SPEED: f64 = 10.0;
-
 /// dt of about 200 steps per contact at the case's speed.
 fn dt_of(c: &Case) -> f64 {
     contact_time(&c.pair(), c.law, c.v) / 200.0
@@ -97,7 +94,13 @@ fn the_pair_style_prints_the_cores_numbers_at_run() {
             effective_mass: r["m1"] * r["m2"] / (r["m1"] + r["m2"]),
             ..c.pair()
         };
-        let q = step_report::check(&p, &law_of(c, *integration), &pair, dt_of(c), MAX_IMPACT_SPEED);
+        let q = step_report::check(
+            &p,
+            &law_of(c, *integration),
+            &pair,
+            dt_of(c),
+            step_report::default_max_impact_speed(),
+        );
         eprintln!("{c:?} {integration:?}: {}\n  predicted {q:?}", lines[0]);
     }
 }
@@ -161,7 +164,7 @@ fn the_wall_fix_prints_the_cores_numbers_at_run() {
         ..c.wall_pair()
     };
     let p = step_report::parse(walls[0], "timestep", "max_impact_speed");
-    let q = step_report::check(&p, &c.law(), &pair, dt, MAX_IMPACT_SPEED);
+    let q = step_report::check(&p, &c.law(), &pair, dt, step_report::default_max_impact_speed());
     eprintln!("wall: {}\n  predicted {q:?}", walls[0]);
     // the deck gives pair_style and the wall fix the same law words: both
     // take step_report (an unknown keyword would stop the fix) and both

@@ -21,9 +21,6 @@ use cases::{contact_time, Case, FRICTION, POISSON, YOUNG};
 use demcontact::{Integration, Law, NormalModel, Pair, Separation};
 use harness::{deck, run, run_ok, scratch, text, vars, Host};
 
-/// The speed the decks leave max_impact_speed at (the table's default).
-const MAX_IMPACT_SPEED: f64 = 10.0;
-
 fn dt_of(c: &Case) -> f64 {
     contact_time(&c.pair(), c.law, c.v) / 200.0
 }
@@ -93,7 +90,7 @@ fn the_pair_style_prints_the_cores_numbers_at_run() {
             ..c.pair()
         };
         let law = Law::new(&c.law().config().with_integration(*integration)).unwrap();
-        let q = step_report::check(&p, &law, &pair, dt_of(c), MAX_IMPACT_SPEED);
+        let q = step_report::check(&p, &law, &pair, dt_of(c), step_report::default_max_impact_speed());
         eprintln!("{c:?} {integration:?}: {}\n  predicted {q:?}", lines[0]);
     }
 }
@@ -160,6 +157,6 @@ fn the_wall_prints_the_cores_numbers_at_run() {
         ..c.wall_pair()
     };
     let p = step_report::parse(walls[0], "timestep", "max_impact_speed");
-    let q = step_report::check(&p, &c.law(), &pair, dt, MAX_IMPACT_SPEED);
+    let q = step_report::check(&p, &c.law(), &pair, dt, step_report::default_max_impact_speed());
     eprintln!("wall: {}\n  predicted {q:?}", walls[0]);
 }

@@ -19,8 +19,6 @@ use common::{run_yade, scratch, script};
 use demcontact::{DampingSpec, Integration, Law, LawConfig, NormalModel, Pair, Separation, TangentialModel};
 use serde_json::json;
 
-/// YADE's default maxImpactSpeed (the table's).
-const MAX_IMPACT_SPEED: f64 = 10.0;
 const DT: f64 = 2e-6;
 
 /// Runs the cases; the stdout of each ("CASE k" to the next marker) and
@@ -118,7 +116,13 @@ fn the_ip2_prints_the_cores_numbers_once_per_pair_of_materials() {
         );
         let p = step_report::parse(lines[0], "O.dt", "Ip2_FrictMat_FrictMat_DemContactPhys.maxImpactSpeed");
         assert_eq!(p.integration, i.name(), "{}", lines[0]);
-        let q = step_report::check(&p, &law(*m, *s, *e, *i), &pair_of(r), DT, MAX_IMPACT_SPEED);
+        let q = step_report::check(
+            &p,
+            &law(*m, *s, *e, *i),
+            &pair_of(r),
+            DT,
+            step_report::default_max_impact_speed(),
+        );
         eprintln!("{m:?} {s:?} {i:?}: {}\n  predicted {q:?}", lines[0]);
     }
 }

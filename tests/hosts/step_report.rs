@@ -26,6 +26,12 @@ pub struct Printed {
     pub stable_dt: f64,
 }
 
+/// The speed a deck or script that leaves max_impact_speed unset checks
+/// at: the core's table default.
+pub fn default_max_impact_speed() -> f64 {
+    demcontact::parameter::default_value(demcontact::parameter::id::MAX_IMPACT_SPEED)
+}
+
 /// The lines of `text` that are time-step reports ("time step of ...").
 pub fn lines(text: &str) -> Vec<&str> {
     text.lines()
