@@ -245,6 +245,10 @@ EXAMPLES = [
         "_obs['below'] = sum(1 for b in _s if b.state.pos[2] < 0)\n_obs['kineticEnergy'] = " + KINETIC,
         checks=[Check('generated', 0.0, 0, 'particles generated (400 asked)'),
                 Check('meanZ', 0.0, 1.5e-3, 'mean height of the particles [m] (particle radius 0.25 mm)')],
+        # tc = 0.1 ms, en = et = 0.01 (the script's material): at e = 0.01 the
+        # force criterion's spring for the same t_c is 0.0295 of YADE's
+        # (docs/yade.md, "Contact counts against YADE's own laws")
+        stiffness=('viscel', 0.01),
         shortened='7000 steps (before the first turn at 13000), 400 particles (1500)',
     ),
     # The two below are the test suite's subset (tests/yade_examples.rs).
