@@ -67,23 +67,7 @@ fn collide_with(host: Host, c: &Case, tag: &str, with: &[(&'static str, String)]
     let gap = 0.37 * c.v * steps(c, 0.0).0;
     let (dt, steps) = steps(c, gap);
     let px = if host == Host::MpiLauncher { 2 } else { 1 };
-    let f = |x: f64| format!("{x:e}");
-    let mut vars: Vec<(&str, String)> = vec![
-        ("px", px.to_string()),
-        ("r1", f(c.r1)),
-        ("r2", f(c.r2)),
-        ("rho1", f(c.rho1)),
-        ("rho2", f(c.rho2)),
-        ("young", f(YOUNG)),
-        ("poisson", f(POISSON)),
-        ("e", f(c.e)),
-        ("mu", f(FRICTION)),
-        ("v", f(c.v)),
-        ("gap", f(gap)),
-        ("dt", f(dt)),
-        ("steps", steps.to_string()),
-        ("out", "pair".into()),
-    ];
+    let mut vars = c.two_spheres_vars(px, gap, dt, steps);
     vars.extend_from_slice(with);
     let out = run(host, &dir, &vars);
     let t = text(&dir, &out);

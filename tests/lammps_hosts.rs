@@ -72,23 +72,7 @@ fn launcher(name: &str) -> std::path::PathBuf {
 /// tests/<host>/two_spheres.in.
 fn deck_vars(c: &Case) -> Vec<(&'static str, String)> {
     let (dt, gap, steps) = setup(c);
-    let f = |x: f64| format!("{x:e}");
-    vec![
-        ("px", "1".into()),
-        ("r1", f(c.r1)),
-        ("r2", f(c.r2)),
-        ("rho1", f(c.rho1)),
-        ("rho2", f(c.rho2)),
-        ("young", f(YOUNG)),
-        ("poisson", f(POISSON)),
-        ("e", f(c.e)),
-        ("mu", f(FRICTION)),
-        ("v", f(c.v)),
-        ("gap", f(gap)),
-        ("dt", f(dt)),
-        ("steps", steps.to_string()),
-        ("out", "pair".into()),
-    ]
+    c.two_spheres_vars(1, gap, dt, steps)
 }
 
 fn from_result(r: &HashMap<String, f64>) -> Outcome {

@@ -32,24 +32,8 @@ fn law_of(c: &Case, integration: Integration) -> Law {
 /// two_spheres.in with `run 0` (init only) and `style`; LAMMPS's text.
 fn two_spheres(c: &Case, style: &str, tag: &str) -> (String, bool) {
     let dir = scratch(tag);
-    let f = |x: f64| format!("{x:e}");
-    let vars: Vec<(&str, String)> = vec![
-        ("style", style.to_string()),
-        ("px", "1".into()),
-        ("r1", f(c.r1)),
-        ("r2", f(c.r2)),
-        ("rho1", f(c.rho1)),
-        ("rho2", f(c.rho2)),
-        ("young", f(YOUNG)),
-        ("poisson", f(POISSON)),
-        ("e", f(c.e)),
-        ("mu", f(FRICTION)),
-        ("v", f(c.v)),
-        ("gap", f(0.001)),
-        ("dt", f(dt_of(c))),
-        ("steps", "0".into()),
-        ("out", "pair".into()),
-    ];
+    let mut vars = c.two_spheres_vars(1, 0.001, dt_of(c), 0);
+    vars.push(("style", style.to_string()));
     let out = run(Host::Launcher, &dir, &vars);
     let t = text(&dir, &out);
     let _ = std::fs::remove_dir_all(&dir);

@@ -73,23 +73,8 @@ fn collide(host: Host, c: &Case, gap: f64, dt: f64, tag: &str) -> Measured {
         Host::MpiLauncher(n) | Host::MpiPreload(n) => n,
         _ => 1,
     };
-    let mut v = vars(&[
-        ("px", px as f64),
-        ("r1", c.r1),
-        ("r2", c.r2),
-        ("rho1", c.rho1),
-        ("rho2", c.rho2),
-        ("young", YOUNG),
-        ("poisson", POISSON),
-        ("e", c.e),
-        ("mu", FRICTION),
-        ("v", c.v),
-        ("gap", gap),
-        ("dt", dt),
-        ("steps", steps(&pair0, c.law, c.v, gap, dt) as f64),
-    ]);
+    let mut v = c.two_spheres_vars(px as usize, gap, dt, steps(&pair0, c.law, c.v, gap, dt));
     v.push(("model", model_args(c)));
-    v.push(("out", "pair".into()));
     let (r, out) = run_ok(host, &dir, &deck("two_spheres.in"), &v);
     if px == 2 {
         // LIGGGHTS's end-of-run statistics: one sphere on each rank

@@ -34,23 +34,8 @@ fn model_args(c: &Case, integration: Integration, extra: &str) -> String {
 }
 
 fn two_spheres_vars(c: &Case, model: String) -> Vec<(&'static str, String)> {
-    let mut v = vars(&[
-        ("px", 1.0),
-        ("r1", c.r1),
-        ("r2", c.r2),
-        ("rho1", c.rho1),
-        ("rho2", c.rho2),
-        ("young", YOUNG),
-        ("poisson", POISSON),
-        ("e", c.e),
-        ("mu", FRICTION),
-        ("v", c.v),
-        ("gap", 0.001),
-        ("dt", dt_of(c)),
-        ("steps", 0.0),
-    ]);
+    let mut v = c.two_spheres_vars(1, 0.001, dt_of(c), 0);
     v.push(("model", model));
-    v.push(("out", "pair".into()));
     v
 }
 

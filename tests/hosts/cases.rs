@@ -95,6 +95,38 @@ impl Case {
         )
         .unwrap()
     }
+
+    /// The `-var` values of the two-sphere deck, whose variables LAMMPS's and
+    /// LIGGGHTS's tests/<host>/two_spheres.in share: the case's spheres and
+    /// material, `px` ranks along x, the initial gap [m], the step [s] and
+    /// the step count, and the output prefix `pair`. Whole numbers are
+    /// written as integers (the decks' `processors` and `run` take them),
+    /// the rest as Rust's shortest round-trip `{:e}`.
+    pub fn two_spheres_vars(&self, px: usize, gap: f64, dt: f64, steps: u64) -> Vec<(&'static str, String)> {
+        let f = |x: f64| {
+            if x.fract() == 0.0 && x.abs() < 1e15 {
+                format!("{}", x as i64)
+            } else {
+                format!("{x:e}")
+            }
+        };
+        vec![
+            ("px", px.to_string()),
+            ("r1", f(self.r1)),
+            ("r2", f(self.r2)),
+            ("rho1", f(self.rho1)),
+            ("rho2", f(self.rho2)),
+            ("young", f(YOUNG)),
+            ("poisson", f(POISSON)),
+            ("e", f(self.e)),
+            ("mu", f(FRICTION)),
+            ("v", f(self.v)),
+            ("gap", f(gap)),
+            ("dt", f(dt)),
+            ("steps", steps.to_string()),
+            ("out", "pair".into()),
+        ]
+    }
 }
 
 /// Elastic contact time at `v0` (linear: π sqrt(m*/k); Hertz: 3.21807 t0,
