@@ -3,7 +3,8 @@
 //! ([`fixed_step`]), both reporting an [`Outcome`]. Oblique impacts of a
 //! sphere on a wall with rotation, in the same host scheme: [`oblique`], with
 //! Maw, Barber & Fawcett's theory and the no-slip limits in [`mbf`], and the
-//! continuous oblique impact without the host scheme in [`oblique_reference`].
+//! continuous oblique impact without the host scheme in [`oblique_reference`];
+//! Chung & Ooi's benchmark Tests 1–8 on them in [`oblique_chung_ooi`].
 //!
 //! # Setting
 //! Two bodies approach head-on with normal relative speed v0 > 0 (for a
@@ -34,6 +35,7 @@ pub mod fixed_step;
 pub mod leapfrog;
 pub mod mbf;
 pub mod oblique;
+pub mod oblique_chung_ooi;
 pub mod oblique_reference;
 pub mod reference;
 pub mod rk4;

@@ -404,6 +404,72 @@ impl SpherePair {
     }
 }
 
+/// The sphere–wall impact a two-sphere impact is, and the way back
+/// ([`SpherePair::equivalent_wall`], [`SpherePair::from_equivalent_wall`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EquivalentWall {
+    /// The sphere of mass m*, radius R* on the plane z = 0.
+    pub oblique: Oblique,
+    /// Rows e1, e2, n: the pair's frame (n the normal at the touch) onto
+    /// the wall's (x, y, z).
+    pub frame: nalgebra::Matrix3<f64>,
+}
+
+impl SpherePair {
+    /// The sphere–wall impact with the same contact law and contact
+    /// velocity: mass m*, radius R*, the relative centre velocity V and the
+    /// spin ω_eq = (R_i ω_i + R_j ω_j)/R*, in the frame where the touch's
+    /// normal n is +z. With the lever arms R_i, R_j and the normal held at
+    /// its touch direction the two are the same motion: the contact velocity
+    /// V + (R_i ω_i + R_j ω_j) × (−n) is the wall's v + ω_eq × (−R* n), and
+    /// under a force F at the contact point d(R_i ω_i + R_j ω_j)/dt =
+    /// (R_i²/I_i + R_j²/I_j) (−n × F) = (5/2)(1/m_i + 1/m_j)(−n × F) =
+    /// (5/2)/m* (−n × F), the wall sphere's R* dω_eq/dt = R*²/I (−n × F) with
+    /// I = (2/5) m* R² (λ = 1 + m* R*²/I = 7/2 for any two solid spheres). What
+    /// the host scheme of [`solve_pair`] adds to it is the contact point's
+    /// arms R − δ/2 and the turn of the normal: O(δ/R) and O(|V_t| t_c/(R_i + R_j)).
+    pub fn equivalent_wall(&self) -> Result<EquivalentWall> {
+        let n = self.normal;
+        // e1 along the tangential contact velocity (any perpendicular if none)
+        let vc = self.relative_velocity - (self.spin_i * self.radius_i + self.spin_j * self.radius_j).cross(&n);
+        let vt = vc - n * vc.dot(&n);
+        let e1 = if vt.norm() > 1e-300 {
+            vt.normalize()
+        } else {
+            let a = if n.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+            (a - n * a.dot(&n)).normalize()
+        };
+        let e2 = n.cross(&e1);
+        let frame = nalgebra::Matrix3::from_rows(&[e1.transpose(), e2.transpose(), n.transpose()]);
+        let v = frame * self.relative_velocity;
+        let spin = frame * (self.spin_i * self.radius_i + self.spin_j * self.radius_j) / self.pair.effective_radius;
+        Ok(EquivalentWall {
+            oblique: Oblique::new(self.law, self.pair, -v.z, Vector3::new(v.x, v.y, 0.0), spin)?,
+            frame,
+        })
+    }
+
+    /// The pair's rebound from the equivalent wall's (`velocity`, `spin` in
+    /// the wall's frame): V' = Qᵀ v', and the spin change Δω_eq shared as the
+    /// angular impulse is, Δω_i = (m*/m_i)(R*/R_i) Δω_eq (so that
+    /// R_i Δω_i + R_j Δω_j = R* Δω_eq).
+    pub fn from_equivalent_wall(
+        &self,
+        wall: &EquivalentWall,
+        velocity: &Vector3<f64>,
+        spin: &Vector3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+        let back = wall.frame.transpose();
+        let dw = back * (spin - wall.oblique.spin);
+        let (m, r) = (self.pair.effective_mass, self.pair.effective_radius);
+        (
+            back * velocity,
+            self.spin_i + dw * (m / self.mass_i * r / self.radius_i),
+            self.spin_j + dw * (m / self.mass_j * r / self.radius_j),
+        )
+    }
+}
+
 /// The host scheme ([`SpherePair`]; module docs, "The host scheme") for two
 /// spheres, through [`Law::evaluate`] with a fresh state: the relative
 /// position d = x_i − x_j and velocity V, and both spins, stepped by the

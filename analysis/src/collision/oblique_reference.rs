@@ -46,7 +46,7 @@
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::oblique::Oblique;
+use super::oblique::{Oblique, SpherePair};
 use demcontact::error::{positive, Error, Result};
 use demcontact::law::{DampingSpec, Law, NormalModel};
 use demcontact::pair::Pair;
@@ -473,6 +473,39 @@ impl WallReference {
             contact_time: y[0],
             transitions,
             steps: total_steps,
+        })
+    }
+}
+
+/// Result of [`PairReference::solve`] (SI).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PairReferenceOutcome {
+    /// v_i − v_j after the contact.
+    pub relative_velocity: Vector3<f64>,
+    pub spin_i: Vector3<f64>,
+    pub spin_j: Vector3<f64>,
+    /// Duration of the contact \[s\].
+    pub contact_time: f64,
+}
+
+/// The continuous two-sphere impact with the lever arms R_i, R_j and the
+/// normal of the touch: [`WallReference`] of the equivalent wall impact
+/// ([`SpherePair::equivalent_wall`], where the identity is derived), mapped
+/// back.
+pub struct PairReference;
+
+impl PairReference {
+    /// Solves `s` (elastic Hertz, any tangential spring) with `steps` RK4
+    /// steps per phase.
+    pub fn solve(s: &SpherePair, steps: usize) -> Result<PairReferenceOutcome> {
+        let wall = s.equivalent_wall()?;
+        let r = WallReference::solve(&wall.oblique, steps)?;
+        let (relative_velocity, spin_i, spin_j) = s.from_equivalent_wall(&wall, &r.velocity, &r.spin);
+        Ok(PairReferenceOutcome {
+            relative_velocity,
+            spin_i,
+            spin_j,
+            contact_time: r.contact_time,
         })
     }
 }
