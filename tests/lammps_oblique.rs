@@ -14,6 +14,10 @@
 //! E* = E/(1 − ν²) and G* = G/(2 − ν) (`effective_modulus`,
 //! `effective_shear_modulus`; the fix's E and ν are otherwise both the
 //! wall's and the sphere's, docs/lammps.md, "Walls").
+//!
+//! And Chung & Ooi's Tests 1–8 (`collision::oblique_chung_ooi`), on the
+//! wall and between two spheres, against the core's prediction and the
+//! references (`lammps_runs_chung_and_ooi_tests_1_to_8`).
 #![cfg(demcontact_host = "lammps")]
 
 #[path = "lammps/harness.rs"]
@@ -22,6 +26,7 @@ mod harness;
 mod oblique;
 
 use demcontact::Pair;
+use demcontact_analysis::collision::oblique_chung_ooi::{self as suite, Case, Other, Rebound};
 use harness::{run_deck, scratch, text, Host};
 use nalgebra::Vector3;
 use oblique::{DENSITY, FRICTION, POISSON, RADIUS, TOLERANCE, YOUNG};
@@ -93,4 +98,118 @@ fn lammps_oblique_rebound_matches_the_cores_contact_point() {
         worst.0, worst.1
     );
     assert!(worst.0 < TOLERANCE && worst.1 < TOLERANCE, "{}", report.join("\n"));
+}
+
+/// The law's keywords of a case beyond law, separation and tangential: the
+/// time-step check's impact speed, and the speed a damped Hertz law's e is
+/// calibrated at.
+fn keywords(case: &Case) -> String {
+    let vn = case.normal_speed();
+    let mut k = format!("max_impact_speed {:e}", 1.5 * vn);
+    if case.restitution < 1.0 {
+        k += &format!(" reference_speed {vn:e}");
+    }
+    k
+}
+
+/// Chung & Ooi's Tests 1–8 (`collision::oblique_chung_ooi`): sphere–plane
+/// cases on `fix wall/gran/demcontact` (tests/lammps/chung_ooi_wall.in), two
+/// spheres with `pair_style demcontact` (tests/lammps/chung_ooi_pair.in), at
+/// t_c/100: the rebound equals the core's prediction to 1e-9 and meets the
+/// reference within the scheme's error (tests/hosts/oblique.rs).
+#[test]
+fn lammps_runs_chung_and_ooi_tests_1_to_8() {
+    let mut tally = oblique::SuiteTally::default();
+    for (k, case) in suite::cases().iter().enumerate() {
+        let dir = scratch(&format!("chung-ooi{k}"));
+        let (step, steps) = oblique::suite_step(case);
+        let (p1, p2) = oblique::suite_start(case, &step);
+        let f = |x: f64| format!("{x:e}");
+        let m = case.material;
+        let mut vars: Vec<(&str, String)> = vec![
+            ("rho", f(m.density)),
+            ("young", f(m.young)),
+            ("poisson", f(m.poisson)),
+            ("mu", f(case.friction)),
+            ("e", f(case.restitution)),
+            ("keywords", keywords(case)),
+            ("dt", f(step.dt)),
+            ("steps", steps.to_string()),
+        ];
+        let pair = case.pair().unwrap();
+        let (deck, wall) = match case.other {
+            Other::Plane => {
+                vars.extend([
+                    ("r", f(case.radius)),
+                    ("estar", f(pair.effective_young)),
+                    ("gstar", f(pair.effective_shear)),
+                    ("x1", f(p1.x)),
+                    ("z1", f(p1.z)),
+                    ("vx", f(case.velocity.x)),
+                    ("vz", f(case.velocity.z)),
+                    ("wy", f(case.spin.y)),
+                ]);
+                ("chung_ooi_wall.in", true)
+            }
+            Other::Sphere {
+                material,
+                radius,
+                velocity,
+                spin,
+            } => {
+                assert_eq!(material, m, "one atom type: one material");
+                vars.extend([
+                    ("r1", f(case.radius)),
+                    ("r2", f(radius)),
+                    ("x1", f(p1.x)),
+                    ("y1", f(p1.y)),
+                    ("x2", f(p2.x)),
+                    ("y2", f(p2.y)),
+                    ("vx1", f(case.velocity.x)),
+                    ("vy1", f(case.velocity.y)),
+                    ("wz1", f(case.spin.z)),
+                    ("vx2", f(velocity.x)),
+                    ("vy2", f(velocity.y)),
+                    ("wz2", f(spin.z)),
+                ]);
+                ("chung_ooi_pair.in", false)
+            }
+        };
+        let out = run_deck(Host::Launcher, &dir, deck, &vars);
+        let t = text(&dir, &out);
+        assert!(
+            out.status.success() && !t.contains("ERROR"),
+            "{} failed:\n{t}",
+            case.describe()
+        );
+        let r = last_result(&t);
+        let _ = std::fs::remove_dir_all(&dir);
+        let (rebound, host_pair) = if wall {
+            assert!((r["m"] / pair.effective_mass - 1.0).abs() < 1e-14);
+            (
+                Rebound {
+                    velocity: Vector3::new(r["vx"], 0.0, r["vz"]),
+                    spin_1: Vector3::new(0.0, r["wy"], 0.0),
+                    spin_2: Vector3::zeros(),
+                },
+                Pair {
+                    effective_mass: r["m"],
+                    ..pair
+                },
+            )
+        } else {
+            let s = case.sphere_pair().unwrap().unwrap();
+            assert!((r["m1"] / s.mass_i - 1.0).abs() < 1e-14 && (r["m2"] / s.mass_j - 1.0).abs() < 1e-14);
+            (
+                Rebound {
+                    velocity: Vector3::new(r["vx1"] - r["vx2"], r["vy1"] - r["vy2"], 0.0),
+                    spin_1: Vector3::new(0.0, 0.0, r["wz1"]),
+                    spin_2: Vector3::new(0.0, 0.0, r["wz2"]),
+                },
+                pair,
+            )
+        };
+        tally.add(case, oblique::suite_compare("LAMMPS", case, host_pair, &step, &rebound));
+    }
+    tally.check("LAMMPS");
 }

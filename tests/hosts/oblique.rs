@@ -174,3 +174,107 @@ pub fn compare(
     );
     (line, det, dw)
 }
+
+// Chung & Ooi's Tests 1–8 (`collision::oblique_chung_ooi`) in a host: the
+// host's rebound against the core's host-scheme prediction (TOLERANCE) and
+// against the reference (the scheme's error and the contact point's, as the
+// core's rows: `oblique_chung_ooi::rows`).
+
+use demcontact_analysis::collision::oblique_chung_ooi::{self as suite, Case, Other, Rebound};
+
+/// One run of a case: its step and the steps to run (the approach, about
+/// `suite::DEFAULT_DIVISIONS` in contact, and as many again).
+pub fn suite_step(case: &Case) -> (FixedStep, u64) {
+    let step = case.step(&case.pair().unwrap(), suite::DEFAULT_DIVISIONS);
+    let steps =
+        (step.initial_gap / (case.normal_speed() * step.dt)).ceil() as u64 + 2 * suite::DEFAULT_DIVISIONS as u64;
+    (step, steps)
+}
+
+/// Where the spheres start so that they touch at the origin after the gap
+/// (module docs of `oblique_chung_ooi`, "Geometry"): sphere 1 (and sphere 2,
+/// if any) centre positions.
+pub fn suite_start(case: &Case, step: &FixedStep) -> (Vector3<f64>, Vector3<f64>) {
+    let t = step.initial_gap / case.normal_speed();
+    match case.other {
+        Other::Plane => (
+            Vector3::new(0.0, 0.0, case.radius) - case.velocity * t,
+            Vector3::zeros(),
+        ),
+        Other::Sphere { radius, velocity, .. } => (
+            Vector3::new(-case.radius, 0.0, 0.0) - case.velocity * t,
+            Vector3::new(radius, 0.0, 0.0) - velocity * t,
+        ),
+    }
+}
+
+/// A host's rebound of `case` against the core: (the report's line, the
+/// worst difference from the core's prediction with the host's pair `pair`,
+/// the worst difference from the reference over its bound).
+pub fn suite_compare(host: &str, case: &Case, pair: Pair, step: &FixedStep, rebound: &Rebound) -> (String, f64, f64) {
+    let core = case.host_prediction(pair, step).unwrap();
+    let reference = case.reference().unwrap();
+    let scheme = case.scheme(step).unwrap();
+    let geometry = suite::geometry_bound(case, &pair, &scheme);
+    let h = step.dt / case.hertz(&pair).contact_time;
+    let (q, qc, qr) = (
+        case.quantities(rebound),
+        case.quantities(&core),
+        case.quantities(&reference),
+    );
+    let (mut worst_core, mut worst_reference) = (0.0f64, 0.0f64);
+    let mut line = format!("{host} {}:", case.describe());
+    for k in 0..q.len() {
+        let (dc, dr) = (suite::difference(&q[k], &qc[k]), suite::difference(&q[k], &qr[k]));
+        let bound = suite::scheme_bound(case, q[k].name, h) + geometry;
+        worst_core = worst_core.max(dc);
+        worst_reference = worst_reference.max(dr / bound);
+        line += &format!(
+            " {} {:.12} (core {dc:.1e}, reference {:.9} {dr:.1e} of {bound:.1e});",
+            q[k].name, q[k].value, qr[k].value
+        );
+    }
+    (line, worst_core, worst_reference)
+}
+
+/// Per test, the worst differences from the core and from the reference
+/// (relative, and over its bound) of a host's runs, printed as a table.
+#[derive(Debug, Default)]
+pub struct SuiteTally {
+    lines: Vec<String>,
+    core: [f64; 9],
+    reference: [f64; 9],
+}
+
+impl SuiteTally {
+    pub fn add(&mut self, case: &Case, (line, core, reference): (String, f64, f64)) {
+        let t = case.test as usize;
+        self.core[t] = self.core[t].max(core);
+        self.reference[t] = self.reference[t].max(reference);
+        self.lines.push(line);
+    }
+
+    /// Prints the runs and the table, and checks every run: within
+    /// TOLERANCE of the core, within its bound of the reference.
+    pub fn check(&self, host: &str) {
+        println!("{}", self.lines.join("\n"));
+        println!("{host}: test, worst relative difference from the core, worst difference from the reference / bound");
+        for t in 1..9 {
+            println!("{host} Test {t}: {:.1e} {:.2}", self.core[t], self.reference[t]);
+        }
+        for t in 1..9 {
+            assert!(
+                self.core[t] < TOLERANCE,
+                "{host} Test {t}: {:e} from the core\n{}",
+                self.core[t],
+                self.lines.join("\n")
+            );
+            assert!(
+                self.reference[t] <= 1.0,
+                "{host} Test {t}: {} of the bound\n{}",
+                self.reference[t],
+                self.lines.join("\n")
+            );
+        }
+    }
+}
