@@ -26,7 +26,7 @@ mod harness;
 mod oblique;
 
 use demcontact::Pair;
-use demcontact_analysis::collision::oblique_chung_ooi::{self as suite, Case, Other, Rebound};
+use demcontact_analysis::collision::oblique_chung_ooi::{self as suite, Other, Rebound};
 use harness::{run_deck, scratch, text, Host};
 use nalgebra::Vector3;
 use oblique::{DENSITY, FRICTION, POISSON, RADIUS, TOLERANCE, YOUNG};
@@ -100,18 +100,6 @@ fn lammps_oblique_rebound_matches_the_cores_contact_point() {
     assert!(worst.0 < TOLERANCE && worst.1 < TOLERANCE, "{}", report.join("\n"));
 }
 
-/// The law's keywords of a case beyond law, separation and tangential: the
-/// time-step check's impact speed, and the speed a damped Hertz law's e is
-/// calibrated at.
-fn keywords(case: &Case) -> String {
-    let vn = case.normal_speed();
-    let mut k = format!("max_impact_speed {:e}", 1.5 * vn);
-    if case.restitution < 1.0 {
-        k += &format!(" reference_speed {vn:e}");
-    }
-    k
-}
-
 /// Chung & Ooi's Tests 1–8 (`collision::oblique_chung_ooi`): sphere–plane
 /// cases on `fix wall/gran/demcontact` (tests/lammps/chung_ooi_wall.in), two
 /// spheres with `pair_style demcontact` (tests/lammps/chung_ooi_pair.in), at
@@ -132,7 +120,7 @@ fn lammps_runs_chung_and_ooi_tests_1_to_8() {
             ("poisson", f(m.poisson)),
             ("mu", f(case.friction)),
             ("e", f(case.restitution)),
-            ("keywords", keywords(case)),
+            ("keywords", oblique::suite_keywords(case)),
             ("dt", f(step.dt)),
             ("steps", steps.to_string()),
         ];

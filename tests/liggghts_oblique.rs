@@ -14,6 +14,10 @@
 //! The plane is rigid in LIGGGHTS's way: its atom type has E = 1e20 Pa
 //! (with `hard_particles yes`); the prediction takes the core's mix of the
 //! two types, which the shim uses.
+//!
+//! And Chung & Ooi's Tests 1–8 (`collision::oblique_chung_ooi`), on the
+//! plane and between two spheres, against the core's prediction and the
+//! references (`liggghts_runs_chung_and_ooi_tests_1_to_8`).
 #![cfg(demcontact_host = "liggghts")]
 
 #[path = "liggghts/harness.rs"]
@@ -21,7 +25,8 @@ mod harness;
 #[path = "hosts/oblique.rs"]
 mod oblique;
 
-use demcontact::Pair;
+use demcontact::{Body, Pair};
+use demcontact_analysis::collision::oblique_chung_ooi::{self as suite, Other, Rebound};
 use harness::{deck, root, run_ok, scratch, vars, Host};
 use nalgebra::Vector3;
 use oblique::{DENSITY, FRICTION, POISSON, RADIUS, TOLERANCE, WALL_YOUNG, YOUNG};
@@ -90,4 +95,99 @@ fn liggghts_oblique_rebound_matches_the_cores_contact_point() {
         worst.0, worst.1
     );
     assert!(worst.0 < TOLERANCE && worst.1 < TOLERANCE, "{}", report.join("\n"));
+}
+
+/// Chung & Ooi's Tests 1–8 (`collision::oblique_chung_ooi`): sphere–plane
+/// cases on a primitive `fix wall/gran` zplane of E = 1e20 Pa
+/// (tests/liggghts/chung_ooi_wall.in; the prediction takes the core's mix of
+/// the two types, as the shim does), two spheres with `pair_style gran model
+/// demcontact` (tests/liggghts/chung_ooi_pair.in), at t_c/100: the rebound
+/// equals the core's prediction to 1e-9 and meets the reference within the
+/// scheme's error (tests/hosts/oblique.rs).
+#[test]
+fn liggghts_runs_chung_and_ooi_tests_1_to_8() {
+    let mut tally = oblique::SuiteTally::default();
+    for (k, case) in suite::cases().iter().enumerate() {
+        let dir = scratch(&format!("chung-ooi{k}"));
+        let (step, steps) = oblique::suite_step(case);
+        let (p1, p2) = oblique::suite_start(case, &step);
+        let f = |x: f64| format!("{x:e}");
+        let m = case.material;
+        let mut v: Vec<(&str, String)> = vec![
+            ("rho", f(m.density)),
+            ("young", f(m.young)),
+            ("poisson", f(m.poisson)),
+            ("mu", f(case.friction)),
+            ("e", f(case.restitution)),
+            ("keywords", oblique::suite_keywords(case)),
+            ("dt", f(step.dt)),
+            ("steps", steps.to_string()),
+        ];
+        let wall = matches!(case.other, Other::Plane);
+        if let Other::Sphere {
+            material,
+            radius,
+            velocity,
+            spin,
+        } = case.other
+        {
+            assert_eq!(material, m, "one atom type: one material");
+            v.extend([
+                ("r1", f(case.radius)),
+                ("r2", f(radius)),
+                ("x1", f(p1.x)),
+                ("y1", f(p1.y)),
+                ("x2", f(p2.x)),
+                ("y2", f(p2.y)),
+                ("vx1", f(case.velocity.x)),
+                ("vy1", f(case.velocity.y)),
+                ("wz1", f(case.spin.z)),
+                ("vx2", f(velocity.x)),
+                ("vy2", f(velocity.y)),
+                ("wz2", f(spin.z)),
+            ]);
+        } else {
+            v.extend([
+                ("r", f(case.radius)),
+                ("wall_young", f(WALL_YOUNG)),
+                ("x1", f(p1.x)),
+                ("z1", f(p1.z)),
+                ("vx", f(case.velocity.x)),
+                ("vz", f(case.velocity.z)),
+                ("wy", f(case.spin.y)),
+            ]);
+        }
+        let name = if wall { "chung_ooi_wall.in" } else { "chung_ooi_pair.in" };
+        let (r, _) = run_ok(Host::Launcher, &dir, &deck(name), &v);
+        let _ = std::fs::remove_dir_all(&dir);
+        // LIGGGHTS prints 15 digits: the masses to 1e-15
+        let (rebound, pair) = if wall {
+            let core = Pair::from_bodies(&case.sphere(), &Body::wall(WALL_YOUNG, m.poisson), case.friction).unwrap();
+            assert!((r["m"] / core.effective_mass - 1.0).abs() < 1e-14);
+            (
+                Rebound {
+                    velocity: Vector3::new(r["vx"], 0.0, r["vz"]),
+                    spin_1: Vector3::new(0.0, r["wy"], 0.0),
+                    spin_2: Vector3::zeros(),
+                },
+                Pair {
+                    effective_mass: r["m"],
+                    ..core
+                },
+            )
+        } else {
+            let s = case.sphere_pair().unwrap().unwrap();
+            assert!((r["m1"] / s.mass_i - 1.0).abs() < 1e-14 && (r["m2"] / s.mass_j - 1.0).abs() < 1e-14);
+            (
+                Rebound {
+                    velocity: Vector3::new(r["vx1"] - r["vx2"], r["vy1"] - r["vy2"], 0.0),
+                    spin_1: Vector3::new(0.0, 0.0, r["wz1"]),
+                    spin_2: Vector3::new(0.0, 0.0, r["wz2"]),
+                },
+                s.pair,
+            )
+        };
+        tally.add(case, oblique::suite_compare("LIGGGHTS", case, pair, &step, &rebound));
+    }
+    tally.check("LIGGGHTS");
 }

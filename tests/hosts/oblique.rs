@@ -182,6 +182,18 @@ pub fn compare(
 
 use demcontact_analysis::collision::oblique_chung_ooi::{self as suite, Case, Other, Rebound};
 
+/// The law's keywords of a case beyond law, separation and tangential, as
+/// LAMMPS and LIGGGHTS name them: the time-step check's impact speed, and
+/// the speed a damped Hertz law's e is calibrated at.
+pub fn suite_keywords(case: &Case) -> String {
+    let vn = case.normal_speed();
+    let mut k = format!("max_impact_speed {:e}", 1.5 * vn);
+    if case.restitution < 1.0 {
+        k += &format!(" reference_speed {vn:e}");
+    }
+    k
+}
+
 /// One run of a case: its step and the steps to run (the approach, about
 /// `suite::DEFAULT_DIVISIONS` in contact, and as many again).
 pub fn suite_step(case: &Case) -> (FixedStep, u64) {
