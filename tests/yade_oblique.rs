@@ -16,6 +16,10 @@
 //! The plane is rigid in YADE's way, a FrictMat with E = 1e20 Pa (the
 //! prediction takes the pair YADE built, checked against the core's mix).
 //!
+//! And Chung & Ooi's Tests 1–8 (`collision::oblique_chung_ooi`), on a Wall
+//! and between two spheres, against the core's prediction and the
+//! references (`yade_runs_chung_and_ooi_tests_1_to_8`).
+//!
 //! Needs `cargo test -p demcontact-yade` (YADE 2023.02a installed).
 #![cfg(demcontact_host = "yade")]
 
@@ -24,7 +28,8 @@ mod common;
 #[path = "hosts/oblique.rs"]
 mod oblique;
 
-use demcontact::Pair;
+use demcontact::{Body, Pair};
+use demcontact_analysis::collision::oblique_chung_ooi::{self as suite, Other, Rebound};
 use nalgebra::Vector3;
 use oblique::{Impact, DENSITY, FRICTION, POISSON, RADIUS, SPEED, TOLERANCE, WALL_YOUNG, YOUNG};
 use serde_json::{json, Value};
@@ -114,4 +119,109 @@ fn yade_oblique_rebound_matches_the_cores_contact_point() {
         worst.0, worst.1
     );
     assert!(worst.0 < TOLERANCE && worst.1 < TOLERANCE, "{}", report.join("\n"));
+}
+
+/// Chung & Ooi's Tests 1–8 (`collision::oblique_chung_ooi`): sphere–plane
+/// cases on a Wall of E = 1e20 Pa (the prediction takes the pair YADE built),
+/// two spheres through Ig2_Sphere_Sphere_ScGeom (tests/yade/chung_ooi.py),
+/// at t_c/100: the rebound equals the core's prediction to 1e-9 and meets the
+/// reference within the scheme's error (tests/hosts/oblique.rs).
+#[test]
+fn yade_runs_chung_and_ooi_tests_1_to_8() {
+    let cases = suite::cases();
+    let v3 = |v: Vector3<f64>| json!([v.x, v.y, v.z]);
+    let mut input = Vec::new();
+    for case in &cases {
+        let (step, steps) = oblique::suite_step(case);
+        let (p1, p2) = oblique::suite_start(case, &step);
+        let m = case.material;
+        let vn = case.normal_speed();
+        let mut c = json!({
+            "kind": "wall", "young": m.young, "poisson": m.poisson, "density": m.density,
+            "frictionAngle": case.friction.atan(), "wallYoung": WALL_YOUNG,
+            "r1": case.radius, "pos1": v3(p1), "vel1": v3(case.velocity), "angVel1": v3(case.spin),
+            "dt": step.dt, "steps": steps, "en": case.restitution,
+            "referenceSpeed": if case.restitution < 1.0 { vn } else { 0.0 }, "maxImpactSpeed": 1.5 * vn,
+        });
+        if let Other::Sphere {
+            material,
+            radius,
+            velocity,
+            spin,
+        } = case.other
+        {
+            assert_eq!(material, m, "one material");
+            c["kind"] = json!("pair");
+            c["r2"] = json!(radius);
+            c["pos2"] = v3(p2);
+            c["vel2"] = v3(velocity);
+            c["angVel2"] = v3(spin);
+        }
+        input.push(c);
+    }
+    let dir = common::scratch("chung_ooi");
+    let results = common::run_cases(&dir, 1, "chung_ooi.py", &Value::Array(input));
+    let mut tally = oblique::SuiteTally::default();
+    for (case, r) in cases.iter().zip(results.as_array().unwrap()) {
+        assert_eq!(
+            r["nErrors"].as_i64(),
+            Some(0),
+            "{}: the law reported errors",
+            case.describe()
+        );
+        let yp = &r["pair"];
+        let pair = Pair {
+            effective_mass: f(yp, "effectiveMass"),
+            effective_radius: f(yp, "effectiveRadius"),
+            effective_young: f(yp, "effectiveYoung"),
+            effective_shear: f(yp, "effectiveShear"),
+            friction: f(yp, "friction"),
+        };
+        let (step, _) = oblique::suite_step(case);
+        let (vel, spin) = (&r["vel"], &r["angVel"]);
+        let rebound = match case.other {
+            Other::Plane => {
+                // the pair YADE built is the core's mix of the sphere and the plane
+                let core = Pair::from_bodies(
+                    &case.sphere(),
+                    &Body::wall(WALL_YOUNG, case.material.poisson),
+                    case.friction,
+                )
+                .unwrap();
+                for (name, y, k) in [
+                    ("m*", pair.effective_mass, core.effective_mass),
+                    ("R*", pair.effective_radius, core.effective_radius),
+                    ("E*", pair.effective_young, core.effective_young),
+                    ("G*", pair.effective_shear, core.effective_shear),
+                    ("mu", pair.friction, core.friction),
+                ] {
+                    assert!(
+                        (y - k).abs() <= 1e-14 * k,
+                        "{}: {name} {y} vs the core's {k}",
+                        case.describe()
+                    );
+                }
+                Rebound {
+                    velocity: vec3(&vel[0]),
+                    spin_1: vec3(&spin[0]),
+                    spin_2: Vector3::zeros(),
+                }
+            }
+            Other::Sphere { .. } => {
+                let core = case.pair().unwrap();
+                assert!(
+                    (pair.effective_mass / core.effective_mass - 1.0).abs() < 1e-14,
+                    "{}",
+                    case.describe()
+                );
+                Rebound {
+                    velocity: vec3(&vel[0]) - vec3(&vel[1]),
+                    spin_1: vec3(&spin[0]),
+                    spin_2: vec3(&spin[1]),
+                }
+            }
+        };
+        tally.add(case, oblique::suite_compare("YADE", case, pair, &step, &rebound));
+    }
+    tally.check("YADE");
 }
