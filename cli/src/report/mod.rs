@@ -18,6 +18,7 @@
 //! 8. restitution against impact speed for the models whose damping depends
 //!    on it (Hertz + dashpot, viscoelastic Hertz), both criteria.
 
+mod chung_ooi_section;
 pub mod doc;
 mod loaded_section;
 mod oblique_section;

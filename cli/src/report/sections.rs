@@ -54,6 +54,7 @@ pub fn work_units(res: &Resolution) -> u64 {
         + super::sections_tail::work_units(res)
         + super::loaded_section::work_units()
         + super::speed_section::work_units()
+        + super::chung_ooi_section::work_units()
 }
 
 /// Writes the whole report.
@@ -65,6 +66,7 @@ pub fn write_all(doc: &mut Doc, res: &Resolution, p: &Progress) -> R {
     super::sections_tail::write(doc, res, p)?;
     super::loaded_section::write(doc, res, p)?;
     super::speed_section::write(doc, res, p)?;
+    super::chung_ooi_section::write(doc, res, p)?;
     Ok(())
 }
 
