@@ -1,14 +1,14 @@
 //! Chung & Ooi (2011, Granular Matter 13:643) Tests 1–8 in the core
 //! (`collision::oblique_chung_ooi`: the paper's materials and impacts, Hertz
-//! + Mindlin, force separation): the host scheme at t_c/100 against the
-//! references, Hertz's closed forms (Tests 1, 2), the calibrated restitution
-//! (Test 3), the continuous oblique law (Tests 4–8) and rigid-body theory in
-//! gross sliding, each within the scheme's error at that dt, with the order
-//! that error has (the bounds: `oblique_chung_ooi::scheme_bound`,
-//! `geometry_bound`). Test 4's regimes and its sweep in angle are in
-//! tests/chung_ooi.rs, its order in dt in tests/tangential_order.rs; the
-//! hosts run the same cases (tests/lammps_oblique.rs, tests/liggghts_oblique.rs,
-//! tests/yade_oblique.rs).
+//! normal force and Mindlin spring, force separation): the host scheme at
+//! t_c/100 against the references (Hertz's closed forms in Tests 1 and 2,
+//! the calibrated restitution in Test 3, the continuous oblique law in Tests
+//! 4–8, rigid-body theory in gross sliding), each within the scheme's error
+//! at that dt and with that error's order (the bounds:
+//! `oblique_chung_ooi::scheme_bound`, `geometry_bound`). Test 4's regimes
+//! and its sweep in angle are in tests/chung_ooi.rs, its order in dt in
+//! tests/tangential_order.rs; the hosts run the same cases in
+//! tests/lammps_oblique.rs, tests/liggghts_oblique.rs and tests/yade_oblique.rs.
 
 use demcontact_analysis::collision::fixed_step::{self, FixedStep};
 use demcontact_analysis::collision::oblique::{self, Oblique};
