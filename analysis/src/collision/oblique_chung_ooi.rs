@@ -37,10 +37,10 @@
 //! [`oblique::solve_host`], [`oblique::solve_pair`]), by O(δ_m/R) in the spin;
 //! for two spheres also by the turn of the normal, O(|V_t| t_c/(R_1 + R_2)).
 
-use super::fixed_step::FixedStep;
+use super::leapfrog::{self, FixedStep};
 use super::oblique::{self, Oblique, SpherePair};
 use super::oblique_reference::{PairReference, WallReference};
-use super::{fixed_step, reference, Collision};
+use super::{reference, Collision};
 use demcontact::error::Result;
 use demcontact::law::{DampingSpec, Law, LawConfig, NormalModel, Separation, TangentialModel};
 use demcontact::pair::{Body, Pair};
@@ -668,7 +668,7 @@ pub fn rows(case: &Case, divisions: f64) -> Result<Vec<Row>> {
     }
     if case.test <= 2 {
         let hertz = case.hertz(&pair);
-        let out = fixed_step::solve(&Collision::new(case.law()?, pair, case.normal_speed())?, &step)?;
+        let out = leapfrog::solve_unadvised(&Collision::new(case.law()?, pair, case.normal_speed())?, &step)?;
         let sampled = std::f64::consts::PI.powi(2) / 8.0 * h * h + 0.1 * h * h;
         for (name, r, v, bound) in [
             ("t_c [s]", hertz.contact_time, out.contact_time, h),
