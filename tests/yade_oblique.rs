@@ -122,22 +122,30 @@ fn yade_oblique_rebound_matches_the_cores_contact_point() {
 }
 
 /// Chung & Ooi's Tests 1–8 (`collision::oblique_chung_ooi`): sphere–plane
-/// cases on a Wall of E = 1e20 Pa (the prediction takes the pair YADE built),
+/// cases on a Wall and on a Box of E = 1e20 Pa (the prediction takes the pair
+/// YADE built),
 /// two spheres through Ig2_Sphere_Sphere_ScGeom (tests/yade/chung_ooi.py),
 /// at t_c/100: the rebound equals the core's prediction to 1e-9 and meets the
 /// reference within the scheme's error (tests/hosts/oblique.rs).
 #[test]
 fn yade_runs_chung_and_ooi_tests_1_to_8() {
-    let cases = suite::cases();
+    // every plane case on a Wall and on a Box
+    let mut cases = Vec::new();
+    for case in suite::cases() {
+        match case.other {
+            Other::Plane => cases.extend([(case, "wall"), (case, "box")]),
+            Other::Sphere { .. } => cases.push((case, "pair")),
+        }
+    }
     let v3 = |v: Vector3<f64>| json!([v.x, v.y, v.z]);
     let mut input = Vec::new();
-    for case in &cases {
+    for (case, kind) in &cases {
         let (step, steps) = oblique::suite_step(case);
         let (p1, p2) = oblique::suite_start(case, &step);
         let m = case.material;
         let vn = case.normal_speed();
         let mut c = json!({
-            "kind": "wall", "young": m.young, "poisson": m.poisson, "density": m.density,
+            "kind": kind, "young": m.young, "poisson": m.poisson, "density": m.density,
             "frictionAngle": case.friction.atan(), "wallYoung": WALL_YOUNG,
             "r1": case.radius, "pos1": v3(p1), "vel1": v3(case.velocity), "angVel1": v3(case.spin),
             "dt": step.dt, "steps": steps, "en": case.restitution,
@@ -151,7 +159,6 @@ fn yade_runs_chung_and_ooi_tests_1_to_8() {
         } = case.other
         {
             assert_eq!(material, m, "one material");
-            c["kind"] = json!("pair");
             c["r2"] = json!(radius);
             c["pos2"] = v3(p2);
             c["vel2"] = v3(velocity);
@@ -162,7 +169,7 @@ fn yade_runs_chung_and_ooi_tests_1_to_8() {
     let dir = common::scratch("chung_ooi");
     let results = common::run_cases(&dir, 1, "chung_ooi.py", &Value::Array(input));
     let mut tally = oblique::SuiteTally::default();
-    for (case, r) in cases.iter().zip(results.as_array().unwrap()) {
+    for ((case, kind), r) in cases.iter().zip(results.as_array().unwrap()) {
         assert_eq!(
             r["nErrors"].as_i64(),
             Some(0),
@@ -221,7 +228,10 @@ fn yade_runs_chung_and_ooi_tests_1_to_8() {
                 }
             }
         };
-        tally.add(case, oblique::suite_compare("YADE", case, pair, &step, &rebound));
+        tally.add(
+            case,
+            oblique::suite_compare(&format!("YADE {kind}"), case, pair, &step, &rebound),
+        );
     }
     tally.check("YADE");
 }

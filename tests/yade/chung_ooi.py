@@ -6,6 +6,7 @@
 #
 # cases.json: a list of dicts, one impact each:
 #   kind      'wall' (a sphere on the Wall z = 0, Ig2_Wall_Sphere_ScGeom) |
+#             'box' (on the top face z = 0 of a Box, Ig2_Box_Sphere_ScGeom) |
 #             'pair' (two spheres, Ig2_Sphere_Sphere_ScGeom)
 #   young, poisson, density, frictionAngle   the spheres' FrictMat
 #   wallYoung  the plane's Young's modulus (same poisson and frictionAngle)
@@ -26,15 +27,19 @@ for c in cases:
     E, nu, fa = c['young'], c['poisson'], c['frictionAngle']
     mat = O.materials.append(FrictMat(young=E, poisson=nu, frictionAngle=fa, density=c['density']))
     ids = []
-    if c['kind'] == 'wall':
+    if c['kind'] in ('wall', 'box'):
         plane = O.materials.append(FrictMat(young=c['wallYoung'], poisson=nu, frictionAngle=fa, density=c['density']))
-        other = O.bodies.append(utils.wall((0, 0, 0), axis=2, material=plane))
+        if c['kind'] == 'wall':
+            other = O.bodies.append(utils.wall((0, 0, 0), axis=2, material=plane))
+        else:
+            L = 20 * c['r1']
+            other = O.bodies.append(utils.box((0, 0, -L), (L, L, L), fixed=True, material=plane))
         ids.append(O.bodies.append(utils.sphere(c['pos1'], c['r1'], material=mat)))
     else:
         ids.append(O.bodies.append(utils.sphere(c['pos1'], c['r1'], material=mat)))
         other = O.bodies.append(utils.sphere(c['pos2'], c['r2'], material=mat))
         ids.append(other)
-    a, b = (other, ids[0]) if c['kind'] == 'wall' else (ids[0], ids[1])
+    a, b = (ids[0], ids[1]) if c['kind'] == 'pair' else (other, ids[0])
     for k, i in enumerate(ids):
         O.bodies[i].state.vel = c['vel%d' % (k + 1)]
         O.bodies[i].state.angVel = c['angVel%d' % (k + 1)]
@@ -43,8 +48,8 @@ for c in cases:
         kw['referenceSpeed'] = c['referenceSpeed']
     O.engines = [
         ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
-        InteractionLoop([Ig2_Wall_Sphere_ScGeom(), Ig2_Sphere_Sphere_ScGeom()],
+        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb(), Bo1_Box_Aabb()]),
+        InteractionLoop([Ig2_Wall_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom(), Ig2_Sphere_Sphere_ScGeom()],
                         [Ip2_FrictMat_FrictMat_DemContactPhys(**kw)], [Law2_ScGeom_DemContactPhys_DemContact()]),
         NewtonIntegrator(gravity=(0, 0, 0), damping=0.0),
     ]
