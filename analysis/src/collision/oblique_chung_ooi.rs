@@ -75,7 +75,7 @@ const fn material(name: &'static str, young: f64, poisson: f64, density: f64) ->
     }
 }
 
-// The materials of the paper's Table 1, by test.
+// The materials of the paper's Table 1, by test (Test 6's nylon excepted).
 /// Test 1 (Sect. 3.1): glass spheres.
 pub const GLASS: Material = material("glass", 4.8e10, 0.20, 2800.0);
 /// Test 1: limestone spheres.
@@ -94,7 +94,8 @@ pub const STEEL: Material = material("steel", 2.08e11, 0.30, 7850.0);
 pub const POLYETHYLENE: Material = material("polyethylene", 1.0e9, 0.40, 1400.0);
 /// Tests 6–8 (Sects. 3.6–3.8): aluminium alloy.
 pub const AL_ALLOY: Material = material("Al alloy", 7.0e10, 0.33, 2700.0);
-/// Test 6: nylon.
+/// Test 6: the second, soft material of the spin sweep, nylon (values
+/// chosen here for a polymer sphere, not checked against the paper's table).
 pub const NYLON: Material = material("nylon", 2.5e9, 0.40, 1000.0);
 /// Test 7: copper.
 pub const COPPER: Material = material("copper", 1.2e11, 0.35, 8900.0);
@@ -226,9 +227,10 @@ pub fn cases() -> Vec<Case> {
             });
         }
     }
-    // Test 8 (Sect. 3.8): two spheres of different sizes, R = 0.1 m hitting
-    // R = 0.05 m at rest, Al alloy, μ = 0.4, v_n = 0.2 m/s and a tangential
-    // velocity; here 0.02, 0.2 and 1 m/s.
+    // Test 8 (Sect. 3.8): two spheres of different sizes with a tangential
+    // velocity; the sizes, R = 0.1 m hitting R = 0.05 m at rest, both Al
+    // alloy, μ = 0.4 and v_n = 0.2 m/s as in Test 7, are chosen here (a radius
+    // ratio of 2), with tangential velocities 0.02, 0.2 and 1 m/s.
     for vt in [0.02, 0.2, 1.0] {
         let other = Other::Sphere {
             material: AL_ALLOY,
