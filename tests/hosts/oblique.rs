@@ -222,8 +222,14 @@ pub fn suite_start(case: &Case, step: &FixedStep) -> (Vector3<f64>, Vector3<f64>
 
 /// A host's rebound of `case` against the core: (the report's line, the
 /// worst difference from the core's prediction with the host's pair `pair`,
-/// the worst difference from the reference over its bound).
-pub fn suite_compare(host: &str, case: &Case, pair: Pair, step: &FixedStep, rebound: &Rebound) -> (String, f64, f64) {
+/// the worst difference from the reference, the same over its bound).
+pub fn suite_compare(
+    host: &str,
+    case: &Case,
+    pair: Pair,
+    step: &FixedStep,
+    rebound: &Rebound,
+) -> (String, f64, f64, f64) {
     let core = case.host_prediction(pair, step).unwrap();
     let reference = case.reference().unwrap();
     let scheme = case.scheme(step).unwrap();
@@ -234,19 +240,20 @@ pub fn suite_compare(host: &str, case: &Case, pair: Pair, step: &FixedStep, rebo
         case.quantities(&core),
         case.quantities(&reference),
     );
-    let (mut worst_core, mut worst_reference) = (0.0f64, 0.0f64);
+    let (mut worst_core, mut worst_reference, mut worst_bound) = (0.0f64, 0.0f64, 0.0f64);
     let mut line = format!("{host} {}:", case.describe());
     for k in 0..q.len() {
         let (dc, dr) = (suite::difference(&q[k], &qc[k]), suite::difference(&q[k], &qr[k]));
         let bound = suite::scheme_bound(case, q[k].name, h) + geometry;
         worst_core = worst_core.max(dc);
-        worst_reference = worst_reference.max(dr / bound);
+        worst_reference = worst_reference.max(dr);
+        worst_bound = worst_bound.max(dr / bound);
         line += &format!(
             " {} {:.12} (core {dc:.1e}, reference {:.9} {dr:.1e} of {bound:.1e});",
             q[k].name, q[k].value, qr[k].value
         );
     }
-    (line, worst_core, worst_reference)
+    (line, worst_core, worst_reference, worst_bound)
 }
 
 /// Per test, the worst differences from the core and from the reference
@@ -256,13 +263,15 @@ pub struct SuiteTally {
     lines: Vec<String>,
     core: [f64; 9],
     reference: [f64; 9],
+    bound: [f64; 9],
 }
 
 impl SuiteTally {
-    pub fn add(&mut self, case: &Case, (line, core, reference): (String, f64, f64)) {
+    pub fn add(&mut self, case: &Case, (line, core, reference, bound): (String, f64, f64, f64)) {
         let t = case.test as usize;
         self.core[t] = self.core[t].max(core);
         self.reference[t] = self.reference[t].max(reference);
+        self.bound[t] = self.bound[t].max(bound);
         self.lines.push(line);
     }
 
@@ -270,9 +279,14 @@ impl SuiteTally {
     /// TOLERANCE of the core, within its bound of the reference.
     pub fn check(&self, host: &str) {
         println!("{}", self.lines.join("\n"));
-        println!("{host}: test, worst relative difference from the core, worst difference from the reference / bound");
+        println!(
+            "{host}: test, worst relative difference from the core, from the reference, from the reference / bound"
+        );
         for t in 1..9 {
-            println!("{host} Test {t}: {:.1e} {:.2}", self.core[t], self.reference[t]);
+            println!(
+                "{host} Test {t}: {:.1e} {:.2e} {:.2}",
+                self.core[t], self.reference[t], self.bound[t]
+            );
         }
         for t in 1..9 {
             assert!(
@@ -282,9 +296,9 @@ impl SuiteTally {
                 self.lines.join("\n")
             );
             assert!(
-                self.reference[t] <= 1.0,
+                self.bound[t] <= 1.0,
                 "{host} Test {t}: {} of the bound\n{}",
-                self.reference[t],
+                self.bound[t],
                 self.lines.join("\n")
             );
         }
