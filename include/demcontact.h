@@ -61,6 +61,8 @@ typedef int32_t dc_rule;
 #define DC_RULE_FRICTION_IGNORED 8 /* friction > 0 with tangential none       */
 #define DC_RULE_TIME_STEP 9        /* time step above the stable step         */
 #define DC_RULE_NO_STABLE_STEP 10  /* no stable step at max_impact_speed      */
+#define DC_RULE_NEEDS_CHOICE 11    /* given with another `other` named than   */
+                                   /* the one it makes (tc with law hertz)    */
 
 #define DC_ERROR_MESSAGE_CAPACITY 256
 #define DC_NAME_CAPACITY 48
@@ -337,6 +339,14 @@ dc_status dc_law_needs(const dc_values *values, dc_parameter parameter, dc_need 
    scopes of bit mask `scopes` (bit k: dc_scope k): the first one missing is
    DC_INVALID_ARGUMENT, rule DC_RULE_MISSING. */
 dc_status dc_values_check_host(const dc_values *values, dc_host host, uint32_t scopes, dc_error *err);
+/* Every choice of the law's parts not given (normal and tangential model,
+   separation, integration) made as `host`'s laws make it: a contact time
+   makes the normal model linear, a tangential restitution the tangential
+   model linear, else the host's own default (YADE: tangential mindlin), else
+   the table's. One given with another model named: DC_INVALID_ARGUMENT, rule
+   DC_RULE_NEEDS_CHOICE (a friction > 0 with tangential none:
+   DC_RULE_FRICTION_IGNORED); the set unchanged on error. */
+dc_status dc_values_compose(dc_values *values, dc_host host, dc_error *err);
 
 /* ---- messages in a host's words ------------------------------------------ */
 typedef int32_t dc_units;

@@ -254,3 +254,103 @@ fn the_values_of_a_laws_config_make_the_same_law() {
         assert_eq!(law_of(&back), config, "{case:?}");
     }
 }
+
+/// dc_values_compose: the names a host gives its law, by the core's rules
+/// (a contact time makes the law linear, a tangential restitution the
+/// tangential spring; YADE's own tangential default), and the rule a
+/// parameter given with another model breaks, rendered in the host's words.
+#[test]
+fn a_host_composes_its_laws_names_by_the_cores_rules() {
+    let set = |v: &mut dc_values, p: dc_parameter, x: f64| {
+        let mut err = error();
+        assert_eq!(unsafe { dc_values_set(v, p, x, &mut err) }, DC_OK, "{}", message(&err));
+    };
+    let mut v = dc_values::new();
+    set(&mut v, DC_PARAMETER_RESTITUTION, 0.5);
+    set(&mut v, DC_PARAMETER_CONTACT_TIME, 1e-3);
+    set(&mut v, DC_PARAMETER_TANGENTIAL_RESTITUTION, 0.5);
+    let mut yade = v;
+    let mut err = error();
+    assert_eq!(
+        unsafe { dc_values_compose(&mut yade, DC_HOST_YADE, &mut err) },
+        DC_OK,
+        "{}",
+        message(&err)
+    );
+    assert_eq!(
+        yade.value[DC_PARAMETER_NORMAL_MODEL as usize],
+        f64::from(DC_NORMAL_LINEAR)
+    );
+    assert_eq!(
+        yade.value[DC_PARAMETER_TANGENTIAL_MODEL as usize],
+        f64::from(DC_TANGENTIAL_LINEAR)
+    );
+    for p in [DC_PARAMETER_SEPARATION, DC_PARAMETER_INTEGRATION] {
+        assert!((yade.given >> p) & 1 == 1, "{p}");
+    }
+    // the host's own default: YADE's mindlin, the core's none
+    let mut plain = dc_values::new();
+    set(&mut plain, DC_PARAMETER_RESTITUTION, 0.5);
+    for (host, tangential) in [
+        (DC_HOST_YADE, DC_TANGENTIAL_MINDLIN),
+        (DC_HOST_LAMMPS, DC_TANGENTIAL_NONE),
+    ] {
+        let mut w = plain;
+        assert_eq!(unsafe { dc_values_compose(&mut w, host, &mut err) }, DC_OK);
+        assert_eq!(
+            w.value[DC_PARAMETER_TANGENTIAL_MODEL as usize],
+            f64::from(tangential),
+            "host {host}"
+        );
+    }
+    // a contact time with a Hertz law named: refused, the set unchanged
+    set(&mut v, DC_PARAMETER_NORMAL_MODEL, f64::from(DC_NORMAL_HERTZ));
+    let before = v;
+    assert_eq!(
+        unsafe { dc_values_compose(&mut v, DC_HOST_YADE, &mut err) },
+        DC_INVALID_ARGUMENT
+    );
+    assert_eq!(v, before);
+    assert_eq!(
+        (err.rule, err.parameter, err.other),
+        (
+            DC_RULE_NEEDS_CHOICE,
+            DC_PARAMETER_CONTACT_TIME,
+            DC_PARAMETER_NORMAL_MODEL
+        )
+    );
+    let prefix = CString::new("Ip2_FrictMat_FrictMat_DemContactPhys.").unwrap();
+    let dialect = dc_dialect {
+        host: DC_HOST_YADE,
+        units: DC_UNITS_SI,
+        quoted: 1,
+        reserved: 0,
+        prefix: prefix.as_ptr(),
+        lines: [std::ptr::null(); 3],
+        time_step: std::ptr::null(),
+    };
+    let mut out = [0 as std::ffi::c_char; 1024];
+    let mut status = error();
+    assert_eq!(
+        unsafe {
+            dc_error_render(
+                &err,
+                &dialect,
+                std::ptr::null(),
+                out.as_mut_ptr(),
+                out.len(),
+                &mut status,
+            )
+        },
+        DC_OK
+    );
+    let m = unsafe { CStr::from_ptr(out.as_ptr()) }.to_str().unwrap();
+    assert!(
+        m.starts_with("Ip2_FrictMat_FrictMat_DemContactPhys.tc = 0.001 is the contact time")
+            && m.ends_with(
+                "it needs Ip2_FrictMat_FrictMat_DemContactPhys.law = 'linear' (the default when \
+                 Ip2_FrictMat_FrictMat_DemContactPhys.tc is given), not 'hertz'"
+            ),
+        "{m}"
+    );
+}

@@ -33,8 +33,9 @@ pub const DC_RULE_NOT_A_NAME: dc_rule = Rule::NotAName as i32;
 pub const DC_RULE_FRICTION_IGNORED: dc_rule = Rule::FrictionIgnored as i32;
 pub const DC_RULE_TIME_STEP: dc_rule = 9;
 pub const DC_RULE_NO_STABLE_STEP: dc_rule = 10;
+pub const DC_RULE_NEEDS_CHOICE: dc_rule = Rule::NeedsChoice as i32;
 
-const RULES: [Rule; 8] = [
+const RULES: [Rule; 9] = [
     Rule::Range,
     Rule::Missing,
     Rule::NotUsed,
@@ -43,6 +44,7 @@ const RULES: [Rule; 8] = [
     Rule::UnknownName,
     Rule::NotAName,
     Rule::FrictionIgnored,
+    Rule::NeedsChoice,
 ];
 
 /// `dc_range`.

@@ -236,6 +236,24 @@ export! {
 }
 
 export! {
+    /// Gives every choice of the law's parts that `values` does not give
+    /// (normal and tangential model, separation, integration) the one
+    /// `host`'s laws make: a contact time makes the normal model linear, a
+    /// tangential restitution the tangential model linear, else the host's
+    /// own default (YADE: tangential mindlin), else the table's. A parameter
+    /// given with another model named than the one it makes is
+    /// DC_INVALID_ARGUMENT, rule DC_RULE_NEEDS_CHOICE; a friction > 0 with
+    /// tangential none DC_RULE_FRICTION_IGNORED. The set is unchanged on
+    /// error.
+    guarded fn dc_values_compose(values: *mut dc_values, host: dc_host, err: *mut dc_error) [err] {
+        let v = non_null_mut(values, "values")?;
+        let host = host_of(host)?;
+        *v = parameter::compose(v, host).map_err(Error::from)?;
+        Ok(())
+    }
+}
+
+export! {
     /// How the composition the values choose reads `p`: DC_NEED_REQUIRED,
     /// _OPTIONAL or _UNUSED (a friction given to a tangential model named
     /// none is the composition's error, DC_RULE_FRICTION_IGNORED).

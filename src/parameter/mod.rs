@@ -20,8 +20,9 @@ pub mod table;
 pub mod words;
 
 pub use table::{
-    host_choices, id, Choices, Fallback, Host, HostChoices, Need, Parameter, ParameterInfo, Quantity, Range, Read,
-    Rule, RuleError, Scope, Values, When, CAPACITY, COUNT, HOST_CHOICES, TABLE,
+    host_angle, host_choices, host_default, id, Choices, Fallback, Host, HostAngle, HostChoices, HostDefault, Need,
+    Parameter, ParameterInfo, Quantity, Range, Read, Rule, RuleError, Scope, Values, When, CAPACITY, COUNT,
+    HOST_ANGLES, HOST_CHOICES, HOST_DEFAULTS, TABLE,
 };
 
 use crate::error::Error;
@@ -164,15 +165,59 @@ pub fn check_ranges(values: &Values, scopes: &[Scope]) -> Result<(), RuleError> 
     Ok(())
 }
 
-/// The composition the values choose, with the tangential default: `mindlin`
-/// when a friction > 0 is given and no tangential model is named, else
-/// `none` (a given friction always acts). A friction > 0 given to a law whose
-/// tangential model is named `none` is refused ([`Rule::FrictionIgnored`]).
-pub fn composition(values: &Values) -> Result<Composition, RuleError> {
-    let normal = NormalModel::ALL[choice(values, id::NORMAL_MODEL)];
+/// The choice of name parameter `p` the values make: the given one; else
+/// the one a given parameter makes ([`ParameterInfo::chooses`]: a contact
+/// time, the linear law); else `host`'s own default ([`host_default`]);
+/// `None`: the table's default applies. A given parameter whose choice is
+/// not the named one is refused ([`Rule::NeedsChoice`]).
+fn chosen(values: &Values, p: Parameter, host: Host) -> Result<Option<usize>, RuleError> {
+    let names = choices(p.info().choices);
+    let index = |n: &str| names.iter().position(|c| *c == n);
+    let named = values.get(p).map(|x| x as usize);
+    for q in values.given() {
+        let Some((_, made)) = q.info().chooses.filter(|(of, _)| *of == p) else {
+            continue;
+        };
+        let Some(k) = index(made) else { continue };
+        match named {
+            Some(n) if n != k => {
+                let normal = if p == id::NORMAL_MODEL {
+                    n
+                } else {
+                    choice(values, id::NORMAL_MODEL)
+                };
+                let tangential = if p == id::TANGENTIAL_MODEL {
+                    n
+                } else {
+                    values.get(id::TANGENTIAL_MODEL).map_or(0, |t| t as usize)
+                };
+                return Err(RuleError::new(q, Rule::NeedsChoice, values.value[q.index()])
+                    .with_other(p)
+                    .with_composition(normal, tangential));
+            }
+            _ => return Ok(Some(k)),
+        }
+    }
+    Ok(named.or_else(|| host_default(host, p).and_then(|d| index(d.choice))))
+}
+
+/// The composition the values choose in `host`'s laws: each model named,
+/// else the one a given parameter makes (a contact time: the linear law; a
+/// tangential restitution: the linear tangential spring), else the host's
+/// own default ([`host_default`]), else the table's: the normal model's
+/// `tsuji`, and for the tangential model `mindlin` when a friction > 0 is
+/// given, else `none` (a given friction always acts). A friction > 0 given
+/// to a law whose tangential model is named `none` is refused
+/// ([`Rule::FrictionIgnored`]), as is a parameter given with another model
+/// named than the one it makes ([`Rule::NeedsChoice`]).
+pub fn composition_for(values: &Values, host: Host) -> Result<Composition, RuleError> {
+    let normal = match chosen(values, id::NORMAL_MODEL, host)? {
+        Some(k) => NormalModel::ALL[k],
+        None => NormalModel::ALL[choice(values, id::NORMAL_MODEL)],
+    };
     let friction = values.get(id::FRICTION);
-    let tangential = match values.get(id::TANGENTIAL_MODEL) {
-        Some(t) => TangentialKind::ALL[t as usize],
+    let tangential = match chosen(values, id::TANGENTIAL_MODEL, host)? {
+        Some(k) => TangentialKind::ALL[k],
         None if friction.is_some_and(|mu| mu > 0.0) => TangentialKind::Mindlin,
         None => TangentialKind::None,
     };
@@ -183,6 +228,42 @@ pub fn composition(values: &Values) -> Result<Composition, RuleError> {
         }
     }
     Ok(c)
+}
+
+/// The composition the values choose ([`composition_for`] with the core's
+/// defaults).
+pub fn composition(values: &Values) -> Result<Composition, RuleError> {
+    composition_for(values, Host::Core)
+}
+
+/// The name parameters every law reads (the choices of its parts: normal
+/// and tangential model, separation, integration).
+fn law_names() -> impl Iterator<Item = Parameter> {
+    LAW_READS
+        .iter()
+        .map(|r| r.parameter)
+        .filter(|p| p.info().quantity == Quantity::Name)
+}
+
+/// `values` with every choice of the law's parts that is not given made
+/// as `host`'s laws make it ([`composition_for`]; the separation and the
+/// integration: the table's default), so that a host gives its law the
+/// names it composes (`dc_values_compose`). Its errors are the
+/// composition's.
+pub fn compose(values: &Values, host: Host) -> Result<Values, RuleError> {
+    let c = composition_for(values, host)?;
+    let mut out = *values;
+    for p in law_names().filter(|p| !values.has(*p)) {
+        let k = if p == id::NORMAL_MODEL {
+            c.normal.index()
+        } else if p == id::TANGENTIAL_MODEL {
+            c.tangential.index()
+        } else {
+            choice(values, p)
+        };
+        out.set(p, k as f64);
+    }
+    Ok(out)
 }
 
 /// Every read of a composition: the law's own, the normal model's and the
@@ -393,6 +474,7 @@ pub const LAW_SCOPES: &[Scope] = &[Scope::Law, Scope::Pair];
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Law;
 
     #[test]
     fn the_table_is_consistent() {
@@ -499,6 +581,106 @@ mod tests {
             resolve(&v, LAW_SCOPES).unwrap().composition.tangential,
             TangentialKind::None
         );
+    }
+
+    #[test]
+    fn a_contact_time_makes_the_law_linear_and_refuses_another() {
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5).set(id::CONTACT_TIME, 1e-3);
+        let r = resolve(&v, LAW_SCOPES).unwrap();
+        assert_eq!(r.composition.normal, NormalModel::Linear);
+        assert_eq!(r.value(id::CONTACT_TIME), Some(1e-3));
+        // without it, the table's default
+        v.clear(id::CONTACT_TIME).set(id::NORMAL_STIFFNESS, 1e5);
+        assert_eq!(
+            resolve(&v, LAW_SCOPES).unwrap_err().rule,
+            Rule::NotUsed,
+            "tsuji reads no stiffness"
+        );
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5).set(id::CONTACT_TIME, 1e-3);
+        set_name(&mut v, id::NORMAL_MODEL, "tsuji").unwrap();
+        let e = resolve(&v, LAW_SCOPES).unwrap_err();
+        assert_eq!(
+            (e.parameter, e.rule, e.value, e.other),
+            (id::CONTACT_TIME, Rule::NeedsChoice, 1e-3, Some(id::NORMAL_MODEL))
+        );
+        assert_eq!(e.composition.map(|c| c.0 as usize), Some(NormalModel::Tsuji.index()));
+        set_name(&mut v, id::NORMAL_MODEL, "linear").unwrap();
+        assert!(resolve(&v, LAW_SCOPES).is_ok());
+    }
+
+    #[test]
+    fn a_tangential_restitution_makes_the_tangential_spring_linear_and_refuses_another() {
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5)
+            .set(id::CONTACT_TIME, 1e-3)
+            .set(id::TANGENTIAL_RESTITUTION, 0.5)
+            .set(id::FRICTION, 0.4);
+        let r = resolve(&v, LAW_SCOPES).unwrap();
+        assert_eq!(
+            (r.composition.normal, r.composition.tangential),
+            (NormalModel::Linear, TangentialKind::Linear),
+            "over the friction's mindlin"
+        );
+        for named in ["mindlin", "none"] {
+            let mut w = v;
+            set_name(&mut w, id::TANGENTIAL_MODEL, named).unwrap();
+            let e = resolve(&w, LAW_SCOPES).unwrap_err();
+            assert_eq!(
+                (e.parameter, e.rule, e.other),
+                (
+                    id::TANGENTIAL_RESTITUTION,
+                    Rule::NeedsChoice,
+                    Some(id::TANGENTIAL_MODEL)
+                ),
+                "{named}"
+            );
+            let k = TangentialKind::NAMES.iter().position(|n| *n == named).unwrap();
+            assert_eq!(e.composition.map(|c| c.1 as usize), Some(k));
+        }
+    }
+
+    #[test]
+    fn a_host_default_yields_to_a_named_model_and_to_a_parameters_choice() {
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5);
+        let name = |v: &Values, p: Parameter| choices(p.info().choices)[v.get(p).unwrap() as usize];
+        // YADE's tangential default; the core's (no friction given: none)
+        let yade = compose(&v, Host::Yade).unwrap();
+        assert_eq!(name(&yade, id::TANGENTIAL_MODEL), "mindlin");
+        assert_eq!(name(&compose(&v, Host::Core).unwrap(), id::TANGENTIAL_MODEL), "none");
+        assert_eq!(name(&compose(&v, Host::Lammps).unwrap(), id::TANGENTIAL_MODEL), "none");
+        // every name of the law's parts given, the given ones kept
+        for p in [id::NORMAL_MODEL, id::SEPARATION, id::INTEGRATION] {
+            let default = match p.info().default {
+                Fallback::Name(n) => n,
+                _ => unreachable!(),
+            };
+            assert_eq!(name(&yade, p), default);
+        }
+        assert_eq!(yade.get(id::RESTITUTION), Some(0.5));
+        assert!(!yade.has(id::TANGENTIAL_INCREMENT), "not a choice of every law");
+        set_name(&mut v, id::TANGENTIAL_MODEL, "none").unwrap();
+        assert_eq!(name(&compose(&v, Host::Yade).unwrap(), id::TANGENTIAL_MODEL), "none");
+        // a tangential restitution over the host's default
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5)
+            .set(id::CONTACT_TIME, 1e-3)
+            .set(id::TANGENTIAL_RESTITUTION, 0.5);
+        let c = compose(&v, Host::Yade).unwrap();
+        assert_eq!(
+            (name(&c, id::NORMAL_MODEL), name(&c, id::TANGENTIAL_MODEL)),
+            ("linear", "linear")
+        );
+        assert!(Law::from_values(&c).is_ok());
+        // refused as the composition is, the set unchanged by the C ABI
+        set_name(&mut v, id::NORMAL_MODEL, "hertz").unwrap();
+        assert_eq!(compose(&v, Host::Yade).unwrap_err().rule, Rule::NeedsChoice);
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5).set(id::FRICTION, 0.3);
+        set_name(&mut v, id::TANGENTIAL_MODEL, "none").unwrap();
+        assert_eq!(compose(&v, Host::Yade).unwrap_err().rule, Rule::FrictionIgnored);
     }
 
     #[test]

@@ -269,6 +269,12 @@ pub struct ParameterInfo {
     /// read, so that their decks must give it although the core has a
     /// default ([`crate::parameter::check_host`]).
     pub required_in: [bool; 3],
+    /// The choice this parameter makes of a name parameter that is not
+    /// given, where it is read by that choice alone: a contact time makes
+    /// the normal model `linear`, a tangential restitution the tangential
+    /// model `linear` ([`crate::parameter::composition`]). Given with
+    /// another choice named, it is refused ([`Rule::NeedsChoice`]).
+    pub chooses: Option<(Parameter, &'static str)>,
 }
 
 impl ParameterInfo {
@@ -289,6 +295,12 @@ impl ParameterInfo {
     /// The row, required by `host`'s decks wherever it is read.
     const fn required_in(mut self, host: Host) -> Self {
         self.required_in[host as usize - 1] = true;
+        self
+    }
+    /// The row, choosing `choice` of name parameter `p` when given and `p`
+    /// is not.
+    const fn chooses(mut self, p: Parameter, choice: &'static str) -> Self {
+        self.chooses = Some((p, choice));
         self
     }
 }
@@ -316,6 +328,63 @@ pub static HOST_CHOICES: &[HostChoices] = &[HostChoices {
     words: &[Some("off"), None, Some("history")],
     default: "off",
 }];
+
+/// A host's own default choice of a name parameter, where it is not the
+/// core's: the choice a law of that host takes when the parameter is not
+/// given and no given parameter makes another
+/// ([`ParameterInfo::chooses`]; [`crate::parameter::compose`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HostDefault {
+    pub host: Host,
+    pub parameter: Parameter,
+    pub choice: &'static str,
+}
+
+/// Every host's own defaults. YADE's Ip2 takes the friction per pair of
+/// materials, from their friction angles (not a law parameter: [`HOST_ANGLES`]),
+/// so its tangential model is `mindlin` unless named: Mindlin's spring serves
+/// every friction, 0 included (docs/yade.md).
+pub static HOST_DEFAULTS: &[HostDefault] = &[HostDefault {
+    host: Host::Yade,
+    parameter: id::TANGENTIAL_MODEL,
+    choice: "mindlin",
+}];
+
+/// `host`'s own default of name parameter `p`, if it has one.
+pub fn host_default(host: Host, p: Parameter) -> Option<&'static HostDefault> {
+    HOST_DEFAULTS.iter().find(|d| d.host == host && d.parameter == p)
+}
+
+/// A host that gives a number parameter as an angle: the parameter is the
+/// tangent of the angle (μ = tan φ). `pair_name` is the host's name of the
+/// angle of a pair of materials (its law's), `body_name` that of a body's
+/// (a material's); a pair without its own angle takes the bodies'.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HostAngle {
+    pub host: Host,
+    pub parameter: Parameter,
+    pub pair_name: &'static str,
+    pub body_name: &'static str,
+    /// The host's word for the bodies ("the materials").
+    pub bodies: &'static str,
+}
+
+/// Every host's angles. YADE gives the friction as a friction angle [rad]:
+/// μ = tan(frictAngle) of the Ip2 for a pair of materials, else
+/// tan(min(frictionAngle)) of the two materials (YADE's
+/// Ip2_FrictMat_FrictMat_FrictPhys; docs/yade.md).
+pub static HOST_ANGLES: &[HostAngle] = &[HostAngle {
+    host: Host::Yade,
+    parameter: id::FRICTION,
+    pair_name: "frictAngle",
+    body_name: "frictionAngle",
+    bodies: "the materials",
+}];
+
+/// How `host` gives `p` as an angle, if it does.
+pub fn host_angle(host: Host, p: Parameter) -> Option<&'static HostAngle> {
+    HOST_ANGLES.iter().find(|a| a.host == host && a.parameter == p)
+}
 
 /// `host`'s own words for `choices`, if they differ from the core's.
 pub fn host_choices(host: Host, choices: Choices) -> Option<&'static HostChoices> {
@@ -372,6 +441,7 @@ const fn number(
         choices: Choices::None,
         hosts,
         required_in: [false; 3],
+        chooses: None,
     }
 }
 const fn name(
@@ -393,6 +463,7 @@ const fn name(
         choices,
         hosts,
         required_in: [false; 3],
+        chooses: None,
     }
 }
 
@@ -434,7 +505,8 @@ table! {
     /// A contact time that sets the linear spring per unit mass.
     CONTACT_TIME = 8, DC_PARAMETER_CONTACT_TIME => number(
         "contact_time", "the contact time, which sets the linear spring per unit mass",
-        Quantity::Time, PAIR, Range::POSITIVE, Fallback::None, "T", [None, Some("tc"), None]);
+        Quantity::Time, PAIR, Range::POSITIVE, Fallback::None, "T", [None, Some("tc"), None])
+        .chooses(id::NORMAL_MODEL, "linear");
     /// The impact speed at which a requested e holds.
     REFERENCE_SPEED = 9, DC_PARAMETER_REFERENCE_SPEED => number(
         "reference_speed", "the impact speed at which the requested restitution holds (this law's e depends on the speed)",
@@ -452,7 +524,8 @@ table! {
     /// The tangential restitution of the linear tangential spring.
     TANGENTIAL_RESTITUTION = 12, DC_PARAMETER_TANGENTIAL_RESTITUTION => number(
         "tangential_restitution", "the tangential restitution over the contact time, which sets the linear tangential spring and dashpot",
-        Quantity::Number, PAIR, Range::RESTITUTION, Fallback::None, "ET", [None, Some("et"), None]);
+        Quantity::Number, PAIR, Range::RESTITUTION, Fallback::None, "ET", [None, Some("et"), None])
+        .chooses(id::TANGENTIAL_MODEL, "linear");
     /// The Coulomb friction coefficient (LIGGGHTS's own tangential models
     /// require its coefficientFriction).
     FRICTION = 13, DC_PARAMETER_FRICTION => number(
@@ -666,6 +739,10 @@ pub enum Rule {
     /// A friction > 0 given to a law whose tangential model was named none:
     /// the friction would not act.
     FrictionIgnored = 8,
+    /// Given with another choice of `other` named than the one it makes
+    /// ([`ParameterInfo::chooses`]): a contact time with a Hertz law. (9
+    /// and 10 are the C ABI's time-step rules.)
+    NeedsChoice = 11,
 }
 
 impl Rule {

@@ -6,7 +6,10 @@
 //! Every host renders through here (the C ABI's `dc_error_render`), so every
 //! host says the same thing in its own names; no host rewrites a message.
 
-use super::table::{host_choices, id, Fallback, Host, Parameter, Quantity, Rule, RuleError, Scope, Shown};
+use super::table::{
+    host_angle, host_choices, host_default, id, Fallback, Host, Parameter, Quantity, Rule, RuleError, Scope, Shown,
+    TABLE,
+};
 use super::{choices, LAW_READS};
 use crate::error::Error;
 use crate::model::NormalModel;
@@ -338,10 +341,41 @@ impl Dialect<'_> {
                 } else {
                     format!("{mindlin}, or another {t}")
                 };
+                // a host that gives the friction as an angle: its tangent
+                let (given, zero) = match host_angle(self.host, p) {
+                    Some(a) => (
+                        format!("the friction tan({}) = {}", a.body_name, Shown(e.value)),
+                        format!(
+                            "give {} {} = 0 (or {}{} = 0)",
+                            a.bodies, a.body_name, self.prefix, a.pair_name
+                        ),
+                    ),
+                    None => (given(), format!("give {name} 0")),
+                };
                 format!(
-                    "{} is given but {none} makes the contacts frictionless: name a tangential model ({which}) for \
-                     the friction to act, or give {name} 0",
-                    given()
+                    "{given}{of} is given but {none} makes the contacts frictionless: name a tangential model \
+                     ({which}) for the friction to act, or {zero}"
+                )
+            }
+            Rule::NeedsChoice => {
+                let model = e.other.unwrap_or(id::NORMAL_MODEL);
+                let names = choices(model.info().choices);
+                let made = info
+                    .chooses
+                    .and_then(|(_, c)| names.iter().position(|n| *n == c))
+                    .unwrap_or(0);
+                let named = match e.composition {
+                    Some((_, t)) if model == id::TANGENTIAL_MODEL => usize::from(t),
+                    Some((n, _)) => usize::from(n),
+                    None => 0,
+                };
+                let m = self.name(model);
+                format!(
+                    "{}{of} is {}: it needs {m} = {} (the default when {name} is given), not {}",
+                    given(),
+                    info.meaning,
+                    self.value(model, made as f64),
+                    self.value(model, named as f64)
                 )
             }
         }
@@ -460,13 +494,24 @@ impl Dialect<'_> {
         for p in Parameter::all().filter(|p| self.offers(*p) && scopes.contains(&p.info().scope)) {
             let info = p.info();
             let own = host_choices(self.host, info.choices);
-            let default = match (info.default, own) {
-                (_, Some(h)) => format!("{} (the deck's default)", h.default),
-                (Fallback::None, _) => "—".to_string(),
-                (Fallback::Value(x), _) => format!("{}", Shown(x)),
-                (Fallback::Name(n), _) => n.to_string(),
-                (Fallback::Rule(r), _) => r.to_string(),
+            let default = match (info.default, own, host_default(self.host, p)) {
+                (_, Some(h), _) => format!("{} (the deck's default)", h.default),
+                (_, _, Some(d)) => d.choice.to_string(),
+                (Fallback::None, ..) => "—".to_string(),
+                (Fallback::Value(x), ..) => format!("{}", Shown(x)),
+                (Fallback::Name(n), ..) => n.to_string(),
+                (Fallback::Rule(r), ..) => r.to_string(),
             };
+            // the choices that parameters the host offers make when given
+            let made: String = TABLE
+                .iter()
+                .filter(|q| q.chooses.is_some_and(|(of, _)| of == p))
+                .filter_map(|q| {
+                    let (_, c) = q.chooses?;
+                    Some(format!("; {c} when `{}` is given", q.host_name(self.host)?))
+                })
+                .collect();
+            let default = default + &made;
             let default = if info.required_by(self.host) {
                 "— (required wherever it is read)".to_string()
             } else {
@@ -531,6 +576,94 @@ mod tests {
         };
         let m = yade.rule(&e);
         assert!(m.starts_with("Ip2_FrictMat_FrictMat_DemContactPhys.law='linear' needs Ip2_FrictMat_FrictMat_DemContactPhys.kn (or Ip2_FrictMat_FrictMat_DemContactPhys.tc)"), "{m}");
+    }
+
+    const YADE: Dialect<'static> = Dialect {
+        host: Host::Yade,
+        units: Units::Si,
+        quoted: true,
+        prefix: "Ip2_FrictMat_FrictMat_DemContactPhys.",
+        lines: ["Ip2_FrictMat_FrictMat_DemContactPhys"; 3],
+        time_step: "O.dt",
+    };
+
+    #[test]
+    fn a_parameter_given_with_another_model_than_its_own_says_which() {
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5).set(id::CONTACT_TIME, 1e-3);
+        set_name(&mut v, id::NORMAL_MODEL, "tsuji").unwrap();
+        let e = resolve(&v, LAW_SCOPES).unwrap_err();
+        assert_eq!(
+            YADE.rule(&e),
+            "Ip2_FrictMat_FrictMat_DemContactPhys.tc = 0.001 is the contact time, which sets the linear spring per \
+             unit mass: it needs Ip2_FrictMat_FrictMat_DemContactPhys.law = 'linear' (the default when \
+             Ip2_FrictMat_FrictMat_DemContactPhys.tc is given), not 'tsuji'"
+        );
+        assert_eq!(
+            Dialect::CORE.rule(&e),
+            "contact_time = 0.001 is the contact time, which sets the linear spring per unit mass: it needs \
+             normal_model = linear (the default when contact_time is given), not tsuji"
+        );
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5)
+            .set(id::CONTACT_TIME, 1e-3)
+            .set(id::TANGENTIAL_RESTITUTION, 0.5);
+        set_name(&mut v, id::TANGENTIAL_MODEL, "mindlin").unwrap();
+        let m = YADE.rule(&resolve(&v, LAW_SCOPES).unwrap_err());
+        assert!(
+            m.starts_with("Ip2_FrictMat_FrictMat_DemContactPhys.et = 0.5 is the tangential restitution")
+                && m.ends_with(
+                    "it needs Ip2_FrictMat_FrictMat_DemContactPhys.tangential = 'linear' (the default when \
+                     Ip2_FrictMat_FrictMat_DemContactPhys.et is given), not 'mindlin'"
+                ),
+            "{m}"
+        );
+    }
+
+    #[test]
+    fn a_friction_given_as_an_angle_is_named_as_the_host_gives_it() {
+        let mut v = Values::new();
+        v.set(id::RESTITUTION, 0.5).set(id::FRICTION, 0.5);
+        set_name(&mut v, id::TANGENTIAL_MODEL, "none").unwrap();
+        let e = resolve(&v, LAW_SCOPES).unwrap_err();
+        assert_eq!(
+            YADE.rule_about(&e, "this pair of materials"),
+            "the friction tan(frictionAngle) = 0.5 for this pair of materials is given but \
+             Ip2_FrictMat_FrictMat_DemContactPhys.tangential='none' makes the contacts frictionless: name a \
+             tangential model (Ip2_FrictMat_FrictMat_DemContactPhys.tangential='mindlin', or another \
+             Ip2_FrictMat_FrictMat_DemContactPhys.tangential) for the friction to act, or give the materials \
+             frictionAngle = 0 (or Ip2_FrictMat_FrictMat_DemContactPhys.frictAngle = 0)"
+        );
+        // a host that gives the coefficient: its name
+        assert_eq!(
+            LAMMPS.rule(&e),
+            "friction = 0.5 is given but tangential none makes the contacts frictionless: name a tangential model \
+             (tangential mindlin, or another tangential) for the friction to act, or give friction 0"
+        );
+    }
+
+    #[test]
+    fn a_hosts_table_states_its_defaults_and_the_choices_parameters_make() {
+        let yade = Dialect::of_host(Host::Yade).markdown_table(&[Scope::Law, Scope::Pair]);
+        let row = |name: &str| {
+            yade.lines()
+                .find(|l| l.starts_with(&format!("| `{name}` |")))
+                .unwrap_or_else(|| panic!("{yade}"))
+                .to_string()
+        };
+        assert!(
+            row("law").contains("| tsuji; linear when `tc` is given |"),
+            "{}",
+            row("law")
+        );
+        assert!(
+            row("tangential").contains("| mindlin; linear when `et` is given |"),
+            "{}",
+            row("tangential")
+        );
+        // LAMMPS offers neither tc nor et
+        let lammps = Dialect::of_host(Host::Lammps).markdown_table(&[Scope::Law]);
+        assert!(!lammps.contains(" when `"), "{lammps}");
     }
 
     #[test]
