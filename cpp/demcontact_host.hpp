@@ -96,47 +96,32 @@ inline double stress_strain_exponent(int model) {
   return model_info(model, info) ? info.stress_strain_exponent : std::numeric_limits<double>::quiet_NaN();
 }
 
-// ---- config from keywords ---------------------------------------------------
-/// The host's names of the law's parameters, used in every message (a deck
-/// keyword such as "stiffness", a script attribute such as
-/// "Ip2_FrictMat_FrictMat_DemContactPhys.kn"). NULL: the host has no such
-/// parameter.
-struct Names {
-  const char *normal_model;
-  const char *separation;
-  const char *tangential_model;
-  const char *restitution;
-  const char *normal_stiffness;
-  const char *reference_speed;
-  const char *tangential_stiffness;
-  const char *tangential_damping_ratio;
-  /// The largest impact speed the time-step check assumes (the core's
-  /// max_impact_speed of dc_law_stable_timestep).
-  const char *max_impact_speed;
-  /// Values in messages as script values (law = 'linear') rather than as
-  /// deck keywords (law linear).
-  bool quoted;
-  /// Refuse a parameter the chosen model does not read (a deck gives all
-  /// keywords at once; a script sets attributes one by one, through states
-  /// where such a value is only waiting for the model that reads it).
-  bool refuse_unused;
-  /// dc_law_config.contact_time and .tangential_restitution (the linear
-  /// law from a contact time; YADE's tc and et). NULL: no such parameter.
-  const char *contact_time;
-  const char *tangential_restitution;
-  /// How the core words its messages for this host (dc_error_render): the
-  /// host's parameter names from the core's table, its units, where a
-  /// missing parameter is written. Zero-filled: the core's own words.
-  dc_dialect dialect;
-};
+// ---- messages in the host's words -------------------------------------------
+/// A host's dialect (dc_dialect): its id, whose names the core's table
+/// gives every parameter (a deck keyword such as "stiffness", a script
+/// attribute such as "kn"), and how and where the host writes them. Every
+/// name a message uses comes from the core's table through it.
+inline dc_dialect dialect(dc_host host, dc_units units, bool quoted, const char *prefix, const char *law_line,
+                          const char *pair_line, const char *body_line, const char *time_step) {
+  dc_dialect d = dc_dialect();
+  d.host = host;
+  d.units = units;
+  d.quoted = quoted ? 1u : 0u;
+  d.prefix = prefix;
+  d.lines[0] = law_line;
+  d.lines[1] = pair_line;
+  d.lines[2] = body_line;
+  d.time_step = time_step;
+  return d;
+}
 
 /// The message of `err` in the host's words (dc_error_render with the
-/// dialect of `n`), about `subject` ("contacts between atom types 1 and 2";
+/// dialect `d`), about `subject` ("contacts between atom types 1 and 2";
 /// empty: none).
-inline std::string render(const dc_error &err, const Names &n, const std::string &subject = "") {
+inline std::string render(const dc_error &err, const dc_dialect &d, const std::string &subject = "") {
   char out[1024];
   dc_error status;
-  if (dc_error_render(&err, &n.dialect, subject.empty() ? NULL : subject.c_str(), out, sizeof out, &status) != DC_OK)
+  if (dc_error_render(&err, &d, subject.empty() ? NULL : subject.c_str(), out, sizeof out, &status) != DC_OK)
     return err.message;
   return out;
 }
@@ -179,6 +164,12 @@ inline std::string parameter_host_name(dc_host host, dc_parameter p) {
   return info.host_name;
 }
 
+/// The name the dialect `d` gives `p` in messages: its prefix and the
+/// table's name of `p` for `d.host` ("Ip2_FrictMat_FrictMat_DemContactPhys.en").
+inline std::string dialect_name(const dc_dialect &d, dc_parameter p) {
+  return std::string(d.prefix ? d.prefix : "") + parameter_host_name(d.host, p);
+}
+
 /// The names `host` gives the parameters of `scope`, "a, b, c" (for an
 /// "unknown keyword" message), in table order.
 inline std::string parameter_names(dc_host host, dc_scope scope) {
@@ -195,22 +186,22 @@ inline std::string parameter_names(dc_host host, dc_scope scope) {
 
 /// `text` as the value of `p` in `v` (dc_values_set_text: a choice's name,
 /// or a number within the row's range). False with the core's message in
-/// the host's words (`n.dialect`) in `why`; `v` unchanged then.
-inline bool set_text(dc_values &v, dc_parameter p, const char *text, const Names &n, std::string &why) {
+/// the host's words (dialect `d`) in `why`; `v` unchanged then.
+inline bool set_text(dc_values &v, dc_parameter p, const char *text, const dc_dialect &d, std::string &why) {
   dc_error err;
   const dc_status st = dc_values_set_text(&v, p, text, &err);
   if (st == DC_OK) return true;
-  why = render(err, n) + " (" + dc_status_name(st) + ")";
+  why = render(err, d) + " (" + dc_status_name(st) + ")";
   return false;
 }
 
 /// The number `x` as the value of `p` in `v` (dc_values_set: within the
 /// row's range); as set_text.
-inline bool set_number(dc_values &v, dc_parameter p, double x, const Names &n, std::string &why) {
+inline bool set_number(dc_values &v, dc_parameter p, double x, const dc_dialect &d, std::string &why) {
   dc_error err;
   const dc_status st = dc_values_set(&v, p, x, &err);
   if (st == DC_OK) return true;
-  why = render(err, n) + " (" + dc_status_name(st) + ")";
+  why = render(err, d) + " (" + dc_status_name(st) + ")";
   return false;
 }
 
@@ -248,21 +239,35 @@ inline void without_unused(dc_values &v) {
   }
 }
 
+/// The choices of the law's parts that `v` does not give, made as the
+/// host's laws make them (dc_values_compose, for the dialect's host: a
+/// contact time makes the law linear, a tangential restitution the
+/// tangential spring, else the host's default, else the table's). False
+/// with the core's message in the host's words, about `subject`, in
+/// `why`; `v` unchanged then.
+inline bool compose(dc_values &v, const dc_dialect &d, std::string &why, const std::string &subject = "") {
+  dc_error err;
+  const dc_status st = dc_values_compose(&v, d.host, &err);
+  if (st == DC_OK) return true;
+  why = render(err, d, subject) + " (" + dc_status_name(st) + ")";
+  return false;
+}
+
 /// The law of the value set `v`, by the core's parameter table
 /// (dc_law_from_values): a parameter the composition reads and that is
 /// missing, one it does not read, alternatives together, a friction that
 /// would not act, each refused with the core's message in the host's words
-/// (`n.dialect`); damping calibrated from the restitution. Returns the law
+/// (dialect `d`); damping calibrated from the restitution. Returns the law
 /// (owned by the caller, dc_law_free) or NULL with the message in `why`;
 /// `used`, if given, receives the configuration the law was composed from.
-inline dc_law *make_law(const dc_values &v, const Names &n, std::string &why, dc_law_config *used = NULL) {
+inline dc_law *make_law(const dc_values &v, const dc_dialect &d, std::string &why, dc_law_config *used = NULL) {
   dc_law *out = NULL;
   dc_error err;
   const dc_status st = dc_law_from_values(&v, &out, &err);
   if (st == DC_OK) {
     if (used && dc_law_get_config(out, used, &err) != DC_OK) {
       dc_law_free(out);
-      why = render(err, n);
+      why = render(err, d);
       return NULL;
     }
     return out;
@@ -270,16 +275,16 @@ inline dc_law *make_law(const dc_values &v, const Names &n, std::string &why, dc
   if (st == DC_NO_SOLUTION) {
     // The calibration found no damping: say which request, in the host's
     // names (the core's message describes its root finder).
-    const dc_host h = n.dialect.host;
-    const std::string prefix = n.dialect.prefix ? n.dialect.prefix : "";
-    const char *eq = n.quoted ? " = '" : " ", *end = n.quoted ? "'" : "";
+    const dc_host h = d.host;
+    const std::string prefix = d.prefix ? d.prefix : "";
+    const char *eq = d.quoted ? " = '" : " ", *end = d.quoted ? "'" : "";
     why = prefix + parameter_host_name(h, DC_PARAMETER_RESTITUTION) + " = " +
           number(value_or(v, DC_PARAMETER_RESTITUTION, 1.0)) + ": no damping of " + prefix +
           parameter_host_name(h, DC_PARAMETER_NORMAL_MODEL) + eq + choice_name(v, DC_PARAMETER_NORMAL_MODEL) + end +
           ", " + prefix + parameter_host_name(h, DC_PARAMETER_SEPARATION) + eq +
           choice_name(v, DC_PARAMETER_SEPARATION) + end + " gives this coefficient of restitution (DC_NO_SOLUTION)";
   } else {
-    why = render(err, n) + " (" + dc_status_name(st) + ")";
+    why = render(err, d) + " (" + dc_status_name(st) + ")";
   }
   return NULL;
 }
@@ -313,15 +318,15 @@ inline bool check_time_step_value(double dt, const char *dt_name, std::string &w
 /// `pair` (R* and m* of the stiffest such contact: the smallest bodies)
 /// hit at up to `max_impact_speed` (dc_law_check_timestep). True if
 /// dt is finite, > 0 and not above that step; else false with the core's
-/// message in the host's words and units (`n.dialect`) in `why`, naming
+/// message in the host's words and units (dialect `d`) in `why`, naming
 /// the contact as `contact` ("contacts between atom types 1 and 2").
 inline bool check_timestep(const dc_law *law, const dc_pair &pair, double max_impact_speed, double dt,
-                           const char *dt_name, const std::string &contact, const Names &n, std::string &why) {
+                           const char *dt_name, const std::string &contact, const dc_dialect &d, std::string &why) {
   if (!check_time_step_value(dt, dt_name, why)) return false;
   dc_error err;
   const dc_status st = dc_law_check_timestep(law, &pair, dt, max_impact_speed, &err);
   if (st == DC_OK) return true;
-  why = render(err, n, contact);
+  why = render(err, d, contact);
   return false;
 }
 
@@ -331,21 +336,21 @@ inline bool check_timestep(const dc_law *law, const dc_pair &pair, double max_im
 /// (dc_law_step_report: the contact time at `max_impact_speed`, the steps
 /// per contact, the worst |Δe| over touch phases for both integrations,
 /// the dt for |Δe| <= 1e-3) and their line in the host's words and units
-/// (dc_step_report_render, `n.dialect`), about `contact`. True with the
+/// (dc_step_report_render, dialect `d`), about `contact`. True with the
 /// line in `line` (and the numbers in `*numbers` if given); false with the
 /// core's message in `line`. Runs the host scheme: never per contact.
 inline bool step_report(const dc_law *law, const dc_pair &pair, double max_impact_speed, double dt,
-                        const std::string &contact, const Names &n, std::string &line,
+                        const std::string &contact, const dc_dialect &d, std::string &line,
                         dc_step_report *numbers = NULL) {
   dc_step_report r;
   dc_error err;
   if (dc_law_step_report(law, &pair, dt, max_impact_speed, &r, &err) != DC_OK) {
-    line = render(err, n, contact);
+    line = render(err, d, contact);
     return false;
   }
   if (numbers) *numbers = r;
   char out[1024];
-  if (dc_step_report_render(&r, &n.dialect, contact.empty() ? NULL : contact.c_str(), out, sizeof out, &err) !=
+  if (dc_step_report_render(&r, &d, contact.empty() ? NULL : contact.c_str(), out, sizeof out, &err) !=
       DC_OK) {
     line = err.message;
     return false;
@@ -377,10 +382,10 @@ inline dc_values body_values(double young, double poisson) {
 /// is refused, naming it and the body, in the host's words, about
 /// `subject` ("atom types 1 and 2"). False with the message in `why`.
 inline bool pair_of_bodies(const dc_law *law, const dc_values &body_i, const dc_values &body_j, dc_pair &pair,
-                           const Names &n, const std::string &subject, std::string &why) {
+                           const dc_dialect &d, const std::string &subject, std::string &why) {
   dc_error err;
   if (dc_pair_from_values(law, &body_i, &body_j, &pair, &err) == DC_OK) return true;
-  why = render(err, n, subject);
+  why = render(err, d, subject);
   return false;
 }
 

@@ -19,46 +19,26 @@
 
 namespace demcontact_lammps {
 
-/// The deck's names of the law's parameters (messages use them), and the
-/// core's dialect for LAMMPS in the deck's `units` style (`unit_style`).
-inline demcontact::host::Names names(const char *unit_style = "si") {
-  demcontact::host::Names n = {"law",
-                               "separation",
-                               "tangential",
-                               "restitution",
-                               "stiffness",
-                               "reference_speed",
-                               "tangential_stiffness",
-                               "tangential_damping_ratio",
-                               "max_impact_speed",
-                               false,
-                               true,
-                               NULL,
-                               NULL,
-                               dc_dialect()};
-  n.dialect.host = DC_HOST_LAMMPS;
-  n.dialect.units = demcontact::host::units_of(unit_style);
-  n.dialect.quoted = 0;
-  n.dialect.prefix = "";
-  n.dialect.lines[0] = "pair_style demcontact";
-  n.dialect.lines[1] = "pair_coeff I J";
-  n.dialect.lines[2] = "pair_coeff I I";
-  n.dialect.time_step = "timestep";
-  return n;
+/// The core's dialect for LAMMPS in the deck's `units` style
+/// (`unit_style`): the deck's keywords are the table's LAMMPS names, each
+/// scope written on its command.
+inline dc_dialect dialect(const char *unit_style = "si") {
+  return demcontact::host::dialect(DC_HOST_LAMMPS, demcontact::host::units_of(unit_style), false, "",
+                                   "pair_style demcontact", "pair_coeff I J", "pair_coeff I I", "timestep");
 }
 
-/// The names of a wall fix: as names(), with every parameter written on
-/// the fix's line (the wall is one contact: it takes every scope's).
-inline demcontact::host::Names wall_names(const char *unit_style = "si") {
-  demcontact::host::Names n = names(unit_style);
-  for (int k = 0; k < 3; ++k) n.dialect.lines[k] = "fix ID group wall/gran/demcontact";
-  return n;
+/// The dialect of a wall fix: as dialect(), with every parameter written
+/// on the fix's line (the wall is one contact: it takes every scope's).
+inline dc_dialect wall_dialect(const char *unit_style = "si") {
+  dc_dialect d = dialect(unit_style);
+  for (int k = 0; k < 3; ++k) d.lines[k] = "fix ID group wall/gran/demcontact";
+  return d;
 }
 
 /// Where a parameter of `scope` is written in a deck (the dialect's line).
 inline std::string scope_line(dc_scope scope) {
-  const demcontact::host::Names n = names();
-  return scope >= 0 && scope < 3 ? n.dialect.lines[scope] : "";
+  const dc_dialect d = dialect();
+  return scope >= 0 && scope < 3 ? d.lines[scope] : "";
 }
 
 /// The host-level keyword `step_report yes|no` of `pair_style demcontact`
@@ -85,7 +65,7 @@ inline bool table_keyword(LAMMPS_NS::Error *error, const std::string &who, dc_sc
   dc_parameter p = 0;
   if (!demcontact::host::parameter_named(DC_HOST_LAMMPS, scope, key, p)) return false;
   std::string why;
-  if (!demcontact::host::set_text(v, p, value, names(unit_style), why)) error->all(FLERR, who + ": " + why);
+  if (!demcontact::host::set_text(v, p, value, dialect(unit_style), why)) error->all(FLERR, who + ": " + why);
   return true;
 }
 
@@ -154,7 +134,7 @@ inline void check_law(LAMMPS_NS::Error *error, const std::string &who, const dc_
       info.scope != DC_SCOPE_LAW)
     return;
   std::string why;
-  law = demcontact::host::make_law(probe, names(unit_style), why);
+  law = demcontact::host::make_law(probe, dialect(unit_style), why);
   if (!law) error->all(FLERR, who + ": " + why);
   dc_law_free(law);
 }

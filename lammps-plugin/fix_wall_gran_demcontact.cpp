@@ -154,12 +154,12 @@ FixWallGranDemContact::FixWallGranDemContact(LAMMPS *lmp, int narg, char **arg)
   if (wiggle_ && shear_) error->all(FLERR, std::string(WHO) + ": wiggle and shear together");
 
   std::string why;
-  const demcontact::host::Names names = demcontact_lammps::wall_names(update->unit_style);
-  law_ = demcontact::host::make_law(demcontact_lammps::law_values(law_values_), names, why);
+  const dc_dialect dialect = demcontact_lammps::wall_dialect(update->unit_style);
+  law_ = demcontact::host::make_law(demcontact_lammps::law_values(law_values_), dialect, why);
   if (!law_) error->all(FLERR, std::string(WHO) + ": " + why);
   max_impact_speed_ = dc_law_max_impact_speed(law_);
   // the wall's Young's modulus and Poisson's ratio where the law reads them
-  if (!demcontact::host::pair_of_bodies(law_, body_, body_, material_, names, "the wall", why))
+  if (!demcontact::host::pair_of_bodies(law_, body_, body_, material_, dialect, "the wall", why))
     error->all(FLERR, std::string(WHO) + ": " + why);
 
   nwalls_ = style_ == ZCYLINDER ? 1 : (has_lo_ ? 1 : 0) + (has_hi_ ? 1 : 0);
@@ -231,12 +231,12 @@ void FixWallGranDemContact::check_timestep() {
   std::string why;
   if (!demcontact::host::check_timestep(law_, p, max_impact_speed_, update->dt, "timestep",
                                         "the wall contact of the smallest atom",
-                                        demcontact_lammps::wall_names(update->unit_style), why))
+                                        demcontact_lammps::wall_dialect(update->unit_style), why))
     error->all(FLERR, std::string(WHO) + ": " + why);
   if (!step_report_ || comm->me != 0) return;
   std::string line;
   if (!demcontact::host::step_report(law_, p, max_impact_speed_, update->dt, "the wall contact of the smallest atom",
-                                     demcontact_lammps::wall_names(update->unit_style), line))
+                                     demcontact_lammps::wall_dialect(update->unit_style), line))
     error->warning(FLERR, std::string(WHO) + ": no time-step report: " + line);
   else
     utils::logmesg(lmp, std::string(WHO) + " " + id + ": " + line + "\n");

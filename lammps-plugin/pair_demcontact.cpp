@@ -42,7 +42,7 @@ namespace {
 const char *const WHO = "pair_style demcontact";
 }  // namespace
 
-using demcontact_lammps::names;
+using demcontact_lammps::dialect;
 
 PairDemContact::PairDemContact(LAMMPS *lmp) : PairGranHookeHistory(lmp) {
   size_history = DC_CONTACT_STATE_DOUBLES;
@@ -263,7 +263,7 @@ dc_values PairDemContact::pair_law_values(int i, int j) const {
 
 void PairDemContact::build_law(int i, int j) {
   std::string why;
-  const demcontact::host::Names n = names(update->unit_style);
+  const dc_dialect n = dialect(update->unit_style);
   dc_law *law = demcontact::host::make_law(demcontact_lammps::law_values(pair_law_values(i, j)), n, why);
   if (!law) error->all(FLERR, fmt::format("{}: atom types {} {}: {}", WHO, i, j, why));
   // the material part of the pair (E*, G* where the law reads them, mu)
@@ -310,13 +310,13 @@ void PairDemContact::check_timestep() {
       std::string why;
       if (!demcontact::host::check_timestep(tp.law, p, max_impact_speed_, update->dt, "timestep",
                                             fmt::format("contacts between atom types {} and {}", i, j),
-                                            names(update->unit_style), why))
+                                            dialect(update->unit_style), why))
         error->all(FLERR, std::string(WHO) + ": " + why);
       if (!step_report_ || comm->me != 0) continue;
       std::string line;
       if (!demcontact::host::step_report(tp.law, p, max_impact_speed_, update->dt,
                                          fmt::format("contacts between atom types {} and {}", i, j),
-                                         names(update->unit_style), line))
+                                         dialect(update->unit_style), line))
         error->warning(FLERR, std::string(WHO) + ": no time-step report: " + line);
       else
         utils::logmesg(lmp, std::string(WHO) + ": " + line + "\n");

@@ -484,23 +484,14 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     }
   }
 
-  /* The deck's names of the law's parameters, for the core's messages. */
-  demcontact::host::Names names(const char *restitution) const {
-    demcontact::host::Names n = {"law",       "separation",       "tangential",
-                                 restitution, "stiffness",        "reference_speed",
-                                 NULL,        "tangential_damping_ratio", "max_impact_speed",
-                                 false,       true,
-                                 NULL,        NULL,
-                                 dc_dialect()};
-    n.dialect.host = DC_HOST_LIGGGHTS;
-    n.dialect.units = DC_UNITS_SI;  // LIGGGHTS granular decks run in SI
-    n.dialect.prefix = "";
-    n.dialect.lines[0] = cmb_ && cmb_->is_wall() ? "fix ID all wall/gran model demcontact"
-                                                 : "pair_style gran model demcontact";
-    n.dialect.lines[1] = "fix ID all property/global {name} peratomtypepair N {value} ...";
-    n.dialect.lines[2] = "fix ID all property/global {name} peratomtype {value} ...";
-    n.dialect.time_step = "timestep";
-    return n;
+  /* The core's dialect for the deck (its messages name each parameter as
+     the core's table names it for LIGGGHTS, on the line that gives it). */
+  dc_dialect dialect() const {
+    return demcontact::host::dialect(
+        DC_HOST_LIGGGHTS, DC_UNITS_SI /* LIGGGHTS granular decks run in SI */, false, "",
+        cmb_ && cmb_->is_wall() ? "fix ID all wall/gran model demcontact" : "pair_style gran model demcontact",
+        "fix ID all property/global {name} peratomtypepair N {value} ...",
+        "fix ID all property/global {name} peratomtype {value} ...", "timestep");
   }
 
   /* The law's values from the keywords (registerSettings) and the style's
@@ -514,12 +505,12 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     // Coulomb slider, `tangential off` none (docs/liggghts.md)
     if (!demcontact::host::set_text(law_values_, DC_PARAMETER_TANGENTIAL_MODEL,
                                     dc_tangential_model_name(friction_ ? DC_TANGENTIAL_MINDLIN : DC_TANGENTIAL_NONE),
-                                    names("coefficientRestitution"), why))
+                                    dialect(), why))
       report_setting(why);
     for (uint32_t k = 0; k < keywords_.size(); ++k) {
       if (!keywords_[k].given) continue;
       if (!demcontact::host::set_text(law_values_, dc_parameter(k), keywords_[k].text.c_str(),
-                                      names("coefficientRestitution"), why))
+                                      dialect(), why))
         report_setting(why);
     }
     law_kind_ = int(demcontact::host::value_or(law_values_, DC_PARAMETER_NORMAL_MODEL,
@@ -557,7 +548,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
                        " scalar; give one of them");
       }
       if (!demcontact::host::set_number(law_values_, dc_parameter(k), f->compute_scalar(),
-                                        names("coefficientRestitution"), why))
+                                        dialect(), why))
         report_setting(why);
     }
     max_impact_speed_ = demcontact::host::value_or(
@@ -602,7 +593,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     if (dc_values_check_host(&v, DC_HOST_LIGGGHTS, (1u << DC_SCOPE_LAW) | (1u << DC_SCOPE_PAIR), &err) != DC_OK) {
       char subject[64];
       snprintf(subject, sizeof(subject), "atom types %d and %d", i, j);
-      report_setting(demcontact::host::render(err, names("coefficientRestitution"), subject));
+      report_setting(demcontact::host::render(err, dialect(), subject));
     }
     const dc_parameter p = DC_PARAMETER_FRICTION;
     if (friction_ && ((v.given >> p) & 1u) && v.value[p] == 0.0) dc_values_unset(&v, p);
@@ -646,7 +637,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
           if (per_pair[k]) put(v, dc_parameter(k), per_pair[k]->compute_array(i - 1, j - 1));
         tangential_rules(v, i, j);
         std::string why;
-        tp.law = demcontact::host::make_law(v, names("coefficientRestitution"), why);
+        tp.law = demcontact::host::make_law(v, dialect(), why);
         if (!tp.law) {
           snprintf(buf, sizeof(buf), "%s: atom types %d and %d: %s", who(), i, j, why.c_str());
           error->all(FLERR, buf);
@@ -654,7 +645,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         // E*, G* and mu from the core
         dc_pair p;
         snprintf(buf, sizeof(buf), "atom types %d and %d", i, j);
-        if (!demcontact::host::pair_of_bodies(tp.law, bodies[i], bodies[j], p, names("coefficientRestitution"), buf,
+        if (!demcontact::host::pair_of_bodies(tp.law, bodies[i], bodies[j], p, dialect(), buf,
                                               why))
           report_setting(why);
         tp.young = p.effective_young;
@@ -707,12 +698,12 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         char contact[128];
         snprintf(contact, sizeof(contact), "contacts between atom types %d and %d%s", i, j, wall ? " (wall)" : "");
         if (!demcontact::host::check_timestep(tp.law, p, max_impact_speed_, dt, "timestep", contact,
-                                              names("coefficientRestitution"), why))
+                                              dialect(), why))
           report_setting(why);
         if (!step_report_ || comm->me != 0) continue;
         std::string line;
         if (!demcontact::host::step_report(tp.law, p, max_impact_speed_, dt, contact,
-                                           names("coefficientRestitution"), line)) {
+                                           dialect(), line)) {
           error->warning(FLERR, (std::string(who()) + ": no time-step report: " + line).c_str());
           continue;
         }

@@ -103,10 +103,14 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         ),
         ("tc_negative", "ValueError", &[".tc = -1", "(0, inf)"]),
         ("tc_nan", "ValueError", &[".tc = NaN"]),
+        // the core's rule: a contact time makes the law linear
         (
             "tc_with_tsuji",
             "ValueError",
-            &[".tc is the contact time of the linear law", ".law = 'linear'"],
+            &[
+                "Ip2_FrictMat_FrictMat_DemContactPhys.tc = 0.001 is the contact time",
+                ".law = 'linear' (the default when Ip2_FrictMat_FrictMat_DemContactPhys.tc is given), not 'tsuji'",
+            ],
         ),
         (
             "tc_with_kn",
@@ -120,7 +124,11 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         (
             "et_with_mindlin",
             "ValueError",
-            &[".et sets the linear tangential spring", ".tangential = 'linear'"],
+            &[
+                "Ip2_FrictMat_FrictMat_DemContactPhys.et = 0.5 is the tangential restitution",
+                ".tangential = 'linear' (the default when Ip2_FrictMat_FrictMat_DemContactPhys.et is given), \
+                 not 'mindlin'",
+            ],
         ),
         (
             "et_with_ks",
@@ -224,6 +232,65 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         "{big}"
     );
     assert_eq!(big["force"], serde_json::json!([0.0, 0.0, 0.0]), "{big}");
+    // the core's composition rules for a pair of materials, found when the
+    // Ip2 builds it: the run stops, no force
+    for (case, words) in [
+        (
+            "pair_friction_ignored",
+            &[
+                "the friction tan(frictionAngle) = 0.49",
+                "for this pair of materials is given but Ip2_FrictMat_FrictMat_DemContactPhys.tangential='none' \
+                 makes the contacts frictionless",
+                "or give the materials frictionAngle = 0 (or Ip2_FrictMat_FrictMat_DemContactPhys.frictAngle = 0)",
+            ][..],
+        ),
+        (
+            "pair_viscel_tc_tsuji",
+            &[
+                "Ip2_FrictMat_FrictMat_DemContactPhys.tc = 0.001 for this pair of materials (tc, et: the mean of \
+                 the two ViscElMat's) is the contact time",
+                "not 'tsuji'",
+            ][..],
+        ),
+        (
+            "pair_viscel_et_mindlin",
+            &[
+                "Ip2_FrictMat_FrictMat_DemContactPhys.et = 0.5 for this pair of materials",
+                ".tangential = 'linear' (the default when Ip2_FrictMat_FrictMat_DemContactPhys.et is given), \
+                 not 'mindlin'",
+            ][..],
+        ),
+        // one material's tc: no mean to take (YADE's ViscElMat rule, the host's)
+        (
+            "pair_viscel_one_sided",
+            &[
+                "O.materials[0] (ViscElMat) gives tc = 0.001 and O.materials[1] none: give tc to both materials, \
+               or set Ip2_FrictMat_FrictMat_DemContactPhys.tc",
+            ][..],
+        ),
+    ] {
+        let c = &r[case];
+        assert_eq!(c["raised"], "ValueError", "{case}: {c}");
+        assert_eq!(c["newErrors"], 1, "{case}: {c}");
+        assert_eq!(c["force"], serde_json::json!([0.0, 0.0, 0.0]), "{case}: {c}");
+        let msg = c["lastError"].as_str().unwrap();
+        for w in words {
+            assert!(msg.contains(w), "{case}: message {msg:?} lacks {w:?}");
+        }
+    }
+    // frictionless materials with tangential='none'; ViscElMat tc and et
+    // (no law named): the linear law with the linear tangential spring
+    for case in ["pair_friction_zero", "pair_viscel_linear"] {
+        let c = &r[case];
+        assert!(c["raised"].is_null() && c["newErrors"] == 0, "{case}: {c}");
+    }
+    assert_eq!(
+        (
+            r["pair_viscel_linear"]["tc"].as_f64(),
+            r["pair_viscel_linear"]["et"].as_f64()
+        ),
+        (Some(1e-3), Some(0.5))
+    );
     let fine = &r["viscel_dt_fine"];
     assert_eq!(fine["newErrors"], 0, "{fine}");
     assert!(fine["raised"].is_null(), "{fine}");

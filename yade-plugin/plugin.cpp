@@ -95,25 +95,14 @@ const char* const kMatName = "DemContactMat";
 // configuration (dc_values_of_config). Only touched outside the contact loop
 // (Ip2 attribute changes, a pair's first interaction, postLoad), under the
 // mutex (law_for).
-// The host layer's names of the Ip2's attributes, for every message.
-const demcontact::host::Names& ip2_names() {
-  static const std::string p = std::string(kIp2Name) + ".";
-  static const std::string law = p + "law", sep = p + "separation", tan = p + "tangential", en = p + "en",
-                           kn = p + "kn", v = p + "referenceSpeed", ks = p + "ks", td = p + "tangentialDamping",
-                           vmax = p + "maxImpactSpeed", tc = p + "tc", et = p + "et";
-  static const demcontact::host::Names names = [&] {
-    demcontact::host::Names n = {law.c_str(),  sep.c_str(), tan.c_str(), en.c_str(), kn.c_str(),
-                                 v.c_str(),    ks.c_str(),  td.c_str(),  vmax.c_str(), true,
-                                 false,        tc.c_str(),  et.c_str(),  dc_dialect()};
-    n.dialect.host = DC_HOST_YADE;
-    n.dialect.units = DC_UNITS_SI;
-    n.dialect.quoted = 1;
-    n.dialect.prefix = p.c_str();
-    for (const char*& line : n.dialect.lines) line = kIp2Name;
-    n.dialect.time_step = "O.dt";
-    return n;
-  }();
-  return names;
+// The core's dialect for the Ip2's attributes, in every message: the core's
+// table names each parameter for YADE, written as a script value after the
+// Ip2's name.
+const dc_dialect& ip2_dialect() {
+  static const std::string prefix = std::string(kIp2Name) + ".";
+  static const dc_dialect d =
+      demcontact::host::dialect(DC_HOST_YADE, DC_UNITS_SI, true, prefix.c_str(), kIp2Name, kIp2Name, kIp2Name, "O.dt");
+  return d;
 }
 
 // The given parameters of two value sets are the same, bit for bit.
@@ -146,7 +135,7 @@ const dc_law* law_for(const dc_values& v, std::string& why, dc_law_config* used 
     return l.law.get();
   }
   dc_law_config config;
-  dc_law* made = demcontact::host::make_law(v, ip2_names(), why, &config);
+  dc_law* made = demcontact::host::make_law(v, ip2_dialect(), why, &config);
   if (!made) return nullptr;
   laws.push_back(Made{v, config, std::shared_ptr<dc_law>(made, dc_law_free)});
   if (used) *used = config;
@@ -466,7 +455,7 @@ class DemContactPhys : public FrictPhys {
     dc_values v;
     dc_error err;
     if (dc_values_of_config(&config, &v, &err) != DC_OK)
-      throw std::invalid_argument(std::string(kPhysName) + " (loaded): " + demcontact::host::render(err, ip2_names()));
+      throw std::invalid_argument(std::string(kPhysName) + " (loaded): " + demcontact::host::render(err, ip2_dialect()));
     law = law_for(v, why);
     if (!law) throw std::invalid_argument(std::string(kPhysName) + " (loaded): " + why);
     spring_exponent = demcontact_yade::spring_exponent(config.normal_model);
@@ -542,12 +531,12 @@ class DemContactMat : public FrictMat {
   // in this attribute's name.
   static void check_en(Real e, const char* where = "") {
     static const std::string prefix = std::string(kMatName) + ".";
-    demcontact::host::Names n = ip2_names();
-    n.dialect.prefix = prefix.c_str();
+    dc_dialect d = ip2_dialect();
+    d.prefix = prefix.c_str();
     dc_values scratch;
     dc_values_clear(&scratch);
     std::string why;
-    if (!demcontact::host::set_number(scratch, DC_PARAMETER_RESTITUTION, e, n, why))
+    if (!demcontact::host::set_number(scratch, DC_PARAMETER_RESTITUTION, e, d, why))
       throw std::invalid_argument(why + where);
   }
   void pySetAttr(const std::string& key, const py::object& v) override {
@@ -746,13 +735,16 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
         values.given |= uint64_t(1) << p;
       }
     }
-    // the name of a name row: the given one, else its default (the
-    // tangential model, whose default the table states as a rule on the
-    // law's friction, is 'mindlin' here: the friction is per pair of
-    // materials in YADE, and Mindlin serves every friction > 0)
+    // the name of a name row: the given one, else YADE's default (the
+    // core's composition of no values for YADE: its tangential default is
+    // the table's HOST_DEFAULTS, mindlin), else the table's
     std::string name(dc_parameter p) const {
-      if (!in_values(p) && !ip2_row(p).info.has_default && p == DC_PARAMETER_TANGENTIAL_MODEL) return "mindlin";
-      return demcontact::host::choice_name(values, p);
+      if (in_values(p)) return demcontact::host::choice_name(values, p);
+      dc_values defaults;
+      dc_values_clear(&defaults);
+      dc_error err;
+      if (dc_values_compose(&defaults, DC_HOST_YADE, &err) != DC_OK) dc_values_clear(&defaults);
+      return demcontact::host::choice_name(defaults, p);
     }
   } prm;
   // The law of the attributes alone (every number as given, a MatchMaker's
@@ -1033,11 +1025,11 @@ bool check_pair_value(const std::string& key, Real v, std::string& why) {
   if (key == "frictAngle") {
     // the friction coefficient's row (the core's name: YADE gives the
     // friction as an angle)
-    h::Names n = ip2_names();
-    n.dialect.prefix = "";
+    dc_dialect d = ip2_dialect();
+    d.prefix = "";
     dc_values scratch;
     dc_values_clear(&scratch);
-    if (h::set_number(scratch, DC_PARAMETER_FRICTION, std::tan(v), n, why)) return true;
+    if (h::set_number(scratch, DC_PARAMETER_FRICTION, std::tan(v), d, why)) return true;
     why = name + " = " + h::number(v) + " (friction tan(" + h::number(v) + ")): " + why;
     return false;
   }
@@ -1045,7 +1037,7 @@ bool check_pair_value(const std::string& key, Real v, std::string& why) {
   if (!r || (r->zero_unset() && v == 0)) return true;
   dc_values scratch;
   dc_values_clear(&scratch);
-  return h::set_number(scratch, r->p, v, ip2_names(), why);
+  return h::set_number(scratch, r->p, v, ip2_dialect(), why);
 }
 
 // Every value a MatchMaker can give without the materials' own values (its
@@ -1082,13 +1074,6 @@ void give(dc_values& v, dc_parameter p, Real x) {
   v.given |= uint64_t(1) << p;
 }
 bool has(const dc_values& v, dc_parameter p) { return (v.given >> p) & 1u; }
-// The parameters that choose the composition: always given to the law (the
-// attribute's name, else the table's default), so that the Ip2's law and a
-// loaded DemContactPhys's (dc_values_of_config) have the same values.
-bool composition_name(dc_parameter p) {
-  return p == DC_PARAMETER_NORMAL_MODEL || p == DC_PARAMETER_SEPARATION || p == DC_PARAMETER_TANGENTIAL_MODEL ||
-         p == DC_PARAMETER_INTEGRATION;
-}
 // A value a MatchMaker can give without the materials, for the law of the
 // attributes alone (each is checked by check_match): its first match, its
 // val for algo 'val', else the row's default, else 1 (the unit value every
@@ -1105,7 +1090,7 @@ bool match_stand_in(const Row& r, const boost::shared_ptr<MatchMaker>& m, Real& 
 }  // namespace
 
 void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
-  const demcontact::host::Names& n = ip2_names();
+  const dc_dialect& d = ip2_dialect();
   // each number with the core's rule (also where the law does not read
   // it), a MatchMaker value by value
   for (const Row& r : ip2_rows()) {
@@ -1130,9 +1115,9 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
   for (const Row& r : ip2_rows()) {
     if (r.p == DC_PARAMETER_MAX_IMPACT_SPEED) continue;
     if (r.name()) {
-      if (!composition_name(r.p) && !prm.in_values(r.p)) continue;
+      if (!prm.in_values(r.p)) continue;
       std::string why;
-      if (!demcontact::host::set_text(v, r.p, prm.name(r.p).c_str(), n, why)) throw std::invalid_argument(why);
+      if (!demcontact::host::set_text(v, r.p, prm.name(r.p).c_str(), d, why)) throw std::invalid_argument(why);
       continue;
     }
     const PairValue x = prm.value(r.p);
@@ -1140,33 +1125,23 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
     if (x.kind == PairValue::UNSET || (x.kind == PairValue::MATCH && !match_stand_in(r, x.match, number))) continue;
     give(v, r.p, number);
   }
-  // YADE's rules of ViscElMat's tc and et: a contact time makes the law
-  // linear, a tangential restitution (with it) the tangential spring
-  const bool law_given = prm.in_values(DC_PARAMETER_NORMAL_MODEL);
-  const bool tangential_given = prm.in_values(DC_PARAMETER_TANGENTIAL_MODEL);
-  const bool tc = has(v, DC_PARAMETER_CONTACT_TIME), et = has(v, DC_PARAMETER_TANGENTIAL_RESTITUTION);
-  dc_error err;
-  if (tc) {
-    if (law_given && v.value[DC_PARAMETER_NORMAL_MODEL] != DC_NORMAL_LINEAR)
-      throw std::invalid_argument(std::string(n.contact_time) + " is the contact time of the linear law: it needs " +
-                                  n.normal_model + " = 'linear', not '" + prm.name(DC_PARAMETER_NORMAL_MODEL) + "'");
-    dc_values_set(&v, DC_PARAMETER_NORMAL_MODEL, DC_NORMAL_LINEAR, &err);
+  // The names not given, as the core composes YADE's laws (a contact time
+  // makes the law linear, a tangential restitution the tangential spring;
+  // else YADE's defaults), each law given all its names, so that the Ip2's
+  // law and a loaded DemContactPhys's (dc_values_of_config) have the same
+  // values. An et without the Ip2's tc waits for the materials' (a
+  // ViscElMat's tc is per pair: pair_values): the law of the attributes
+  // alone leaves it out, once the core has checked its choice of the
+  // tangential model.
+  std::string why;
+  if (has(v, DC_PARAMETER_TANGENTIAL_RESTITUTION) && !has(v, DC_PARAMETER_CONTACT_TIME)) {
+    dc_values with = v;
+    if (!demcontact::host::compose(with, d, why)) throw std::invalid_argument(why);
+    dc_values_unset(&v, DC_PARAMETER_TANGENTIAL_RESTITUTION);
   }
-  if (et) {
-    if (tangential_given && v.value[DC_PARAMETER_TANGENTIAL_MODEL] != DC_TANGENTIAL_LINEAR)
-      throw std::invalid_argument(std::string(n.tangential_restitution) +
-                                  " sets the linear tangential spring: it needs " + n.tangential_model +
-                                  " = 'linear', not '" + prm.name(DC_PARAMETER_TANGENTIAL_MODEL) + "'");
-    // with a contact time of the Ip2's; one that the materials give
-    // (ViscElMat tc) is the pairs' (pair_values), checked per pair
-    if (tc)
-      dc_values_set(&v, DC_PARAMETER_TANGENTIAL_MODEL, DC_TANGENTIAL_LINEAR, &err);
-    else
-      dc_values_unset(&v, DC_PARAMETER_TANGENTIAL_RESTITUTION);
-  }
+  if (!demcontact::host::compose(v, d, why)) throw std::invalid_argument(why);
   // an attribute waits for the model that reads it (they are set one by one)
   demcontact::host::without_unused(v);
-  std::string why;
   dc_law_config used;
   const dc_law* made = law_for(v, why, &used);
   if (!made) throw std::invalid_argument(why);
@@ -1179,11 +1154,12 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
 // The values of a pair of materials: the attributes with the materials' own
 // values (module header: a MatchMaker's match for the two ids, else its
 // algo on the materials' values; a number, where a material has no value of
-// its own), and YADE's rules for ViscElMat (tc, en, et: the mean of the two
-// materials', a contact time making the law linear).
+// its own), and YADE's ViscElMat's tc, en, et (the mean of the two
+// materials'); the names the attributes do not give composed by the core
+// for these values (a contact time makes the law linear).
 dc_values Ip2_FrictMat_FrictMat_DemContactPhys::pair_values(const FrictMat* f1, const FrictMat* f2,
                                                             Real& mu) const {
-  const demcontact::host::Names& n = ip2_names();
+  const dc_dialect& d = ip2_dialect();
   const Real nan = std::numeric_limits<Real>::quiet_NaN();
   const DemContactMat* d1 = dynamic_cast<const DemContactMat*>(f1);
   const DemContactMat* d2 = dynamic_cast<const DemContactMat*>(f2);
@@ -1192,16 +1168,17 @@ dc_values Ip2_FrictMat_FrictMat_DemContactPhys::pair_values(const FrictMat* f1, 
   const int i1 = f1->id, i2 = f2->id;
   dc_values v;
   dc_values_clear(&v);
-  // the names of the Ip2's law
+  // the names the Ip2's attributes give
   for (const Row& r : ip2_rows())
-    if (r.name() && has(values, r.p)) give(v, r.p, values.value[r.p]);
+    if (r.name() && prm.in_values(r.p)) give(v, r.p, prm.values.value[r.p]);
   // en: a DemContactMat's or a ViscElMat's own, else the Ip2's
   const Real e1 = d1 ? d1->en : own_or_nan(v1, v1 ? v1->en : nan);
   const Real e2 = d2 ? d2->en : own_or_nan(v2, v2 ? v2->en : nan);
   const PairValue en = prm.value(DC_PARAMETER_RESTITUTION);
   const Real en_number = number_of(en, 1.0, 1.0);
+  const std::string en_name = demcontact::host::dialect_name(d, DC_PARAMETER_RESTITUTION);
   give(v, DC_PARAMETER_RESTITUTION,
-       en.kind == PairValue::MATCH ? en.at(n.restitution, i1, i2, e1, e2)
+       en.kind == PairValue::MATCH ? en.at(en_name.c_str(), i1, i2, e1, e2)
                                    : demcontact::host::mixed_restitution(std::isnan(e1) ? en_number : e1,
                                                                          std::isnan(e2) ? en_number : e2));
   // every other number row: the Ip2's value for this pair (0 = not given
@@ -1213,9 +1190,14 @@ dc_values Ip2_FrictMat_FrictMat_DemContactPhys::pair_values(const FrictMat* f1, 
     const Real x = prm.value(r.p).at(r.attribute().c_str(), i1, i2, nan, nan);
     if (!(x == 0.0 && r.zero_unset())) give(v, r.p, x);
   }
-  // tc, et: the Ip2's, else the two ViscElMat's mean (YADE's rule), else none
-  auto viscel = [&](const PairValue& pv, const char* attr, const char* key, Real own1, Real own2) -> Real {
-    if (pv.given()) return pv.at(attr, i1, i2, own1, own2);
+  // tc, et: the Ip2's, else the two ViscElMat's mean (YADE's rule), else
+  // none. Which materials carry them is YADE's: a ViscElMat's tc or et is
+  // NaN when not given and a FrictMat has none, so a pair whose one material
+  // gives it has no mean to take (Ip2_ViscElMat_ViscElMat_ViscElPhys reads
+  // both).
+  bool from_materials = false;
+  auto viscel = [&](const PairValue& pv, const std::string& attr, const char* key, Real own1, Real own2) -> Real {
+    if (pv.given()) return pv.at(attr.c_str(), i1, i2, own1, own2);
     if (std::isnan(own1) && std::isnan(own2)) return 0.0;  // not given
     if (std::isnan(own1) || std::isnan(own2)) {
       std::ostringstream s;
@@ -1224,48 +1206,33 @@ dc_values Ip2_FrictMat_FrictMat_DemContactPhys::pair_values(const FrictMat* f1, 
         << "] none: give " << key << " to both materials, or set " << attr;
       throw std::invalid_argument(s.str());
     }
+    from_materials = true;
     return demcontact::host::mixed_mean(own1, own2);
   };
-  const bool law_given = prm.in_values(DC_PARAMETER_NORMAL_MODEL);
-  const bool tangential_given = prm.in_values(DC_PARAMETER_TANGENTIAL_MODEL);
-  const Real tc = viscel(prm.value(DC_PARAMETER_CONTACT_TIME), n.contact_time, "tc", own_or_nan(v1, v1 ? v1->tc : nan),
-                         own_or_nan(v2, v2 ? v2->tc : nan));
-  const Real et = viscel(prm.value(DC_PARAMETER_TANGENTIAL_RESTITUTION), n.tangential_restitution, "et",
+  const Real tc = viscel(prm.value(DC_PARAMETER_CONTACT_TIME),
+                         demcontact::host::dialect_name(d, DC_PARAMETER_CONTACT_TIME), "tc",
+                         own_or_nan(v1, v1 ? v1->tc : nan), own_or_nan(v2, v2 ? v2->tc : nan));
+  const Real et = viscel(prm.value(DC_PARAMETER_TANGENTIAL_RESTITUTION),
+                         demcontact::host::dialect_name(d, DC_PARAMETER_TANGENTIAL_RESTITUTION), "et",
                          own_or_nan(v1, v1 ? v1->et : nan), own_or_nan(v2, v2 ? v2->et : nan));
-  if (tc != 0.0) {
-    if (law_given && v.value[DC_PARAMETER_NORMAL_MODEL] != DC_NORMAL_LINEAR) {
-      std::ostringstream s;
-      s << "the contact time tc = " << tc << " is that of the linear law: it needs " << n.normal_model
-        << " = 'linear', not '" << prm.name(DC_PARAMETER_NORMAL_MODEL) << "'";
-      throw std::invalid_argument(s.str());
-    }
-    give(v, DC_PARAMETER_NORMAL_MODEL, DC_NORMAL_LINEAR);
-    give(v, DC_PARAMETER_CONTACT_TIME, tc);
-  }
-  if (et != 0.0) {
-    if (tangential_given && v.value[DC_PARAMETER_TANGENTIAL_MODEL] != DC_TANGENTIAL_LINEAR) {
-      std::ostringstream s;
-      s << "the tangential restitution et = " << et << " sets the linear tangential spring: it needs "
-        << n.tangential_model << " = 'linear', not '" << prm.name(DC_PARAMETER_TANGENTIAL_MODEL) << "'";
-      throw std::invalid_argument(s.str());
-    }
-    give(v, DC_PARAMETER_TANGENTIAL_MODEL, DC_TANGENTIAL_LINEAR);
-    give(v, DC_PARAMETER_TANGENTIAL_RESTITUTION, et);
-  }
+  if (tc != 0.0) give(v, DC_PARAMETER_CONTACT_TIME, tc);
+  if (et != 0.0) give(v, DC_PARAMETER_TANGENTIAL_RESTITUTION, et);
   // friction: YADE's tan(min angle), or tan of the Ip2's frictAngle
   mu = prm.frictAngle.given()
            ? std::tan(prm.frictAngle.at((std::string(kIp2Name) + ".frictAngle").c_str(), i1, i2, f1->frictionAngle,
                                         f2->frictionAngle))
            : demcontact::host::mixed_friction(f1->frictionAngle, f2->frictionAngle);
-  // a given friction is never ignored (the rule of every host)
-  if (v.value[DC_PARAMETER_TANGENTIAL_MODEL] == DC_TANGENTIAL_NONE && mu > 0.0) {
-    std::ostringstream s;
-    s << n.tangential_model << " = 'none' makes the contacts frictionless, but the friction of this pair of "
-      << "materials is tan(frictionAngle) = " << mu << ": set " << n.tangential_model
-      << " = 'mindlin' (or 'linear') for the friction to act, or give the materials frictionAngle = 0 (or "
-      << kIp2Name << ".frictAngle = 0)";
-    throw std::invalid_argument(s.str());
-  }
+  // the names the attributes do not give, composed by the core with the
+  // pair's friction (a given friction is never ignored: the core's rule,
+  // worded with YADE's friction angle); the friction itself is the pair's
+  // (PairLaw::mu), not the law's
+  give(v, DC_PARAMETER_FRICTION, mu);
+  std::string why;
+  if (!demcontact::host::compose(
+          v, d, why,
+          from_materials ? "this pair of materials (tc, et: the mean of the two ViscElMat's)" : "this pair of materials"))
+    throw std::invalid_argument(why);
+  dc_values_unset(&v, DC_PARAMETER_FRICTION);
   // an attribute waits for the model that reads it
   demcontact::host::without_unused(v);
   return v;
@@ -1278,7 +1245,7 @@ PairLaw Ip2_FrictMat_FrictMat_DemContactPhys::resolve(const FrictMat* f1, const 
     const dc_values v = pair_values(f1, f2, out.mu);
     const PairValue vmax = prm.value(DC_PARAMETER_MAX_IMPACT_SPEED);
     const Real nan = std::numeric_limits<Real>::quiet_NaN();
-    out.max_impact_speed = vmax.given() ? vmax.at(ip2_names().max_impact_speed, f1->id, f2->id, nan, nan)
+    out.max_impact_speed = vmax.given() ? vmax.at(demcontact::host::dialect_name(ip2_dialect(), DC_PARAMETER_MAX_IMPACT_SPEED).c_str(), f1->id, f2->id, nan, nan)
                                         : ip2_row(DC_PARAMETER_MAX_IMPACT_SPEED).info.default_value;
     // the pair's law, one per distinct set of values (calibrated once,
     // under law_for's lock)
@@ -1454,7 +1421,7 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_timestep(DemContactPhys& p, int
   }
   // refused: the host layer's check gives the message (the core's words)
   std::string why;
-  if (demcontact::host::check_timestep(p.law, p.pair, vmax, dt, "O.dt", "this contact", ip2_names(),
+  if (demcontact::host::check_timestep(p.law, p.pair, vmax, dt, "O.dt", "this contact", ip2_dialect(),
                                        why))
     return;
   std::ostringstream where;
@@ -1477,7 +1444,7 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::report_step(const DemContactPhys& p, 
   subject << "contacts between materials " << material_name(f1) << " and " << material_name(f2);
   std::string line;
   const bool ok = demcontact::host::step_report(p.law, p.pair, vmax, abi::at<Real>(scene, abi::scene_dt),
-                                                subject.str(), ip2_names(), line);
+                                                subject.str(), ip2_dialect(), line);
   std::fprintf(ok ? stdout : stderr, "%sdemcontact: %s: %s%s\n", ok ? "" : "WARNING: ", kIp2Name,
                ok ? "" : "no time-step report: ", line.c_str());
   std::fflush(ok ? stdout : stderr);
@@ -1570,7 +1537,7 @@ __attribute__((noinline, cold)) bool Law2_ScGeom_DemContactPhys_DemContact::refu
                                                                                              Real dt) {
   std::string why;
   if (demcontact::host::check_timestep(phys->law, phys->pair, phys->max_impact_speed, dt, "O.dt", "this contact",
-                                       ip2_names(), why))
+                                       ip2_dialect(), why))
     why = "O.dt = " + demcontact::host::number(dt) + " s is above the stable step " +
           demcontact::host::number(phys->stable_dt) + " s of this contact";
   std::ostringstream where;
@@ -1736,7 +1703,7 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pySetAttr(const std::string& key, con
     }
     dc_error err;
     if (dc_values_set_name(&prm.values, r->p, text().c_str(), &err) != DC_OK)
-      throw std::invalid_argument(demcontact::host::render(err, ip2_names()));
+      throw std::invalid_argument(demcontact::host::render(err, ip2_dialect()));
     return;
   }
   // a number (by the row's range), a MatchMaker (each value it can give
@@ -2327,13 +2294,13 @@ void check_material(const yade::FrictMat* fm) {
                {DC_PARAMETER_TANGENTIAL_RESTITUTION, v->et}};
     // the material's attributes: its own prefix ("O.materials[0] (ViscElMat).")
     const std::string prefix = where + ".";
-    h::Names n = ip2_names();
-    n.dialect.prefix = prefix.c_str();
+    dc_dialect d = ip2_dialect();
+    d.prefix = prefix.c_str();
     dc_values scratch;
     dc_values_clear(&scratch);
     for (const auto& o : own) {
       std::string why;
-      if (!std::isnan(o.value) && !h::set_number(scratch, o.p, o.value, n, why)) throw std::invalid_argument(why);
+      if (!std::isnan(o.value) && !h::set_number(scratch, o.p, o.value, d, why)) throw std::invalid_argument(why);
     }
   }
 }

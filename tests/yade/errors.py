@@ -239,5 +239,37 @@ def impacts(**ip2):
     return {'interactions_made': O.iter}
 out['impacts_fast'] = impacts(maxImpactSpeed=0.5)
 out['impacts_default'] = impacts()
+# the core's composition rules for a pair of materials (its friction, its
+# ViscElMat's tc and et), found when the Ip2 builds the pair: the run stops
+def pair_case(ip2, mat1, mat2=None):
+    O.reset()
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [IP2(**ip2)], [Law2_ScGeom_DemContactPhys_DemContact()]),
+                 NewtonIntegrator(gravity=(0, 0, 0), damping=0)]
+    m1 = O.materials.append(mat1)
+    m2 = O.materials.append(mat2) if mat2 is not None else m1
+    a = O.bodies.append(utils.sphere((0, 0, 0), 5e-3, material=m1))
+    b = O.bodies.append(utils.sphere((9.9e-3, 0, 0), 5e-3, material=m2))
+    O.dt = 1e-6
+    before = Law2_ScGeom_DemContactPhys_DemContact.nErrors
+    r = run_caught(10)
+    r.update({'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
+              'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError,
+              'force': list(O.forces.f(b))})
+    return r
+def frict(**kw):
+    base = dict(young=5e6, poisson=0.45, frictionAngle=0.46, density=2500)
+    base.update(kw)
+    return FrictMat(**base)
+def viscel(**kw):
+    return ViscElMat(young=5e6, poisson=0.45, frictionAngle=0.46, density=2500, en=0.5, **kw)
+out['pair_friction_ignored'] = pair_case(dict(en=0.5, tangential='none'), frict())
+out['pair_friction_zero'] = pair_case(dict(en=0.5, tangential='none'), frict(frictionAngle=0.0))
+out['pair_viscel_tc_tsuji'] = pair_case(dict(law='tsuji'), viscel(tc=1e-3))
+out['pair_viscel_et_mindlin'] = pair_case(dict(tangential='mindlin'), viscel(tc=1e-3, et=0.5))
+out['pair_viscel_linear'] = pair_case({}, viscel(tc=1e-3, et=0.5))
+phys = O.interactions[0, 1].phys
+out['pair_viscel_linear'].update({'tc': phys.tc, 'et': phys.et})
+out['pair_viscel_one_sided'] = pair_case({}, viscel(tc=1e-3), frict())
 json.dump(out, open(sys.argv[1], 'w'), indent=1)
 print('errors.py done')
