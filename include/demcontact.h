@@ -311,6 +311,11 @@ dc_status dc_parameter_describe(dc_parameter parameter, dc_host host, dc_paramet
 /* Choice k of a name parameter (static storage); NULL for a number or k out
    of range. */
 const char *dc_parameter_choice_name(dc_parameter parameter, uint32_t k);
+/* The name `host` gives the angle whose tangent is `parameter`, where it
+   gives it as an angle (YADE's friction: "frictAngle" of a pair of
+   materials for DC_SCOPE_PAIR, "frictionAngle" of a material for
+   DC_SCOPE_BODY; static storage); NULL where it gives it as a number. */
+const char *dc_parameter_angle_name(dc_host host, dc_parameter parameter, dc_scope scope);
 /* The parameter `host` names `name`; an unknown name: DC_INVALID_ARGUMENT
    listing the host's names. */
 dc_status dc_parameter_from_name(dc_host host, const char *name, dc_parameter *parameter, dc_error *err);

@@ -354,3 +354,28 @@ fn a_host_composes_its_laws_names_by_the_cores_rules() {
         "{m}"
     );
 }
+
+/// dc_parameter_angle_name: YADE gives the friction as an angle (its
+/// names from the core's table), every other host and parameter as a number.
+#[test]
+fn a_host_that_gives_the_friction_as_an_angle_reads_its_names_from_the_core() {
+    let name = |host, p, scope| {
+        let s = dc_parameter_angle_name(host, p, scope);
+        (!s.is_null()).then(|| unsafe { CStr::from_ptr(s) }.to_str().unwrap().to_string())
+    };
+    assert_eq!(
+        name(DC_HOST_YADE, DC_PARAMETER_FRICTION, DC_SCOPE_PAIR).as_deref(),
+        Some("frictAngle")
+    );
+    assert_eq!(
+        name(DC_HOST_YADE, DC_PARAMETER_FRICTION, DC_SCOPE_BODY).as_deref(),
+        Some("frictionAngle")
+    );
+    assert_eq!(name(DC_HOST_YADE, DC_PARAMETER_FRICTION, DC_SCOPE_LAW), None);
+    for host in [DC_HOST_CORE, DC_HOST_LIGGGHTS, DC_HOST_LAMMPS] {
+        assert_eq!(name(host, DC_PARAMETER_FRICTION, DC_SCOPE_PAIR), None, "host {host}");
+    }
+    assert_eq!(name(DC_HOST_YADE, DC_PARAMETER_RESTITUTION, DC_SCOPE_PAIR), None);
+    assert_eq!(name(DC_HOST_YADE, -1, DC_SCOPE_PAIR), None);
+    assert_eq!(name(99, DC_PARAMETER_FRICTION, DC_SCOPE_PAIR), None);
+}

@@ -1227,11 +1227,10 @@ dc_values Ip2_FrictMat_FrictMat_DemContactPhys::pair_values(const FrictMat* f1, 
   // worded with YADE's friction angle); the friction itself is the pair's
   // (PairLaw::mu), not the law's
   give(v, DC_PARAMETER_FRICTION, mu);
+  const char* subject =
+      from_materials ? "this pair of materials (tc, et: the mean of the two ViscElMat's)" : "this pair of materials";
   std::string why;
-  if (!demcontact::host::compose(
-          v, d, why,
-          from_materials ? "this pair of materials (tc, et: the mean of the two ViscElMat's)" : "this pair of materials"))
-    throw std::invalid_argument(why);
+  if (!demcontact::host::compose(v, d, why, subject)) throw std::invalid_argument(why);
   dc_values_unset(&v, DC_PARAMETER_FRICTION);
   // an attribute waits for the model that reads it
   demcontact::host::without_unused(v);
@@ -1245,7 +1244,8 @@ PairLaw Ip2_FrictMat_FrictMat_DemContactPhys::resolve(const FrictMat* f1, const 
     const dc_values v = pair_values(f1, f2, out.mu);
     const PairValue vmax = prm.value(DC_PARAMETER_MAX_IMPACT_SPEED);
     const Real nan = std::numeric_limits<Real>::quiet_NaN();
-    out.max_impact_speed = vmax.given() ? vmax.at(demcontact::host::dialect_name(ip2_dialect(), DC_PARAMETER_MAX_IMPACT_SPEED).c_str(), f1->id, f2->id, nan, nan)
+    const std::string vmax_name = demcontact::host::dialect_name(ip2_dialect(), DC_PARAMETER_MAX_IMPACT_SPEED);
+    out.max_impact_speed = vmax.given() ? vmax.at(vmax_name.c_str(), f1->id, f2->id, nan, nan)
                                         : ip2_row(DC_PARAMETER_MAX_IMPACT_SPEED).info.default_value;
     // the pair's law, one per distinct set of values (calibrated once,
     // under law_for's lock)

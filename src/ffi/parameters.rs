@@ -144,6 +144,23 @@ export! {
 }
 
 export! {
+    /// The name `host` gives the angle whose tangent is parameter `p`, where
+    /// it gives `p` as an angle (YADE's friction: `frictAngle` of a pair of
+    /// materials for DC_SCOPE_PAIR, `frictionAngle` of a material for
+    /// DC_SCOPE_BODY; static storage); NULL where it gives `p` as a number.
+    total fn dc_parameter_angle_name(host: dc_host, p: dc_parameter, scope: dc_scope) -> *const c_char [or std::ptr::null()] {
+        let (Ok(host), Ok(p)) = (host_of(host), parameter_of(p)) else {
+            return std::ptr::null();
+        };
+        match (parameter::host_angle(host, p), scope) {
+            (Some(a), DC_SCOPE_PAIR) => a.pair_name.as_ptr(),
+            (Some(a), DC_SCOPE_BODY) => a.body_name.as_ptr(),
+            _ => std::ptr::null(),
+        }
+    }
+}
+
+export! {
     /// The parameter `host` names `name` (DC_HOST_CORE: the core's names).
     guarded fn dc_parameter_from_name(host: dc_host, name: *const c_char, parameter: *mut dc_parameter, err: *mut dc_error) [err] {
         let out = non_null_mut(parameter, "parameter")?;

@@ -11,6 +11,7 @@
 // Negated comparisons are deliberate: NaN must fail every check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use std::ffi::CStr;
 use std::fmt;
 
 /// The list a [`Quantity::Name`] parameter chooses from (its names are the
@@ -358,15 +359,27 @@ pub fn host_default(host: Host, p: Parameter) -> Option<&'static HostDefault> {
 /// A host that gives a number parameter as an angle: the parameter is the
 /// tangent of the angle (μ = tan φ). `pair_name` is the host's name of the
 /// angle of a pair of materials (its law's), `body_name` that of a body's
-/// (a material's); a pair without its own angle takes the bodies'.
+/// (a material's); a pair without its own angle takes the bodies'. (C
+/// strings: the C ABI's `dc_parameter_angle_name` hands them out.)
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HostAngle {
     pub host: Host,
     pub parameter: Parameter,
-    pub pair_name: &'static str,
-    pub body_name: &'static str,
+    pub pair_name: &'static CStr,
+    pub body_name: &'static CStr,
     /// The host's word for the bodies ("the materials").
     pub bodies: &'static str,
+}
+
+impl HostAngle {
+    /// The name of the angle of a pair of materials.
+    pub fn pair(&self) -> &'static str {
+        self.pair_name.to_str().unwrap_or("")
+    }
+    /// The name of a body's angle.
+    pub fn body(&self) -> &'static str {
+        self.body_name.to_str().unwrap_or("")
+    }
 }
 
 /// Every host's angles. YADE gives the friction as a friction angle [rad]:
@@ -376,8 +389,8 @@ pub struct HostAngle {
 pub static HOST_ANGLES: &[HostAngle] = &[HostAngle {
     host: Host::Yade,
     parameter: id::FRICTION,
-    pair_name: "frictAngle",
-    body_name: "frictionAngle",
+    pair_name: c"frictAngle",
+    body_name: c"frictionAngle",
     bodies: "the materials",
 }];
 

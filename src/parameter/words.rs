@@ -344,10 +344,13 @@ impl Dialect<'_> {
                 // a host that gives the friction as an angle: its tangent
                 let (given, zero) = match host_angle(self.host, p) {
                     Some(a) => (
-                        format!("the friction tan({}) = {}", a.body_name, Shown(e.value)),
+                        format!("the friction tan({}) = {}", a.body(), Shown(e.value)),
                         format!(
                             "give {} {} = 0 (or {}{} = 0)",
-                            a.bodies, a.body_name, self.prefix, a.pair_name
+                            a.bodies,
+                            a.body(),
+                            self.prefix,
+                            a.pair()
                         ),
                     ),
                     None => (given(), format!("give {name} 0")),
