@@ -105,6 +105,20 @@ const dc_dialect& ip2_dialect() {
   return d;
 }
 
+// YADE's names of the friction's angle (the core's table: YADE gives the
+// friction as an angle, mu = tan): the pair's, an Ip2 attribute
+// ("frictAngle"), and a material's ("frictionAngle").
+const std::string& angle_name(dc_scope scope) {
+  static const std::string pair = dc_parameter_angle_name(DC_HOST_YADE, DC_PARAMETER_FRICTION, DC_SCOPE_PAIR)
+                                      ? dc_parameter_angle_name(DC_HOST_YADE, DC_PARAMETER_FRICTION, DC_SCOPE_PAIR)
+                                      : "";
+  static const std::string body = dc_parameter_angle_name(DC_HOST_YADE, DC_PARAMETER_FRICTION, DC_SCOPE_BODY)
+                                      ? dc_parameter_angle_name(DC_HOST_YADE, DC_PARAMETER_FRICTION, DC_SCOPE_BODY)
+                                      : "";
+  return scope == DC_SCOPE_BODY ? body : pair;
+}
+const std::string& frict_angle() { return angle_name(DC_SCOPE_PAIR); }
+
 // The given parameters of two value sets are the same, bit for bit.
 bool same_values(const dc_values& a, const dc_values& b) {
   if (a.given != b.given) return false;
@@ -854,7 +868,7 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
       ar& boost::serialization::make_nvp("integration", integration);
       const std::pair<const char*, PairValue*> fields[] = {{"en", &en}, {"kn", &kn}, {"ks", &ks},
                                                            {"tangentialDamping", &td}, {"referenceSpeed", &v},
-                                                           {"frictAngle", &friction_angle}, {"tc", &tc}, {"et", &et}};
+                                                           {frict_angle().c_str(), &friction_angle}, {"tc", &tc}, {"et", &et}};
       for (const auto& f : fields) serialize_pair_value(ar, f.first, *f.second);
     }
     prm = Params();
@@ -927,7 +941,7 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
         if (Archive::is_loading::value) prm.set(r->p, v);
       }
     }
-    serialize_pair_value(ar, "frictAngle", prm.frictAngle);
+    serialize_pair_value(ar, frict_angle(), prm.frictAngle);
     if (Archive::is_loading::value) callPostLoad();
   }
 };
@@ -1022,7 +1036,7 @@ namespace {
 bool check_pair_value(const std::string& key, Real v, std::string& why) {
   namespace h = demcontact::host;
   const std::string name = std::string(kIp2Name) + "." + key;
-  if (key == "frictAngle") {
+  if (key == frict_angle()) {
     // the friction coefficient's row (the core's name: YADE gives the
     // friction as an angle)
     dc_dialect d = ip2_dialect();
@@ -1103,9 +1117,9 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::callPostLoad() {
   }
   {
     std::string why;
-    if (prm.frictAngle.kind == PairValue::NUMBER && !check_pair_value("frictAngle", prm.frictAngle.number, why))
+    if (prm.frictAngle.kind == PairValue::NUMBER && !check_pair_value(frict_angle(), prm.frictAngle.number, why))
       throw std::invalid_argument(why);
-    if (prm.frictAngle.kind == PairValue::MATCH) check_match("frictAngle", prm.frictAngle.match);
+    if (prm.frictAngle.kind == PairValue::MATCH) check_match(frict_angle(), prm.frictAngle.match);
   }
   // The law of the attributes alone: their values (a MatchMaker's place
   // taken by a value it can give); maxImpactSpeed is the time-step check's,
@@ -1219,7 +1233,7 @@ dc_values Ip2_FrictMat_FrictMat_DemContactPhys::pair_values(const FrictMat* f1, 
   if (et != 0.0) give(v, DC_PARAMETER_TANGENTIAL_RESTITUTION, et);
   // friction: YADE's tan(min angle), or tan of the Ip2's frictAngle
   mu = prm.frictAngle.given()
-           ? std::tan(prm.frictAngle.at((std::string(kIp2Name) + ".frictAngle").c_str(), i1, i2, f1->frictionAngle,
+           ? std::tan(prm.frictAngle.at((std::string(kIp2Name) + "." + frict_angle()).c_str(), i1, i2, f1->frictionAngle,
                                         f2->frictionAngle))
            : demcontact::host::mixed_friction(f1->frictionAngle, f2->frictionAngle);
   // the names the attributes do not give, composed by the core with the
@@ -1650,9 +1664,10 @@ namespace {
 // angle is frictAngle as in YADE's own Ip2 functors: AttributeError saying
 // what to write.
 [[noreturn]] void friction_angle_is_frict_angle() {
-  const std::string what = std::string(kIp2Name) + " has no attribute 'frictionAngle': the friction angle of a pair " +
-                           "of materials is " + kIp2Name + ".frictAngle [rad] (a number or a MatchMaker, as in YADE's " +
-                           "own Ip2 functors); frictionAngle is a material's (FrictMat.frictionAngle)";
+  const std::string& body = angle_name(DC_SCOPE_BODY);
+  const std::string what = std::string(kIp2Name) + " has no attribute '" + body + "': the friction angle of a pair " +
+                           "of materials is " + kIp2Name + "." + frict_angle() + " [rad] (a number or a MatchMaker, " +
+                           "as in YADE's own Ip2 functors); " + body + " is a material's (FrictMat." + body + ")";
   PyErr_SetString(PyExc_AttributeError, what.c_str());
   py::throw_error_already_set();
   throw std::logic_error(what);  // (not reached)
@@ -1674,12 +1689,12 @@ py::object row_value(const Ip2_FrictMat_FrictMat_DemContactPhys::Params& prm, co
 }  // namespace
 
 void Ip2_FrictMat_FrictMat_DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
-  if (key == "frictionAngle") friction_angle_is_frict_angle();
+  if (key == angle_name(DC_SCOPE_BODY)) friction_angle_is_frict_angle();
   if (key == "stepReport") {  // the host-level switch of the time-step report (report_step)
     step_report = py::extract<bool>(v)();
     return;
   }
-  if (key == "frictAngle") {  // checked with the core's rules by callPostLoad (after every set)
+  if (key == frict_angle()) {  // checked with the core's rules by callPostLoad (after every set)
     prm.frictAngle = parse_pair_value(key, v, true);
     return;
   }
@@ -1719,7 +1734,7 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pySetAttr(const std::string& key, con
 py::dict Ip2_FrictMat_FrictMat_DemContactPhys::pyDict() const {
   py::dict d = IPhysFunctor::pyDict();
   for (const Row& r : ip2_rows()) d[r.info.host_name] = row_value(prm, r);
-  d["frictAngle"] = pair_value_object(prm.frictAngle);
+  d[frict_angle()] = pair_value_object(prm.frictAngle);
   return d;
 }
 
@@ -1896,7 +1911,7 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
     docs.emplace_back(new std::string(row_doc(r)));
     add_attr(cls, r.info.host_name, docs.back()->c_str());
   }
-  add_attr(cls, "frictAngle", "friction angle of the pair [rad]: None (default: tan of the smaller of the two "
+  add_attr(cls, frict_angle().c_str(), "friction angle of the pair [rad]: None (default: tan of the smaller of the two "
                               "materials' frictionAngle, as YADE's Ip2 functors), a number or a MatchMaker (no match: "
                               "its algo on the two frictionAngle)");
   cls.add_property("stepReport",
@@ -1908,7 +1923,7 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::pyRegisterClass(py::object scope) {
                    "O.dt, the O.dt for |de| <= 1e-3) for the first interaction of each pair of materials "
                    "(default True; not saved with O.save)");
   // (AttributeError naming frictAngle, read or written)
-  cls.add_property("frictionAngle",
+  cls.add_property(angle_name(DC_SCOPE_BODY).c_str(),
                    py::make_function([](T&) -> py::object { friction_angle_is_frict_angle(); },
                                      py::default_call_policies(), boost::mpl::vector2<py::object, T&>()),
                    py::make_function([](T&, py::object) { friction_angle_is_frict_angle(); },
