@@ -307,6 +307,8 @@ typedef struct dc_parameter_info {
 } dc_parameter_info;
 
 uint32_t dc_parameter_count(void); /* valid dc_parameter: 0 .. count-1      */
+/* The row with `host`'s name, and its default in `host`'s laws (the host's
+   own where it has one: YADE's tangential mindlin). */
 dc_status dc_parameter_describe(dc_parameter parameter, dc_host host, dc_parameter_info *info, dc_error *err);
 /* Choice k of a name parameter (static storage); NULL for a number or k out
    of range. */

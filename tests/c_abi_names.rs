@@ -376,6 +376,30 @@ fn a_host_that_gives_the_friction_as_an_angle_reads_its_names_from_the_core() {
         assert_eq!(name(host, DC_PARAMETER_FRICTION, DC_SCOPE_PAIR), None, "host {host}");
     }
     assert_eq!(name(DC_HOST_YADE, DC_PARAMETER_RESTITUTION, DC_SCOPE_PAIR), None);
+    // YADE's own tangential default, in its row (the core's is a rule)
+    let describe = |host| {
+        let mut info = std::mem::MaybeUninit::<dc_parameter_info>::zeroed();
+        let mut err = error();
+        assert_eq!(
+            unsafe { dc_parameter_describe(DC_PARAMETER_TANGENTIAL_MODEL, host, info.as_mut_ptr(), &mut err) },
+            DC_OK
+        );
+        let info = unsafe { info.assume_init() };
+        let text = unsafe { CStr::from_ptr(info.default_text.as_ptr()) }
+            .to_str()
+            .unwrap()
+            .to_string();
+        (info.has_default, info.default_value, text)
+    };
+    assert_eq!(
+        describe(DC_HOST_YADE),
+        (1, f64::from(DC_TANGENTIAL_MINDLIN), "mindlin".to_string())
+    );
+    let (has, _, text) = describe(DC_HOST_LAMMPS);
+    assert_eq!(
+        (has, text.as_str()),
+        (0, "mindlin when a friction > 0 is given, else none")
+    );
     assert_eq!(name(DC_HOST_YADE, -1, DC_SCOPE_PAIR), None);
     assert_eq!(name(99, DC_PARAMETER_FRICTION, DC_SCOPE_PAIR), None);
 }

@@ -1767,9 +1767,7 @@ std::string row_doc(const Row& r) {
            "or None (not given)";
     if (r.zero_unset()) doc += "; 0: not given";
   }
-  if (r.p == DC_PARAMETER_TANGENTIAL_MODEL && !i.has_default)
-    doc += "; default 'mindlin' (the friction is per pair of materials)";
-  else if (r.p == DC_PARAMETER_RESTITUTION)
+  if (r.p == DC_PARAMETER_RESTITUTION)
     doc += "; default 1 (elastic)";
   else
     doc += std::string("; default ") + (i.default_text[0] ? i.default_text : "not given");

@@ -86,7 +86,8 @@ export! {
 }
 
 export! {
-    /// One row of the table with `host`'s name of the parameter.
+    /// One row of the table with `host`'s name of the parameter (and its
+    /// default in `host`'s laws: the host's own where it has one).
     guarded fn dc_parameter_describe(p: dc_parameter, host: dc_host, info: *mut dc_parameter_info, err: *mut dc_error) [err] {
         let out = non_null_mut(info, "info")?;
         let p = parameter_of(p)?;
@@ -126,6 +127,12 @@ export! {
                 copy_text(&mut i.default_text, n);
             }
             Fallback::Rule(r) => copy_text(&mut i.default_text, r),
+        }
+        // the host's own default, where it has one (YADE: tangential mindlin)
+        if let Some(d) = parameter::host_default(host, p) {
+            i.has_default = 1;
+            i.default_value = names.iter().position(|c| *c == d.choice).map_or(f64::NAN, |k| k as f64);
+            copy_text(&mut i.default_text, d.choice);
         }
         *out = i;
         Ok(())
