@@ -86,7 +86,8 @@ export! {
 }
 
 export! {
-    /// One row of the table with `host`'s name of the parameter.
+    /// One row of the table with `host`'s name of the parameter (and its
+    /// default in `host`'s laws: the host's own where it has one).
     guarded fn dc_parameter_describe(p: dc_parameter, host: dc_host, info: *mut dc_parameter_info, err: *mut dc_error) [err] {
         let out = non_null_mut(info, "info")?;
         let p = parameter_of(p)?;
@@ -127,6 +128,12 @@ export! {
             }
             Fallback::Rule(r) => copy_text(&mut i.default_text, r),
         }
+        // the host's own default, where it has one (YADE: tangential mindlin)
+        if let Some(d) = parameter::host_default(host, p) {
+            i.has_default = 1;
+            i.default_value = names.iter().position(|c| *c == d.choice).map_or(f64::NAN, |k| k as f64);
+            copy_text(&mut i.default_text, d.choice);
+        }
         *out = i;
         Ok(())
     }
@@ -139,6 +146,23 @@ export! {
         match usize::try_from(p).ok().and_then(Parameter::from_index) {
             Some(p) => name_of(c_choices(p.info().choices), i32::try_from(k).unwrap_or(-1)),
             None => std::ptr::null(),
+        }
+    }
+}
+
+export! {
+    /// The name `host` gives the angle whose tangent is parameter `p`, where
+    /// it gives `p` as an angle (YADE's friction: `frictAngle` of a pair of
+    /// materials for DC_SCOPE_PAIR, `frictionAngle` of a material for
+    /// DC_SCOPE_BODY; static storage); NULL where it gives `p` as a number.
+    total fn dc_parameter_angle_name(host: dc_host, p: dc_parameter, scope: dc_scope) -> *const c_char [or std::ptr::null()] {
+        let (Ok(host), Ok(p)) = (host_of(host), parameter_of(p)) else {
+            return std::ptr::null();
+        };
+        match (parameter::host_angle(host, p), scope) {
+            (Some(a), DC_SCOPE_PAIR) => a.pair_name.as_ptr(),
+            (Some(a), DC_SCOPE_BODY) => a.body_name.as_ptr(),
+            _ => std::ptr::null(),
         }
     }
 }
@@ -231,6 +255,24 @@ export! {
         let all = [parameter::Scope::Law, parameter::Scope::Pair, parameter::Scope::Body];
         let scopes: Vec<parameter::Scope> = all.into_iter().filter(|s| (scopes >> s.index()) & 1 == 1).collect();
         parameter::check_host(v, host, &scopes).map_err(Error::from)?;
+        Ok(())
+    }
+}
+
+export! {
+    /// Gives every choice of the law's parts that `values` does not give
+    /// (normal and tangential model, separation, integration) the one
+    /// `host`'s laws make: a contact time makes the normal model linear, a
+    /// tangential restitution the tangential model linear, else the host's
+    /// own default (YADE: tangential mindlin), else the table's. A parameter
+    /// given with another model named than the one it makes is
+    /// DC_INVALID_ARGUMENT, rule DC_RULE_NEEDS_CHOICE; a friction > 0 with
+    /// tangential none DC_RULE_FRICTION_IGNORED. The set is unchanged on
+    /// error.
+    guarded fn dc_values_compose(values: *mut dc_values, host: dc_host, err: *mut dc_error) [err] {
+        let v = non_null_mut(values, "values")?;
+        let host = host_of(host)?;
+        *v = parameter::compose(v, host).map_err(Error::from)?;
         Ok(())
     }
 }
