@@ -32,7 +32,8 @@
 //!   rate in the state.
 
 use crate::error::{non_negative, positive, shown, Error, Result};
-use crate::model::integration::{step_average, StepInput};
+use crate::model::integration::{step_average, Evaluation, StepInput};
+use crate::model::separation::Criterion;
 use crate::model::{Damping, NormalDamping, NormalLaw, NormalSpec, Spring};
 pub use crate::model::{Integration, NormalModel, Separation};
 use crate::pair::Pair;
@@ -375,25 +376,34 @@ pub struct ContactStiffness {
 }
 
 /// A law composed at compile time: parts a scene does not use cost nothing.
+/// The separation criterion `C` and the evaluation `E` are the law's
+/// [`Separation`] and [`Integration`] (chosen at run time) or their types
+/// ([`crate::model::separation::ForceCriterion`],
+/// [`crate::model::integration::PointEvaluation`], ...: chosen once per
+/// law, as on the hot path, [`dispatch_hot_parts`]); likewise the
+/// tangential part's stiffness law and increment
+/// ([`crate::tangential::CoulombSpringOf`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ContactLaw<S: Spring, D: Damping, T: Tangential> {
+pub struct ContactLaw<S: Spring, D: Damping, T: Tangential, E: Evaluation = Integration, C: Criterion = Separation> {
     pub spring: S,
     pub damping: D,
     pub tangential: T,
-    pub separation: Separation,
-    pub integration: Integration,
+    pub separation: C,
+    pub integration: E,
 }
 
-impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
-    /// The law of normal parts `n` and tangential part `t`.
+impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactLaw<S, D, T, E, C> {
+    /// The law of normal parts `n`, tangential part `t`, evaluation
+    /// `integration` and criterion `separation` (`n.integration` and
+    /// `n.separation`, or their types).
     #[inline(always)]
-    pub fn from_parts(n: &crate::model::Composed<S, D>, t: &T) -> Self {
+    pub fn from_parts(n: &crate::model::Composed<S, D>, t: &T, integration: E, separation: C) -> Self {
         ContactLaw {
             spring: n.spring,
             damping: n.damping,
             tangential: *t,
-            separation: n.separation,
-            integration: n.integration,
+            separation,
+            integration,
         }
     }
 
@@ -443,7 +453,7 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
     pub fn check_pair(&self, pair: &Pair) -> Result<()> {
         self.spring.check_pair(pair)?;
         self.damping.check_pair(pair)?;
-        if self.integration == Integration::StepAverage {
+        if self.integration.step_average() {
             // the step's rate reads dt/m* (crate::model::integration)
             crate::pair::require(
                 "effective_mass",
@@ -495,7 +505,7 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         let k = self.spring.constant(pair);
         let spring = self.spring.at(pair, delta);
         let mut reach = 0.0;
-        let fnorm = if self.integration == Integration::Point {
+        let fnorm = if !self.integration.step_average() {
             spring.force + self.damping.force_at(pair, k, &spring, xdot)
         } else {
             let input = StepInput {
@@ -511,11 +521,11 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
                 dt,
             };
             let c = self.damping.coefficient(pair, k);
-            let (f, covered) = step_average::<S, D>(pair, self.separation, k, c, spring.force, &input);
+            let (f, covered) = step_average::<S, D>(pair, self.separation.separation(), k, c, spring.force, &input);
             reach = 1.0 + covered;
             f
         };
-        if self.separation == Separation::Force && !(fnorm > 0.0) {
+        if self.separation.separation() == Separation::Force && !(fnorm > 0.0) {
             // NaN or −inf (a non-finite pair field), or a negative spring
             // (E* < 0, which would pass for a release): fail, state untouched.
             if !(fnorm >= f64::MIN && spring.secant_stiffness >= 0.0) {
@@ -523,7 +533,7 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
             }
             // force-released: max(0, F_s + F_d) = 0, and no tangential spring
             state.tangential_force = Vector3::zeros();
-            if self.integration == Integration::StepAverage {
+            if self.integration.step_average() {
                 state.previous_overlap_rate = xdot;
                 state.previous_normal_force = 0.0;
                 state.previous_reach = reach;
@@ -573,7 +583,7 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
         if T::ACTIVE {
             state.tangential_force = history;
         }
-        if self.integration == Integration::StepAverage {
+        if self.integration.step_average() {
             state.previous_overlap_rate = xdot;
             state.previous_normal_force = fnorm;
             state.previous_reach = reach;
@@ -705,7 +715,7 @@ fn unit_length(n: &Vector3<f64>) -> bool {
 
 const VELOCITY: [&str; 3] = ["relative_velocity[0]", "relative_velocity[1]", "relative_velocity[2]"];
 
-impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
+impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactLaw<S, D, T, E, C> {
     /// The error for inputs on which [`Self::step`] failed (`state` as the
     /// step left it, i.e. as it was), checked in the order the step meets
     /// them: the contact's inputs, the pair fields the law reads, the state.
@@ -740,7 +750,7 @@ impl<S: Spring, D: Damping, T: Tangential> ContactLaw<S, D, T> {
                 "finite components (zero for a fresh contact)",
             );
         }
-        if self.integration == Integration::StepAverage && state.previous_reach != 0.0 {
+        if self.integration.step_average() && state.previous_reach != 0.0 {
             for (name, value) in [
                 ("state.previous_overlap_rate", state.previous_overlap_rate),
                 ("state.previous_normal_force", state.previous_normal_force),
@@ -794,12 +804,46 @@ pub(crate) use dispatch_parts;
 macro_rules! dispatch_law {
     ($law:expr, $l:ident => $body:expr) => {{
         $crate::law::dispatch_parts!($law, normal, tangential => {
-            let $l = &$crate::law::ContactLaw::from_parts(normal, tangential);
+            let $l = &$crate::law::ContactLaw::from_parts(normal, tangential, normal.integration, normal.separation);
             $body
         })
     }};
 }
 pub(crate) use dispatch_law as dispatch;
+
+/// [`dispatch_parts`] with every choice that is fixed for a law's life as
+/// a type: `$c` is the separation criterion ([`Separation`] as a type),
+/// `$e` the evaluation ([`Integration`] as a type), `$t` the tangential
+/// part with its stiffness law and increment as types
+/// (`crate::tangential::dispatch_tangential`). The body is monomorphised
+/// per composed law, so it tests none of these choices per contact: the
+/// hot path's dispatch (the C ABI's entry point of each law, the batch
+/// loop). Grows as the product of the choices (normal compositions ×
+/// criteria × evaluations × tangential parts); the paths that are not per
+/// contact use [`dispatch_parts`].
+macro_rules! dispatch_hot_parts {
+    ($law:expr, $n:ident, $t:ident, $e:ident, $c:ident => $body:expr) => {{
+        let law: &$crate::law::Law = $law;
+        $crate::model::dispatch_normal!(&law.normal, $n => $crate::model::separation::dispatch_criterion!(
+            $n.separation,
+            $c => $crate::model::integration::dispatch_evaluation!(
+                $n.integration,
+                $e => $crate::tangential::dispatch_tangential!(&law.tangential, $t => $body)
+            )
+        ))
+    }};
+}
+pub(crate) use dispatch_hot_parts;
+
+/// [`dispatch_law`] with the parts of [`dispatch_hot_parts`].
+macro_rules! dispatch_hot_law {
+    ($law:expr, $l:ident => $body:expr) => {{
+        $crate::law::dispatch_hot_parts!($law, normal, tangential, evaluation, criterion => {
+            let $l = &$crate::law::ContactLaw::from_parts(normal, tangential, evaluation, criterion);
+            $body
+        })
+    }};
+}
 
 /// The tangential spring and dashpot of a tangential restitution e_t
 /// ([`LawConfig::tangential_restitution`]; Pournin et al. 2001, with the
@@ -1232,7 +1276,7 @@ impl Law {
             ));
         }
         let shared = pairs.len() == 1;
-        dispatch!(self, l => {
+        dispatch_hot_law!(self, l => {
             for i in 0..n {
                 let pair = if shared { &pairs[0] } else { &pairs[i] };
                 if !l.step(pair, &contacts[i], &mut states[i], &mut forces[i]) {

@@ -175,17 +175,191 @@ impl TangentialIncrement {
     }
 }
 
-/// Incremental spring + optional dashpot + Coulomb slider |F_t| ≤ μ max(F_n, 0).
+/// The stiffness law of a tangential spring: the [`TangentialStiffness`]
+/// itself (chosen at run time), or one of [`MindlinStiffness`],
+/// [`ConstantStiffness`] and [`PerMassStiffness`] (chosen once per law, at
+/// compile time: the hot path's parts, `crate::law::dispatch_hot_parts`).
+/// Both run the same code ([`CoulombSpringOf`]), so they give the same
+/// result bit for bit.
+pub trait StiffnessLaw: Copy + Send + Sync + 'static {
+    /// k_t = 8 G* a grows with the overlap: unloading scales the spring with
+    /// it, and the drift mean averages a.
+    fn mindlin(&self) -> bool;
+    /// k_t = κ m* reads m*.
+    fn per_mass(&self) -> bool;
+    /// k_t at contact radius `a`.
+    fn stiffness(&self, pair: &Pair, contact_radius: f64) -> f64;
+}
+
+impl StiffnessLaw for TangentialStiffness {
+    #[inline(always)]
+    fn mindlin(&self) -> bool {
+        matches!(self, TangentialStiffness::Mindlin)
+    }
+    #[inline(always)]
+    fn per_mass(&self) -> bool {
+        matches!(self, TangentialStiffness::PerMass(_))
+    }
+    #[inline(always)]
+    fn stiffness(&self, pair: &Pair, contact_radius: f64) -> f64 {
+        match *self {
+            TangentialStiffness::Mindlin => MindlinStiffness.stiffness(pair, contact_radius),
+            TangentialStiffness::Linear(kt) => ConstantStiffness(kt).stiffness(pair, contact_radius),
+            TangentialStiffness::PerMass(kappa) => PerMassStiffness(kappa).stiffness(pair, contact_radius),
+        }
+    }
+}
+
+/// A stiffness law fixed as a type, taken from the law's
+/// [`TangentialStiffness`].
+pub trait FixedStiffness: StiffnessLaw {
+    /// The law `s` holds.
+    ///
+    /// # Safety
+    /// `s` must be this type's variant (undefined behaviour otherwise).
+    unsafe fn held_by(s: &TangentialStiffness) -> Self;
+}
+
+/// Mindlin (1949): k_t = 8 G* sqrt(R* δ) ([`TangentialStiffness::Mindlin`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MindlinStiffness;
+
+/// A constant k_t [N/m] ([`TangentialStiffness::Linear`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CoulombSpring {
-    pub stiffness: TangentialStiffness,
+pub struct ConstantStiffness(pub f64);
+
+/// k_t = κ m* [κ in 1/s²] ([`TangentialStiffness::PerMass`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PerMassStiffness(pub f64);
+
+impl StiffnessLaw for MindlinStiffness {
+    #[inline(always)]
+    fn mindlin(&self) -> bool {
+        true
+    }
+    #[inline(always)]
+    fn per_mass(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn stiffness(&self, pair: &Pair, contact_radius: f64) -> f64 {
+        8.0 * pair.effective_shear * contact_radius
+    }
+}
+
+impl StiffnessLaw for ConstantStiffness {
+    #[inline(always)]
+    fn mindlin(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn per_mass(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn stiffness(&self, _pair: &Pair, _contact_radius: f64) -> f64 {
+        self.0
+    }
+}
+
+impl StiffnessLaw for PerMassStiffness {
+    #[inline(always)]
+    fn mindlin(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn per_mass(&self) -> bool {
+        true
+    }
+    #[inline(always)]
+    fn stiffness(&self, pair: &Pair, _contact_radius: f64) -> f64 {
+        self.0 * pair.effective_mass
+    }
+}
+
+impl FixedStiffness for MindlinStiffness {
+    #[inline(always)]
+    unsafe fn held_by(_s: &TangentialStiffness) -> Self {
+        MindlinStiffness
+    }
+}
+
+impl FixedStiffness for ConstantStiffness {
+    #[inline(always)]
+    unsafe fn held_by(s: &TangentialStiffness) -> Self {
+        match *s {
+            TangentialStiffness::Linear(kt) => ConstantStiffness(kt),
+            // SAFETY: the caller's contract.
+            _ => unsafe { std::hint::unreachable_unchecked() },
+        }
+    }
+}
+
+impl FixedStiffness for PerMassStiffness {
+    #[inline(always)]
+    unsafe fn held_by(s: &TangentialStiffness) -> Self {
+        match *s {
+            TangentialStiffness::PerMass(kappa) => PerMassStiffness(kappa),
+            // SAFETY: the caller's contract.
+            _ => unsafe { std::hint::unreachable_unchecked() },
+        }
+    }
+}
+
+/// The loading increment of a tangential spring: the
+/// [`TangentialIncrement`] itself (run time) or [`EndPoint`] and
+/// [`DriftMean`] (compile time), as for [`StiffnessLaw`].
+pub trait IncrementLaw: Copy + Send + Sync + 'static {
+    /// [`TangentialIncrement::DriftMean`].
+    fn drift_mean(&self) -> bool;
+}
+
+impl IncrementLaw for TangentialIncrement {
+    #[inline(always)]
+    fn drift_mean(&self) -> bool {
+        *self == TangentialIncrement::DriftMean
+    }
+}
+
+/// [`TangentialIncrement::EndPoint`] as a type.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EndPoint;
+
+/// [`TangentialIncrement::DriftMean`] as a type.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DriftMean;
+
+impl IncrementLaw for EndPoint {
+    #[inline(always)]
+    fn drift_mean(&self) -> bool {
+        false
+    }
+}
+
+impl IncrementLaw for DriftMean {
+    #[inline(always)]
+    fn drift_mean(&self) -> bool {
+        true
+    }
+}
+
+/// Incremental spring + optional dashpot + Coulomb slider |F_t| ≤ μ max(F_n, 0),
+/// with the stiffness law `K` and the increment `I` as run-time values
+/// ([`CoulombSpring`], what a law keeps) or as types (the hot path's parts).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CoulombSpringOf<K, I> {
+    pub stiffness: K,
     /// γ_t = 2 ratio sqrt(m* k_t); 0 = undamped.
     pub damping_ratio: f64,
     /// The loading increment's stiffness.
-    pub increment: TangentialIncrement,
+    pub increment: I,
 }
 
-impl Tangential for CoulombSpring {
+/// The tangential spring a law keeps: its stiffness law and increment as
+/// values.
+pub type CoulombSpring = CoulombSpringOf<TangentialStiffness, TangentialIncrement>;
+
+impl<K: StiffnessLaw, I: IncrementLaw> Tangential for CoulombSpringOf<K, I> {
     const ACTIVE: bool = true;
 
     #[inline(always)]
@@ -211,7 +385,7 @@ impl Tangential for CoulombSpring {
             }
         }
         let kt = self.stiffness(input.pair, input.contact_radius);
-        if self.increment == TangentialIncrement::DriftMean {
+        if self.increment.drift_mean() {
             return self.drift_mean(input, spring, kt);
         }
         // Unloading (δ' < 0) at an overlap-dependent k_t: F_s scales with
@@ -221,7 +395,7 @@ impl Tangential for CoulombSpring {
         // the sign of δ': δ_prev = δ − min(δ', 0) dt makes the ratio exactly 1
         // while loading, and a resting contact's δ' changes sign every few
         // steps, so a branch there is mispredicted about once per call.
-        if let TangentialStiffness::Mindlin = self.stiffness {
+        if self.stiffness.mindlin() {
             let previous = input.overlap - input.overlap_rate.min(0.0) * input.dt;
             *spring *= (input.overlap / previous).sqrt();
         }
@@ -231,11 +405,7 @@ impl Tangential for CoulombSpring {
 
     #[inline(always)]
     fn stiffness(&self, pair: &Pair, contact_radius: f64) -> f64 {
-        match self.stiffness {
-            TangentialStiffness::Mindlin => 8.0 * pair.effective_shear * contact_radius,
-            TangentialStiffness::Linear(kt) => kt,
-            TangentialStiffness::PerMass(kappa) => kappa * pair.effective_mass,
-        }
+        self.stiffness.stiffness(pair, contact_radius)
     }
 
     fn damping_ratio(&self) -> f64 {
@@ -249,12 +419,12 @@ impl Tangential for CoulombSpring {
         if !(mu.is_finite() && mu >= 0.0) {
             return Err(Error::invalid("friction", mu, "[0, inf), for the Coulomb slider"));
         }
-        if let TangentialStiffness::Mindlin = self.stiffness {
+        if self.stiffness.mindlin() {
             const WHY: &str = "(0, inf), for the Mindlin tangential stiffness";
             pair::require("effective_shear", pair.effective_shear, WHY)?;
             pair::require("effective_radius", pair.effective_radius, WHY)?;
         }
-        if let TangentialStiffness::PerMass(_) = self.stiffness {
+        if self.stiffness.per_mass() {
             pair::require(
                 "effective_mass",
                 pair.effective_mass,
@@ -272,7 +442,7 @@ impl Tangential for CoulombSpring {
     }
 }
 
-impl CoulombSpring {
+impl<K: StiffnessLaw, I: IncrementLaw> CoulombSpringOf<K, I> {
     /// Steps 3 and 4 of the increment (docs/physics.md, "Tangential
     /// spring"): the dashpot and the Coulomb slider on the advanced spring
     /// force `spring`, with k_t = `kt` of this step.
@@ -322,7 +492,7 @@ impl CoulombSpring {
     fn drift_mean(&self, input: &TangentialInput<'_>, spring: &mut Vector3<f64>, kt: f64) -> TangentialResult {
         let (delta, rate, dt) = (input.overlap, input.overlap_rate, input.dt);
         let step = rate * dt;
-        let k = if let TangentialStiffness::Mindlin = self.stiffness {
+        let k = if self.stiffness.mindlin() {
             let a = input.contact_radius;
             let ap = (input.pair.effective_radius * (delta - step).max(0.0)).sqrt();
             if rate < 0.0 {
@@ -347,35 +517,117 @@ impl CoulombSpring {
     }
 }
 
-/// The tangential part that a law's `Option<CoulombSpring>` holds:
-/// [`Frictionless`] for `None` (see [`crate::model::HeldBy`], its normal
+/// The tangential part that a law's `Option<CoulombSpring>` holds, as the
+/// hot path's type: [`Frictionless`] for `None`, a [`CoulombSpringOf`] of
+/// fixed parts for `Some` (see [`crate::model::HeldBy`], its normal
 /// counterpart).
 pub trait HeldByOption: Sized {
     /// The part `t` holds.
     ///
     /// # Safety
-    /// `t` must hold `Self`: `Some` for [`CoulombSpring`] (undefined
-    /// behaviour otherwise).
-    unsafe fn held_by(t: &Option<CoulombSpring>) -> &Self;
+    /// `t` must hold `Self`: `None` for [`Frictionless`], `Some` spring of
+    /// this stiffness law and increment for a [`CoulombSpringOf`] (undefined
+    /// behaviour otherwise): take `Self` from a [`dispatch_tangential`] of
+    /// the same `t`.
+    unsafe fn held_by(t: &Option<CoulombSpring>) -> Self;
 }
 
 impl HeldByOption for Frictionless {
     #[inline(always)]
-    unsafe fn held_by(_t: &Option<CoulombSpring>) -> &Self {
-        &Frictionless
+    unsafe fn held_by(_t: &Option<CoulombSpring>) -> Self {
+        Frictionless
     }
 }
 
-impl HeldByOption for CoulombSpring {
+impl<K: FixedStiffness, I: IncrementLaw + Default> HeldByOption for CoulombSpringOf<K, I> {
     #[inline(always)]
-    unsafe fn held_by(t: &Option<CoulombSpring>) -> &Self {
+    unsafe fn held_by(t: &Option<CoulombSpring>) -> Self {
         match t {
-            Some(c) => c,
+            Some(c) => CoulombSpringOf {
+                // SAFETY: the caller's contract (the variant is K's).
+                stiffness: unsafe { K::held_by(&c.stiffness) },
+                damping_ratio: c.damping_ratio,
+                increment: I::default(),
+            },
             // SAFETY: the caller's contract.
             None => unsafe { std::hint::unreachable_unchecked() },
         }
     }
 }
+
+/// Runs `$body` with `$t` bound to a reference to the tangential part of a
+/// law's `Option<CoulombSpring>` with its parts as types: [`Frictionless`]
+/// for `None`, else the [`CoulombSpringOf`] of the spring's stiffness law
+/// and increment (one arm each; the hot path's parts, chosen once per law).
+macro_rules! dispatch_tangential {
+    ($t_opt:expr, $t:ident => $body:expr) => {{
+        use $crate::tangential::{
+            ConstantStiffness, CoulombSpringOf, DriftMean, EndPoint, MindlinStiffness, PerMassStiffness,
+            TangentialIncrement as Inc, TangentialStiffness as Stiff,
+        };
+        let t_opt: &Option<$crate::tangential::CoulombSpring> = $t_opt;
+        match t_opt {
+            None => {
+                let $t = &$crate::tangential::Frictionless;
+                $body
+            }
+            Some(c) => {
+                let damping_ratio = c.damping_ratio;
+                match (c.stiffness, c.increment) {
+                    (Stiff::Mindlin, Inc::EndPoint) => {
+                        let $t = &CoulombSpringOf {
+                            stiffness: MindlinStiffness,
+                            damping_ratio,
+                            increment: EndPoint,
+                        };
+                        $body
+                    }
+                    (Stiff::Mindlin, Inc::DriftMean) => {
+                        let $t = &CoulombSpringOf {
+                            stiffness: MindlinStiffness,
+                            damping_ratio,
+                            increment: DriftMean,
+                        };
+                        $body
+                    }
+                    (Stiff::Linear(k), Inc::EndPoint) => {
+                        let $t = &CoulombSpringOf {
+                            stiffness: ConstantStiffness(k),
+                            damping_ratio,
+                            increment: EndPoint,
+                        };
+                        $body
+                    }
+                    (Stiff::Linear(k), Inc::DriftMean) => {
+                        let $t = &CoulombSpringOf {
+                            stiffness: ConstantStiffness(k),
+                            damping_ratio,
+                            increment: DriftMean,
+                        };
+                        $body
+                    }
+                    (Stiff::PerMass(k), Inc::EndPoint) => {
+                        let $t = &CoulombSpringOf {
+                            stiffness: PerMassStiffness(k),
+                            damping_ratio,
+                            increment: EndPoint,
+                        };
+                        $body
+                    }
+                    (Stiff::PerMass(k), Inc::DriftMean) => {
+                        let $t = &CoulombSpringOf {
+                            stiffness: PerMassStiffness(k),
+                            damping_ratio,
+                            increment: DriftMean,
+                        };
+                        $body
+                    }
+                }
+            }
+        }
+    }};
+}
+pub(crate) use dispatch_tangential;
 
 #[cfg(test)]
 mod tests {

@@ -6,6 +6,8 @@ use super::errors::{dc_error, dc_status, fail, DC_OK};
 use super::{dc_contact, dc_contact_state, dc_force, dc_pair};
 use crate::error::Error;
 use crate::law::{Contact, ContactForce, ContactLaw, Law};
+use crate::model::integration::Evaluation;
+use crate::model::separation::Criterion;
 use crate::model::{Composed, Damping, HeldBy, Spring};
 use crate::pair::Pair;
 use crate::tangential::{HeldByOption, Tangential};
@@ -13,13 +15,14 @@ use crate::tangential::{HeldByOption, Tangential};
 /// `dc_law`: the opaque handle.
 pub struct dc_law {
     pub(crate) law: Law,
-    /// Entry point of `dc_law_evaluate` for this law's parts.
+    /// Entry point of `dc_law_evaluate` for this law's parts (each choice
+    /// fixed for the law's life a type: `crate::law::dispatch_hot_parts`).
     pub(crate) evaluate: EvaluateFn,
 }
 
 impl dc_law {
     pub(crate) fn new(law: Law) -> dc_law {
-        let evaluate = crate::law::dispatch_parts!(&law, n, t => entry_point(n, t));
+        let evaluate = crate::law::dispatch_hot_parts!(&law, n, t, e, c => entry_point(n, t, e, c));
         dc_law { law, evaluate }
     }
 }
@@ -73,9 +76,14 @@ export! {
             };
             return fail(err, || Error::NullPointer { parameter: which });
         }
-        if cfg!(demcontact_lto) {
-            crate::law::dispatch_parts!(&(*law).law, n, t => evaluate_parts(n, t, law, pair, contact, state, force, err))
-        } else {
+        // (cfg, not cfg!: the ordinary build does not monomorphise the
+        // dispatch it would not use)
+        #[cfg(demcontact_lto)]
+        {
+            crate::law::dispatch_hot_parts!(&(*law).law, n, t, e, c => evaluate_parts(n, t, e, c, law, pair, contact, state, force, err))
+        }
+        #[cfg(not(demcontact_lto))]
+        {
             // The entry point takes this function's six arguments in the same
             // registers: a jump, nothing saved or moved.
             ((*law).evaluate)(law, pair, contact, state, force, err)
@@ -93,21 +101,26 @@ pub(crate) type EvaluateFn = unsafe extern "C" fn(
     *mut dc_error,
 ) -> dc_status;
 
-/// The entry point of the law whose parts are `_n` and `_t` (types only).
-pub(crate) fn entry_point<S: Spring, D: Damping, T: Tangential + HeldByOption>(
-    _n: &Composed<S, D>,
-    _t: &T,
-) -> EvaluateFn
+/// The entry point of the law whose parts are `_n`, `_t`, `_e` and `_c`
+/// (types only).
+pub(crate) fn entry_point<S, D, T, E, C>(_n: &Composed<S, D>, _t: &T, _e: E, _c: C) -> EvaluateFn
 where
+    S: Spring,
+    D: Damping,
+    T: Tangential + HeldByOption,
+    E: Evaluation + Default,
+    C: Criterion + Default,
     Composed<S, D>: HeldBy,
 {
-    evaluate_entry::<S, D, T>
+    evaluate_entry::<S, D, T, E, C>
 }
 
 /// [`dc_law_evaluate`] for one composed law, past the pointer checks: takes
-/// the parts from `law` (no match: this entry point was chosen for them).
+/// the parts from `law` (no match: this entry point was chosen for them;
+/// the criterion, the evaluation and the tangential part's choices are its
+/// types).
 #[inline(never)]
-unsafe extern "C" fn evaluate_entry<S: Spring, D: Damping, T: Tangential + HeldByOption>(
+unsafe extern "C" fn evaluate_entry<S, D, T, E, C>(
     law: *const dc_law,
     pair: *const dc_pair,
     contact: *const dc_contact,
@@ -116,12 +129,17 @@ unsafe extern "C" fn evaluate_entry<S: Spring, D: Damping, T: Tangential + HeldB
     err: *mut dc_error,
 ) -> dc_status
 where
+    S: Spring,
+    D: Damping,
+    T: Tangential + HeldByOption,
+    E: Evaluation + Default,
+    C: Criterion + Default,
     Composed<S, D>: HeldBy,
 {
     let l = &(*law).law;
     // SAFETY: `dc_law::new` chose this entry point for these parts.
     let (n, t) = (Composed::<S, D>::held_by(&l.normal), T::held_by(&l.tangential));
-    evaluate_parts(n, t, law, pair, contact, state, force, err)
+    evaluate_parts(n, &t, E::default(), C::default(), law, pair, contact, state, force, err)
 }
 
 /// One contact step of the law of parts `n`, `t`. Hosts fill `pair` and
@@ -131,9 +149,11 @@ where
 /// which reads the inputs again (they are `const`).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-unsafe fn evaluate_parts<S: Spring, D: Damping, T: Tangential>(
+unsafe fn evaluate_parts<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion>(
     n: &Composed<S, D>,
     t: &T,
+    e: E,
+    c: C,
     law: *const dc_law,
     pair: *const dc_pair,
     contact: *const dc_contact,
@@ -142,8 +162,8 @@ unsafe fn evaluate_parts<S: Spring, D: Damping, T: Tangential>(
     err: *mut dc_error,
 ) -> dc_status {
     let p = read_pair(pair);
-    let c = read_contact(contact);
-    if ContactLaw::from_parts(n, t).step(&p, &c, &mut *state, &mut *force) {
+    let k = read_contact(contact);
+    if ContactLaw::from_parts(n, t, e, c).step(&p, &k, &mut *state, &mut *force) {
         DC_OK
     } else {
         failed(law, pair, contact, state, force, err)

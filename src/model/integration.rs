@@ -97,6 +97,64 @@ impl Integration {
     }
 }
 
+/// How a law evaluates a host step, as a part of the composed law: the
+/// [`Integration`] itself (chosen at run time, for the paths that are not
+/// per contact), or [`PointEvaluation`] and [`StepAveraged`] (chosen once
+/// per law, at compile time: the hot path's parts, `crate::law::
+/// dispatch_hot_parts`). Both run the same code, so they give the same
+/// result bit for bit.
+pub trait Evaluation: Copy + Send + Sync + 'static {
+    /// [`Integration::StepAverage`].
+    fn step_average(&self) -> bool;
+}
+
+impl Evaluation for Integration {
+    #[inline(always)]
+    fn step_average(&self) -> bool {
+        *self == Integration::StepAverage
+    }
+}
+
+/// [`Integration::Point`] as a type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct PointEvaluation;
+
+/// [`Integration::StepAverage`] as a type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct StepAveraged;
+
+impl Evaluation for PointEvaluation {
+    #[inline(always)]
+    fn step_average(&self) -> bool {
+        false
+    }
+}
+
+impl Evaluation for StepAveraged {
+    #[inline(always)]
+    fn step_average(&self) -> bool {
+        true
+    }
+}
+
+/// Runs `$body` with `$e` bound to the [`Evaluation`] type of the
+/// [`Integration`] `$mode` (one arm per mode).
+macro_rules! dispatch_evaluation {
+    ($mode:expr, $e:ident => $body:expr) => {
+        match $mode {
+            $crate::model::Integration::Point => {
+                let $e = $crate::model::integration::PointEvaluation;
+                $body
+            }
+            $crate::model::Integration::StepAverage => {
+                let $e = $crate::model::integration::StepAveraged;
+                $body
+            }
+        }
+    };
+}
+pub(crate) use dispatch_evaluation;
+
 impl std::fmt::Display for Integration {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.name())

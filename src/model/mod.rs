@@ -23,7 +23,7 @@ mod hertz_power_form;
 pub mod integration;
 pub mod linear;
 pub mod parts;
-mod separation;
+pub mod separation;
 pub mod tsuji;
 pub mod viscoelastic;
 

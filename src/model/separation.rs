@@ -56,6 +56,64 @@ impl Separation {
     }
 }
 
+/// The separation criterion as a part of the composed law: the
+/// [`Separation`] itself (chosen at run time, for the paths that are not
+/// per contact), or [`ForceCriterion`] and [`OverlapCriterion`] (chosen
+/// once per law, at compile time: the hot path's parts,
+/// `crate::law::dispatch_hot_parts`). Both run the same code, so they give
+/// the same result bit for bit.
+pub trait Criterion: Copy + Send + Sync + 'static {
+    /// The criterion.
+    fn separation(&self) -> Separation;
+}
+
+impl Criterion for Separation {
+    #[inline(always)]
+    fn separation(&self) -> Separation {
+        *self
+    }
+}
+
+/// [`Separation::Force`] as a type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct ForceCriterion;
+
+/// [`Separation::Overlap`] as a type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct OverlapCriterion;
+
+impl Criterion for ForceCriterion {
+    #[inline(always)]
+    fn separation(&self) -> Separation {
+        Separation::Force
+    }
+}
+
+impl Criterion for OverlapCriterion {
+    #[inline(always)]
+    fn separation(&self) -> Separation {
+        Separation::Overlap
+    }
+}
+
+/// Runs `$body` with `$c` bound to the [`Criterion`] type of the
+/// [`Separation`] `$separation` (one arm per criterion).
+macro_rules! dispatch_criterion {
+    ($separation:expr, $c:ident => $body:expr) => {
+        match $separation {
+            $crate::model::Separation::Force => {
+                let $c = $crate::model::separation::ForceCriterion;
+                $body
+            }
+            $crate::model::Separation::Overlap => {
+                let $c = $crate::model::separation::OverlapCriterion;
+                $body
+            }
+        }
+    };
+}
+pub(crate) use dispatch_criterion;
+
 impl std::fmt::Display for Separation {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.name())
