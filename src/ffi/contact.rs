@@ -17,6 +17,8 @@ pub struct dc_law {
     pub(crate) law: Law,
     /// Entry point of `dc_law_evaluate` for this law's parts (each choice
     /// fixed for the law's life a type: `crate::law::dispatch_hot_parts`).
+    /// The cross-language LTO build dispatches with a match instead.
+    #[cfg_attr(demcontact_lto, allow(dead_code))]
     pub(crate) evaluate: EvaluateFn,
 }
 
