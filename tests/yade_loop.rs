@@ -549,9 +549,10 @@ fn yade_tangential_none_with_a_friction_raises() {
         c,
         "ValueError",
         &[
-            "Ip2_FrictMat_FrictMat_DemContactPhys.tangential = 'none' makes the contacts frictionless",
-            "tan(frictionAngle) = 0.546",
-            "'mindlin'",
+            "Ip2_FrictMat_FrictMat_DemContactPhys.tangential='none' makes the contacts frictionless",
+            "the friction tan(frictionAngle) = 0.546",
+            "tangential='mindlin'",
+            "or give the materials frictionAngle = 0",
         ],
     );
     let ok = &r["tangential_none_frictionless"];
