@@ -26,7 +26,7 @@ mod harness;
 mod oblique;
 
 use demcontact::Pair;
-use demcontact_analysis::collision::oblique_chung_ooi::{self as suite, Other, Rebound};
+use demcontact_analysis::collision::oblique_chung_ooi::{self as suite, Other};
 use harness::{run_deck, scratch, text, Host};
 use nalgebra::Vector3;
 use oblique::{DENSITY, FRICTION, POISSON, RADIUS, TOLERANCE, YOUNG};
@@ -125,7 +125,7 @@ fn lammps_runs_chung_and_ooi_tests_1_to_8() {
             ("steps", steps.to_string()),
         ];
         let pair = case.pair().unwrap();
-        let (deck, wall) = match case.other {
+        let deck = match case.other {
             Other::Plane => {
                 vars.extend([
                     ("r", f(case.radius)),
@@ -137,7 +137,7 @@ fn lammps_runs_chung_and_ooi_tests_1_to_8() {
                     ("vz", f(case.velocity.z)),
                     ("wy", f(case.spin.y)),
                 ]);
-                ("chung_ooi_wall.in", true)
+                "chung_ooi_wall.in"
             }
             Other::Sphere {
                 material,
@@ -160,7 +160,7 @@ fn lammps_runs_chung_and_ooi_tests_1_to_8() {
                     ("vy2", f(velocity.y)),
                     ("wz2", f(spin.z)),
                 ]);
-                ("chung_ooi_pair.in", false)
+                "chung_ooi_pair.in"
             }
         };
         let out = run_deck(Host::Launcher, &dir, deck, &vars);
@@ -172,31 +172,7 @@ fn lammps_runs_chung_and_ooi_tests_1_to_8() {
         );
         let r = last_result(&t);
         let _ = std::fs::remove_dir_all(&dir);
-        let (rebound, host_pair) = if wall {
-            assert!((r["m"] / pair.effective_mass - 1.0).abs() < 1e-14);
-            (
-                Rebound {
-                    velocity: Vector3::new(r["vx"], 0.0, r["vz"]),
-                    spin_1: Vector3::new(0.0, r["wy"], 0.0),
-                    spin_2: Vector3::zeros(),
-                },
-                Pair {
-                    effective_mass: r["m"],
-                    ..pair
-                },
-            )
-        } else {
-            let s = case.sphere_pair().unwrap().unwrap();
-            assert!((r["m1"] / s.mass_i - 1.0).abs() < 1e-14 && (r["m2"] / s.mass_j - 1.0).abs() < 1e-14);
-            (
-                Rebound {
-                    velocity: Vector3::new(r["vx1"] - r["vx2"], r["vy1"] - r["vy2"], 0.0),
-                    spin_1: Vector3::new(0.0, 0.0, r["wz1"]),
-                    spin_2: Vector3::new(0.0, 0.0, r["wz2"]),
-                },
-                pair,
-            )
-        };
+        let (rebound, host_pair) = oblique::suite_rebound(case, &r, pair);
         tally.add(case, oblique::suite_compare("LAMMPS", case, host_pair, &step, &rebound));
     }
     tally.check("LAMMPS");

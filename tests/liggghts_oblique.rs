@@ -26,7 +26,7 @@ mod harness;
 mod oblique;
 
 use demcontact::{Body, Pair};
-use demcontact_analysis::collision::oblique_chung_ooi::{self as suite, Other, Rebound};
+use demcontact_analysis::collision::oblique_chung_ooi::{self as suite, Other};
 use harness::{deck, root, run_ok, scratch, vars, Host};
 use nalgebra::Vector3;
 use oblique::{DENSITY, FRICTION, POISSON, RADIUS, TOLERANCE, WALL_YOUNG, YOUNG};
@@ -161,32 +161,8 @@ fn liggghts_runs_chung_and_ooi_tests_1_to_8() {
         let (r, _) = run_ok(Host::Launcher, &dir, &deck(name), &v);
         let _ = std::fs::remove_dir_all(&dir);
         // LIGGGHTS prints 15 digits: the masses to 1e-15
-        let (rebound, pair) = if wall {
-            let core = Pair::from_bodies(&case.sphere(), &Body::wall(WALL_YOUNG, m.poisson), case.friction).unwrap();
-            assert!((r["m"] / core.effective_mass - 1.0).abs() < 1e-14);
-            (
-                Rebound {
-                    velocity: Vector3::new(r["vx"], 0.0, r["vz"]),
-                    spin_1: Vector3::new(0.0, r["wy"], 0.0),
-                    spin_2: Vector3::zeros(),
-                },
-                Pair {
-                    effective_mass: r["m"],
-                    ..core
-                },
-            )
-        } else {
-            let s = case.sphere_pair().unwrap().unwrap();
-            assert!((r["m1"] / s.mass_i - 1.0).abs() < 1e-14 && (r["m2"] / s.mass_j - 1.0).abs() < 1e-14);
-            (
-                Rebound {
-                    velocity: Vector3::new(r["vx1"] - r["vx2"], r["vy1"] - r["vy2"], 0.0),
-                    spin_1: Vector3::new(0.0, 0.0, r["wz1"]),
-                    spin_2: Vector3::new(0.0, 0.0, r["wz2"]),
-                },
-                s.pair,
-            )
-        };
+        let core = Pair::from_bodies(&case.sphere(), &Body::wall(WALL_YOUNG, m.poisson), case.friction).unwrap();
+        let (rebound, pair) = oblique::suite_rebound(case, &r, core);
         tally.add(case, oblique::suite_compare("LIGGGHTS", case, pair, &step, &rebound));
     }
     tally.check("LIGGGHTS");

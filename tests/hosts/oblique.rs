@@ -220,6 +220,45 @@ pub fn suite_start(case: &Case, step: &FixedStep) -> (Vector3<f64>, Vector3<f64>
     }
 }
 
+/// The rebound a host's deck printed (the `RESULT` variables that
+/// tests/{lammps,liggghts}/chung_ooi_{wall,pair}.in share: m, vx, vz, wy on
+/// the plane; m1, m2, vx1, vy1, wz1, vx2, vy2, wz2 for two spheres), and the
+/// pair the core's prediction takes: `wall_pair` with the host's mass (the
+/// host's m of the sphere, to the digits it prints), or the two spheres' own
+/// pair. The host's masses are checked against the case's to 1e-14.
+pub fn suite_rebound(case: &Case, r: &std::collections::HashMap<String, f64>, wall_pair: Pair) -> (Rebound, Pair) {
+    match case.sphere_pair().unwrap() {
+        None => {
+            assert!((r["m"] / wall_pair.effective_mass - 1.0).abs() < 1e-14, "{r:?}");
+            (
+                Rebound {
+                    velocity: Vector3::new(r["vx"], 0.0, r["vz"]),
+                    spin_1: Vector3::new(0.0, r["wy"], 0.0),
+                    spin_2: Vector3::zeros(),
+                },
+                Pair {
+                    effective_mass: r["m"],
+                    ..wall_pair
+                },
+            )
+        }
+        Some(s) => {
+            assert!(
+                (r["m1"] / s.mass_i - 1.0).abs() < 1e-14 && (r["m2"] / s.mass_j - 1.0).abs() < 1e-14,
+                "{r:?}"
+            );
+            (
+                Rebound {
+                    velocity: Vector3::new(r["vx1"] - r["vx2"], r["vy1"] - r["vy2"], 0.0),
+                    spin_1: Vector3::new(0.0, 0.0, r["wz1"]),
+                    spin_2: Vector3::new(0.0, 0.0, r["wz2"]),
+                },
+                s.pair,
+            )
+        }
+    }
+}
+
 /// A host's rebound of `case` against the core: (the report's line, the
 /// worst difference from the core's prediction with the host's pair `pair`,
 /// the worst difference from the reference, the same over its bound).
