@@ -111,58 +111,13 @@ fn lammps_runs_chung_and_ooi_tests_1_to_8() {
     for (k, case) in suite::cases().iter().enumerate() {
         let dir = scratch(&format!("chung-ooi{k}"));
         let (step, steps) = oblique::suite_step(case);
-        let (p1, p2) = oblique::suite_start(case, &step);
-        let f = |x: f64| format!("{x:e}");
-        let m = case.material;
-        let mut vars: Vec<(&str, String)> = vec![
-            ("rho", f(m.density)),
-            ("young", f(m.young)),
-            ("poisson", f(m.poisson)),
-            ("mu", f(case.friction)),
-            ("e", f(case.restitution)),
-            ("keywords", oblique::suite_keywords(case)),
-            ("dt", f(step.dt)),
-            ("steps", steps.to_string()),
-        ];
+        let (deck, mut vars) = oblique::suite_vars(case, &step, steps);
         let pair = case.pair().unwrap();
-        let deck = match case.other {
-            Other::Plane => {
-                vars.extend([
-                    ("r", f(case.radius)),
-                    ("estar", f(pair.effective_young)),
-                    ("gstar", f(pair.effective_shear)),
-                    ("x1", f(p1.x)),
-                    ("z1", f(p1.z)),
-                    ("vx", f(case.velocity.x)),
-                    ("vz", f(case.velocity.z)),
-                    ("wy", f(case.spin.y)),
-                ]);
-                "chung_ooi_wall.in"
-            }
-            Other::Sphere {
-                material,
-                radius,
-                velocity,
-                spin,
-            } => {
-                assert_eq!(material, m, "one atom type: one material");
-                vars.extend([
-                    ("r1", f(case.radius)),
-                    ("r2", f(radius)),
-                    ("x1", f(p1.x)),
-                    ("y1", f(p1.y)),
-                    ("x2", f(p2.x)),
-                    ("y2", f(p2.y)),
-                    ("vx1", f(case.velocity.x)),
-                    ("vy1", f(case.velocity.y)),
-                    ("wz1", f(case.spin.z)),
-                    ("vx2", f(velocity.x)),
-                    ("vy2", f(velocity.y)),
-                    ("wz2", f(spin.z)),
-                ]);
-                "chung_ooi_pair.in"
-            }
-        };
+        if matches!(case.other, Other::Plane) {
+            // the wall fix's own E* and G*: the rigid plane's of the case
+            let f = |x: f64| format!("{x:e}");
+            vars.extend([("estar", f(pair.effective_young)), ("gstar", f(pair.effective_shear))]);
+        }
         let out = run_deck(Host::Launcher, &dir, deck, &vars);
         let t = text(&dir, &out);
         assert!(

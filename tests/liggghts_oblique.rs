@@ -110,54 +110,11 @@ fn liggghts_runs_chung_and_ooi_tests_1_to_8() {
     for (k, case) in suite::cases().iter().enumerate() {
         let dir = scratch(&format!("chung-ooi{k}"));
         let (step, steps) = oblique::suite_step(case);
-        let (p1, p2) = oblique::suite_start(case, &step);
-        let f = |x: f64| format!("{x:e}");
-        let m = case.material;
-        let mut v: Vec<(&str, String)> = vec![
-            ("rho", f(m.density)),
-            ("young", f(m.young)),
-            ("poisson", f(m.poisson)),
-            ("mu", f(case.friction)),
-            ("e", f(case.restitution)),
-            ("keywords", oblique::suite_keywords(case)),
-            ("dt", f(step.dt)),
-            ("steps", steps.to_string()),
-        ];
-        let wall = matches!(case.other, Other::Plane);
-        if let Other::Sphere {
-            material,
-            radius,
-            velocity,
-            spin,
-        } = case.other
-        {
-            assert_eq!(material, m, "one atom type: one material");
-            v.extend([
-                ("r1", f(case.radius)),
-                ("r2", f(radius)),
-                ("x1", f(p1.x)),
-                ("y1", f(p1.y)),
-                ("x2", f(p2.x)),
-                ("y2", f(p2.y)),
-                ("vx1", f(case.velocity.x)),
-                ("vy1", f(case.velocity.y)),
-                ("wz1", f(case.spin.z)),
-                ("vx2", f(velocity.x)),
-                ("vy2", f(velocity.y)),
-                ("wz2", f(spin.z)),
-            ]);
-        } else {
-            v.extend([
-                ("r", f(case.radius)),
-                ("wall_young", f(WALL_YOUNG)),
-                ("x1", f(p1.x)),
-                ("z1", f(p1.z)),
-                ("vx", f(case.velocity.x)),
-                ("vz", f(case.velocity.z)),
-                ("wy", f(case.spin.y)),
-            ]);
+        let (name, mut v) = oblique::suite_vars(case, &step, steps);
+        if matches!(case.other, Other::Plane) {
+            v.push(("wall_young", format!("{WALL_YOUNG:e}")));
         }
-        let name = if wall { "chung_ooi_wall.in" } else { "chung_ooi_pair.in" };
+        let m = case.material;
         let (r, _) = run_ok(Host::Launcher, &dir, &deck(name), &v);
         let _ = std::fs::remove_dir_all(&dir);
         // LIGGGHTS prints 15 digits: the masses to 1e-15

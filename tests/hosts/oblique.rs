@@ -220,6 +220,64 @@ pub fn suite_start(case: &Case, step: &FixedStep) -> (Vector3<f64>, Vector3<f64>
     }
 }
 
+/// The deck of a case and its `-var` values, those that
+/// tests/{lammps,liggghts}/chung_ooi_{wall,pair}.in share: the material, the
+/// law's keywords, the step and step count, and the start (suite_start): r,
+/// x1, z1, vx, vz, wy on the plane (the wall deck also takes the host's own
+/// wall material, which the caller adds); r1, r2, x1, y1, x2, y2, vx1, vy1,
+/// wz1, vx2, vy2, wz2 for two spheres of one material.
+pub fn suite_vars(case: &Case, step: &FixedStep, steps: u64) -> (&'static str, Vec<(&'static str, String)>) {
+    let (p1, p2) = suite_start(case, step);
+    let f = |x: f64| format!("{x:e}");
+    let m = case.material;
+    let mut vars: Vec<(&'static str, String)> = vec![
+        ("rho", f(m.density)),
+        ("young", f(m.young)),
+        ("poisson", f(m.poisson)),
+        ("mu", f(case.friction)),
+        ("e", f(case.restitution)),
+        ("keywords", suite_keywords(case)),
+        ("dt", f(step.dt)),
+        ("steps", steps.to_string()),
+    ];
+    match case.other {
+        Other::Plane => {
+            vars.extend([
+                ("r", f(case.radius)),
+                ("x1", f(p1.x)),
+                ("z1", f(p1.z)),
+                ("vx", f(case.velocity.x)),
+                ("vz", f(case.velocity.z)),
+                ("wy", f(case.spin.y)),
+            ]);
+            ("chung_ooi_wall.in", vars)
+        }
+        Other::Sphere {
+            material,
+            radius,
+            velocity,
+            spin,
+        } => {
+            assert_eq!(material, m, "one atom type: one material");
+            vars.extend([
+                ("r1", f(case.radius)),
+                ("r2", f(radius)),
+                ("x1", f(p1.x)),
+                ("y1", f(p1.y)),
+                ("x2", f(p2.x)),
+                ("y2", f(p2.y)),
+                ("vx1", f(case.velocity.x)),
+                ("vy1", f(case.velocity.y)),
+                ("wz1", f(case.spin.z)),
+                ("vx2", f(velocity.x)),
+                ("vy2", f(velocity.y)),
+                ("wz2", f(spin.z)),
+            ]);
+            ("chung_ooi_pair.in", vars)
+        }
+    }
+}
+
 /// The rebound a host's deck printed (the `RESULT` variables that
 /// tests/{lammps,liggghts}/chung_ooi_{wall,pair}.in share: m, vx, vz, wy on
 /// the plane; m1, m2, vx1, vy1, wz1, vx2, vy2, wz2 for two spheres), and the
