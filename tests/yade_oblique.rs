@@ -58,6 +58,18 @@ fn cases() -> Vec<Value> {
     v
 }
 
+/// The pair YADE built (DemContactPhys's effective constants, as the script
+/// wrote them).
+fn pair_of(yp: &Value) -> Pair {
+    Pair {
+        effective_mass: f(yp, "effectiveMass"),
+        effective_radius: f(yp, "effectiveRadius"),
+        effective_young: f(yp, "effectiveYoung"),
+        effective_shear: f(yp, "effectiveShear"),
+        friction: f(yp, "friction"),
+    }
+}
+
 #[test]
 fn yade_oblique_rebound_matches_the_cores_contact_point() {
     let dir = common::scratch("oblique");
@@ -69,14 +81,7 @@ fn yade_oblique_rebound_matches_the_cores_contact_point() {
         let kind = c["kind"].as_str().unwrap();
         assert_eq!(r["nErrors"].as_i64(), Some(0), "{kind}: the law reported errors");
         // the pair YADE built is the core's mix of the sphere and the plane
-        let yp = &r["pair"];
-        let pair = Pair {
-            effective_mass: f(yp, "effectiveMass"),
-            effective_radius: f(yp, "effectiveRadius"),
-            effective_young: f(yp, "effectiveYoung"),
-            effective_shear: f(yp, "effectiveShear"),
-            friction: f(yp, "friction"),
-        };
+        let pair = pair_of(&r["pair"]);
         for (name, y, k) in [
             ("m*", pair.effective_mass, core.effective_mass),
             ("R*", pair.effective_radius, core.effective_radius),
@@ -176,14 +181,7 @@ fn yade_runs_chung_and_ooi_tests_1_to_8() {
             "{}: the law reported errors",
             case.describe()
         );
-        let yp = &r["pair"];
-        let pair = Pair {
-            effective_mass: f(yp, "effectiveMass"),
-            effective_radius: f(yp, "effectiveRadius"),
-            effective_young: f(yp, "effectiveYoung"),
-            effective_shear: f(yp, "effectiveShear"),
-            friction: f(yp, "friction"),
-        };
+        let pair = pair_of(&r["pair"]);
         let (step, _) = oblique::suite_step(case);
         let (vel, spin) = (&r["vel"], &r["angVel"]);
         let rebound = match case.other {
