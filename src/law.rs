@@ -39,7 +39,7 @@ pub use crate::model::{Integration, NormalModel, Separation};
 use crate::pair::Pair;
 use crate::parameter::{id, Values, LAW_SCOPES};
 pub use crate::tangential::TangentialIncrement;
-use crate::tangential::{CoulombSpring, Tangential, TangentialInput, TangentialKind, TangentialStiffness};
+use crate::tangential::{CoulombSpring, Tangential, TangentialInput, TangentialKind};
 use nalgebra::Vector3;
 
 /// How the normal damping is specified.
@@ -845,62 +845,6 @@ macro_rules! dispatch_hot_law {
     }};
 }
 
-/// The tangential spring and dashpot of a tangential restitution e_t
-/// ([`LawConfig::tangential_restitution`]; Pournin et al. 2001, with the
-/// factor 2 of the dashpot that YADE's ViscElMat corrects): the contact
-/// point of two solid spheres in sticking contact moves as a mass
-/// m_t = (2/7) m* (translation and rotation, Schäfer, Dippel & Wolf 1996);
-/// a damped oscillator of that mass whose half period is t_c and whose
-/// velocity ratio over it is e_t has ζ = −ln e_t/sqrt(π² + ln² e_t) and
-/// ω = sqrt(π² + ln² e_t)/t_c, so k_t = m_t ω² = (2/7) m* (π² + ln² e_t)/t_c²
-/// and γ_t = 2 ζ sqrt(m_t k_t), i.e. the ratio ζ sqrt(2/7) of the core's
-/// γ_t = 2 ratio sqrt(m* k_t).
-fn tangential_from_restitution(c: &LawConfig, stiffness: f64) -> Result<CoulombSpring> {
-    let et = c.tangential_restitution;
-    if !(et > 0.0 && et <= 1.0) {
-        return Err(Error::invalid("tangential_restitution", et, "(0, 1]"));
-    }
-    if c.contact_time == 0.0 {
-        return Err(Error::OutOfRange {
-            parameter: "tangential_restitution",
-            value: et,
-            allowed: "0 (not given) without contact_time (the tangential spring's half period is the contact time)"
-                .to_string(),
-        });
-    }
-    let tc = positive("contact_time", c.contact_time)?;
-    if stiffness != 0.0 {
-        return Err(Error::OutOfRange {
-            parameter: "tangential_stiffness",
-            value: stiffness,
-            allowed: "0 (not given) with tangential_restitution, which sets the tangential spring".to_string(),
-        });
-    }
-    if c.tangential_damping_ratio != 0.0 {
-        return Err(Error::OutOfRange {
-            parameter: "tangential_damping_ratio",
-            value: c.tangential_damping_ratio,
-            allowed: "0 (not given) with tangential_restitution, which sets the tangential dashpot".to_string(),
-        });
-    }
-    let (ln, pi2) = (et.ln(), std::f64::consts::PI * std::f64::consts::PI);
-    let per_mass = 2.0 / 7.0 * (pi2 + ln * ln) / (tc * tc);
-    if !(per_mass.is_finite() && per_mass > 0.0) {
-        return Err(Error::NoSolution(format!(
-            "contact_time = {}, tangential_restitution = {}: the tangential spring per unit mass {} is not finite \
-             and > 0",
-            crate::error::shown(tc),
-            crate::error::shown(et),
-            crate::error::shown(per_mass)
-        )));
-    }
-    Ok(CoulombSpring {
-        stiffness: TangentialStiffness::PerMass(per_mass),
-        damping_ratio: (2.0f64 / 7.0).sqrt() * -ln / (pi2 + ln * ln).sqrt(),
-        increment: c.tangential_increment,
-    })
-}
-
 /// A validated, calibrated contact law. Immutable; share it between threads.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Law {
@@ -917,10 +861,9 @@ pub struct Law {
     /// The friction coefficient of the law's values (a law from a pair's
     /// values; `None` from a [`LawConfig`], whose pairs carry it).
     friction: Option<f64>,
-    /// The pair's own E* and G* where its values gave them and the law
-    /// reads them ([`Law::pair`]: instead of the bodies' mix).
-    effective_modulus: Option<f64>,
-    effective_shear_modulus: Option<f64>,
+    /// Every parameter the law reads, given or defaulted (the pair's own
+    /// E* and G* among them where they were given: [`Law::pair`]).
+    values: Values,
 }
 
 impl Law {
@@ -929,8 +872,8 @@ impl Law {
     /// two alternatives given), calibrates the damping if a restitution is
     /// requested, and composes the law.
     pub fn new(config: &LawConfig) -> Result<Law> {
-        crate::parameter::resolve(&config.values(), LAW_SCOPES)?;
-        Law::build(config, crate::parameter::default_value(id::MAX_IMPACT_SPEED))
+        let r = crate::parameter::resolve(&config.values(), LAW_SCOPES)?;
+        Law::build(&r, crate::parameter::default_value(id::MAX_IMPACT_SPEED))
     }
 
     /// The law of parameter values (`crate::parameter`), every rule
@@ -939,33 +882,38 @@ impl Law {
     /// [`Law::pair`]. A friction of 0 drops the tangential part (it could
     /// carry no force): the law costs what a frictionless one does.
     pub fn from_values(values: &Values) -> Result<Law> {
-        let r = crate::parameter::resolve(values, LAW_SCOPES)?;
-        let mut config = LawConfig::from_resolved(&r);
+        let mut r = crate::parameter::resolve(values, LAW_SCOPES)?;
         if values.get(id::FRICTION) == Some(0.0) {
-            config.tangential = TangentialModel::None;
-            config.tangential_damping_ratio = 0.0;
-            config.tangential_restitution = 0.0;
+            r.composition.tangential = TangentialKind::None;
+            r.values.set(id::TANGENTIAL_MODEL, TangentialKind::None.index() as f64);
+            for p in [
+                id::TANGENTIAL_DAMPING_RATIO,
+                id::TANGENTIAL_RESTITUTION,
+                id::TANGENTIAL_STIFFNESS,
+            ] {
+                r.values.clear(p);
+            }
         }
         let mut law = Law::build(
-            &config,
+            &r,
             r.value(id::MAX_IMPACT_SPEED)
                 .unwrap_or_else(|| crate::parameter::default_value(id::MAX_IMPACT_SPEED)),
         )?;
         law.friction = values.get(id::FRICTION);
-        law.effective_modulus = r.value(id::EFFECTIVE_MODULUS);
-        law.effective_shear_modulus = r.value(id::EFFECTIVE_SHEAR_MODULUS);
         Ok(law)
     }
 
-    /// The law of a checked configuration.
-    fn build(config: &LawConfig, max_impact_speed: f64) -> Result<Law> {
-        let mut c = *config;
+    /// The law of resolved parameter values: each part built by its model
+    /// from the values it reads (`crate::model` for the normal part,
+    /// `crate::tangential` for the tangential one), so that a parameter a
+    /// model reads is a row of the table and a line of that model's file.
+    fn build(r: &crate::parameter::Resolved, max_impact_speed: f64) -> Result<Law> {
+        let mut c = LawConfig::from_resolved(r);
         // e = 1 is the elastic law (no damping to calibrate, and nothing it
         // refers to: no reference speed)
         if c.damping == DampingSpec::Restitution(1.0) {
             c.damping = DampingSpec::None;
         }
-        non_negative("tangential_damping_ratio", c.tangential_damping_ratio)?;
         if c.contact_time != 0.0 && c.normal.info().material_spring {
             return Err(Error::OutOfRange {
                 parameter: "contact_time",
@@ -976,32 +924,7 @@ impl Law {
                 ),
             });
         }
-        let tangential = match c.tangential {
-            TangentialModel::None => None,
-            TangentialModel::Linear { stiffness } if c.tangential_restitution != 0.0 => {
-                Some(tangential_from_restitution(&c, stiffness)?)
-            }
-            TangentialModel::Linear { stiffness } => Some(CoulombSpring {
-                stiffness: TangentialStiffness::Linear(positive("tangential_stiffness", stiffness)?),
-                damping_ratio: c.tangential_damping_ratio,
-                increment: c.tangential_increment,
-            }),
-            TangentialModel::Mindlin => Some(CoulombSpring {
-                stiffness: TangentialStiffness::Mindlin,
-                damping_ratio: c.tangential_damping_ratio,
-                increment: c.tangential_increment,
-            }),
-        };
-        if c.tangential_restitution != 0.0 && !matches!(c.tangential, TangentialModel::Linear { .. }) {
-            return Err(Error::OutOfRange {
-                parameter: "tangential_restitution",
-                value: c.tangential_restitution,
-                allowed: format!(
-                    "0 (not given) with tangential_model {} (it sets the linear tangential spring)",
-                    c.tangential.name()
-                ),
-            });
-        }
+        let tangential = r.composition.tangential.spring(&r.values)?;
         // Normalised damping (None = physical coefficient or elastic).
         let damping = match c.damping {
             DampingSpec::None => NormalDamping::Elastic,
@@ -1031,12 +954,11 @@ impl Law {
             damping,
             separation: c.separation,
             integration: c.integration,
-            normal_stiffness: c.normal_stiffness,
-            reference_speed: c.reference_speed,
-            contact_time: c.contact_time,
+            values: r.values,
         })?;
         Ok(Law {
             config: c,
+            values: r.values,
             normalised_damping: match damping {
                 NormalDamping::Elastic => Some(0.0),
                 NormalDamping::Normalised(d) => Some(d),
@@ -1047,8 +969,6 @@ impl Law {
             separation: c.separation,
             max_impact_speed,
             friction: None,
-            effective_modulus: None,
-            effective_shear_modulus: None,
         })
     }
 
@@ -1074,11 +994,8 @@ impl Law {
     pub fn pair(&self, bodies: [&Values; 2]) -> std::result::Result<Pair, (usize, Error)> {
         let c = self.composition();
         let mut own = Values::new();
-        for (p, x) in [
-            (id::EFFECTIVE_MODULUS, self.effective_modulus),
-            (id::EFFECTIVE_SHEAR_MODULUS, self.effective_shear_modulus),
-        ] {
-            if let Some(x) = x {
+        for p in [id::EFFECTIVE_MODULUS, id::EFFECTIVE_SHEAR_MODULUS] {
+            if let Some(x) = self.values.get(p) {
                 own.set(p, x);
             }
         }
@@ -1157,6 +1074,10 @@ impl Law {
 
     pub fn config(&self) -> &LawConfig {
         &self.config
+    }
+    /// Every parameter value the law reads, given or defaulted.
+    pub fn values(&self) -> &Values {
+        &self.values
     }
     /// The spring and damper of the law.
     pub fn normal(&self) -> &NormalLaw {

@@ -11,9 +11,9 @@
 //! work, since loading keeps F_s as k_t grows and unloading shrinks it with
 //! k_t.
 
-use crate::error::{Error, Result};
+use crate::error::{non_negative, positive, Error, Result};
 use crate::pair::{self, Pair};
-use crate::parameter::table::{id, Read};
+use crate::parameter::table::{id, Read, Values};
 use nalgebra::Vector3;
 
 /// The tangential models by name (C ABI order, `dc_tangential_model`), with
@@ -67,6 +67,97 @@ impl TangentialKind {
             TangentialKind::Mindlin => MINDLIN,
         }
     }
+
+    /// The spring of this model from the law's resolved values (every rule
+    /// of [`Self::reads`] already checked, `crate::parameter::resolve`):
+    /// `None` for a frictionless law. The model's parameters are read here
+    /// and nowhere else.
+    pub fn spring(self, values: &Values) -> Result<Option<CoulombSpring>> {
+        let v = |p| values.get(p).unwrap_or(0.0);
+        let damping_ratio = non_negative("tangential_damping_ratio", v(id::TANGENTIAL_DAMPING_RATIO))?;
+        let increment = values
+            .get(id::TANGENTIAL_INCREMENT)
+            .map_or(TangentialIncrement::EndPoint, |k| TangentialIncrement::ALL[k as usize]);
+        let restitution = v(id::TANGENTIAL_RESTITUTION);
+        if restitution != 0.0 && self != TangentialKind::Linear {
+            return Err(Error::OutOfRange {
+                parameter: "tangential_restitution",
+                value: restitution,
+                allowed: format!(
+                    "0 (not given) with tangential_model {} (it sets the linear tangential spring)",
+                    self.name()
+                ),
+            });
+        }
+        let stiffness = match self {
+            TangentialKind::None => return Ok(None),
+            TangentialKind::Linear if restitution != 0.0 => return from_restitution(values, increment).map(Some),
+            TangentialKind::Linear => {
+                TangentialStiffness::Linear(positive("tangential_stiffness", v(id::TANGENTIAL_STIFFNESS))?)
+            }
+            TangentialKind::Mindlin => TangentialStiffness::Mindlin,
+        };
+        Ok(Some(CoulombSpring {
+            stiffness,
+            damping_ratio,
+            increment,
+        }))
+    }
+}
+
+/// The tangential spring and dashpot of a tangential restitution e_t
+/// (`crate::law::LawConfig::tangential_restitution`; Pournin et al. 2001,
+/// with the factor 2 of the dashpot that YADE's ViscElMat corrects): the
+/// contact point of two solid spheres in sticking contact moves as a mass
+/// m_t = (2/7) m* (translation and rotation, Schäfer, Dippel & Wolf 1996);
+/// a damped oscillator of that mass whose half period is t_c and whose
+/// velocity ratio over it is e_t has ζ = −ln e_t/sqrt(π² + ln² e_t) and
+/// ω = sqrt(π² + ln² e_t)/t_c, so k_t = m_t ω² = (2/7) m* (π² + ln² e_t)/t_c²
+/// and γ_t = 2 ζ sqrt(m_t k_t), i.e. the ratio ζ sqrt(2/7) of the core's
+/// γ_t = 2 ratio sqrt(m* k_t).
+fn from_restitution(values: &Values, increment: TangentialIncrement) -> Result<CoulombSpring> {
+    let v = |p| values.get(p).unwrap_or(0.0);
+    let et = v(id::TANGENTIAL_RESTITUTION);
+    if !(et > 0.0 && et <= 1.0) {
+        return Err(Error::invalid("tangential_restitution", et, "(0, 1]"));
+    }
+    if v(id::CONTACT_TIME) == 0.0 {
+        return Err(Error::OutOfRange {
+            parameter: "tangential_restitution",
+            value: et,
+            allowed: "0 (not given) without contact_time (the tangential spring's half period is the contact time)"
+                .to_string(),
+        });
+    }
+    let tc = positive("contact_time", v(id::CONTACT_TIME))?;
+    for (p, what) in [
+        (id::TANGENTIAL_STIFFNESS, "spring"),
+        (id::TANGENTIAL_DAMPING_RATIO, "dashpot"),
+    ] {
+        if v(p) != 0.0 {
+            return Err(Error::OutOfRange {
+                parameter: p.name(),
+                value: v(p),
+                allowed: format!("0 (not given) with tangential_restitution, which sets the tangential {what}"),
+            });
+        }
+    }
+    let (ln, pi2) = (et.ln(), std::f64::consts::PI * std::f64::consts::PI);
+    let per_mass = 2.0 / 7.0 * (pi2 + ln * ln) / (tc * tc);
+    if !(per_mass.is_finite() && per_mass > 0.0) {
+        return Err(Error::NoSolution(format!(
+            "contact_time = {}, tangential_restitution = {}: the tangential spring per unit mass {} is not finite \
+             and > 0",
+            crate::error::shown(tc),
+            crate::error::shown(et),
+            crate::error::shown(per_mass)
+        )));
+    }
+    Ok(CoulombSpring {
+        stiffness: TangentialStiffness::PerMass(per_mass),
+        damping_ratio: (2.0f64 / 7.0).sqrt() * -ln / (pi2 + ln * ln).sqrt(),
+        increment,
+    })
 }
 
 /// What a tangential model returns for one step.

@@ -35,7 +35,7 @@ fn every_host_doc_carries_the_cores_parameter_table() {
         assert_eq!(
             in_doc(doc, host).trim(),
             table.trim(),
-            "docs/{doc} vs demcontact parameters --host {host}"
+            "docs/{doc} vs demcontact parameters --host {host} (rewrite the docs' tables with `cargo run --release -- parameters --write-docs docs`)"
         );
     }
 }
@@ -56,4 +56,43 @@ fn the_tables_use_each_hosts_names() {
         liggghts.contains("| `coefficientRestitution` |") && liggghts.contains("| `youngsModulus` |"),
         "{liggghts}"
     );
+}
+
+/// `parameters --write-docs DIR` rewrites each doc's table from the core's
+/// and nothing else: a copy of the docs whose tables are stale comes back
+/// equal to the repository's, and a second run changes nothing.
+#[test]
+fn write_docs_restores_each_docs_table_and_leaves_the_rest() {
+    let dir = std::env::temp_dir().join(format!("demcontact-doc-parameters-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let docs = format!("{}/../docs", env!("CARGO_MANIFEST_DIR"));
+    let mut originals = Vec::new();
+    for (doc, host) in [
+        ("lammps.md", "lammps"),
+        ("liggghts.md", "liggghts"),
+        ("yade.md", "yade"),
+    ] {
+        let text = std::fs::read_to_string(format!("{docs}/{doc}")).unwrap();
+        let stale = text.replace(&in_doc(doc, host), "| a stale table |\n");
+        assert_ne!(stale, text);
+        std::fs::write(dir.join(doc), stale).unwrap();
+        originals.push((doc, text));
+    }
+    let run = || {
+        let out = Command::new(env!("CARGO_BIN_EXE_demcontact"))
+            .args(["parameters", "--write-docs"])
+            .arg(&dir)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let first = run();
+    assert_eq!(first.matches("updated").count(), 3, "{first}");
+    for (doc, text) in &originals {
+        assert_eq!(&std::fs::read_to_string(dir.join(doc)).unwrap(), text, "{doc}");
+    }
+    let second = run();
+    assert_eq!(second.matches("unchanged").count(), 3, "{second}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }

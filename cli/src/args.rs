@@ -407,4 +407,9 @@ pub struct ParametersArgs {
     /// Whose names: core, liggghts, yade or lammps
     #[arg(long, value_name = "HOST", default_value = "core", value_parser = ["core", "liggghts", "yade", "lammps"])]
     pub host: String,
+    /// Rewrite the parameter table of each host's doc in DIR (lammps.md,
+    /// liggghts.md, yade.md, between their `<!-- parameters --host H -->`
+    /// markers) instead of printing one table
+    #[arg(long, value_name = "DIR")]
+    pub write_docs: Option<std::path::PathBuf>,
 }

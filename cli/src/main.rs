@@ -26,7 +26,7 @@ fn run(cli: &Cli) -> Result<String, CliError> {
         Command::Accuracy(a) => accuracy::run(a),
         Command::Stability(a) => stability::run(a),
         Command::Report(a) => report::run(a),
-        Command::Parameters(a) => Ok(parameters::run(a)),
+        Command::Parameters(a) => parameters::run(a).map_err(CliError::runtime),
     }
 }
 

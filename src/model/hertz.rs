@@ -113,7 +113,7 @@ pub fn compose(spec: &NormalSpec) -> Result<NormalLaw> {
             ViscousDamping {
                 coefficient: ViscousCoefficient::HertzNormalised {
                     b,
-                    reference_speed: positive("reference_speed", spec.reference_speed)?,
+                    reference_speed: positive("reference_speed", spec.value(id::REFERENCE_SPEED))?,
                 },
             },
         )),

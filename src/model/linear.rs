@@ -196,11 +196,11 @@ pub fn compose(spec: &NormalSpec) -> Result<NormalLaw> {
         NormalDamping::Normalised(a) => Some(ViscousCoefficient::LinearNormalised(a)),
         NormalDamping::Coefficient(q) => Some(ViscousCoefficient::Physical(non_negative("damping_coefficient", q)?)),
     };
-    if spec.contact_time != 0.0 {
-        if spec.normal_stiffness != 0.0 {
+    if spec.value(id::CONTACT_TIME) != 0.0 {
+        if spec.value(id::NORMAL_STIFFNESS) != 0.0 {
             return Err(Error::OutOfRange {
                 parameter: "normal_stiffness",
-                value: spec.normal_stiffness,
+                value: spec.value(id::NORMAL_STIFFNESS),
                 allowed: "0 (not given) with contact_time, which sets the stiffness".to_string(),
             });
         }
@@ -210,13 +210,13 @@ pub fn compose(spec: &NormalSpec) -> Result<NormalLaw> {
             Some(_) => {
                 return Err(Error::OutOfRange {
                     parameter: "contact_time",
-                    value: spec.contact_time,
+                    value: spec.value(id::CONTACT_TIME),
                     allowed: "0 (not given) with a dashpot coefficient (request a restitution instead)".to_string(),
                 })
             }
         };
         let spring = ContactTimeSpring {
-            omega2: contact_time_omega2(spec.separation, a, spec.contact_time)?,
+            omega2: contact_time_omega2(spec.separation, a, spec.value(id::CONTACT_TIME))?,
         };
         return Ok(match coefficient {
             None => NormalLaw::LinearTimedElastic(spec.compose(spring, NoDamping)),
@@ -224,7 +224,7 @@ pub fn compose(spec: &NormalSpec) -> Result<NormalLaw> {
         });
     }
     let spring = LinearSpring {
-        stiffness: positive("normal_stiffness", spec.normal_stiffness)?,
+        stiffness: positive("normal_stiffness", spec.value(id::NORMAL_STIFFNESS))?,
     };
     Ok(match coefficient {
         None => NormalLaw::LinearElastic(spec.compose(spring, NoDamping)),

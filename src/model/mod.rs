@@ -33,6 +33,7 @@ pub use separation::Separation;
 
 use crate::error::{Error, Result};
 use crate::pair::Pair;
+use crate::parameter::table::{Parameter, Values};
 use serde::Serialize;
 
 /// The normal part of a law's configuration, with the damping resolved (a
@@ -45,17 +46,18 @@ pub struct NormalSpec {
     pub separation: Separation,
     /// How a host step evaluates the force (with the criterion, for the same reason).
     pub integration: Integration,
-    /// Linear spring stiffness k [N/m] (the linear model's own parameter).
-    pub normal_stiffness: f64,
-    /// Impact speed [m/s] a normalised damping refers to (models whose
-    /// normalised damping depends on the impact speed).
-    pub reference_speed: f64,
-    /// Requested contact time [s] of the linear spring (0: not given; the
-    /// linear model's alternative to `normal_stiffness`).
-    pub contact_time: f64,
+    /// The law's resolved parameter values (`crate::parameter::resolve`):
+    /// each model reads its own parameters from them ([`NormalSpec::value`]).
+    pub values: Values,
 }
 
 impl NormalSpec {
+    /// The value of parameter `p`, 0 where it is not given (every model's
+    /// "not given": a rule of the parameter table has already refused a
+    /// missing required one).
+    pub fn value(&self, p: Parameter) -> f64 {
+        self.values.get(p).unwrap_or(0.0)
+    }
     /// The composed normal part of a law: spring, damper and criterion.
     pub fn compose<S: Spring, D: Damping>(&self, spring: S, damping: D) -> Composed<S, D> {
         Composed {

@@ -226,7 +226,7 @@ pub fn compose(spec: &NormalSpec) -> Result<NormalLaw> {
         NormalDamping::Elastic => DissipativeConstant::Physical(0.0),
         NormalDamping::Normalised(d) => DissipativeConstant::Normalised {
             d,
-            reference_speed: positive("reference_speed", spec.reference_speed)?,
+            reference_speed: positive("reference_speed", spec.value(id::REFERENCE_SPEED))?,
         },
         NormalDamping::Coefficient(a) => DissipativeConstant::Physical(non_negative("damping_coefficient", a)?),
     };
