@@ -265,6 +265,7 @@ typedef int32_t dc_parameter;
 #define DC_PARAMETER_EFFECTIVE_MODULUS 17       /* a pair's own E* [Pa]        */
 #define DC_PARAMETER_EFFECTIVE_SHEAR_MODULUS 18 /* a pair's own G* [Pa]        */
 #define DC_PARAMETER_TANGENTIAL_INCREMENT 19    /* name: end_point, drift_mean */
+#define DC_PARAMETER_TANGENTIAL_STIFFNESS_RATIO 20 /* k_t/k_n, tangential linear */
 
 typedef int32_t dc_quantity; /* what a parameter measures (its unit)        */
 #define DC_QUANTITY_NAME 0   /* one of a list of names (value: its index)   */

@@ -22,7 +22,8 @@ use nalgebra::Vector3;
 pub enum TangentialKind {
     /// Frictionless.
     None = 0,
-    /// A constant k_t (given, or from a tangential restitution).
+    /// A constant k_t (given, as a ratio of the normal stiffness, or from a
+    /// tangential restitution).
     Linear = 1,
     /// Mindlin's k_t = 8 G* sqrt(R* δ).
     Mindlin = 2,
@@ -44,11 +45,23 @@ impl TangentialKind {
         const LINEAR: &[Read] = &[
             Read::optional(id::FRICTION),
             Read::optional(id::TANGENTIAL_DAMPING_RATIO),
-            Read::one_of(id::TANGENTIAL_STIFFNESS, &[id::TANGENTIAL_RESTITUTION]),
+            Read::one_of(
+                id::TANGENTIAL_STIFFNESS,
+                &[id::TANGENTIAL_RESTITUTION, id::TANGENTIAL_STIFFNESS_RATIO],
+            ),
             // e_t sets the spring and the dashpot over the contact time
-            Read::one_of(id::TANGENTIAL_RESTITUTION, &[id::TANGENTIAL_STIFFNESS])
-                .excluding(&[id::TANGENTIAL_DAMPING_RATIO])
-                .requiring(id::CONTACT_TIME),
+            Read::one_of(
+                id::TANGENTIAL_RESTITUTION,
+                &[id::TANGENTIAL_STIFFNESS, id::TANGENTIAL_STIFFNESS_RATIO],
+            )
+            .excluding(&[id::TANGENTIAL_DAMPING_RATIO])
+            .requiring(id::CONTACT_TIME),
+            // k_t = κ k_n of a given constant normal stiffness
+            Read::one_of(
+                id::TANGENTIAL_STIFFNESS_RATIO,
+                &[id::TANGENTIAL_STIFFNESS, id::TANGENTIAL_RESTITUTION],
+            )
+            .requiring(id::NORMAL_STIFFNESS),
         ];
         const MINDLIN: &[Read] = &[
             Read::optional(id::FRICTION),
@@ -92,6 +105,11 @@ impl TangentialKind {
         let stiffness = match self {
             TangentialKind::None => return Ok(None),
             TangentialKind::Linear if restitution != 0.0 => return from_restitution(values, increment).map(Some),
+            TangentialKind::Linear if values.has(id::TANGENTIAL_STIFFNESS_RATIO) => {
+                let ratio = positive("tangential_stiffness_ratio", v(id::TANGENTIAL_STIFFNESS_RATIO))?;
+                let normal = positive("normal_stiffness", v(id::NORMAL_STIFFNESS))?;
+                TangentialStiffness::Linear(positive("tangential_stiffness", ratio * normal)?)
+            }
             TangentialKind::Linear => {
                 TangentialStiffness::Linear(positive("tangential_stiffness", v(id::TANGENTIAL_STIFFNESS))?)
             }

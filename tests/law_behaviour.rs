@@ -319,3 +319,128 @@ fn squeezed_sphere_keeps_momentum_and_no_pass_through() {
         assert!(v[0] < 0.0 && v[2] > 0.0, "outer spheres rebound: {v:?}");
     }
 }
+
+/// A law of parameter values: linear normal spring k = 1e5 N/m, elastic,
+/// linear tangential spring given by `tangential` (with friction 0.5), and
+/// the normal model `normal`.
+fn ratio_law(normal: &str, tangential: &[(demcontact::parameter::Parameter, f64)]) -> Result<Law, demcontact::Error> {
+    use demcontact::parameter::{id, set_name, Values};
+    let mut v = Values::new();
+    set_name(&mut v, id::NORMAL_MODEL, normal).unwrap();
+    set_name(&mut v, id::TANGENTIAL_MODEL, "linear").unwrap();
+    v.set(id::RESTITUTION, 1.0).set(id::FRICTION, 0.5);
+    if normal == "linear" {
+        v.set(id::NORMAL_STIFFNESS, 1e5);
+    }
+    for (p, x) in tangential {
+        v.set(*p, *x);
+    }
+    Law::from_values(&v)
+}
+
+fn rule_of(e: &demcontact::Error) -> demcontact::parameter::RuleError {
+    match e {
+        demcontact::Error::Rule { error, .. } => *error,
+        other => panic!("not a rule error: {other}"),
+    }
+}
+
+/// `tangential_stiffness_ratio` κ gives the linear tangential spring
+/// k_t = κ k_n of the linear normal spring (docs/physics.md, "Tangential
+/// spring"): the law of κ = 0.25 with k_n = 1e5 is the law of
+/// tangential_stiffness = 25000, bit for bit over a loading, sliding and
+/// unloading path (κ k_n is exact in binary here: no rounding).
+#[test]
+fn a_tangential_stiffness_ratio_is_the_spring_of_its_product() {
+    use demcontact::parameter::id;
+    let by_ratio = ratio_law("linear", &[(id::TANGENTIAL_STIFFNESS_RATIO, 0.25)]).unwrap();
+    let by_value = ratio_law("linear", &[(id::TANGENTIAL_STIFFNESS, 25000.0)]).unwrap();
+    assert_eq!(by_ratio.tangential(), by_value.tangential());
+    let p = Pair {
+        effective_mass: 0.01,
+        effective_radius: 0.005,
+        effective_young: 0.0,
+        effective_shear: 0.0,
+        friction: 0.5,
+    };
+    let (mut a, mut b) = (ContactState::default(), ContactState::default());
+    let mut slid = false;
+    for k in 0..400 {
+        let t = k as f64 * 1e-5;
+        let c = Contact {
+            overlap: 1e-4 * (std::f64::consts::PI * t / 4e-3).sin().max(0.0) + 1e-9,
+            normal: Vector3::z(),
+            relative_velocity: Vector3::new(0.3 * (t * 900.0).cos(), 0.1, -0.01),
+            dt: 1e-5,
+        };
+        let fa = by_ratio.evaluate(&p, &c, &mut a).unwrap();
+        let fb = by_value.evaluate(&p, &c, &mut b).unwrap();
+        assert_eq!(fa, fb, "step {k}");
+        assert_eq!(a, b, "step {k}");
+        slid |= fa.flags & FLAG_SLIDING != 0;
+    }
+    assert!(slid, "the path never reached the Coulomb limit");
+    // the control: another ratio is another spring
+    let other = ratio_law("linear", &[(id::TANGENTIAL_STIFFNESS_RATIO, 0.5)]).unwrap();
+    assert_ne!(other.tangential(), by_value.tangential());
+}
+
+/// The ratio's rules are its table row's and its read's: a range of
+/// (0, inf), one of the three ways to set the linear tangential spring, a
+/// normal stiffness to multiply (a Hertz spring has none), not read by the
+/// Mindlin spring; each refusal names the parameter in the host's words.
+#[test]
+fn a_tangential_stiffness_ratio_is_refused_where_it_cannot_act() {
+    use demcontact::parameter::words::Dialect;
+    use demcontact::parameter::{id, set_name, Host, Rule, Values};
+    for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let e = ratio_law("linear", &[(id::TANGENTIAL_STIFFNESS_RATIO, bad)]).unwrap_err();
+        let r = rule_of(&e);
+        assert_eq!(
+            (r.parameter, r.rule),
+            (id::TANGENTIAL_STIFFNESS_RATIO, Rule::Range),
+            "{bad}: {e}"
+        );
+    }
+    let e = ratio_law(
+        "linear",
+        &[
+            (id::TANGENTIAL_STIFFNESS_RATIO, 0.25),
+            (id::TANGENTIAL_STIFFNESS, 25000.0),
+        ],
+    )
+    .unwrap_err();
+    assert_eq!(rule_of(&e).rule, Rule::Conflict, "{e}");
+    // a Hertz normal spring has no constant k_n to multiply
+    let e = ratio_law("hertz", &[(id::TANGENTIAL_STIFFNESS_RATIO, 0.25)]).unwrap_err();
+    let r = rule_of(&e);
+    assert_eq!(
+        (r.parameter, r.rule, r.other),
+        (
+            id::TANGENTIAL_STIFFNESS_RATIO,
+            Rule::Requires,
+            Some(id::NORMAL_STIFFNESS)
+        ),
+        "{e}"
+    );
+    let m = Dialect::of_host(Host::Lammps).rule(&r);
+    assert_eq!(
+        m,
+        "tangential_stiffness_ratio = 0.25 needs stiffness, which law linear takes (not law hertz)"
+    );
+    let m = Dialect::of_host(Host::Yade).rule(&r);
+    assert_eq!(m, "ksRatio = 0.25 needs kn, which law='linear' takes (not law='hertz')");
+    // the Mindlin spring does not read it
+    let mut v = Values::new();
+    set_name(&mut v, id::NORMAL_MODEL, "hertz").unwrap();
+    set_name(&mut v, id::TANGENTIAL_MODEL, "mindlin").unwrap();
+    v.set(id::RESTITUTION, 1.0)
+        .set(id::FRICTION, 0.5)
+        .set(id::TANGENTIAL_STIFFNESS_RATIO, 0.25);
+    let e = Law::from_values(&v).unwrap_err();
+    assert_eq!(
+        (rule_of(&e).parameter, rule_of(&e).rule),
+        (id::TANGENTIAL_STIFFNESS_RATIO, Rule::NotUsed),
+        "{e}"
+    );
+}

@@ -573,6 +573,11 @@ table! {
         "tangential_increment", "the stiffness of a loading step of a tangential spring whose stiffness grows with the overlap: at the step's end (end_point, first order in dt, as the hosts' own laws) or its exact mean over the step's drift (drift_mean, second order)",
         Choices::TangentialIncrement, Fallback::Name("end_point"),
         [Some("tangential_increment"), Some("tangentialIncrement"), Some("tangential_increment")]);
+    /// The linear tangential spring as a ratio of the linear normal spring.
+    TANGENTIAL_STIFFNESS_RATIO = 20, DC_PARAMETER_TANGENTIAL_STIFFNESS_RATIO => number(
+        "tangential_stiffness_ratio", "the linear tangential spring's stiffness as a ratio k_t/k_n of the linear normal spring's (LAMMPS's gran/hooke/history takes 2/7 when its kt is NULL)",
+        Quantity::Number, LAW, Range::POSITIVE, Fallback::None, "KR",
+        [None, Some("ksRatio"), Some("tangential_stiffness_ratio")]);
 }
 
 /// The default of E* and G*: their mixing rules (docs/physics.md,

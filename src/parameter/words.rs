@@ -322,7 +322,29 @@ impl Dialect<'_> {
             Rule::Requires => {
                 let o = e.other.map(|o| self.name(o)).unwrap_or_default();
                 let hint = e.other.map(|o| self.hint(o)).unwrap_or_default();
-                format!("{} needs {o}{hint}", given())
+                // a required parameter that this composition does not take
+                // (a ratio of the linear spring's stiffness with a Hertz
+                // law): say who takes it, since giving it would be refused
+                let unread = match (e.other, e.composition) {
+                    (Some(other), Some((n, t))) => {
+                        let reads = |rs: &[crate::parameter::table::Read]| rs.iter().any(|r| r.parameter == other);
+                        !(reads(NormalModel::ALL[n as usize].info().reads)
+                            || reads(TangentialKind::ALL[t as usize].reads())
+                            || reads(LAW_READS))
+                    }
+                    _ => false,
+                };
+                let readers = e.other.map(|o| self.readers(o)).unwrap_or_default();
+                if unread && !readers.is_empty() {
+                    let normal = e.composition.map(|(n, _)| self.setting(id::NORMAL_MODEL, f64::from(n)));
+                    format!(
+                        "{} needs {o}, which {readers} takes (not {})",
+                        given(),
+                        normal.unwrap_or_default()
+                    )
+                } else {
+                    format!("{} needs {o}{hint}", given())
+                }
             }
             Rule::UnknownName => format!("{} is invalid: {}", given(), self.range(p)),
             Rule::NotAName => format!("{name} takes a number, not a name"),
