@@ -205,6 +205,18 @@ inline bool set_number(dc_values &v, dc_parameter p, double x, const dc_dialect 
   return false;
 }
 
+/// The angle `angle` [rad] as the value of `p` in `v`, for a host that
+/// gives `p` as an angle (dc_values_set_angle, the dialect's host: its
+/// tangent, within the row's range; the message names the angle); as
+/// set_number.
+inline bool set_angle(dc_values &v, dc_parameter p, double angle, const dc_dialect &d, std::string &why) {
+  dc_error err;
+  const dc_status st = dc_values_set_angle(&v, d.host, p, angle, &err);
+  if (st == DC_OK) return true;
+  why = render(err, d) + " (" + dc_status_name(st) + ")";
+  return false;
+}
+
 /// The value of `p` in `v`, or `fallback` if not given.
 inline double value_or(const dc_values &v, dc_parameter p, double fallback) {
   return (v.given >> p) & 1u ? v.value[p] : fallback;
@@ -256,8 +268,9 @@ inline bool compose(dc_values &v, const dc_dialect &d, std::string &why, const s
 /// The law of the value set `v`, by the core's parameter table
 /// (dc_law_from_values): a parameter the composition reads and that is
 /// missing, one it does not read, alternatives together, a friction that
-/// would not act, each refused with the core's message in the host's words
-/// (dialect `d`); damping calibrated from the restitution. Returns the law
+/// would not act, a restitution that no damping gives, each refused with
+/// the core's message in the host's words (dialect `d`); damping calibrated
+/// from the restitution. Returns the law
 /// (owned by the caller, dc_law_free) or NULL with the message in `why`;
 /// `used`, if given, receives the configuration the law was composed from.
 inline dc_law *make_law(const dc_values &v, const dc_dialect &d, std::string &why, dc_law_config *used = NULL) {
@@ -272,20 +285,9 @@ inline dc_law *make_law(const dc_values &v, const dc_dialect &d, std::string &wh
     }
     return out;
   }
-  if (st == DC_NO_SOLUTION) {
-    // The calibration found no damping: say which request, in the host's
-    // names (the core's message describes its root finder).
-    const dc_host h = d.host;
-    const std::string prefix = d.prefix ? d.prefix : "";
-    const char *eq = d.quoted ? " = '" : " ", *end = d.quoted ? "'" : "";
-    why = prefix + parameter_host_name(h, DC_PARAMETER_RESTITUTION) + " = " +
-          number(value_or(v, DC_PARAMETER_RESTITUTION, 1.0)) + ": no damping of " + prefix +
-          parameter_host_name(h, DC_PARAMETER_NORMAL_MODEL) + eq + choice_name(v, DC_PARAMETER_NORMAL_MODEL) + end +
-          ", " + prefix + parameter_host_name(h, DC_PARAMETER_SEPARATION) + eq +
-          choice_name(v, DC_PARAMETER_SEPARATION) + end + " gives this coefficient of restitution (DC_NO_SOLUTION)";
-  } else {
-    why = render(err, d) + " (" + dc_status_name(st) + ")";
-  }
+  // a restitution no damping gives included (DC_RULE_NO_DAMPING): the core
+  // words it with the host's names of the law and the separation
+  why = render(err, d) + " (" + dc_status_name(st) + ")";
   return NULL;
 }
 

@@ -63,6 +63,11 @@ typedef int32_t dc_rule;
 #define DC_RULE_NO_STABLE_STEP 10  /* no stable step at max_impact_speed      */
 #define DC_RULE_NEEDS_CHOICE 11    /* given with another `other` named than   */
                                    /* the one it makes (tc with law hertz)    */
+#define DC_RULE_NO_DAMPING 12      /* a restitution no damping of the normal  */
+                                   /* model under the separation `other`     */
+                                   /* (other_value) gives (DC_NO_SOLUTION)    */
+#define DC_RULE_ANGLE_RANGE 13     /* tan(angle), a value given as an angle,  */
+                                   /* outside the range (dc_values_set_angle) */
 
 #define DC_ERROR_MESSAGE_CAPACITY 256
 #define DC_NAME_CAPACITY 48
@@ -85,6 +90,10 @@ typedef struct dc_error {
   double effective_radius;  /* the contact's R* [m], m* [kg] and the impact */
   double effective_mass;    /* speed assumed [m/s]                          */
   double max_impact_speed;
+  double other_value;       /* the value of `other` where the rule is about */
+                            /* it too (DC_RULE_NO_DAMPING: the separation)  */
+  double angle;             /* DC_RULE_ANGLE_RANGE: the angle given [rad],  */
+                            /* whose tangent is `value`                     */
 } dc_error;
 
 /* ---- model selection --------------------------------------------------- */
@@ -338,6 +347,16 @@ dc_status dc_values_set_name(dc_values *values, dc_parameter parameter, const ch
    against the range (not a number: DC_RULE_NOT_A_NAME); the set unchanged
    on error. */
 dc_status dc_values_set_text(dc_values *values, dc_parameter parameter, const char *text, dc_error *err);
+/* The tangent of `angle` [rad] as the value of `parameter`, for a host that
+   gives it as an angle (dc_parameter_angle_name not NULL: YADE's friction,
+   mu = tan(frictAngle)), checked against the range: outside it,
+   DC_INVALID_ARGUMENT with rule DC_RULE_ANGLE_RANGE and the angle in
+   err->angle, which dc_error_render words with the host's name of the angle
+   of a pair ("...frictAngle = X (friction tan(X)): friction = tan(X) is
+   invalid: allowed range [0, inf)"); a host that gives it as a number:
+   DC_INVALID_ARGUMENT. The set unchanged on error. */
+dc_status dc_values_set_angle(dc_values *values, dc_host host, dc_parameter parameter, double angle,
+                              dc_error *err);
 void dc_values_unset(dc_values *values, dc_parameter parameter);
 /* How the composition the values choose reads `parameter`. */
 dc_status dc_law_needs(const dc_values *values, dc_parameter parameter, dc_need *need, dc_error *err);

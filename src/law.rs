@@ -1010,18 +1010,19 @@ impl Law {
                 NormalDamping::Normalised(c.normal.check_damping(c.separation, d)?)
             }
             DampingSpec::Restitution(e) => {
-                let d = crate::calibration::calibrate(c.normal, c.separation, e)?;
+                let unmet = |why| crate::parameter::no_damping(e, c.normal, c.separation, c.tangential.kind(), why);
+                let d = crate::calibration::calibrate(c.normal, c.separation, e).map_err(unmet)?;
                 // Checked here too, whatever the calibration returned: a damping
                 // outside the verified range (or not finite) would make every
                 // contact of the law fail or be wrong.
                 if c.normal.check_damping(c.separation, d).is_err() {
-                    return Err(Error::NoSolution(format!(
+                    return Err(unmet(Error::NoSolution(format!(
                         "restitution = {}: the calibrated damping {} = {} is outside {}",
                         crate::error::shown(e),
                         c.normal.damping_symbol(),
                         crate::error::shown(d),
                         c.normal.damping_range(c.separation)
-                    )));
+                    ))));
                 }
                 NormalDamping::Normalised(d)
             }

@@ -403,3 +403,156 @@ fn a_host_that_gives_the_friction_as_an_angle_reads_its_names_from_the_core() {
     assert_eq!(name(DC_HOST_YADE, -1, DC_SCOPE_PAIR), None);
     assert_eq!(name(99, DC_PARAMETER_FRICTION, DC_SCOPE_PAIR), None);
 }
+
+/// `err` rendered by dc_error_render in the dialect of `host` (quoted
+/// script values after `prefix`, or deck keywords).
+fn rendered(err: &dc_error, host: dc_host, quoted: bool, prefix: &str) -> String {
+    let prefix = CString::new(prefix).unwrap();
+    let dialect = dc_dialect {
+        host,
+        units: DC_UNITS_SI,
+        quoted: u32::from(quoted),
+        reserved: 0,
+        prefix: prefix.as_ptr(),
+        lines: [std::ptr::null(); 3],
+        time_step: std::ptr::null(),
+    };
+    let mut out = [0 as std::ffi::c_char; 1024];
+    let mut status = error();
+    let s = unsafe {
+        dc_error_render(
+            err,
+            &dialect,
+            std::ptr::null(),
+            out.as_mut_ptr(),
+            out.len(),
+            &mut status,
+        )
+    };
+    assert_eq!(s, DC_OK, "{}", message(&status));
+    unsafe { CStr::from_ptr(out.as_ptr()) }.to_str().unwrap().to_string()
+}
+
+const IP2: &str = "Ip2_FrictMat_FrictMat_DemContactPhys.";
+
+/// A restitution that no damping gives is DC_NO_SOLUTION with the rule as
+/// data (DC_RULE_NO_DAMPING: the restitution, the normal model, the
+/// separation), worded by the core in every host's names. The case is real:
+/// the Hertz spring with a dashpot sticks under the overlap criterion beyond
+/// b* ~ 1.128, and e(b) falls to 0 there faster than a double resolves b, so
+/// the calibration reaches e >= 2.7e-15 only (src/calibration.rs; `demcontact
+/// calibrate --model hertz --separation overlap --restitution 1e-30`).
+#[test]
+fn a_restitution_no_damping_gives_is_worded_in_each_hosts_names() {
+    let set = |v: &mut dc_values, p: dc_parameter, x: f64| {
+        let mut err = error();
+        assert_eq!(unsafe { dc_values_set(v, p, x, &mut err) }, DC_OK, "{}", message(&err));
+    };
+    let mut v = dc_values::new();
+    set(&mut v, DC_PARAMETER_NORMAL_MODEL, f64::from(DC_NORMAL_HERTZ));
+    set(&mut v, DC_PARAMETER_SEPARATION, f64::from(DC_SEPARATION_OVERLAP));
+    set(&mut v, DC_PARAMETER_REFERENCE_SPEED, 1.0);
+    set(&mut v, DC_PARAMETER_RESTITUTION, 1e-30);
+    let mut law = std::ptr::null_mut();
+    let mut err = error();
+    let s = unsafe { dc_law_from_values(&v, &mut law, &mut err) };
+    assert!(law.is_null());
+    assert_eq!(s, DC_NO_SOLUTION, "{}", message(&err));
+    assert_eq!(
+        (err.rule, err.parameter, err.other, err.normal_model),
+        (
+            DC_RULE_NO_DAMPING,
+            DC_PARAMETER_RESTITUTION,
+            DC_PARAMETER_SEPARATION,
+            DC_NORMAL_HERTZ
+        )
+    );
+    assert_eq!((err.value, err.other_value), (1e-30, f64::from(DC_SEPARATION_OVERLAP)));
+    // the core's own message keeps what the calibration reaches
+    let core = message(&err);
+    assert!(
+        core.starts_with(
+            "restitution = 1e-30: no damping of normal_model hertz, separation overlap gives this coefficient of \
+             restitution ("
+        ) && core.contains("allowed range [2.7"),
+        "{core}"
+    );
+    assert_eq!(
+        rendered(&err, DC_HOST_LAMMPS, false, ""),
+        "restitution = 1e-30: no damping of law hertz, separation overlap gives this coefficient of restitution"
+    );
+    assert_eq!(
+        rendered(&err, DC_HOST_LIGGGHTS, false, ""),
+        "coefficientRestitution = 1e-30: no damping of law hertz, separation overlap gives this coefficient of \
+         restitution"
+    );
+    assert_eq!(
+        rendered(&err, DC_HOST_YADE, true, IP2),
+        "Ip2_FrictMat_FrictMat_DemContactPhys.en = 1e-30: no damping of Ip2_FrictMat_FrictMat_DemContactPhys.law = \
+         'hertz', Ip2_FrictMat_FrictMat_DemContactPhys.separation = 'overlap' gives this coefficient of restitution"
+    );
+    assert_eq!(
+        rendered(&err, DC_HOST_CORE, false, ""),
+        "restitution = 1e-30: no damping of normal_model hertz, separation overlap gives this coefficient of \
+         restitution"
+    );
+    // a restitution the calibration reaches is no such error
+    set(&mut v, DC_PARAMETER_RESTITUTION, 0.5);
+    let s = unsafe { dc_law_from_values(&v, &mut law, &mut err) };
+    assert_eq!(s, DC_OK, "{}", message(&err));
+    unsafe { dc_law_free(law) };
+}
+
+/// dc_values_set_angle: YADE gives the friction as an angle; its tangent is
+/// the value, checked by the friction's row, and a tangent out of range is
+/// worded with the angle's name (DC_RULE_ANGLE_RANGE). A host that gives
+/// the friction as a number is refused.
+#[test]
+fn a_friction_given_as_an_angle_is_checked_and_worded_by_its_angle() {
+    let mut v = dc_values::new();
+    let mut err = error();
+    assert_eq!(
+        unsafe { dc_values_set_angle(&mut v, DC_HOST_YADE, DC_PARAMETER_FRICTION, 0.3, &mut err) },
+        DC_OK,
+        "{}",
+        message(&err)
+    );
+    assert_eq!(v.value[DC_PARAMETER_FRICTION as usize], 0.3f64.tan());
+    assert_eq!((v.given >> DC_PARAMETER_FRICTION) & 1, 1);
+    let before = v;
+    let s = unsafe { dc_values_set_angle(&mut v, DC_HOST_YADE, DC_PARAMETER_FRICTION, -0.3, &mut err) };
+    assert_eq!(s, DC_INVALID_ARGUMENT);
+    assert_eq!(v, before);
+    assert_eq!(
+        (err.rule, err.parameter, err.angle, err.value),
+        (DC_RULE_ANGLE_RANGE, DC_PARAMETER_FRICTION, -0.3, (-0.3f64).tan())
+    );
+    let tan = (-0.3f64).tan();
+    assert_eq!(
+        rendered(&err, DC_HOST_YADE, true, IP2),
+        format!(
+            "Ip2_FrictMat_FrictMat_DemContactPhys.frictAngle = -0.3 (friction tan(-0.3)): friction = {tan} is \
+             invalid: allowed range [0, inf)"
+        )
+    );
+    // a dialect without the angle: the coefficient, from the angle
+    assert_eq!(
+        rendered(&err, DC_HOST_LAMMPS, false, ""),
+        format!("friction = tan(-0.3) = {tan} is invalid: allowed range [0, inf)")
+    );
+    // NaN is named by the angle too
+    let s = unsafe { dc_values_set_angle(&mut v, DC_HOST_YADE, DC_PARAMETER_FRICTION, f64::NAN, &mut err) };
+    assert_eq!((s, err.rule), (DC_INVALID_ARGUMENT, DC_RULE_ANGLE_RANGE));
+    assert!(
+        rendered(&err, DC_HOST_YADE, true, IP2)
+            .starts_with("Ip2_FrictMat_FrictMat_DemContactPhys.frictAngle = NaN (friction tan(NaN)): friction = NaN"),
+        "{}",
+        rendered(&err, DC_HOST_YADE, true, IP2)
+    );
+    for host in [DC_HOST_LAMMPS, DC_HOST_LIGGGHTS, DC_HOST_CORE] {
+        let s = unsafe { dc_values_set_angle(&mut v, host, DC_PARAMETER_FRICTION, 0.3, &mut err) };
+        assert_eq!(s, DC_INVALID_ARGUMENT, "host {host}");
+        assert!(message(&err).contains("gives it as a number"), "{}", message(&err));
+    }
+    assert_eq!(v, before);
+}

@@ -1035,17 +1035,12 @@ namespace {
 // false with the message in `why`.
 bool check_pair_value(const std::string& key, Real v, std::string& why) {
   namespace h = demcontact::host;
-  const std::string name = std::string(kIp2Name) + "." + key;
   if (key == frict_angle()) {
-    // the friction coefficient's row (the core's name: YADE gives the
-    // friction as an angle)
-    dc_dialect d = ip2_dialect();
-    d.prefix = "";
+    // YADE gives the friction as an angle: its tangent by the friction's
+    // row, the message naming the angle (the core's DC_RULE_ANGLE_RANGE)
     dc_values scratch;
     dc_values_clear(&scratch);
-    if (h::set_number(scratch, DC_PARAMETER_FRICTION, std::tan(v), d, why)) return true;
-    why = name + " = " + h::number(v) + " (friction tan(" + h::number(v) + ")): " + why;
-    return false;
+    return h::set_angle(scratch, DC_PARAMETER_FRICTION, v, ip2_dialect(), why);
   }
   const Row* r = ip2_row(key);
   if (!r || (r->zero_unset() && v == 0)) return true;

@@ -34,8 +34,10 @@ pub const DC_RULE_FRICTION_IGNORED: dc_rule = Rule::FrictionIgnored as i32;
 pub const DC_RULE_TIME_STEP: dc_rule = 9;
 pub const DC_RULE_NO_STABLE_STEP: dc_rule = 10;
 pub const DC_RULE_NEEDS_CHOICE: dc_rule = Rule::NeedsChoice as i32;
+pub const DC_RULE_NO_DAMPING: dc_rule = Rule::NoDamping as i32;
+pub const DC_RULE_ANGLE_RANGE: dc_rule = Rule::AngleRange as i32;
 
-const RULES: [Rule; 9] = [
+const RULES: [Rule; 11] = [
     Rule::Range,
     Rule::Missing,
     Rule::NotUsed,
@@ -45,6 +47,8 @@ const RULES: [Rule; 9] = [
     Rule::NotAName,
     Rule::FrictionIgnored,
     Rule::NeedsChoice,
+    Rule::NoDamping,
+    Rule::AngleRange,
 ];
 
 /// `dc_range`.
@@ -97,6 +101,12 @@ pub struct dc_error {
     pub effective_radius: f64,
     pub effective_mass: f64,
     pub max_impact_speed: f64,
+    /// The value of `other` where the rule is about it too (the separation
+    /// of DC_RULE_NO_DAMPING); NaN otherwise.
+    pub other_value: f64,
+    /// The angle a host gave, whose tangent is `value`
+    /// (DC_RULE_ANGLE_RANGE); NaN otherwise.
+    pub angle: f64,
 }
 
 impl dc_error {
@@ -116,6 +126,8 @@ impl dc_error {
         effective_radius: f64::NAN,
         effective_mass: f64::NAN,
         max_impact_speed: f64::NAN,
+        other_value: f64::NAN,
+        angle: f64::NAN,
     };
 
     /// The error `e` as data, with its message in the core's words.
@@ -140,6 +152,8 @@ impl dc_error {
                 }
                 self.value = error.value;
                 self.range = error.parameter.info().range.into();
+                self.other_value = error.other_value;
+                self.angle = error.angle;
             }
             Error::TimeStep {
                 dt,
@@ -254,6 +268,8 @@ fn leading_interval(allowed: &str) -> Option<Range> {
 /// The status of an error.
 pub(crate) fn status_of(e: &Error) -> dc_status {
     match e {
+        // a valid request the calibration cannot meet
+        Error::Rule { error, .. } if error.rule == Rule::NoDamping => DC_NO_SOLUTION,
         Error::InvalidParameter { .. }
         | Error::OutOfRange { .. }
         | Error::InvalidChoice { .. }
@@ -392,6 +408,8 @@ fn error_of(e: &dc_error) -> Option<Error> {
             if let (Ok(n), Ok(t)) = (u8::try_from(e.normal_model), u8::try_from(e.tangential_model)) {
                 r.composition = Some((n, t));
             }
+            r.other_value = e.other_value;
+            r.angle = e.angle;
             return Some(r.into());
         }
     }

@@ -235,6 +235,20 @@ export! {
 }
 
 export! {
+    /// Gives `p` the tangent of `angle` [rad], for a host that gives `p` as
+    /// an angle (`parameter::set_angle`: YADE's friction); outside `p`'s
+    /// range DC_INVALID_ARGUMENT, rule DC_RULE_ANGLE_RANGE with the angle.
+    /// The set is unchanged on error.
+    guarded fn dc_values_set_angle(values: *mut dc_values, host: dc_host, p: dc_parameter, angle: f64, err: *mut dc_error) [err] {
+        let v = non_null_mut(values, "values")?;
+        let host = host_of(host)?;
+        let p = parameter_of(p)?;
+        parameter::set_angle(v, host, p, angle)?;
+        Ok(())
+    }
+}
+
+export! {
     /// `p` no longer given.
     total unsafe fn dc_values_unset(values: *mut dc_values, p: dc_parameter) -> () [or ()] {
         if let (Some(v), Some(p)) = (values.as_mut(), usize::try_from(p).ok().and_then(Parameter::from_index)) {

@@ -81,6 +81,58 @@ pub fn set_text<'v>(values: &'v mut Values, p: Parameter, text: &str) -> Result<
     Ok(values.set(p, x))
 }
 
+/// Gives `p` the tangent of `angle` [rad], as `host` gives it: a host of
+/// [`HOST_ANGLES`] gives `p` as an angle (YADE's friction, μ = tan φ). The
+/// tangent is checked against `p`'s range; outside it, the error is
+/// [`Rule::AngleRange`] with the angle, so that the host's words name the
+/// angle it was given. A host that gives `p` as a number is refused.
+pub fn set_angle(values: &mut Values, host: Host, p: Parameter, angle: f64) -> Result<&mut Values, Error> {
+    if host_angle(host, p).is_none() {
+        return Err(Error::OutOfRange {
+            parameter: "host",
+            value: host.index() as f64,
+            allowed: format!(
+                "a host that gives {} as an angle (dc_parameter_angle_name): {} gives it as a number",
+                p.name(),
+                host.name()
+            ),
+        });
+    }
+    let x = angle.tan();
+    let mut probe = Values::new();
+    probe.set(p, x);
+    check_ranges(&probe, &[p.info().scope]).map_err(|e| RuleError {
+        rule: Rule::AngleRange,
+        angle,
+        ..e
+    })?;
+    Ok(values.set(p, x))
+}
+
+/// A requested restitution `e` that the calibration of `normal` under
+/// `separation` does not reach (its [`Error::NoSolution`], `why`) as the
+/// rule [`Rule::NoDamping`] of the composition (`normal`, `tangential`):
+/// data the hosts word in their names; the core's message keeps `why`.
+/// Any other error is returned as it is.
+pub fn no_damping(
+    e: f64,
+    normal: NormalModel,
+    separation: Separation,
+    tangential: TangentialKind,
+    why: Error,
+) -> Error {
+    let Error::NoSolution(why) = why else {
+        return why;
+    };
+    let rule = RuleError::new(id::RESTITUTION, Rule::NoDamping, e)
+        .with_other_value(id::SEPARATION, separation.index() as f64)
+        .with_composition(normal.index(), tangential.index());
+    Error::Rule {
+        message: format!("{} ({why})", words::Dialect::CORE.rule(&rule)),
+        error: rule,
+    }
+}
+
 /// What every law reads, whatever its parts: the choices of the parts, the
 /// damping (a restitution, or the C API's alternatives), the friction (it
 /// decides the tangential default) and the time-step check's speed.

@@ -756,6 +756,14 @@ pub enum Rule {
     /// ([`ParameterInfo::chooses`]): a contact time with a Hertz law. (9
     /// and 10 are the C ABI's time-step rules.)
     NeedsChoice = 11,
+    /// A requested restitution (`value`) that no damping of the normal
+    /// model of `composition` gives under the separation `other_value` (of
+    /// `other`, the separation): the calibration does not reach it.
+    NoDamping = 12,
+    /// A value given as an angle (`angle` [rad], a host of [`HOST_ANGLES`])
+    /// whose tangent, the parameter's value (`value`), lies outside its
+    /// range.
+    AngleRange = 13,
 }
 
 impl Rule {
@@ -778,6 +786,12 @@ pub struct RuleError {
     /// The composition the rule was checked for, where there is one: the
     /// indices of the normal and the tangential model.
     pub composition: Option<(u8, u8)>,
+    /// The value of `other` where the rule is about it too (the separation
+    /// of [`Rule::NoDamping`]: its choice's index); NaN otherwise.
+    pub other_value: f64,
+    /// The angle [rad] a host gave, whose tangent is `value`
+    /// ([`Rule::AngleRange`]); NaN otherwise.
+    pub angle: f64,
 }
 
 impl RuleError {
@@ -788,10 +802,18 @@ impl RuleError {
             value,
             other: None,
             composition: None,
+            other_value: f64::NAN,
+            angle: f64::NAN,
         }
     }
     pub fn with_other(mut self, other: Parameter) -> RuleError {
         self.other = Some(other);
+        self
+    }
+    /// The rule's other parameter and its value.
+    pub fn with_other_value(mut self, other: Parameter, x: f64) -> RuleError {
+        self.other = Some(other);
+        self.other_value = x;
         self
     }
     pub fn with_composition(mut self, normal: usize, tangential: usize) -> RuleError {

@@ -289,6 +289,43 @@ impl Dialect<'_> {
         let given = || format!("{name} = {}", self.value(p, e.value));
         match e.rule {
             Rule::Range => format!("{}{of} is invalid: {}", given(), self.range(p)),
+            Rule::AngleRange => {
+                // the tangent under the core's name where the host offers
+                // none (YADE's friction: it gives the angle)
+                let tangent = if self.offers(p) {
+                    name.clone()
+                } else {
+                    info.name.to_string()
+                };
+                let at = Shown(e.angle);
+                let value = format!("{tangent} = {}{of} is invalid: {}", Shown(e.value), self.range(p));
+                match host_angle(self.host, p) {
+                    Some(a) => format!("{}{} = {at} ({} tan({at})): {value}", self.prefix, a.pair(), info.name),
+                    None => format!(
+                        "{name} = tan({at}) = {}{of} is invalid: {}",
+                        Shown(e.value),
+                        self.range(p)
+                    ),
+                }
+            }
+            Rule::NoDamping => {
+                // "law = 'hertz'" in a script, "law hertz" in a deck
+                let named = |q: Parameter, x: f64| {
+                    if self.quoted {
+                        format!("{} = {}", self.name(q), self.value(q, x))
+                    } else {
+                        self.setting(q, x)
+                    }
+                };
+                let normal = e.composition.map_or(f64::NAN, |(n, _)| f64::from(n));
+                let separation = e.other.unwrap_or(id::SEPARATION);
+                format!(
+                    "{}{of}: no damping of {}, {} gives this coefficient of restitution",
+                    given(),
+                    named(id::NORMAL_MODEL, normal),
+                    named(separation, e.other_value)
+                )
+            }
             Rule::Missing => {
                 let what = self.composition(e);
                 let or = match e.other.filter(|o| self.offers(*o)) {
