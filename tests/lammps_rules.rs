@@ -105,6 +105,49 @@ fn a_friction_with_tangential_none_is_refused_naming_the_keyword() {
     assert!(line.contains("friction = 0.5 is given but tangential none"), "{line}");
 }
 
+/// A restitution that no damping gives (the Hertz dashpot under the
+/// overlap criterion reaches e >= 2.7e-15 only: src/calibration.rs) is
+/// refused in the core's words with the deck's keywords, in the pair style
+/// and in the wall fix.
+#[test]
+fn a_restitution_no_damping_gives_is_refused_in_the_decks_words() {
+    let dir = scratch("nodamping");
+    let out = run_deck(
+        Host::Launcher,
+        &dir,
+        "sphere_wall.in",
+        &[
+            (
+                "law",
+                "law hertz separation overlap reference_speed 1 tangential none".into(),
+            ),
+            ("r", "0.005".into()),
+            ("rho", "2500".into()),
+            ("young", "5e6".into()),
+            ("wall_young", "5e6".into()),
+            ("poisson", "0.45".into()),
+            ("e", "1e-30".into()),
+            ("mu", "0".into()),
+            ("v", "1".into()),
+            ("gap", "1e-5".into()),
+            ("dt", "1e-6".into()),
+            ("steps", "10".into()),
+            ("out", "wall".into()),
+        ],
+    );
+    let t = text(&dir, &out);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(!out.status.success() || t.contains("ERROR"), "accepted:\n{t}");
+    let line = error_line(&t);
+    assert!(
+        line.contains(
+            "restitution = 1e-30: no damping of law hertz, separation overlap gives this coefficient of restitution \
+             (DC_NO_SOLUTION)"
+        ),
+        "{line}"
+    );
+}
+
 /// An omitted parameter is named as omitted, with where to write it, and a
 /// law asks only for what it reads.
 #[test]
