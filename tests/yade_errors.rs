@@ -373,6 +373,19 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
     assert!(loaded["raised"].is_string(), "en = -3 loaded: {loaded}");
     let msg = loaded["message"].as_str().unwrap();
     assert!(msg.contains("DemContactMat.en = -3") && msg.contains("(0, 1]"), "{msg}");
+    // an unknown law name in a saved Ip2: the Ip2's attribute, not the
+    // core's parameter name
+    assert_eq!(r["saved_has_law"], true);
+    let loaded = &r["ip2_law_loaded"];
+    assert!(loaded["raised"].is_string(), "law 'sticky' loaded: {loaded}");
+    let msg = loaded["message"].as_str().unwrap();
+    assert!(
+        msg.contains("Ip2_FrictMat_FrictMat_DemContactPhys (loaded): Ip2_FrictMat_FrictMat_DemContactPhys.law = ")
+            && msg.contains("sticky")
+            && msg.contains("allowed names")
+            && !msg.contains("normal_model"),
+        "{msg}"
+    );
     for case in ["en_no_solution", "en_no_solution_tsuji"] {
         let c = &r[case];
         if c["raised"].is_null() {

@@ -877,7 +877,8 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
     dc_error err;
     auto name = [&](dc_parameter p, const std::string& text, bool given) {
       if (given && dc_values_set_name(&q.values, p, text.c_str(), &err) != DC_OK)
-        throw std::invalid_argument(std::string(kIp2Name) + " (loaded): " + err.message);
+        throw std::invalid_argument(std::string(kIp2Name) + " (loaded): " +
+                                    demcontact::host::render(err, ip2_dialect()));
     };
     name(DC_PARAMETER_NORMAL_MODEL, law, law_given);
     name(DC_PARAMETER_SEPARATION, separation, true);
@@ -933,7 +934,8 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
         if (Archive::is_loading::value) {
           dc_error err;
           if (dc_values_set_name(&prm.values, r->p, text.c_str(), &err) != DC_OK)
-            throw std::invalid_argument(std::string(kIp2Name) + " (loaded): " + err.message);
+            throw std::invalid_argument(std::string(kIp2Name) + " (loaded): " +
+                                    demcontact::host::render(err, ip2_dialect()));
         }
       } else {
         PairValue v = prm.value(r->p);

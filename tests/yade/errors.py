@@ -194,6 +194,17 @@ edited, n = re.subn(r'<en>[^<]*</en>', '<en>-3</en>', text)
 out['saved_has_en'] = n == 1
 open(saved, 'w').write(edited)
 attempt('material_en_loaded', lambda: O.load(saved))
+# a saved Ip2 with a law name this version does not know (edited file):
+# refused on load in the Ip2's names
+O.reset()
+O.engines = [InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [IP2(law='hertz', referenceSpeed=1.0, en=0.5)],
+                             [Law2_ScGeom_DemContactPhys_DemContact()])]
+saved_ip2 = os.path.join(os.path.dirname(saved), 'ip2.xml')
+O.save(saved_ip2)
+edited, n = re.subn(r'>hertz<', '>sticky<', open(saved_ip2).read())
+out['saved_has_law'] = n == 1
+open(saved_ip2, 'w').write(edited)
+attempt('ip2_law_loaded', lambda: O.load(saved_ip2))
 # a restitution no damping reaches: the message names the attribute, no internals
 attempt('en_no_solution', lambda: IP2(law='hertz', separation='overlap', referenceSpeed=1.0, en=1e-300))
 attempt('en_no_solution_tsuji', lambda: IP2(en=1e-300))
