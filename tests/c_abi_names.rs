@@ -468,14 +468,43 @@ fn a_restitution_no_damping_gives_is_worded_in_each_hosts_names() {
         )
     );
     assert_eq!((err.value, err.other_value), (1e-30, f64::from(DC_SEPARATION_OVERLAP)));
-    // the core's own message keeps what the calibration reaches
-    let core = message(&err);
+    assert_eq!(
+        message(&err),
+        "restitution = 1e-30: no damping of normal_model hertz, separation overlap gives this coefficient of \
+         restitution"
+    );
+    // the Rust API's message keeps what the calibration reaches
+    let rust = Law::from_values(&v).unwrap_err().to_string();
     assert!(
-        core.starts_with(
+        rust.starts_with(
             "restitution = 1e-30: no damping of normal_model hertz, separation overlap gives this coefficient of \
-             restitution ("
-        ) && core.contains("allowed range [2.7"),
-        "{core}"
+             restitution (restitution = 1e-30 cannot be met"
+        ) && rust.contains("allowed range [2.7"),
+        "{rust}"
+    );
+    // dc_law_new: the config's name of the restitution
+    let config = dc_law_config {
+        normal_model: DC_NORMAL_HERTZ,
+        separation: DC_SEPARATION_OVERLAP,
+        damping_kind: DC_DAMPING_RESTITUTION,
+        tangential_model: DC_TANGENTIAL_NONE,
+        damping_value: 1e-30,
+        normal_stiffness: 0.0,
+        reference_speed: 1.0,
+        tangential_stiffness: 0.0,
+        tangential_damping_ratio: 0.0,
+        contact_time: 0.0,
+        tangential_restitution: 0.0,
+        integration: DC_INTEGRATION_POINT,
+    };
+    let mut e2 = error();
+    let s = unsafe { dc_law_new(&config, &mut law, &mut e2) };
+    assert!(law.is_null());
+    assert_eq!((s, e2.rule), (DC_NO_SOLUTION, DC_RULE_NO_DAMPING));
+    assert_eq!(
+        message(&e2),
+        "damping_value = 1e-30: no damping of normal_model hertz, separation overlap gives this coefficient of \
+         restitution (restitution)"
     );
     assert_eq!(
         rendered(&err, DC_HOST_LAMMPS, false, ""),

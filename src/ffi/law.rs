@@ -181,13 +181,24 @@ pub(crate) fn naming(parameter: &'static str, value: f64) -> impl FnOnce(Error) 
             value,
             allowed,
         },
-        // the table's name of the damping (restitution, normalised_damping,
-        // damping_coefficient) is the C config's damping_value
-        Error::Rule { error, message } if parameter == "damping_value" && DAMPING.contains(&error.parameter) => {
+        Error::Rule { error, message } => {
+            // a restitution no damping gives: the rule's words alone (the
+            // calibration's own, which the Rust message keeps, name its
+            // variables)
+            let message = if error.rule == crate::parameter::Rule::NoDamping {
+                crate::parameter::words::Dialect::CORE.rule(&error)
+            } else {
+                message
+            };
+            // the table's name of the damping (restitution,
+            // normalised_damping, damping_coefficient) is the C config's
+            // damping_value
             let name = error.parameter.info().name;
             let message = match message.strip_prefix(name) {
-                Some(rest) => format!("{parameter}{rest} ({name})"),
-                None => message,
+                Some(rest) if parameter == "damping_value" && DAMPING.contains(&error.parameter) => {
+                    format!("{parameter}{rest} ({name})")
+                }
+                _ => message,
             };
             Error::Rule { error, message }
         }
