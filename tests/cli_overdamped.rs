@@ -104,3 +104,36 @@ fn a_tiny_restitution_is_met_or_refused_naming_it() {
         }
     }
 }
+
+/// A request that the chosen criterion meets is not refused because the
+/// report's comparison line (the same damping under the other criterion,
+/// the paper's Fig. 6) falls outside that criterion's verified range: the
+/// viscoelastic law at e = 1e-10 under the force criterion needs d = 1.18e6,
+/// beyond the overlap criterion's [0, 1e2]. The line says so instead.
+#[test]
+fn calibrate_meets_a_request_whose_damping_the_other_criterion_cannot_take() {
+    let out = common::cli::run(&[
+        "calibrate",
+        "--model",
+        "viscoelastic",
+        "--separation",
+        "force",
+        "--restitution",
+        "1e-10",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout).to_string();
+    assert!(out.status.success(), "{text}{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        text.contains("the same damping is outside the overlap criterion's verified range")
+            && text.contains("allowed range [0, 1e2]"),
+        "{text}"
+    );
+    // the reference solver meets the request
+    let e: f64 = text
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("reference solver with this damping: e = "))
+        .expect("the reference line")
+        .parse()
+        .unwrap();
+    assert!((e / 1e-10 - 1.0).abs() < 1e-9, "{e}"); // the calibration's precision
+}

@@ -22,7 +22,9 @@ pub fn run(args: &CalibrateArgs) -> Result<String, CliError> {
     let check = reference::solve(&unit).map_err(flag)?.restitution;
     // The paper's point (Fig. 6): the same damping under the other criterion.
     let other = separation.other();
-    let e_other = calibration::restitution(model, other, damping).map_err(flag)?;
+    // A damping beyond the other criterion's verified range has no e there:
+    // said so, not an error of the request (which the criterion asked for meets).
+    let e_other = calibration::restitution(model, other, damping);
     let other_name = other.name();
     let (symbol, meaning) = (model.damping_symbol(), model.damping_meaning());
     if args.json {
@@ -35,8 +37,11 @@ pub fn run(args: &CalibrateArgs) -> Result<String, CliError> {
             "damping_meaning": meaning,
             "reference_restitution": json_f64(check),
             "other_separation": other_name,
-            "other_separation_restitution": json_f64(e_other),
+            "other_separation_restitution": e_other.as_ref().map_or(serde_json::Value::Null, |x| json_f64(*x)),
         });
+        if let Err(why) = &e_other {
+            j["other_separation_outside"] = json!(why.to_string());
+        }
         if model == NormalModel::Tsuji {
             // Tsuji et al. (1992) wrote alpha with the particle mass; for two equal
             // spheres m* = m/2, so alpha(particle mass) = alpha(m*) / sqrt(2).
@@ -56,10 +61,16 @@ pub fn run(args: &CalibrateArgs) -> Result<String, CliError> {
         );
     }
     let _ = writeln!(s, "  reference solver with this damping: e = {}", g(check));
-    let _ = writeln!(
-        s,
-        "  the same damping under the {other_name} criterion gives e = {}",
-        fmt_sig(e_other, 6)
-    );
+    let _ = match &e_other {
+        Ok(x) => writeln!(
+            s,
+            "  the same damping under the {other_name} criterion gives e = {}",
+            fmt_sig(*x, 6)
+        ),
+        Err(why) => writeln!(
+            s,
+            "  the same damping is outside the {other_name} criterion's verified range, which gives no e: {why}"
+        ),
+    };
     Ok(s)
 }
