@@ -95,7 +95,10 @@ pub const POLYETHYLENE: Material = material("polyethylene", 1.0e9, 0.40, 1400.0)
 /// Tests 6–8 (Sects. 3.6–3.8): aluminium alloy.
 pub const AL_ALLOY: Material = material("Al alloy", 7.0e10, 0.33, 2700.0);
 /// Test 6: the second, soft material of the spin sweep, nylon (values
-/// chosen here for a polymer sphere, not checked against the paper's table).
+/// chosen here for a polymer sphere, not checked against the paper's table;
+/// PySPH's implementation of Chung & Ooi's Test 8 takes the same E, ν and ρ
+/// for its nylon, github.com/dineshadepu/pysph,
+/// pysph/examples/dem/discontinuous_dem/chung_test_8.py).
 pub const NYLON: Material = material("nylon", 2.5e9, 0.40, 1000.0);
 /// Test 7: copper.
 pub const COPPER: Material = material("copper", 1.2e11, 0.35, 8900.0);
