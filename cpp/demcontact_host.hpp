@@ -207,11 +207,13 @@ inline bool set_number(dc_values &v, dc_parameter p, double x, const dc_dialect 
 
 /// The angle `angle` [rad] as the value of `p` in `v`, for a host that
 /// gives `p` as an angle (dc_values_set_angle, the dialect's host: its
-/// tangent, within the row's range; the message names the angle); as
+/// tangent, within the row's range; the message names the angle of
+/// `scope`: a pair's, DC_SCOPE_PAIR, or a body's, DC_SCOPE_BODY); as
 /// set_number.
-inline bool set_angle(dc_values &v, dc_parameter p, double angle, const dc_dialect &d, std::string &why) {
+inline bool set_angle(dc_values &v, dc_parameter p, double angle, const dc_dialect &d, std::string &why,
+                      dc_scope scope = DC_SCOPE_PAIR) {
   dc_error err;
-  const dc_status st = dc_values_set_angle(&v, d.host, p, angle, &err);
+  const dc_status st = dc_values_set_angle(&v, d.host, p, scope, angle, &err);
   if (st == DC_OK) return true;
   why = render(err, d) + " (" + dc_status_name(st) + ")";
   return false;
@@ -307,29 +309,58 @@ inline std::string not_supported(const std::string &kind, const std::string &giv
 }
 
 // ---- the time step --------------------------------------------------------
-/// The host's time step `dt`, named `dt_name` ("timestep", "O.dt"): true if
-/// finite and > 0, else false with the message in `why`.
-inline bool check_time_step_value(double dt, const char *dt_name, std::string &why) {
-  if (dt > 0.0 && std::isfinite(dt)) return true;
-  why = std::string(dt_name) + " = " + number(dt) + ": the time step must be finite and > 0";
+/// The host's time step `dt`, whatever the law: true if finite and > 0,
+/// else false with the core's rule (dc_check_timestep,
+/// DC_RULE_TIME_STEP_VALUE) in the host's words in `why`: the dialect's
+/// name of the time step ("timestep = 0: the time step must be finite and
+/// > 0").
+inline bool check_time_step_value(double dt, const dc_dialect &d, std::string &why) {
+  dc_error err;
+  if (dc_check_timestep(dt, &err) == DC_OK) return true;
+  why = render(err, d);
   return false;
 }
 
 /// The time-step check of every host, for one kind of contact: the host's
-/// step `dt` (named `dt_name`) against the core's stable step of `law` for
-/// `pair` (R* and m* of the stiffest such contact: the smallest bodies)
-/// hit at up to `max_impact_speed` (dc_law_check_timestep). True if
-/// dt is finite, > 0 and not above that step; else false with the core's
-/// message in the host's words and units (dialect `d`) in `why`, naming
-/// the contact as `contact` ("contacts between atom types 1 and 2").
+/// step `dt` (the dialect's time_step names it) against the core's stable
+/// step of `law` for `pair` (R* and m* of the stiffest such contact: the
+/// smallest bodies) hit at up to `max_impact_speed`
+/// (dc_law_check_timestep). True if dt is finite, > 0 and not above that
+/// step; else false with the core's message in the host's words and units
+/// (dialect `d`) in `why`, naming the contact as `contact` ("contacts
+/// between atom types 1 and 2").
 inline bool check_timestep(const dc_law *law, const dc_pair &pair, double max_impact_speed, double dt,
-                           const char *dt_name, const std::string &contact, const dc_dialect &d, std::string &why) {
-  if (!check_time_step_value(dt, dt_name, why)) return false;
+                           const std::string &contact, const dc_dialect &d, std::string &why) {
   dc_error err;
   const dc_status st = dc_law_check_timestep(law, &pair, dt, max_impact_speed, &err);
   if (st == DC_OK) return true;
   why = render(err, d, contact);
   return false;
+}
+
+/// The core's refusal of a step `dt` above a stable step `limit` the host
+/// computed before (dc_law_stable_timestep for `pair` at
+/// `max_impact_speed`, kept by the host) as data (DC_RULE_TIME_STEP: dt,
+/// limit, R*, m*, speed), in the host's words (dialect `d`), about
+/// `contact`: what dc_law_check_timestep reports for that limit.
+inline std::string time_step_refusal(double dt, double limit, const dc_pair &pair, double max_impact_speed,
+                                     const std::string &contact, const dc_dialect &d) {
+  // every field that does not apply -1 or NaN (include/demcontact.h)
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  dc_error err = dc_error();
+  err.parameter = err.other = err.normal_model = err.tangential_model = err.angle_scope = -1;
+  err.other_value = err.angle = nan;
+  err.rule = DC_RULE_TIME_STEP;
+  std::snprintf(err.name, sizeof err.name, "dt");
+  err.value = dt;
+  err.range.low = 0;
+  err.range.high = limit;
+  err.range.high_closed = 1;
+  err.limit = limit;
+  err.effective_radius = pair.effective_radius;
+  err.effective_mass = pair.effective_mass;
+  err.max_impact_speed = max_impact_speed;
+  return render(err, d, contact);
 }
 
 /// What the host's step `dt` costs for one kind of contact (the time-step

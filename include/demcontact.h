@@ -68,6 +68,8 @@ typedef int32_t dc_rule;
                                    /* (other_value) gives (DC_NO_SOLUTION)    */
 #define DC_RULE_ANGLE_RANGE 13     /* tan(angle), a value given as an angle,  */
                                    /* outside the range (dc_values_set_angle) */
+#define DC_RULE_TIME_STEP_VALUE 14 /* a host's time step not finite and > 0   */
+                                   /* (dc_check_timestep; `value`: dt)        */
 
 #define DC_ERROR_MESSAGE_CAPACITY 256
 #define DC_NAME_CAPACITY 48
@@ -94,6 +96,8 @@ typedef struct dc_error {
                             /* it too (DC_RULE_NO_DAMPING: the separation)  */
   double angle;             /* DC_RULE_ANGLE_RANGE: the angle given [rad],  */
                             /* whose tangent is `value`                     */
+  int32_t angle_scope;      /* ... and whose it is: DC_SCOPE_PAIR (a pair's */
+                            /* own), DC_SCOPE_BODY (a body's); else -1      */
 } dc_error;
 
 /* ---- model selection --------------------------------------------------- */
@@ -350,13 +354,15 @@ dc_status dc_values_set_name(dc_values *values, dc_parameter parameter, const ch
 dc_status dc_values_set_text(dc_values *values, dc_parameter parameter, const char *text, dc_error *err);
 /* The tangent of `angle` [rad] as the value of `parameter`, for a host that
    gives it as an angle (dc_parameter_angle_name not NULL: YADE's friction,
-   mu = tan(frictAngle)), checked against the range: outside it,
-   DC_INVALID_ARGUMENT with rule DC_RULE_ANGLE_RANGE and the angle in
-   err->angle, which dc_error_render words with the host's name of the angle
-   of a pair ("...frictAngle = X (friction tan(X)): friction = tan(X) is
-   invalid: allowed range [0, inf)"); a host that gives it as a number:
-   DC_INVALID_ARGUMENT. The set unchanged on error. */
-dc_status dc_values_set_angle(dc_values *values, dc_host host, dc_parameter parameter, double angle,
+   mu = tan(frictAngle) of a pair, scope DC_SCOPE_PAIR, or mu =
+   tan(frictionAngle) of a material, DC_SCOPE_BODY), checked against the
+   range: outside it, DC_INVALID_ARGUMENT with rule DC_RULE_ANGLE_RANGE, the
+   angle in err->angle and the scope in err->angle_scope, which
+   dc_error_render words with the host's name of that angle
+   ("...frictAngle = X (friction tan(X)): friction = tan(X) is invalid:
+   allowed range [0, inf)"); a host that gives it as a number, or
+   DC_SCOPE_LAW: DC_INVALID_ARGUMENT. The set unchanged on error. */
+dc_status dc_values_set_angle(dc_values *values, dc_host host, dc_parameter parameter, dc_scope scope, double angle,
                               dc_error *err);
 void dc_values_unset(dc_values *values, dc_parameter parameter);
 /* How the composition the values choose reads `parameter`. */
@@ -559,9 +565,15 @@ dc_status dc_law_stable_timestep(const dc_law *law, const dc_pair *pair, double 
    (R* and m* of the stiffest such contact) hit at up to max_impact_speed
    (0: the law's own): DC_OK, or DC_UNSTABLE with rule DC_RULE_TIME_STEP and
    the numbers (dt, limit, R*, m*, speed) in err; dt not finite and > 0:
-   DC_INVALID_ARGUMENT. */
+   DC_INVALID_ARGUMENT, rule DC_RULE_TIME_STEP_VALUE (dc_check_timestep). */
 dc_status dc_law_check_timestep(const dc_law *law, const dc_pair *pair, double dt, double max_impact_speed,
                                 dc_error *err);
+/* A host's time step dt, whatever the law: DC_OK if finite and > 0, else
+   DC_INVALID_ARGUMENT with rule DC_RULE_TIME_STEP_VALUE and dt in
+   err->value, which dc_error_render words with the dialect's time_step
+   ("timestep = 0: the time step must be finite and > 0"). dc_law_check_timestep
+   makes the same check first. */
+dc_status dc_check_timestep(double dt, dc_error *err);
 /* What a host's time step costs for law's contacts of pair (R* and m* of the
    stiffest such contact) hit at max_impact_speed (0: the law's own), as the
    CLI's `demcontact accuracy` computes it for the head-on normal impact at

@@ -183,7 +183,7 @@ int FixWallGranDemContact::setmask() { return POST_FORCE; }
 
 void FixWallGranDemContact::init() {
   std::string why;
-  if (!demcontact::host::check_time_step_value(update->dt, "timestep", why))
+  if (!demcontact::host::check_time_step_value(update->dt, demcontact_lammps::wall_dialect(update->unit_style), why))
     error->all(FLERR, std::string(WHO) + ": " + why);
   fix_rigid_ = nullptr;
   for (int i = 0; i < modify->nfix; i++)
@@ -229,7 +229,7 @@ void FixWallGranDemContact::check_timestep() {
   dc_pair p = material_;
   dc_pair_set_bodies(&p, all[0], all[1], wall_radius(), INFINITY);
   std::string why;
-  if (!demcontact::host::check_timestep(law_, p, max_impact_speed_, update->dt, "timestep",
+  if (!demcontact::host::check_timestep(law_, p, max_impact_speed_, update->dt,
                                         "the wall contact of the smallest atom",
                                         demcontact_lammps::wall_dialect(update->unit_style), why))
     error->all(FLERR, std::string(WHO) + ": " + why);

@@ -204,7 +204,7 @@ void PairDemContact::coeff(int narg, char **arg) {
 void PairDemContact::init_style() {
   PairGranHookeHistory::init_style();
   std::string why;
-  if (!demcontact::host::check_time_step_value(update->dt, "timestep", why))
+  if (!demcontact::host::check_time_step_value(update->dt, dialect(update->unit_style), why))
     error->all(FLERR, std::string(WHO) + ": " + why);
   // compute pair/local reads single() at the end of a step: keep the forces
   // applied in it (what LAMMPS's own granular styles recompute from the
@@ -308,7 +308,7 @@ void PairDemContact::check_timestep() {
       dc_pair p = tp.material;
       dc_pair_set_bodies(&p, all_r[i], all_m[i], all_r[j], all_m[j]);
       std::string why;
-      if (!demcontact::host::check_timestep(tp.law, p, max_impact_speed_, update->dt, "timestep",
+      if (!demcontact::host::check_timestep(tp.law, p, max_impact_speed_, update->dt,
                                             fmt::format("contacts between atom types {} and {}", i, j),
                                             dialect(update->unit_style), why))
         error->all(FLERR, std::string(WHO) + ": " + why);

@@ -666,7 +666,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
     const int nt = ntypes_;
     const double dt = update->dt;
     std::string why;
-    if (!demcontact::host::check_time_step_value(dt, "timestep", why)) report_setting(why);
+    if (!demcontact::host::check_time_step_value(dt, dialect(), why)) report_setting(why);
     std::vector<double> rmin(nt + 1, INFINITY), mmin(nt + 1, INFINITY);
     const int nlocal = atom->nlocal;
     const int *type = atom->type;
@@ -697,7 +697,7 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
         p.friction = tp.friction;
         char contact[128];
         snprintf(contact, sizeof(contact), "contacts between atom types %d and %d%s", i, j, wall ? " (wall)" : "");
-        if (!demcontact::host::check_timestep(tp.law, p, max_impact_speed_, dt, "timestep", contact,
+        if (!demcontact::host::check_timestep(tp.law, p, max_impact_speed_, dt, contact,
                                               dialect(), why))
           report_setting(why);
         if (!step_report_ || comm->me != 0) continue;

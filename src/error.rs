@@ -65,6 +65,9 @@ pub enum Error {
         effective_mass: f64,
         max_impact_speed: f64,
     },
+    /// A host's time step `dt` that is not finite and > 0, whatever the
+    /// law ([`time_step`]).
+    InvalidTimeStep { dt: f64 },
     /// A host's time step above the stable step of a contact: `dt` against
     /// `limit` for the pair's R* and m* hit at up to `max_impact_speed`.
     TimeStep {
@@ -134,6 +137,9 @@ impl fmt::Display for Error {
                 Shown(*effective_radius),
                 Shown(*effective_mass)
             ),
+            Error::InvalidTimeStep { dt } => {
+                write!(f, "dt = {}: the time step must be finite and > 0", Shown(*dt))
+            }
             Error::TimeStep {
                 dt,
                 limit,
@@ -179,6 +185,18 @@ pub fn positive(parameter: &'static str, value: f64) -> Result<f64> {
         Ok(value)
     } else {
         Err(Error::invalid(parameter, value, "(0, inf)"))
+    }
+}
+
+/// Checks a host's time step `dt`: finite and `> 0` (else
+/// [`Error::InvalidTimeStep`], which a host's words name by its own name of
+/// the time step).
+#[inline]
+pub fn time_step(dt: f64) -> Result<f64> {
+    if dt.is_finite() && dt > 0.0 {
+        Ok(dt)
+    } else {
+        Err(Error::InvalidTimeStep { dt })
     }
 }
 

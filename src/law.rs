@@ -1042,8 +1042,9 @@ impl Law {
 
     /// A host's time step `dt` checked against the stable step of this
     /// law's contacts of `pair` (R* and m* of the stiffest such contact)
-    /// hit at up to [`Law::max_impact_speed`]: `dt` finite, > 0 and not
-    /// above the limit, else [`Error::TimeStep`] with the numbers.
+    /// hit at up to [`Law::max_impact_speed`]: `dt` finite, > 0 (else
+    /// [`Error::InvalidTimeStep`]) and not above the limit, else
+    /// [`Error::TimeStep`] with the numbers.
     pub fn check_timestep(&self, pair: &Pair, dt: f64) -> Result<()> {
         self.check_timestep_at(pair, dt, self.max_impact_speed)
     }
@@ -1051,7 +1052,7 @@ impl Law {
     /// [`Law::check_timestep`] for impacts up to `max_impact_speed` (a host
     /// that shares one law between settings of different speeds).
     pub fn check_timestep_at(&self, pair: &Pair, dt: f64, max_impact_speed: f64) -> Result<()> {
-        positive("dt", dt)?;
+        crate::error::time_step(dt)?;
         let limit = self.stable_timestep(pair, max_impact_speed)?;
         if !(limit.is_finite() && limit > 0.0) {
             return Err(Error::NoStableStep {

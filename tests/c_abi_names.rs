@@ -541,7 +541,16 @@ fn a_friction_given_as_an_angle_is_checked_and_worded_by_its_angle() {
     let mut v = dc_values::new();
     let mut err = error();
     assert_eq!(
-        unsafe { dc_values_set_angle(&mut v, DC_HOST_YADE, DC_PARAMETER_FRICTION, 0.3, &mut err) },
+        unsafe {
+            dc_values_set_angle(
+                &mut v,
+                DC_HOST_YADE,
+                DC_PARAMETER_FRICTION,
+                DC_SCOPE_PAIR,
+                0.3,
+                &mut err,
+            )
+        },
         DC_OK,
         "{}",
         message(&err)
@@ -549,7 +558,16 @@ fn a_friction_given_as_an_angle_is_checked_and_worded_by_its_angle() {
     assert_eq!(v.value[DC_PARAMETER_FRICTION as usize], 0.3f64.tan());
     assert_eq!((v.given >> DC_PARAMETER_FRICTION) & 1, 1);
     let before = v;
-    let s = unsafe { dc_values_set_angle(&mut v, DC_HOST_YADE, DC_PARAMETER_FRICTION, -0.3, &mut err) };
+    let s = unsafe {
+        dc_values_set_angle(
+            &mut v,
+            DC_HOST_YADE,
+            DC_PARAMETER_FRICTION,
+            DC_SCOPE_PAIR,
+            -0.3,
+            &mut err,
+        )
+    };
     assert_eq!(s, DC_INVALID_ARGUMENT);
     assert_eq!(v, before);
     assert_eq!(
@@ -570,7 +588,16 @@ fn a_friction_given_as_an_angle_is_checked_and_worded_by_its_angle() {
         format!("friction = tan(-0.3) = {tan} is invalid: allowed range [0, inf)")
     );
     // NaN is named by the angle too
-    let s = unsafe { dc_values_set_angle(&mut v, DC_HOST_YADE, DC_PARAMETER_FRICTION, f64::NAN, &mut err) };
+    let s = unsafe {
+        dc_values_set_angle(
+            &mut v,
+            DC_HOST_YADE,
+            DC_PARAMETER_FRICTION,
+            DC_SCOPE_PAIR,
+            f64::NAN,
+            &mut err,
+        )
+    };
     assert_eq!((s, err.rule), (DC_INVALID_ARGUMENT, DC_RULE_ANGLE_RANGE));
     assert!(
         rendered(&err, DC_HOST_YADE, true, IP2)
@@ -579,9 +606,191 @@ fn a_friction_given_as_an_angle_is_checked_and_worded_by_its_angle() {
         rendered(&err, DC_HOST_YADE, true, IP2)
     );
     for host in [DC_HOST_LAMMPS, DC_HOST_LIGGGHTS, DC_HOST_CORE] {
-        let s = unsafe { dc_values_set_angle(&mut v, host, DC_PARAMETER_FRICTION, 0.3, &mut err) };
+        let s = unsafe { dc_values_set_angle(&mut v, host, DC_PARAMETER_FRICTION, DC_SCOPE_PAIR, 0.3, &mut err) };
         assert_eq!(s, DC_INVALID_ARGUMENT, "host {host}");
         assert!(message(&err).contains("gives it as a number"), "{}", message(&err));
+    }
+    assert_eq!(v, before);
+}
+
+/// `rendered` with the dialect's name of the time step.
+fn rendered_step(err: &dc_error, host: dc_host, quoted: bool, prefix: &str, time_step: &str) -> String {
+    let (prefix, time_step) = (CString::new(prefix).unwrap(), CString::new(time_step).unwrap());
+    let dialect = dc_dialect {
+        host,
+        units: DC_UNITS_SI,
+        quoted: u32::from(quoted),
+        reserved: 0,
+        prefix: prefix.as_ptr(),
+        lines: [std::ptr::null(); 3],
+        time_step: time_step.as_ptr(),
+    };
+    let mut out = [0 as std::ffi::c_char; 1024];
+    let mut status = error();
+    let s = unsafe {
+        dc_error_render(
+            err,
+            &dialect,
+            std::ptr::null(),
+            out.as_mut_ptr(),
+            out.len(),
+            &mut status,
+        )
+    };
+    assert_eq!(s, DC_OK, "{}", message(&status));
+    unsafe { CStr::from_ptr(out.as_ptr()) }.to_str().unwrap().to_string()
+}
+
+/// dc_check_timestep: a host's time step not finite and > 0 is the rule
+/// DC_RULE_TIME_STEP_VALUE with dt as data, worded with each host's name of
+/// its time step (LAMMPS's and LIGGGHTS's `timestep`, YADE's `O.dt`), the
+/// same words the shims assert (tests/lammps_collisions.rs,
+/// tests/liggghts_errors.rs); dc_law_check_timestep reports the same rule.
+#[test]
+fn a_time_step_not_finite_and_positive_is_worded_by_each_hosts_name_of_it() {
+    let mut err = error();
+    for dt in [1e-5, f64::MIN_POSITIVE, 1e300] {
+        assert_eq!(unsafe { dc_check_timestep(dt, &mut err) }, DC_OK, "{dt}");
+    }
+    for (dt, shown) in [(0.0, "0"), (-1e-5, "-1e-5"), (f64::NAN, "NaN"), (f64::INFINITY, "inf")] {
+        let s = unsafe { dc_check_timestep(dt, &mut err) };
+        assert_eq!(s, DC_INVALID_ARGUMENT, "{dt}");
+        assert_eq!(err.rule, DC_RULE_TIME_STEP_VALUE);
+        assert!(err.value.to_bits() == dt.to_bits(), "{dt}: value {}", err.value);
+        assert_eq!(
+            (
+                err.range.low,
+                err.range.high,
+                err.range.low_closed,
+                err.range.high_closed
+            ),
+            (0.0, f64::INFINITY, 0, 0)
+        );
+        assert_eq!(
+            message(&err),
+            format!("dt = {shown}: the time step must be finite and > 0")
+        );
+        assert_eq!(
+            rendered_step(&err, DC_HOST_LAMMPS, false, "", "timestep"),
+            format!("timestep = {shown}: the time step must be finite and > 0")
+        );
+        assert_eq!(
+            rendered_step(&err, DC_HOST_LIGGGHTS, false, "", "timestep"),
+            format!("timestep = {shown}: the time step must be finite and > 0")
+        );
+        // YADE's prefix is its Ip2's, not the scene's: O.dt as it is
+        assert_eq!(
+            rendered_step(&err, DC_HOST_YADE, true, IP2, "O.dt"),
+            format!("O.dt = {shown}: the time step must be finite and > 0")
+        );
+        assert_eq!(
+            rendered(&err, DC_HOST_CORE, false, ""),
+            format!("dt = {shown}: the time step must be finite and > 0")
+        );
+    }
+    // the law's check: the same rule before any stable step
+    let config = dc_law_config {
+        normal_model: DC_NORMAL_HERTZ,
+        separation: DC_SEPARATION_FORCE,
+        damping_kind: DC_DAMPING_RESTITUTION,
+        tangential_model: DC_TANGENTIAL_NONE,
+        damping_value: 0.5,
+        normal_stiffness: 0.0,
+        reference_speed: 1.0,
+        tangential_stiffness: 0.0,
+        tangential_damping_ratio: 0.0,
+        contact_time: 0.0,
+        tangential_restitution: 0.0,
+        integration: DC_INTEGRATION_POINT,
+    };
+    let mut law = std::ptr::null_mut();
+    assert_eq!(
+        unsafe { dc_law_new(&config, &mut law, &mut err) },
+        DC_OK,
+        "{}",
+        message(&err)
+    );
+    let mut pair = unsafe { std::mem::zeroed::<dc_pair>() };
+    let s = unsafe { dc_pair_from_spheres(7e10, 0.22, 1e-3, 1e-5, 7e10, 0.22, 1e-3, 1e-5, 0.0, &mut pair, &mut err) };
+    assert_eq!(s, DC_OK, "{}", message(&err));
+    let s = unsafe { dc_law_check_timestep(law, &pair, 0.0, 0.0, &mut err) };
+    unsafe { dc_law_free(law) };
+    assert_eq!(
+        (s, err.rule, err.value),
+        (DC_INVALID_ARGUMENT, DC_RULE_TIME_STEP_VALUE, 0.0)
+    );
+    assert_eq!(
+        rendered_step(&err, DC_HOST_YADE, true, IP2, "O.dt"),
+        "O.dt = 0: the time step must be finite and > 0"
+    );
+}
+
+/// A material's friction angle (YADE's FrictMat.frictionAngle, scope
+/// DC_SCOPE_BODY) is the body's angle: worded with the material's attribute,
+/// where the Ip2's frictAngle (DC_SCOPE_PAIR) names the pair's.
+#[test]
+fn a_bodys_friction_angle_is_worded_by_the_bodys_name_of_it() {
+    let mut v = dc_values::new();
+    let mut err = error();
+    let s = unsafe {
+        dc_values_set_angle(
+            &mut v,
+            DC_HOST_YADE,
+            DC_PARAMETER_FRICTION,
+            DC_SCOPE_BODY,
+            0.4,
+            &mut err,
+        )
+    };
+    assert_eq!(s, DC_OK, "{}", message(&err));
+    assert_eq!(v.value[DC_PARAMETER_FRICTION as usize], 0.4f64.tan());
+    let before = v;
+    let s = unsafe {
+        dc_values_set_angle(
+            &mut v,
+            DC_HOST_YADE,
+            DC_PARAMETER_FRICTION,
+            DC_SCOPE_BODY,
+            -0.3,
+            &mut err,
+        )
+    };
+    assert_eq!(s, DC_INVALID_ARGUMENT);
+    assert_eq!(v, before);
+    assert_eq!(
+        (err.rule, err.angle, err.angle_scope),
+        (DC_RULE_ANGLE_RANGE, -0.3, DC_SCOPE_BODY)
+    );
+    let tan = (-0.3f64).tan();
+    assert_eq!(
+        rendered(&err, DC_HOST_YADE, true, "O.materials[0] (FrictMat)."),
+        format!(
+            "O.materials[0] (FrictMat).frictionAngle = -0.3 (friction tan(-0.3)): friction = {tan} is invalid: \
+             allowed range [0, inf)"
+        )
+    );
+    // the pair's angle keeps the pair's name
+    let s = unsafe {
+        dc_values_set_angle(
+            &mut v,
+            DC_HOST_YADE,
+            DC_PARAMETER_FRICTION,
+            DC_SCOPE_PAIR,
+            -0.3,
+            &mut err,
+        )
+    };
+    assert_eq!((s, err.angle_scope), (DC_INVALID_ARGUMENT, DC_SCOPE_PAIR));
+    assert!(
+        rendered(&err, DC_HOST_YADE, true, IP2).starts_with("Ip2_FrictMat_FrictMat_DemContactPhys.frictAngle = -0.3"),
+        "{}",
+        rendered(&err, DC_HOST_YADE, true, IP2)
+    );
+    // no angle of a law, and no scope that is none
+    for scope in [DC_SCOPE_LAW, 7] {
+        let s = unsafe { dc_values_set_angle(&mut v, DC_HOST_YADE, DC_PARAMETER_FRICTION, scope, 0.3, &mut err) };
+        assert_eq!(s, DC_INVALID_ARGUMENT, "scope {scope}");
+        assert!(message(&err).contains("scope"), "{}", message(&err));
     }
     assert_eq!(v, before);
 }

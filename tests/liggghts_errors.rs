@@ -313,9 +313,12 @@ fn negative_friction_or_youngs_modulus_is_refused_with_the_cores_message() {
 /// would pass any step, are refused naming the deck parameter.
 #[test]
 fn nonsense_time_steps_and_impact_speeds_are_refused() {
-    for (i, (dt, printed)) in [("0", "timestep = 0:"), ("-1e-6", "timestep = -1e-06:")]
-        .into_iter()
-        .enumerate()
+    for (i, (dt, printed)) in [
+        ("0", "timestep = 0: the time step must be finite and > 0"),
+        ("-1e-6", "timestep = -1e-6: the time step must be finite and > 0"),
+    ]
+    .into_iter()
+    .enumerate()
     {
         fails_naming(
             &Deck { dt, ..OK },

@@ -812,7 +812,7 @@ class Ip2_FrictMat_FrictMat_DemContactPhys : public IPhysFunctor {
   void report_step(const DemContactPhys& p, const FrictMat* f1, const FrictMat* f2, Real vmax);
   void refuse(DemContactPhys& p, const std::string& where, const std::string& what) const;
   std::string pair_error(const FrictMat* f1, const FrictMat* f2, int id1, Real ms1, int id2, Real ms2,
-                         const std::string& core) const;
+                         const dc_error& core) const;
   void check_law(const IPhys& p, const Interaction* I);
   void check_impact_speed(const Interaction* I, int id1, int id2, Real vmax);
 
@@ -1321,7 +1321,7 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::go(const boost::shared_ptr<Material>&
   if (s != DC_OK || !pl.law) {
     std::ostringstream where;
     where << kIp2Name << " (bodies " << id1 << ", " << id2 << "; materials " << f1->id << ", " << f2->id << ")";
-    refuse(*p, where.str(), s != DC_OK ? pair_error(f1, f2, id1, ms1, id2, ms2, err.message) : pl.error);
+    refuse(*p, where.str(), s != DC_OK ? pair_error(f1, f2, id1, ms1, id2, ms2, err) : pl.error);
   } else {
     p->law = pl.law;
     p->spring_exponent = spring_exponent(pl.config.normal_model);
@@ -1345,9 +1345,9 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::refuse(DemContactPhys& p, const std::
 
 // Why dc_pair_from_spheres refused two bodies, in YADE's names: a material
 // out of its range (named by O.materials[k]), a moving body without a
-// finite mass > 0, else the core's message.
+// finite mass > 0, else the core's error in the Ip2's words (render).
 std::string Ip2_FrictMat_FrictMat_DemContactPhys::pair_error(const FrictMat* f1, const FrictMat* f2, int id1, Real ms1,
-                                                             int id2, Real ms2, const std::string& core) const {
+                                                             int id2, Real ms2, const dc_error& core) const {
   for (const FrictMat* f : {f1, f2}) {
     try {
       check_material(f);
@@ -1369,7 +1369,7 @@ std::string Ip2_FrictMat_FrictMat_DemContactPhys::pair_error(const FrictMat* f1,
          "not move, all DOFs blocked as by fixed=True, may have density 0)";
     return m.str();
   }
-  return core;
+  return demcontact::host::render(core, ip2_dialect());
 }
 
 // An interaction made in an earlier step that our Law2 did not evaluate is
@@ -1432,8 +1432,7 @@ void Ip2_FrictMat_FrictMat_DemContactPhys::check_timestep(DemContactPhys& p, int
   }
   // refused: the host layer's check gives the message (the core's words)
   std::string why;
-  if (demcontact::host::check_timestep(p.law, p.pair, vmax, dt, "O.dt", "this contact", ip2_dialect(),
-                                       why))
+  if (demcontact::host::check_timestep(p.law, p.pair, vmax, dt, "this contact", ip2_dialect(), why))
     return;
   std::ostringstream where;
   where << kIp2Name << " (bodies " << id1 << ", " << id2 << ")";
@@ -1547,10 +1546,13 @@ __attribute__((noinline, cold)) bool Law2_ScGeom_DemContactPhys_DemContact::refu
                                                                                              int id1, int id2,
                                                                                              Real dt) {
   std::string why;
-  if (demcontact::host::check_timestep(phys->law, phys->pair, phys->max_impact_speed, dt, "O.dt", "this contact",
+  // the core's check now, else (the step was checked against the stable
+  // step kept when the interaction was made, which the pair's constants
+  // now exceed) the core's refusal of dt above that kept step
+  if (demcontact::host::check_timestep(phys->law, phys->pair, phys->max_impact_speed, dt, "this contact",
                                        ip2_dialect(), why))
-    why = "O.dt = " + demcontact::host::number(dt) + " s is above the stable step " +
-          demcontact::host::number(phys->stable_dt) + " s of this contact";
+    why = demcontact::host::time_step_refusal(dt, phys->stable_dt, phys->pair, phys->max_impact_speed,
+                                              "this contact", ip2_dialect());
   std::ostringstream where;
   where << kLawName << " (bodies " << id1 << ", " << id2 << ")";
   errors().refuse(scene, where.str(),
@@ -2282,36 +2284,30 @@ void check_material(const yade::FrictMat* fm) {
       << " must be finite and >= 0 (0 only for bodies YADE does not move, e.g. fixed walls)";
     throw std::invalid_argument(s.str());
   }
-  dc_pair pair;
-  dc_error err;
-  // A unit sphere against a wall of the same material: validates young,
-  // poisson and the friction coefficient tan(frictionAngle) in the core.
-  if (dc_pair_from_spheres(fm->young, fm->poisson, 1.0, 1.0, fm->young, fm->poisson,
-                           std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                           std::tan(fm->frictionAngle), &pair, &err) != DC_OK) {
-    std::ostringstream s;
-    s << where << " (young = " << fm->young << ", poisson = " << fm->poisson
-      << ", frictionAngle = " << fm->frictionAngle << "): " << err.message;
-    throw std::invalid_argument(s.str());
-  }
+  namespace h = demcontact::host;
+  // the material's attributes, by the core's rows and in the material's
+  // names: its own prefix ("O.materials[0] (FrictMat).young = ...")
+  const std::string prefix = where + ".";
+  dc_dialect d = ip2_dialect();
+  d.prefix = prefix.c_str();
+  dc_values scratch;
+  dc_values_clear(&scratch);
+  std::string why;
+  // young, poisson, and the friction tan(frictionAngle): the material's
+  // angle (a body's, DC_SCOPE_BODY: "...frictionAngle = X (friction tan(X)): ...")
+  if (!h::set_number(scratch, DC_PARAMETER_YOUNG, fm->young, d, why) ||
+      !h::set_number(scratch, DC_PARAMETER_POISSON, fm->poisson, d, why) ||
+      !h::set_angle(scratch, DC_PARAMETER_FRICTION, fm->frictionAngle, d, why, DC_SCOPE_BODY))
+    throw std::invalid_argument(why);
   // A ViscElMat's tc, en, et (NaN: not given) with the core's rules.
   if (const yade::ViscElMat* v = dynamic_cast<const yade::ViscElMat*>(fm)) {
-    namespace h = demcontact::host;
     const struct {
       dc_parameter p;
       Real value;
     } own[] = {{DC_PARAMETER_CONTACT_TIME, v->tc}, {DC_PARAMETER_RESTITUTION, v->en},
                {DC_PARAMETER_TANGENTIAL_RESTITUTION, v->et}};
-    // the material's attributes: its own prefix ("O.materials[0] (ViscElMat).")
-    const std::string prefix = where + ".";
-    dc_dialect d = ip2_dialect();
-    d.prefix = prefix.c_str();
-    dc_values scratch;
-    dc_values_clear(&scratch);
-    for (const auto& o : own) {
-      std::string why;
+    for (const auto& o : own)
       if (!std::isnan(o.value) && !h::set_number(scratch, o.p, o.value, d, why)) throw std::invalid_argument(why);
-    }
   }
 }
 

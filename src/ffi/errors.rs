@@ -5,7 +5,7 @@
 use super::args::{copy_text, non_null, non_null_mut, string_arg};
 use crate::error::Error;
 use crate::parameter::words::{Dialect, Units};
-use crate::parameter::{id, Host, Parameter, Range, Rule, RuleError};
+use crate::parameter::{id, Host, Parameter, Range, Rule, RuleError, Scope};
 use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -36,6 +36,7 @@ pub const DC_RULE_NO_STABLE_STEP: dc_rule = 10;
 pub const DC_RULE_NEEDS_CHOICE: dc_rule = Rule::NeedsChoice as i32;
 pub const DC_RULE_NO_DAMPING: dc_rule = Rule::NoDamping as i32;
 pub const DC_RULE_ANGLE_RANGE: dc_rule = Rule::AngleRange as i32;
+pub const DC_RULE_TIME_STEP_VALUE: dc_rule = 14;
 
 const RULES: [Rule; 11] = [
     Rule::Range,
@@ -107,6 +108,9 @@ pub struct dc_error {
     /// The angle a host gave, whose tangent is `value`
     /// (DC_RULE_ANGLE_RANGE); NaN otherwise.
     pub angle: f64,
+    /// Whose angle (DC_RULE_ANGLE_RANGE): DC_SCOPE_PAIR, DC_SCOPE_BODY;
+    /// -1 otherwise.
+    pub angle_scope: i32,
 }
 
 impl dc_error {
@@ -128,6 +132,7 @@ impl dc_error {
         max_impact_speed: f64::NAN,
         other_value: f64::NAN,
         angle: f64::NAN,
+        angle_scope: -1,
     };
 
     /// The error `e` as data, with its message in the core's words.
@@ -154,6 +159,13 @@ impl dc_error {
                 self.range = error.parameter.info().range.into();
                 self.other_value = error.other_value;
                 self.angle = error.angle;
+                self.angle_scope = error.angle_scope.map_or(-1, |s| s.index() as i32);
+            }
+            Error::InvalidTimeStep { dt } => {
+                copy_text(&mut self.name, "dt");
+                self.rule = DC_RULE_TIME_STEP_VALUE;
+                self.value = *dt;
+                self.range = Range::open(0.0, f64::INFINITY).into();
             }
             Error::TimeStep {
                 dt,
@@ -274,6 +286,7 @@ pub(crate) fn status_of(e: &Error) -> dc_status {
         | Error::OutOfRange { .. }
         | Error::InvalidChoice { .. }
         | Error::UnknownName { .. }
+        | Error::InvalidTimeStep { .. }
         | Error::Rule { .. } => DC_INVALID_ARGUMENT,
         Error::NullPointer { .. } => DC_NULL_POINTER,
         Error::NoSolution(_) | Error::NoStableStep { .. } => DC_NO_SOLUTION,
@@ -410,8 +423,16 @@ fn error_of(e: &dc_error) -> Option<Error> {
             }
             r.other_value = e.other_value;
             r.angle = e.angle;
+            r.angle_scope = match e.angle_scope {
+                1 => Some(Scope::Pair),
+                2 => Some(Scope::Body),
+                _ => None,
+            };
             return Some(r.into());
         }
+    }
+    if e.rule == DC_RULE_TIME_STEP_VALUE {
+        return Some(Error::InvalidTimeStep { dt: e.value });
     }
     if e.rule == DC_RULE_NO_STABLE_STEP {
         return Some(Error::NoStableStep {

@@ -378,6 +378,17 @@ export! {
 }
 
 export! {
+    /// `dc_check_timestep`: a host's time step, whatever the law: finite and
+    /// > 0, else DC_INVALID_ARGUMENT with rule DC_RULE_TIME_STEP_VALUE and
+    /// dt in `value` (`crate::error::time_step`), which `dc_error_render`
+    /// names with the dialect's name of the time step.
+    guarded fn dc_check_timestep(dt: f64, err: *mut dc_error) [err] {
+        crate::error::time_step(dt)?;
+        Ok(())
+    }
+}
+
+export! {
     /// `dc_law_max_impact_speed`: the speed the law's time-step check
     /// assumes (NaN for a NULL law).
     total unsafe fn dc_law_max_impact_speed(law: *const dc_law) -> f64 [or f64::NAN] {

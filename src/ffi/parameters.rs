@@ -8,7 +8,7 @@ use super::names::name_of;
 use crate::error::Error;
 use crate::law::TangentialModel;
 use crate::model::{Integration, NormalModel, Separation};
-use crate::parameter::{self, Choices, Fallback, Parameter, Quantity, Values};
+use crate::parameter::{self, Choices, Fallback, Parameter, Quantity, Scope, Values};
 use std::ffi::c_char;
 
 pub type dc_parameter = i32;
@@ -236,14 +236,27 @@ export! {
 
 export! {
     /// Gives `p` the tangent of `angle` [rad], for a host that gives `p` as
-    /// an angle (`parameter::set_angle`: YADE's friction); outside `p`'s
-    /// range DC_INVALID_ARGUMENT, rule DC_RULE_ANGLE_RANGE with the angle.
-    /// The set is unchanged on error.
-    guarded fn dc_values_set_angle(values: *mut dc_values, host: dc_host, p: dc_parameter, angle: f64, err: *mut dc_error) [err] {
+    /// an angle (`parameter::set_angle`: YADE's friction), the angle of a
+    /// pair (DC_SCOPE_PAIR) or of a body (DC_SCOPE_BODY); outside `p`'s
+    /// range DC_INVALID_ARGUMENT, rule DC_RULE_ANGLE_RANGE with the angle
+    /// and its scope. The set is unchanged on error.
+    guarded fn dc_values_set_angle(values: *mut dc_values, host: dc_host, p: dc_parameter, scope: dc_scope, angle: f64, err: *mut dc_error) [err] {
         let v = non_null_mut(values, "values")?;
         let host = host_of(host)?;
         let p = parameter_of(p)?;
-        parameter::set_angle(v, host, p, angle)?;
+        let scope = match scope {
+            DC_SCOPE_LAW => Scope::Law,
+            DC_SCOPE_PAIR => Scope::Pair,
+            DC_SCOPE_BODY => Scope::Body,
+            _ => {
+                return Err(Error::InvalidChoice {
+                    parameter: "scope",
+                    value: i64::from(scope),
+                    allowed: "DC_SCOPE_PAIR (1), DC_SCOPE_BODY (2)",
+                })
+            }
+        };
+        parameter::set_angle(v, host, p, scope, angle)?;
         Ok(())
     }
 }

@@ -82,11 +82,20 @@ pub fn set_text<'v>(values: &'v mut Values, p: Parameter, text: &str) -> Result<
 }
 
 /// Gives `p` the tangent of `angle` [rad], as `host` gives it: a host of
-/// [`HOST_ANGLES`] gives `p` as an angle (YADE's friction, μ = tan φ). The
-/// tangent is checked against `p`'s range; outside it, the error is
-/// [`Rule::AngleRange`] with the angle, so that the host's words name the
-/// angle it was given. A host that gives `p` as a number is refused.
-pub fn set_angle(values: &mut Values, host: Host, p: Parameter, angle: f64) -> Result<&mut Values, Error> {
+/// [`HOST_ANGLES`] gives `p` as an angle (YADE's friction, μ = tan φ), of a
+/// pair (`scope` [`Scope::Pair`]: the Ip2's frictAngle) or of a body
+/// ([`Scope::Body`]: a material's frictionAngle). The tangent is checked
+/// against `p`'s range; outside it, the error is [`Rule::AngleRange`] with
+/// the angle and its scope, so that the host's words name the angle it was
+/// given. A host that gives `p` as a number is refused, and so is the scope
+/// of a law.
+pub fn set_angle(
+    values: &mut Values,
+    host: Host,
+    p: Parameter,
+    scope: Scope,
+    angle: f64,
+) -> Result<&mut Values, Error> {
     if host_angle(host, p).is_none() {
         return Err(Error::OutOfRange {
             parameter: "host",
@@ -98,12 +107,20 @@ pub fn set_angle(values: &mut Values, host: Host, p: Parameter, angle: f64) -> R
             ),
         });
     }
+    if scope == Scope::Law {
+        return Err(Error::invalid(
+            "scope",
+            scope.index() as f64,
+            "DC_SCOPE_PAIR (1) or DC_SCOPE_BODY (2): the angle of a pair or of a body",
+        ));
+    }
     let x = angle.tan();
     let mut probe = Values::new();
     probe.set(p, x);
     check_ranges(&probe, &[p.info().scope]).map_err(|e| RuleError {
         rule: Rule::AngleRange,
         angle,
+        angle_scope: Some(scope),
         ..e
     })?;
     Ok(values.set(p, x))

@@ -380,6 +380,15 @@ impl HostAngle {
     pub fn body(&self) -> &'static str {
         self.body_name.to_str().unwrap_or("")
     }
+    /// The name of the angle of `scope`: a body's ([`Scope::Body`]), else
+    /// a pair's.
+    pub fn of(&self, scope: Scope) -> &'static str {
+        if scope == Scope::Body {
+            self.body()
+        } else {
+            self.pair()
+        }
+    }
 }
 
 /// Every host's angles. YADE gives the friction as a friction angle [rad]:
@@ -758,8 +767,8 @@ pub enum Rule {
     /// the friction would not act.
     FrictionIgnored = 8,
     /// Given with another choice of `other` named than the one it makes
-    /// ([`ParameterInfo::chooses`]): a contact time with a Hertz law. (9
-    /// and 10 are the C ABI's time-step rules.)
+    /// ([`ParameterInfo::chooses`]): a contact time with a Hertz law. (9,
+    /// 10 and 14 are the C ABI's time-step rules.)
     NeedsChoice = 11,
     /// A requested restitution (`value`) that no damping of the normal
     /// model of `composition` gives under the separation `other_value` (of
@@ -797,6 +806,10 @@ pub struct RuleError {
     /// The angle [rad] a host gave, whose tangent is `value`
     /// ([`Rule::AngleRange`]); NaN otherwise.
     pub angle: f64,
+    /// Whose angle it is ([`Rule::AngleRange`]): a pair's own
+    /// ([`Scope::Pair`], YADE's frictAngle) or a body's ([`Scope::Body`],
+    /// a material's frictionAngle); `None` otherwise.
+    pub angle_scope: Option<Scope>,
 }
 
 impl RuleError {
@@ -809,6 +822,7 @@ impl RuleError {
             composition: None,
             other_value: f64::NAN,
             angle: f64::NAN,
+            angle_scope: None,
         }
     }
     pub fn with_other(mut self, other: Parameter) -> RuleError {

@@ -299,8 +299,16 @@ impl Dialect<'_> {
                 };
                 let at = Shown(e.angle);
                 let value = format!("{tangent} = {}{of} is invalid: {}", Shown(e.value), self.range(p));
+                // the angle of a pair (the Ip2's frictAngle) or of a body
+                // (a material's frictionAngle), as the host was given it
+                let scope = e.angle_scope.unwrap_or(Scope::Pair);
                 match host_angle(self.host, p) {
-                    Some(a) => format!("{}{} = {at} ({} tan({at})): {value}", self.prefix, a.pair(), info.name),
+                    Some(a) => format!(
+                        "{}{} = {at} ({} tan({at})): {value}",
+                        self.prefix,
+                        a.of(scope),
+                        info.name
+                    ),
                     None => format!(
                         "{name} = tan({at}) = {}{of} is invalid: {}",
                         Shown(e.value),
@@ -507,6 +515,16 @@ impl Dialect<'_> {
                     about(" of "),
                     self.name(id::MAX_IMPACT_SPEED),
                     self.step_numbers(*limit, 0.0, 0.0, 0.0)[0]
+                )
+            }
+            // the host's name of its time step, the value as the host wrote
+            // it (no unit: 0, a negative or NaN step is refused as such);
+            // no subject: the step is the run's, not a contact's
+            Error::InvalidTimeStep { dt } => {
+                format!(
+                    "{} = {}: the time step must be finite and > 0",
+                    self.time_step,
+                    Shown(*dt)
                 )
             }
             Error::NoStableStep {
