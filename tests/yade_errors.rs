@@ -155,8 +155,16 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         ),
         ("set_en", "ValueError", &[".en = 2"]),
         ("set_law", "ValueError", &[".law", "hooke"]),
-        ("material_young_negative", "ValueError", &["O.materials[0]", "young"]),
-        ("material_young_nan", "ValueError", &["O.materials[0]", "young"]),
+        (
+            "material_young_negative",
+            "ValueError",
+            &["O.materials[0] (FrictMat).young = -5000000 is invalid: allowed range (0, inf) Pa"],
+        ),
+        (
+            "material_young_nan",
+            "ValueError",
+            &["O.materials[0] (FrictMat).young = NaN is invalid: allowed range (0, inf) Pa"],
+        ),
         (
             "material_poisson_too_large",
             "ValueError",
@@ -170,11 +178,8 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
         (
             "material_friction_negative",
             "ValueError",
-            &[
-                "O.materials[0]",
-                "friction = -0.3",
-                "is invalid: allowed range [0, inf)",
-            ],
+            &["O.materials[0] (FrictMat).frictionAngle = -0.3 (friction tan(-0.3)): friction = -0.30933624960962325 is \
+               invalid: allowed range [0, inf)"],
         ),
         // the core's messages, passed on by the shim
         (
@@ -361,6 +366,37 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
     assert!(
         tiny["lastError"].as_str().unwrap().contains("maxImpactSpeed = 1e-300"),
         "{tiny}"
+    );
+    // a time step that is no time step: YADE's name of it (the core's
+    // rule, DC_RULE_TIME_STEP_VALUE), not the core's `dt`
+    for (case, shown) in [("dt_zero", "0"), ("dt_nan", "NaN")] {
+        let c = &r[case];
+        assert_eq!(c["newErrors"], 1, "{case}: {c}");
+        assert_eq!(c["raised"], "ValueError", "{case}: {c}");
+        let msg = c["lastError"].as_str().unwrap();
+        assert!(
+            msg.contains(&format!(
+                "Ip2_FrictMat_FrictMat_DemContactPhys (bodies 0, 1): O.dt = {shown}: the time step must be finite and > 0 (no force applied)"
+            )),
+            "{case}: {msg}"
+        );
+    }
+    // the step kept when the interaction was made (2.5e-4 s, m* = 6.5e-4
+    // kg), below O.dt = 3e-4 s, after m* was raised 100 times (which raises
+    // the core's step now, ~ m*^(2/5)): the core's time-step refusal
+    // against the kept step (DC_RULE_TIME_STEP), in YADE's names and units
+    let kept = &r["dt_above_kept_step"];
+    assert_eq!(kept["newErrors"], 1, "{kept}");
+    assert_eq!(kept["raised"], "ValueError", "{kept}");
+    let msg = kept["lastError"].as_str().unwrap();
+    let m = 100.0 * r["kept_mass"].as_f64().unwrap();
+    assert!(
+        msg.starts_with(&format!(
+            "Law2_ScGeom_DemContactPhys_DemContact (bodies 0, 1): O.dt = 0.0003 s is too large for a stable \
+             integration of this contact (R* = 0.0025 m, m* = {m} kg, impacts up to \
+             Ip2_FrictMat_FrictMat_DemContactPhys.maxImpactSpeed = 10 m/s): the limit is 0.000253"
+        )) && msg.contains(" s (O.dt was raised after the interaction was made"),
+        "{msg}"
     );
     let neg = &r["max_impact_speed_negative"];
     assert_eq!(neg["raised"], "ValueError", "{neg}");

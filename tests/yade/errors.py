@@ -180,6 +180,21 @@ out['dt_too_large'] = dt_case(1e-3)
 out['dt_fine'] = dt_case(1e-6)
 out['dt_slow_impacts'] = dt_case(3e-4, maxImpactSpeed=0.1)
 out['dt_tiny_speed'] = dt_case(1e-6, maxImpactSpeed=1e-300)
+out['dt_zero'] = dt_case(0.0)
+out['dt_nan'] = dt_case(float('nan'))
+# O.dt raised above the stable step the interaction kept when it was made,
+# after its m* was raised from Python (the step's check against the pair's
+# constants now passes): refused against the kept step, in YADE's words
+a, b, _ = two_spheres()
+phys = O.interactions[a, b].phys
+out['kept_mass'] = phys.effectiveMass
+phys.effectiveMass = 100 * phys.effectiveMass
+before = Law2_ScGeom_DemContactPhys_DemContact.nErrors
+O.dt = 3e-4
+r = run_caught(1)
+r.update({'newErrors': Law2_ScGeom_DemContactPhys_DemContact.nErrors - before,
+          'lastError': Law2_ScGeom_DemContactPhys_DemContact.lastError})
+out['dt_above_kept_step'] = r
 attempt('max_impact_speed_negative', lambda: IP2(maxImpactSpeed=-1.0))
 # a saved DemContactMat with a bad en (edited file) is refused on load
 O.reset()
