@@ -219,6 +219,19 @@ inline bool set_angle(dc_values &v, dc_parameter p, double angle, const dc_diale
   return false;
 }
 
+/// `p` in `v` as the mean of two bodies' values of it (NULL: that body
+/// gives none; dc_values_give_mean): neither given leaves `v` as it was;
+/// one given is refused with the core's words about `subject` (which
+/// bodies: "O.materials[0] (ViscElMat), not O.materials[1]"), in `why`.
+inline bool give_mean(dc_values &v, dc_parameter p, const double *value_i, const double *value_j,
+                      const dc_dialect &d, std::string &why, const std::string &subject) {
+  dc_error err;
+  const dc_status st = dc_values_give_mean(&v, p, value_i, value_j, &err);
+  if (st == DC_OK) return true;
+  why = render(err, d, subject) + " (" + dc_status_name(st) + ")";
+  return false;
+}
+
 /// The value of `p` in `v`, or `fallback` if not given.
 inline double value_or(const dc_values &v, dc_parameter p, double fallback) {
   return (v.given >> p) & 1u ? v.value[p] : fallback;
@@ -426,9 +439,6 @@ inline bool pair_of_bodies(const dc_law *law, const dc_values &body_i, const dc_
 /// Requested restitution of two materials that each carry one: the mean
 /// (YADE's DemContactMat; LIGGGHTS takes a per-type-pair table instead).
 inline double mixed_restitution(double e_i, double e_j) { return 0.5 * (e_i + e_j); }
-/// A contact time or restitution of two materials that each carry one: the
-/// mean, as YADE's Ip2_ViscElMat_ViscElMat_ViscElPhys for tc, en, et.
-inline double mixed_mean(double a_i, double a_j) { return 0.5 * (a_i + a_j); }
 /// Friction of two materials given by friction angles: tan of the smaller,
 /// as YADE's Ip2_FrictMat_FrictMat_FrictPhys.
 inline double mixed_friction(double angle_i, double angle_j) { return std::tan(angle_i < angle_j ? angle_i : angle_j); }

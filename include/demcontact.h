@@ -69,6 +69,8 @@ typedef int32_t dc_rule;
 #define DC_RULE_ANGLE_RANGE 13     /* tan(angle), a value given as an angle,  */
                                    /* outside the range (dc_values_set_angle) */
 #define DC_RULE_TIME_STEP_VALUE 14 /* a host's time step not finite and > 0   */
+#define DC_RULE_ONE_SIDED 15       /* a value two bodies mix (their mean),    */
+                                   /* given by one of them only (value)       */
                                    /* (dc_check_timestep; `value`: dt)        */
 
 #define DC_ERROR_MESSAGE_CAPACITY 256
@@ -363,6 +365,14 @@ dc_status dc_values_set_text(dc_values *values, dc_parameter parameter, const ch
    allowed range [0, inf)"); a host that gives it as a number, or
    DC_SCOPE_LAW: DC_INVALID_ARGUMENT. The set unchanged on error. */
 dc_status dc_values_set_angle(dc_values *values, dc_host host, dc_parameter parameter, dc_scope scope, double angle,
+                              dc_error *err);
+
+/* Gives `parameter` the mean of two bodies' values of it, value_i and value_j
+   (NULL: that body gives none), the rule by which a host mixes a pair's
+   value from its bodies' (YADE's ViscElMat tc and et): neither given leaves
+   it as it was; one given is DC_INVALID_ARGUMENT, rule DC_RULE_ONE_SIDED with
+   that value, the set unchanged. */
+dc_status dc_values_give_mean(dc_values *values, dc_parameter parameter, const double *value_i, const double *value_j,
                               dc_error *err);
 void dc_values_unset(dc_values *values, dc_parameter parameter);
 /* How the composition the values choose reads `parameter`. */

@@ -686,6 +686,13 @@ pub fn leapfrog_limit(w2: f64, g: f64) -> f64 {
     2.0 / ((w2 + 0.25 * g * g).sqrt() + 0.5 * g)
 }
 
+/// Stiffnesses finite and not negative (a negative one would make the
+/// contact create energy).
+#[inline(always)]
+fn valid_stiffness(k: &ContactStiffness) -> bool {
+    finite(k.normal + k.tangential) && k.normal >= 0.0 && k.tangential >= 0.0
+}
+
 /// `x` is finite: x − x is 0 for a finite x and NaN for NaN or ±inf. A
 /// subtraction and a compare in the SSE registers; `f64::is_finite` goes
 /// through the integer registers (measured: 3 more instructions per test).
@@ -1118,7 +1125,7 @@ impl Law {
             return Err(Error::invalid("overlap", x, "a number (<= 0: no contact)"));
         }
         let k = dispatch!(self, l => l.stiffness(pair, x));
-        if !(finite(k.normal + k.tangential) && k.normal >= 0.0 && k.tangential >= 0.0) {
+        if !valid_stiffness(&k) {
             return Err(Error::NoSolution(format!(
                 "overlap = {}: the stiffnesses are {} (normal) and {} (tangential) N/m, not finite and >= 0 \
                  (effective_young = {}, effective_shear = {}, effective_radius = {})",
@@ -1131,6 +1138,17 @@ impl Law {
             )));
         }
         Ok(k)
+    }
+
+    /// [`Law::stiffness`] without its error: `None` where it fails (the C
+    /// ABI's per-contact call builds the error only then).
+    #[inline]
+    pub fn stiffness_if_valid(&self, pair: &Pair, x: f64) -> Option<ContactStiffness> {
+        if x.is_nan() {
+            return None;
+        }
+        let k = dispatch!(self, l => l.stiffness(pair, x));
+        valid_stiffness(&k).then_some(k)
     }
 
     /// The two parts of the normal force at overlap `x` and rate `xdot`,

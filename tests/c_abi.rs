@@ -168,6 +168,7 @@ fn the_per_contact_path_cannot_panic_allocate_or_lock() {
     let by_name = |name: &str| -> Vec<u64> { funcs.iter().filter(|(_, f)| f.0 == name).map(|(a, _)| *a).collect() };
     let roots = [
         "dc_law_evaluate",
+        "dc_law_stiffness",
         "dc_version",
         "dc_version_number",
         "dc_status_name",

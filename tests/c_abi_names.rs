@@ -794,3 +794,70 @@ fn a_bodys_friction_angle_is_worded_by_the_bodys_name_of_it() {
     }
     assert_eq!(v, before);
 }
+
+/// A value that a pair takes as the mean of its two bodies' (YADE's
+/// ViscElMat tc and et) is mixed by the core (dc_values_give_mean): both
+/// given, their mean; neither, not given; one alone is DC_RULE_ONE_SIDED
+/// with that value, the set unchanged, worded by the core about the bodies
+/// the host names.
+#[test]
+fn a_mean_of_two_bodies_given_by_one_only_is_refused_in_the_hosts_words() {
+    let mut v = dc_values::new();
+    let mut err = error();
+    let (a, b) = (1e-3, 3e-3);
+    let s = unsafe { dc_values_give_mean(&mut v, DC_PARAMETER_CONTACT_TIME, &a, &b, &mut err) };
+    assert_eq!(s, DC_OK, "{}", message(&err));
+    assert_eq!(v.value[DC_PARAMETER_CONTACT_TIME as usize], 0.5 * (a + b));
+    assert_ne!(v.given & (1 << DC_PARAMETER_CONTACT_TIME), 0);
+    let before = v;
+    let none = std::ptr::null();
+    let s = unsafe { dc_values_give_mean(&mut v, DC_PARAMETER_TANGENTIAL_RESTITUTION, none, none, &mut err) };
+    assert_eq!((s, v), (DC_OK, before));
+    for (i, j) in [(&a as *const f64, none), (none, &a as *const f64)] {
+        let s = unsafe { dc_values_give_mean(&mut v, DC_PARAMETER_CONTACT_TIME, i, j, &mut err) };
+        assert_eq!(s, DC_INVALID_ARGUMENT);
+        assert_eq!(v, before);
+        assert_eq!(
+            (err.rule, err.parameter, err.value),
+            (DC_RULE_ONE_SIDED, DC_PARAMETER_CONTACT_TIME, a)
+        );
+    }
+    let prefix = CString::new(IP2).unwrap();
+    let subject = CString::new("O.materials[0] (ViscElMat), not O.materials[1]").unwrap();
+    let dialect = dc_dialect {
+        host: DC_HOST_YADE,
+        units: DC_UNITS_SI,
+        quoted: 1,
+        reserved: 0,
+        prefix: prefix.as_ptr(),
+        lines: [std::ptr::null(); 3],
+        time_step: std::ptr::null(),
+    };
+    let mut out = [0 as std::ffi::c_char; 1024];
+    let mut status = error();
+    let s = unsafe {
+        dc_error_render(
+            &err,
+            &dialect,
+            subject.as_ptr(),
+            out.as_mut_ptr(),
+            out.len(),
+            &mut status,
+        )
+    };
+    assert_eq!(s, DC_OK, "{}", message(&status));
+    assert_eq!(
+        unsafe { CStr::from_ptr(out.as_ptr()) }.to_str().unwrap(),
+        "tc = 0.001 is given by one body of the pair only (O.materials[0] (ViscElMat), not O.materials[1]): the \
+         pair takes the mean of its two bodies' tc; give tc to both, or set the pair's own \
+         Ip2_FrictMat_FrictMat_DemContactPhys.tc"
+    );
+    // the core's own words, and no values to give to
+    assert!(
+        message(&err).contains("contact_time = 0.001 is given by one body of the pair only"),
+        "{}",
+        message(&err)
+    );
+    let s = unsafe { dc_values_give_mean(std::ptr::null_mut(), DC_PARAMETER_CONTACT_TIME, &a, &b, &mut err) };
+    assert_eq!(s, DC_NULL_POINTER, "{}", message(&err));
+}

@@ -265,12 +265,13 @@ fn yade_bad_parameters_raise_naming_the_parameter() {
                  not 'mindlin'",
             ][..],
         ),
-        // one material's tc: no mean to take (YADE's ViscElMat rule, the host's)
+        // one material's tc: no mean to take (YADE's ViscElMat rule, the core's give_mean)
         (
             "pair_viscel_one_sided",
             &[
-                "O.materials[0] (ViscElMat) gives tc = 0.001 and O.materials[1] none: give tc to both materials, \
-               or set Ip2_FrictMat_FrictMat_DemContactPhys.tc",
+                "tc = 0.001 is given by one body of the pair only (O.materials[0] (ViscElMat), not \
+                 O.materials[1]): the pair takes the mean of its two bodies' tc; give tc to both, or set the \
+                 pair's own Ip2_FrictMat_FrictMat_DemContactPhys.tc (DC_INVALID_ARGUMENT)",
             ][..],
         ),
     ] {

@@ -1201,33 +1201,29 @@ dc_values Ip2_FrictMat_FrictMat_DemContactPhys::pair_values(const FrictMat* f1, 
     const Real x = prm.value(r.p).at(r.attribute().c_str(), i1, i2, nan, nan);
     if (!(x == 0.0 && r.zero_unset())) give(v, r.p, x);
   }
-  // tc, et: the Ip2's, else the two ViscElMat's mean (YADE's rule), else
-  // none. Which materials carry them is YADE's: a ViscElMat's tc or et is
-  // NaN when not given and a FrictMat has none, so a pair whose one material
-  // gives it has no mean to take (Ip2_ViscElMat_ViscElMat_ViscElPhys reads
-  // both).
+  // tc, et: the Ip2's, else the two ViscElMat's mean (YADE's rule, the
+  // core's give_mean: a pair whose one material gives it has no mean to
+  // take), else none. Which materials carry them is YADE's: a ViscElMat's
+  // tc or et is NaN when not given, and a FrictMat has none.
   bool from_materials = false;
-  auto viscel = [&](const PairValue& pv, const std::string& attr, const char* key, Real own1, Real own2) -> Real {
-    if (pv.given()) return pv.at(attr.c_str(), i1, i2, own1, own2);
-    if (std::isnan(own1) && std::isnan(own2)) return 0.0;  // not given
-    if (std::isnan(own1) || std::isnan(own2)) {
-      std::ostringstream s;
-      s << "O.materials[" << (std::isnan(own1) ? i2 : i1) << "] (ViscElMat) gives " << key << " = "
-        << (std::isnan(own1) ? own2 : own1) << " and O.materials[" << (std::isnan(own1) ? i1 : i2)
-        << "] none: give " << key << " to both materials, or set " << attr;
-      throw std::invalid_argument(s.str());
+  auto viscel = [&](dc_parameter p, Real own1, Real own2) {
+    const PairValue& pv = prm.value(p);
+    if (pv.given()) {
+      const Real x = pv.at(demcontact::host::dialect_name(d, p).c_str(), i1, i2, own1, own2);
+      if (x != 0.0) give(v, p, x);
+      return;
     }
-    from_materials = true;
-    return demcontact::host::mixed_mean(own1, own2);
+    const bool g1 = !std::isnan(own1), g2 = !std::isnan(own2);
+    const double a = own1, b = own2;
+    std::ostringstream which;
+    which << "O.materials[" << (g1 ? i1 : i2) << "] (ViscElMat), not O.materials[" << (g1 ? i2 : i1) << "]";
+    std::string why;
+    if (!demcontact::host::give_mean(v, p, g1 ? &a : NULL, g2 ? &b : NULL, d, why, which.str()))
+      throw std::invalid_argument(why);
+    from_materials = from_materials || (g1 && g2);
   };
-  const Real tc = viscel(prm.value(DC_PARAMETER_CONTACT_TIME),
-                         demcontact::host::dialect_name(d, DC_PARAMETER_CONTACT_TIME), "tc",
-                         own_or_nan(v1, v1 ? v1->tc : nan), own_or_nan(v2, v2 ? v2->tc : nan));
-  const Real et = viscel(prm.value(DC_PARAMETER_TANGENTIAL_RESTITUTION),
-                         demcontact::host::dialect_name(d, DC_PARAMETER_TANGENTIAL_RESTITUTION), "et",
-                         own_or_nan(v1, v1 ? v1->et : nan), own_or_nan(v2, v2 ? v2->et : nan));
-  if (tc != 0.0) give(v, DC_PARAMETER_CONTACT_TIME, tc);
-  if (et != 0.0) give(v, DC_PARAMETER_TANGENTIAL_RESTITUTION, et);
+  viscel(DC_PARAMETER_CONTACT_TIME, own_or_nan(v1, v1 ? v1->tc : nan), own_or_nan(v2, v2 ? v2->tc : nan));
+  viscel(DC_PARAMETER_TANGENTIAL_RESTITUTION, own_or_nan(v1, v1 ? v1->et : nan), own_or_nan(v2, v2 ? v2->et : nan));
   // friction: YADE's tan(min angle), or tan of the Ip2's frictAngle
   mu = prm.frictAngle.given()
            ? std::tan(prm.frictAngle.at((std::string(kIp2Name) + "." + frict_angle()).c_str(), i1, i2, f1->frictionAngle,

@@ -37,8 +37,9 @@ pub const DC_RULE_NEEDS_CHOICE: dc_rule = Rule::NeedsChoice as i32;
 pub const DC_RULE_NO_DAMPING: dc_rule = Rule::NoDamping as i32;
 pub const DC_RULE_ANGLE_RANGE: dc_rule = Rule::AngleRange as i32;
 pub const DC_RULE_TIME_STEP_VALUE: dc_rule = 14;
+pub const DC_RULE_ONE_SIDED: dc_rule = Rule::OneSided as i32;
 
-const RULES: [Rule; 11] = [
+const RULES: [Rule; 12] = [
     Rule::Range,
     Rule::Missing,
     Rule::NotUsed,
@@ -50,6 +51,7 @@ const RULES: [Rule; 11] = [
     Rule::NeedsChoice,
     Rule::NoDamping,
     Rule::AngleRange,
+    Rule::OneSided,
 ];
 
 /// `dc_range`.

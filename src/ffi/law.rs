@@ -4,7 +4,7 @@
 
 use super::args::{non_null, non_null_mut};
 pub use super::contact::dc_law;
-use super::errors::{dc_dialect, dc_error, render_into};
+use super::errors::{dc_dialect, dc_error, dc_status, fail, render_into, DC_OK};
 use super::names::{dc_integration, dc_normal_model, dc_separation, dc_tangential_model};
 use super::names::{DC_TANGENTIAL_LINEAR, DC_TANGENTIAL_MINDLIN, DC_TANGENTIAL_NONE};
 use super::parameters::dc_values;
@@ -311,19 +311,40 @@ export! {
 
 export! {
     /// `dc_law_stiffness`: the contact's stiffnesses at `overlap` (see
-    /// [`Law::stiffness`]).
-    guarded fn dc_law_stiffness(
+    /// [`Law::stiffness`]). A host calls it per contact and step (YADE's
+    /// time steppers read kn and ks, LIGGGHTS's rolling models kn and kt),
+    /// so it is kept lean as `dc_law_evaluate` is: pointer checks, the two
+    /// stiffnesses and the check of the result; the error is built and
+    /// formatted only on the error path, inside `fail`. It cannot panic:
+    /// null tests, loads, `f64` arithmetic and `sqrt`.
+    hot fn dc_law_stiffness(
         law: *const dc_law,
         pair: *const dc_pair,
         overlap: f64,
         stiffness: *mut dc_stiffness,
         err: *mut dc_error
-    ) [err] {
-        let law = &non_null(law, "law")?.law;
-        let pair = non_null(pair, "pair")?;
-        let out = non_null_mut(stiffness, "stiffness")?;
-        *out = law.stiffness(pair, overlap)?;
-        Ok(())
+    ) -> dc_status {
+        if law.is_null() || pair.is_null() || stiffness.is_null() {
+            let parameter = if law.is_null() {
+                "law"
+            } else if pair.is_null() {
+                "pair"
+            } else {
+                "stiffness"
+            };
+            return fail(err, || Error::NullPointer { parameter });
+        }
+        let (law, pair) = (&(*law).law, &*pair);
+        match law.stiffness_if_valid(pair, overlap) {
+            Some(k) => {
+                *stiffness = k;
+                DC_OK
+            }
+            None => fail(err, || match law.stiffness(pair, overlap) {
+                Err(e) => e,
+                Ok(_) => Error::NoSolution("the stiffnesses were refused, then accepted".into()),
+            }),
+        }
     }
 }
 

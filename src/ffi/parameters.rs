@@ -262,6 +262,22 @@ export! {
 }
 
 export! {
+    /// Gives `p` the mean of two bodies' values of it, `value_i` and
+    /// `value_j` (NULL: that body gives none), the rule by which a host
+    /// mixes a pair's value from its bodies' (YADE's ViscElMat tc and et):
+    /// neither given leaves `p` as it was; one given is DC_INVALID_ARGUMENT,
+    /// rule DC_RULE_ONE_SIDED with that value, the set unchanged.
+    guarded fn dc_values_give_mean(values: *mut dc_values, p: dc_parameter, value_i: *const f64, value_j: *const f64, err: *mut dc_error) [err] {
+        let v = non_null_mut(values, "values")?;
+        let p = parameter_of(p)?;
+        // SAFETY: the caller passes valid pointers or NULL, as documented.
+        let bodies = unsafe { [value_i.as_ref().copied(), value_j.as_ref().copied()] };
+        parameter::give_mean(v, p, bodies)?;
+        Ok(())
+    }
+}
+
+export! {
     /// `p` no longer given.
     total unsafe fn dc_values_unset(values: *mut dc_values, p: dc_parameter) -> () [or ()] {
         if let (Some(v), Some(p)) = (values.as_mut(), usize::try_from(p).ok().and_then(Parameter::from_index)) {

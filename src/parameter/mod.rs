@@ -81,6 +81,19 @@ pub fn set_text<'v>(values: &'v mut Values, p: Parameter, text: &str) -> Result<
     Ok(values.set(p, x))
 }
 
+/// Gives `p` the mean of the two bodies' values of it (`None`: the body
+/// gives none), the rule by which a host mixes a pair's value from its two
+/// bodies' (YADE's ViscElMat tc and et): neither given leaves `p` as it
+/// was; one given is [`Rule::OneSided`], with that value (there is no mean
+/// to take), the set unchanged.
+pub fn give_mean(values: &mut Values, p: Parameter, bodies: [Option<f64>; 2]) -> Result<&mut Values, RuleError> {
+    match bodies {
+        [None, None] => Ok(values),
+        [Some(a), Some(b)] => Ok(values.set(p, 0.5 * (a + b))),
+        [Some(x), None] | [None, Some(x)] => Err(RuleError::new(p, Rule::OneSided, x)),
+    }
+}
+
 /// Gives `p` the tangent of `angle` [rad], as `host` gives it: a host of
 /// [`HOST_ANGLES`] gives `p` as an angle (YADE's friction, μ = tan φ), of a
 /// pair (`scope` [`Scope::Pair`]: the Ip2's frictAngle) or of a body

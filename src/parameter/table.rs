@@ -778,6 +778,11 @@ pub enum Rule {
     /// whose tangent, the parameter's value (`value`), lies outside its
     /// range.
     AngleRange = 13,
+    /// A value that a pair takes as the mean of its two bodies' values
+    /// (`value`), given by one body only: there is no mean to take (YADE's
+    /// ViscElMat tc and et, [`crate::parameter::give_mean`]). (14 is the C
+    /// ABI's rule of a host's time step.)
+    OneSided = 15,
 }
 
 impl Rule {

@@ -289,6 +289,20 @@ impl Dialect<'_> {
         let given = || format!("{name} = {}", self.value(p, e.value));
         match e.rule {
             Rule::Range => format!("{}{of} is invalid: {}", given(), self.range(p)),
+            Rule::OneSided => {
+                // the value as a body gives it (the host's bare name: a
+                // material's own attribute), the pair's own under `name`
+                let bare = info.host_name(self.host).unwrap_or(info.name);
+                let which = if subject.is_empty() {
+                    String::new()
+                } else {
+                    format!(" ({subject})")
+                };
+                format!(
+                    "{bare} = {} is given by one body of the pair only{which}: the pair takes the mean of its two bodies' {bare}; give {bare} to both, or set the pair's own {name}",
+                    self.value(p, e.value)
+                )
+            }
             Rule::AngleRange => {
                 // the tangent under the core's name where the host offers
                 // none (YADE's friction: it gives the angle)
