@@ -559,8 +559,23 @@ impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactL
                 normal_force: fnorm,
                 normal: n,
                 tangential_velocity: v - n * vn,
+                dashpot_velocity: {
+                    let vt = v - n * vn;
+                    if !self.integration.step_average() && state.previous_reach == 1.0 {
+                        let prev = Vector3::new(state.previous_overlap_rate, state.previous_normal_force, 0.0);
+                        vt + (vt - prev) * 0.5
+                    } else {
+                        vt
+                    }
+                },
                 dt,
             };
+            if !self.integration.step_average() {
+                let vt = v - n * vn;
+                state.previous_overlap_rate = vt.x;
+                state.previous_normal_force = vt.y;
+                state.previous_reach = 1.0;
+            }
             let t = self.tangential.force(&input, &mut history);
             signs = lower(lower(signs, t.stiffness), pair.friction);
             tangential_force = t.force;

@@ -204,6 +204,8 @@ pub struct TangentialInput<'a> {
     pub normal: Vector3<f64>,
     /// Tangential relative velocity at the contact point.
     pub tangential_velocity: Vector3<f64>,
+    /// The velocity the dashpot reads.
+    pub dashpot_velocity: Vector3<f64>,
     pub dt: f64,
 }
 
@@ -557,7 +559,7 @@ impl<K: StiffnessLaw, I: IncrementLaw> CoulombSpringOf<K, I> {
     /// force `spring`, with k_t = `kt` of this step.
     #[inline(always)]
     fn dashpot_and_slider(&self, input: &TangentialInput<'_>, spring: &mut Vector3<f64>, kt: f64) -> TangentialResult {
-        let vt = input.tangential_velocity;
+        let vt = input.dashpot_velocity;
         let gamma = if self.damping_ratio > 0.0 {
             2.0 * self.damping_ratio * (input.pair.effective_mass * kt).sqrt()
         } else {
@@ -762,6 +764,7 @@ mod tests {
             normal_force: fnorm,
             normal: Vector3::z(),
             tangential_velocity: vt,
+            dashpot_velocity: vt,
             dt: 1e-3,
         }
     }
