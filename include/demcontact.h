@@ -190,15 +190,23 @@ typedef struct dc_contact {
    is memoryless (force criterion: F_n = max(0, F_s + F_d)); the tangential
    spring has history (it changes sign when i and j swap), and the step
    average keeps the last overlap rate and normal force (unchanged when i and
-   j swap). A point law without friction reads and writes none of it. */
-#define DC_CONTACT_STATE_DOUBLES 6
+   j swap); a tangential dashpot (damping ratio > 0) keeps the last slip
+   velocity (it changes sign when i and j swap). A point law without friction
+   reads and writes none of it. */
+#define DC_CONTACT_STATE_DOUBLES 9
 typedef struct dc_contact_state {
   double tangential_force[3];   /* elastic tangential spring force on i [N]  */
   double previous_overlap_rate; /* step average: -(v_i - v_j).n of the last
                                    step [m/s]                                 */
   double previous_normal_force; /* step average: F_n of the last step [N]     */
   double previous_reach;        /* step average: 0 fresh; else 1 + the part of
-                                   this step the last force covered [steps]   */
+                                   this step the last force covered [steps];
+                                   point law with a tangential dashpot: 0
+                                   fresh, else 1                              */
+  double previous_slip_velocity[3]; /* tangential dashpot: the slip velocity
+                                   v_t = v - (v.n) n of the last step [m/s],
+                                   v = v_i - v_j (appended: the offsets above
+                                   are unchanged)                             */
 } dc_contact_state;
 
 /* Result flags */

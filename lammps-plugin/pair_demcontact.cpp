@@ -61,13 +61,19 @@ PairDemContact::PairDemContact(LAMMPS *lmp) : PairGranHookeHistory(lmp) {
 
 // The history of the pair seen from the other atom (FixNeighHistory, when it
 // re-stores a pair from j's side): the tangential force on i is minus that
-// on j, the rest of dc_contact_state is the same from either side.
+// on j, and so is the dashpot's last slip velocity (of i relative to j); the
+// rest of dc_contact_state is the same from either side.
 void PairDemContact::transfer_history(double *source, double *target) {
   static_assert(sizeof(dc_contact_state) == DC_CONTACT_STATE_DOUBLES * sizeof(double),
                 "dc_contact_state is a plain array of DC_CONTACT_STATE_DOUBLES doubles");
   const int ft = offsetof(dc_contact_state, tangential_force) / sizeof(double);
   const int nft = sizeof(dc_contact_state::tangential_force) / sizeof(double);
-  for (int k = 0; k < size_history; k++) target[k] = k >= ft && k < ft + nft ? -source[k] : source[k];
+  const int vt = offsetof(dc_contact_state, previous_slip_velocity) / sizeof(double);
+  const int nvt = sizeof(dc_contact_state::previous_slip_velocity) / sizeof(double);
+  for (int k = 0; k < size_history; k++) {
+    const bool flips = (k >= ft && k < ft + nft) || (k >= vt && k < vt + nvt);
+    target[k] = flips ? -source[k] : source[k];
+  }
 }
 
 namespace {

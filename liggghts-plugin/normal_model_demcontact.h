@@ -169,17 +169,23 @@ static const char *const HISTORY_NAMES[] = {
     "demcontact_tangential_force_x",    "demcontact_tangential_force_y",
     "demcontact_tangential_force_z",    "demcontact_previous_overlap_rate",
     "demcontact_previous_normal_force", "demcontact_previous_reach",
-    "demcontact_last_step"};
+    "demcontact_previous_slip_velocity_x", "demcontact_previous_slip_velocity_y",
+    "demcontact_previous_slip_velocity_z", "demcontact_last_step"};
 static_assert(sizeof(HISTORY_NAMES) / sizeof(HISTORY_NAMES[0]) == HISTORY_DOUBLES,
               "one history name per double of dc_contact_state, and the step stamp");
 
 /* LIGGGHTS's newton flag of history value k: "1" (the value changes sign
-   when i and j swap) for the tangential spring force on i, "0" for the
+   when i and j swap) for the tangential spring force on i and the
+   tangential dashpot's last slip velocity of i relative to j, "0" for the
    rest (the step average's rate, force and reach are the same seen from
    either body; the step stamp). */
 inline const char *history_newton_flag(int k) {
-  const size_t at = size_t(k) * sizeof(double), ft = offsetof(dc_contact_state, tangential_force);
-  return at >= ft && at < ft + sizeof(dc_contact_state::tangential_force) ? "1" : "0";
+  const size_t at = size_t(k) * sizeof(double);
+  const size_t ft = offsetof(dc_contact_state, tangential_force);
+  const size_t vt = offsetof(dc_contact_state, previous_slip_velocity);
+  const bool force = at >= ft && at < ft + sizeof(dc_contact_state::tangential_force);
+  const bool slip = at >= vt && at < vt + sizeof(dc_contact_state::previous_slip_velocity);
+  return force || slip ? "1" : "0";
 }
 
 }  // namespace demcontact_liggghts
@@ -236,8 +242,9 @@ class NormalModel<DEMCONTACT> : public NormalModelBase {
 
   void postSettings(IContactHistorySetup *hsetup, ContactModelBase *cmb) {
     // Per-contact state: dc_contact_state (the tangential spring force on i,
-    // whose sign flips when i and j swap: newton flag "1"; the step
-    // average's last rate, force and reach, which do not: "0") and the step
+    // and the dashpot's last slip velocity, whose signs flip when i and j
+    // swap: newton flag "1"; the step average's last rate, force and reach,
+    // which do not: "0") and the step
     // of its last update (to recognise a contact that ended while the pair
     // stayed in the neighbour list, see surfacesIntersect).
     using demcontact_liggghts::HISTORY_NAMES;

@@ -39,7 +39,7 @@ pub use crate::model::{Integration, NormalModel, Separation};
 use crate::pair::Pair;
 use crate::parameter::{id, Values, LAW_SCOPES};
 pub use crate::tangential::TangentialIncrement;
-use crate::tangential::{CoulombSpring, Tangential, TangentialInput, TangentialKind};
+use crate::tangential::{rotate_into_plane, CoulombSpring, Tangential, TangentialInput, TangentialKind};
 use nalgebra::Vector3;
 
 /// How the normal damping is specified.
@@ -322,12 +322,22 @@ pub struct ContactState {
     pub previous_normal_force: f64,
     /// Step average: 0 for a fresh contact; else 1 + the part of the next
     /// step [steps, 0 to 1/2] the last force already covered (non-zero only
-    /// after a step that integrated up to the exit).
+    /// after a step that integrated up to the exit). With a tangential
+    /// dashpot (damping ratio > 0) also in point mode, where it is 1 after
+    /// any step of the contact: in both modes it is 0 only for a fresh
+    /// contact, and tells one apart from a contact at rest
+    /// (`previous_slip_velocity` = 0).
     pub previous_reach: f64,
+    /// Tangential dashpot (damping ratio > 0): the slip velocity
+    /// v_t = (v_i − v_j) − ((v_i − v_j)·n) n [m/s] of the last step, in the
+    /// tangent plane of that step (changes sign when i and j swap, like
+    /// `tangential_force`). The dashpot reads the slip velocity extrapolated
+    /// to the step's time from it (docs/physics.md, "Order in dt").
+    pub previous_slip_velocity: Vector3<f64>,
 }
 
 /// Doubles of [`ContactState`] (`DC_CONTACT_STATE_DOUBLES`).
-pub const CONTACT_STATE_DOUBLES: usize = 6;
+pub const CONTACT_STATE_DOUBLES: usize = 9;
 const _: () = assert!(std::mem::size_of::<ContactState>() == CONTACT_STATE_DOUBLES * 8);
 
 /// The contact carries force this step.
@@ -505,6 +515,11 @@ impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactL
         let k = self.spring.constant(pair);
         let spring = self.spring.at(pair, delta);
         let mut reach = 0.0;
+        // The tangential dashpot's state (`previous_slip_velocity`, with
+        // `previous_reach` as the fresh-contact marker) is read and written
+        // only with a dashpot: an undamped law runs as without it.
+        let damped = T::ACTIVE && self.tangential.damping_ratio() > 0.0;
+        let vt = v - n * vn;
         let fnorm = if !self.integration.step_average() {
             spring.force + self.damping.force_at(pair, k, &spring, xdot)
         } else {
@@ -538,6 +553,11 @@ impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactL
                 state.previous_normal_force = 0.0;
                 state.previous_reach = reach;
             }
+            if damped {
+                // kinematics, like the overlap rate: the next step's
+                // extrapolation holds across a release
+                self.commit_slip_velocity(state, vt);
+            }
             *out = ContactForce::released();
             return true;
         }
@@ -558,24 +578,19 @@ impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactL
                 overlap_rate: xdot,
                 normal_force: fnorm,
                 normal: n,
-                tangential_velocity: v - n * vn,
-                dashpot_velocity: {
-                    let vt = v - n * vn;
-                    if !self.integration.step_average() && state.previous_reach == 1.0 {
-                        let prev = Vector3::new(state.previous_overlap_rate, state.previous_normal_force, 0.0);
-                        vt + (vt - prev) * 0.5
-                    } else {
-                        vt
-                    }
+                tangential_velocity: vt,
+                dashpot_velocity: if damped && state.previous_reach != 0.0 {
+                    // the slip velocity at t_n, v_{n−1/2} + (v_{n−1/2} −
+                    // v_{n−3/2})/2, the last one rotated into this step's
+                    // tangent plane (docs/physics.md, "Order in dt")
+                    let mut previous = state.previous_slip_velocity;
+                    rotate_into_plane(&mut previous, &n);
+                    vt + (vt - previous) * 0.5
+                } else {
+                    vt
                 },
                 dt,
             };
-            if !self.integration.step_average() {
-                let vt = v - n * vn;
-                state.previous_overlap_rate = vt.x;
-                state.previous_normal_force = vt.y;
-                state.previous_reach = 1.0;
-            }
             let t = self.tangential.force(&input, &mut history);
             signs = lower(lower(signs, t.stiffness), pair.friction);
             tangential_force = t.force;
@@ -603,6 +618,9 @@ impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactL
             state.previous_normal_force = fnorm;
             state.previous_reach = reach;
         }
+        if damped {
+            self.commit_slip_velocity(state, vt);
+        }
         *out = ContactForce {
             force,
             tangential_force,
@@ -611,6 +629,17 @@ impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactL
             reserved: 0,
         };
         true
+    }
+
+    /// Stores the step's slip velocity for the next step's dashpot and marks
+    /// the contact as not fresh (point mode: `previous_reach` = 1; the step
+    /// average has already written its own non-zero `previous_reach`).
+    #[inline(always)]
+    fn commit_slip_velocity(&self, state: &mut ContactState, vt: Vector3<f64>) {
+        state.previous_slip_velocity = vt;
+        if !self.integration.step_average() {
+            state.previous_reach = 1.0;
+        }
     }
 
     /// Largest stable step of the host's explicit scheme; see [`Law::stable_timestep`].
@@ -629,7 +658,10 @@ impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactL
                 let mt = 2.0 / 7.0 * m;
                 let kt = self.tangential.stiffness(pair, (pair.effective_radius * x).sqrt());
                 let gt = 2.0 * self.tangential.damping_ratio() * (m * kt).sqrt();
-                normal.min(leapfrog_limit(kt / mt, gt / mt))
+                // The dashpot reads the slip velocity extrapolated to t_n
+                // ((3 v_{n−1/2} − v_{n−3/2})/2): its Jury limit is the
+                // leapfrog's with twice the dashpot ([`leapfrog_limit`]).
+                normal.min(leapfrog_limit(kt / mt, 2.0 * gt / mt))
             } else {
                 normal
             }
@@ -697,6 +729,14 @@ impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactL
 /// z² − (2 − h²w2 − h g) z + (1 − h g) has both roots in the unit disc iff
 /// h < 2 / (sqrt(w2 + g²/4) + g/2) (Jury criterion). For g = 0 this is the
 /// classical h < 2/ω.
+///
+/// With the dashpot reading the velocity extrapolated to t_n,
+/// (3 v_{n−1/2} − v_{n−3/2})/2 (the tangential dashpot, docs/physics.md,
+/// "Order in dt"), the polynomial is
+/// z³ + (h²w2 + 3hg/2 − 2) z² + (1 − 2hg) z + hg/2: its root z = −1 leaves
+/// the disc first, at h²w2 + 4hg = 4, i.e. h < 2 / (sqrt(w2 + g²) + g), this
+/// function at 2g (a scan of the spectral radius over damping ratios 0 to 5
+/// finds no complex pair crossing the circle earlier).
 pub fn leapfrog_limit(w2: f64, g: f64) -> f64 {
     2.0 / ((w2 + 0.25 * g * g).sqrt() + 0.5 * g)
 }
@@ -773,6 +813,21 @@ impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactL
             ] {
                 if !value.is_finite() {
                     return Error::invalid(name, value, "finite (zero for a fresh contact)");
+                }
+            }
+        }
+        if T::ACTIVE && self.tangential.damping_ratio() > 0.0 && state.previous_reach != 0.0 {
+            for (k, &value) in state.previous_slip_velocity.iter().enumerate() {
+                if !value.is_finite() {
+                    return Error::invalid(
+                        [
+                            "state.previous_slip_velocity[0]",
+                            "state.previous_slip_velocity[1]",
+                            "state.previous_slip_velocity[2]",
+                        ][k],
+                        value,
+                        "finite (zero for a fresh contact)",
+                    );
                 }
             }
         }

@@ -202,11 +202,41 @@ pub struct TangentialInput<'a> {
     pub normal_force: f64,
     /// Unit normal from j to i.
     pub normal: Vector3<f64>,
-    /// Tangential relative velocity at the contact point.
+    /// Tangential relative velocity at the contact point: the velocity of
+    /// the host's drift that ended at this step (v_{n−1/2} under the
+    /// leapfrog), the rate of the spring's increment.
     pub tangential_velocity: Vector3<f64>,
-    /// The velocity the dashpot reads.
+    /// The slip velocity the dashpot reads, at the step's time t_n: with a
+    /// dashpot, extrapolated from the last two slip velocities
+    /// (docs/physics.md, "Order in dt"; `ContactLaw::step`), else
+    /// `tangential_velocity`.
     pub dashpot_velocity: Vector3<f64>,
     pub dt: f64,
+}
+
+/// Step 1 of the increment (docs/physics.md, "Tangential spring"): rotates
+/// a vector `f` stored in the last step's tangent plane (the spring force;
+/// the dashpot's previous slip velocity) into the plane normal to the unit
+/// `n`, keeping its length (the contact frame turns with the particles):
+/// project, then rescale by 1/sqrt(1 − ε), ε = (f·n)²/|f|². For ε ≤ 1e-10
+/// (a frame rotation below 1e-5 rad in one step, the usual case) the rescale
+/// changes the length by less than 5e-11 and its division and square root
+/// are skipped. The rescale also multiplies the projection's round-off along
+/// n (ε |f|) by the same factor, so that branch projects once more: f stays
+/// in the tangent plane to round-off of |f| however far the frame turned.
+#[inline(always)]
+pub(crate) fn rotate_into_plane(f: &mut Vector3<f64>, n: &Vector3<f64>) {
+    let n = *n;
+    let along = f.dot(&n);
+    let length2 = f.norm_squared();
+    *f -= n * along;
+    if along * along > 1e-10 * length2 {
+        let projected2 = f.norm_squared();
+        if projected2 > 0.0 {
+            *f *= (length2 / projected2).sqrt();
+            *f -= n * f.dot(&n);
+        }
+    }
 }
 
 /// The tangential part of a law.
@@ -475,26 +505,7 @@ impl<K: StiffnessLaw, I: IncrementLaw> Tangential for CoulombSpringOf<K, I> {
 
     #[inline(always)]
     fn force(&self, input: &TangentialInput<'_>, spring: &mut Vector3<f64>) -> TangentialResult {
-        let n = input.normal;
-        // Rotate the stored spring force into the current tangent plane,
-        // keeping its length (the contact frame turns with the particles):
-        // project, then rescale by 1/sqrt(1 − ε), ε = (F·n)²/|F|². For
-        // ε ≤ 1e-10 (a frame rotation below 1e-5 rad in one step, the usual
-        // case) the rescale changes the length by less than 5e-11 and its
-        // division and square root are skipped. The rescale also multiplies
-        // the projection's round-off along n (ε |F|) by the same factor, so
-        // that branch projects once more: F_t stays in the tangent plane to
-        // round-off of |F| however far the frame turned.
-        let along = spring.dot(&n);
-        let length2 = spring.norm_squared();
-        *spring -= n * along;
-        if along * along > 1e-10 * length2 {
-            let projected2 = spring.norm_squared();
-            if projected2 > 0.0 {
-                *spring *= (length2 / projected2).sqrt();
-                *spring -= n * spring.dot(&n);
-            }
-        }
+        rotate_into_plane(spring, &input.normal);
         let kt = self.stiffness(input.pair, input.contact_radius);
         if self.increment.drift_mean() {
             return self.drift_mean(input, spring, kt);

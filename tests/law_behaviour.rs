@@ -444,3 +444,95 @@ fn a_tangential_stiffness_ratio_is_refused_where_it_cannot_act() {
         "{e}"
     );
 }
+
+/// The tangential dashpot reads the slip velocity extrapolated to the step's
+/// time, v + (v − v_prev)/2 (docs/physics.md, "Order in dt"), v_prev the
+/// state's last slip velocity rotated into this step's tangent plane; v itself
+/// on a fresh contact's first step. The spring's increment keeps v. A failed
+/// step leaves the state as it was, a contact that ends resets it, and an
+/// undamped law leaves the new field (and, in point mode, `previous_reach`)
+/// at zero.
+#[test]
+fn tangential_dashpot_reads_the_slip_velocity_at_the_step_time() {
+    let p = pair();
+    let (kt, ratio, dt) = (300.0, 0.3, 1e-3);
+    let gamma = 2.0 * ratio * (p.effective_mass * kt).sqrt();
+    for integration in [demcontact::Integration::Point, demcontact::Integration::StepAverage] {
+        let config = |ratio: f64| {
+            LawConfig::new(NormalModel::Hertz, Separation::Overlap, DampingSpec::None)
+                .with_stiffness(1.0)
+                .with_tangential(TangentialModel::Linear { stiffness: kt }, ratio)
+                .with_integration(integration)
+        };
+        let l = Law::new(&config(ratio)).unwrap();
+        let at = |v: Vector3<f64>, normal: Vector3<f64>| Contact {
+            overlap: 0.5,
+            normal,
+            relative_velocity: v,
+            dt,
+        };
+        // F_n = 0.5^1.5 = 0.354, μ F_n = 0.18: the slip stays far below it
+        let (v1, v2) = (Vector3::new(1e-3, 2e-3, 0.0), Vector3::new(3e-3, -1e-3, 0.0));
+        let mut s = ContactState::default();
+        let f1 = l.evaluate(&p, &at(v1, Vector3::z()), &mut s).unwrap();
+        let spring1 = -v1 * (kt * dt);
+        assert!(
+            (f1.tangential_force - (spring1 - v1 * gamma)).norm() < 1e-15,
+            "{integration:?}: {f1:?}"
+        );
+        assert_eq!(s.previous_slip_velocity, v1);
+        assert!(s.previous_reach != 0.0);
+        let before = s;
+        let f2 = l.evaluate(&p, &at(v2, Vector3::z()), &mut s).unwrap();
+        let spring2 = spring1 - v2 * (kt * dt);
+        let expected = spring2 - (v2 + (v2 - v1) * 0.5) * gamma;
+        assert!(
+            (f2.tangential_force - expected).norm() < 1e-15,
+            "{integration:?}: {f2:?}"
+        );
+        assert!((s.tangential_force - spring2).norm() < 1e-15);
+        // a failed step (non-unit normal) writes nothing
+        let mut failed = s;
+        assert!(l.evaluate(&p, &at(v2, Vector3::z() * 2.0), &mut failed).is_err());
+        assert_eq!(failed, s);
+        // the frame turns by 90° after the first step (normal z to y): the
+        // stored v1 and spring force are projected onto the new tangent
+        // plane and keep their length, as the spring force always is
+        let mut turned = before;
+        let v3 = Vector3::new(1e-3, 0.0, 1e-3);
+        let f3 = l.evaluate(&p, &at(v3, Vector3::y()), &mut turned).unwrap();
+        let mut previous = v1 - Vector3::y() * v1.y;
+        previous *= v1.norm() / previous.norm();
+        let spring = {
+            let mut f = spring1 - Vector3::y() * spring1.y;
+            f *= spring1.norm() / f.norm();
+            f
+        };
+        let expected = spring - v3 * (kt * dt) - (v3 + (v3 - previous) * 0.5) * gamma;
+        assert!(
+            (f3.tangential_force - expected).norm() < 1e-15,
+            "{integration:?}: {f3:?} vs {expected:?}"
+        );
+        // the contact ends: fresh again
+        l.evaluate(
+            &p,
+            &Contact {
+                overlap: -0.1,
+                ..at(v2, Vector3::z())
+            },
+            &mut s,
+        )
+        .unwrap();
+        assert_eq!(s, ContactState::default());
+        // undamped: the new field is never written
+        let u = Law::new(&config(0.0)).unwrap();
+        let mut s = ContactState::default();
+        for v in [v1, v2] {
+            u.evaluate(&p, &at(v, Vector3::z()), &mut s).unwrap();
+        }
+        assert_eq!(s.previous_slip_velocity, Vector3::zeros());
+        if integration == demcontact::Integration::Point {
+            assert_eq!(s.previous_reach, 0.0);
+        }
+    }
+}

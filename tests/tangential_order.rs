@@ -141,9 +141,12 @@ fn reference_is_converged() {
 
 /// The energy check of the end-point form (tests/tangential_energy.rs) for
 /// the drift mean: elastic wall impacts gain no more energy than the
-/// leapfrog's own error (ω dt)²/2, ω = 2/dt_stable, and the tangential part
-/// (against the frictionless twin) none beyond it either; the largest gain
-/// falls at least 4× when dt falls 4×.
+/// leapfrog's own error (ω dt)²/2, ω = 2/dt_stable of the undamped law, and
+/// the tangential part (against the frictionless twin) none beyond it
+/// either; the largest gain falls at least 4× when dt falls 4×. The same
+/// with a damped spring (ratio 0.3): its dashpot reads the slip velocity
+/// extrapolated to the step's time, which could in principle push energy in
+/// (an extrapolated velocity can oppose the drift's); it must not.
 #[test]
 fn drift_mean_impacts_create_no_energy_beyond_the_integrator_error() {
     let glass = |nu: f64, mu: f64| {
@@ -151,15 +154,22 @@ fn drift_mean_impacts_create_no_energy_beyond_the_integrator_error() {
         Pair::from_bodies(&bead, &Body::wall(5e6, nu), mu).unwrap()
     };
     let pairs = [glass(0.22, 0.3), glass(0.45, 3.0), alumina()];
-    for tangential in [TangentialModel::Mindlin, TangentialModel::Linear { stiffness: 300.0 }] {
-        let config = |t: TangentialModel| {
+    for (tangential, ratio) in [
+        (TangentialModel::Mindlin, 0.0),
+        (TangentialModel::Linear { stiffness: 300.0 }, 0.0),
+        (TangentialModel::Mindlin, 0.3),
+        (TangentialModel::Linear { stiffness: 300.0 }, 0.3),
+    ] {
+        let config = |t: TangentialModel, ratio: f64| {
             LawConfig::new(NormalModel::Hertz, Separation::Force, DampingSpec::None)
-                .with_tangential(t, 0.0)
+                .with_tangential(t, ratio)
                 .with_tangential_increment(TangentialIncrement::DriftMean)
         };
-        let l = Law::new(&config(tangential)).unwrap();
-        let frictionless = Law::new(&config(TangentialModel::None)).unwrap();
+        let l = Law::new(&config(tangential, ratio)).unwrap();
+        let undamped = Law::new(&config(tangential, 0.0)).unwrap();
+        let frictionless = Law::new(&config(TangentialModel::None, 0.0)).unwrap();
         let mut worst = [f64::NEG_INFINITY; 3];
+        let mut worst_tangential = f64::NEG_INFINITY;
         for p in pairs {
             if tangential != TangentialModel::Mindlin && p == alumina() {
                 continue; // 300 N/m is far below the alumina's normal stiffness
@@ -169,7 +179,7 @@ fn drift_mean_impacts_create_no_energy_beyond_the_integrator_error() {
                 .contact_time;
             for (k, n) in [200.0, 400.0, 800.0].into_iter().enumerate() {
                 let dt = tc / n;
-                let w = 2.0 / l.stable_timestep(&p, 1.0).unwrap();
+                let w = 2.0 / undamped.stable_timestep(&p, 1.0).unwrap();
                 let tol = 0.5 * (w * dt).powi(2);
                 for theta in [0.0f64, 3.0, 5.0, 10.0, 15.0, 30.0, 45.0, 60.0, 85.0] {
                     for sy in [-2.0, -0.5, 0.0, 0.5, 1.0, 2.0] {
@@ -186,11 +196,12 @@ fn drift_mean_impacts_create_no_energy_beyond_the_integrator_error() {
                                 let gain = out.energy_after / out.energy_before - 1.0;
                                 assert!(
                                     gain <= tol,
-                                    "{tangential:?} θ {theta} spin ({sx}, {sy}) t_c/{n}: {gain:e} > {tol:e}"
+                                    "{tangential:?} ratio {ratio} θ {theta} spin ({sx}, {sy}) t_c/{n}: {gain:e} > {tol:e}"
                                 );
                                 let twin = oblique::solve(&Oblique { law: frictionless, ..o }, &step).unwrap();
                                 let tangential_gain = (out.energy_after - twin.energy_after) / out.energy_before;
                                 assert!(tangential_gain <= tol, "tangential part: {tangential_gain:e} > {tol:e}");
+                                worst_tangential = worst_tangential.max(tangential_gain);
                                 worst[k] = worst[k].max(gain);
                             }
                         }
@@ -199,7 +210,8 @@ fn drift_mean_impacts_create_no_energy_beyond_the_integrator_error() {
             }
         }
         println!(
-            "{tangential:?}: largest energy gain at t_c/200, /400, /800: {:.3e} {:.3e} {:.3e}",
+            "{tangential:?} ratio {ratio}: largest energy gain at t_c/200, /400, /800: {:.3e} {:.3e} {:.3e}; of the \
+             tangential part {worst_tangential:.3e}",
             worst[0], worst[1], worst[2]
         );
         assert!(worst[2] <= 0.25 * worst[0].max(0.0) + 1e-15, "{worst:?}");
@@ -245,6 +257,49 @@ fn drift_mean_is_second_order() {
     }
 }
 
+/// The damped spring (damping ratios 0.1 and 0.3) is second order too: the
+/// dashpot reads the slip velocity extrapolated to the step's time
+/// (docs/physics.md, "Order in dt"). Reading the drift's velocity v_{n−1/2}
+/// instead made it first order (measured, ratio 0.1 at 5°: spin errors
+/// 1.14e-2 3.40e-3 1.10e-3 3.26e-4 at t_c/30 to t_c/1000, order 1.01; ratio
+/// 0.3: order 0.95; first order at 5°, 10° and 20° in both modes).
+#[test]
+fn damped_drift_mean_is_second_order() {
+    for integration in [Integration::Point, Integration::StepAverage] {
+        for ratio in [0.1, 0.3] {
+            for theta in ANGLES {
+                let o = test4(law(TangentialIncrement::DriftMean, integration, ratio), theta);
+                let e = errors(&o);
+                let (os, oe) = (order(&e, |e| e.spin), order(&e, |e| e.et));
+                let show =
+                    |f: fn(&Errors) -> f64| e.iter().map(|e| format!("{:.2e}", f(e))).collect::<Vec<_>>().join(" ");
+                println!(
+                    "{integration:?} ratio {ratio} θ = {theta}°: spin {} ({os:.2}); e_t {} ({oe:.2})",
+                    show(|e| e.spin),
+                    show(|e| e.et)
+                );
+                for (what, o) in [("spin", os), ("e_t", oe)] {
+                    assert!(
+                        o >= 1.7,
+                        "{integration:?} ratio {ratio} θ = {theta}°: order of {what} {o:.2}"
+                    );
+                }
+                if theta == 5.0 {
+                    // at t_c/100, measured: spin 6.1e-4 and 6.6e-4 (ratio 0.1,
+                    // point and step average), 2.6e-4 and 2.2e-4 (0.3); e_t
+                    // 5.0e-4, 5.4e-4, 2.6e-4, 2.2e-4. The dashpot at v_{n−1/2}
+                    // gave spin errors of 3.4e-3 (0.1) and 1.8e-3 (0.3) there.
+                    let bound = if ratio == 0.1 { 1e-3 } else { 5e-4 };
+                    assert!(
+                        e[1].spin <= bound && e[1].et <= bound,
+                        "{integration:?} ratio {ratio}: {e:?}"
+                    );
+                }
+            }
+        }
+    }
+}
+
 /// The end-point increment is first order at 5° (the test above would fail
 /// on it): the error falls only 0.93 decades per decade of dt.
 #[test]
@@ -262,11 +317,15 @@ fn end_point_is_first_order_at_small_incidence() {
 /// hash was recorded with the crate as it was before the increment became a
 /// choice, with R* and m* as R_i R_j/(R_i + R_j) (the one formula of the core
 /// and the hosts, `pair::effective_radius`; the first recording used
-/// 1/(1/R_i + 1/R_j), which differs in the last bits).
+/// 1/(1/R_i + 1/R_j), which differs in the last bits), and re-recorded when
+/// the tangential dashpot came to read the slip velocity extrapolated to the
+/// step's time (the grid's damped spring, ratio 0.3, changes there; with that
+/// extrapolation switched off the grid gave the earlier hash
+/// 0x2e1b_5eac_1b6e_ac9f).
 #[test]
 fn end_point_increment_is_unchanged_bit_for_bit() {
     assert_eq!(LawConfig::default().tangential_increment, TangentialIncrement::EndPoint);
-    assert_eq!(end_point_grid_hash(), 0x2e1b_5eac_1b6e_ac9f);
+    assert_eq!(end_point_grid_hash(), 0xf64e_b793_b98d_3229);
 }
 
 /// FNV-1a over the bits of every outcome of a grid of oblique impacts with

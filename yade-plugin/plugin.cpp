@@ -520,6 +520,14 @@ class DemContactPhys : public FrictPhys {
       ar& boost::serialization::make_nvp("stableTimeStep", stable_dt);
       ar& boost::serialization::make_nvp("maxImpactSpeed", max_impact_speed);
     }
+    if (version >= 4) {  // the tangential dashpot's last slip velocity
+      // (an archive before version 4 loads it as 0: with a damped spring
+      // the first step after loading reads 3/2 of the slip velocity in the
+      // dashpot where the contact was not fresh, then the state is whole)
+      ar& boost::serialization::make_nvp("previousSlipVelocityX", state.previous_slip_velocity[0]);
+      ar& boost::serialization::make_nvp("previousSlipVelocityY", state.previous_slip_velocity[1]);
+      ar& boost::serialization::make_nvp("previousSlipVelocityZ", state.previous_slip_velocity[2]);
+    }
     if (Archive::is_loading::value) callPostLoad();
   }
 };
@@ -1593,6 +1601,7 @@ void DemContactPhys::pySetAttr(const std::string& key, const py::object& v) {
   else if (key == "previousOverlapRate") state.previous_overlap_rate = py::extract<Real>(v);
   else if (key == "previousNormalForce") state.previous_normal_force = py::extract<Real>(v);
   else if (key == "previousReach") state.previous_reach = py::extract<Real>(v);
+  else if (key == "previousSlipVelocity") set_vec(state.previous_slip_velocity, v);
   else if (key == "fn") fn = py::extract<Real>(v);
   else FrictPhys::pySetAttr(key, v);
 }
@@ -1615,6 +1624,7 @@ py::dict DemContactPhys::pyDict() const {
   d["previousOverlapRate"] = state.previous_overlap_rate;
   d["previousNormalForce"] = state.previous_normal_force;
   d["previousReach"] = state.previous_reach;
+  d["previousSlipVelocity"] = vec(state.previous_slip_velocity);
   d["fn"] = fn;
   d["flags"] = flags;
   return d;
@@ -1825,7 +1835,10 @@ void DemContactPhys::pyRegisterClass(py::object scope) {
       {"previousOverlapRate", "integration='step_average': overlap rate of the last step, the core's history [m/s]"},
       {"previousNormalForce", "integration='step_average': normal force of the last step, the core's history [N]"},
       {"previousReach", "integration='step_average': 0 for a fresh contact, else 1 + the part of the next step "
-                        "the last force covered, the core's history [steps]"},
+                        "the last force covered, the core's history [steps] (with a tangential dashpot also "
+                        "integration='point': 0 fresh, else 1)"},
+      {"previousSlipVelocity", "tangential dashpot (tangentialDampingRatio > 0): slip velocity of body 2 relative "
+                               "to body 1 (the core's i - j) of the last step, the core's history [m/s]"},
       {"fn", "signed normal force of the last step, repulsive > 0 [N]"},
   };
   for (auto& a : attrs) {
@@ -2361,7 +2374,7 @@ void self_check_or_throw() {
 // restitution, the last overlap and rate; 3: the stable step and the impact
 // speed it was computed for.
 BOOST_CLASS_VERSION(yade::Ip2_FrictMat_FrictMat_DemContactPhys, 4)
-BOOST_CLASS_VERSION(yade::DemContactPhys, 3)
+BOOST_CLASS_VERSION(yade::DemContactPhys, 4)
 BOOST_CLASS_EXPORT_GUID(yade::DemContactPhys, "yade::DemContactPhys")
 BOOST_CLASS_EXPORT_GUID(yade::DemContactMat, "yade::DemContactMat")
 BOOST_CLASS_EXPORT_GUID(yade::Ip2_FrictMat_FrictMat_DemContactPhys, "yade::Ip2_FrictMat_FrictMat_DemContactPhys")
