@@ -254,6 +254,9 @@ fn names(f: Fun) -> Vec<&'static str> {
             "state.previous_overlap_rate",
             "state.previous_normal_force",
             "state.previous_reach",
+            "state.previous_slip_velocity[0]",
+            "state.previous_slip_velocity[1]",
+            "state.previous_slip_velocity[2]",
             "n",
             "pair_per_contact",
             "pairs",
@@ -1074,6 +1077,11 @@ impl Fuzz {
                     1 => s.previous_normal_force = value(&mut self.r, force_scale),
                     _ => s.previous_reach = value(&mut self.r, 1.0),
                 }
+            }
+            // the tangential dashpot's history: a hostile last slip velocity
+            if self.r.chance(0.2) {
+                let scale = own.previous_slip_velocity.norm().max(1e-3);
+                s.previous_slip_velocity[self.r.below(3)] = value(&mut self.r, scale);
             }
             s
         }

@@ -221,24 +221,33 @@ fn mpi_equals_serial_while_the_pair_changes_rank() {
 /// step average, the rate, force and reach must keep their sign in that
 /// copy (LAMMPS's default transfer negates them: measured, that run ends
 /// with sphere 1's vx -0.14451 instead of -0.14194 m/s, while the point
-/// law, whose state is only the tangential force, is unchanged).
+/// law, whose state is only the tangential force, is unchanged). With a
+/// damped tangential spring (ratio 0.3) the dashpot's last slip velocity is
+/// in the state too, and must be negated in that copy like the tangential
+/// force.
 #[test]
 fn atom_sorting_mid_contact_keeps_the_state() {
     for integration in INTEGRATIONS {
-        let dir = scratch(&format!("sort-{integration}"));
-        let with = |sort: &str| {
-            let mut v = vars(300, 1500, 0, 0.0, integration);
-            v.extend([
-                ("dy", "-0.004".to_string()),
-                ("ydrift", "5".to_string()),
-                ("sort", sort.to_string()),
-            ]);
-            v
-        };
-        let (unsorted, _) = run(1, &dir, "oblique.in", &with("0 0.0"));
-        let (sorted, _) = run(1, &dir, "oblique.in", &with("1 0.006"));
-        let _ = std::fs::remove_dir_all(&dir);
-        assert_eq!(sorted, unsorted, "{integration}: sorting changed the collision");
+        for tdamp in ["0", "0.3"] {
+            let dir = scratch(&format!("sort-{integration}-{tdamp}"));
+            let with = |sort: &str| {
+                let mut v = vars(300, 1500, 0, 0.0, integration);
+                v.extend([
+                    ("dy", "-0.004".to_string()),
+                    ("ydrift", "5".to_string()),
+                    ("sort", sort.to_string()),
+                    ("tdamp", tdamp.to_string()),
+                ]);
+                v
+            };
+            let (unsorted, _) = run(1, &dir, "oblique.in", &with("0 0.0"));
+            let (sorted, _) = run(1, &dir, "oblique.in", &with("1 0.006"));
+            let _ = std::fs::remove_dir_all(&dir);
+            assert_eq!(
+                sorted, unsorted,
+                "{integration}, tangential_damping_ratio {tdamp}: sorting changed the collision"
+            );
+        }
     }
 }
 

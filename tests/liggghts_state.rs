@@ -202,10 +202,18 @@ fn neighbour_list_rebuilds_keep_the_contact_history() {
 /// integrations: the step average's rate, force and reach must have flag 0
 /// (measured with flag 1 for them: sphere 1 ends at vx -0.18561 instead of
 /// -0.18731 m/s; the point law is unchanged, since only its tangential
-/// force is in the history).
+/// force is in the history). With a damped tangential spring (ratio 0.3)
+/// the dashpot's last slip velocity is in the history too, with flag 1.
 #[test]
 fn atom_sorting_mid_contact_keeps_the_contact_history() {
-    for (model, name) in [(OURS, "point"), (OURS_STEP_AVERAGE, "sa")] {
+    let damped = format!("{OURS} tangential_damping_ratio 0.3");
+    let damped_step_average = format!("{OURS_STEP_AVERAGE} tangential_damping_ratio 0.3");
+    for (model, name) in [
+        (OURS, "point"),
+        (OURS_STEP_AVERAGE, "sa"),
+        (damped.as_str(), "damped-point"),
+        (damped_step_average.as_str(), "damped-sa"),
+    ] {
         let run_with = |sort: &str, tag: &str| {
             oblique_collision(
                 model,
