@@ -224,7 +224,8 @@ fn mpi_equals_serial_while_the_pair_changes_rank() {
 /// law, whose state is only the tangential force, is unchanged). With a
 /// damped tangential spring (ratio 0.3) the dashpot's last slip velocity is
 /// in the state too, and must be negated in that copy like the tangential
-/// force.
+/// force (measured with it kept instead: the point law's run ends with
+/// sphere 1's vx -0.12537 instead of -0.12696 m/s).
 #[test]
 fn atom_sorting_mid_contact_keeps_the_state() {
     for integration in INTEGRATIONS {

@@ -1,7 +1,7 @@
 //! O.save / O.load with the demcontact classes in real YADE: the Ip2's
 //! attributes and an interaction's DemContactPhys (pair constants, contact
-//! history, and with integration='step_average' its last rate, force and
-//! reach) survive XML and gzipped binary archives, and a collision continued
+//! history, the tangential dashpot's last slip velocity, and with
+//! integration='step_average' its last rate, force and reach) survive XML and gzipped binary archives, and a collision continued
 //! after loading ends exactly (bitwise) as the uninterrupted one.
 #![cfg(demcontact_host = "yade")]
 
@@ -24,15 +24,22 @@ fn save_load(integration: &str) {
     assert_eq!(r["ip2"]["integration"], integration);
     let before = &r["before"];
     // the step average's state, mid-contact: the last rate, force and reach
-    // (1 + the part of the step the last force covered); a point law keeps none
+    // (1 + the part of the step the last force covered); a point law keeps
+    // none, but its tangential dashpot (tangentialDamping 0.1) marks the
+    // contact as not fresh with a reach of 1
     let rate = before["previousOverlapRate"].as_f64().unwrap();
     let force = before["previousNormalForce"].as_f64().unwrap();
     let reach = before["previousReach"].as_f64().unwrap();
     if integration == "step_average" {
         assert!(rate != 0.0 && force > 0.0 && (1.0..=1.5).contains(&reach), "{before}");
     } else {
-        assert!(rate == 0.0 && force == 0.0 && reach == 0.0, "{before}");
+        assert!(rate == 0.0 && force == 0.0 && reach == 1.0, "{before}");
     }
+    // the dashpot's last slip velocity (the oblique approach slips along y)
+    assert!(
+        before["previousSlipVelocity"][1].as_f64().unwrap().abs() > 1e-6,
+        "{before}"
+    );
     // mid-contact, engaged, with a tangential history: the state is not trivial
     assert_eq!(before["flags"], 1, "{before}");
     assert_eq!(r["material"]["cls"], "DemContactMat");
