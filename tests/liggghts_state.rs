@@ -203,7 +203,9 @@ fn neighbour_list_rebuilds_keep_the_contact_history() {
 /// (measured with flag 1 for them: sphere 1 ends at vx -0.18561 instead of
 /// -0.18731 m/s; the point law is unchanged, since only its tangential
 /// force is in the history). With a damped tangential spring (ratio 0.3)
-/// the dashpot's last slip velocity is in the history too, with flag 1.
+/// the dashpot's last slip velocity is in the history too, with flag 1
+/// (measured with flag 0 for it: the point law's sphere 1 ends at
+/// vx = -0.16325 instead of -0.16332 m/s, relative to the drift).
 #[test]
 fn atom_sorting_mid_contact_keeps_the_contact_history() {
     let damped = format!("{OURS} tangential_damping_ratio 0.3");
