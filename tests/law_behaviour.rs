@@ -536,3 +536,53 @@ fn tangential_dashpot_reads_the_slip_velocity_at_the_step_time() {
         }
     }
 }
+
+/// The extrapolated tangential dashpot's stability limit under the leapfrog
+/// (`law::leapfrog_limit` with twice the dashpot, docs/physics.md, "Order in
+/// dt"): a slip degree of freedom of mass m* on the core's linear tangential
+/// spring (k_t = 300 N/m, at a fixed overlap, sticking) decays at 0.98 of
+/// h = 2/(sqrt(w² + g²) + g) and grows at 1.02 of it, below the limit of the
+/// dashpot at v_{n−1/2}, 2/(sqrt(w² + g²/4) + g/2).
+#[test]
+fn extrapolated_tangential_dashpot_is_stable_below_its_jury_limit() {
+    let mut p = pair();
+    p.friction = 1e9; // sticking throughout (|v| < 1, F_t < 1e3 N)
+    let kt = 300.0;
+    for ratio in [0.1, 0.3, 1.0, 3.0] {
+        for integration in [demcontact::Integration::Point, demcontact::Integration::StepAverage] {
+            let config = LawConfig::new(NormalModel::Hertz, Separation::Overlap, DampingSpec::None)
+                .with_stiffness(1.0)
+                .with_tangential(TangentialModel::Linear { stiffness: kt }, ratio)
+                .with_integration(integration);
+            let l = Law::new(&config).unwrap();
+            let w2 = kt / p.effective_mass;
+            let g = 2.0 * ratio * w2.sqrt();
+            let limit = demcontact::law::leapfrog_limit(w2, 2.0 * g);
+            assert!(limit < demcontact::law::leapfrog_limit(w2, g));
+            let amplitude = |h: f64| {
+                let mut s = ContactState::default();
+                let mut v = 1e-3;
+                for _ in 0..4000 {
+                    let c = Contact {
+                        overlap: 0.5,
+                        normal: Vector3::z(),
+                        relative_velocity: Vector3::new(v, 0.0, 0.0),
+                        dt: h,
+                    };
+                    let f = l.evaluate(&p, &c, &mut s).unwrap();
+                    assert_eq!(f.flags & FLAG_SLIDING, 0);
+                    v += h * f.tangential_force.x / p.effective_mass;
+                    if v.abs() > 1.0 {
+                        break; // grown 1000-fold
+                    }
+                }
+                v.abs() / 1e-3
+            };
+            let (below, above) = (amplitude(0.98 * limit), amplitude(1.02 * limit));
+            assert!(
+                below < 1.0 && above > 1e3,
+                "ratio {ratio} {integration:?}: amplitude {below:e} at 0.98 of the limit, {above:e} at 1.02"
+            );
+        }
+    }
+}
