@@ -88,7 +88,9 @@ impl Integration {
         Self::NAMES.join(", ")
     }
     /// Doubles of `dc_contact_state` a law with this mode reads and writes
-    /// beyond the tangential spring (see `ContactState`).
+    /// beyond the tangential spring (see `ContactState`; a tangential
+    /// dashpot adds its last slip velocity, and in point mode
+    /// `previous_reach` as the fresh-contact marker).
     pub fn state_doubles(self) -> usize {
         match self {
             Integration::Point => 0,
