@@ -323,12 +323,14 @@ pub struct ContactState {
     /// Step average: 0 for a fresh contact; else 1 + the part of the next
     /// step [steps, 0 to 1/2] the last force already covered (non-zero only
     /// after a step that integrated up to the exit). With a tangential
-    /// dashpot (damping ratio > 0) also in point mode, where it is 1 after
+    /// dashpot that reads the slip velocity at the step's time (damping ratio
+    /// > 0 with tangential_increment drift_mean) also in point mode, where it is 1 after
     /// any step of the contact: in both modes it is 0 only for a fresh
     /// contact, and tells one apart from a contact at rest
     /// (`previous_slip_velocity` = 0).
     pub previous_reach: f64,
-    /// Tangential dashpot (damping ratio > 0): the slip velocity
+    /// Tangential dashpot with the drift_mean increment (damping ratio > 0):
+    /// the slip velocity
     /// v_t = (v_i − v_j) − ((v_i − v_j)·n) n [m/s] of the last step, in the
     /// tangent plane of that step (changes sign when i and j swap, like
     /// `tangential_force`). The dashpot reads the slip velocity extrapolated
@@ -518,7 +520,7 @@ impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactL
         // The tangential dashpot's state (`previous_slip_velocity`, with
         // `previous_reach` as the fresh-contact marker) is read and written
         // only with a dashpot: an undamped law runs as without it.
-        let damped = T::ACTIVE && self.tangential.damping_ratio() > 0.0;
+        let damped = T::ACTIVE && self.tangential.dashpot_at_step_time();
         let vt = v - n * vn;
         let fnorm = if !self.integration.step_average() {
             spring.force + self.damping.force_at(pair, k, &spring, xdot)
@@ -658,10 +660,15 @@ impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactL
                 let mt = 2.0 / 7.0 * m;
                 let kt = self.tangential.stiffness(pair, (pair.effective_radius * x).sqrt());
                 let gt = 2.0 * self.tangential.damping_ratio() * (m * kt).sqrt();
-                // The dashpot reads the slip velocity extrapolated to t_n
-                // ((3 v_{n−1/2} − v_{n−3/2})/2): its Jury limit is the
-                // leapfrog's with twice the dashpot ([`leapfrog_limit`]).
-                normal.min(leapfrog_limit(kt / mt, 2.0 * gt / mt))
+                // A dashpot that reads the slip velocity extrapolated to t_n
+                // ((3 v_{n−1/2} − v_{n−3/2})/2, drift_mean): its Jury limit
+                // is the leapfrog's with twice the dashpot ([`leapfrog_limit`]).
+                let g = if self.tangential.dashpot_at_step_time() {
+                    2.0 * gt
+                } else {
+                    gt
+                };
+                normal.min(leapfrog_limit(kt / mt, g / mt))
             } else {
                 normal
             }
@@ -816,7 +823,7 @@ impl<S: Spring, D: Damping, T: Tangential, E: Evaluation, C: Criterion> ContactL
                 }
             }
         }
-        if T::ACTIVE && self.tangential.damping_ratio() > 0.0 && state.previous_reach != 0.0 {
+        if T::ACTIVE && self.tangential.dashpot_at_step_time() && state.previous_reach != 0.0 {
             for (k, &value) in state.previous_slip_velocity.iter().enumerate() {
                 if !value.is_finite() {
                     return Error::invalid(

@@ -62,6 +62,9 @@ impl TangentialKind {
                 &[id::TANGENTIAL_STIFFNESS, id::TANGENTIAL_RESTITUTION],
             )
             .requiring(id::NORMAL_STIFFNESS),
+            // the second-order form: the touch step's part of the drift and
+            // the dashpot at the step's time
+            Read::optional(id::TANGENTIAL_INCREMENT),
         ];
         const MINDLIN: &[Read] = &[
             Read::optional(id::FRICTION),
@@ -71,7 +74,8 @@ impl TangentialKind {
             Read::optional(id::EFFECTIVE_SHEAR_MODULUS),
             Read::always(id::YOUNG).unless(id::EFFECTIVE_SHEAR_MODULUS),
             Read::always(id::POISSON).unless(id::EFFECTIVE_SHEAR_MODULUS),
-            // k_t grows with the overlap: its loading increment is a choice
+            // the second-order form: the drift's mean k_t (k_t grows with the
+            // overlap) and the dashpot at the step's time
             Read::optional(id::TANGENTIAL_INCREMENT),
         ];
         match self {
@@ -250,6 +254,15 @@ pub trait Tangential: Copy + Send + Sync + 'static {
     fn stiffness(&self, pair: &Pair, contact_radius: f64) -> f64;
     /// Dashpot ratio of critical damping.
     fn damping_ratio(&self) -> f64;
+    /// The dashpot reads the slip velocity extrapolated to the step's time
+    /// (`input.dashpot_velocity`, the last step's slip velocity kept in the
+    /// state): a dashpot with the second-order increment
+    /// ([`TangentialIncrement::DriftMean`]; docs/physics.md, "Order in
+    /// dt"). The first-order form reads the drift's own slip velocity, as
+    /// the hosts' own laws do.
+    fn dashpot_at_step_time(&self) -> bool {
+        false
+    }
     /// Checks the pair fields the model reads (see [`crate::law::ContactLaw::check_pair`]).
     fn check_pair(&self, pair: &Pair) -> Result<()>;
 }
@@ -532,6 +545,11 @@ impl<K: StiffnessLaw, I: IncrementLaw> Tangential for CoulombSpringOf<K, I> {
 
     fn damping_ratio(&self) -> f64 {
         self.damping_ratio
+    }
+
+    #[inline(always)]
+    fn dashpot_at_step_time(&self) -> bool {
+        self.damping_ratio > 0.0 && self.increment.drift_mean()
     }
 
     /// μ always; G* and R* for the Mindlin stiffness; m* for the spring per

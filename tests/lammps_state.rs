@@ -238,6 +238,7 @@ fn atom_sorting_mid_contact_keeps_the_state() {
                     ("ydrift", "5".to_string()),
                     ("sort", sort.to_string()),
                     ("tdamp", tdamp.to_string()),
+                    ("tinc", "drift_mean".to_string()),
                 ]);
                 v
             };

@@ -445,7 +445,7 @@ fn a_tangential_stiffness_ratio_is_refused_where_it_cannot_act() {
     );
 }
 
-/// The tangential dashpot reads the slip velocity extrapolated to the step's
+/// With tangential_increment drift_mean, the tangential dashpot reads the slip velocity extrapolated to the step's
 /// time, v + (v − v_prev)/2 (docs/physics.md, "Order in dt"), v_prev the
 /// state's last slip velocity rotated into this step's tangent plane; v itself
 /// on a fresh contact's first step. The spring's increment keeps v. A failed
@@ -463,6 +463,7 @@ fn tangential_dashpot_reads_the_slip_velocity_at_the_step_time() {
                 .with_stiffness(1.0)
                 .with_tangential(TangentialModel::Linear { stiffness: kt }, ratio)
                 .with_integration(integration)
+                .with_tangential_increment(demcontact::TangentialIncrement::DriftMean)
         };
         let l = Law::new(&config(ratio)).unwrap();
         let at = |v: Vector3<f64>, normal: Vector3<f64>| Contact {
@@ -553,7 +554,8 @@ fn extrapolated_tangential_dashpot_is_stable_below_its_jury_limit() {
             let config = LawConfig::new(NormalModel::Hertz, Separation::Overlap, DampingSpec::None)
                 .with_stiffness(1.0)
                 .with_tangential(TangentialModel::Linear { stiffness: kt }, ratio)
-                .with_integration(integration);
+                .with_integration(integration)
+                .with_tangential_increment(demcontact::TangentialIncrement::DriftMean);
             let l = Law::new(&config).unwrap();
             let w2 = kt / p.effective_mass;
             let g = 2.0 * ratio * w2.sqrt();

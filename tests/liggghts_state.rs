@@ -208,8 +208,9 @@ fn neighbour_list_rebuilds_keep_the_contact_history() {
 /// vx = -0.16325 instead of -0.16332 m/s, relative to the drift).
 #[test]
 fn atom_sorting_mid_contact_keeps_the_contact_history() {
-    let damped = format!("{OURS} tangential_damping_ratio 0.3");
-    let damped_step_average = format!("{OURS_STEP_AVERAGE} tangential_damping_ratio 0.3");
+    let damped = format!("{OURS} tangential_damping_ratio 0.3 tangential_increment drift_mean");
+    let damped_step_average =
+        format!("{OURS_STEP_AVERAGE} tangential_damping_ratio 0.3 tangential_increment drift_mean");
     for (model, name) in [
         (OURS, "point"),
         (OURS_STEP_AVERAGE, "sa"),

@@ -1,8 +1,8 @@
 //! The tangential spring's loading increment as a parameter of the table
 //! (`tangential_increment`: end_point or drift_mean; docs/physics.md,
 //! "Tangential spring", "Order in dt"): a value set that names it builds
-//! the law the Rust configuration builds, step for step; the Mindlin spring
-//! reads it, the linear spring (constant k_t) does not.
+//! the law the Rust configuration builds, step for step; every tangential
+//! spring reads it, a frictionless law does not.
 
 use demcontact::ffi::*;
 use demcontact::parameter::{id, Rule, Values};
@@ -86,16 +86,23 @@ fn the_row_chooses_the_increment_step_for_step() {
 }
 
 #[test]
-fn only_a_spring_whose_stiffness_grows_with_the_overlap_reads_it() {
-    let mut v = Values::new();
-    demcontact::parameter::set_text(&mut v, id::NORMAL_MODEL, "linear").unwrap();
-    demcontact::parameter::set_text(&mut v, id::TANGENTIAL_MODEL, "linear").unwrap();
-    demcontact::parameter::set_text(&mut v, id::TANGENTIAL_INCREMENT, "drift_mean").unwrap();
-    v.set(id::RESTITUTION, 0.5)
-        .set(id::NORMAL_STIFFNESS, 1e5)
-        .set(id::TANGENTIAL_STIFFNESS, 1e5)
-        .set(id::FRICTION, 0.3);
-    match Law::from_values(&v) {
+fn every_tangential_spring_reads_it_and_a_frictionless_law_does_not() {
+    let values = |tangential: &str| {
+        let mut v = Values::new();
+        demcontact::parameter::set_text(&mut v, id::NORMAL_MODEL, "linear").unwrap();
+        demcontact::parameter::set_text(&mut v, id::TANGENTIAL_MODEL, tangential).unwrap();
+        demcontact::parameter::set_text(&mut v, id::TANGENTIAL_INCREMENT, "drift_mean").unwrap();
+        v.set(id::RESTITUTION, 0.5).set(id::NORMAL_STIFFNESS, 1e5);
+        if tangential == "linear" {
+            v.set(id::TANGENTIAL_STIFFNESS, 1e5).set(id::FRICTION, 0.3);
+        }
+        v
+    };
+    // the constant k_t's second-order form: the touch step's part of the
+    // drift and the dashpot at the step's time
+    let law = Law::from_values(&values("linear")).unwrap();
+    assert_eq!(law.config().tangential_increment, TangentialIncrement::DriftMean);
+    match Law::from_values(&values("none")) {
         Err(Error::Rule { error, message }) => {
             assert_eq!(
                 (error.parameter, error.rule),
@@ -104,7 +111,7 @@ fn only_a_spring_whose_stiffness_grows_with_the_overlap_reads_it() {
             );
             assert!(message.contains("tangential_increment"), "{message}");
         }
-        other => panic!("a linear tangential spring took a tangential_increment: {other:?}"),
+        other => panic!("a frictionless law took a tangential_increment: {other:?}"),
     }
     let mut w = Values::new();
     assert!(demcontact::parameter::set_text(&mut w, id::TANGENTIAL_INCREMENT, "midpoint").is_err());

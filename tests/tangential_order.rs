@@ -317,15 +317,13 @@ fn end_point_is_first_order_at_small_incidence() {
 /// hash was recorded with the crate as it was before the increment became a
 /// choice, with R* and m* as R_i R_j/(R_i + R_j) (the one formula of the core
 /// and the hosts, `pair::effective_radius`; the first recording used
-/// 1/(1/R_i + 1/R_j), which differs in the last bits), and re-recorded when
-/// the tangential dashpot came to read the slip velocity extrapolated to the
-/// step's time (the grid's damped spring, ratio 0.3, changes there; with that
-/// extrapolation switched off the grid gave the earlier hash
-/// 0x2e1b_5eac_1b6e_ac9f).
+/// 1/(1/R_i + 1/R_j), which differs in the last bits). The dashpot that
+/// reads the slip velocity at the step's time comes with drift_mean only:
+/// the end point's damped spring (ratio 0.3) is the first-order form too.
 #[test]
 fn end_point_increment_is_unchanged_bit_for_bit() {
     assert_eq!(LawConfig::default().tangential_increment, TangentialIncrement::EndPoint);
-    assert_eq!(end_point_grid_hash(), 0xf64e_b793_b98d_3229);
+    assert_eq!(end_point_grid_hash(), 0x2e1b_5eac_1b6e_ac9f);
 }
 
 /// FNV-1a over the bits of every outcome of a grid of oblique impacts with

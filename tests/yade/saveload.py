@@ -25,7 +25,7 @@ def build():
                         [Ip2_FrictMat_FrictMat_DemContactPhys(law='tsuji', separation='force',
                                                               en=MatchMaker(matches=((0, 0, 0.4),), algo='min'),
                                                               frictAngle=MatchMaker(matches=((0, 0, 0.46),)),
-                                                              tangential='mindlin', tangentialDamping=0.1,
+                                                              tangential='mindlin', tangentialDamping=0.1, tangentialIncrement='drift_mean',
                                                               integration=integration)],
                         [Law2_ScGeom_DemContactPhys_DemContact(label='dclaw')]),
         NewtonIntegrator(gravity=(0, 0, 0), damping=0.0),
