@@ -125,6 +125,7 @@ fn main() {
                 contact_time: 0.0,
                 tangential_restitution: 0.0,
                 integration: integration as i32,
+                tangential_increment: 0,
             };
             let mut h = std::ptr::null_mut();
             assert_eq!(unsafe { ffi::dc_law_new(&c_cfg, &mut h, std::ptr::null_mut()) }, 0);

@@ -165,6 +165,11 @@ typedef struct dc_law_config {
      overlap rate extrapolated to the step's time; keeps the last rate in the
      contact state). */
   dc_integration integration;
+  /* the tangential spring's step (DC_PARAMETER_TANGENTIAL_INCREMENT's
+     choices, by index): 0 end_point (first order, the default), 1
+     drift_mean (second order: the drift's mean k_t and, with a dashpot,
+     the slip velocity at the step's time; docs/physics.md, "Order in dt"). */
+  int32_t tangential_increment;
 } dc_law_config;
 
 /* Physical constants of one contacting pair (host computes them from its

@@ -126,6 +126,7 @@ fn kinds() -> Vec<Kind> {
                                 contact_time: 0.0,
                                 tangential_restitution: 0.0,
                                 integration: 0,
+                                tangential_increment: 0,
                             },
                         });
                     }

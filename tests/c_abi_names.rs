@@ -496,6 +496,7 @@ fn a_restitution_no_damping_gives_is_worded_in_each_hosts_names() {
         contact_time: 0.0,
         tangential_restitution: 0.0,
         integration: DC_INTEGRATION_POINT,
+        tangential_increment: 0,
     };
     let mut e2 = error();
     let s = unsafe { dc_law_new(&config, &mut law, &mut e2) };

@@ -26,6 +26,7 @@ fn law(normal: dc_normal_model, separation: dc_separation, tangential: dc_tangen
         contact_time: 0.0,
         tangential_restitution: 0.0,
         integration: 0,
+        tangential_increment: 0,
     };
     Handle::new(&config, "law")
 }
@@ -221,6 +222,7 @@ fn stable_timestep_is_finite_and_positive_or_an_error() {
         contact_time: 0.0,
         tangential_restitution: 0.0,
         integration: 0,
+        tangential_increment: 0,
     };
     let mut h = null_mut();
     assert_eq!(unsafe { dc_law_new(&config, &mut h, null_mut()) }, DC_OK);
@@ -330,6 +332,7 @@ fn calibration_of_a_tiny_restitution_is_finite_or_refused_by_name() {
                     contact_time: 0.0,
                     tangential_restitution: 0.0,
                     integration: 0,
+                    tangential_increment: 0,
                 };
                 let mut h = null_mut();
                 let mut err = error();

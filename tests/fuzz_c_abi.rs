@@ -222,6 +222,7 @@ fn names(f: Fun) -> Vec<&'static str> {
             "reference_speed",
             "tangential_stiffness",
             "tangential_damping_ratio",
+            "tangential_increment",
         ],
         Fun::NormalisedDamping => vec!["law", "damping", "damping_kind"],
         Fun::PairCheck => vec!["law", "pair"],
@@ -444,6 +445,7 @@ fn sane_config(r: &mut Rng) -> dc_law_config {
         contact_time: 0.0,
         tangential_restitution: 0.0,
         integration: r.below(2) as i32,
+        tangential_increment: r.below(2) as i32,
     }
 }
 
@@ -461,6 +463,9 @@ fn wild_config(r: &mut Rng) -> dc_law_config {
     }
     if r.chance(0.3) {
         c.tangential_model = choice(r, 3);
+    }
+    if r.chance(0.3) {
+        c.tangential_increment = choice(r, 2);
     }
     let fields: [&mut f64; 5] = [
         &mut c.damping_value,

@@ -185,6 +185,7 @@ fn beyond_the_range_every_layer_refuses_naming_damping() {
                 contact_time: 0.0,
                 tangential_restitution: 0.0,
                 integration: 0,
+                tangential_increment: 0,
             };
             // The largest damping: accepted everywhere.
             assert!(solve_normalised(model.normalised(max), sep, 0).is_ok());

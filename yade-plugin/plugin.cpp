@@ -528,6 +528,8 @@ class DemContactPhys : public FrictPhys {
       ar& boost::serialization::make_nvp("previousSlipVelocityY", state.previous_slip_velocity[1]);
       ar& boost::serialization::make_nvp("previousSlipVelocityZ", state.previous_slip_velocity[2]);
     }
+    if (version >= 5)  // the tangential spring's step (before: end_point)
+      ar& boost::serialization::make_nvp("tangentialIncrement", config.tangential_increment);
     if (Archive::is_loading::value) callPostLoad();
   }
 };
@@ -2374,7 +2376,7 @@ void self_check_or_throw() {
 // restitution, the last overlap and rate; 3: the stable step and the impact
 // speed it was computed for.
 BOOST_CLASS_VERSION(yade::Ip2_FrictMat_FrictMat_DemContactPhys, 4)
-BOOST_CLASS_VERSION(yade::DemContactPhys, 4)
+BOOST_CLASS_VERSION(yade::DemContactPhys, 5)
 BOOST_CLASS_EXPORT_GUID(yade::DemContactPhys, "yade::DemContactPhys")
 BOOST_CLASS_EXPORT_GUID(yade::DemContactMat, "yade::DemContactMat")
 BOOST_CLASS_EXPORT_GUID(yade::Ip2_FrictMat_FrictMat_DemContactPhys, "yade::Ip2_FrictMat_FrictMat_DemContactPhys")

@@ -38,6 +38,10 @@ pub struct dc_law_config {
     pub contact_time: f64,
     pub tangential_restitution: f64,
     pub integration: dc_integration,
+    /// The tangential spring's step (the table's `tangential_increment`, by
+    /// index): 0 end_point (first order, the default), 1 drift_mean (second
+    /// order).
+    pub tangential_increment: i32,
 }
 
 pub(crate) fn normal_model(v: dc_normal_model) -> Result<NormalModel, Error> {
@@ -115,8 +119,19 @@ impl dc_law_config {
             contact_time: self.contact_time,
             tangential_restitution: self.tangential_restitution,
             integration: integration(self.integration)?,
-            // not a C ABI choice: the first-order increment
-            tangential_increment: crate::law::TangentialIncrement::EndPoint,
+            tangential_increment: match usize::try_from(self.tangential_increment)
+                .ok()
+                .and_then(|k| crate::law::TangentialIncrement::ALL.get(k))
+            {
+                Some(k) => *k,
+                None => {
+                    return Err(Error::InvalidChoice {
+                        parameter: "tangential_increment",
+                        value: i64::from(self.tangential_increment),
+                        allowed: "0 (end_point) or 1 (drift_mean): the choices of DC_PARAMETER_TANGENTIAL_INCREMENT",
+                    })
+                }
+            },
         })
     }
 }
@@ -149,6 +164,7 @@ impl From<&LawConfig> for dc_law_config {
             contact_time: c.contact_time,
             tangential_restitution: c.tangential_restitution,
             integration: c.integration.index() as dc_integration,
+            tangential_increment: c.tangential_increment.index() as i32,
         }
     }
 }
