@@ -62,6 +62,9 @@ impl TangentialKind {
                 &[id::TANGENTIAL_STIFFNESS, id::TANGENTIAL_RESTITUTION],
             )
             .requiring(id::NORMAL_STIFFNESS),
+            // the second-order form: the touch step's part of the drift and
+            // the dashpot at the step's time
+            Read::optional(id::TANGENTIAL_INCREMENT),
         ];
         const MINDLIN: &[Read] = &[
             Read::optional(id::FRICTION),
@@ -71,7 +74,8 @@ impl TangentialKind {
             Read::optional(id::EFFECTIVE_SHEAR_MODULUS),
             Read::always(id::YOUNG).unless(id::EFFECTIVE_SHEAR_MODULUS),
             Read::always(id::POISSON).unless(id::EFFECTIVE_SHEAR_MODULUS),
-            // k_t grows with the overlap: its loading increment is a choice
+            // the second-order form: the drift's mean k_t (k_t grows with the
+            // overlap) and the dashpot at the step's time
             Read::optional(id::TANGENTIAL_INCREMENT),
         ];
         match self {
@@ -202,9 +206,41 @@ pub struct TangentialInput<'a> {
     pub normal_force: f64,
     /// Unit normal from j to i.
     pub normal: Vector3<f64>,
-    /// Tangential relative velocity at the contact point.
+    /// Tangential relative velocity at the contact point: the velocity of
+    /// the host's drift that ended at this step (v_{n−1/2} under the
+    /// leapfrog), the rate of the spring's increment.
     pub tangential_velocity: Vector3<f64>,
+    /// The slip velocity the dashpot reads, at the step's time t_n: with a
+    /// dashpot, extrapolated from the last two slip velocities
+    /// (docs/physics.md, "Order in dt"; `ContactLaw::step`), else
+    /// `tangential_velocity`.
+    pub dashpot_velocity: Vector3<f64>,
     pub dt: f64,
+}
+
+/// Step 1 of the increment (docs/physics.md, "Tangential spring"): rotates
+/// a vector `f` stored in the last step's tangent plane (the spring force;
+/// the dashpot's previous slip velocity) into the plane normal to the unit
+/// `n`, keeping its length (the contact frame turns with the particles):
+/// project, then rescale by 1/sqrt(1 − ε), ε = (f·n)²/|f|². For ε ≤ 1e-10
+/// (a frame rotation below 1e-5 rad in one step, the usual case) the rescale
+/// changes the length by less than 5e-11 and its division and square root
+/// are skipped. The rescale also multiplies the projection's round-off along
+/// n (ε |f|) by the same factor, so that branch projects once more: f stays
+/// in the tangent plane to round-off of |f| however far the frame turned.
+#[inline(always)]
+pub(crate) fn rotate_into_plane(f: &mut Vector3<f64>, n: &Vector3<f64>) {
+    let n = *n;
+    let along = f.dot(&n);
+    let length2 = f.norm_squared();
+    *f -= n * along;
+    if along * along > 1e-10 * length2 {
+        let projected2 = f.norm_squared();
+        if projected2 > 0.0 {
+            *f *= (length2 / projected2).sqrt();
+            *f -= n * f.dot(&n);
+        }
+    }
 }
 
 /// The tangential part of a law.
@@ -218,6 +254,15 @@ pub trait Tangential: Copy + Send + Sync + 'static {
     fn stiffness(&self, pair: &Pair, contact_radius: f64) -> f64;
     /// Dashpot ratio of critical damping.
     fn damping_ratio(&self) -> f64;
+    /// The dashpot reads the slip velocity extrapolated to the step's time
+    /// (`input.dashpot_velocity`, the last step's slip velocity kept in the
+    /// state): a dashpot with the second-order increment
+    /// ([`TangentialIncrement::DriftMean`]; docs/physics.md, "Order in
+    /// dt"). The first-order form reads the drift's own slip velocity, as
+    /// the hosts' own laws do.
+    fn dashpot_at_step_time(&self) -> bool {
+        false
+    }
     /// Checks the pair fields the model reads (see [`crate::law::ContactLaw::check_pair`]).
     fn check_pair(&self, pair: &Pair) -> Result<()>;
 }
@@ -473,26 +518,7 @@ impl<K: StiffnessLaw, I: IncrementLaw> Tangential for CoulombSpringOf<K, I> {
 
     #[inline(always)]
     fn force(&self, input: &TangentialInput<'_>, spring: &mut Vector3<f64>) -> TangentialResult {
-        let n = input.normal;
-        // Rotate the stored spring force into the current tangent plane,
-        // keeping its length (the contact frame turns with the particles):
-        // project, then rescale by 1/sqrt(1 − ε), ε = (F·n)²/|F|². For
-        // ε ≤ 1e-10 (a frame rotation below 1e-5 rad in one step, the usual
-        // case) the rescale changes the length by less than 5e-11 and its
-        // division and square root are skipped. The rescale also multiplies
-        // the projection's round-off along n (ε |F|) by the same factor, so
-        // that branch projects once more: F_t stays in the tangent plane to
-        // round-off of |F| however far the frame turned.
-        let along = spring.dot(&n);
-        let length2 = spring.norm_squared();
-        *spring -= n * along;
-        if along * along > 1e-10 * length2 {
-            let projected2 = spring.norm_squared();
-            if projected2 > 0.0 {
-                *spring *= (length2 / projected2).sqrt();
-                *spring -= n * spring.dot(&n);
-            }
-        }
+        rotate_into_plane(spring, &input.normal);
         let kt = self.stiffness(input.pair, input.contact_radius);
         if self.increment.drift_mean() {
             return self.drift_mean(input, spring, kt);
@@ -519,6 +545,11 @@ impl<K: StiffnessLaw, I: IncrementLaw> Tangential for CoulombSpringOf<K, I> {
 
     fn damping_ratio(&self) -> f64 {
         self.damping_ratio
+    }
+
+    #[inline(always)]
+    fn dashpot_at_step_time(&self) -> bool {
+        self.damping_ratio > 0.0 && self.increment.drift_mean()
     }
 
     /// μ always; G* and R* for the Mindlin stiffness; m* for the spring per
@@ -557,7 +588,7 @@ impl<K: StiffnessLaw, I: IncrementLaw> CoulombSpringOf<K, I> {
     /// force `spring`, with k_t = `kt` of this step.
     #[inline(always)]
     fn dashpot_and_slider(&self, input: &TangentialInput<'_>, spring: &mut Vector3<f64>, kt: f64) -> TangentialResult {
-        let vt = input.tangential_velocity;
+        let vt = input.dashpot_velocity;
         let gamma = if self.damping_ratio > 0.0 {
             2.0 * self.damping_ratio * (input.pair.effective_mass * kt).sqrt()
         } else {
@@ -762,6 +793,7 @@ mod tests {
             normal_force: fnorm,
             normal: Vector3::z(),
             tangential_velocity: vt,
+            dashpot_velocity: vt,
             dt: 1e-3,
         }
     }

@@ -222,6 +222,7 @@ fn names(f: Fun) -> Vec<&'static str> {
             "reference_speed",
             "tangential_stiffness",
             "tangential_damping_ratio",
+            "tangential_increment",
         ],
         Fun::NormalisedDamping => vec!["law", "damping", "damping_kind"],
         Fun::PairCheck => vec!["law", "pair"],
@@ -254,6 +255,9 @@ fn names(f: Fun) -> Vec<&'static str> {
             "state.previous_overlap_rate",
             "state.previous_normal_force",
             "state.previous_reach",
+            "state.previous_slip_velocity[0]",
+            "state.previous_slip_velocity[1]",
+            "state.previous_slip_velocity[2]",
             "n",
             "pair_per_contact",
             "pairs",
@@ -441,6 +445,7 @@ fn sane_config(r: &mut Rng) -> dc_law_config {
         contact_time: 0.0,
         tangential_restitution: 0.0,
         integration: r.below(2) as i32,
+        tangential_increment: r.below(2) as i32,
     }
 }
 
@@ -458,6 +463,9 @@ fn wild_config(r: &mut Rng) -> dc_law_config {
     }
     if r.chance(0.3) {
         c.tangential_model = choice(r, 3);
+    }
+    if r.chance(0.3) {
+        c.tangential_increment = choice(r, 2);
     }
     let fields: [&mut f64; 5] = [
         &mut c.damping_value,
@@ -1074,6 +1082,11 @@ impl Fuzz {
                     1 => s.previous_normal_force = value(&mut self.r, force_scale),
                     _ => s.previous_reach = value(&mut self.r, 1.0),
                 }
+            }
+            // the tangential dashpot's history: a hostile last slip velocity
+            if self.r.chance(0.2) {
+                let scale = own.previous_slip_velocity.norm().max(1e-3);
+                s.previous_slip_velocity[self.r.below(3)] = value(&mut self.r, scale);
             }
             s
         }

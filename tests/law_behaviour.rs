@@ -444,3 +444,147 @@ fn a_tangential_stiffness_ratio_is_refused_where_it_cannot_act() {
         "{e}"
     );
 }
+
+/// With tangential_increment drift_mean, the tangential dashpot reads the slip velocity extrapolated to the step's
+/// time, v + (v − v_prev)/2 (docs/physics.md, "Order in dt"), v_prev the
+/// state's last slip velocity rotated into this step's tangent plane; v itself
+/// on a fresh contact's first step. The spring's increment keeps v. A failed
+/// step leaves the state as it was, a contact that ends resets it, and an
+/// undamped law leaves the new field (and, in point mode, `previous_reach`)
+/// at zero.
+#[test]
+fn tangential_dashpot_reads_the_slip_velocity_at_the_step_time() {
+    let p = pair();
+    let (kt, ratio, dt) = (300.0, 0.3, 1e-3);
+    let gamma = 2.0 * ratio * (p.effective_mass * kt).sqrt();
+    for integration in [demcontact::Integration::Point, demcontact::Integration::StepAverage] {
+        let config = |ratio: f64| {
+            LawConfig::new(NormalModel::Hertz, Separation::Overlap, DampingSpec::None)
+                .with_stiffness(1.0)
+                .with_tangential(TangentialModel::Linear { stiffness: kt }, ratio)
+                .with_integration(integration)
+                .with_tangential_increment(demcontact::TangentialIncrement::DriftMean)
+        };
+        let l = Law::new(&config(ratio)).unwrap();
+        let at = |v: Vector3<f64>, normal: Vector3<f64>| Contact {
+            overlap: 0.5,
+            normal,
+            relative_velocity: v,
+            dt,
+        };
+        // F_n = 0.5^1.5 = 0.354, μ F_n = 0.18: the slip stays far below it
+        let (v1, v2) = (Vector3::new(1e-3, 2e-3, 0.0), Vector3::new(3e-3, -1e-3, 0.0));
+        let mut s = ContactState::default();
+        let f1 = l.evaluate(&p, &at(v1, Vector3::z()), &mut s).unwrap();
+        let spring1 = -v1 * (kt * dt);
+        assert!(
+            (f1.tangential_force - (spring1 - v1 * gamma)).norm() < 1e-15,
+            "{integration:?}: {f1:?}"
+        );
+        assert_eq!(s.previous_slip_velocity, v1);
+        assert!(s.previous_reach != 0.0);
+        let before = s;
+        let f2 = l.evaluate(&p, &at(v2, Vector3::z()), &mut s).unwrap();
+        let spring2 = spring1 - v2 * (kt * dt);
+        let expected = spring2 - (v2 + (v2 - v1) * 0.5) * gamma;
+        assert!(
+            (f2.tangential_force - expected).norm() < 1e-15,
+            "{integration:?}: {f2:?}"
+        );
+        assert!((s.tangential_force - spring2).norm() < 1e-15);
+        // a failed step (non-unit normal) writes nothing
+        let mut failed = s;
+        assert!(l.evaluate(&p, &at(v2, Vector3::z() * 2.0), &mut failed).is_err());
+        assert_eq!(failed, s);
+        // the frame turns by 90° after the first step (normal z to y): the
+        // stored v1 and spring force are projected onto the new tangent
+        // plane and keep their length, as the spring force always is
+        let mut turned = before;
+        let v3 = Vector3::new(1e-3, 0.0, 1e-3);
+        let f3 = l.evaluate(&p, &at(v3, Vector3::y()), &mut turned).unwrap();
+        let mut previous = v1 - Vector3::y() * v1.y;
+        previous *= v1.norm() / previous.norm();
+        let spring = {
+            let mut f = spring1 - Vector3::y() * spring1.y;
+            f *= spring1.norm() / f.norm();
+            f
+        };
+        let expected = spring - v3 * (kt * dt) - (v3 + (v3 - previous) * 0.5) * gamma;
+        assert!(
+            (f3.tangential_force - expected).norm() < 1e-15,
+            "{integration:?}: {f3:?} vs {expected:?}"
+        );
+        // the contact ends: fresh again
+        l.evaluate(
+            &p,
+            &Contact {
+                overlap: -0.1,
+                ..at(v2, Vector3::z())
+            },
+            &mut s,
+        )
+        .unwrap();
+        assert_eq!(s, ContactState::default());
+        // undamped: the new field is never written
+        let u = Law::new(&config(0.0)).unwrap();
+        let mut s = ContactState::default();
+        for v in [v1, v2] {
+            u.evaluate(&p, &at(v, Vector3::z()), &mut s).unwrap();
+        }
+        assert_eq!(s.previous_slip_velocity, Vector3::zeros());
+        if integration == demcontact::Integration::Point {
+            assert_eq!(s.previous_reach, 0.0);
+        }
+    }
+}
+
+/// The extrapolated tangential dashpot's stability limit under the leapfrog
+/// (`law::leapfrog_limit` with twice the dashpot, docs/physics.md, "Order in
+/// dt"): a slip degree of freedom of mass m* on the core's linear tangential
+/// spring (k_t = 300 N/m, at a fixed overlap, sticking) decays at 0.98 of
+/// h = 2/(sqrt(w² + g²) + g) and grows at 1.02 of it, below the limit of the
+/// dashpot at v_{n−1/2}, 2/(sqrt(w² + g²/4) + g/2).
+#[test]
+fn extrapolated_tangential_dashpot_is_stable_below_its_jury_limit() {
+    let mut p = pair();
+    p.friction = 1e9; // sticking throughout (|v| < 1, F_t < 1e3 N)
+    let kt = 300.0;
+    for ratio in [0.1, 0.3, 1.0, 3.0] {
+        for integration in [demcontact::Integration::Point, demcontact::Integration::StepAverage] {
+            let config = LawConfig::new(NormalModel::Hertz, Separation::Overlap, DampingSpec::None)
+                .with_stiffness(1.0)
+                .with_tangential(TangentialModel::Linear { stiffness: kt }, ratio)
+                .with_integration(integration)
+                .with_tangential_increment(demcontact::TangentialIncrement::DriftMean);
+            let l = Law::new(&config).unwrap();
+            let w2 = kt / p.effective_mass;
+            let g = 2.0 * ratio * w2.sqrt();
+            let limit = demcontact::law::leapfrog_limit(w2, 2.0 * g);
+            assert!(limit < demcontact::law::leapfrog_limit(w2, g));
+            let amplitude = |h: f64| {
+                let mut s = ContactState::default();
+                let mut v = 1e-3;
+                for _ in 0..4000 {
+                    let c = Contact {
+                        overlap: 0.5,
+                        normal: Vector3::z(),
+                        relative_velocity: Vector3::new(v, 0.0, 0.0),
+                        dt: h,
+                    };
+                    let f = l.evaluate(&p, &c, &mut s).unwrap();
+                    assert_eq!(f.flags & FLAG_SLIDING, 0);
+                    v += h * f.tangential_force.x / p.effective_mass;
+                    if v.abs() > 1.0 {
+                        break; // grown 1000-fold
+                    }
+                }
+                v.abs() / 1e-3
+            };
+            let (below, above) = (amplitude(0.98 * limit), amplitude(1.02 * limit));
+            assert!(
+                below < 1.0 && above > 1e3,
+                "ratio {ratio} {integration:?}: amplitude {below:e} at 0.98 of the limit, {above:e} at 1.02"
+            );
+        }
+    }
+}
