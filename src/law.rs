@@ -323,11 +323,11 @@ pub struct ContactState {
     /// Step average: 0 for a fresh contact; else 1 + the part of the next
     /// step [steps, 0 to 1/2] the last force already covered (non-zero only
     /// after a step that integrated up to the exit). With a tangential
-    /// dashpot that reads the slip velocity at the step's time (damping ratio
-    /// > 0 with tangential_increment drift_mean) also in point mode, where it is 1 after
-    /// any step of the contact: in both modes it is 0 only for a fresh
-    /// contact, and tells one apart from a contact at rest
-    /// (`previous_slip_velocity` = 0).
+    /// dashpot that reads the slip velocity at the step's time (a damping
+    /// ratio above 0 with tangential_increment drift_mean) also in point
+    /// mode, where it is 1 after any step of the contact: in both modes it
+    /// is 0 only for a fresh contact, and tells one apart from a contact at
+    /// rest (`previous_slip_velocity` = 0).
     pub previous_reach: f64,
     /// Tangential dashpot with the drift_mean increment (damping ratio > 0):
     /// the slip velocity

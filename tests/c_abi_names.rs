@@ -703,6 +703,7 @@ fn a_time_step_not_finite_and_positive_is_worded_by_each_hosts_name_of_it() {
         contact_time: 0.0,
         tangential_restitution: 0.0,
         integration: DC_INTEGRATION_POINT,
+        tangential_increment: 0,
     };
     let mut law = std::ptr::null_mut();
     assert_eq!(
