@@ -863,3 +863,14 @@ fn a_mean_of_two_bodies_given_by_one_only_is_refused_in_the_hosts_words() {
     let s = unsafe { dc_values_give_mean(std::ptr::null_mut(), DC_PARAMETER_CONTACT_TIME, &a, &b, &mut err) };
     assert_eq!(s, DC_NULL_POINTER, "{}", message(&err));
 }
+
+/// Every row's meaning reaches a host whole: it fits `dc_parameter_info`'s
+/// DC_TEXT_CAPACITY with its NUL (a longer one is cut, and YADE's
+/// docstrings and the hosts' tables would carry the cut text).
+#[test]
+fn every_parameter_meaning_fits_the_c_abi_text() {
+    for p in demcontact::parameter::Parameter::all() {
+        let m = p.info().meaning;
+        assert!(m.len() < DC_TEXT_CAPACITY, "{}: {} bytes", p.name(), m.len());
+    }
+}

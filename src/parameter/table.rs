@@ -579,7 +579,7 @@ table! {
         [Some("effectiveShearModulus"), Some("effectiveShearModulus"), Some("effective_shear_modulus")]);
     /// The tangential spring's loading increment (docs/physics.md, "Order in dt").
     TANGENTIAL_INCREMENT = 19, DC_PARAMETER_TANGENTIAL_INCREMENT => name(
-        "tangential_increment", "the tangential spring's step: its loading stiffness at the step's end and its dashpot at the drift's slip velocity (end_point, first order in dt, as the hosts' own laws), or the exact mean stiffness over the step's drift and the dashpot at the step's time (drift_mean, second order)",
+        "tangential_increment", "the tangential spring's step: stiffness at the step's end, dashpot at the drift's slip velocity (end_point, first order in dt, as the hosts' own laws), or the drift's mean stiffness and the dashpot at the step's time (drift_mean, second order)",
         Choices::TangentialIncrement, Fallback::Name("end_point"),
         [Some("tangential_increment"), Some("tangentialIncrement"), Some("tangential_increment")]);
     /// The linear tangential spring as a ratio of the linear normal spring.
