@@ -407,7 +407,21 @@ fn a_host_that_gives_the_friction_as_an_angle_reads_its_names_from_the_core() {
 /// `err` rendered by dc_error_render in the dialect of `host` (quoted
 /// script values after `prefix`, or deck keywords).
 fn rendered(err: &dc_error, host: dc_host, quoted: bool, prefix: &str) -> String {
-    let prefix = CString::new(prefix).unwrap();
+    render_in(err, host, quoted, prefix, None, None)
+}
+
+/// `err` rendered by dc_error_render in the dialect of `host`, with the
+/// dialect's name of the time step and a subject where given.
+fn render_in(
+    err: &dc_error,
+    host: dc_host,
+    quoted: bool,
+    prefix: &str,
+    time_step: Option<&str>,
+    subject: Option<&str>,
+) -> String {
+    let text = |t: Option<&str>| t.map(|t| CString::new(t).unwrap());
+    let (prefix, time_step, subject) = (CString::new(prefix).unwrap(), text(time_step), text(subject));
     let dialect = dc_dialect {
         host,
         units: DC_UNITS_SI,
@@ -415,7 +429,7 @@ fn rendered(err: &dc_error, host: dc_host, quoted: bool, prefix: &str) -> String
         reserved: 0,
         prefix: prefix.as_ptr(),
         lines: [std::ptr::null(); 3],
-        time_step: std::ptr::null(),
+        time_step: time_step.as_ref().map_or(std::ptr::null(), |t| t.as_ptr()),
     };
     let mut out = [0 as std::ffi::c_char; 1024];
     let mut status = error();
@@ -423,7 +437,7 @@ fn rendered(err: &dc_error, host: dc_host, quoted: bool, prefix: &str) -> String
         dc_error_render(
             err,
             &dialect,
-            std::ptr::null(),
+            subject.as_ref().map_or(std::ptr::null(), |t| t.as_ptr()),
             out.as_mut_ptr(),
             out.len(),
             &mut status,
@@ -616,30 +630,7 @@ fn a_friction_given_as_an_angle_is_checked_and_worded_by_its_angle() {
 
 /// `rendered` with the dialect's name of the time step.
 fn rendered_step(err: &dc_error, host: dc_host, quoted: bool, prefix: &str, time_step: &str) -> String {
-    let (prefix, time_step) = (CString::new(prefix).unwrap(), CString::new(time_step).unwrap());
-    let dialect = dc_dialect {
-        host,
-        units: DC_UNITS_SI,
-        quoted: u32::from(quoted),
-        reserved: 0,
-        prefix: prefix.as_ptr(),
-        lines: [std::ptr::null(); 3],
-        time_step: time_step.as_ptr(),
-    };
-    let mut out = [0 as std::ffi::c_char; 1024];
-    let mut status = error();
-    let s = unsafe {
-        dc_error_render(
-            err,
-            &dialect,
-            std::ptr::null(),
-            out.as_mut_ptr(),
-            out.len(),
-            &mut status,
-        )
-    };
-    assert_eq!(s, DC_OK, "{}", message(&status));
-    unsafe { CStr::from_ptr(out.as_ptr()) }.to_str().unwrap().to_string()
+    render_in(err, host, quoted, prefix, Some(time_step), None)
 }
 
 /// dc_check_timestep: a host's time step not finite and > 0 is the rule
@@ -824,32 +815,15 @@ fn a_mean_of_two_bodies_given_by_one_only_is_refused_in_the_hosts_words() {
             (DC_RULE_ONE_SIDED, DC_PARAMETER_CONTACT_TIME, a)
         );
     }
-    let prefix = CString::new(IP2).unwrap();
-    let subject = CString::new("O.materials[0] (ViscElMat), not O.materials[1]").unwrap();
-    let dialect = dc_dialect {
-        host: DC_HOST_YADE,
-        units: DC_UNITS_SI,
-        quoted: 1,
-        reserved: 0,
-        prefix: prefix.as_ptr(),
-        lines: [std::ptr::null(); 3],
-        time_step: std::ptr::null(),
-    };
-    let mut out = [0 as std::ffi::c_char; 1024];
-    let mut status = error();
-    let s = unsafe {
-        dc_error_render(
-            &err,
-            &dialect,
-            subject.as_ptr(),
-            out.as_mut_ptr(),
-            out.len(),
-            &mut status,
-        )
-    };
-    assert_eq!(s, DC_OK, "{}", message(&status));
     assert_eq!(
-        unsafe { CStr::from_ptr(out.as_ptr()) }.to_str().unwrap(),
+        render_in(
+            &err,
+            DC_HOST_YADE,
+            true,
+            IP2,
+            None,
+            Some("O.materials[0] (ViscElMat), not O.materials[1]")
+        ),
         "tc = 0.001 is given by one body of the pair only (O.materials[0] (ViscElMat), not O.materials[1]): the \
          pair takes the mean of its two bodies' tc; give tc to both, or set the pair's own \
          Ip2_FrictMat_FrictMat_DemContactPhys.tc"
